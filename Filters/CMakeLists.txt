@@ -1,0 +1,12 @@
+# The VTK layer: thin filters that convert data and call the algorithms in Core/.
+set(classes
+  vtkFeatureJSONReader
+  vtkHarmonicCellDecomposition
+  vtkOFFReader)
+
+vtk_module_add_module(TemplateQuadMeshing::Filters
+  CLASSES ${classes}
+  SOURCES PolyDataAdapters.cxx
+  PRIVATE_HEADERS PolyDataAdapters.h)
+vtk_module_link(TemplateQuadMeshing::Filters PRIVATE TemplateQuadMeshingCore)
+vtk_module_compile_options(TemplateQuadMeshing::Filters PRIVATE ${TQM_WARNING_FLAGS})

@@ -1,0 +1,22 @@
+# The algorithms in plain C++ (Eigen, CHOLMOD, std): no VTK includes, testable without a pipeline.
+set(sources
+  CotangentLaplacian.cxx
+  DecompositionTopology.cxx
+  FeatureSet.cxx
+  HarmonicCellDecomposition.cxx
+  HarmonicSolver.cxx
+  PositiveDefiniteSolver.cxx
+  ShortestEdgePath.cxx
+  SurfaceMesh.cxx)
+
+add_library(TemplateQuadMeshingCore STATIC ${sources})
+target_include_directories(TemplateQuadMeshingCore PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/TemplateQuadMeshing/Core>)
+target_link_libraries(TemplateQuadMeshingCore PUBLIC Eigen3::Eigen)
+target_compile_options(TemplateQuadMeshingCore PRIVATE ${TQM_WARNING_FLAGS})
+if(CHOLMOD_FOUND)
+  target_link_libraries(TemplateQuadMeshingCore PRIVATE CHOLMOD::CHOLMOD)
+  target_compile_definitions(TemplateQuadMeshingCore PRIVATE TQM_HAVE_CHOLMOD)
+endif()
+install(TARGETS TemplateQuadMeshingCore EXPORT TemplateQuadMeshing ARCHIVE DESTINATION lib)

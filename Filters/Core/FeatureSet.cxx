@@ -1,0 +1,383 @@
+#include "FeatureSet.h"
+
+#include "ShortestEdgePath.h"
+
+#include <algorithm>
+#include <map>
+#include <sstream>
+
+namespace tqm
+{
+
+namespace
+{
+
+/// Cuts a path (open, or closed with first == last) into `pieces` sub-paths of about equal length. Needs at
+/// least `pieces` edges.
+std::vector<std::vector<int>> cutByLength(const SurfaceMesh& mesh, const std::vector<int>& path, int pieces)
+{
+  std::vector<double> along(path.size(), 0.0);
+  for (size_t i = 1; i < path.size(); ++i)
+  {
+    along[i] = along[i - 1] + (mesh.positions().row(path[i]) - mesh.positions().row(path[i - 1])).norm();
+  }
+  const int edges = static_cast<int>(path.size()) - 1;
+  std::vector<int> cuts{ 0 };
+  for (int k = 1; k < pieces; ++k)
+  {
+    const double goal = along.back() * k / pieces;
+    int i = cuts.back() + 1;
+    while (i < edges && along[i] < goal)
+    {
+      ++i;
+    }
+    // Leave at least one edge for every piece still to come.
+    cuts.push_back(std::min(i, edges - (pieces - k)));
+  }
+  cuts.push_back(edges);
+  std::vector<std::vector<int>> result;
+  for (int k = 0; k < pieces; ++k)
+  {
+    result.emplace_back(path.begin() + cuts[k], path.begin() + cuts[k + 1] + 1);
+  }
+  return result;
+}
+
+Status checkVertexId(int id, int vertexCount, const std::string& what)
+{
+  if (id < 0 || id >= vertexCount)
+  {
+    std::ostringstream msg;
+    msg << what << ": vertex id " << id << " is out of range (the mesh has " << vertexCount << " vertices)";
+    return Status::Error(msg.str());
+  }
+  return Status();
+}
+
+/// Joins control vertices into one edge path; fails on unreachable hops and self-intersections.
+Status curvePath(const SurfaceMesh& mesh, const std::vector<int>& controls, const std::string& name,
+  std::vector<int>& path)
+{
+  std::vector<int> points;
+  for (int v : controls)
+  {
+    if (points.empty() || points.back() != v)
+    {
+      points.push_back(v);
+    }
+  }
+  if (points.size() < 2)
+  {
+    return Status::Error(name + " has fewer than two distinct points");
+  }
+  path.assign(1, points.front());
+  std::vector<int> hop;
+  for (size_t i = 1; i < points.size(); ++i)
+  {
+    if (!shortestEdgePath(mesh, points[i - 1], points[i], hop))
+    {
+      std::ostringstream msg;
+      msg << name << ": no edge path joins vertex " << points[i - 1] << " to vertex " << points[i]
+          << " (they lie in different connected components)";
+      return Status::Error(msg.str());
+    }
+    path.insert(path.end(), hop.begin() + 1, hop.end());
+  }
+  const bool closed = path.front() == path.back();
+  std::vector<int> sorted(path.begin() + (closed ? 1 : 0), path.end());
+  std::sort(sorted.begin(), sorted.end());
+  const auto repeat = std::adjacent_find(sorted.begin(), sorted.end());
+  if (repeat != sorted.end())
+  {
+    std::ostringstream msg;
+    msg << name << " intersects itself at vertex " << *repeat;
+    return Status::Error(msg.str());
+  }
+  if (closed && path.size() < 4)
+  {
+    return Status::Error(name + " is closed but has fewer than 3 edges");
+  }
+  return Status();
+}
+
+/// Boundary segments of one loop: the boundary edges not followed by user curves, cut at every vertex a
+/// user curve touches, and split until the loop carries at least 3 segments.
+std::vector<std::vector<int>> boundarySegments(const SurfaceMesh& mesh, const std::vector<int>& loop,
+  const std::vector<char>& curveEdge, const std::vector<char>& curveVertex)
+{
+  const int m = static_cast<int>(loop.size());
+  auto edgeAt = [&](int i) { return mesh.findEdge(loop[i % m], loop[(i + 1) % m]); };
+  auto isBreak = [&](int i) {
+    return curveVertex[loop[i % m]] || curveEdge[edgeAt(i)] != curveEdge[edgeAt(i + m - 1)];
+  };
+  int start = -1;
+  for (int i = 0; i < m && start < 0; ++i)
+  {
+    if (isBreak(i))
+    {
+      start = i;
+    }
+  }
+  std::vector<std::vector<int>> stretches;
+  int followed = 0; // runs of boundary edges along user curves
+  if (start < 0)
+  {
+    if (curveEdge[edgeAt(0)])
+    {
+      return stretches; // the whole loop is a user curve
+    }
+    std::vector<int> closed(loop.begin(), loop.end());
+    closed.push_back(loop.front());
+    return cutByLength(mesh, closed, 3);
+  }
+  std::vector<int> current;
+  for (int k = 0; k < m; ++k)
+  {
+    const int i = start + k;
+    if (curveEdge[edgeAt(i)])
+    {
+      followed += (k == 0 || !curveEdge[edgeAt(i + m - 1)]) ? 1 : 0;
+      continue;
+    }
+    if (current.empty())
+    {
+      current.push_back(loop[i % m]);
+    }
+    current.push_back(loop[(i + 1) % m]);
+    if (isBreak(i + 1))
+    {
+      stretches.push_back(std::move(current));
+      current.clear();
+    }
+  }
+  // A lone stretch from a break back to itself is a closed curve; otherwise split the longest stretches.
+  if (stretches.size() == 1 && followed == 0 && stretches[0].front() == stretches[0].back())
+  {
+    return cutByLength(mesh, stretches[0], 3);
+  }
+  while (static_cast<int>(stretches.size()) + followed < 3)
+  {
+    auto longest = std::max_element(stretches.begin(), stretches.end(),
+      [&](const std::vector<int>& a, const std::vector<int>& b) { return pathLength(mesh, a) < pathLength(mesh, b); });
+    if (longest == stretches.end() || longest->size() < 3)
+    {
+      break;
+    }
+    auto halves = cutByLength(mesh, *longest, 2);
+    *longest = halves[1];
+    stretches.insert(longest, halves[0]);
+  }
+  return stretches;
+}
+
+} // namespace
+
+int FeatureSet::siteCount() const
+{
+  return static_cast<int>(std::count_if(this->Features.begin(), this->Features.end(),
+    [](const Feature& f) { return f.Kind == FeatureKind::Site; }));
+}
+
+std::string FeatureSet::describe(int feature) const
+{
+  const Feature& f = this->Features[feature];
+  std::ostringstream name;
+  switch (f.Kind)
+  {
+    case FeatureKind::Site:
+      name << "site " << f.Source;
+      break;
+    case FeatureKind::Curve:
+      name << "curve " << f.Source;
+      break;
+    case FeatureKind::Boundary:
+      name << "boundary loop " << f.Source;
+      break;
+  }
+  if (f.SegmentCount > 1)
+  {
+    name << " (segment " << f.Segment + 1 << " of " << f.SegmentCount << ")";
+  }
+  return name.str();
+}
+
+Status buildFeatureSet(const SurfaceMesh& mesh, const FeatureInput& input, FeatureSet& features)
+{
+  const int nv = mesh.vertexCount();
+  features = FeatureSet();
+
+  // Sites.
+  std::map<int, int> siteAt; // vertex -> site
+  for (size_t s = 0; s < input.Sites.size(); ++s)
+  {
+    const std::string name = "site " + std::to_string(s);
+    if (Status st = checkVertexId(input.Sites[s], nv, name); !st)
+    {
+      return st;
+    }
+    const auto [it, inserted] = siteAt.emplace(input.Sites[s], static_cast<int>(s));
+    if (!inserted)
+    {
+      std::ostringstream msg;
+      msg << "sites " << it->second << " and " << s << " are both at vertex " << input.Sites[s];
+      return Status::Error(msg.str());
+    }
+    Feature f;
+    f.Kind = FeatureKind::Site;
+    f.Vertices = { input.Sites[s] };
+    f.Source = static_cast<int>(s);
+    features.Features.push_back(f);
+  }
+
+  // User curves.
+  for (size_t c = 0; c < input.Curves.size(); ++c)
+  {
+    const std::string name = "curve " + std::to_string(c);
+    for (size_t p = 0; p < input.Curves[c].size(); ++p)
+    {
+      if (Status st = checkVertexId(input.Curves[c][p], nv, name + ", point " + std::to_string(p)); !st)
+      {
+        return st;
+      }
+    }
+    std::vector<int> path;
+    if (Status st = curvePath(mesh, input.Curves[c], name, path); !st)
+    {
+      return st;
+    }
+    std::vector<std::vector<int>> segments{ path };
+    if (path.front() == path.back())
+    {
+      segments = cutByLength(mesh, path, 3);
+      features.Notes.push_back(name + " is closed: cut into 3 segments");
+    }
+    for (size_t k = 0; k < segments.size(); ++k)
+    {
+      Feature f;
+      f.Kind = FeatureKind::Curve;
+      f.Vertices = std::move(segments[k]);
+      f.Source = static_cast<int>(c);
+      f.Segment = static_cast<int>(k);
+      f.SegmentCount = static_cast<int>(segments.size());
+      features.Features.push_back(std::move(f));
+    }
+  }
+
+  // Boundary loops.
+  std::vector<char> curveEdge(mesh.edgeCount(), 0);
+  std::vector<char> curveVertex(nv, 0);
+  for (const Feature& f : features.Features)
+  {
+    if (f.Kind != FeatureKind::Curve)
+    {
+      continue;
+    }
+    for (size_t i = 0; i < f.Vertices.size(); ++i)
+    {
+      curveVertex[f.Vertices[i]] = 1;
+      if (i > 0)
+      {
+        curveEdge[mesh.findEdge(f.Vertices[i - 1], f.Vertices[i])] = 1;
+      }
+    }
+  }
+  const auto& loops = mesh.boundaryLoops();
+  for (size_t l = 0; l < loops.size(); ++l)
+  {
+    for (int v : loops[l])
+    {
+      if (siteAt.count(v))
+      {
+        std::ostringstream msg;
+        msg << "site " << siteAt[v] << " (vertex " << v << ") lies on boundary loop " << l
+            << ", which is a feature curve; make it a curve endpoint instead";
+        return Status::Error(msg.str());
+      }
+    }
+    auto segments = boundarySegments(mesh, loops[l], curveEdge, curveVertex);
+    for (size_t k = 0; k < segments.size(); ++k)
+    {
+      Feature f;
+      f.Kind = FeatureKind::Boundary;
+      f.Vertices = std::move(segments[k]);
+      f.Source = static_cast<int>(l);
+      f.Segment = static_cast<int>(k);
+      f.SegmentCount = static_cast<int>(segments.size());
+      features.Features.push_back(std::move(f));
+    }
+    if (!segments.empty())
+    {
+      std::ostringstream note;
+      note << "boundary loop " << l << " (" << loops[l].size() << " vertices) added as " << segments.size()
+           << " curve segments";
+      features.Notes.push_back(note.str());
+    }
+  }
+
+  // Sites on curves, and curves meeting other than at common endpoints.
+  features.VertexFeature.assign(nv, -1);
+  std::vector<char> endpointOfOwner(nv, 0);
+  for (int i = 0; i < features.size(); ++i)
+  {
+    const Feature& f = features.Features[i];
+    for (size_t k = 0; k < f.Vertices.size(); ++k)
+    {
+      const int v = f.Vertices[k];
+      const bool endpoint = f.Kind != FeatureKind::Site && (k == 0 || k + 1 == f.Vertices.size());
+      const int owner = features.VertexFeature[v];
+      if (owner < 0)
+      {
+        features.VertexFeature[v] = i;
+        endpointOfOwner[v] = endpoint;
+        continue;
+      }
+      if (owner == i)
+      {
+        continue; // a closed segment cannot occur, but a path's own endpoints can coincide after cutting
+      }
+      std::ostringstream msg;
+      if (features.Features[owner].Kind == FeatureKind::Site)
+      {
+        msg << features.describe(owner) << " (vertex " << v << ") lies on " << features.describe(i);
+        return Status::Error(msg.str());
+      }
+      if (!endpoint || !endpointOfOwner[v])
+      {
+        msg << features.describe(owner) << " and " << features.describe(i) << " share vertex " << v
+            << ", which is not an endpoint of both";
+        return Status::Error(msg.str());
+      }
+    }
+  }
+
+  // Every connected component needs a feature, or its harmonic problems have no boundary condition.
+  std::vector<char> componentHasFeature(mesh.componentCount(), 0);
+  for (int v = 0; v < nv; ++v)
+  {
+    if (features.VertexFeature[v] >= 0)
+    {
+      componentHasFeature[mesh.vertexComponents()[v]] = 1;
+    }
+  }
+  for (int v = 0; v < nv; ++v)
+  {
+    const int component = mesh.vertexComponents()[v];
+    if (!componentHasFeature[component])
+    {
+      std::ostringstream msg;
+      msg << "connected component " << component << " (containing vertex " << v << ") has no feature";
+      return Status::Error(msg.str());
+    }
+  }
+
+  if (features.size() < 4)
+  {
+    std::ostringstream msg;
+    msg << "only " << features.size() << " features (" << features.siteCount() << " sites, "
+        << features.curveCount() << " curve segments); at least 4 are needed for a base triangulation";
+    return Status::Error(msg.str());
+  }
+  return Status();
+}
+
+} // namespace tqm

@@ -1,0 +1,62 @@
+// HarmonicCellDecomposition: the cell decomposition of a surface by harmonic functions (paper section 4.1).
+//
+// Vertex v gets the label argmax_i h_i(v), i over all features; ties go to the smallest feature index, so
+// the result does not depend on evaluation order. Vertices of a feature keep that feature's label (at a
+// shared curve endpoint: the smallest of the features sharing it). Cell i is the set of vertices labelled i
+// with the edges and faces they span.
+//
+// The functions are computed block by block (HarmonicSolver) and reduced on the fly, so only the labels and
+// the maximum are kept unless all fields are asked for.
+#ifndef tqm_HarmonicCellDecomposition_h
+#define tqm_HarmonicCellDecomposition_h
+
+#include "CotangentLaplacian.h"
+#include "FeatureSet.h"
+#include "PositiveDefiniteSolver.h"
+
+#include <Eigen/Core>
+
+#include <functional>
+#include <vector>
+
+namespace tqm
+{
+
+struct HarmonicCellDecompositionOptions
+{
+  CotangentLaplacianOptions Laplacian;
+  PositiveDefiniteSolver::Backend Backend = PositiveDefiniteSolver::Backend::Automatic;
+  /// Right-hand sides per solve; bounds memory at #V * BlockSize doubles. Default: 16.
+  int BlockSize = 16;
+  /// Keep every harmonic function (#V by #features) for inspection. Default: false.
+  bool KeepFields = false;
+};
+
+struct HarmonicCellDecompositionResult
+{
+  std::vector<int> Label;   ///< #V: the feature whose function is largest
+  std::vector<double> Max;  ///< #V: that largest value, in [0, 1]
+  Eigen::MatrixXd Fields;   ///< #V by #features when KeepFields, else empty
+  std::vector<int> DegenerateFaces; ///< faces ignored by the Laplacian (zero area)
+  PositiveDefiniteSolver::Backend Backend = PositiveDefiniteSolver::Backend::Automatic;
+  double LaplacianSeconds = 0.0;
+  double FactorSeconds = 0.0;
+  double SolveSeconds = 0.0;
+};
+
+/// Progress in [0, 1]; return false to abort.
+using ProgressCallback = std::function<bool(double)>;
+
+/// Computes the harmonic cell decomposition.
+/// @param[in] mesh  the surface
+/// @param[in] features  resolved features (buildFeatureSet)
+/// @param[in] options  see HarmonicCellDecompositionOptions
+/// @param[out] result  labels, maxima, optionally all fields, timings
+/// @param[in] progress  called between blocks; may be empty
+Status harmonicCellDecomposition(const SurfaceMesh& mesh, const FeatureSet& features,
+  const HarmonicCellDecompositionOptions& options, HarmonicCellDecompositionResult& result,
+  const ProgressCallback& progress = ProgressCallback());
+
+} // namespace tqm
+
+#endif

@@ -1,0 +1,133 @@
+#include "HarmonicSolver.h"
+
+#include <chrono>
+
+namespace tqm
+{
+
+HarmonicSolver::HarmonicSolver(PositiveDefiniteSolver::Backend backend)
+  : Solver(backend)
+{
+}
+
+Status HarmonicSolver::precompute(const Eigen::SparseMatrix<double>& L, const FeatureSet& features)
+{
+  const int nv = static_cast<int>(L.rows());
+  const int nf = features.size();
+
+  // Which features constrain each vertex (more than one only at shared curve endpoints).
+  std::vector<int> count(nv, 0);
+  for (const Feature& f : features.Features)
+  {
+    for (int v : f.Vertices)
+    {
+      ++count[v];
+    }
+  }
+  this->ConstraintOffsets.assign(nv + 1, 0);
+  for (int v = 0; v < nv; ++v)
+  {
+    this->ConstraintOffsets[v + 1] = this->ConstraintOffsets[v] + count[v];
+  }
+  this->ConstraintFeatures.resize(this->ConstraintOffsets[nv]);
+  std::vector<int> fill(this->ConstraintOffsets.begin(), this->ConstraintOffsets.end() - 1);
+  for (int i = 0; i < nf; ++i)
+  {
+    for (int v : features.Features[i].Vertices)
+    {
+      this->ConstraintFeatures[fill[v]++] = i;
+    }
+  }
+
+  std::vector<int> freeIndex(nv, -1);
+  this->FreeVertices.clear();
+  for (int v = 0; v < nv; ++v)
+  {
+    if (count[v] == 0)
+    {
+      freeIndex[v] = static_cast<int>(this->FreeVertices.size());
+      this->FreeVertices.push_back(v);
+    }
+  }
+  const int nfree = this->freeVertexCount();
+
+  // L_FF (lower triangle) and the right-hand sides -L_FC g_C, read column by column.
+  std::vector<Eigen::Triplet<double>> lff;
+  std::vector<Eigen::Triplet<double>> rhs;
+  lff.reserve(L.nonZeros());
+  for (int col = 0; col < L.outerSize(); ++col)
+  {
+    const int fc = freeIndex[col];
+    for (Eigen::SparseMatrix<double>::InnerIterator it(L, col); it; ++it)
+    {
+      const int row = static_cast<int>(it.row());
+      const int fr = freeIndex[row];
+      if (fr < 0)
+      {
+        continue;
+      }
+      if (fc >= 0)
+      {
+        if (fr >= fc)
+        {
+          lff.emplace_back(fr, fc, it.value());
+        }
+        continue;
+      }
+      const double share = 1.0 / count[col];
+      for (int k = this->ConstraintOffsets[col]; k < this->ConstraintOffsets[col + 1]; ++k)
+      {
+        rhs.emplace_back(fr, this->ConstraintFeatures[k], -it.value() * share);
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> A(nfree, nfree);
+  A.setFromTriplets(lff.begin(), lff.end());
+  this->Rhs.resize(nfree, nf);
+  this->Rhs.setFromTriplets(rhs.begin(), rhs.end());
+
+  const auto start = std::chrono::steady_clock::now();
+  Status st = nfree > 0 ? this->Solver.factor(A) : Status();
+  this->FactorTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!st)
+  {
+    return Status::Error("the Laplacian of the free vertices could not be factored (" + st.message() + ")");
+  }
+  return Status();
+}
+
+Status HarmonicSolver::solve(int first, int count, Eigen::MatrixXd& H) const
+{
+  const int nv = static_cast<int>(this->ConstraintOffsets.size()) - 1;
+  H.setZero(nv, count);
+  for (int v = 0; v < nv; ++v)
+  {
+    const int b = this->ConstraintOffsets[v];
+    const int e = this->ConstraintOffsets[v + 1];
+    for (int k = b; k < e; ++k)
+    {
+      const int column = this->ConstraintFeatures[k] - first;
+      if (column >= 0 && column < count)
+      {
+        H(v, column) = 1.0 / (e - b);
+      }
+    }
+  }
+  if (this->FreeVertices.empty())
+  {
+    return Status();
+  }
+  const Eigen::MatrixXd B = Eigen::MatrixXd(this->Rhs.middleCols(first, count));
+  Eigen::MatrixXd X;
+  if (Status st = this->Solver.solve(B, X); !st)
+  {
+    return st;
+  }
+  for (int i = 0; i < this->freeVertexCount(); ++i)
+  {
+    H.row(this->FreeVertices[i]) = X.row(i);
+  }
+  return Status();
+}
+
+} // namespace tqm

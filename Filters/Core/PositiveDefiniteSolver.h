@@ -1,0 +1,57 @@
+// PositiveDefiniteSolver: factor a sparse symmetric positive definite matrix once, solve many times.
+//
+// Uses CHOLMOD (through Eigen's CholmodSupport) when the project is built with SuiteSparse, and Eigen's
+// SimplicialLDLT otherwise. The backend is hidden behind a PIMPL so that no caller includes CHOLMOD.
+#ifndef tqm_PositiveDefiniteSolver_h
+#define tqm_PositiveDefiniteSolver_h
+
+#include "Status.h"
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include <memory>
+
+namespace tqm
+{
+
+class PositiveDefiniteSolver
+{
+public:
+  enum class Backend
+  {
+    Automatic,       ///< CHOLMOD when available, letting it choose simplicial or supernodal by size
+    CholmodSimplicial,
+    CholmodSupernodal,
+    EigenSimplicial, ///< Eigen's SimplicialLDLT, always available
+  };
+
+  explicit PositiveDefiniteSolver(Backend backend = Backend::Automatic);
+  ~PositiveDefiniteSolver();
+  PositiveDefiniteSolver(const PositiveDefiniteSolver&) = delete;
+  PositiveDefiniteSolver& operator=(const PositiveDefiniteSolver&) = delete;
+
+  /// True when the CHOLMOD backends were compiled in.
+  static bool haveCholmod();
+
+  /// Analyses and factors A (only its lower triangle is read). Fails when A is not positive definite.
+  Status factor(const Eigen::SparseMatrix<double>& A);
+
+  /// Solves A X = B for a block of right-hand sides; factor() must have succeeded.
+  /// @param[in] B  #A by k
+  /// @param[out] X  #A by k
+  Status solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const;
+
+  /// The backend actually used (Automatic is resolved at factor()).
+  Backend backend() const;
+
+private:
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
+
+const char* toString(PositiveDefiniteSolver::Backend backend);
+
+} // namespace tqm
+
+#endif

@@ -1,0 +1,258 @@
+// Adjacency is built by sorting the 3F face sides by their vertex pair: O(F log F), no hashing, so the edge
+// numbering depends only on the input.
+#include "SurfaceMesh.h"
+
+#include <algorithm>
+#include <numeric>
+#include <sstream>
+
+namespace tqm
+{
+
+namespace
+{
+struct FaceSide
+{
+  int Low, High, Face, Corner;
+};
+} // namespace
+
+Status SurfaceMesh::build(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, SurfaceMesh& mesh)
+{
+  const int nv = static_cast<int>(V.rows());
+  const int nf = static_cast<int>(F.rows());
+  if (nf == 0)
+  {
+    return Status::Error("the mesh has no triangles");
+  }
+  for (int f = 0; f < nf; ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      if (F(f, c) < 0 || F(f, c) >= nv)
+      {
+        std::ostringstream msg;
+        msg << "triangle " << f << " refers to vertex " << F(f, c) << ", but the mesh has " << nv
+            << " vertices";
+        return Status::Error(msg.str());
+      }
+    }
+    if (F(f, 0) == F(f, 1) || F(f, 1) == F(f, 2) || F(f, 2) == F(f, 0))
+    {
+      std::ostringstream msg;
+      msg << "triangle " << f << " is degenerate: it uses vertex "
+          << (F(f, 0) == F(f, 1) || F(f, 0) == F(f, 2) ? F(f, 0) : F(f, 1)) << " twice";
+      return Status::Error(msg.str());
+    }
+  }
+
+  std::vector<FaceSide> sides;
+  sides.reserve(3 * static_cast<size_t>(nf));
+  for (int f = 0; f < nf; ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int a = F(f, c);
+      const int b = F(f, (c + 1) % 3);
+      sides.push_back({ std::min(a, b), std::max(a, b), f, c });
+    }
+  }
+  std::sort(sides.begin(), sides.end(), [](const FaceSide& x, const FaceSide& y) {
+    return std::tie(x.Low, x.High, x.Face, x.Corner) < std::tie(y.Low, y.High, y.Face, y.Corner);
+  });
+
+  SurfaceMesh result;
+  result.Positions = V;
+  result.Faces = F;
+  result.FaceEdgeList.assign(nf, { -1, -1, -1 });
+  for (size_t i = 0; i < sides.size();)
+  {
+    size_t j = i;
+    while (j < sides.size() && sides[j].Low == sides[i].Low && sides[j].High == sides[i].High)
+    {
+      ++j;
+    }
+    if (j - i > 2)
+    {
+      std::ostringstream msg;
+      msg << "non-manifold edge (" << sides[i].Low << ", " << sides[i].High << ") is shared by " << (j - i)
+          << " triangles:";
+      for (size_t k = i; k < j; ++k)
+      {
+        msg << ' ' << sides[k].Face;
+      }
+      return Status::Error(msg.str());
+    }
+    const int e = static_cast<int>(result.Edges.size());
+    result.Edges.push_back({ sides[i].Low, sides[i].High });
+    result.EdgeFaceList.push_back({ sides[i].Face, j - i == 2 ? sides[i + 1].Face : -1 });
+    for (size_t k = i; k < j; ++k)
+    {
+      result.FaceEdgeList[sides[k].Face][sides[k].Corner] = e;
+    }
+    if (j - i == 2)
+    {
+      // Consistent orientation: the two faces traverse the edge in opposite directions.
+      const auto& s0 = sides[i];
+      const auto& s1 = sides[i + 1];
+      if (F(s0.Face, s0.Corner) == F(s1.Face, s1.Corner))
+      {
+        result.Oriented = false;
+      }
+    }
+    i = j;
+  }
+
+  // Vertex neighbourhoods in compressed rows, neighbours sorted.
+  std::vector<int> degree(nv, 0);
+  for (const auto& e : result.Edges)
+  {
+    ++degree[e[0]];
+    ++degree[e[1]];
+  }
+  for (int v = 0; v < nv; ++v)
+  {
+    if (degree[v] == 0)
+    {
+      std::ostringstream msg;
+      msg << "vertex " << v << " is not used by any triangle (remove unreferenced points first)";
+      return Status::Error(msg.str());
+    }
+  }
+  result.NeighborOffsets.assign(nv + 1, 0);
+  for (int v = 0; v < nv; ++v)
+  {
+    result.NeighborOffsets[v + 1] = result.NeighborOffsets[v] + degree[v];
+  }
+  result.Neighbors.resize(result.NeighborOffsets[nv]);
+  result.NeighborEdges.resize(result.NeighborOffsets[nv]);
+  std::vector<int> fill(result.NeighborOffsets.begin(), result.NeighborOffsets.end() - 1);
+  std::vector<std::pair<int, int>> incident; // (neighbour, edge) of one vertex, to sort
+  for (int e = 0; e < result.edgeCount(); ++e)
+  {
+    const auto& ev = result.Edges[e];
+    result.Neighbors[fill[ev[0]]] = ev[1];
+    result.NeighborEdges[fill[ev[0]]++] = e;
+    result.Neighbors[fill[ev[1]]] = ev[0];
+    result.NeighborEdges[fill[ev[1]]++] = e;
+  }
+  for (int v = 0; v < nv; ++v)
+  {
+    const int b = result.NeighborOffsets[v];
+    const int n = degree[v];
+    incident.resize(n);
+    for (int k = 0; k < n; ++k)
+    {
+      incident[k] = { result.Neighbors[b + k], result.NeighborEdges[b + k] };
+    }
+    std::sort(incident.begin(), incident.end());
+    for (int k = 0; k < n; ++k)
+    {
+      result.Neighbors[b + k] = incident[k].first;
+      result.NeighborEdges[b + k] = incident[k].second;
+    }
+  }
+
+  result.buildBoundaryLoops();
+  result.buildComponents();
+  mesh = std::move(result);
+  return Status();
+}
+
+int SurfaceMesh::findEdge(int a, int b) const
+{
+  const int* begin = this->neighborsBegin(a);
+  const int* end = this->neighborsEnd(a);
+  const int* it = std::lower_bound(begin, end, b);
+  return (it != end && *it == b) ? this->neighborEdge(a, static_cast<int>(it - begin)) : -1;
+}
+
+void SurfaceMesh::buildBoundaryLoops()
+{
+  // Boundary edges directed as in their face; at a vertex where several loops touch, the outgoing edges are
+  // taken in increasing edge order.
+  std::vector<std::vector<int>> outgoing(this->vertexCount());
+  std::vector<int> target(this->edgeCount(), -1);
+  for (int e = 0; e < this->edgeCount(); ++e)
+  {
+    if (!this->isBoundaryEdge(e))
+    {
+      continue;
+    }
+    const int f = this->EdgeFaceList[e][0];
+    for (int c = 0; c < 3; ++c)
+    {
+      if (this->FaceEdgeList[f][c] == e)
+      {
+        const int from = this->Faces(f, c);
+        target[e] = this->Faces(f, (c + 1) % 3);
+        outgoing[from].push_back(e);
+      }
+    }
+  }
+  std::vector<char> used(this->edgeCount(), 0);
+  for (int e0 = 0; e0 < this->edgeCount(); ++e0)
+  {
+    if (target[e0] < 0 || used[e0])
+    {
+      continue;
+    }
+    std::vector<int> loop;
+    int e = e0;
+    while (e >= 0 && !used[e])
+    {
+      used[e] = 1;
+      const auto& ev = this->Edges[e];
+      loop.push_back(ev[0] == target[e] ? ev[1] : ev[0]);
+      int next = -1;
+      for (int candidate : outgoing[target[e]])
+      {
+        if (!used[candidate])
+        {
+          next = candidate;
+          break;
+        }
+      }
+      e = next;
+    }
+    this->Loops.push_back(std::move(loop));
+  }
+}
+
+void SurfaceMesh::buildComponents()
+{
+  const int nv = this->vertexCount();
+  this->Components.assign(nv, -1);
+  this->ComponentCount = 0;
+  std::vector<int> stack;
+  for (int seed = 0; seed < nv; ++seed)
+  {
+    if (this->Components[seed] >= 0)
+    {
+      continue;
+    }
+    const int id = this->ComponentCount++;
+    this->Components[seed] = id;
+    stack.push_back(seed);
+    while (!stack.empty())
+    {
+      const int v = stack.back();
+      stack.pop_back();
+      for (const int* n = this->neighborsBegin(v); n != this->neighborsEnd(v); ++n)
+      {
+        if (this->Components[*n] < 0)
+        {
+          this->Components[*n] = id;
+          stack.push_back(*n);
+        }
+      }
+    }
+  }
+}
+
+double SurfaceMesh::boundingBoxDiagonal() const
+{
+  return (this->Positions.colwise().maxCoeff() - this->Positions.colwise().minCoeff()).norm();
+}
+
+} // namespace tqm

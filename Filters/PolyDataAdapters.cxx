@@ -1,0 +1,179 @@
+#include "PolyDataAdapters.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkDataArray.h>
+#include <vtkGenericCell.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkStaticCellLocator.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace tqm
+{
+
+Status surfaceMeshFromPolyData(vtkPolyData* input, SurfaceMesh& mesh)
+{
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    return Status::Error("the input mesh is empty");
+  }
+  const vtkIdType others =
+    input->GetNumberOfVerts() + input->GetNumberOfLines() + input->GetNumberOfStrips();
+  if (others > 0)
+  {
+    std::ostringstream msg;
+    msg << "the input mesh has " << input->GetNumberOfVerts() << " vertex, " << input->GetNumberOfLines()
+        << " line and " << input->GetNumberOfStrips()
+        << " triangle-strip cells; only triangles are accepted (use vtkTriangleFilter)";
+    return Status::Error(msg.str());
+  }
+  const vtkIdType nv = input->GetNumberOfPoints();
+  Eigen::MatrixX3d V(nv, 3);
+  for (vtkIdType i = 0; i < nv; ++i)
+  {
+    double p[3];
+    input->GetPoint(i, p);
+    V.row(i) << p[0], p[1], p[2];
+  }
+  vtkCellArray* polys = input->GetPolys();
+  Eigen::MatrixX3i F(polys->GetNumberOfCells(), 3);
+  auto it = vtk::TakeSmartPointer(polys->NewIterator());
+  vtkIdType f = 0;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++f)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    if (n != 3)
+    {
+      std::ostringstream msg;
+      msg << "cell " << f << " of the input mesh is a polygon with " << n
+          << " points; only triangles are accepted (use vtkTriangleFilter)";
+      return Status::Error(msg.str());
+    }
+    F.row(f) << static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]);
+  }
+  return SurfaceMesh::build(V, F, mesh);
+}
+
+namespace
+{
+/// Resolves feature points to mesh vertices, building the cell locator only when a point needs it.
+class FeatureSnapper
+{
+public:
+  FeatureSnapper(vtkPolyData* features, vtkPolyData* surface, const SurfaceMesh& mesh, double tolerance)
+    : Features(features)
+    , Surface(surface)
+    , Mesh(mesh)
+    , Tolerance(tolerance * mesh.boundingBoxDiagonal())
+  {
+    this->Ids = features->GetPointData()->GetArray("MeshVertexId");
+  }
+
+  Status vertexOf(vtkIdType point, const std::string& name, int& vertex)
+  {
+    if (this->Ids)
+    {
+      const double id = this->Ids->GetComponent(point, 0);
+      if (id >= 0)
+      {
+        vertex = static_cast<int>(id);
+        return Status();
+      }
+    }
+    if (!this->Locator)
+    {
+      this->Locator = vtkSmartPointer<vtkStaticCellLocator>::New();
+      this->Locator->SetDataSet(this->Surface);
+      this->Locator->BuildLocator();
+    }
+    double p[3], closest[3], distance2;
+    this->Features->GetPoint(point, p);
+    vtkIdType cell;
+    int subId;
+    this->Locator->FindClosestPoint(p, closest, this->Cell, cell, subId, distance2);
+    const double distance = std::sqrt(distance2);
+    if (cell < 0 || !(distance <= this->Tolerance))
+    {
+      std::ostringstream msg;
+      msg << name << ": point (" << p[0] << ", " << p[1] << ", " << p[2] << ") is " << distance
+          << " from the mesh, more than the tolerance " << this->Tolerance;
+      return Status::Error(msg.str());
+    }
+    double best = -1.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const int v = this->Mesh.faces()(cell, c);
+      const double d = (this->Mesh.positions().row(v) - Eigen::RowVector3d(p[0], p[1], p[2])).squaredNorm();
+      if (best < 0.0 || d < best)
+      {
+        best = d;
+        vertex = v;
+      }
+    }
+    return Status();
+  }
+
+private:
+  vtkPolyData* Features;
+  vtkPolyData* Surface;
+  const SurfaceMesh& Mesh;
+  double Tolerance;
+  vtkDataArray* Ids = nullptr;
+  vtkSmartPointer<vtkStaticCellLocator> Locator;
+  vtkNew<vtkGenericCell> Cell;
+};
+} // namespace
+
+Status featureInputFromPolyData(vtkPolyData* features, vtkPolyData* surface, const SurfaceMesh& mesh,
+  double tolerance, FeatureInput& input)
+{
+  input = FeatureInput();
+  if (!features)
+  {
+    return Status::Error("no feature input");
+  }
+  FeatureSnapper snapper(features, surface, mesh, tolerance);
+  vtkIdType n;
+  const vtkIdType* ids;
+  auto verts = vtk::TakeSmartPointer(features->GetVerts()->NewIterator());
+  for (verts->GoToFirstCell(); !verts->IsDoneWithTraversal(); verts->GoToNextCell())
+  {
+    verts->GetCurrentCell(n, ids);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      int v;
+      if (Status st = snapper.vertexOf(ids[k], "site " + std::to_string(input.Sites.size()), v); !st)
+      {
+        return st;
+      }
+      input.Sites.push_back(v);
+    }
+  }
+  auto lines = vtk::TakeSmartPointer(features->GetLines()->NewIterator());
+  for (lines->GoToFirstCell(); !lines->IsDoneWithTraversal(); lines->GoToNextCell())
+  {
+    lines->GetCurrentCell(n, ids);
+    const std::string name = "curve " + std::to_string(input.Curves.size());
+    std::vector<int> curve;
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      int v;
+      if (Status st = snapper.vertexOf(ids[k], name + ", point " + std::to_string(k), v); !st)
+      {
+        return st;
+      }
+      curve.push_back(v);
+    }
+    input.Curves.push_back(std::move(curve));
+  }
+  return Status();
+}
+
+} // namespace tqm

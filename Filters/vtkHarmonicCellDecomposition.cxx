@@ -1,0 +1,279 @@
+// vtkHarmonicCellDecomposition: a thin adapter. RequestData converts the inputs to a tqm::SurfaceMesh and
+// tqm::FeatureSet, calls tqm::harmonicCellDecomposition and tqm::decompositionTopology, and attaches their
+// results as named arrays.
+#include "vtkHarmonicCellDecomposition.h"
+
+#include "DecompositionTopology.h"
+#include "HarmonicCellDecomposition.h"
+#include "PolyDataAdapters.h"
+
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include <sstream>
+
+vtkStandardNewMacro(vtkHarmonicCellDecomposition);
+
+namespace
+{
+
+template <typename Values>
+vtkSmartPointer<vtkIntArray> makeIntArray(const char* name, const Values& values)
+{
+  auto array = vtkSmartPointer<vtkIntArray>::New();
+  array->SetName(name);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  for (size_t i = 0; i < values.size(); ++i)
+  {
+    array->SetValue(static_cast<vtkIdType>(i), static_cast<int>(values[i]));
+  }
+  return array;
+}
+
+vtkSmartPointer<vtkIntArray> makeCount(const char* name, int value)
+{
+  return makeIntArray(name, std::vector<int>{ value });
+}
+
+void attachPointData(vtkPolyData* output, const tqm::FeatureSet& features,
+  const tqm::HarmonicCellDecompositionResult& result, bool withFields)
+{
+  vtkPointData* pd = output->GetPointData();
+  pd->AddArray(makeIntArray("FeatureLabel", result.Label));
+  pd->AddArray(makeIntArray("FeatureVertex", features.VertexFeature));
+  vtkNew<vtkDoubleArray> max;
+  max->SetName("HarmonicMax");
+  max->SetNumberOfTuples(static_cast<vtkIdType>(result.Max.size()));
+  for (size_t v = 0; v < result.Max.size(); ++v)
+  {
+    max->SetValue(static_cast<vtkIdType>(v), result.Max[v]);
+  }
+  pd->AddArray(max);
+  pd->SetActiveScalars("FeatureLabel");
+  if (withFields)
+  {
+    vtkNew<vtkDoubleArray> fields;
+    fields->SetName("HarmonicFields");
+    fields->SetNumberOfComponents(static_cast<int>(result.Fields.cols()));
+    fields->SetNumberOfTuples(result.Fields.rows());
+    for (Eigen::Index v = 0; v < result.Fields.rows(); ++v)
+    {
+      for (Eigen::Index k = 0; k < result.Fields.cols(); ++k)
+      {
+        fields->SetTypedComponent(v, static_cast<int>(k), result.Fields(v, k));
+      }
+    }
+    pd->AddArray(fields);
+  }
+}
+
+/// One sentence per obstacle to taking the dual as a base triangulation.
+std::vector<std::string> describeProblems(
+  const tqm::DecompositionTopology& topology, const tqm::FeatureSet& features)
+{
+  std::vector<std::string> problems;
+  for (size_t c = 0; c < topology.Cells.size(); ++c)
+  {
+    const tqm::CellTopology& cell = topology.Cells[c];
+    if (!cell.isDisk())
+    {
+      std::ostringstream s;
+      s << "cell " << c << " (" << features.describe(static_cast<int>(c)) << ") is not a disk: "
+        << cell.ComponentCount << " component(s), Euler characteristic " << cell.EulerCharacteristic;
+      problems.push_back(s.str());
+    }
+  }
+  for (size_t j = 0; j < topology.Junctions.size(); ++j)
+  {
+    const tqm::Junction& junction = topology.Junctions[j];
+    if (junction.Labels.size() != 3)
+    {
+      std::ostringstream s;
+      s << "junction " << j << " (" << junction.Faces.size() << " triangles, first " << junction.Faces[0]
+        << ") touches " << junction.Labels.size() << " cells:";
+      for (int label : junction.Labels)
+      {
+        s << ' ' << label;
+      }
+      problems.push_back(s.str());
+    }
+  }
+  for (const tqm::Interface& i : topology.Interfaces)
+  {
+    if (i.PieceCount > 1)
+    {
+      std::ostringstream s;
+      s << "cells " << i.CellA << " and " << i.CellB << " meet along " << i.PieceCount
+        << " separate interfaces";
+      problems.push_back(s.str());
+    }
+  }
+  return problems;
+}
+
+void attachTopology(vtkPolyData* output, const tqm::DecompositionTopology& topology,
+  const tqm::FeatureSet& features, const tqm::HarmonicCellDecompositionResult& result)
+{
+  output->GetCellData()->AddArray(makeIntArray("LabelCount", topology.FaceLabelCount));
+  output->GetCellData()->AddArray(makeIntArray("JunctionId", topology.FaceJunction));
+
+  vtkFieldData* fd = output->GetFieldData();
+  fd->AddArray(makeCount("FeatureCount", features.size()));
+  vtkNew<vtkStringArray> names;
+  names->SetName("FeatureNames");
+  for (int i = 0; i < features.size(); ++i)
+  {
+    names->InsertNextValue(features.describe(i));
+  }
+  fd->AddArray(names);
+
+  std::vector<int> vertexCount, componentCount, euler, disk, junctionCells;
+  for (const tqm::CellTopology& cell : topology.Cells)
+  {
+    vertexCount.push_back(cell.VertexCount);
+    componentCount.push_back(cell.ComponentCount);
+    euler.push_back(cell.EulerCharacteristic);
+    disk.push_back(cell.isDisk() ? 1 : 0);
+  }
+  for (const tqm::Junction& junction : topology.Junctions)
+  {
+    junctionCells.push_back(static_cast<int>(junction.Labels.size()));
+  }
+  fd->AddArray(makeIntArray("CellVertexCount", vertexCount));
+  fd->AddArray(makeIntArray("CellComponentCount", componentCount));
+  fd->AddArray(makeIntArray("CellEulerCharacteristic", euler));
+  fd->AddArray(makeIntArray("CellIsDisk", disk));
+  fd->AddArray(makeIntArray("JunctionCellCount", junctionCells));
+
+  vtkNew<vtkIntArray> repeated;
+  repeated->SetName("RepeatedInterfaces");
+  repeated->SetNumberOfComponents(2);
+  for (const tqm::Interface& i : topology.Interfaces)
+  {
+    if (i.PieceCount > 1)
+    {
+      const int pair[2] = { i.CellA, i.CellB };
+      repeated->InsertNextTypedTuple(pair);
+    }
+  }
+  fd->AddArray(repeated);
+  fd->AddArray(makeCount("NonDiskCellCount", topology.nonDiskCellCount()));
+  fd->AddArray(makeCount("NonTriangularJunctionCount", topology.nonTriangularJunctionCount()));
+  fd->AddArray(makeCount("RepeatedInterfaceCount", topology.repeatedInterfaceCount()));
+  fd->AddArray(makeCount("ClosedBallProperty", topology.closedBallProperty() ? 1 : 0));
+
+  vtkNew<vtkStringArray> problems;
+  problems->SetName("TopologyProblems");
+  for (const std::string& p : describeProblems(topology, features))
+  {
+    problems->InsertNextValue(p);
+  }
+  fd->AddArray(problems);
+
+  vtkNew<vtkDoubleArray> timings;
+  timings->SetName("HarmonicTimings");
+  timings->SetNumberOfComponents(3);
+  timings->SetComponentName(0, "Laplacian");
+  timings->SetComponentName(1, "Factorization");
+  timings->SetComponentName(2, "Solves");
+  const double t[3] = { result.LaplacianSeconds, result.FactorSeconds, result.SolveSeconds };
+  timings->InsertNextTypedTuple(t);
+  fd->AddArray(timings);
+}
+
+} // namespace
+
+vtkHarmonicCellDecomposition::vtkHarmonicCellDecomposition()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+int vtkHarmonicCellDecomposition::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  (void)port;
+  return 1;
+}
+
+int vtkHarmonicCellDecomposition::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* featureData = vtkPolyData::GetData(inputVector[1]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  output->Initialize();
+
+  // Convert and validate the inputs.
+  tqm::SurfaceMesh mesh;
+  if (tqm::Status st = tqm::surfaceMeshFromPolyData(input, mesh); !st)
+  {
+    vtkErrorMacro(<< st.message());
+    return 0;
+  }
+  if (!mesh.orientedConsistently())
+  {
+    vtkWarningMacro(<< "the input mesh is not consistently oriented; later stages need it to be");
+  }
+  tqm::FeatureInput featureInput;
+  tqm::FeatureSet features;
+  tqm::Status st =
+    tqm::featureInputFromPolyData(featureData, input, mesh, this->SnapTolerance, featureInput);
+  if (st)
+  {
+    st = tqm::buildFeatureSet(mesh, featureInput, features);
+  }
+  if (!st)
+  {
+    vtkErrorMacro(<< "invalid features: " << st.message());
+    return 0;
+  }
+  this->UpdateProgress(0.05);
+
+  // Solve the harmonic problems and label the vertices.
+  tqm::HarmonicCellDecompositionOptions options;
+  options.Laplacian.ClampNegativeWeights = this->ClampNegativeWeights;
+  options.BlockSize = this->BlockSize;
+  options.KeepFields = this->ComputeHarmonicFields;
+  tqm::HarmonicCellDecompositionResult result;
+  st = tqm::harmonicCellDecomposition(mesh, features, options, result, [this](double progress) {
+    this->UpdateProgress(0.05 + 0.85 * progress);
+    return !this->GetAbortExecute();
+  });
+  if (!st)
+  {
+    vtkErrorMacro(<< "harmonic decomposition failed: " << st.message());
+    return 0;
+  }
+  if (!result.DegenerateFaces.empty())
+  {
+    vtkWarningMacro(<< result.DegenerateFaces.size() << " zero-area triangles (first: triangle "
+                    << result.DegenerateFaces[0] << ") were left out of the Laplacian");
+  }
+
+  // Analyse the decomposition and attach everything.
+  tqm::DecompositionTopology topology;
+  tqm::decompositionTopology(mesh, result.Label, features.size(), topology);
+  output->CopyStructure(input);
+  attachPointData(output, features, result, this->ComputeHarmonicFields);
+  attachTopology(output, topology, features, result);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkHarmonicCellDecomposition::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SnapTolerance: " << this->SnapTolerance << "\n";
+  os << indent << "ComputeHarmonicFields: " << (this->ComputeHarmonicFields ? "On" : "Off") << "\n";
+  os << indent << "ClampNegativeWeights: " << (this->ClampNegativeWeights ? "On" : "Off") << "\n";
+  os << indent << "BlockSize: " << this->BlockSize << "\n";
+}

@@ -1,0 +1,154 @@
+#include "vtkOFFReader.h"
+
+#include <vtkCellArray.h>
+#include <vtkInformationVector.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+vtkStandardNewMacro(vtkOFFReader);
+
+namespace
+{
+/// Yields the whitespace-separated tokens of a file, skipping '#' comments, and knows the line number.
+class OFFTokenizer
+{
+public:
+  explicit OFFTokenizer(std::istream& in)
+    : In(in)
+  {
+  }
+  bool next(std::string& token)
+  {
+    while (!(this->Line >> token))
+    {
+      std::string text;
+      if (!std::getline(this->In, text))
+      {
+        return false;
+      }
+      ++this->LineNumber;
+      const size_t hash = text.find('#');
+      if (hash != std::string::npos)
+      {
+        text.erase(hash);
+      }
+      this->Line.clear();
+      this->Line.str(text);
+    }
+    return true;
+  }
+  template <typename T>
+  bool next(T& value)
+  {
+    std::string token;
+    if (!this->next(token))
+    {
+      return false;
+    }
+    std::istringstream parse(token);
+    return static_cast<bool>(parse >> value) && parse.eof();
+  }
+  /// Drops the rest of the current line (per-element colours).
+  void skipLine() { this->Line.str(std::string()); }
+  int lineNumber() const { return this->LineNumber; }
+
+private:
+  std::istream& In;
+  std::istringstream Line;
+  int LineNumber = 0;
+};
+} // namespace
+
+vtkOFFReader::vtkOFFReader()
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+int vtkOFFReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  std::ifstream file(this->FileName);
+  if (!file)
+  {
+    vtkErrorMacro(<< "cannot open " << this->FileName);
+    return 0;
+  }
+  OFFTokenizer tokens(file);
+  std::string header;
+  if (!tokens.next(header) || header.size() < 3 || header.compare(header.size() - 3, 3, "OFF") != 0)
+  {
+    vtkErrorMacro(<< this->FileName << ": not an OFF file (no OFF header)");
+    return 0;
+  }
+  // Variants: C (colour, 4 values), N (normal, 3 values), ST (texture, 2 values) add values per vertex.
+  const std::string prefix = header.substr(0, header.size() - 3);
+  const int extra = (prefix.find("ST") != std::string::npos ? 2 : 0) +
+    (prefix.find('C') != std::string::npos ? 4 : 0) + (prefix.find('N') != std::string::npos ? 3 : 0);
+  long long nv = 0, nf = 0, ne = 0;
+  if (!tokens.next(nv) || !tokens.next(nf) || !tokens.next(ne) || nv < 0 || nf < 0)
+  {
+    vtkErrorMacro(<< this->FileName << ", line " << tokens.lineNumber() << ": bad vertex/face counts");
+    return 0;
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(nv);
+  for (long long i = 0; i < nv; ++i)
+  {
+    double p[3];
+    if (!tokens.next(p[0]) || !tokens.next(p[1]) || !tokens.next(p[2]))
+    {
+      vtkErrorMacro(<< this->FileName << ", line " << tokens.lineNumber() << ": bad coordinates of vertex "
+                    << i);
+      return 0;
+    }
+    for (int k = 0; k < extra; ++k)
+    {
+      double ignored;
+      tokens.next(ignored);
+    }
+    points->SetPoint(i, p);
+  }
+  vtkNew<vtkCellArray> polys;
+  polys->AllocateEstimate(nf, 3);
+  std::vector<vtkIdType> ids;
+  for (long long f = 0; f < nf; ++f)
+  {
+    long long n = 0;
+    if (!tokens.next(n) || n < 3)
+    {
+      vtkErrorMacro(<< this->FileName << ", line " << tokens.lineNumber() << ": bad corner count of face "
+                    << f);
+      return 0;
+    }
+    ids.resize(n);
+    for (long long k = 0; k < n; ++k)
+    {
+      long long id = -1;
+      if (!tokens.next(id) || id < 0 || id >= nv)
+      {
+        vtkErrorMacro(<< this->FileName << ", line " << tokens.lineNumber() << ": face " << f
+                      << " has a bad vertex index");
+        return 0;
+      }
+      ids[k] = static_cast<vtkIdType>(id);
+    }
+    tokens.skipLine();
+    polys->InsertNextCell(static_cast<vtkIdType>(n), ids.data());
+  }
+  output->SetPoints(points);
+  output->SetPolys(polys);
+  return 1;
+}
+
+void vtkOFFReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << this->FileName << "\n";
+}
