@@ -2,6 +2,7 @@
 set(classes
   vtkFeatureJSONReader
   vtkHarmonicCellDecomposition
+  vtkIndexedOBJReader
   vtkOFFReader)
 
 vtk_module_add_module(TemplateQuadMeshing::Filters

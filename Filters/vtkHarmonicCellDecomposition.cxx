@@ -135,6 +135,13 @@ void attachTopology(vtkPolyData* output, const tqm::DecompositionTopology& topol
     names->InsertNextValue(features.describe(i));
   }
   fd->AddArray(names);
+  vtkNew<vtkStringArray> notes;
+  notes->SetName("FeatureNotes");
+  for (const std::string& note : features.Notes)
+  {
+    notes->InsertNextValue(note);
+  }
+  fd->AddArray(notes);
 
   std::vector<int> vertexCount, componentCount, euler, disk, junctionCells;
   for (const tqm::CellTopology& cell : topology.Cells)

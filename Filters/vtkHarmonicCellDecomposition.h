@@ -21,7 +21,8 @@
  *    ComputeHarmonicFields, "HarmonicFields" (n components, h_i at each vertex);
  *  - cell data "LabelCount" (int, distinct labels on the triangle's corners: 1, 2 or 3) and "JunctionId"
  *    (int, the cluster of 3-label triangles the triangle belongs to, or -1);
- *  - field data "FeatureCount", "FeatureNames" (one string per feature), per cell "CellVertexCount",
+ *  - field data "FeatureCount", "FeatureNames" (one string per feature), "FeatureNotes" (what was done
+ *    on the user's behalf: curves cut, boundary loops added), per cell "CellVertexCount",
  *    "CellComponentCount", "CellEulerCharacteristic", "CellIsDisk"; "JunctionCellCount" (labels per
  *    junction); "RepeatedInterfaces" (2 components: pairs of cells meeting along more than one interface);
  *    "NonDiskCellCount", "NonTriangularJunctionCount", "RepeatedInterfaceCount", "ClosedBallProperty"

@@ -43,6 +43,32 @@ std::vector<std::vector<int>> cutByLength(const SurfaceMesh& mesh, const std::ve
   return result;
 }
 
+/// Cuts curve segments where they touch a boundary loop at an inner vertex (the boundary is a curve too, and
+/// curves may only meet at endpoints). Stretches that run along boundary edges are not cut.
+std::vector<std::vector<int>> cutAtBoundaryContacts(
+  const SurfaceMesh& mesh, const std::vector<std::vector<int>>& segments, const std::vector<int>& loopOf)
+{
+  auto boundaryEdge = [&](int a, int b) { return mesh.isBoundaryEdge(mesh.findEdge(a, b)); };
+  std::vector<std::vector<int>> result;
+  for (const std::vector<int>& segment : segments)
+  {
+    std::vector<int> piece{ segment.front() };
+    for (size_t i = 1; i < segment.size(); ++i)
+    {
+      piece.push_back(segment[i]);
+      const bool inner = i + 1 < segment.size();
+      if (inner && loopOf[segment[i]] >= 0 &&
+        !(boundaryEdge(segment[i - 1], segment[i]) && boundaryEdge(segment[i], segment[i + 1])))
+      {
+        result.push_back(piece);
+        piece.assign(1, segment[i]);
+      }
+    }
+    result.push_back(std::move(piece));
+  }
+  return result;
+}
+
 Status checkVertexId(int id, int vertexCount, const std::string& what)
 {
   if (id < 0 || id >= vertexCount)
@@ -103,12 +129,12 @@ Status curvePath(const SurfaceMesh& mesh, const std::vector<int>& controls, cons
 /// Boundary segments of one loop: the boundary edges not followed by user curves, cut at every vertex a
 /// user curve touches, and split until the loop carries at least 3 segments.
 std::vector<std::vector<int>> boundarySegments(const SurfaceMesh& mesh, const std::vector<int>& loop,
-  const std::vector<char>& curveEdge, const std::vector<char>& curveVertex)
+  const std::vector<char>& curveEdge, const std::vector<char>& breakVertex)
 {
   const int m = static_cast<int>(loop.size());
   auto edgeAt = [&](int i) { return mesh.findEdge(loop[i % m], loop[(i + 1) % m]); };
   auto isBreak = [&](int i) {
-    return curveVertex[loop[i % m]] || curveEdge[edgeAt(i)] != curveEdge[edgeAt(i + m - 1)];
+    return breakVertex[loop[i % m]] || curveEdge[edgeAt(i)] != curveEdge[edgeAt(i + m - 1)];
   };
   int start = -1;
   for (int i = 0; i < m && start < 0; ++i)
@@ -206,7 +232,18 @@ Status buildFeatureSet(const SurfaceMesh& mesh, const FeatureInput& input, Featu
   const int nv = mesh.vertexCount();
   features = FeatureSet();
 
-  // Sites.
+  // Sites. A site on a boundary loop cannot have a cell of its own (the loop is a curve); the loop is cut
+  // there instead, which makes it a base vertex all the same.
+  const auto& loops = mesh.boundaryLoops();
+  std::vector<int> loopOf(nv, -1);
+  for (size_t l = 0; l < loops.size(); ++l)
+  {
+    for (int v : loops[l])
+    {
+      loopOf[v] = static_cast<int>(l);
+    }
+  }
+  std::vector<char> boundaryCut(nv, 0);
   std::map<int, int> siteAt; // vertex -> site
   for (size_t s = 0; s < input.Sites.size(); ++s)
   {
@@ -215,16 +252,24 @@ Status buildFeatureSet(const SurfaceMesh& mesh, const FeatureInput& input, Featu
     {
       return st;
     }
-    const auto [it, inserted] = siteAt.emplace(input.Sites[s], static_cast<int>(s));
+    const int v = input.Sites[s];
+    const auto [it, inserted] = siteAt.emplace(v, static_cast<int>(s));
     if (!inserted)
     {
       std::ostringstream msg;
-      msg << "sites " << it->second << " and " << s << " are both at vertex " << input.Sites[s];
+      msg << "sites " << it->second << " and " << s << " are both at vertex " << v;
       return Status::Error(msg.str());
+    }
+    if (loopOf[v] >= 0)
+    {
+      boundaryCut[v] = 1;
+      features.Notes.push_back(name + " (vertex " + std::to_string(v) + ") lies on boundary loop " +
+        std::to_string(loopOf[v]) + ": the loop is cut there instead");
+      continue;
     }
     Feature f;
     f.Kind = FeatureKind::Site;
-    f.Vertices = { input.Sites[s] };
+    f.Vertices = { v };
     f.Source = static_cast<int>(s);
     features.Features.push_back(f);
   }
@@ -250,6 +295,13 @@ Status buildFeatureSet(const SurfaceMesh& mesh, const FeatureInput& input, Featu
     {
       segments = cutByLength(mesh, path, 3);
       features.Notes.push_back(name + " is closed: cut into 3 segments");
+    }
+    const size_t uncut = segments.size();
+    segments = cutAtBoundaryContacts(mesh, segments, loopOf);
+    if (segments.size() > uncut)
+    {
+      features.Notes.push_back(name + " meets the boundary away from its ends: cut there into " +
+        std::to_string(segments.size()) + " segments");
     }
     for (size_t k = 0; k < segments.size(); ++k)
     {
@@ -281,19 +333,12 @@ Status buildFeatureSet(const SurfaceMesh& mesh, const FeatureInput& input, Featu
       }
     }
   }
-  const auto& loops = mesh.boundaryLoops();
+  for (int v = 0; v < nv; ++v)
+  {
+    curveVertex[v] = curveVertex[v] || boundaryCut[v];
+  }
   for (size_t l = 0; l < loops.size(); ++l)
   {
-    for (int v : loops[l])
-    {
-      if (siteAt.count(v))
-      {
-        std::ostringstream msg;
-        msg << "site " << siteAt[v] << " (vertex " << v << ") lies on boundary loop " << l
-            << ", which is a feature curve; make it a curve endpoint instead";
-        return Status::Error(msg.str());
-      }
-    }
     auto segments = boundarySegments(mesh, loops[l], curveEdge, curveVertex);
     for (size_t k = 0; k < segments.size(); ++k)
     {

@@ -1,0 +1,179 @@
+#include "Statistics.h"
+
+#include <vtkAbstractArray.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include <iomanip>
+#include <set>
+#include <sstream>
+
+namespace tqmesh
+{
+
+namespace
+{
+int intValue(vtkFieldData* fd, const char* name)
+{
+  vtkDataArray* a = fd->GetArray(name);
+  return a && a->GetNumberOfTuples() > 0 ? static_cast<int>(a->GetComponent(0, 0)) : 0;
+}
+
+/// Indices i where the field-data array `name` has a value other than `expected`.
+Json::Value indicesNotEqual(vtkFieldData* fd, const char* name, int expected)
+{
+  Json::Value list(Json::arrayValue);
+  if (vtkDataArray* a = fd->GetArray(name))
+  {
+    for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+    {
+      if (static_cast<int>(a->GetComponent(i, 0)) != expected)
+      {
+        list.append(static_cast<Json::Int64>(i));
+      }
+    }
+  }
+  return list;
+}
+
+/// V - E + F of the polygons of a mesh, edges counted once.
+long long eulerCharacteristic(vtkPolyData* mesh)
+{
+  std::set<std::pair<vtkIdType, vtkIdType>> edges;
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    mesh->GetCellPoints(c, npts, pts);
+    for (vtkIdType k = 0; k < npts && npts > 2; ++k)
+    {
+      const vtkIdType a = pts[k], b = pts[(k + 1) % npts];
+      edges.emplace(std::min(a, b), std::max(a, b));
+    }
+  }
+  return static_cast<long long>(mesh->GetNumberOfPoints()) - static_cast<long long>(edges.size()) +
+    mesh->GetNumberOfPolys();
+}
+} // namespace
+
+void Statistics::setInput(vtkPolyData* mesh, vtkPolyData* features)
+{
+  Json::Value& input = this->Root["input"];
+  input["vertices"] = static_cast<Json::Int64>(mesh->GetNumberOfPoints());
+  input["triangles"] = static_cast<Json::Int64>(mesh->GetNumberOfPolys());
+  input["eulerCharacteristic"] = static_cast<Json::Int64>(eulerCharacteristic(mesh));
+  Json::Value& given = this->Root["features"];
+  given["sites"] = static_cast<Json::Int64>(features->GetNumberOfVerts());
+  given["curves"] = static_cast<Json::Int64>(features->GetNumberOfLines());
+}
+
+void Statistics::setDecomposition(vtkPolyData* decomposition)
+{
+  vtkFieldData* fd = decomposition->GetFieldData();
+  this->Root["features"]["count"] = intValue(fd, "FeatureCount");
+  if (auto* names = vtkStringArray::SafeDownCast(fd->GetAbstractArray("FeatureNames")))
+  {
+    Json::Value& list = this->Root["features"]["names"];
+    for (vtkIdType i = 0; i < names->GetNumberOfValues(); ++i)
+    {
+      list.append(names->GetValue(i));
+    }
+  }
+  if (auto* notes = vtkStringArray::SafeDownCast(fd->GetAbstractArray("FeatureNotes")))
+  {
+    Json::Value& list = this->Root["features"]["notes"] = Json::Value(Json::arrayValue);
+    for (vtkIdType i = 0; i < notes->GetNumberOfValues(); ++i)
+    {
+      list.append(notes->GetValue(i));
+    }
+  }
+
+  Json::Value& topology = this->Root["decomposition"];
+  topology["closedBallProperty"] = intValue(fd, "ClosedBallProperty") == 1;
+  topology["junctions"] = static_cast<Json::Int64>(
+    fd->GetArray("JunctionCellCount") ? fd->GetArray("JunctionCellCount")->GetNumberOfTuples() : 0);
+  topology["nonDiskCells"] = indicesNotEqual(fd, "CellIsDisk", 1);
+  topology["nonTriangularJunctions"] = indicesNotEqual(fd, "JunctionCellCount", 3);
+  Json::Value& repeated = topology["repeatedInterfaces"] = Json::Value(Json::arrayValue);
+  if (vtkDataArray* pairs = fd->GetArray("RepeatedInterfaces"))
+  {
+    for (vtkIdType i = 0; i < pairs->GetNumberOfTuples(); ++i)
+    {
+      Json::Value pair(Json::arrayValue);
+      pair.append(static_cast<int>(pairs->GetComponent(i, 0)));
+      pair.append(static_cast<int>(pairs->GetComponent(i, 1)));
+      repeated.append(pair);
+    }
+  }
+  Json::Value& cells = topology["cells"] = Json::Value(Json::arrayValue);
+  vtkDataArray* vertices = fd->GetArray("CellVertexCount");
+  vtkDataArray* components = fd->GetArray("CellComponentCount");
+  vtkDataArray* euler = fd->GetArray("CellEulerCharacteristic");
+  for (vtkIdType c = 0; vertices && components && euler && c < vertices->GetNumberOfTuples(); ++c)
+  {
+    Json::Value cell;
+    cell["vertices"] = static_cast<int>(vertices->GetComponent(c, 0));
+    cell["components"] = static_cast<int>(components->GetComponent(c, 0));
+    cell["eulerCharacteristic"] = static_cast<int>(euler->GetComponent(c, 0));
+    cells.append(cell);
+  }
+  Json::Value& problems = topology["problems"] = Json::Value(Json::arrayValue);
+  if (auto* text = vtkStringArray::SafeDownCast(fd->GetAbstractArray("TopologyProblems")))
+  {
+    for (vtkIdType i = 0; i < text->GetNumberOfValues(); ++i)
+    {
+      problems.append(text->GetValue(i));
+    }
+  }
+  if (vtkDataArray* t = fd->GetArray("HarmonicTimings"))
+  {
+    Json::Value& detail = this->Root["harmonicSeconds"];
+    detail["laplacian"] = t->GetComponent(0, 0);
+    detail["factorization"] = t->GetComponent(0, 1);
+    detail["solves"] = t->GetComponent(0, 2);
+  }
+}
+
+void Statistics::addStageTime(const std::string& stage, double seconds)
+{
+  this->Root["seconds"][stage] = seconds;
+  this->Times.emplace_back(stage, seconds);
+}
+
+std::string Statistics::toJSON() const
+{
+  Json::StreamWriterBuilder writer;
+  writer["indentation"] = "  ";
+  return Json::writeString(writer, this->Root) + "\n";
+}
+
+std::string Statistics::summary() const
+{
+  std::ostringstream out;
+  const Json::Value& input = this->Root["input"];
+  out << "input: " << input["vertices"].asInt64() << " vertices, " << input["triangles"].asInt64()
+      << " triangles, Euler characteristic " << input["eulerCharacteristic"].asInt64() << "\n";
+  if (this->Root.isMember("decomposition"))
+  {
+    const Json::Value& d = this->Root["decomposition"];
+    out << "features: " << this->Root["features"]["count"].asInt() << "; cells that are not disks: "
+        << d["nonDiskCells"].size() << ", junctions: " << d["junctions"].asInt64()
+        << " (not triangular: " << d["nonTriangularJunctions"].size()
+        << "), repeated interfaces: " << d["repeatedInterfaces"].size() << " -> "
+        << (d["closedBallProperty"].asBool() ? "dual is a triangulation"
+                                             : "dual is not yet a triangulation")
+        << "\n";
+  }
+  out << "time:";
+  for (const auto& [stage, seconds] : this->Times)
+  {
+    out << ' ' << stage << ' ' << std::fixed << std::setprecision(3) << seconds << " s";
+  }
+  out << "\n";
+  return out.str();
+}
+
+} // namespace tqmesh

@@ -1,0 +1,36 @@
+// Statistics: what `tqmesh --stats` reports (JSON) and what it prints at the end of a run.
+#ifndef tqmesh_Statistics_h
+#define tqmesh_Statistics_h
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <vtk_jsoncpp.h>
+
+class vtkPolyData;
+
+namespace tqmesh
+{
+
+class Statistics
+{
+public:
+  /// Input size: vertices, triangles, Euler characteristic; feature sites and curves as given.
+  void setInput(vtkPolyData* mesh, vtkPolyData* features);
+  /// Stage 1: feature count and the topology report from the field data of vtkHarmonicCellDecomposition.
+  void setDecomposition(vtkPolyData* decomposition);
+  void addStageTime(const std::string& stage, double seconds);
+
+  std::string toJSON() const;
+  /// A few lines for the terminal: sizes, topology verdict, stage times.
+  std::string summary() const;
+
+private:
+  Json::Value Root{ Json::objectValue };
+  std::vector<std::pair<std::string, double>> Times;
+};
+
+} // namespace tqmesh
+
+#endif

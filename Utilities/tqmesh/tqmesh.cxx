@@ -1,0 +1,304 @@
+// tqmesh: the command-line front end of TemplateQuadMeshing.
+//
+//   tqmesh INPUT -f FEATURES -o OUTPUT [--stage harmonic] [--stats STATS.json] [--screenshot PNG]
+//
+// Reads the mesh and the features, runs the stages up to --stage, writes the result by extension, and
+// optionally a JSON report and an offscreen picture. Errors are one line on stderr and exit code 1; output
+// files are written under temporary names and renamed, so a failure leaves none behind.
+#include "MeshIO.h"
+#include "Rendering.h"
+#include "Statistics.h"
+
+#include "vtkHarmonicCellDecomposition.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkLogger.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
+#include <vtkPolyData.h>
+#include <vtkRenderWindow.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+namespace
+{
+
+const char* const usage =
+  "usage: tqmesh INPUT -f FEATURES -o OUTPUT [--stage harmonic] [--stats STATS.json]\n"
+  "              [--screenshot PNG] [--harmonic-fields] [--snap-tolerance T]\n"
+  "\n"
+  "  INPUT               triangle mesh: .obj .ply .stl .vtp .vtk .off\n"
+  "  -f FEATURES         feature file: .json ({\"sites\": [...], \"curves\": [[...], ...]}) or .vtp\n"
+  "  -o OUTPUT           result, format by extension: .vtp (all arrays) .vtk .obj .ply .stl .off\n"
+  "  --stage NAME        last stage to run: harmonic (the cell decomposition) [harmonic]\n"
+  "  --stats FILE        write sizes, decomposition topology and stage times as JSON\n"
+  "  --screenshot PNG    render the result offscreen (needs an X display, e.g. xvfb-run)\n"
+  "  --harmonic-fields   also output every harmonic function (array HarmonicFields)\n"
+  "  --snap-tolerance T  max distance of feature points from the mesh, relative to the\n"
+  "                      bounding-box diagonal [0.01]\n";
+
+struct Options
+{
+  std::string Input, Features, Output, Stage = "harmonic", Stats, Screenshot;
+  bool HarmonicFields = false;
+  double SnapTolerance = 0.01;
+};
+
+bool parseArguments(int argc, char* argv[], Options& options, std::string& error)
+{
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    auto value = [&](std::string& target) {
+      if (i + 1 >= argc)
+      {
+        error = arg + " needs a value";
+        return false;
+      }
+      target = argv[++i];
+      return true;
+    };
+    std::string number;
+    if (arg == "-f" || arg == "--features")
+    {
+      if (!value(options.Features))
+        return false;
+    }
+    else if (arg == "-o" || arg == "--output")
+    {
+      if (!value(options.Output))
+        return false;
+    }
+    else if (arg == "--stage")
+    {
+      if (!value(options.Stage))
+        return false;
+    }
+    else if (arg == "--stats")
+    {
+      if (!value(options.Stats))
+        return false;
+    }
+    else if (arg == "--screenshot")
+    {
+      if (!value(options.Screenshot))
+        return false;
+    }
+    else if (arg == "--harmonic-fields")
+    {
+      options.HarmonicFields = true;
+    }
+    else if (arg == "--snap-tolerance")
+    {
+      if (!value(number))
+        return false;
+      char* end = nullptr;
+      options.SnapTolerance = std::strtod(number.c_str(), &end);
+      if (end == number.c_str() || *end != '\0' || !(options.SnapTolerance >= 0.0))
+      {
+        error = "--snap-tolerance needs a non-negative number, not '" + number + "'";
+        return false;
+      }
+    }
+    else if (!arg.empty() && arg[0] == '-')
+    {
+      error = "unknown option " + arg;
+      return false;
+    }
+    else if (options.Input.empty())
+    {
+      options.Input = arg;
+    }
+    else
+    {
+      error = "unexpected argument " + arg;
+      return false;
+    }
+  }
+  if (options.Input.empty() || options.Features.empty() || options.Output.empty())
+  {
+    error = "INPUT, -f FEATURES and -o OUTPUT are required";
+    return false;
+  }
+  if (options.Stage != "harmonic")
+  {
+    error = "unknown stage '" + options.Stage + "' (available: harmonic)";
+    return false;
+  }
+  return true;
+}
+
+/// Keeps VTK's messages: the first error becomes the CLI's one-line message; warnings go to stderr.
+class CapturingOutputWindow : public vtkOutputWindow
+{
+public:
+  static CapturingOutputWindow* New();
+  vtkTypeMacro(CapturingOutputWindow, vtkOutputWindow);
+
+  void DisplayErrorText(const char* text) override
+  {
+    if (this->FirstError.empty())
+    {
+      this->FirstError = lastLine(text);
+    }
+  }
+  void DisplayWarningText(const char* text) override
+  {
+    std::cerr << "tqmesh: warning: " << lastLine(text) << "\n";
+  }
+  void DisplayGenericWarningText(const char* text) override { this->DisplayWarningText(text); }
+  void DisplayText(const char*) override {}
+  void DisplayDebugText(const char*) override {}
+
+  std::string FirstError;
+
+private:
+  /// VTK prefixes messages with "ERROR: In file, line N\nvtkClass (0x...): "; keep the message itself.
+  static std::string lastLine(const std::string& text)
+  {
+    std::istringstream lines(text);
+    std::string line, last;
+    while (std::getline(lines, line))
+    {
+      if (!line.empty())
+      {
+        last = line;
+      }
+    }
+    const size_t colon = last.find("): ");
+    return colon != std::string::npos ? last.substr(colon + 3) : last;
+  }
+};
+vtkStandardNewMacro(CapturingOutputWindow);
+
+/// A progress bar on stderr, drawn only on a terminal.
+void showProgress(vtkObject* caller, unsigned long, void* label, void* data)
+{
+  (void)caller;
+  if (!::isatty(STDERR_FILENO))
+  {
+    return;
+  }
+  const double progress = *static_cast<double*>(data);
+  const int width = 30;
+  const int filled = static_cast<int>(progress * width + 0.5);
+  std::fprintf(stderr, "\r%-10s [%s%s] %3d%%", static_cast<const char*>(label),
+    std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
+    static_cast<int>(progress * 100 + 0.5));
+  if (progress >= 1.0)
+  {
+    std::fprintf(stderr, "\n");
+  }
+}
+
+int fail(const std::string& message)
+{
+  std::cerr << "tqmesh: error: " << message << "\n";
+  return 1;
+}
+
+class Stopwatch
+{
+public:
+  double lap()
+  {
+    const auto now = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(now - this->Start).count();
+    this->Start = now;
+    return seconds;
+  }
+
+private:
+  std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
+};
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  Options options;
+  std::string error;
+  if (argc == 2 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help"))
+  {
+    std::cout << usage;
+    return 0;
+  }
+  if (!parseArguments(argc, argv, options, error))
+  {
+    std::cerr << "tqmesh: error: " << error << " (see tqmesh --help)\n";
+    return 2;
+  }
+  if (!options.Screenshot.empty() && !tqmesh::haveDisplay())
+  {
+    return fail("--screenshot needs an X display; run under xvfb-run -a");
+  }
+  // Errors reach the user as one line: VTK's logger must not print them as well.
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  vtkNew<CapturingOutputWindow> messages;
+  vtkOutputWindow::SetInstance(messages);
+  auto vtkError = [&](const std::string& fallback) {
+    return fail(messages->FirstError.empty() ? fallback : messages->FirstError);
+  };
+
+  tqmesh::Statistics stats;
+  Stopwatch clock;
+  vtkSmartPointer<vtkPolyData> mesh = tqmesh::readMesh(options.Input, error);
+  if (!mesh)
+  {
+    return messages->FirstError.empty() ? fail(error) : vtkError(error);
+  }
+  vtkSmartPointer<vtkPolyData> features = tqmesh::readFeatures(options.Features, mesh, error);
+  if (!features)
+  {
+    return vtkError(error);
+  }
+  stats.setInput(mesh, features);
+  stats.addStageTime("read", clock.lap());
+
+  vtkNew<vtkHarmonicCellDecomposition> harmonic;
+  harmonic->SetInputData(0, mesh);
+  harmonic->SetInputData(1, features);
+  harmonic->SetSnapTolerance(options.SnapTolerance);
+  harmonic->SetComputeHarmonicFields(options.HarmonicFields);
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetCallback(showProgress);
+  progress->SetClientData(const_cast<char*>("harmonic"));
+  harmonic->AddObserver(vtkCommand::ProgressEvent, progress);
+  harmonic->Update();
+  if (!messages->FirstError.empty() || harmonic->GetOutput()->GetNumberOfPoints() == 0)
+  {
+    return vtkError("the harmonic cell decomposition failed");
+  }
+  vtkPolyData* result = harmonic->GetOutput();
+  stats.setDecomposition(result);
+  stats.addStageTime("harmonic", clock.lap());
+
+  if (!tqmesh::writeMesh(result, options.Output, error))
+  {
+    return fail(error);
+  }
+  stats.addStageTime("write", clock.lap());
+  if (!options.Screenshot.empty())
+  {
+    auto window = tqmesh::renderCellDecomposition(result, 1000, 750);
+    if (!tqmesh::writePNG(window, options.Screenshot, error))
+    {
+      return fail(error);
+    }
+    stats.addStageTime("screenshot", clock.lap());
+  }
+  if (!options.Stats.empty() && !tqmesh::writeText(stats.toJSON(), options.Stats, error))
+  {
+    return fail(error);
+  }
+  std::cout << stats.summary() << std::flush;
+  return 0;
+}
