@@ -1,1 +1,3 @@
-
+include(GoogleTest)
+add_subdirectory(Core)
+add_subdirectory(Filters)

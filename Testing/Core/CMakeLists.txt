@@ -1,0 +1,10 @@
+# Unit tests of the pure C++ algorithms: no VTK.
+add_executable(TestCore
+  TestCotangentLaplacian.cxx
+  TestFeatureSet.cxx
+  TestHarmonicCellDecomposition.cxx
+  TestMeshes.cxx
+  TestSurfaceMesh.cxx)
+target_link_libraries(TestCore PRIVATE TemplateQuadMeshingCore GTest::gtest GTest::gtest_main)
+target_compile_options(TestCore PRIVATE ${TQM_WARNING_FLAGS})
+gtest_discover_tests(TestCore DISCOVERY_TIMEOUT 60)

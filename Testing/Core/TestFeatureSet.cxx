@@ -1,0 +1,211 @@
+#include "FeatureSet.h"
+#include "TestMeshes.h"
+
+#include <gtest/gtest.h>
+
+using namespace tqm;
+
+namespace
+{
+class FeatureSetTest : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    this->Sphere = test::icosphere(3);
+    this->Mesh = test::buildMesh(this->Sphere);
+  }
+  int near(double x, double y, double z) const
+  {
+    return test::nearestVertex(this->Sphere.V, Eigen::RowVector3d(x, y, z).normalized());
+  }
+  /// Four well-separated sites.
+  FeatureInput fourSites() const
+  {
+    return { { near(1, 0, 0), near(-1, 0, 0), near(0, 1, 0), near(0, -1, 0) }, {} };
+  }
+  Status build(const FeatureInput& input)
+  {
+    return buildFeatureSet(this->Mesh, input, this->Features);
+  }
+  void expectError(const FeatureInput& input, const std::string& fragment)
+  {
+    const Status st = this->build(input);
+    ASSERT_FALSE(st.ok()) << "expected an error containing: " << fragment;
+    EXPECT_NE(st.message().find(fragment), std::string::npos) << st.message();
+  }
+
+  test::MeshData Sphere;
+  SurfaceMesh Mesh;
+  FeatureSet Features;
+};
+} // namespace
+
+TEST_F(FeatureSetTest, AcceptsValidSitesAndJoinsCurvePoints)
+{
+  FeatureInput input = this->fourSites();
+  input.Curves = { { near(0, 0.2, 1), near(0.3, 0.3, 1), near(0.6, 0, 1) } };
+  ASSERT_TRUE(this->build(input).ok());
+  ASSERT_EQ(this->Features.size(), 5);
+  const Feature& curve = this->Features.Features[4];
+  EXPECT_EQ(curve.Kind, FeatureKind::Curve);
+  EXPECT_EQ(curve.Vertices.front(), input.Curves[0].front());
+  EXPECT_EQ(curve.Vertices.back(), input.Curves[0].back());
+  for (size_t i = 1; i < curve.Vertices.size(); ++i)
+  {
+    EXPECT_GE(this->Mesh.findEdge(curve.Vertices[i - 1], curve.Vertices[i]), 0);
+  }
+  EXPECT_EQ(this->Features.VertexFeature[input.Sites[2]], 2);
+}
+
+TEST_F(FeatureSetTest, CutsClosedCurvesIntoThreeSegments)
+{
+  FeatureInput input = this->fourSites();
+  const int a = near(0.5, 0, 1), b = near(0, 0.5, 1), c = near(-0.5, 0, 1), d = near(0, -0.5, 1);
+  input.Curves = { { a, b, c, d, a } };
+  ASSERT_TRUE(this->build(input).ok());
+  ASSERT_EQ(this->Features.size(), 7);
+  for (int k = 4; k < 7; ++k)
+  {
+    EXPECT_EQ(this->Features.Features[k].SegmentCount, 3);
+    const int next = 4 + (k - 4 + 1) % 3;
+    EXPECT_EQ(this->Features.Features[k].Vertices.back(), this->Features.Features[next].Vertices.front());
+  }
+}
+
+TEST_F(FeatureSetTest, RejectsOutOfRangeIds)
+{
+  FeatureInput input = this->fourSites();
+  input.Sites[3] = this->Mesh.vertexCount();
+  this->expectError(input, "site 3: vertex id 642 is out of range");
+  input = this->fourSites();
+  input.Curves = { { 0, -1 } };
+  this->expectError(input, "curve 0, point 1: vertex id -1 is out of range");
+}
+
+TEST_F(FeatureSetTest, RejectsTwoSitesOnOneVertex)
+{
+  FeatureInput input = this->fourSites();
+  input.Sites.push_back(input.Sites[1]);
+  this->expectError(input, "sites 1 and 4 are both at vertex");
+}
+
+TEST_F(FeatureSetTest, RejectsASiteOnACurve)
+{
+  FeatureInput input = this->fourSites();
+  input.Curves = { { near(0, -0.3, 1), near(0, 0.3, 1) } };
+  ASSERT_TRUE(this->build(input).ok());
+  input.Sites.push_back(this->Features.Features[4].Vertices[1]);
+  this->expectError(input, "site 4 (vertex");
+  this->expectError(input, "lies on curve 0");
+}
+
+TEST_F(FeatureSetTest, RejectsCurvesSharingAnInnerVertex)
+{
+  FeatureInput input = this->fourSites();
+  input.Curves = { { near(-0.4, 0, 1), near(0.4, 0, 1) }, { near(0, -0.4, 1), near(0, 0.4, 1) } };
+  const Status st = this->build(input);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.message().find("curve 0 and curve 1 share vertex"), std::string::npos) << st.message();
+  EXPECT_NE(st.message().find("not an endpoint of both"), std::string::npos) << st.message();
+}
+
+TEST_F(FeatureSetTest, AcceptsCurvesSharingAnEndpoint)
+{
+  FeatureInput input = this->fourSites();
+  const int corner = near(0, 0, 1);
+  input.Curves = { { corner, near(0.5, 0, 1) }, { corner, near(0, 0.5, 1) } };
+  ASSERT_TRUE(this->build(input).ok());
+  EXPECT_EQ(this->Features.size(), 6);
+}
+
+TEST_F(FeatureSetTest, RejectsSelfIntersectingCurves)
+{
+  FeatureInput input = this->fourSites();
+  input.Curves = { { near(-0.4, 0, 1), near(0.4, 0, 1), near(0, 0.4, 1), near(0, -0.4, 1) } };
+  this->expectError(input, "curve 0 intersects itself at vertex");
+}
+
+TEST_F(FeatureSetTest, RejectsDegenerateCurves)
+{
+  FeatureInput input = this->fourSites();
+  input.Curves = { { 5, 5, 5 } };
+  this->expectError(input, "curve 0 has fewer than two distinct points");
+}
+
+TEST_F(FeatureSetTest, RejectsFewerThanFourFeatures)
+{
+  FeatureInput input = this->fourSites();
+  input.Sites.pop_back();
+  this->expectError(input, "only 3 features (3 sites, 0 curve segments); at least 4 are needed");
+}
+
+TEST(FeatureSetBoundary, BoundaryLoopsBecomeAtLeastThreeSegments)
+{
+  const SurfaceMesh mesh = test::buildMesh(test::grid(6));
+  FeatureSet features;
+  FeatureInput input{ { 8 + 7, 8 + 7 * 4 }, {} }; // two interior sites
+  ASSERT_TRUE(buildFeatureSet(mesh, input, features).ok());
+  ASSERT_EQ(features.size(), 5);
+  int covered = 0;
+  for (int k = 2; k < 5; ++k)
+  {
+    EXPECT_EQ(features.Features[k].Kind, FeatureKind::Boundary);
+    covered += static_cast<int>(features.Features[k].Vertices.size()) - 1;
+  }
+  EXPECT_EQ(covered, 24); // every boundary edge exactly once
+}
+
+TEST(FeatureSetBoundary, SitesOnTheBoundaryCutTheLoop)
+{
+  const SurfaceMesh mesh = test::buildMesh(test::grid(6));
+  FeatureSet features;
+  // Corners 0 and 48 on the boundary, two interior sites.
+  FeatureInput input{ { 0, 8 + 7, 48, 8 + 7 * 4 }, {} };
+  ASSERT_TRUE(buildFeatureSet(mesh, input, features).ok());
+  EXPECT_EQ(features.siteCount(), 2);
+  std::vector<int> ends;
+  for (const Feature& f : features.Features)
+  {
+    if (f.Kind == FeatureKind::Boundary)
+    {
+      ends.push_back(f.Vertices.front());
+    }
+  }
+  EXPECT_GE(ends.size(), 3u);
+  EXPECT_NE(std::find(ends.begin(), ends.end(), 0), ends.end());
+  EXPECT_NE(std::find(ends.begin(), ends.end(), 48), ends.end());
+}
+
+TEST(FeatureSetBoundary, CurvesTouchingTheBoundaryAreCutThere)
+{
+  const SurfaceMesh mesh = test::buildMesh(test::grid(6));
+  FeatureSet features;
+  // A curve from interior vertex 9 down to boundary vertex 3 and back up to 11: 3 is an inner curve vertex.
+  FeatureInput input{ { 8, 12, 36, 40 }, { { 9, 10, 3, 11 } } };
+  ASSERT_TRUE(buildFeatureSet(mesh, input, features).ok());
+  int curveSegments = 0;
+  for (const Feature& f : features.Features)
+  {
+    curveSegments += f.Kind == FeatureKind::Curve;
+  }
+  EXPECT_EQ(curveSegments, 2);
+}
+
+TEST(FeatureSetComponents, EveryComponentNeedsAFeature)
+{
+  // Two disjoint spheres, sites only on the first.
+  const test::MeshData sphere = test::icosphere(1);
+  const int nv = static_cast<int>(sphere.V.rows()), nf = static_cast<int>(sphere.F.rows());
+  test::MeshData pair;
+  pair.V.resize(2 * nv, 3);
+  pair.V << sphere.V, sphere.V.rowwise() + Eigen::RowVector3d(5, 0, 0);
+  pair.F.resize(2 * nf, 3);
+  pair.F << sphere.F, sphere.F.array() + nv;
+  const SurfaceMesh mesh = test::buildMesh(pair);
+  FeatureSet features;
+  const Status st = buildFeatureSet(mesh, FeatureInput{ { 0, 1, 2, 3 }, {} }, features);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.message().find("connected component 1"), std::string::npos) << st.message();
+  EXPECT_TRUE(buildFeatureSet(mesh, FeatureInput{ { 0, 1, 2, nv + 3 }, {} }, features).ok());
+}

@@ -1,0 +1,196 @@
+#include "DecompositionTopology.h"
+#include "HarmonicCellDecomposition.h"
+#include "HarmonicSolver.h"
+#include "TestMeshes.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+using namespace tqm;
+
+namespace
+{
+/// Six sites at the vertices nearest to the six axis points of the unit sphere.
+FeatureInput octahedralSites(const Eigen::MatrixX3d& V)
+{
+  FeatureInput input;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (double sign : { 1.0, -1.0 })
+    {
+      Eigen::RowVector3d p = Eigen::RowVector3d::Zero();
+      p(axis) = sign;
+      input.Sites.push_back(test::nearestVertex(V, p));
+    }
+  }
+  return input;
+}
+
+FeatureSet resolve(const SurfaceMesh& mesh, const FeatureInput& input)
+{
+  FeatureSet features;
+  const Status st = buildFeatureSet(mesh, input, features);
+  EXPECT_TRUE(st.ok()) << st.message();
+  return features;
+}
+
+HarmonicCellDecompositionResult decompose(const SurfaceMesh& mesh, const FeatureSet& features,
+  HarmonicCellDecompositionOptions options = HarmonicCellDecompositionOptions())
+{
+  options.KeepFields = true;
+  HarmonicCellDecompositionResult result;
+  const Status st = harmonicCellDecomposition(mesh, features, options, result);
+  EXPECT_TRUE(st.ok()) << st.message();
+  return result;
+}
+} // namespace
+
+TEST(HarmonicCellDecomposition, OctahedralSitesGiveSixDiskCellsAndEightJunctions)
+{
+  const test::MeshData sphere = test::icosphere(4);
+  const SurfaceMesh mesh = test::buildMesh(sphere);
+  const FeatureSet features = resolve(mesh, octahedralSites(sphere.V));
+  const HarmonicCellDecompositionResult result = decompose(mesh, features);
+
+  DecompositionTopology topology;
+  decompositionTopology(mesh, result.Label, features.size(), topology);
+  ASSERT_EQ(topology.Cells.size(), 6u);
+  for (size_t c = 0; c < 6; ++c)
+  {
+    EXPECT_TRUE(topology.Cells[c].isDisk()) << "cell " << c;
+    EXPECT_EQ(topology.Cells[c].ComponentCount, 1) << "cell " << c;
+  }
+  ASSERT_EQ(topology.Junctions.size(), 8u);
+  std::set<std::vector<int>> triples;
+  for (const Junction& j : topology.Junctions)
+  {
+    ASSERT_EQ(j.Labels.size(), 3u);
+    triples.insert(j.Labels);
+  }
+  // One junction per octant: one site of each axis pair (+x/-x are sites 0/1, and so on).
+  EXPECT_EQ(triples.size(), 8u);
+  for (const auto& t : triples)
+  {
+    EXPECT_EQ(t[0] / 2, 0);
+    EXPECT_EQ(t[1] / 2, 1);
+    EXPECT_EQ(t[2] / 2, 2);
+  }
+  // Each cell meets the four cells of the other axes once, and never its opposite.
+  EXPECT_EQ(topology.Interfaces.size(), 12u);
+  EXPECT_TRUE(topology.closedBallProperty());
+}
+
+TEST(HarmonicCellDecomposition, FieldsSumToOneAndObeyTheMaximumPrinciple)
+{
+  const test::MeshData sphere = test::icosphere(3);
+  const SurfaceMesh mesh = test::buildMesh(sphere);
+  FeatureInput input = octahedralSites(sphere.V);
+  // A curve of two segments sharing an endpoint, so shared-endpoint values are exercised too.
+  const int a = test::nearestVertex(sphere.V, Eigen::RowVector3d(0.6, 0.6, 0.52).normalized());
+  const int b = test::nearestVertex(sphere.V, Eigen::RowVector3d(0.7, 0.3, 0.65).normalized());
+  const int c = test::nearestVertex(sphere.V, Eigen::RowVector3d(0.3, 0.7, 0.65).normalized());
+  input.Curves = { { a, b }, { a, c } };
+  const FeatureSet features = resolve(mesh, input);
+  const HarmonicCellDecompositionResult result = decompose(mesh, features);
+
+  ASSERT_EQ(result.Fields.cols(), features.size());
+  const Eigen::VectorXd sums = result.Fields.rowwise().sum();
+  EXPECT_LT((sums.array() - 1.0).abs().maxCoeff(), 1e-10);
+  EXPECT_GE(result.Fields.minCoeff(), -1e-12);
+  EXPECT_LE(result.Fields.maxCoeff(), 1.0 + 1e-12);
+  // Strict maximum principle: a free vertex is never above all its neighbours (nor below all of them).
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+  {
+    if (features.VertexFeature[v] >= 0)
+    {
+      continue;
+    }
+    for (int k = 0; k < features.size(); ++k)
+    {
+      double lo = 2.0, hi = -1.0;
+      for (const int* n = mesh.neighborsBegin(v); n != mesh.neighborsEnd(v); ++n)
+      {
+        lo = std::min(lo, result.Fields(*n, k));
+        hi = std::max(hi, result.Fields(*n, k));
+      }
+      EXPECT_GE(result.Fields(v, k), lo - 1e-12);
+      EXPECT_LE(result.Fields(v, k), hi + 1e-12);
+    }
+  }
+  // Labels are the argmax and constrained vertices keep their feature.
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+  {
+    Eigen::Index best;
+    const double max = result.Fields.row(v).maxCoeff(&best);
+    EXPECT_DOUBLE_EQ(result.Max[v], max);
+    if (features.VertexFeature[v] >= 0)
+    {
+      EXPECT_EQ(result.Label[v], features.VertexFeature[v]);
+    }
+    else
+    {
+      EXPECT_EQ(result.Label[v], best);
+    }
+  }
+}
+
+TEST(HarmonicCellDecomposition, BlockSizeAndBackendDoNotChangeTheLabels)
+{
+  const test::MeshData sphere = test::icosphere(3);
+  const SurfaceMesh mesh = test::buildMesh(sphere);
+  FeatureInput input;
+  for (int k = 0; k < 40; ++k)
+  {
+    input.Sites.push_back((k * 97) % mesh.vertexCount());
+  }
+  const FeatureSet features = resolve(mesh, input);
+  HarmonicCellDecompositionOptions options;
+  options.BlockSize = 40;
+  const auto reference = decompose(mesh, features, options);
+  options.BlockSize = 3;
+  options.Backend = PositiveDefiniteSolver::Backend::EigenSimplicial;
+  const auto other = decompose(mesh, features, options);
+  EXPECT_LT((reference.Fields - other.Fields).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_EQ(reference.Label, other.Label);
+  if (PositiveDefiniteSolver::haveCholmod())
+  {
+    EXPECT_NE(reference.Backend, PositiveDefiniteSolver::Backend::EigenSimplicial);
+  }
+}
+
+TEST(HarmonicSolver, SolvesALinearProblemOnAGridExactly)
+{
+  // Two opposite sides of a grid as the only features: with natural boundary conditions on the other two
+  // sides, the harmonic functions are the linear ramps between them.
+  const int n = 6;
+  const test::MeshData grid = test::grid(n);
+  const SurfaceMesh mesh = test::buildMesh(grid);
+  FeatureSet features;
+  features.VertexFeature.assign(mesh.vertexCount(), -1);
+  for (int side = 0; side < 2; ++side)
+  {
+    Feature f;
+    f.Kind = FeatureKind::Curve;
+    for (int j = 0; j <= n; ++j)
+    {
+      const int v = (side == 0 ? 0 : n) + (n + 1) * j;
+      f.Vertices.push_back(v);
+      features.VertexFeature[v] = side;
+    }
+    features.Features.push_back(f);
+  }
+  Eigen::SparseMatrix<double> L;
+  CotangentLaplacianReport report;
+  cotangentLaplacian(mesh, CotangentLaplacianOptions(), L, report);
+  HarmonicSolver solver;
+  ASSERT_TRUE(solver.precompute(L, features).ok());
+  Eigen::MatrixXd H;
+  ASSERT_TRUE(solver.solve(0, 2, H).ok());
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+  {
+    const double x = grid.V(v, 0) / n;
+    EXPECT_NEAR(H(v, 0), 1.0 - x, 1e-12);
+    EXPECT_NEAR(H(v, 1), x, 1e-12);
+  }
+}

@@ -1,0 +1,103 @@
+#include "TestMeshes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+namespace tqm::test
+{
+
+MeshData grid(int n)
+{
+  MeshData m;
+  m.V.resize((n + 1) * (n + 1), 3);
+  for (int j = 0; j <= n; ++j)
+  {
+    for (int i = 0; i <= n; ++i)
+    {
+      m.V.row(i + (n + 1) * j) << i, j, 0.0;
+    }
+  }
+  m.F.resize(2 * n * n, 3);
+  int f = 0;
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const int a = i + (n + 1) * j, b = a + 1, c = a + (n + 1), d = c + 1;
+      m.F.row(f++) << a, b, d;
+      m.F.row(f++) << a, d, c;
+    }
+  }
+  return m;
+}
+
+MeshData icosphere(int levels)
+{
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  std::vector<Eigen::RowVector3d> points = { { -1, t, 0 }, { 1, t, 0 }, { -1, -t, 0 }, { 1, -t, 0 },
+    { 0, -1, t }, { 0, 1, t }, { 0, -1, -t }, { 0, 1, -t }, { t, 0, -1 }, { t, 0, 1 }, { -t, 0, -1 },
+    { -t, 0, 1 } };
+  std::vector<std::array<int, 3>> faces = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 },
+    { 0, 10, 11 }, { 1, 5, 9 }, { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 },
+    { 3, 4, 2 }, { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 },
+    { 8, 6, 7 }, { 9, 8, 1 } };
+  for (auto& p : points)
+  {
+    p.normalize();
+  }
+  for (int level = 0; level < levels; ++level)
+  {
+    std::map<std::pair<int, int>, int> midpoint;
+    auto mid = [&](int a, int b) {
+      const auto key = std::minmax(a, b);
+      auto it = midpoint.find(key);
+      if (it != midpoint.end())
+      {
+        return it->second;
+      }
+      points.push_back((points[a] + points[b]).normalized());
+      return midpoint[key] = static_cast<int>(points.size()) - 1;
+    };
+    std::vector<std::array<int, 3>> finer;
+    for (const auto& f : faces)
+    {
+      const int ab = mid(f[0], f[1]), bc = mid(f[1], f[2]), ca = mid(f[2], f[0]);
+      finer.push_back({ f[0], ab, ca });
+      finer.push_back({ f[1], bc, ab });
+      finer.push_back({ f[2], ca, bc });
+      finer.push_back({ ab, bc, ca });
+    }
+    faces.swap(finer);
+  }
+  MeshData m;
+  m.V.resize(static_cast<int>(points.size()), 3);
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    m.V.row(static_cast<int>(i)) = points[i];
+  }
+  m.F.resize(static_cast<int>(faces.size()), 3);
+  for (size_t f = 0; f < faces.size(); ++f)
+  {
+    m.F.row(static_cast<int>(f)) << faces[f][0], faces[f][1], faces[f][2];
+  }
+  return m;
+}
+
+int nearestVertex(const Eigen::MatrixX3d& V, const Eigen::RowVector3d& p)
+{
+  Eigen::Index best;
+  (V.rowwise() - p).rowwise().squaredNorm().minCoeff(&best);
+  return static_cast<int>(best);
+}
+
+SurfaceMesh buildMesh(const MeshData& data)
+{
+  SurfaceMesh mesh;
+  const Status st = SurfaceMesh::build(data.V, data.F, mesh);
+  EXPECT_TRUE(st.ok()) << st.message();
+  return mesh;
+}
+
+} // namespace tqm::test

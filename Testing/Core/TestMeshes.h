@@ -1,0 +1,35 @@
+// Meshes made in code for the core tests: a flat grid and a sphere, with known vertex positions.
+#ifndef tqm_TestMeshes_h
+#define tqm_TestMeshes_h
+
+#include "SurfaceMesh.h"
+
+#include <Eigen/Core>
+
+namespace tqm::test
+{
+
+struct MeshData
+{
+  Eigen::MatrixX3d V;
+  Eigen::MatrixX3i F;
+};
+
+/// An n x n grid of unit squares in the plane z = 0, each split along the same diagonal, counter-clockwise
+/// seen from +z. Vertex (i, j) is i + (n + 1) * j at (i, j, 0).
+MeshData grid(int n);
+
+/// The icosahedron subdivided `levels` times (20 * 4^levels triangles), projected onto the unit sphere,
+/// outward oriented. It is not symmetric under the octahedral group, so sites near the six axis points
+/// (use nearestVertex()) give no exact ties.
+MeshData icosphere(int levels);
+
+/// Index of the vertex nearest to p.
+int nearestVertex(const Eigen::MatrixX3d& V, const Eigen::RowVector3d& p);
+
+/// Builds a SurfaceMesh and fails the current test if that fails.
+SurfaceMesh buildMesh(const MeshData& data);
+
+} // namespace tqm::test
+
+#endif

@@ -1,0 +1,75 @@
+#include "SurfaceMesh.h"
+#include "TestMeshes.h"
+
+#include <gtest/gtest.h>
+
+using namespace tqm;
+
+TEST(SurfaceMesh, GridHasOneBoundaryLoopAndEulerCharacteristicOne)
+{
+  const SurfaceMesh mesh = test::buildMesh(test::grid(4));
+  EXPECT_EQ(mesh.eulerCharacteristic(), 1);
+  ASSERT_EQ(mesh.boundaryLoops().size(), 1u);
+  EXPECT_EQ(mesh.boundaryLoops()[0].size(), 16u);
+  EXPECT_TRUE(mesh.orientedConsistently());
+  EXPECT_EQ(mesh.componentCount(), 1);
+  // Consecutive loop vertices are joined by boundary edges.
+  const auto& loop = mesh.boundaryLoops()[0];
+  for (size_t i = 0; i < loop.size(); ++i)
+  {
+    const int e = mesh.findEdge(loop[i], loop[(i + 1) % loop.size()]);
+    ASSERT_GE(e, 0);
+    EXPECT_TRUE(mesh.isBoundaryEdge(e));
+  }
+}
+
+TEST(SurfaceMesh, SphereIsClosedWithEulerCharacteristicTwo)
+{
+  const SurfaceMesh mesh = test::buildMesh(test::icosphere(2));
+  EXPECT_EQ(mesh.eulerCharacteristic(), 2);
+  EXPECT_TRUE(mesh.boundaryLoops().empty());
+  EXPECT_TRUE(mesh.orientedConsistently());
+}
+
+TEST(SurfaceMesh, DetectsInconsistentOrientation)
+{
+  test::MeshData data = test::grid(2);
+  data.F.row(0) = Eigen::RowVector3i(data.F(0, 0), data.F(0, 2), data.F(0, 1));
+  EXPECT_FALSE(test::buildMesh(data).orientedConsistently());
+}
+
+TEST(SurfaceMesh, RejectsNonManifoldEdges)
+{
+  test::MeshData data = test::grid(1);
+  data.V.conservativeResize(5, 3);
+  data.V.row(4) << 0.5, 0.5, 1.0;
+  data.F.conservativeResize(3, 3);
+  data.F.row(2) << 0, 3, 4; // a third face on the diagonal (0, 3)
+  SurfaceMesh mesh;
+  const Status st = SurfaceMesh::build(data.V, data.F, mesh);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.message().find("non-manifold edge (0, 3)"), std::string::npos) << st.message();
+}
+
+TEST(SurfaceMesh, RejectsDegenerateFacesAndUnreferencedVertices)
+{
+  test::MeshData data = test::grid(1);
+  data.F(1, 2) = data.F(1, 0);
+  SurfaceMesh mesh;
+  Status st = SurfaceMesh::build(data.V, data.F, mesh);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.message().find("triangle 1 is degenerate"), std::string::npos) << st.message();
+
+  data = test::grid(1);
+  data.V.conservativeResize(5, 3);
+  data.V.row(4) << 9, 9, 9;
+  st = SurfaceMesh::build(data.V, data.F, mesh);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.message().find("vertex 4 is not used"), std::string::npos) << st.message();
+
+  data = test::grid(1);
+  data.F(0, 1) = 7;
+  st = SurfaceMesh::build(data.V, data.F, mesh);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.message().find("triangle 0 refers to vertex 7"), std::string::npos) << st.message();
+}
