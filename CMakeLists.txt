@@ -20,6 +20,8 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 option(TQM_USE_PARAVIEW "Build against ParaView's VTK (and later the ParaView plugin)" ON)
 option(BUILD_TESTING "Build the tests" ON)
 option(TQM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+set(TQM_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
+  "Meshes and feature files made by others; tests and benchmarks that need them skip when absent")
 
 if(TQM_USE_PARAVIEW)
   # Must come first: it points VTK_DIR at ParaView's VTK. Listing components avoids the Qt requirement.

@@ -17,6 +17,8 @@ packages=(
   libx11-dev libxt-dev libgl-dev
   # numerics and graphs
   libeigen3-dev libsuitesparse-dev libboost-graph-dev
+  # optimised BLAS for CHOLMOD's supernodal factorization; serial, so results do not depend on threads
+  libopenblas0-serial
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # offscreen rendering

@@ -27,6 +27,8 @@ N_HOLE = 60      # segments around the hole; a multiple of 3 for the sites
 N_ROWS = 14      # wall row intervals: even so both ends are unstaggered, and
                  # N_ROWS / 2 odd so the sites sit on a staggered row
 SITE_STEP = 2    # sites at 15, 135, 255 degrees: off every symmetry plane
+CIRCLE_START = 4  # the hole circles start (and are cut in thirds) at 24, 144, 264
+                  # degrees, off every symmetry plane, so no four cells meet at a point
 
 H = R_OUT / N_EDGE
 ZS = [-HEIGHT / 2 + HEIGHT * m / N_ROWS for m in range(N_ROWS + 1)]
@@ -214,8 +216,8 @@ def features(points):
     curves = [[ids[(*xy, z)] for xy in ring[k * N_EDGE:(k + 1) * N_EDGE + 1]]
               for z in (ZS[-1], ZS[0]) for k in range(6)]
     curves += [[ids[(*CORNERS[k], z)] for z in reversed(ZS)] for k in range(6)]
-    curves += [[ids[(*xy, z)] for xy in HOLE_RING + HOLE_RING[:1]]
-               for z in (ZS[-1], ZS[0])]
+    circle = HOLE_RING[CIRCLE_START:] + HOLE_RING[:CIRCLE_START + 1]
+    curves += [[ids[(*xy, z)] for xy in circle] for z in (ZS[-1], ZS[0])]
     sites = [ids[(*hole_point(SITE_STEP + 0.5 + s * N_HOLE // 3), ZS[N_ROWS // 2])]
              for s in range(3)]
     return sites, curves

@@ -10,6 +10,8 @@ namespace tqm
 
 namespace
 {
+constexpr double kTieTolerance = 1e-10;
+
 double secondsSince(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -50,6 +52,7 @@ Status harmonicCellDecomposition(const SurfaceMesh& mesh, const FeatureSet& feat
   start = std::chrono::steady_clock::now();
   result.Label.assign(nv, -1);
   result.Max.assign(nv, -1.0);
+  std::vector<double> labelValue(nv, -1.0);
   if (options.KeepFields)
   {
     result.Fields.resize(nv, nf);
@@ -63,15 +66,18 @@ Status harmonicCellDecomposition(const SurfaceMesh& mesh, const FeatureSet& feat
     {
       return st;
     }
-    for (int v = 0; v < nv; ++v)
+    for (int k = 0; k < count; ++k)
     {
-      for (int k = 0; k < count; ++k)
+      for (int v = 0; v < nv; ++v)
       {
-        if (H(v, k) > result.Max[v]) // strict: the smaller index keeps a tie
+        // Values closer than the tolerance are a tie, which the smaller index keeps; so labels do not
+        // depend on the solver's rounding where a symmetric model makes two functions equal.
+        if (H(v, k) > labelValue[v] + kTieTolerance)
         {
-          result.Max[v] = H(v, k);
+          labelValue[v] = H(v, k);
           result.Label[v] = first + k;
         }
+        result.Max[v] = std::max(result.Max[v], H(v, k));
       }
     }
     if (options.KeepFields)

@@ -1,7 +1,8 @@
 // HarmonicCellDecomposition: the cell decomposition of a surface by harmonic functions (paper section 4.1).
 //
-// Vertex v gets the label argmax_i h_i(v), i over all features; ties go to the smallest feature index, so
-// the result does not depend on evaluation order. Vertices of a feature keep that feature's label (at a
+// Vertex v gets the label argmax_i h_i(v), i over all features. Values within 1e-10 of each other are a
+// tie, and ties go to the smallest feature index, so the labels depend neither on evaluation order nor on
+// the solver's rounding (symmetric models have exactly equal functions). Vertices of a feature keep that feature's label (at a
 // shared curve endpoint: the smallest of the features sharing it). Cell i is the set of vertices labelled i
 // with the edges and faces they span.
 //
@@ -35,7 +36,7 @@ struct HarmonicCellDecompositionOptions
 struct HarmonicCellDecompositionResult
 {
   std::vector<int> Label;   ///< #V: the feature whose function is largest
-  std::vector<double> Max;  ///< #V: that largest value, in [0, 1]
+  std::vector<double> Max;  ///< #V: the largest value, in [0, 1] (within 1e-10 of the label's)
   Eigen::MatrixXd Fields;   ///< #V by #features when KeepFields, else empty
   std::vector<int> DegenerateFaces; ///< faces ignored by the Laplacian (zero area)
   PositiveDefiniteSolver::Backend Backend = PositiveDefiniteSolver::Backend::Automatic;

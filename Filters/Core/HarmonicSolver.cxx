@@ -117,15 +117,17 @@ Status HarmonicSolver::solve(int first, int count, Eigen::MatrixXd& H) const
   {
     return Status();
   }
-  const Eigen::MatrixXd B = Eigen::MatrixXd(this->Rhs.middleCols(first, count));
-  Eigen::MatrixXd X;
-  if (Status st = this->Solver.solve(B, X); !st)
+  this->B = this->Rhs.middleCols(first, count);
+  if (Status st = this->Solver.solve(this->B, this->X); !st)
   {
     return st;
   }
-  for (int i = 0; i < this->freeVertexCount(); ++i)
+  for (int k = 0; k < count; ++k)
   {
-    H.row(this->FreeVertices[i]) = X.row(i);
+    for (int i = 0; i < this->freeVertexCount(); ++i)
+    {
+      H(this->FreeVertices[i], k) = this->X(i, k);
+    }
   }
   return Status();
 }

@@ -32,7 +32,8 @@ public:
   /// @param[in] features  the features; every connected component must contain one
   Status precompute(const Eigen::SparseMatrix<double>& L, const FeatureSet& features);
 
-  /// The harmonic functions of features [first, first + count).
+  /// The harmonic functions of features [first, first + count). Not for concurrent calls (it reuses
+  /// workspace).
   /// @param[out] H  #V by count; column k is h_{first+k}
   Status solve(int first, int count, Eigen::MatrixXd& H) const;
 
@@ -49,6 +50,7 @@ private:
   std::vector<int> ConstraintFeatures;
   Eigen::SparseMatrix<double> Rhs;        // #free by #features: -L_FC g_C for every feature
   double FactorTime = 0.0;
+  mutable Eigen::MatrixXd B, X;           // workspace of solve()
 };
 
 } // namespace tqm

@@ -8,13 +8,52 @@
 namespace tqm
 {
 
+#ifdef TQM_HAVE_CHOLMOD
+namespace
+{
+/// Eigen's CHOLMOD wrapper analyses and factors; repeated solves go through cholmod_solve2, which reuses
+/// its result and workspace, so that solving block after block does not allocate (large allocations are
+/// fresh pages each time, and faulting them in cost as much as the solves).
+class CholmodSolver : public Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>
+{
+public:
+  ~CholmodSolver() { this->releaseWorkspace(); }
+
+  bool solveInto(const Eigen::MatrixXd& B, Eigen::MatrixXd& X)
+  {
+    cholmod_common& common = this->cholmod();
+    cholmod_dense b = Eigen::viewAsCholmod(const_cast<Eigen::MatrixXd&>(B));
+    if (!cholmod_solve2(CHOLMOD_A, this->m_cholmodFactor, &b, nullptr, &this->Result, nullptr,
+          &this->Y, &this->E, &common))
+    {
+      return false;
+    }
+    X = Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(this->Result->x), B.rows(), B.cols());
+    return true;
+  }
+
+  void releaseWorkspace()
+  {
+    cholmod_free_dense(&this->Result, &this->cholmod());
+    cholmod_free_dense(&this->Y, &this->cholmod());
+    cholmod_free_dense(&this->E, &this->cholmod());
+  }
+
+private:
+  cholmod_dense* Result = nullptr;
+  cholmod_dense* Y = nullptr;
+  cholmod_dense* E = nullptr;
+};
+} // namespace
+#endif
+
 struct PositiveDefiniteSolver::Internals
 {
   Backend Requested = Backend::Automatic;
   Backend Used = Backend::EigenSimplicial;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> Eigen;
 #ifdef TQM_HAVE_CHOLMOD
-  Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower> Cholmod;
+  CholmodSolver Cholmod;
 #endif
   bool Factored = false;
 };
@@ -46,25 +85,21 @@ Status PositiveDefiniteSolver::factor(const Eigen::SparseMatrix<double>& A)
   Internals& d = *this->Impl;
   d.Factored = false;
   d.Used = d.Requested;
-  if (!haveCholmod() && d.Used != Backend::EigenSimplicial)
+  if (d.Used == Backend::Automatic)
+  {
+    // Measured (Utilities/Benchmarks, cotangent Laplacians, 80 right-hand sides): simplicial is about
+    // twice as fast at 26K unknowns, supernodal with OpenBLAS twice as fast at 290K; they cross near 50K.
+    d.Used = A.rows() < 50000 ? Backend::CholmodSimplicial : Backend::CholmodSupernodal;
+  }
+  if (!haveCholmod())
   {
     d.Used = Backend::EigenSimplicial;
   }
 #ifdef TQM_HAVE_CHOLMOD
   if (d.Used != Backend::EigenSimplicial)
   {
-    switch (d.Used)
-    {
-      case Backend::CholmodSimplicial:
-        d.Cholmod.setMode(Eigen::CholmodSimplicialLLt);
-        break;
-      case Backend::CholmodSupernodal:
-        d.Cholmod.setMode(Eigen::CholmodSupernodalLLt);
-        break;
-      default:
-        d.Cholmod.setMode(Eigen::CholmodAuto);
-        break;
-    }
+    d.Cholmod.setMode(d.Used == Backend::CholmodSimplicial ? Eigen::CholmodSimplicialLLt
+                                                            : Eigen::CholmodSupernodalLLt);
     d.Cholmod.compute(A);
     if (d.Cholmod.info() != Eigen::Success)
     {
@@ -85,7 +120,7 @@ Status PositiveDefiniteSolver::factor(const Eigen::SparseMatrix<double>& A)
 
 Status PositiveDefiniteSolver::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const
 {
-  const Internals& d = *this->Impl;
+  Internals& d = *this->Impl;
   if (!d.Factored)
   {
     return Status::Error("solve() called without a successful factor()");
@@ -93,8 +128,7 @@ Status PositiveDefiniteSolver::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& 
 #ifdef TQM_HAVE_CHOLMOD
   if (d.Used != Backend::EigenSimplicial)
   {
-    X = d.Cholmod.solve(B);
-    return d.Cholmod.info() == Eigen::Success ? Status() : Status::Error("CHOLMOD solve failed");
+    return d.Cholmod.solveInto(B, X) ? Status() : Status::Error("CHOLMOD solve failed");
   }
 #endif
   X = d.Eigen.solve(B);

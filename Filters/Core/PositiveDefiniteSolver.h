@@ -20,7 +20,7 @@ class PositiveDefiniteSolver
 public:
   enum class Backend
   {
-    Automatic,       ///< CHOLMOD when available, letting it choose simplicial or supernodal by size
+    Automatic,       ///< CHOLMOD when available: simplicial below 50K unknowns, supernodal above
     CholmodSimplicial,
     CholmodSupernodal,
     EigenSimplicial, ///< Eigen's SimplicialLDLT, always available
@@ -37,9 +37,10 @@ public:
   /// Analyses and factors A (only its lower triangle is read). Fails when A is not positive definite.
   Status factor(const Eigen::SparseMatrix<double>& A);
 
-  /// Solves A X = B for a block of right-hand sides; factor() must have succeeded.
+  /// Solves A X = B for a block of right-hand sides; factor() must have succeeded. Reuses workspace from
+  /// call to call, so one solver must not be used by two threads at once.
   /// @param[in] B  #A by k
-  /// @param[out] X  #A by k
+  /// @param[out] X  #A by k (its storage is reused when it already has that size)
   Status solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const;
 
   /// The backend actually used (Automatic is resolved at factor()).

@@ -9,6 +9,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkCommand.h>
+#include <vtkExecutive.h>
 #include <vtkNew.h>
 #include <vtkOBJWriter.h>
 #include <vtkPLYReader.h>
@@ -34,19 +35,6 @@ namespace tqmesh
 
 namespace
 {
-/// Runs an algorithm and reports whether it raised an error (VTK readers signal failure with ErrorEvent).
-bool runWithoutError(vtkAlgorithm* algorithm)
-{
-  bool failed = false;
-  vtkNew<vtkCallbackCommand> onError;
-  onError->SetClientData(&failed);
-  onError->SetCallback([](vtkObject*, unsigned long, void* flag, void*) { *static_cast<bool*>(flag) = true; });
-  const unsigned long a = algorithm->AddObserver(vtkCommand::ErrorEvent, onError);
-  algorithm->Update();
-  algorithm->RemoveObserver(a);
-  return !failed;
-}
-
 bool fileExists(const std::string& path)
 {
   struct stat info;
@@ -97,6 +85,33 @@ bool moveIntoPlace(const std::string& temporary, const std::string& path, std::s
   return true;
 }
 } // namespace
+
+bool runAlgorithm(vtkAlgorithm* algorithm, std::string& error)
+{
+  std::string first;
+  vtkNew<vtkCallbackCommand> onError;
+  onError->SetClientData(&first);
+  onError->SetCallback([](vtkObject*, unsigned long, void* target, void* text) {
+    std::string& message = *static_cast<std::string*>(target);
+    if (message.empty() && text)
+    {
+      // "ERROR: In file, line N\nvtkClass (0x...): message\n\n": keep the message.
+      message = static_cast<const char*>(text);
+      const size_t prefix = message.find("): ");
+      message = prefix != std::string::npos ? message.substr(prefix + 3) : message;
+      message = message.substr(0, message.find_last_not_of("\n") + 1);
+    }
+  });
+  const unsigned long tag = algorithm->AddObserver(vtkCommand::ErrorEvent, onError);
+  const int status = algorithm->GetExecutive()->Update();
+  algorithm->RemoveObserver(tag);
+  if (status == 1 && first.empty())
+  {
+    return true;
+  }
+  error = first.empty() ? std::string(algorithm->GetClassName()) + " failed" : first;
+  return false;
+}
 
 std::string extensionOf(const std::string& path)
 {
@@ -161,10 +176,14 @@ vtkSmartPointer<vtkPolyData> readMesh(const std::string& path, std::string& erro
     error = path + ": unknown mesh format '." + ext + "' (use .obj, .ply, .stl, .vtp, .vtk or .off)";
     return nullptr;
   }
-  vtkPolyData* output = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
-  if (!runWithoutError(reader) || !output || output->GetNumberOfPoints() == 0)
+  if (!runAlgorithm(reader, error))
   {
-    error = path + ": cannot read a mesh from this file";
+    return nullptr;
+  }
+  vtkPolyData* output = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!output || output->GetNumberOfPoints() == 0)
+  {
+    error = path + ": no mesh in this file";
     return nullptr;
   }
   return output;
@@ -184,9 +203,8 @@ vtkSmartPointer<vtkPolyData> readFeatures(const std::string& path, vtkPolyData* 
   vtkNew<vtkFeatureJSONReader> reader;
   reader->SetFileName(path.c_str());
   reader->SetMeshData(mesh);
-  if (!runWithoutError(reader))
+  if (!runAlgorithm(reader, error))
   {
-    error = path + ": cannot read features";
     return nullptr;
   }
   return reader->GetOutput();

@@ -6,10 +6,15 @@
 
 #include <string>
 
+class vtkAlgorithm;
 class vtkPolyData;
 
 namespace tqmesh
 {
+
+/// Updates an algorithm; on failure returns false with the algorithm's first error message in `error`
+/// (without VTK's "ERROR: In file, line" decoration). The message is caught, not printed.
+bool runAlgorithm(vtkAlgorithm* algorithm, std::string& error);
 
 /// Lower-case extension without the dot ("vtp"); "" when there is none.
 std::string extensionOf(const std::string& path);

@@ -136,48 +136,27 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
   return true;
 }
 
-/// Keeps VTK's messages: the first error becomes the CLI's one-line message; warnings go to stderr.
-class CapturingOutputWindow : public vtkOutputWindow
+/// Prints VTK's warnings as one line each. Errors are caught where they arise (tqmesh::runAlgorithm); the
+/// pipeline's own follow-up reports ("returned failure for request") are dropped.
+class WarningOutputWindow : public vtkOutputWindow
 {
 public:
-  static CapturingOutputWindow* New();
-  vtkTypeMacro(CapturingOutputWindow, vtkOutputWindow);
+  static WarningOutputWindow* New();
+  vtkTypeMacro(WarningOutputWindow, vtkOutputWindow);
 
-  void DisplayErrorText(const char* text) override
-  {
-    if (this->FirstError.empty())
-    {
-      this->FirstError = lastLine(text);
-    }
-  }
   void DisplayWarningText(const char* text) override
   {
-    std::cerr << "tqmesh: warning: " << lastLine(text) << "\n";
+    std::string message = text;
+    const size_t prefix = message.find("): ");
+    message = prefix != std::string::npos ? message.substr(prefix + 3) : message;
+    std::cerr << "tqmesh: warning: " << message.substr(0, message.find_last_not_of('\n') + 1) << "\n";
   }
   void DisplayGenericWarningText(const char* text) override { this->DisplayWarningText(text); }
+  void DisplayErrorText(const char*) override {}
   void DisplayText(const char*) override {}
   void DisplayDebugText(const char*) override {}
-
-  std::string FirstError;
-
-private:
-  /// VTK prefixes messages with "ERROR: In file, line N\nvtkClass (0x...): "; keep the message itself.
-  static std::string lastLine(const std::string& text)
-  {
-    std::istringstream lines(text);
-    std::string line, last;
-    while (std::getline(lines, line))
-    {
-      if (!line.empty())
-      {
-        last = line;
-      }
-    }
-    const size_t colon = last.find("): ");
-    return colon != std::string::npos ? last.substr(colon + 3) : last;
-  }
 };
-vtkStandardNewMacro(CapturingOutputWindow);
+vtkStandardNewMacro(WarningOutputWindow);
 
 /// A progress bar on stderr, drawn only on a terminal.
 void showProgress(vtkObject* caller, unsigned long, void* label, void* data)
@@ -242,23 +221,20 @@ int main(int argc, char* argv[])
   }
   // Errors reach the user as one line: VTK's logger must not print them as well.
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-  vtkNew<CapturingOutputWindow> messages;
+  vtkNew<WarningOutputWindow> messages;
   vtkOutputWindow::SetInstance(messages);
-  auto vtkError = [&](const std::string& fallback) {
-    return fail(messages->FirstError.empty() ? fallback : messages->FirstError);
-  };
 
   tqmesh::Statistics stats;
   Stopwatch clock;
   vtkSmartPointer<vtkPolyData> mesh = tqmesh::readMesh(options.Input, error);
   if (!mesh)
   {
-    return messages->FirstError.empty() ? fail(error) : vtkError(error);
+    return fail(error);
   }
   vtkSmartPointer<vtkPolyData> features = tqmesh::readFeatures(options.Features, mesh, error);
   if (!features)
   {
-    return vtkError(error);
+    return fail(error);
   }
   stats.setInput(mesh, features);
   stats.addStageTime("read", clock.lap());
@@ -272,10 +248,9 @@ int main(int argc, char* argv[])
   progress->SetCallback(showProgress);
   progress->SetClientData(const_cast<char*>("harmonic"));
   harmonic->AddObserver(vtkCommand::ProgressEvent, progress);
-  harmonic->Update();
-  if (!messages->FirstError.empty() || harmonic->GetOutput()->GetNumberOfPoints() == 0)
+  if (!tqmesh::runAlgorithm(harmonic, error))
   {
-    return vtkError("the harmonic cell decomposition failed");
+    return fail(error);
   }
   vtkPolyData* result = harmonic->GetOutput();
   stats.setDecomposition(result);

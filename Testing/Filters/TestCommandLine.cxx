@@ -1,0 +1,161 @@
+// tqmesh end to end: success writes the mesh and the report; every bad input gives one line on stderr,
+// exit code 1 and no output file.
+#include "TestUtilities.h"
+
+#include <vtk_jsoncpp.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+using namespace tqm::test;
+
+namespace
+{
+struct CommandResult
+{
+  int ExitCode = -1;
+  std::string Out, Err;
+};
+
+std::string slurp(const std::string& path)
+{
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+bool exists(const std::string& path)
+{
+  struct stat info;
+  return ::stat(path.c_str(), &info) == 0;
+}
+
+CommandResult tqmesh(const std::string& arguments)
+{
+  const std::string out = scratchFile("cli.stdout"), err = scratchFile("cli.stderr");
+  const std::string command = std::string(TQMESH_EXECUTABLE) + " " + arguments + " > " + out + " 2> " + err;
+  const int status = std::system(command.c_str());
+  CommandResult run;
+  run.ExitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.Out = slurp(out);
+  run.Err = slurp(err);
+  return run;
+}
+
+std::string writeFile(const std::string& name, const std::string& text)
+{
+  const std::string path = scratchFile(name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+/// The bundled model's first curve, as vertex ids.
+std::vector<int> hexnutCurve()
+{
+  std::ifstream in(dataFile("Models/hexnut-features.json"));
+  Json::Value root;
+  in >> root;
+  std::vector<int> curve;
+  for (const Json::Value& id : root["curves"][0])
+  {
+    curve.push_back(id.asInt());
+  }
+  return curve;
+}
+
+std::string list(const std::vector<int>& ids)
+{
+  std::string text = "[";
+  for (size_t i = 0; i < ids.size(); ++i)
+  {
+    text += (i ? ", " : "") + std::to_string(ids[i]);
+  }
+  return text + "]";
+}
+
+/// Runs tqmesh on the bundled model with a feature file and expects a one-line error containing `fragment`.
+void expectFailure(const std::string& features, const std::string& fragment, const std::string& mesh = "")
+{
+  const std::string output = scratchFile("failed.vtp");
+  std::remove(output.c_str());
+  const std::string input = mesh.empty() ? dataFile("Models/hexnut.vtp") : mesh;
+  const CommandResult run = tqmesh(input + " -f " + writeFile("bad.json", features) + " -o " + output);
+  EXPECT_EQ(run.ExitCode, 1) << run.Err;
+  EXPECT_EQ(run.Err.rfind("tqmesh: error: ", 0), 0u) << run.Err;
+  EXPECT_EQ(std::count(run.Err.begin(), run.Err.end(), '\n'), 1) << run.Err;
+  EXPECT_NE(run.Err.find(fragment), std::string::npos) << run.Err;
+  EXPECT_FALSE(exists(output));
+}
+} // namespace
+
+TEST(tqmesh, WritesTheDecompositionAndTheReport)
+{
+  const std::string output = scratchFile("hexnut.vtp"), stats = scratchFile("hexnut-stats.json");
+  std::remove(output.c_str());
+  const CommandResult run = tqmesh(dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json") +
+    " -o " + output + " --stage harmonic --stats " + stats);
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  EXPECT_TRUE(exists(output));
+  EXPECT_NE(run.Out.find("dual is a triangulation"), std::string::npos) << run.Out;
+  std::ifstream in(stats);
+  Json::Value report;
+  in >> report;
+  EXPECT_EQ(report["input"]["vertices"].asInt(), 4350);
+  EXPECT_EQ(report["input"]["eulerCharacteristic"].asInt(), 0);
+  EXPECT_EQ(report["features"]["count"].asInt(), 27);
+  EXPECT_TRUE(report["decomposition"]["closedBallProperty"].asBool());
+  EXPECT_EQ(report["decomposition"]["cells"].size(), 27u);
+  EXPECT_GT(report["seconds"]["harmonic"].asDouble(), 0.0);
+}
+
+TEST(tqmesh, RejectsEveryKindOfBadFeatureFile)
+{
+  const std::vector<int> c = hexnutCurve();
+  const std::string three = "10, 800, 1600";
+  expectFailure("{\"sites\": [" + three + ", 99999]}", "sites[3]: vertex id 99999 is out of range");
+  expectFailure("{\"sites\": [" + three + ", [0, 0, 5]]}", "site 3: point (0, 0, 5) is");
+  expectFailure("{\"sites\": [" + three + ", " + std::to_string(c[3]) + "], \"curves\": [" + list(c) + "]}",
+    "lies on curve 0");
+  expectFailure("{\"sites\": [" + three + "], \"curves\": [" + list(c) + ", " + list({ c[2], c[6] }) + "]}",
+    "curve 0 and curve 1 share vertex");
+  expectFailure("{\"sites\": [" + three + "], \"curves\": [" + list({ c[0], c[6], c[3] }) + "]}",
+    "curve 0 intersects itself");
+  expectFailure("{\"sites\": [10, 10, 800, 1600]}", "sites 0 and 1 are both at vertex 10");
+  expectFailure("{\"sites\": [" + three + "]}", "only 3 features");
+  expectFailure("{\"sites\": [1, 2, 3, 4], \"curve\": []}", "unknown key \"curve\"");
+  expectFailure("{\"sites\": [1, 2", "not valid JSON");
+}
+
+TEST(tqmesh, RejectsNonManifoldMeshes)
+{
+  const std::string fin = writeFile("fin.off",
+    "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n");
+  expectFailure("{\"sites\": [0, 1, 2, 3]}", "non-manifold edge (0, 1) is shared by 3 triangles", fin);
+}
+
+TEST(tqmesh, ReportsUsageAndIOErrors)
+{
+  CommandResult run = tqmesh("--help");
+  EXPECT_EQ(run.ExitCode, 0);
+  EXPECT_NE(run.Out.find("usage: tqmesh"), std::string::npos);
+  run = tqmesh(dataFile("Models/hexnut.vtp"));
+  EXPECT_EQ(run.ExitCode, 2);
+  run = tqmesh("missing.off -f x.json -o y.vtp");
+  EXPECT_EQ(run.ExitCode, 1);
+  EXPECT_NE(run.Err.find("cannot open missing.off"), std::string::npos) << run.Err;
+  run = tqmesh(dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json") +
+    " -o /nonexistent-folder/out.vtp");
+  EXPECT_EQ(run.ExitCode, 1);
+  EXPECT_NE(run.Err.find("cannot write /nonexistent-folder/out.vtp"), std::string::npos) << run.Err;
+  run = tqmesh(dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json") +
+    " -o out.vtp --stage quads");
+  EXPECT_EQ(run.ExitCode, 2);
+  EXPECT_NE(run.Err.find("unknown stage 'quads'"), std::string::npos) << run.Err;
+}

@@ -1,0 +1,147 @@
+#include "TestUtilities.h"
+
+#include "vtkFeatureJSONReader.h"
+#include "vtkIndexedOBJReader.h"
+#include "vtkOFFReader.h"
+
+#include <vtkDataArray.h>
+#include <vtkExecutive.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+using namespace tqm::test;
+
+namespace
+{
+std::string writeFile(const std::string& name, const std::string& text)
+{
+  const std::string path = scratchFile(name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+/// Reads a feature file against the bundled model; returns the error text ("" on success).
+std::string featureError(const std::string& json, vtkSmartPointer<vtkPolyData>* output = nullptr)
+{
+  static auto mesh = readHexnut();
+  vtkNew<vtkFeatureJSONReader> reader;
+  reader->SetFileName(writeFile("features.json", json).c_str());
+  reader->SetMeshData(mesh);
+  vtkNew<ErrorCatcher> errors;
+  errors->watch(reader);
+  const int status = reader->GetExecutive()->Update();
+  if (output)
+  {
+    *output = reader->GetOutput();
+  }
+  EXPECT_EQ(status == 1, errors->Messages.empty());
+  return errors->Messages;
+}
+} // namespace
+
+TEST(vtkFeatureJSONReader, ReadsIdsAndPositions)
+{
+  vtkSmartPointer<vtkPolyData> features;
+  ASSERT_EQ(featureError(R"({"sites": [5, [0.5, 0.25, 0.3]], "curves": [[1, 2, 3], [[0, 0, 0], 7]]})", &features), "");
+  EXPECT_EQ(features->GetNumberOfPoints(), 7);
+  EXPECT_EQ(features->GetNumberOfVerts(), 2);
+  EXPECT_EQ(features->GetNumberOfLines(), 2);
+  vtkDataArray* ids = features->GetPointData()->GetArray("MeshVertexId");
+  ASSERT_NE(ids, nullptr);
+  EXPECT_EQ(ids->GetComponent(0, 0), 5);
+  EXPECT_EQ(ids->GetComponent(1, 0), -1);
+  double p[3];
+  features->GetPoint(1, p);
+  EXPECT_EQ(p[1], 0.25);
+  double q[3];
+  readHexnut()->GetPoint(5, q);
+  features->GetPoint(0, p);
+  EXPECT_EQ(p[0], q[0]);
+}
+
+TEST(vtkFeatureJSONReader, NamesTheOffendingEntry)
+{
+  EXPECT_NE(featureError("{\"sites\": [1, 2").find("not valid JSON"), std::string::npos);
+  EXPECT_NE(featureError(R"({"site": [1]})").find("unknown key \"site\""), std::string::npos);
+  EXPECT_NE(featureError(R"({"sites": 3})").find("must be arrays"), std::string::npos);
+  EXPECT_NE(featureError(R"({"curves": [[1, 2], [3, "x"]]})").find("curves[1][1]: expected a vertex id or [x, y, z]"),
+    std::string::npos);
+  EXPECT_NE(featureError(R"({"curves": [[1]]})").find("curves[0]: expected an array of at least 2 points"),
+    std::string::npos);
+  EXPECT_NE(featureError(R"({"sites": [1, 99999]})").find("sites[1]: vertex id 99999 is out of range (the mesh has 4350 vertices)"),
+    std::string::npos);
+}
+
+TEST(vtkFeatureJSONReader, NeedsTheMeshForVertexIds)
+{
+  vtkNew<vtkFeatureJSONReader> reader;
+  reader->SetFileName(writeFile("ids.json", R"({"sites": [1]})").c_str());
+  vtkNew<ErrorCatcher> errors;
+  errors->watch(reader);
+  EXPECT_EQ(reader->GetExecutive()->Update(), 0);
+  EXPECT_NE(errors->Messages.find("a vertex id needs the mesh"), std::string::npos) << errors->Messages;
+}
+
+TEST(vtkOFFReader, ReadsPolygonsAndSkipsCommentsAndColours)
+{
+  const std::string path = writeFile("square.off",
+    "COFF # coloured\n4 2 0\n0 0 0 255 0 0 255\n1 0 0 255 0 0 255\n1 1 0 0 0 0 255\n0 1 0 0 0 0 255\n"
+    "3 0 1 2\n# a comment line\n3 0 2 3 200 200 200\n");
+  vtkNew<vtkOFFReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkPolyData* out = reader->GetOutput();
+  ASSERT_EQ(out->GetNumberOfPoints(), 4);
+  ASSERT_EQ(out->GetNumberOfPolys(), 2);
+  double p[3];
+  out->GetPoint(2, p);
+  EXPECT_EQ(p[0], 1.0);
+  EXPECT_EQ(p[1], 1.0);
+}
+
+TEST(vtkOFFReader, ReportsMalformedFiles)
+{
+  vtkNew<vtkOFFReader> reader;
+  vtkNew<ErrorCatcher> errors;
+  errors->watch(reader);
+  reader->SetFileName(writeFile("bad.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n").c_str());
+  EXPECT_EQ(reader->GetExecutive()->Update(), 0);
+  EXPECT_NE(errors->Messages.find("line 6: face 0 has a bad vertex index"), std::string::npos) << errors->Messages;
+  reader->SetFileName(writeFile("notoff.off", "PLY\n").c_str());
+  EXPECT_EQ(reader->GetExecutive()->Update(), 0);
+  EXPECT_NE(errors->Messages.find("not an OFF file"), std::string::npos);
+}
+
+TEST(vtkIndexedOBJReader, KeepsTheFileVertexNumbering)
+{
+  // Per-face normals: vtkOBJReader would split every vertex; this reader must keep 4 points.
+  const std::string path = writeFile("square.obj",
+    "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\nvn 0 0 -1\nf 1//1 2//1 3//1\nf 1/5/2 3/6/2 -1/7/2\n");
+  vtkNew<vtkIndexedOBJReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkPolyData* out = reader->GetOutput();
+  ASSERT_EQ(out->GetNumberOfPoints(), 4);
+  ASSERT_EQ(out->GetNumberOfPolys(), 2);
+  vtkIdType npts;
+  const vtkIdType* pts;
+  out->GetCellPoints(1, npts, pts);
+  ASSERT_EQ(npts, 3);
+  EXPECT_EQ(pts[2], 3); // -1 is the last vertex
+}
+
+TEST(vtkIndexedOBJReader, ReportsBadFaces)
+{
+  vtkNew<vtkIndexedOBJReader> reader;
+  vtkNew<ErrorCatcher> errors;
+  errors->watch(reader);
+  reader->SetFileName(writeFile("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n").c_str());
+  EXPECT_EQ(reader->GetExecutive()->Update(), 0);
+  EXPECT_NE(errors->Messages.find("face 0 refers to vertex 4, but the file has 3 vertices"), std::string::npos)
+    << errors->Messages;
+}

@@ -1,0 +1,64 @@
+#include "TestUtilities.h"
+
+#include "vtkFeatureJSONReader.h"
+
+#include <vtkNew.h>
+#include <vtkObject.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <sys/stat.h>
+
+namespace tqm::test
+{
+
+std::string dataFile(const std::string& relative)
+{
+  return std::string(TQM_DATA_DIR) + "/" + relative;
+}
+
+std::string sharedFile(const std::string& relative)
+{
+  const std::string path = std::string(TQM_SHARED_DATA_DIR) + "/" + relative;
+  struct stat info;
+  return ::stat(path.c_str(), &info) == 0 ? path : std::string();
+}
+
+std::string scratchFile(const std::string& name)
+{
+  ::mkdir(TQM_SCRATCH_DIR, 0755);
+  return std::string(TQM_SCRATCH_DIR) + "/" + name;
+}
+
+vtkSmartPointer<vtkPolyData> readHexnut()
+{
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(dataFile("Models/hexnut.vtp").c_str());
+  reader->Update();
+  return reader->GetOutput();
+}
+
+vtkSmartPointer<vtkPolyData> readHexnutFeatures(vtkPolyData* mesh)
+{
+  vtkNew<vtkFeatureJSONReader> reader;
+  reader->SetFileName(dataFile("Models/hexnut-features.json").c_str());
+  reader->SetMeshData(mesh);
+  reader->Update();
+  return reader->GetOutput();
+}
+
+void ErrorCatcher::Execute(vtkObject*, unsigned long, void* data)
+{
+  if (data)
+  {
+    this->Messages += static_cast<const char*>(data);
+    this->Messages += "\n";
+  }
+}
+
+void ErrorCatcher::watch(vtkObject* object)
+{
+  object->AddObserver(vtkCommand::ErrorEvent, this);
+}
+
+} // namespace tqm::test

@@ -1,0 +1,40 @@
+// Helpers shared by the VTK-level tests: where the data is, and catching VTK errors.
+#ifndef tqm_TestUtilities_h
+#define tqm_TestUtilities_h
+
+#include <vtkCommand.h>
+#include <vtkSmartPointer.h>
+
+#include <string>
+
+class vtkObject;
+class vtkPolyData;
+
+namespace tqm::test
+{
+
+/// A file in the project's Data/ folder.
+std::string dataFile(const std::string& relative);
+/// A file in ../shared/data, or "" when the shared data is not there (tests then skip).
+std::string sharedFile(const std::string& relative);
+/// A path in the test's scratch folder (created on demand).
+std::string scratchFile(const std::string& name);
+
+/// The bundled default model and its features (features resolved through vtkFeatureJSONReader).
+vtkSmartPointer<vtkPolyData> readHexnut();
+vtkSmartPointer<vtkPolyData> readHexnutFeatures(vtkPolyData* mesh);
+
+/// Records the error messages an object raises (instead of printing them).
+class ErrorCatcher : public vtkCommand
+{
+public:
+  static ErrorCatcher* New() { return new ErrorCatcher; }
+  void Execute(vtkObject*, unsigned long, void* data) override;
+  /// Starts listening on an object.
+  void watch(vtkObject* object);
+  std::string Messages;
+};
+
+} // namespace tqm::test
+
+#endif

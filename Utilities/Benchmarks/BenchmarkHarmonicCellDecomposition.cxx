@@ -1,0 +1,211 @@
+// Stage 1 timings: the whole vtkHarmonicCellDecomposition on a ~25K-vertex mesh (armadillo) and a
+// ~290K-vertex mesh (fertility, Loop-subdivided three times), each with 80 sites placed by farthest-point
+// sampling; and the linear-solver backends on the 25K case.
+//
+//   build/Utilities/Benchmarks/BenchmarkHarmonicCellDecomposition --benchmark_repetitions=5
+//
+// Counters: factor and solve seconds of the last run (from the filter's "HarmonicTimings").
+// Needs ../shared/data; skips with a message without it.
+#include "DecompositionTopology.h"
+#include "HarmonicCellDecomposition.h"
+#include "MeshIO.h"
+#include "PolyDataAdapters.h"
+#include "vtkHarmonicCellDecomposition.h"
+
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkLoopSubdivisionFilter.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <sys/stat.h>
+
+namespace
+{
+constexpr int kSites = 80;
+
+/// A mesh from ../shared/data, optionally Loop-subdivided; cached across benchmarks.
+vtkPolyData* sharedMesh(const std::string& name, int subdivisions)
+{
+  static std::map<std::pair<std::string, int>, vtkSmartPointer<vtkPolyData>> cache;
+  auto& mesh = cache[{ name, subdivisions }];
+  if (!mesh)
+  {
+    const std::string path = std::string(TQM_SHARED_DATA_DIR) + "/meshes/" + name;
+    struct stat info;
+    if (::stat(path.c_str(), &info) != 0)
+    {
+      return nullptr;
+    }
+    std::string error;
+    mesh = tqmesh::readMesh(path, error);
+    if (mesh && subdivisions > 0)
+    {
+      vtkNew<vtkLoopSubdivisionFilter> loop;
+      loop->SetInputData(mesh);
+      loop->SetNumberOfSubdivisions(subdivisions);
+      loop->Update();
+      mesh = loop->GetOutput();
+    }
+  }
+  return mesh;
+}
+
+/// kSites vertices by farthest-point sampling (Euclidean), starting at vertex 0, as a feature polydata.
+vtkSmartPointer<vtkPolyData> farthestSites(vtkPolyData* mesh)
+{
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  std::vector<double> distance(n, std::numeric_limits<double>::infinity());
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> verts;
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName("MeshVertexId");
+  vtkIdType next = 0;
+  for (int s = 0; s < kSites; ++s)
+  {
+    double p[3], q[3];
+    mesh->GetPoint(next, p);
+    const vtkIdType id = points->InsertNextPoint(p);
+    verts->InsertNextCell(1, &id);
+    ids->InsertNextValue(next);
+    vtkIdType farthest = 0;
+    for (vtkIdType v = 0; v < n; ++v)
+    {
+      mesh->GetPoint(v, q);
+      const double d = (q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) + (q[2] - p[2]) * (q[2] - p[2]);
+      distance[v] = std::min(distance[v], d);
+      farthest = distance[v] > distance[farthest] ? v : farthest;
+    }
+    next = farthest;
+  }
+  auto features = vtkSmartPointer<vtkPolyData>::New();
+  features->SetPoints(points);
+  features->SetVerts(verts);
+  features->GetPointData()->AddArray(ids);
+  return features;
+}
+
+void StageOne(benchmark::State& state, const char* name, int subdivisions)
+{
+  vtkPolyData* mesh = sharedMesh(name, subdivisions);
+  if (!mesh)
+  {
+    state.SkipWithError("../shared/data is not here");
+    return;
+  }
+  auto features = farthestSites(mesh);
+  vtkNew<vtkHarmonicCellDecomposition> filter;
+  filter->SetBlockSize(static_cast<int>(state.range(0)));
+  filter->SetInputData(0, mesh);
+  filter->SetFeaturesData(features);
+  for (auto _ : state)
+  {
+    filter->Modified();
+    filter->Update();
+  }
+  vtkDataArray* t = filter->GetOutput()->GetFieldData()->GetArray("HarmonicTimings");
+  state.counters["vertices"] = static_cast<double>(mesh->GetNumberOfPoints());
+  state.counters["factor_s"] = t ? t->GetComponent(0, 1) : -1;
+  state.counters["solve_s"] = t ? t->GetComponent(0, 2) : -1;
+}
+
+void Backend(benchmark::State& state, tqm::PositiveDefiniteSolver::Backend backend, const char* name,
+  int subdivisions)
+{
+  vtkPolyData* mesh = sharedMesh(name, subdivisions);
+  if (!mesh)
+  {
+    state.SkipWithError("../shared/data is not here");
+    return;
+  }
+  auto sites = farthestSites(mesh);
+  tqm::SurfaceMesh surface;
+  tqm::FeatureInput input;
+  tqm::FeatureSet features;
+  if (!tqm::surfaceMeshFromPolyData(mesh, surface) ||
+    !tqm::featureInputFromPolyData(sites, mesh, surface, 0.01, input) ||
+    !tqm::buildFeatureSet(surface, input, features))
+  {
+    state.SkipWithError("could not set up the features");
+    return;
+  }
+  tqm::HarmonicCellDecompositionOptions options;
+  options.Backend = backend;
+  tqm::HarmonicCellDecompositionResult result;
+  for (auto _ : state)
+  {
+    tqm::harmonicCellDecomposition(surface, features, options, result);
+  }
+  state.counters["factor_s"] = result.FactorSeconds;
+  state.counters["solve_s"] = result.SolveSeconds;
+}
+/// The parts of the stage around the solves, on the 25K case: 0 the mesh adjacency, 1 the features, 2 the
+/// decomposition topology.
+void Parts(benchmark::State& state)
+{
+  vtkPolyData* mesh = sharedMesh("armadillo.off", 0);
+  if (!mesh)
+  {
+    state.SkipWithError("../shared/data is not here");
+    return;
+  }
+  auto sites = farthestSites(mesh);
+  tqm::SurfaceMesh surface;
+  tqm::FeatureInput input;
+  tqm::FeatureSet features;
+  tqm::HarmonicCellDecompositionResult result;
+  tqm::DecompositionTopology topology;
+  tqm::surfaceMeshFromPolyData(mesh, surface);
+  tqm::featureInputFromPolyData(sites, mesh, surface, 0.01, input);
+  tqm::buildFeatureSet(surface, input, features);
+  tqm::harmonicCellDecomposition(surface, features, tqm::HarmonicCellDecompositionOptions(), result);
+  for (auto _ : state)
+  {
+    switch (state.range(0))
+    {
+      case 0:
+        tqm::surfaceMeshFromPolyData(mesh, surface);
+        break;
+      case 1:
+        tqm::buildFeatureSet(surface, input, features);
+        break;
+      default:
+        tqm::decompositionTopology(surface, result.Label, features.size(), topology);
+        break;
+    }
+  }
+}
+} // namespace
+
+BENCHMARK(Parts)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+// The argument is the filter's BlockSize.
+BENCHMARK_CAPTURE(StageOne, armadillo_26K_80sites, "armadillo.off", 0)
+  ->Arg(16)
+  ->Arg(40)
+  ->Arg(80)
+  ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(StageOne, fertility_loop3_288K_80sites, "fertility.off", 3)
+  ->Arg(16)
+  ->Arg(40)
+  ->Arg(80)
+  ->Unit(benchmark::kMillisecond)
+  ->Iterations(2);
+#define TQM_BACKEND_BENCHMARKS(mode)                                                                 \
+  BENCHMARK_CAPTURE(Backend, mode##_26K, tqm::PositiveDefiniteSolver::Backend::mode, "armadillo.off", 0)      \
+    ->Unit(benchmark::kMillisecond);                                                                        \
+  BENCHMARK_CAPTURE(Backend, mode##_288K, tqm::PositiveDefiniteSolver::Backend::mode, "fertility.off", 3)     \
+    ->Unit(benchmark::kMillisecond)                                                                         \
+    ->Iterations(2)
+TQM_BACKEND_BENCHMARKS(Automatic);
+TQM_BACKEND_BENCHMARKS(CholmodSimplicial);
+TQM_BACKEND_BENCHMARKS(CholmodSupernodal);
+TQM_BACKEND_BENCHMARKS(EigenSimplicial);
+
+BENCHMARK_MAIN();
