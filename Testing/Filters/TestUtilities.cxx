@@ -7,6 +7,8 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <gtest/gtest.h>
+
 #include <sys/stat.h>
 
 namespace tqm::test
@@ -26,8 +28,13 @@ std::string sharedFile(const std::string& relative)
 
 std::string scratchFile(const std::string& name)
 {
+  // One folder per test, so that tests running in parallel (ctest -j) never share a file.
+  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string folder = std::string(TQM_SCRATCH_DIR) + "/" +
+    (test ? std::string(test->test_suite_name()) + "." + test->name() : std::string("common"));
   ::mkdir(TQM_SCRATCH_DIR, 0755);
-  return std::string(TQM_SCRATCH_DIR) + "/" + name;
+  ::mkdir(folder.c_str(), 0755);
+  return folder + "/" + name;
 }
 
 vtkSmartPointer<vtkPolyData> readHexnut()
