@@ -3,6 +3,7 @@ set(classes
   vtkFeatureJSONReader
   vtkHarmonicCellDecomposition
   vtkIndexedOBJReader
+  vtkMeshTextReader
   vtkOFFReader)
 
 vtk_module_add_module(TemplateQuadMeshing::Filters

@@ -27,8 +27,8 @@ Status surfaceMeshFromPolyData(vtkPolyData* input, SurfaceMesh& mesh)
   if (others > 0)
   {
     std::ostringstream msg;
-    msg << "the input mesh has " << input->GetNumberOfVerts() << " vertex, " << input->GetNumberOfLines()
-        << " line and " << input->GetNumberOfStrips()
+    msg << "the input mesh has " << input->GetNumberOfVerts() << " vertex, "
+        << input->GetNumberOfLines() << " line and " << input->GetNumberOfStrips()
         << " triangle-strip cells; only triangles are accepted (use vtkTriangleFilter)";
     return Status::Error(msg.str());
   }
@@ -67,7 +67,10 @@ namespace
 class FeatureSnapper
 {
 public:
-  FeatureSnapper(vtkPolyData* features, vtkPolyData* surface, const SurfaceMesh& mesh, double tolerance)
+  FeatureSnapper(vtkPolyData* features,
+    vtkPolyData* surface,
+    const SurfaceMesh& mesh,
+    double tolerance)
     : Features(features)
     , Surface(surface)
     , Mesh(mesh)
@@ -110,7 +113,8 @@ public:
     for (int c = 0; c < 3; ++c)
     {
       const int v = this->Mesh.faces()(cell, c);
-      const double d = (this->Mesh.positions().row(v) - Eigen::RowVector3d(p[0], p[1], p[2])).squaredNorm();
+      const double d =
+        (this->Mesh.positions().row(v) - Eigen::RowVector3d(p[0], p[1], p[2])).squaredNorm();
       if (best < 0.0 || d < best)
       {
         best = d;
@@ -131,8 +135,11 @@ private:
 };
 } // namespace
 
-Status featureInputFromPolyData(vtkPolyData* features, vtkPolyData* surface, const SurfaceMesh& mesh,
-  double tolerance, FeatureInput& input)
+Status featureInputFromPolyData(vtkPolyData* features,
+  vtkPolyData* surface,
+  const SurfaceMesh& mesh,
+  double tolerance,
+  FeatureInput& input)
 {
   input = FeatureInput();
   if (!features)
@@ -149,7 +156,8 @@ Status featureInputFromPolyData(vtkPolyData* features, vtkPolyData* surface, con
     for (vtkIdType k = 0; k < n; ++k)
     {
       int v;
-      if (Status st = snapper.vertexOf(ids[k], "site " + std::to_string(input.Sites.size()), v); !st)
+      if (Status st = snapper.vertexOf(ids[k], "site " + std::to_string(input.Sites.size()), v);
+          !st)
       {
         return st;
       }

@@ -1,4 +1,5 @@
-// PolyDataAdapters: conversions between vtkPolyData and the core's plain types, shared by the filters.
+// PolyDataAdapters: conversions between vtkPolyData and the core's plain types, shared by the
+// filters.
 #ifndef PolyDataAdapters_h
 #define PolyDataAdapters_h
 
@@ -10,21 +11,24 @@ class vtkPolyData;
 namespace tqm
 {
 
-/// Builds a SurfaceMesh from a triangle-only polydata, point ids kept. Fails on any vertex, line, strip or
-/// non-triangle polygon cell, naming the first, and on every SurfaceMesh::build() failure.
+/// Builds a SurfaceMesh from a triangle-only polydata, point ids kept. Fails on any vertex, line,
+/// strip or non-triangle polygon cell, naming the first, and on every SurfaceMesh::build() failure.
 Status surfaceMeshFromPolyData(vtkPolyData* input, SurfaceMesh& mesh);
 
-/// Reads features from a polydata: every point of a vertex cell is a site, every line or polyline cell a
-/// curve (its points in order). A point with a non-negative value in the point-data array "MeshVertexId"
-/// names that mesh vertex; every other point is snapped to the nearest corner of the closest triangle and
-/// must lie within `tolerance` times the bounding-box diagonal of the surface.
+/// Reads features from a polydata: every point of a vertex cell is a site, every line or polyline
+/// cell a curve (its points in order). A point with a non-negative value in the point-data array
+/// "MeshVertexId" names that mesh vertex; every other point is snapped to the nearest corner of the
+/// closest triangle and must lie within `tolerance` times the bounding-box diagonal of the surface.
 /// @param[in] features  the feature polydata
 /// @param[in] surface  the mesh polydata that `mesh` was built from
 /// @param[in] mesh  the mesh
 /// @param[in] tolerance  relative to the bounding-box diagonal
 /// @param[out] input  sites and curve control points as vertex ids
-Status featureInputFromPolyData(vtkPolyData* features, vtkPolyData* surface, const SurfaceMesh& mesh,
-  double tolerance, FeatureInput& input);
+Status featureInputFromPolyData(vtkPolyData* features,
+  vtkPolyData* surface,
+  const SurfaceMesh& mesh,
+  double tolerance,
+  FeatureInput& input);
 
 } // namespace tqm
 

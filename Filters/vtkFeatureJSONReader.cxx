@@ -46,7 +46,8 @@ public:
       if (id < 0 || id >= count)
       {
         std::ostringstream msg;
-        msg << where << ": vertex id " << id << " is out of range (the mesh has " << count << " vertices)";
+        msg << where << ": vertex id " << id << " is out of range (the mesh has " << count
+            << " vertices)";
         error = msg.str();
         return false;
       }
@@ -93,8 +94,9 @@ int vtkFeatureJSONReader::FillInputPortInformation(int, vtkInformation* info)
   return 1;
 }
 
-int vtkFeatureJSONReader::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkFeatureJSONReader::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0]);
@@ -122,7 +124,8 @@ int vtkFeatureJSONReader::RequestData(
   {
     if (key != "sites" && key != "curves")
     {
-      vtkErrorMacro(<< this->FileName << ": unknown key \"" << key << "\" (expected \"sites\", \"curves\")");
+      vtkErrorMacro(<< this->FileName << ": unknown key \"" << key
+                    << "\" (expected \"sites\", \"curves\")");
       return 0;
     }
   }
@@ -153,7 +156,8 @@ int vtkFeatureJSONReader::RequestData(
     const std::string where = "curves[" + std::to_string(c) + "]";
     if (!curves[c].isArray() || curves[c].size() < 2)
     {
-      vtkErrorMacro(<< this->FileName << ": " << where << ": expected an array of at least 2 points");
+      vtkErrorMacro(<< this->FileName << ": " << where
+                    << ": expected an array of at least 2 points");
       return 0;
     }
     std::vector<vtkIdType> ids(curves[c].size());

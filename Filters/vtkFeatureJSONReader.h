@@ -2,14 +2,14 @@
  * @class vtkFeatureJSONReader
  * @brief Reads a feature file (JSON) into the feature polydata that the meshing filters take.
  *
- * The format is `{"sites": [s, ...], "curves": [[p, p, ...], ...]}`, where each s or p is a mesh vertex id
- * (an integer) or a position `[x, y, z]`. Both keys are optional; other keys are an error (a misspelt key
- * would otherwise lose features silently).
+ * The format is `{"sites": [s, ...], "curves": [[p, p, ...], ...]}`, where each s or p is a mesh
+ * vertex id (an integer) or a position `[x, y, z]`. Both keys are optional; other keys are an error
+ * (a misspelt key would otherwise lose features silently).
  *
- * Output: one point per entry, a vertex cell per site and a polyline per curve, and the point-data array
- * "MeshVertexId" (vtkIdType: the vertex id, or -1 for a position). Vertex ids need the mesh to give the
- * points their positions: connect it to the optional input port 0. Without a mesh, a file that uses vertex
- * ids is an error.
+ * Output: one point per entry, a vertex cell per site and a polyline per curve, and the point-data
+ * array "MeshVertexId" (vtkIdType: the vertex id, or -1 for a position). Vertex ids need the mesh
+ * to give the points their positions: connect it to the optional input port 0. Without a mesh, a
+ * file that uses vertex ids is an error.
  *
  * Errors name the place in the file, for example "curves[2][5]: expected a vertex id or [x, y, z]".
  */

@@ -1,6 +1,6 @@
-// vtkHarmonicCellDecomposition: a thin adapter. RequestData converts the inputs to a tqm::SurfaceMesh and
-// tqm::FeatureSet, calls tqm::harmonicCellDecomposition and tqm::decompositionTopology, and attaches their
-// results as named arrays.
+// vtkHarmonicCellDecomposition: a thin adapter. RequestData converts the inputs to a
+// tqm::SurfaceMesh and tqm::FeatureSet, calls tqm::harmonicCellDecomposition and
+// tqm::decompositionTopology, and attaches their results as named arrays.
 #include "vtkHarmonicCellDecomposition.h"
 
 #include "DecompositionTopology.h"
@@ -26,7 +26,7 @@ vtkStandardNewMacro(vtkHarmonicCellDecomposition);
 namespace
 {
 
-template <typename Values>
+template<typename Values>
 vtkSmartPointer<vtkIntArray> makeIntArray(const char* name, const Values& values)
 {
   auto array = vtkSmartPointer<vtkIntArray>::New();
@@ -44,8 +44,10 @@ vtkSmartPointer<vtkIntArray> makeCount(const char* name, int value)
   return makeIntArray(name, std::vector<int>{ value });
 }
 
-void attachPointData(vtkPolyData* output, const tqm::FeatureSet& features,
-  const tqm::HarmonicCellDecompositionResult& result, bool withFields)
+void attachPointData(vtkPolyData* output,
+  const tqm::FeatureSet& features,
+  const tqm::HarmonicCellDecompositionResult& result,
+  bool withFields)
 {
   vtkPointData* pd = output->GetPointData();
   pd->AddArray(makeIntArray("FeatureLabel", result.Label));
@@ -77,8 +79,8 @@ void attachPointData(vtkPolyData* output, const tqm::FeatureSet& features,
 }
 
 /// One sentence per obstacle to taking the dual as a base triangulation.
-std::vector<std::string> describeProblems(
-  const tqm::DecompositionTopology& topology, const tqm::FeatureSet& features)
+std::vector<std::string> describeProblems(const tqm::DecompositionTopology& topology,
+  const tqm::FeatureSet& features)
 {
   std::vector<std::string> problems;
   for (size_t c = 0; c < topology.Cells.size(); ++c)
@@ -87,8 +89,9 @@ std::vector<std::string> describeProblems(
     if (!cell.isDisk())
     {
       std::ostringstream s;
-      s << "cell " << c << " (" << features.describe(static_cast<int>(c)) << ") is not a disk: "
-        << cell.ComponentCount << " component(s), Euler characteristic " << cell.EulerCharacteristic;
+      s << "cell " << c << " (" << features.describe(static_cast<int>(c))
+        << ") is not a disk: " << cell.ComponentCount << " component(s), Euler characteristic "
+        << cell.EulerCharacteristic;
       problems.push_back(s.str());
     }
   }
@@ -98,8 +101,8 @@ std::vector<std::string> describeProblems(
     if (junction.Labels.size() != 3)
     {
       std::ostringstream s;
-      s << "junction " << j << " (" << junction.Faces.size() << " triangles, first " << junction.Faces[0]
-        << ") touches " << junction.Labels.size() << " cells:";
+      s << "junction " << j << " (" << junction.Faces.size() << " triangles, first "
+        << junction.Faces[0] << ") touches " << junction.Labels.size() << " cells:";
       for (int label : junction.Labels)
       {
         s << ' ' << label;
@@ -120,8 +123,10 @@ std::vector<std::string> describeProblems(
   return problems;
 }
 
-void attachTopology(vtkPolyData* output, const tqm::DecompositionTopology& topology,
-  const tqm::FeatureSet& features, const tqm::HarmonicCellDecompositionResult& result)
+void attachTopology(vtkPolyData* output,
+  const tqm::DecompositionTopology& topology,
+  const tqm::FeatureSet& features,
+  const tqm::HarmonicCellDecompositionResult& result)
 {
   output->GetCellData()->AddArray(makeIntArray("LabelCount", topology.FaceLabelCount));
   output->GetCellData()->AddArray(makeIntArray("JunctionId", topology.FaceJunction));
@@ -211,8 +216,9 @@ int vtkHarmonicCellDecomposition::FillInputPortInformation(int port, vtkInformat
   return 1;
 }
 
-int vtkHarmonicCellDecomposition::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkHarmonicCellDecomposition::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* featureData = vtkPolyData::GetData(inputVector[1]);
@@ -251,10 +257,15 @@ int vtkHarmonicCellDecomposition::RequestData(
   options.BlockSize = this->BlockSize;
   options.KeepFields = this->ComputeHarmonicFields;
   tqm::HarmonicCellDecompositionResult result;
-  st = tqm::harmonicCellDecomposition(mesh, features, options, result, [this](double progress) {
-    this->UpdateProgress(0.05 + 0.85 * progress);
-    return !this->GetAbortExecute();
-  });
+  st = tqm::harmonicCellDecomposition(mesh,
+    features,
+    options,
+    result,
+    [this](double progress)
+    {
+      this->UpdateProgress(0.05 + 0.85 * progress);
+      return !this->GetAbortExecute();
+    });
   if (!st)
   {
     vtkErrorMacro(<< "harmonic decomposition failed: " << st.message());

@@ -2,35 +2,37 @@
  * @class vtkHarmonicCellDecomposition
  * @brief Stage 1: decompose a triangle surface into one cell per feature by harmonic functions.
  *
- * For n features (sites and curve segments) the filter solves n Laplace problems with cotangent weights:
- * h_i is 1 on feature i, 0 on every other feature and harmonic elsewhere. Each vertex is labelled with the
- * feature whose function is largest; the cells are the label regions (section 4.1 of the paper
- * "Template-based Quadrilateral Meshing"). All problems share one Dirichlet vertex set, so the reduced
- * Laplacian is factored once (CHOLMOD) and the right-hand sides are solved in blocks.
+ * For n features (sites and curve segments) the filter solves n Laplace problems with cotangent
+ * weights: h_i is 1 on feature i, 0 on every other feature and harmonic elsewhere. Each vertex is
+ * labelled with the feature whose function is largest; the cells are the label regions (section 4.1
+ * of the paper "Template-based Quadrilateral Meshing"). All problems share one Dirichlet vertex
+ * set, so the reduced Laplacian is factored once (CHOLMOD) and the right-hand sides are solved in
+ * blocks.
  *
  * Input 0: a triangle mesh (vtkPolyData with triangles only; every point used; edge-manifold).
- * Input 1: the features as vtkPolyData: each point of a vertex cell is a site, each line or polyline cell a
- * curve. A point with a non-negative "MeshVertexId" point-data value names that mesh vertex; other points
- * are snapped to the nearest mesh vertex (within SnapTolerance). Consecutive curve points that are not
- * adjacent are joined by the shortest edge path, closed curves are cut into 3 segments, and boundary loops
- * become curve segments. Features are numbered: sites, then curve segments, then boundary segments.
+ * Input 1: the features as vtkPolyData: each point of a vertex cell is a site, each line or
+ * polyline cell a curve. A point with a non-negative "MeshVertexId" point-data value names that
+ * mesh vertex; other points are snapped to the nearest mesh vertex (within SnapTolerance).
+ * Consecutive curve points that are not adjacent are joined by the shortest edge path, closed
+ * curves are cut into 3 segments, and boundary loops become curve segments. Features are numbered:
+ * sites, then curve segments, then boundary segments.
  *
  * Output: the input mesh (points in input order) with
- *  - point data "FeatureLabel" (int, the cell of the vertex, 0..n-1), "HarmonicMax" (double, in [0, 1]),
- *    "FeatureVertex" (int, the feature a vertex is constrained to, or -1), and, with
+ *  - point data "FeatureLabel" (int, the cell of the vertex, 0..n-1), "HarmonicMax" (double, in [0,
+ * 1]), "FeatureVertex" (int, the feature a vertex is constrained to, or -1), and, with
  *    ComputeHarmonicFields, "HarmonicFields" (n components, h_i at each vertex);
- *  - cell data "LabelCount" (int, distinct labels on the triangle's corners: 1, 2 or 3) and "JunctionId"
- *    (int, the cluster of 3-label triangles the triangle belongs to, or -1);
- *  - field data "FeatureCount", "FeatureNames" (one string per feature), "FeatureNotes" (what was done
- *    on the user's behalf: curves cut, boundary loops added), per cell "CellVertexCount",
+ *  - cell data "LabelCount" (int, distinct labels on the triangle's corners: 1, 2 or 3) and
+ * "JunctionId" (int, the cluster of 3-label triangles the triangle belongs to, or -1);
+ *  - field data "FeatureCount", "FeatureNames" (one string per feature), "FeatureNotes" (what was
+ * done on the user's behalf: curves cut, boundary loops added), per cell "CellVertexCount",
  *    "CellComponentCount", "CellEulerCharacteristic", "CellIsDisk"; "JunctionCellCount" (labels per
- *    junction); "RepeatedInterfaces" (2 components: pairs of cells meeting along more than one interface);
- *    "NonDiskCellCount", "NonTriangularJunctionCount", "RepeatedInterfaceCount", "ClosedBallProperty"
- *    (1 when a base triangulation can be taken as the dual); "TopologyProblems" (one sentence per problem);
- *    "HarmonicTimings" (seconds: Laplacian, factorization, solves).
+ *    junction); "RepeatedInterfaces" (2 components: pairs of cells meeting along more than one
+ * interface); "NonDiskCellCount", "NonTriangularJunctionCount", "RepeatedInterfaceCount",
+ * "ClosedBallProperty" (1 when a base triangulation can be taken as the dual); "TopologyProblems"
+ * (one sentence per problem); "HarmonicTimings" (seconds: Laplacian, factorization, solves).
  *
- * On bad input (non-triangle cells, non-manifold edges, unreferenced points, invalid features) the filter
- * reports an error naming the element and produces an empty output.
+ * On bad input (non-triangle cells, non-manifold edges, unreferenced points, invalid features) the
+ * filter reports an error naming the element and produces an empty output.
  *
  * @warning Memory is O(#V * BlockSize) unless ComputeHarmonicFields is on (then O(#V * n)).
  * @sa vtkFeatureJSONReader
@@ -54,8 +56,8 @@ public:
 
   ///@{
   /**
-   * How far a feature point given by coordinates may lie from the surface, as a fraction of the mesh's
-   * bounding-box diagonal. Range [0, 1], default 0.01.
+   * How far a feature point given by coordinates may lie from the surface, as a fraction of the
+   * mesh's bounding-box diagonal. Range [0, 1], default 0.01.
    */
   vtkSetClampMacro(SnapTolerance, double, 0.0, 1.0);
   vtkGetMacro(SnapTolerance, double);
@@ -73,8 +75,8 @@ public:
 
   ///@{
   /**
-   * Clamp negative cotangent weights (edges opposite obtuse angles) to zero, so that the harmonic functions
-   * obey the discrete maximum principle on any mesh. Default on.
+   * Clamp negative cotangent weights (edges opposite obtuse angles) to zero, so that the harmonic
+   * functions obey the discrete maximum principle on any mesh. Default on.
    */
   vtkSetMacro(ClampNegativeWeights, bool);
   vtkGetMacro(ClampNegativeWeights, bool);
@@ -83,8 +85,8 @@ public:
 
   ///@{
   /**
-   * Number of right-hand sides solved together. Larger blocks are faster and use #V * BlockSize doubles.
-   * Range [1, 1024], default 16.
+   * Number of right-hand sides solved together. Larger blocks are faster and use #V * BlockSize
+   * doubles. Range [1, 1024], default 16.
    */
   vtkSetClampMacro(BlockSize, int, 1, 1024);
   vtkGetMacro(BlockSize, int);

@@ -1,33 +1,19 @@
 #include "vtkIndexedOBJReader.h"
 
 #include <vtkCellArray.h>
-#include <vtkInformationVector.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
-#include <fstream>
+#include <istream>
 #include <sstream>
 #include <vector>
 
 vtkStandardNewMacro(vtkIndexedOBJReader);
 
-vtkIndexedOBJReader::vtkIndexedOBJReader()
+bool vtkIndexedOBJReader::ReadMesh(std::istream& file, vtkPolyData* output)
 {
-  this->SetNumberOfInputPorts(0);
-}
-
-int vtkIndexedOBJReader::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
-{
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  std::ifstream file(this->FileName);
-  if (!file)
-  {
-    vtkErrorMacro(<< "cannot open " << this->FileName);
-    return 0;
-  }
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   std::vector<std::vector<long long>> faces;
@@ -45,7 +31,7 @@ int vtkIndexedOBJReader::RequestData(
       if (!(in >> p[0] >> p[1] >> p[2]))
       {
         vtkErrorMacro(<< this->FileName << ", line " << number << ": bad vertex coordinates");
-        return 0;
+        return false;
       }
       points->InsertNextPoint(p);
     }
@@ -59,15 +45,17 @@ int vtkIndexedOBJReader::RequestData(
         long long id = 0;
         if (!(index >> id) || id == 0)
         {
-          vtkErrorMacro(<< this->FileName << ", line " << number << ": bad face corner '" << corner << "'");
-          return 0;
+          vtkErrorMacro(<< this->FileName << ", line " << number << ": bad face corner '" << corner
+                        << "'");
+          return false;
         }
         face.push_back(id);
       }
       if (face.size() < 3)
       {
-        vtkErrorMacro(<< this->FileName << ", line " << number << ": a face needs at least 3 corners");
-        return 0;
+        vtkErrorMacro(<< this->FileName << ", line " << number
+                      << ": a face needs at least 3 corners");
+        return false;
       }
       faces.push_back(std::move(face));
     }
@@ -84,9 +72,9 @@ int vtkIndexedOBJReader::RequestData(
       const long long resolved = id > 0 ? id - 1 : nv + id;
       if (resolved < 0 || resolved >= nv)
       {
-        vtkErrorMacro(<< this->FileName << ": face " << f << " refers to vertex " << id << ", but the file has "
-                      << nv << " vertices");
-        return 0;
+        vtkErrorMacro(<< this->FileName << ": face " << f << " refers to vertex " << id
+                      << ", but the file has " << nv << " vertices");
+        return false;
       }
       ids.push_back(static_cast<vtkIdType>(resolved));
     }
@@ -94,11 +82,5 @@ int vtkIndexedOBJReader::RequestData(
   }
   output->SetPoints(points);
   output->SetPolys(polys);
-  return 1;
-}
-
-void vtkIndexedOBJReader::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  os << indent << "FileName: " << this->FileName << "\n";
+  return true;
 }

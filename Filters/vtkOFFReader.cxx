@@ -1,13 +1,12 @@
 #include "vtkOFFReader.h"
 
 #include <vtkCellArray.h>
-#include <vtkInformationVector.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
-#include <fstream>
+#include <istream>
 #include <sstream>
 #include <vector>
 
@@ -15,7 +14,8 @@ vtkStandardNewMacro(vtkOFFReader);
 
 namespace
 {
-/// Yields the whitespace-separated tokens of a file, skipping '#' comments, and knows the line number.
+/// Yields the whitespace-separated tokens of a file, skipping '#' comments, and knows the line
+/// number.
 class OFFTokenizer
 {
 public:
@@ -43,7 +43,7 @@ public:
     }
     return true;
   }
-  template <typename T>
+  template<typename T>
   bool next(T& value)
   {
     std::string token;
@@ -65,36 +65,27 @@ private:
 };
 } // namespace
 
-vtkOFFReader::vtkOFFReader()
+bool vtkOFFReader::ReadMesh(std::istream& file, vtkPolyData* output)
 {
-  this->SetNumberOfInputPorts(0);
-}
-
-int vtkOFFReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
-{
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  std::ifstream file(this->FileName);
-  if (!file)
-  {
-    vtkErrorMacro(<< "cannot open " << this->FileName);
-    return 0;
-  }
   OFFTokenizer tokens(file);
   std::string header;
   if (!tokens.next(header) || header.size() < 3 || header.compare(header.size() - 3, 3, "OFF") != 0)
   {
     vtkErrorMacro(<< this->FileName << ": not an OFF file (no OFF header)");
-    return 0;
+    return false;
   }
-  // Variants: C (colour, 4 values), N (normal, 3 values), ST (texture, 2 values) add values per vertex.
+  // Variants: C (colour, 4 values), N (normal, 3 values), ST (texture, 2 values) add values per
+  // vertex.
   const std::string prefix = header.substr(0, header.size() - 3);
   const int extra = (prefix.find("ST") != std::string::npos ? 2 : 0) +
-    (prefix.find('C') != std::string::npos ? 4 : 0) + (prefix.find('N') != std::string::npos ? 3 : 0);
+    (prefix.find('C') != std::string::npos ? 4 : 0) +
+    (prefix.find('N') != std::string::npos ? 3 : 0);
   long long nv = 0, nf = 0, ne = 0;
   if (!tokens.next(nv) || !tokens.next(nf) || !tokens.next(ne) || nv < 0 || nf < 0)
   {
-    vtkErrorMacro(<< this->FileName << ", line " << tokens.lineNumber() << ": bad vertex/face counts");
-    return 0;
+    vtkErrorMacro(<< this->FileName << ", line " << tokens.lineNumber()
+                  << ": bad vertex/face counts");
+    return false;
   }
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -104,9 +95,9 @@ int vtkOFFReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
     double p[3];
     if (!tokens.next(p[0]) || !tokens.next(p[1]) || !tokens.next(p[2]))
     {
-      vtkErrorMacro(<< this->FileName << ", line " << tokens.lineNumber() << ": bad coordinates of vertex "
-                    << i);
-      return 0;
+      vtkErrorMacro(<< this->FileName << ", line " << tokens.lineNumber()
+                    << ": bad coordinates of vertex " << i);
+      return false;
     }
     for (int k = 0; k < extra; ++k)
     {
@@ -123,9 +114,9 @@ int vtkOFFReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
     long long n = 0;
     if (!tokens.next(n) || n < 3)
     {
-      vtkErrorMacro(<< this->FileName << ", line " << tokens.lineNumber() << ": bad corner count of face "
-                    << f);
-      return 0;
+      vtkErrorMacro(<< this->FileName << ", line " << tokens.lineNumber()
+                    << ": bad corner count of face " << f);
+      return false;
     }
     ids.resize(n);
     for (long long k = 0; k < n; ++k)
@@ -135,7 +126,7 @@ int vtkOFFReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
       {
         vtkErrorMacro(<< this->FileName << ", line " << tokens.lineNumber() << ": face " << f
                       << " has a bad vertex index");
-        return 0;
+        return false;
       }
       ids[k] = static_cast<vtkIdType>(id);
     }
@@ -144,11 +135,5 @@ int vtkOFFReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInform
   }
   output->SetPoints(points);
   output->SetPolys(polys);
-  return 1;
-}
-
-void vtkOFFReader::PrintSelf(ostream& os, vtkIndent indent)
-{
-  this->Superclass::PrintSelf(os, indent);
-  os << indent << "FileName: " << this->FileName << "\n";
+  return true;
 }

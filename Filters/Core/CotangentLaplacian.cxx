@@ -8,8 +8,10 @@
 namespace tqm
 {
 
-void cotangentLaplacian(const SurfaceMesh& mesh, const CotangentLaplacianOptions& options,
-  Eigen::SparseMatrix<double>& L, CotangentLaplacianReport& report)
+void cotangentLaplacian(const SurfaceMesh& mesh,
+  const CotangentLaplacianOptions& options,
+  Eigen::SparseMatrix<double>& L,
+  CotangentLaplacianReport& report)
 {
   const Eigen::MatrixX3d& V = mesh.positions();
   const Eigen::MatrixX3i& F = mesh.faces();

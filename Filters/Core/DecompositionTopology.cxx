@@ -9,7 +9,8 @@ namespace tqm
 
 namespace
 {
-/// Union-find with path halving; the root of a set is its smallest element, so results are deterministic.
+/// Union-find with path halving; the root of a set is its smallest element, so results are
+/// deterministic.
 class DisjointSets
 {
 public:
@@ -49,17 +50,21 @@ int DecompositionTopology::nonDiskCellCount() const
 
 int DecompositionTopology::nonTriangularJunctionCount() const
 {
-  return static_cast<int>(std::count_if(this->Junctions.begin(), this->Junctions.end(),
+  return static_cast<int>(std::count_if(this->Junctions.begin(),
+    this->Junctions.end(),
     [](const Junction& j) { return j.Labels.size() != 3; }));
 }
 
 int DecompositionTopology::repeatedInterfaceCount() const
 {
-  return static_cast<int>(std::count_if(this->Interfaces.begin(), this->Interfaces.end(),
+  return static_cast<int>(std::count_if(this->Interfaces.begin(),
+    this->Interfaces.end(),
     [](const Interface& i) { return i.PieceCount > 1; }));
 }
 
-void decompositionTopology(const SurfaceMesh& mesh, const std::vector<int>& labels, int cellCount,
+void decompositionTopology(const SurfaceMesh& mesh,
+  const std::vector<int>& labels,
+  int cellCount,
   DecompositionTopology& topology)
 {
   const int nv = mesh.vertexCount();
@@ -169,9 +174,8 @@ void decompositionTopology(const SurfaceMesh& mesh, const std::vector<int>& labe
       }
       const auto& a = mesh.edgeVertices(e0);
       const auto& b = mesh.edgeVertices(e1);
-      auto pair = [&](const std::array<int, 2>& ev) {
-        return std::minmax(labels[ev[0]], labels[ev[1]]);
-      };
+      auto pair = [&](const std::array<int, 2>& ev)
+      { return std::minmax(labels[ev[0]], labels[ev[1]]); };
       if (pair(a) == pair(b))
       {
         pieces.unite(interfaceEdge[e0], interfaceEdge[e1]);

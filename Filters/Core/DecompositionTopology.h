@@ -1,11 +1,14 @@
 // DecompositionTopology: is a vertex labelling a cell decomposition whose dual is a triangulation?
 //
 // From the labels alone (no geometry):
-//  - cells: cell i is the subcomplex of the vertices labelled i (with the edges and faces they span); it is a
+//  - cells: cell i is the subcomplex of the vertices labelled i (with the edges and faces they
+//  span); it is a
 //    disk when it is connected and its Euler characteristic V - E + F is 1;
-//  - junctions: faces whose corners carry 3 or more labels, grouped into clusters of faces sharing edges; a
+//  - junctions: faces whose corners carry 3 or more labels, grouped into clusters of faces sharing
+//  edges; a
 //    junction is dual to a base triangle only when its cluster carries exactly 3 labels;
-//  - interfaces: for each pair of labels, the edges joining the two, grouped into pieces of edges sharing a
+//  - interfaces: for each pair of labels, the edges joining the two, grouped into pieces of edges
+//  sharing a
 //    face; two cells may meet along at most one piece.
 // The dual is a triangulation homeomorphic to the surface only when all three hold (the closed-ball
 // property); stage 2 repairs the decomposition where it does not.
@@ -42,11 +45,11 @@ struct Interface
 
 struct DecompositionTopology
 {
-  std::vector<CellTopology> Cells;     ///< one per label
-  std::vector<int> FaceLabelCount;     ///< #F: distinct labels on the face's corners (1, 2 or 3)
-  std::vector<int> FaceJunction;       ///< #F: the junction the face belongs to, or -1
-  std::vector<Junction> Junctions;     ///< ordered by smallest face
-  std::vector<Interface> Interfaces;   ///< every pair of cells that meet, ordered by (CellA, CellB)
+  std::vector<CellTopology> Cells;   ///< one per label
+  std::vector<int> FaceLabelCount;   ///< #F: distinct labels on the face's corners (1, 2 or 3)
+  std::vector<int> FaceJunction;     ///< #F: the junction the face belongs to, or -1
+  std::vector<Junction> Junctions;   ///< ordered by smallest face
+  std::vector<Interface> Interfaces; ///< every pair of cells that meet, ordered by (CellA, CellB)
 
   int nonDiskCellCount() const;
   int nonTriangularJunctionCount() const;
@@ -64,7 +67,9 @@ struct DecompositionTopology
 /// @param[in] labels  #V labels in [0, cellCount)
 /// @param[in] cellCount  number of labels
 /// @param[out] topology  the report
-void decompositionTopology(const SurfaceMesh& mesh, const std::vector<int>& labels, int cellCount,
+void decompositionTopology(const SurfaceMesh& mesh,
+  const std::vector<int>& labels,
+  int cellCount,
   DecompositionTopology& topology);
 
 } // namespace tqm

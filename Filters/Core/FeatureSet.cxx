@@ -12,14 +12,17 @@ namespace tqm
 namespace
 {
 
-/// Cuts a path (open, or closed with first == last) into `pieces` sub-paths of about equal length. Needs at
-/// least `pieces` edges.
-std::vector<std::vector<int>> cutByLength(const SurfaceMesh& mesh, const std::vector<int>& path, int pieces)
+/// Cuts a path (open, or closed with first == last) into `pieces` sub-paths of about equal length.
+/// Needs at least `pieces` edges.
+std::vector<std::vector<int>> cutByLength(const SurfaceMesh& mesh,
+  const std::vector<int>& path,
+  int pieces)
 {
   std::vector<double> along(path.size(), 0.0);
   for (size_t i = 1; i < path.size(); ++i)
   {
-    along[i] = along[i - 1] + (mesh.positions().row(path[i]) - mesh.positions().row(path[i - 1])).norm();
+    along[i] =
+      along[i - 1] + (mesh.positions().row(path[i]) - mesh.positions().row(path[i - 1])).norm();
   }
   const int edges = static_cast<int>(path.size()) - 1;
   std::vector<int> cuts{ 0 };
@@ -43,10 +46,12 @@ std::vector<std::vector<int>> cutByLength(const SurfaceMesh& mesh, const std::ve
   return result;
 }
 
-/// Cuts curve segments where they touch a boundary loop at an inner vertex (the boundary is a curve too, and
-/// curves may only meet at endpoints). Stretches that run along boundary edges are not cut.
-std::vector<std::vector<int>> cutAtBoundaryContacts(
-  const SurfaceMesh& mesh, const std::vector<std::vector<int>>& segments, const std::vector<int>& loopOf)
+/// Cuts curve segments where they touch a boundary loop at an inner vertex (the boundary is a curve
+/// too, and curves may only meet at endpoints). Stretches that run along boundary edges are not
+/// cut.
+std::vector<std::vector<int>> cutAtBoundaryContacts(const SurfaceMesh& mesh,
+  const std::vector<std::vector<int>>& segments,
+  const std::vector<int>& loopOf)
 {
   auto boundaryEdge = [&](int a, int b) { return mesh.isBoundaryEdge(mesh.findEdge(a, b)); };
   std::vector<std::vector<int>> result;
@@ -74,14 +79,17 @@ Status checkVertexId(int id, int vertexCount, const std::string& what)
   if (id < 0 || id >= vertexCount)
   {
     std::ostringstream msg;
-    msg << what << ": vertex id " << id << " is out of range (the mesh has " << vertexCount << " vertices)";
+    msg << what << ": vertex id " << id << " is out of range (the mesh has " << vertexCount
+        << " vertices)";
     return Status::Error(msg.str());
   }
   return Status();
 }
 
 /// Joins control vertices into one edge path; fails on unreachable hops and self-intersections.
-Status curvePath(const SurfaceMesh& mesh, const std::vector<int>& controls, const std::string& name,
+Status curvePath(const SurfaceMesh& mesh,
+  const std::vector<int>& controls,
+  const std::string& name,
   std::vector<int>& path)
 {
   std::vector<int> points;
@@ -126,16 +134,17 @@ Status curvePath(const SurfaceMesh& mesh, const std::vector<int>& controls, cons
   return Status();
 }
 
-/// Boundary segments of one loop: the boundary edges not followed by user curves, cut at every vertex a
-/// user curve touches, and split until the loop carries at least 3 segments.
-std::vector<std::vector<int>> boundarySegments(const SurfaceMesh& mesh, const std::vector<int>& loop,
-  const std::vector<char>& curveEdge, const std::vector<char>& breakVertex)
+/// Boundary segments of one loop: the boundary edges not followed by user curves, cut at every
+/// vertex a user curve touches, and split until the loop carries at least 3 segments.
+std::vector<std::vector<int>> boundarySegments(const SurfaceMesh& mesh,
+  const std::vector<int>& loop,
+  const std::vector<char>& curveEdge,
+  const std::vector<char>& breakVertex)
 {
   const int m = static_cast<int>(loop.size());
   auto edgeAt = [&](int i) { return mesh.findEdge(loop[i % m], loop[(i + 1) % m]); };
-  auto isBreak = [&](int i) {
-    return breakVertex[loop[i % m]] || curveEdge[edgeAt(i)] != curveEdge[edgeAt(i + m - 1)];
-  };
+  auto isBreak = [&](int i)
+  { return breakVertex[loop[i % m]] || curveEdge[edgeAt(i)] != curveEdge[edgeAt(i + m - 1)]; };
   int start = -1;
   for (int i = 0; i < m && start < 0; ++i)
   {
@@ -176,15 +185,18 @@ std::vector<std::vector<int>> boundarySegments(const SurfaceMesh& mesh, const st
       current.clear();
     }
   }
-  // A lone stretch from a break back to itself is a closed curve; otherwise split the longest stretches.
+  // A lone stretch from a break back to itself is a closed curve; otherwise split the longest
+  // stretches.
   if (stretches.size() == 1 && followed == 0 && stretches[0].front() == stretches[0].back())
   {
     return cutByLength(mesh, stretches[0], 3);
   }
   while (static_cast<int>(stretches.size()) + followed < 3)
   {
-    auto longest = std::max_element(stretches.begin(), stretches.end(),
-      [&](const std::vector<int>& a, const std::vector<int>& b) { return pathLength(mesh, a) < pathLength(mesh, b); });
+    auto longest = std::max_element(stretches.begin(),
+      stretches.end(),
+      [&](const std::vector<int>& a, const std::vector<int>& b)
+      { return pathLength(mesh, a) < pathLength(mesh, b); });
     if (longest == stretches.end() || longest->size() < 3)
     {
       break;
@@ -200,7 +212,8 @@ std::vector<std::vector<int>> boundarySegments(const SurfaceMesh& mesh, const st
 
 int FeatureSet::siteCount() const
 {
-  return static_cast<int>(std::count_if(this->Features.begin(), this->Features.end(),
+  return static_cast<int>(std::count_if(this->Features.begin(),
+    this->Features.end(),
     [](const Feature& f) { return f.Kind == FeatureKind::Site; }));
 }
 
@@ -227,202 +240,229 @@ std::string FeatureSet::describe(int feature) const
   return name.str();
 }
 
-Status buildFeatureSet(const SurfaceMesh& mesh, const FeatureInput& input, FeatureSet& features)
+namespace
 {
-  const int nv = mesh.vertexCount();
-  features = FeatureSet();
-
-  // Sites. A site on a boundary loop cannot have a cell of its own (the loop is a curve); the loop is cut
-  // there instead, which makes it a base vertex all the same.
-  const auto& loops = mesh.boundaryLoops();
-  std::vector<int> loopOf(nv, -1);
-  for (size_t l = 0; l < loops.size(); ++l)
+/// The steps of buildFeatureSet(), sharing the mesh, the output and the boundary bookkeeping.
+class FeatureSetBuilder
+{
+public:
+  FeatureSetBuilder(const SurfaceMesh& mesh, FeatureSet& features)
+    : Mesh(mesh)
+    , Features(features)
+    , LoopOf(mesh.vertexCount(), -1)
+    , BoundaryCut(mesh.vertexCount(), 0)
   {
-    for (int v : loops[l])
+    const auto& loops = mesh.boundaryLoops();
+    for (size_t l = 0; l < loops.size(); ++l)
     {
-      loopOf[v] = static_cast<int>(l);
+      for (int v : loops[l])
+      {
+        this->LoopOf[v] = static_cast<int>(l);
+      }
     }
   }
-  std::vector<char> boundaryCut(nv, 0);
-  std::map<int, int> siteAt; // vertex -> site
-  for (size_t s = 0; s < input.Sites.size(); ++s)
-  {
-    const std::string name = "site " + std::to_string(s);
-    if (Status st = checkVertexId(input.Sites[s], nv, name); !st)
-    {
-      return st;
-    }
-    const int v = input.Sites[s];
-    const auto [it, inserted] = siteAt.emplace(v, static_cast<int>(s));
-    if (!inserted)
-    {
-      std::ostringstream msg;
-      msg << "sites " << it->second << " and " << s << " are both at vertex " << v;
-      return Status::Error(msg.str());
-    }
-    if (loopOf[v] >= 0)
-    {
-      boundaryCut[v] = 1;
-      features.Notes.push_back(name + " (vertex " + std::to_string(v) + ") lies on boundary loop " +
-        std::to_string(loopOf[v]) + ": the loop is cut there instead");
-      continue;
-    }
-    Feature f;
-    f.Kind = FeatureKind::Site;
-    f.Vertices = { v };
-    f.Source = static_cast<int>(s);
-    features.Features.push_back(f);
-  }
 
-  // User curves.
-  for (size_t c = 0; c < input.Curves.size(); ++c)
+  /// A site on a boundary loop cannot have a cell of its own (the loop is a curve); the loop is cut there
+  /// instead, which makes it a base vertex all the same.
+  Status addSites(const std::vector<int>& sites)
   {
-    const std::string name = "curve " + std::to_string(c);
-    for (size_t p = 0; p < input.Curves[c].size(); ++p)
+    std::map<int, int> siteAt; // vertex -> site
+    for (size_t s = 0; s < sites.size(); ++s)
     {
-      if (Status st = checkVertexId(input.Curves[c][p], nv, name + ", point " + std::to_string(p)); !st)
+      const std::string name = "site " + std::to_string(s);
+      if (Status st = checkVertexId(sites[s], this->Mesh.vertexCount(), name); !st)
       {
         return st;
       }
-    }
-    std::vector<int> path;
-    if (Status st = curvePath(mesh, input.Curves[c], name, path); !st)
-    {
-      return st;
-    }
-    std::vector<std::vector<int>> segments{ path };
-    if (path.front() == path.back())
-    {
-      segments = cutByLength(mesh, path, 3);
-      features.Notes.push_back(name + " is closed: cut into 3 segments");
-    }
-    const size_t uncut = segments.size();
-    segments = cutAtBoundaryContacts(mesh, segments, loopOf);
-    if (segments.size() > uncut)
-    {
-      features.Notes.push_back(name + " meets the boundary away from its ends: cut there into " +
-        std::to_string(segments.size()) + " segments");
-    }
-    for (size_t k = 0; k < segments.size(); ++k)
-    {
-      Feature f;
-      f.Kind = FeatureKind::Curve;
-      f.Vertices = std::move(segments[k]);
-      f.Source = static_cast<int>(c);
-      f.Segment = static_cast<int>(k);
-      f.SegmentCount = static_cast<int>(segments.size());
-      features.Features.push_back(std::move(f));
-    }
-  }
-
-  // Boundary loops.
-  std::vector<char> curveEdge(mesh.edgeCount(), 0);
-  std::vector<char> curveVertex(nv, 0);
-  for (const Feature& f : features.Features)
-  {
-    if (f.Kind != FeatureKind::Curve)
-    {
-      continue;
-    }
-    for (size_t i = 0; i < f.Vertices.size(); ++i)
-    {
-      curveVertex[f.Vertices[i]] = 1;
-      if (i > 0)
+      const int v = sites[s];
+      const auto [it, inserted] = siteAt.emplace(v, static_cast<int>(s));
+      if (!inserted)
       {
-        curveEdge[mesh.findEdge(f.Vertices[i - 1], f.Vertices[i])] = 1;
+        std::ostringstream msg;
+        msg << "sites " << it->second << " and " << s << " are both at vertex " << v;
+        return Status::Error(msg.str());
       }
-    }
-  }
-  for (int v = 0; v < nv; ++v)
-  {
-    curveVertex[v] = curveVertex[v] || boundaryCut[v];
-  }
-  for (size_t l = 0; l < loops.size(); ++l)
-  {
-    auto segments = boundarySegments(mesh, loops[l], curveEdge, curveVertex);
-    for (size_t k = 0; k < segments.size(); ++k)
-    {
-      Feature f;
-      f.Kind = FeatureKind::Boundary;
-      f.Vertices = std::move(segments[k]);
-      f.Source = static_cast<int>(l);
-      f.Segment = static_cast<int>(k);
-      f.SegmentCount = static_cast<int>(segments.size());
-      features.Features.push_back(std::move(f));
-    }
-    if (!segments.empty())
-    {
-      std::ostringstream note;
-      note << "boundary loop " << l << " (" << loops[l].size() << " vertices) added as " << segments.size()
-           << " curve segments";
-      features.Notes.push_back(note.str());
-    }
-  }
-
-  // Sites on curves, and curves meeting other than at common endpoints.
-  features.VertexFeature.assign(nv, -1);
-  std::vector<char> endpointOfOwner(nv, 0);
-  for (int i = 0; i < features.size(); ++i)
-  {
-    const Feature& f = features.Features[i];
-    for (size_t k = 0; k < f.Vertices.size(); ++k)
-    {
-      const int v = f.Vertices[k];
-      const bool endpoint = f.Kind != FeatureKind::Site && (k == 0 || k + 1 == f.Vertices.size());
-      const int owner = features.VertexFeature[v];
-      if (owner < 0)
+      if (this->LoopOf[v] >= 0)
       {
-        features.VertexFeature[v] = i;
-        endpointOfOwner[v] = endpoint;
+        this->BoundaryCut[v] = 1;
+        this->Features.Notes.push_back(name + " (vertex " + std::to_string(v) +
+          ") lies on boundary loop " + std::to_string(this->LoopOf[v]) + ": the loop is cut there instead");
         continue;
       }
-      if (owner == i)
+      this->append(FeatureKind::Site, static_cast<int>(s), { { v } });
+    }
+    return Status();
+  }
+
+  Status addCurves(const std::vector<std::vector<int>>& curves)
+  {
+    for (size_t c = 0; c < curves.size(); ++c)
+    {
+      const std::string name = "curve " + std::to_string(c);
+      for (size_t p = 0; p < curves[c].size(); ++p)
       {
-        continue; // a closed segment cannot occur, but a path's own endpoints can coincide after cutting
+        const std::string point = name + ", point " + std::to_string(p);
+        if (Status st = checkVertexId(curves[c][p], this->Mesh.vertexCount(), point); !st)
+        {
+          return st;
+        }
       }
-      std::ostringstream msg;
-      if (features.Features[owner].Kind == FeatureKind::Site)
+      std::vector<int> path;
+      if (Status st = curvePath(this->Mesh, curves[c], name, path); !st)
       {
-        msg << features.describe(owner) << " (vertex " << v << ") lies on " << features.describe(i);
-        return Status::Error(msg.str());
+        return st;
       }
-      if (!endpoint || !endpointOfOwner[v])
+      std::vector<std::vector<int>> segments{ path };
+      if (path.front() == path.back())
       {
-        msg << features.describe(owner) << " and " << features.describe(i) << " share vertex " << v
-            << ", which is not an endpoint of both";
-        return Status::Error(msg.str());
+        segments = cutByLength(this->Mesh, path, 3);
+        this->Features.Notes.push_back(name + " is closed: cut into 3 segments");
       }
+      const size_t uncut = segments.size();
+      segments = cutAtBoundaryContacts(this->Mesh, segments, this->LoopOf);
+      if (segments.size() > uncut)
+      {
+        this->Features.Notes.push_back(name + " meets the boundary away from its ends: cut there into " +
+          std::to_string(segments.size()) + " segments");
+      }
+      this->append(FeatureKind::Curve, static_cast<int>(c), std::move(segments));
+    }
+    return Status();
+  }
+
+  /// Boundary loops, after the user curves: their edges and vertices decide where loops are cut.
+  void addBoundaries()
+  {
+    std::vector<char> curveEdge(this->Mesh.edgeCount(), 0);
+    std::vector<char> breakVertex(this->BoundaryCut);
+    for (const Feature& f : this->Features.Features)
+    {
+      for (size_t i = 0; f.Kind == FeatureKind::Curve && i < f.Vertices.size(); ++i)
+      {
+        breakVertex[f.Vertices[i]] = 1;
+        if (i > 0)
+        {
+          curveEdge[this->Mesh.findEdge(f.Vertices[i - 1], f.Vertices[i])] = 1;
+        }
+      }
+    }
+    const auto& loops = this->Mesh.boundaryLoops();
+    for (size_t l = 0; l < loops.size(); ++l)
+    {
+      auto segments = boundarySegments(this->Mesh, loops[l], curveEdge, breakVertex);
+      if (!segments.empty())
+      {
+        std::ostringstream note;
+        note << "boundary loop " << l << " (" << loops[l].size() << " vertices) added as "
+             << segments.size() << " curve segments";
+        this->Features.Notes.push_back(note.str());
+      }
+      this->append(FeatureKind::Boundary, static_cast<int>(l), std::move(segments));
     }
   }
 
-  // Every connected component needs a feature, or its harmonic problems have no boundary condition.
-  std::vector<char> componentHasFeature(mesh.componentCount(), 0);
-  for (int v = 0; v < nv; ++v)
+  /// Fills VertexFeature; fails on a site on a curve and on curves meeting other than at endpoints.
+  Status assignVertices()
   {
-    if (features.VertexFeature[v] >= 0)
+    FeatureSet& fs = this->Features;
+    fs.VertexFeature.assign(this->Mesh.vertexCount(), -1);
+    std::vector<char> endpointOfOwner(this->Mesh.vertexCount(), 0);
+    for (int i = 0; i < fs.size(); ++i)
     {
-      componentHasFeature[mesh.vertexComponents()[v]] = 1;
+      const Feature& f = fs.Features[i];
+      for (size_t k = 0; k < f.Vertices.size(); ++k)
+      {
+        const int v = f.Vertices[k];
+        const bool endpoint = f.Kind != FeatureKind::Site && (k == 0 || k + 1 == f.Vertices.size());
+        const int owner = fs.VertexFeature[v];
+        if (owner < 0)
+        {
+          fs.VertexFeature[v] = i;
+          endpointOfOwner[v] = endpoint;
+          continue;
+        }
+        std::ostringstream msg;
+        if (fs.Features[owner].Kind == FeatureKind::Site)
+        {
+          msg << fs.describe(owner) << " (vertex " << v << ") lies on " << fs.describe(i);
+          return Status::Error(msg.str());
+        }
+        if (!endpoint || !endpointOfOwner[v])
+        {
+          msg << fs.describe(owner) << " and " << fs.describe(i) << " share vertex " << v
+              << ", which is not an endpoint of both";
+          return Status::Error(msg.str());
+        }
+      }
     }
+    return Status();
   }
-  for (int v = 0; v < nv; ++v)
+
+  /// Every connected component needs a feature, or its harmonic problems have no boundary condition.
+  Status checkComponents() const
   {
-    const int component = mesh.vertexComponents()[v];
-    if (!componentHasFeature[component])
+    std::vector<char> featured(this->Mesh.componentCount(), 0);
+    for (int v = 0; v < this->Mesh.vertexCount(); ++v)
     {
-      std::ostringstream msg;
-      msg << "connected component " << component << " (containing vertex " << v << ") has no feature";
-      return Status::Error(msg.str());
+      featured[this->Mesh.vertexComponents()[v]] |= this->Features.VertexFeature[v] >= 0;
+    }
+    for (int v = 0; v < this->Mesh.vertexCount(); ++v)
+    {
+      const int component = this->Mesh.vertexComponents()[v];
+      if (!featured[component])
+      {
+        std::ostringstream msg;
+        msg << "connected component " << component << " (containing vertex " << v
+            << ") has no feature";
+        return Status::Error(msg.str());
+      }
+    }
+    return Status();
+  }
+
+private:
+  void append(FeatureKind kind, int source, std::vector<std::vector<int>> segments)
+  {
+    for (size_t k = 0; k < segments.size(); ++k)
+    {
+      Feature f;
+      f.Kind = kind;
+      f.Vertices = std::move(segments[k]);
+      f.Source = source;
+      f.Segment = static_cast<int>(k);
+      f.SegmentCount = static_cast<int>(segments.size());
+      this->Features.Features.push_back(std::move(f));
     }
   }
 
-  if (features.size() < 4)
+  const SurfaceMesh& Mesh;
+  FeatureSet& Features;
+  std::vector<int> LoopOf;       // vertex -> boundary loop, or -1
+  std::vector<char> BoundaryCut; // vertices where a site cuts a boundary loop
+};
+} // namespace
+
+Status buildFeatureSet(const SurfaceMesh& mesh, const FeatureInput& input, FeatureSet& features)
+{
+  features = FeatureSet();
+  FeatureSetBuilder builder(mesh, features);
+  Status st = builder.addSites(input.Sites);
+  st = st ? builder.addCurves(input.Curves) : st;
+  if (st)
+  {
+    builder.addBoundaries();
+    st = builder.assignVertices();
+  }
+  st = st ? builder.checkComponents() : st;
+  if (st && features.size() < 4)
   {
     std::ostringstream msg;
     msg << "only " << features.size() << " features (" << features.siteCount() << " sites, "
-        << features.curveCount() << " curve segments); at least 4 are needed for a base triangulation";
-    return Status::Error(msg.str());
+        << features.curveCount()
+        << " curve segments); at least 4 are needed for a base triangulation";
+    st = Status::Error(msg.str());
   }
-  return Status();
+  return st;
 }
 
 } // namespace tqm

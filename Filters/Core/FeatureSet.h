@@ -1,20 +1,24 @@
 // FeatureSet: the sites and curve segments that a quad mesh must follow, resolved on a mesh.
 //
-// Input (FeatureInput) is what a user gives, as mesh vertex ids: sites, and curves as lists of control
-// vertices. buildFeatureSet() turns it into features, each a site (one vertex) or a curve segment (a path
-// along mesh edges whose two ends become base-triangulation vertices):
+// Input (FeatureInput) is what a user gives, as mesh vertex ids: sites, and curves as lists of
+// control vertices. buildFeatureSet() turns it into features, each a site (one vertex) or a curve
+// segment (a path along mesh edges whose two ends become base-triangulation vertices):
 //  - consecutive control vertices that are not adjacent are joined by the shortest edge path;
-//  - a closed curve (first control vertex equal to the last) is cut into 3 segments of equal length;
-//  - every boundary loop of the mesh becomes curve segments (at least 3 per loop), cut where user curves
+//  - a closed curve (first control vertex equal to the last) is cut into 3 segments of equal
+//  length;
+//  - every boundary loop of the mesh becomes curve segments (at least 3 per loop), cut where user
+//  curves
 //    meet it and skipping the boundary edges that user curves already follow;
-//  - a site on a boundary loop cuts the loop there instead of becoming a cell of its own, and a curve that
+//  - a site on a boundary loop cuts the loop there instead of becoming a cell of its own, and a
+//  curve that
 //    touches a boundary loop away from its ends is cut there.
-// Features are numbered sites first (in input order), then user curve segments, then boundary segments.
+// Features are numbered sites first (in input order), then user curve segments, then boundary
+// segments.
 //
-// Validation, each failure naming the feature: vertex id out of range, two sites on one vertex, a curve with
-// fewer than two distinct points or no edge path, a self-intersecting curve, a site on a curve, two curves
-// sharing a vertex that is not an endpoint of both, a mesh component without features, fewer than 4
-// features.
+// Validation, each failure naming the feature: vertex id out of range, two sites on one vertex, a
+// curve with fewer than two distinct points or no edge path, a self-intersecting curve, a site on a
+// curve, two curves sharing a vertex that is not an endpoint of both, a mesh component without
+// features, fewer than 4 features.
 #ifndef tqm_FeatureSet_h
 #define tqm_FeatureSet_h
 
@@ -57,8 +61,8 @@ class FeatureSet
 {
 public:
   std::vector<Feature> Features;
-  /// #V: the feature each vertex belongs to, or -1. A vertex shared by curve segments (a common endpoint)
-  /// belongs to the first of them.
+  /// #V: the feature each vertex belongs to, or -1. A vertex shared by curve segments (a common
+  /// endpoint) belongs to the first of them.
   std::vector<int> VertexFeature;
   /// What was done on the user's behalf (curves cut, boundary loops added), for logs.
   std::vector<std::string> Notes;
@@ -67,7 +71,8 @@ public:
   int siteCount() const;
   int curveCount() const { return this->size() - this->siteCount(); }
 
-  /// A name for messages: "site 2", "curve 5", "curve 5 (segment 2 of 3)", "boundary loop 1 (segment 1 of 3)".
+  /// A name for messages: "site 2", "curve 5", "curve 5 (segment 2 of 3)", "boundary loop 1
+  /// (segment 1 of 3)".
   std::string describe(int feature) const;
 };
 

@@ -18,8 +18,10 @@ double secondsSince(std::chrono::steady_clock::time_point start)
 }
 } // namespace
 
-Status harmonicCellDecomposition(const SurfaceMesh& mesh, const FeatureSet& features,
-  const HarmonicCellDecompositionOptions& options, HarmonicCellDecompositionResult& result,
+Status harmonicCellDecomposition(const SurfaceMesh& mesh,
+  const FeatureSet& features,
+  const HarmonicCellDecompositionOptions& options,
+  HarmonicCellDecompositionResult& result,
   const ProgressCallback& progress)
 {
   const int nv = mesh.vertexCount();
@@ -70,8 +72,8 @@ Status harmonicCellDecomposition(const SurfaceMesh& mesh, const FeatureSet& feat
     {
       for (int v = 0; v < nv; ++v)
       {
-        // Values closer than the tolerance are a tie, which the smaller index keeps; so labels do not
-        // depend on the solver's rounding where a symmetric model makes two functions equal.
+        // Values closer than the tolerance are a tie, which the smaller index keeps; so labels do
+        // not depend on the solver's rounding where a symmetric model makes two functions equal.
         if (H(v, k) > labelValue[v] + kTieTolerance)
         {
           labelValue[v] = H(v, k);

@@ -1,13 +1,14 @@
-// HarmonicCellDecomposition: the cell decomposition of a surface by harmonic functions (paper section 4.1).
+// HarmonicCellDecomposition: the cell decomposition of a surface by harmonic functions (paper
+// section 4.1).
 //
-// Vertex v gets the label argmax_i h_i(v), i over all features. Values within 1e-10 of each other are a
-// tie, and ties go to the smallest feature index, so the labels depend neither on evaluation order nor on
-// the solver's rounding (symmetric models have exactly equal functions). Vertices of a feature keep that feature's label (at a
-// shared curve endpoint: the smallest of the features sharing it). Cell i is the set of vertices labelled i
-// with the edges and faces they span.
+// Vertex v gets the label argmax_i h_i(v), i over all features. Values within 1e-10 of each other
+// are a tie, and ties go to the smallest feature index, so the labels depend neither on evaluation
+// order nor on the solver's rounding (symmetric models have exactly equal functions). Vertices of a
+// feature keep that feature's label (at a shared curve endpoint: the smallest of the features
+// sharing it). Cell i is the set of vertices labelled i with the edges and faces they span.
 //
-// The functions are computed block by block (HarmonicSolver) and reduced on the fly, so only the labels and
-// the maximum are kept unless all fields are asked for.
+// The functions are computed block by block (HarmonicSolver) and reduced on the fly, so only the
+// labels and the maximum are kept unless all fields are asked for.
 #ifndef tqm_HarmonicCellDecomposition_h
 #define tqm_HarmonicCellDecomposition_h
 
@@ -35,9 +36,9 @@ struct HarmonicCellDecompositionOptions
 
 struct HarmonicCellDecompositionResult
 {
-  std::vector<int> Label;   ///< #V: the feature whose function is largest
-  std::vector<double> Max;  ///< #V: the largest value, in [0, 1] (within 1e-10 of the label's)
-  Eigen::MatrixXd Fields;   ///< #V by #features when KeepFields, else empty
+  std::vector<int> Label;  ///< #V: the feature whose function is largest
+  std::vector<double> Max; ///< #V: the largest value, in [0, 1] (within 1e-10 of the label's)
+  Eigen::MatrixXd Fields;  ///< #V by #features when KeepFields, else empty
   std::vector<int> DegenerateFaces; ///< faces ignored by the Laplacian (zero area)
   PositiveDefiniteSolver::Backend Backend = PositiveDefiniteSolver::Backend::Automatic;
   double LaplacianSeconds = 0.0;
@@ -54,8 +55,10 @@ using ProgressCallback = std::function<bool(double)>;
 /// @param[in] options  see HarmonicCellDecompositionOptions
 /// @param[out] result  labels, maxima, optionally all fields, timings
 /// @param[in] progress  called between blocks; may be empty
-Status harmonicCellDecomposition(const SurfaceMesh& mesh, const FeatureSet& features,
-  const HarmonicCellDecompositionOptions& options, HarmonicCellDecompositionResult& result,
+Status harmonicCellDecomposition(const SurfaceMesh& mesh,
+  const FeatureSet& features,
+  const HarmonicCellDecompositionOptions& options,
+  HarmonicCellDecompositionResult& result,
   const ProgressCallback& progress = ProgressCallback());
 
 } // namespace tqm

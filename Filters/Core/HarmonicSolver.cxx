@@ -88,10 +88,12 @@ Status HarmonicSolver::precompute(const Eigen::SparseMatrix<double>& L, const Fe
 
   const auto start = std::chrono::steady_clock::now();
   Status st = nfree > 0 ? this->Solver.factor(A) : Status();
-  this->FactorTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  this->FactorTime =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!st)
   {
-    return Status::Error("the Laplacian of the free vertices could not be factored (" + st.message() + ")");
+    return Status::Error(
+      "the Laplacian of the free vertices could not be factored (" + st.message() + ")");
   }
   return Status();
 }

@@ -1,10 +1,11 @@
 // HarmonicSolver: one Laplace problem per feature, all sharing one factorization.
 //
-// Feature i's harmonic function h_i is 1 on the vertices of feature i, 0 on the vertices of every other
-// feature, and harmonic (L h_i = 0) at every other vertex (paper Eq. 2). All problems share the same set of
-// constrained vertices, so the Laplacian restricted to the free vertices, L_FF, is factored once and every
-// problem is a solve L_FF h_F = -L_FC g_C. A vertex shared by k curve segments (a common endpoint) has the
-// value 1/k in each of their problems, so that the functions sum to one everywhere.
+// Feature i's harmonic function h_i is 1 on the vertices of feature i, 0 on the vertices of every
+// other feature, and harmonic (L h_i = 0) at every other vertex (paper Eq. 2). All problems share
+// the same set of constrained vertices, so the Laplacian restricted to the free vertices, L_FF, is
+// factored once and every problem is a solve L_FF h_F = -L_FC g_C. A vertex shared by k curve
+// segments (a common endpoint) has the value 1/k in each of their problems, so that the functions
+// sum to one everywhere.
 //
 // precompute() factors; solve() returns the functions of a block of features, so that memory stays
 // O(#V * block) however many features there are.
@@ -25,7 +26,8 @@ namespace tqm
 class HarmonicSolver
 {
 public:
-  explicit HarmonicSolver(PositiveDefiniteSolver::Backend backend = PositiveDefiniteSolver::Backend::Automatic);
+  explicit HarmonicSolver(
+    PositiveDefiniteSolver::Backend backend = PositiveDefiniteSolver::Backend::Automatic);
 
   /// Factors the Laplacian restricted to the vertices that belong to no feature.
   /// @param[in] L  #V by #V symmetric positive semidefinite Laplacian (see CotangentLaplacian.h)
@@ -45,12 +47,12 @@ public:
 
 private:
   PositiveDefiniteSolver Solver;
-  std::vector<int> FreeVertices;          // free row -> vertex
-  std::vector<int> ConstraintOffsets;     // CSR over vertices: the features constraining each vertex
+  std::vector<int> FreeVertices;      // free row -> vertex
+  std::vector<int> ConstraintOffsets; // CSR over vertices: the features constraining each vertex
   std::vector<int> ConstraintFeatures;
-  Eigen::SparseMatrix<double> Rhs;        // #free by #features: -L_FC g_C for every feature
+  Eigen::SparseMatrix<double> Rhs; // #free by #features: -L_FC g_C for every feature
   double FactorTime = 0.0;
-  mutable Eigen::MatrixXd B, X;           // workspace of solve()
+  mutable Eigen::MatrixXd B, X; // workspace of solve()
 };
 
 } // namespace tqm

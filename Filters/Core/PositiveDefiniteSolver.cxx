@@ -11,9 +11,9 @@ namespace tqm
 #ifdef TQM_HAVE_CHOLMOD
 namespace
 {
-/// Eigen's CHOLMOD wrapper analyses and factors; repeated solves go through cholmod_solve2, which reuses
-/// its result and workspace, so that solving block after block does not allocate (large allocations are
-/// fresh pages each time, and faulting them in cost as much as the solves).
+/// Eigen's CHOLMOD wrapper analyses and factors; repeated solves go through cholmod_solve2, which
+/// reuses its result and workspace, so that solving block after block does not allocate (large
+/// allocations are fresh pages each time, and faulting them in cost as much as the solves).
 class CholmodSolver : public Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>
 {
 public:
@@ -23,12 +23,20 @@ public:
   {
     cholmod_common& common = this->cholmod();
     cholmod_dense b = Eigen::viewAsCholmod(const_cast<Eigen::MatrixXd&>(B));
-    if (!cholmod_solve2(CHOLMOD_A, this->m_cholmodFactor, &b, nullptr, &this->Result, nullptr,
-          &this->Y, &this->E, &common))
+    if (!cholmod_solve2(CHOLMOD_A,
+          this->m_cholmodFactor,
+          &b,
+          nullptr,
+          &this->Result,
+          nullptr,
+          &this->Y,
+          &this->E,
+          &common))
     {
       return false;
     }
-    X = Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(this->Result->x), B.rows(), B.cols());
+    X = Eigen::Map<const Eigen::MatrixXd>(
+      static_cast<const double*>(this->Result->x), B.rows(), B.cols());
     return true;
   }
 
@@ -87,8 +95,9 @@ Status PositiveDefiniteSolver::factor(const Eigen::SparseMatrix<double>& A)
   d.Used = d.Requested;
   if (d.Used == Backend::Automatic)
   {
-    // Measured (Utilities/Benchmarks, cotangent Laplacians, 80 right-hand sides): simplicial is about
-    // twice as fast at 26K unknowns, supernodal with OpenBLAS twice as fast at 290K; they cross near 50K.
+    // Measured (Utilities/Benchmarks, cotangent Laplacians, 80 right-hand sides): simplicial is
+    // about twice as fast at 26K unknowns, supernodal with OpenBLAS twice as fast at 290K; they
+    // cross near 50K.
     d.Used = A.rows() < 50000 ? Backend::CholmodSimplicial : Backend::CholmodSupernodal;
   }
   if (!haveCholmod())
@@ -99,7 +108,7 @@ Status PositiveDefiniteSolver::factor(const Eigen::SparseMatrix<double>& A)
   if (d.Used != Backend::EigenSimplicial)
   {
     d.Cholmod.setMode(d.Used == Backend::CholmodSimplicial ? Eigen::CholmodSimplicialLLt
-                                                            : Eigen::CholmodSupernodalLLt);
+                                                           : Eigen::CholmodSupernodalLLt);
     d.Cholmod.compute(A);
     if (d.Cholmod.info() != Eigen::Success)
     {

@@ -1,7 +1,9 @@
-// PositiveDefiniteSolver: factor a sparse symmetric positive definite matrix once, solve many times.
+// PositiveDefiniteSolver: factor a sparse symmetric positive definite matrix once, solve many
+// times.
 //
-// Uses CHOLMOD (through Eigen's CholmodSupport) when the project is built with SuiteSparse, and Eigen's
-// SimplicialLDLT otherwise. The backend is hidden behind a PIMPL so that no caller includes CHOLMOD.
+// Uses CHOLMOD (through Eigen's CholmodSupport) when the project is built with SuiteSparse, and
+// Eigen's SimplicialLDLT otherwise. The backend is hidden behind a PIMPL so that no caller includes
+// CHOLMOD.
 #ifndef tqm_PositiveDefiniteSolver_h
 #define tqm_PositiveDefiniteSolver_h
 
@@ -20,7 +22,7 @@ class PositiveDefiniteSolver
 public:
   enum class Backend
   {
-    Automatic,       ///< CHOLMOD when available: simplicial below 50K unknowns, supernodal above
+    Automatic, ///< CHOLMOD when available: simplicial below 50K unknowns, supernodal above
     CholmodSimplicial,
     CholmodSupernodal,
     EigenSimplicial, ///< Eigen's SimplicialLDLT, always available
@@ -34,11 +36,12 @@ public:
   /// True when the CHOLMOD backends were compiled in.
   static bool haveCholmod();
 
-  /// Analyses and factors A (only its lower triangle is read). Fails when A is not positive definite.
+  /// Analyses and factors A (only its lower triangle is read). Fails when A is not positive
+  /// definite.
   Status factor(const Eigen::SparseMatrix<double>& A);
 
-  /// Solves A X = B for a block of right-hand sides; factor() must have succeeded. Reuses workspace from
-  /// call to call, so one solver must not be used by two threads at once.
+  /// Solves A X = B for a block of right-hand sides; factor() must have succeeded. Reuses workspace
+  /// from call to call, so one solver must not be used by two threads at once.
   /// @param[in] B  #A by k
   /// @param[out] X  #A by k (its storage is reused when it already has that size)
   Status solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const;

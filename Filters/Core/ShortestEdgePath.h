@@ -1,5 +1,5 @@
-// ShortestEdgePath: the shortest path along mesh edges between two vertices (Dijkstra, Euclidean edge
-// lengths). Ties are broken by vertex index, so the path depends only on the mesh.
+// ShortestEdgePath: the shortest path along mesh edges between two vertices (Dijkstra, Euclidean
+// edge lengths). Ties are broken by vertex index, so the path depends only on the mesh.
 #ifndef tqm_ShortestEdgePath_h
 #define tqm_ShortestEdgePath_h
 
@@ -12,7 +12,8 @@ namespace tqm
 
 /// @param[in] mesh  the mesh
 /// @param[in] source, target  vertex indices
-/// @param[out] path  the vertices from source to target inclusive (just {source} when they are equal)
+/// @param[out] path  the vertices from source to target inclusive (just {source} when they are
+/// equal)
 /// @return false when target cannot be reached from source (path is then empty)
 bool shortestEdgePath(const SurfaceMesh& mesh, int source, int target, std::vector<int>& path);
 

@@ -1,8 +1,8 @@
 // Status: the one error convention of the core algorithms.
 //
-// Core functions never throw and never print; they return a Status whose message names the offending element
-// (which feature, which vertex, which triangle). The VTK adapters turn a failed Status into vtkErrorMacro and
-// an empty output.
+// Core functions never throw and never print; they return a Status whose message names the
+// offending element (which feature, which vertex, which triangle). The VTK adapters turn a failed
+// Status into vtkErrorMacro and an empty output.
 #ifndef tqm_Status_h
 #define tqm_Status_h
 

@@ -1,5 +1,5 @@
-// Adjacency is built by sorting the 3F face sides by their vertex pair: O(F log F), no hashing, so the edge
-// numbering depends only on the input.
+// Adjacency is built by sorting the 3F face sides by their vertex pair: O(F log F), no hashing, so
+// the edge numbering depends only on the input.
 #include "SurfaceMesh.h"
 
 #include <algorithm>
@@ -57,9 +57,11 @@ Status SurfaceMesh::build(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, 
       sides.push_back({ std::min(a, b), std::max(a, b), f, c });
     }
   }
-  std::sort(sides.begin(), sides.end(), [](const FaceSide& x, const FaceSide& y) {
-    return std::tie(x.Low, x.High, x.Face, x.Corner) < std::tie(y.Low, y.High, y.Face, y.Corner);
-  });
+  std::sort(sides.begin(),
+    sides.end(),
+    [](const FaceSide& x, const FaceSide& y) {
+      return std::tie(x.Low, x.High, x.Face, x.Corner) < std::tie(y.Low, y.High, y.Face, y.Corner);
+    });
 
   SurfaceMesh result;
   result.Positions = V;
@@ -75,8 +77,8 @@ Status SurfaceMesh::build(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, 
     if (j - i > 2)
     {
       std::ostringstream msg;
-      msg << "non-manifold edge (" << sides[i].Low << ", " << sides[i].High << ") is shared by " << (j - i)
-          << " triangles:";
+      msg << "non-manifold edge (" << sides[i].Low << ", " << sides[i].High << ") is shared by "
+          << (j - i) << " triangles:";
       for (size_t k = i; k < j; ++k)
       {
         msg << ' ' << sides[k].Face;
@@ -169,8 +171,8 @@ int SurfaceMesh::findEdge(int a, int b) const
 
 void SurfaceMesh::buildBoundaryLoops()
 {
-  // Boundary edges directed as in their face; at a vertex where several loops touch, the outgoing edges are
-  // taken in increasing edge order.
+  // Boundary edges directed as in their face; at a vertex where several loops touch, the outgoing
+  // edges are taken in increasing edge order.
   std::vector<std::vector<int>> outgoing(this->vertexCount());
   std::vector<int> target(this->edgeCount(), -1);
   for (int e = 0; e < this->edgeCount(); ++e)

@@ -1,11 +1,12 @@
 // SurfaceMesh: an indexed triangle mesh with the adjacency the algorithms need.
 //
-// Vocabulary: a *vertex* is a row of V, a *face* (triangle) a row of F, an *edge* an unordered pair of
-// vertices used by one face (boundary edge) or two faces (interior edge). The corners of face f are
-// F(f, 0..2); the edge of face f *at corner c* joins corners c and c+1 (mod 3).
+// Vocabulary: a *vertex* is a row of V, a *face* (triangle) a row of F, an *edge* an unordered pair
+// of vertices used by one face (boundary edge) or two faces (interior edge). The corners of face f
+// are F(f, 0..2); the edge of face f *at corner c* joins corners c and c+1 (mod 3).
 //
 // build() checks the invariants every stage relies on and fails with a message naming the element:
-//  - every index is a valid vertex and no face repeats a vertex (no topologically degenerate faces);
+//  - every index is a valid vertex and no face repeats a vertex (no topologically degenerate
+//  faces);
 //  - every edge has one or two faces (edge-manifold);
 //  - every vertex is used by a face (no unreferenced vertices).
 // Consistent orientation is measured, not required (orientedConsistently()).
@@ -47,15 +48,21 @@ public:
   int faceEdge(int f, int c) const { return this->FaceEdgeList[f][c]; }
 
   /// The neighbours of vertex v (vertices joined to it by an edge), in increasing order.
-  const int* neighborsBegin(int v) const { return this->Neighbors.data() + this->NeighborOffsets[v]; }
-  const int* neighborsEnd(int v) const { return this->Neighbors.data() + this->NeighborOffsets[v + 1]; }
+  const int* neighborsBegin(int v) const
+  {
+    return this->Neighbors.data() + this->NeighborOffsets[v];
+  }
+  const int* neighborsEnd(int v) const
+  {
+    return this->Neighbors.data() + this->NeighborOffsets[v + 1];
+  }
   /// The edge joining v to its k-th neighbour.
   int neighborEdge(int v, int k) const { return this->NeighborEdges[this->NeighborOffsets[v] + k]; }
   /// The edge joining a and b, or -1.
   int findEdge(int a, int b) const;
 
-  /// Boundary loops, each a cycle of vertices (first not repeated at the end), following the boundary
-  /// edges in the direction of their faces.
+  /// Boundary loops, each a cycle of vertices (first not repeated at the end), following the
+  /// boundary edges in the direction of their faces.
   const std::vector<std::vector<int>>& boundaryLoops() const { return this->Loops; }
 
   /// Connected component of every vertex (0-based, numbered in order of their smallest vertex).
@@ -66,7 +73,10 @@ public:
   bool orientedConsistently() const { return this->Oriented; }
 
   /// V - E + F.
-  int eulerCharacteristic() const { return this->vertexCount() - this->edgeCount() + this->faceCount(); }
+  int eulerCharacteristic() const
+  {
+    return this->vertexCount() - this->edgeCount() + this->faceCount();
+  }
 
   /// Length of the diagonal of the axis-aligned bounding box.
   double boundingBoxDiagonal() const;

@@ -35,7 +35,8 @@ TEST(CotangentLaplacian, ReproducesLinearFunctionsOnAFlatGrid)
   const int n = 8;
   const test::MeshData grid = test::grid(n);
   const Eigen::MatrixXd L = laplacianOf(grid);
-  const Eigen::VectorXd u = 0.3 * grid.V.col(0) - 1.7 * grid.V.col(1) + Eigen::VectorXd::Constant(grid.V.rows(), 2.0);
+  const Eigen::VectorXd u =
+    0.3 * grid.V.col(0) - 1.7 * grid.V.col(1) + Eigen::VectorXd::Constant(grid.V.rows(), 2.0);
   const Eigen::VectorXd Lu = L * u;
   for (int j = 1; j < n; ++j)
   {
@@ -66,7 +67,8 @@ TEST(CotangentLaplacian, ClampingRemovesNegativeWeights)
 TEST(CotangentLaplacian, SkipsZeroAreaFacesButKeepsTheMeshConnected)
 {
   test::MeshData sliver = test::grid(2);
-  sliver.V.row(4) << 1.0, 0.0, 0.0; // the centre vertex moved onto vertex 1: two faces lose their area
+  sliver.V.row(4) << 1.0, 0.0,
+    0.0; // the centre vertex moved onto vertex 1: two faces lose their area
   const SurfaceMesh mesh = test::buildMesh(sliver);
   Eigen::SparseMatrix<double> L;
   CotangentLaplacianReport report;

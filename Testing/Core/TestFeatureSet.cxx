@@ -69,7 +69,8 @@ TEST_F(FeatureSetTest, CutsClosedCurvesIntoThreeSegments)
   {
     EXPECT_EQ(this->Features.Features[k].SegmentCount, 3);
     const int next = 4 + (k - 4 + 1) % 3;
-    EXPECT_EQ(this->Features.Features[k].Vertices.back(), this->Features.Features[next].Vertices.front());
+    EXPECT_EQ(
+      this->Features.Features[k].Vertices.back(), this->Features.Features[next].Vertices.front());
   }
 }
 
@@ -106,7 +107,8 @@ TEST_F(FeatureSetTest, RejectsCurvesSharingAnInnerVertex)
   input.Curves = { { near(-0.4, 0, 1), near(0.4, 0, 1) }, { near(0, -0.4, 1), near(0, 0.4, 1) } };
   const Status st = this->build(input);
   ASSERT_FALSE(st.ok());
-  EXPECT_NE(st.message().find("curve 0 and curve 1 share vertex"), std::string::npos) << st.message();
+  EXPECT_NE(st.message().find("curve 0 and curve 1 share vertex"), std::string::npos)
+    << st.message();
   EXPECT_NE(st.message().find("not an endpoint of both"), std::string::npos) << st.message();
 }
 
@@ -181,7 +183,8 @@ TEST(FeatureSetBoundary, CurvesTouchingTheBoundaryAreCutThere)
 {
   const SurfaceMesh mesh = test::buildMesh(test::grid(6));
   FeatureSet features;
-  // A curve from interior vertex 9 down to boundary vertex 3 and back up to 11: 3 is an inner curve vertex.
+  // A curve from interior vertex 9 down to boundary vertex 3 and back up to 11: 3 is an inner curve
+  // vertex.
   FeatureInput input{ { 8, 12, 36, 40 }, { { 9, 10, 3, 11 } } };
   ASSERT_TRUE(buildFeatureSet(mesh, input, features).ok());
   int curveSegments = 0;

@@ -35,7 +35,8 @@ FeatureSet resolve(const SurfaceMesh& mesh, const FeatureInput& input)
   return features;
 }
 
-HarmonicCellDecompositionResult decompose(const SurfaceMesh& mesh, const FeatureSet& features,
+HarmonicCellDecompositionResult decompose(const SurfaceMesh& mesh,
+  const FeatureSet& features,
   HarmonicCellDecompositionOptions options = HarmonicCellDecompositionOptions())
 {
   options.KeepFields = true;
@@ -99,7 +100,8 @@ TEST(HarmonicCellDecomposition, FieldsSumToOneAndObeyTheMaximumPrinciple)
   EXPECT_LT((sums.array() - 1.0).abs().maxCoeff(), 1e-10);
   EXPECT_GE(result.Fields.minCoeff(), -1e-12);
   EXPECT_LE(result.Fields.maxCoeff(), 1.0 + 1e-12);
-  // Strict maximum principle: a free vertex is never above all its neighbours (nor below all of them).
+  // Strict maximum principle: a free vertex is never above all its neighbours (nor below all of
+  // them).
   for (int v = 0; v < mesh.vertexCount(); ++v)
   {
     if (features.VertexFeature[v] >= 0)
@@ -161,8 +163,8 @@ TEST(HarmonicCellDecomposition, BlockSizeAndBackendDoNotChangeTheLabels)
 
 TEST(HarmonicSolver, SolvesALinearProblemOnAGridExactly)
 {
-  // Two opposite sides of a grid as the only features: with natural boundary conditions on the other two
-  // sides, the harmonic functions are the linear ramps between them.
+  // Two opposite sides of a grid as the only features: with natural boundary conditions on the
+  // other two sides, the harmonic functions are the linear ramps between them.
   const int n = 6;
   const test::MeshData grid = test::grid(n);
   const SurfaceMesh mesh = test::buildMesh(grid);

@@ -36,13 +36,38 @@ MeshData grid(int n)
 MeshData icosphere(int levels)
 {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<Eigen::RowVector3d> points = { { -1, t, 0 }, { 1, t, 0 }, { -1, -t, 0 }, { 1, -t, 0 },
-    { 0, -1, t }, { 0, 1, t }, { 0, -1, -t }, { 0, 1, -t }, { t, 0, -1 }, { t, 0, 1 }, { -t, 0, -1 },
+  std::vector<Eigen::RowVector3d> points = { { -1, t, 0 },
+    { 1, t, 0 },
+    { -1, -t, 0 },
+    { 1, -t, 0 },
+    { 0, -1, t },
+    { 0, 1, t },
+    { 0, -1, -t },
+    { 0, 1, -t },
+    { t, 0, -1 },
+    { t, 0, 1 },
+    { -t, 0, -1 },
     { -t, 0, 1 } };
-  std::vector<std::array<int, 3>> faces = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 },
-    { 0, 10, 11 }, { 1, 5, 9 }, { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 },
-    { 3, 4, 2 }, { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 },
-    { 8, 6, 7 }, { 9, 8, 1 } };
+  std::vector<std::array<int, 3>> faces = { { 0, 11, 5 },
+    { 0, 5, 1 },
+    { 0, 1, 7 },
+    { 0, 7, 10 },
+    { 0, 10, 11 },
+    { 1, 5, 9 },
+    { 5, 11, 4 },
+    { 11, 10, 2 },
+    { 10, 7, 6 },
+    { 7, 1, 8 },
+    { 3, 9, 4 },
+    { 3, 4, 2 },
+    { 3, 2, 6 },
+    { 3, 6, 8 },
+    { 3, 8, 9 },
+    { 4, 9, 5 },
+    { 2, 4, 11 },
+    { 6, 2, 10 },
+    { 8, 6, 7 },
+    { 9, 8, 1 } };
   for (auto& p : points)
   {
     p.normalize();
@@ -50,7 +75,8 @@ MeshData icosphere(int levels)
   for (int level = 0; level < levels; ++level)
   {
     std::map<std::pair<int, int>, int> midpoint;
-    auto mid = [&](int a, int b) {
+    auto mid = [&](int a, int b)
+    {
       const auto key = std::minmax(a, b);
       auto it = midpoint.find(key);
       if (it != midpoint.end())

@@ -15,13 +15,13 @@ struct MeshData
   Eigen::MatrixX3i F;
 };
 
-/// An n x n grid of unit squares in the plane z = 0, each split along the same diagonal, counter-clockwise
-/// seen from +z. Vertex (i, j) is i + (n + 1) * j at (i, j, 0).
+/// An n x n grid of unit squares in the plane z = 0, each split along the same diagonal,
+/// counter-clockwise seen from +z. Vertex (i, j) is i + (n + 1) * j at (i, j, 0).
 MeshData grid(int n);
 
-/// The icosahedron subdivided `levels` times (20 * 4^levels triangles), projected onto the unit sphere,
-/// outward oriented. It is not symmetric under the octahedral group, so sites near the six axis points
-/// (use nearestVertex()) give no exact ties.
+/// The icosahedron subdivided `levels` times (20 * 4^levels triangles), projected onto the unit
+/// sphere, outward oriented. It is not symmetric under the octahedral group, so sites near the six
+/// axis points (use nearestVertex()) give no exact ties.
 MeshData icosphere(int levels);
 
 /// Index of the vertex nearest to p.

@@ -1,7 +1,8 @@
 // Baseline-image tests: stage outputs rendered offscreen (under Xvfb) and compared with PNGs in
-// Data/Baseline/ by vtkTesting's image difference, threshold kThreshold. On failure vtkTesting writes the
-// test image and the difference image into the scratch folder next to the build. A missing baseline fails
-// (vtkTesting would otherwise store the test image as the new baseline and pass).
+// Data/Baseline/ by vtkTesting's image difference, threshold kThreshold. On failure vtkTesting
+// writes the test image and the difference image into the scratch folder next to the build. A
+// missing baseline fails (vtkTesting would otherwise store the test image as the new baseline and
+// pass).
 #include "TestUtilities.h"
 
 #include "Rendering.h"
@@ -51,7 +52,8 @@ void compareWithBaseline(vtkRenderWindow* window, const std::string& name)
 
 TEST(BaselineImages, HexnutFeatureLabels)
 {
-  ASSERT_TRUE(tqmesh::haveDisplay()) << "image tests need an X display: run ctest under xvfb-run -a";
+  ASSERT_TRUE(tqmesh::haveDisplay())
+    << "image tests need an X display: run ctest under xvfb-run -a";
   auto mesh = readHexnut();
   vtkNew<vtkHarmonicCellDecomposition> filter;
   filter->SetInputData(0, mesh);

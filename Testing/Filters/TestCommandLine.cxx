@@ -1,6 +1,10 @@
-// tqmesh end to end: success writes the mesh and the report; every bad input gives one line on stderr,
-// exit code 1 and no output file.
+// tqmesh end to end: success writes the mesh and the report; every bad input gives one line on
+// stderr, exit code 1 and no output file.
 #include "TestUtilities.h"
+
+#include "MeshIO.h"
+
+#include <vtkPolyData.h>
 
 #include <vtk_jsoncpp.h>
 
@@ -37,10 +41,11 @@ bool exists(const std::string& path)
   return ::stat(path.c_str(), &info) == 0;
 }
 
-CommandResult tqmesh(const std::string& arguments)
+CommandResult runTqmesh(const std::string& arguments)
 {
   const std::string out = scratchFile("cli.stdout"), err = scratchFile("cli.stderr");
-  const std::string command = std::string(TQMESH_EXECUTABLE) + " " + arguments + " > " + out + " 2> " + err;
+  const std::string command =
+    std::string(TQMESH_EXECUTABLE) + " " + arguments + " > " + out + " 2> " + err;
   const int status = std::system(command.c_str());
   CommandResult run;
   run.ExitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -80,13 +85,17 @@ std::string list(const std::vector<int>& ids)
   return text + "]";
 }
 
-/// Runs tqmesh on the bundled model with a feature file and expects a one-line error containing `fragment`.
-void expectFailure(const std::string& features, const std::string& fragment, const std::string& mesh = "")
+/// Runs tqmesh on the bundled model with a feature file and expects a one-line error containing
+/// `fragment`.
+void expectFailure(const std::string& features,
+  const std::string& fragment,
+  const std::string& mesh = "")
 {
   const std::string output = scratchFile("failed.vtp");
   std::remove(output.c_str());
   const std::string input = mesh.empty() ? dataFile("Models/hexnut.vtp") : mesh;
-  const CommandResult run = tqmesh(input + " -f " + writeFile("bad.json", features) + " -o " + output);
+  const CommandResult run =
+    runTqmesh(input + " -f " + writeFile("bad.json", features) + " -o " + output);
   EXPECT_EQ(run.ExitCode, 1) << run.Err;
   EXPECT_EQ(run.Err.rfind("tqmesh: error: ", 0), 0u) << run.Err;
   EXPECT_EQ(std::count(run.Err.begin(), run.Err.end(), '\n'), 1) << run.Err;
@@ -99,8 +108,9 @@ TEST(tqmesh, WritesTheDecompositionAndTheReport)
 {
   const std::string output = scratchFile("hexnut.vtp"), stats = scratchFile("hexnut-stats.json");
   std::remove(output.c_str());
-  const CommandResult run = tqmesh(dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json") +
-    " -o " + output + " --stage harmonic --stats " + stats);
+  const CommandResult run =
+    runTqmesh(dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json") +
+      " -o " + output + " --stage harmonic --stats " + stats);
   ASSERT_EQ(run.ExitCode, 0) << run.Err;
   EXPECT_TRUE(exists(output));
   EXPECT_NE(run.Out.find("dual is a triangulation"), std::string::npos) << run.Out;
@@ -121,9 +131,11 @@ TEST(tqmesh, RejectsEveryKindOfBadFeatureFile)
   const std::string three = "10, 800, 1600";
   expectFailure("{\"sites\": [" + three + ", 99999]}", "sites[3]: vertex id 99999 is out of range");
   expectFailure("{\"sites\": [" + three + ", [0, 0, 5]]}", "site 3: point (0, 0, 5) is");
-  expectFailure("{\"sites\": [" + three + ", " + std::to_string(c[3]) + "], \"curves\": [" + list(c) + "]}",
+  expectFailure(
+    "{\"sites\": [" + three + ", " + std::to_string(c[3]) + "], \"curves\": [" + list(c) + "]}",
     "lies on curve 0");
-  expectFailure("{\"sites\": [" + three + "], \"curves\": [" + list(c) + ", " + list({ c[2], c[6] }) + "]}",
+  expectFailure(
+    "{\"sites\": [" + three + "], \"curves\": [" + list(c) + ", " + list({ c[2], c[6] }) + "]}",
     "curve 0 and curve 1 share vertex");
   expectFailure("{\"sites\": [" + three + "], \"curves\": [" + list({ c[0], c[6], c[3] }) + "]}",
     "curve 0 intersects itself");
@@ -135,27 +147,46 @@ TEST(tqmesh, RejectsEveryKindOfBadFeatureFile)
 
 TEST(tqmesh, RejectsNonManifoldMeshes)
 {
-  const std::string fin = writeFile("fin.off",
-    "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n");
-  expectFailure("{\"sites\": [0, 1, 2, 3]}", "non-manifold edge (0, 1) is shared by 3 triangles", fin);
+  const std::string fin = writeFile(
+    "fin.off", "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n");
+  expectFailure(
+    "{\"sites\": [0, 1, 2, 3]}", "non-manifold edge (0, 1) is shared by 3 triangles", fin);
 }
 
 TEST(tqmesh, ReportsUsageAndIOErrors)
 {
-  CommandResult run = tqmesh("--help");
+  CommandResult run = runTqmesh("--help");
   EXPECT_EQ(run.ExitCode, 0);
   EXPECT_NE(run.Out.find("usage: tqmesh"), std::string::npos);
-  run = tqmesh(dataFile("Models/hexnut.vtp"));
+  run = runTqmesh(dataFile("Models/hexnut.vtp"));
   EXPECT_EQ(run.ExitCode, 2);
-  run = tqmesh("missing.off -f x.json -o y.vtp");
+  run = runTqmesh("missing.off -f x.json -o y.vtp");
   EXPECT_EQ(run.ExitCode, 1);
   EXPECT_NE(run.Err.find("cannot open missing.off"), std::string::npos) << run.Err;
-  run = tqmesh(dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json") +
+  run = runTqmesh(dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json") +
     " -o /nonexistent-folder/out.vtp");
   EXPECT_EQ(run.ExitCode, 1);
   EXPECT_NE(run.Err.find("cannot write /nonexistent-folder/out.vtp"), std::string::npos) << run.Err;
-  run = tqmesh(dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json") +
+  run = runTqmesh(dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json") +
     " -o out.vtp --stage quads");
   EXPECT_EQ(run.ExitCode, 2);
   EXPECT_NE(run.Err.find("unknown stage 'quads'"), std::string::npos) << run.Err;
+}
+
+TEST(MeshIO, WritesEveryFormatAndReadsItBack)
+{
+  auto mesh = readHexnut();
+  for (const char* ext : { "vtp", "vtk", "obj", "ply", "stl", "off" })
+  {
+    const std::string path = scratchFile(std::string("hexnut.") + ext);
+    std::string error;
+    ASSERT_TRUE(tqmesh::writeMesh(mesh, path, error)) << ext << ": " << error;
+    auto back = tqmesh::readMesh(path, error);
+    ASSERT_TRUE(back) << ext << ": " << error;
+    EXPECT_EQ(back->GetNumberOfPolys(), mesh->GetNumberOfPolys()) << ext;
+    if (std::string(ext) != "stl") // STL stores triangles only, and vtkSTLReader merges their corners
+    {
+      EXPECT_EQ(back->GetNumberOfPoints(), mesh->GetNumberOfPoints()) << ext;
+    }
+  }
 }

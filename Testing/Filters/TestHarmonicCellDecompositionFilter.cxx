@@ -163,10 +163,12 @@ TEST(vtkHarmonicCellDecomposition, RejectsPointsFarFromTheSurface)
   mesh->GetPoint(10, a);
   mesh->GetPoint(800, b);
   mesh->GetPoint(1600, c);
-  auto features = sitesAt({ { a[0], a[1], a[2] }, { b[0], b[1], b[2] }, { c[0], c[1], c[2] }, { 0, 0, 5 } });
+  auto features =
+    sitesAt({ { a[0], a[1], a[2] }, { b[0], b[1], b[2] }, { c[0], c[1], c[2] }, { 0, 0, 5 } });
   EXPECT_EQ(run(filter, mesh, features), 0);
   EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
-  EXPECT_NE(errors->Messages.find("site 3: point (0, 0, 5) is"), std::string::npos) << errors->Messages;
+  EXPECT_NE(errors->Messages.find("site 3: point (0, 0, 5) is"), std::string::npos)
+    << errors->Messages;
   EXPECT_NE(errors->Messages.find("from the mesh, more than the tolerance"), std::string::npos);
 }
 
@@ -187,7 +189,8 @@ TEST(vtkHarmonicCellDecomposition, RejectsNonTriangleCells)
   errors->watch(filter);
   EXPECT_EQ(run(filter, quad, sitesAt({ { 0, 0, 0 } })), 0);
   EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
-  EXPECT_NE(errors->Messages.find("cell 0 of the input mesh is a polygon with 4 points"), std::string::npos)
+  EXPECT_NE(
+    errors->Messages.find("cell 0 of the input mesh is a polygon with 4 points"), std::string::npos)
     << errors->Messages;
 }
 
@@ -216,7 +219,9 @@ TEST(vtkHarmonicCellDecomposition, PrintsEveryParameter)
   vtkNew<vtkHarmonicCellDecomposition> filter;
   std::ostringstream os;
   filter->Print(os);
-  for (const char* name : { "SnapTolerance: 0.01", "ComputeHarmonicFields: Off", "ClampNegativeWeights: On",
+  for (const char* name : { "SnapTolerance: 0.01",
+         "ComputeHarmonicFields: Off",
+         "ClampNegativeWeights: On",
          "BlockSize: 16" })
   {
     EXPECT_NE(os.str().find(name), std::string::npos) << name;
@@ -225,14 +230,15 @@ TEST(vtkHarmonicCellDecomposition, PrintsEveryParameter)
 
 TEST(vtkHarmonicCellDecomposition, LabelsDoNotDependOnTheSolver)
 {
-  // The bundled model is symmetric, so several harmonic functions are exactly equal at some vertices; the
-  // labels must come out the same whichever solver rounds them.
+  // The bundled model is symmetric, so several harmonic functions are exactly equal at some
+  // vertices; the labels must come out the same whichever solver rounds them.
   auto mesh = readHexnut();
   tqm::SurfaceMesh surface;
   tqm::FeatureInput input;
   tqm::FeatureSet features;
   ASSERT_TRUE(tqm::surfaceMeshFromPolyData(mesh, surface).ok());
-  ASSERT_TRUE(tqm::featureInputFromPolyData(readHexnutFeatures(mesh), mesh, surface, 0.01, input).ok());
+  ASSERT_TRUE(
+    tqm::featureInputFromPolyData(readHexnutFeatures(mesh), mesh, surface, 0.01, input).ok());
   ASSERT_TRUE(tqm::buildFeatureSet(surface, input, features).ok());
   std::vector<int> reference;
   for (auto backend : { tqm::PositiveDefiniteSolver::Backend::EigenSimplicial,

@@ -47,7 +47,10 @@ std::string featureError(const std::string& json, vtkSmartPointer<vtkPolyData>* 
 TEST(vtkFeatureJSONReader, ReadsIdsAndPositions)
 {
   vtkSmartPointer<vtkPolyData> features;
-  ASSERT_EQ(featureError(R"({"sites": [5, [0.5, 0.25, 0.3]], "curves": [[1, 2, 3], [[0, 0, 0], 7]]})", &features), "");
+  ASSERT_EQ(
+    featureError(
+      R"({"sites": [5, [0.5, 0.25, 0.3]], "curves": [[1, 2, 3], [[0, 0, 0], 7]]})", &features),
+    "");
   EXPECT_EQ(features->GetNumberOfPoints(), 7);
   EXPECT_EQ(features->GetNumberOfVerts(), 2);
   EXPECT_EQ(features->GetNumberOfLines(), 2);
@@ -69,11 +72,14 @@ TEST(vtkFeatureJSONReader, NamesTheOffendingEntry)
   EXPECT_NE(featureError("{\"sites\": [1, 2").find("not valid JSON"), std::string::npos);
   EXPECT_NE(featureError(R"({"site": [1]})").find("unknown key \"site\""), std::string::npos);
   EXPECT_NE(featureError(R"({"sites": 3})").find("must be arrays"), std::string::npos);
-  EXPECT_NE(featureError(R"({"curves": [[1, 2], [3, "x"]]})").find("curves[1][1]: expected a vertex id or [x, y, z]"),
+  EXPECT_NE(featureError(R"({"curves": [[1, 2], [3, "x"]]})")
+              .find("curves[1][1]: expected a vertex id or [x, y, z]"),
     std::string::npos);
-  EXPECT_NE(featureError(R"({"curves": [[1]]})").find("curves[0]: expected an array of at least 2 points"),
+  EXPECT_NE(
+    featureError(R"({"curves": [[1]]})").find("curves[0]: expected an array of at least 2 points"),
     std::string::npos);
-  EXPECT_NE(featureError(R"({"sites": [1, 99999]})").find("sites[1]: vertex id 99999 is out of range (the mesh has 4350 vertices)"),
+  EXPECT_NE(featureError(R"({"sites": [1, 99999]})")
+              .find("sites[1]: vertex id 99999 is out of range (the mesh has 4350 vertices)"),
     std::string::npos);
 }
 
@@ -84,13 +90,15 @@ TEST(vtkFeatureJSONReader, NeedsTheMeshForVertexIds)
   vtkNew<ErrorCatcher> errors;
   errors->watch(reader);
   EXPECT_EQ(reader->GetExecutive()->Update(), 0);
-  EXPECT_NE(errors->Messages.find("a vertex id needs the mesh"), std::string::npos) << errors->Messages;
+  EXPECT_NE(errors->Messages.find("a vertex id needs the mesh"), std::string::npos)
+    << errors->Messages;
 }
 
 TEST(vtkOFFReader, ReadsPolygonsAndSkipsCommentsAndColours)
 {
   const std::string path = writeFile("square.off",
-    "COFF # coloured\n4 2 0\n0 0 0 255 0 0 255\n1 0 0 255 0 0 255\n1 1 0 0 0 0 255\n0 1 0 0 0 0 255\n"
+    "COFF # coloured\n4 2 0\n0 0 0 255 0 0 255\n1 0 0 255 0 0 255\n1 1 0 0 0 0 255\n0 1 0 0 0 0 "
+    "255\n"
     "3 0 1 2\n# a comment line\n3 0 2 3 200 200 200\n");
   vtkNew<vtkOFFReader> reader;
   reader->SetFileName(path.c_str());
@@ -111,7 +119,8 @@ TEST(vtkOFFReader, ReportsMalformedFiles)
   errors->watch(reader);
   reader->SetFileName(writeFile("bad.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n").c_str());
   EXPECT_EQ(reader->GetExecutive()->Update(), 0);
-  EXPECT_NE(errors->Messages.find("line 6: face 0 has a bad vertex index"), std::string::npos) << errors->Messages;
+  EXPECT_NE(errors->Messages.find("line 6: face 0 has a bad vertex index"), std::string::npos)
+    << errors->Messages;
   reader->SetFileName(writeFile("notoff.off", "PLY\n").c_str());
   EXPECT_EQ(reader->GetExecutive()->Update(), 0);
   EXPECT_NE(errors->Messages.find("not an OFF file"), std::string::npos);
@@ -121,7 +130,8 @@ TEST(vtkIndexedOBJReader, KeepsTheFileVertexNumbering)
 {
   // Per-face normals: vtkOBJReader would split every vertex; this reader must keep 4 points.
   const std::string path = writeFile("square.obj",
-    "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\nvn 0 0 -1\nf 1//1 2//1 3//1\nf 1/5/2 3/6/2 -1/7/2\n");
+    "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\nvn 0 0 -1\nf 1//1 2//1 3//1\nf 1/5/2 3/6/2 "
+    "-1/7/2\n");
   vtkNew<vtkIndexedOBJReader> reader;
   reader->SetFileName(path.c_str());
   reader->Update();
@@ -142,6 +152,7 @@ TEST(vtkIndexedOBJReader, ReportsBadFaces)
   errors->watch(reader);
   reader->SetFileName(writeFile("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n").c_str());
   EXPECT_EQ(reader->GetExecutive()->Update(), 0);
-  EXPECT_NE(errors->Messages.find("face 0 refers to vertex 4, but the file has 3 vertices"), std::string::npos)
+  EXPECT_NE(errors->Messages.find("face 0 refers to vertex 4, but the file has 3 vertices"),
+    std::string::npos)
     << errors->Messages;
 }

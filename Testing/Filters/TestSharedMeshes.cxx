@@ -19,8 +19,10 @@ using namespace tqm::test;
 
 namespace
 {
-vtkSmartPointer<vtkPolyData> decompose(const std::string& meshFile, const std::string& featureFile,
-  std::string& error, vtkSmartPointer<vtkPolyData>* featuresOut = nullptr)
+vtkSmartPointer<vtkPolyData> decompose(const std::string& meshFile,
+  const std::string& featureFile,
+  std::string& error,
+  vtkSmartPointer<vtkPolyData>* featuresOut = nullptr)
 {
   auto mesh = tqmesh::readMesh(meshFile, error);
   if (!mesh)
@@ -74,7 +76,8 @@ TEST(SharedMeshes, FertilityWithTwentyFourSites)
   vtkDataArray* ids = sites->GetPointData()->GetArray("MeshVertexId");
   for (vtkIdType s = 0; s < 24; ++s)
   {
-    EXPECT_EQ(labels->GetComponent(static_cast<vtkIdType>(ids->GetComponent(s, 0)), 0), s) << "site " << s;
+    EXPECT_EQ(labels->GetComponent(static_cast<vtkIdType>(ids->GetComponent(s, 0)), 0), s)
+      << "site " << s;
   }
   // Genus 4 with 24 sites: some cells wrap around handles, and the report must say so.
   EXPECT_GT(out->GetFieldData()->GetArray("NonDiskCellCount")->GetComponent(0, 0), 0);
@@ -83,11 +86,16 @@ TEST(SharedMeshes, FertilityWithTwentyFourSites)
 
 TEST(SharedMeshes, EveryFeatureFileDecomposes)
 {
-  const std::vector<std::pair<std::string, std::string>> cases = { { "armadillo.off", "armadillo-sites48" },
-    { "bunny.obj", "bunny-sites16" }, { "camelhead.off", "camelhead-sites12" },
-    { "eight.off", "eight-sites16" }, { "fandisk.off", "fandisk-sharp40" },
-    { "fertility.off", "fertility-sites24" }, { "mech-holes-shark.off", "mech-holes-shark-sharp40" },
-    { "rocker-arm.off", "rocker-arm-sharp40" }, { "rocker-arm.off", "rocker-arm-sites24" } };
+  const std::vector<std::pair<std::string, std::string>> cases = { { "armadillo.off",
+                                                                     "armadillo-sites48" },
+    { "bunny.obj", "bunny-sites16" },
+    { "camelhead.off", "camelhead-sites12" },
+    { "eight.off", "eight-sites16" },
+    { "fandisk.off", "fandisk-sharp40" },
+    { "fertility.off", "fertility-sites24" },
+    { "mech-holes-shark.off", "mech-holes-shark-sharp40" },
+    { "rocker-arm.off", "rocker-arm-sharp40" },
+    { "rocker-arm.off", "rocker-arm-sites24" } };
   if (sharedFile("meshes/MANIFEST.md").empty())
   {
     GTEST_SKIP() << "../shared/data is not here";

@@ -17,8 +17,8 @@ namespace tqm::test
 std::string dataFile(const std::string& relative);
 /// A file in ../shared/data, or "" when the shared data is not there (tests then skip).
 std::string sharedFile(const std::string& relative);
-/// A path in the running test's own scratch folder, build/Testing/Filters/Scratch/Suite.Test/ (created
-/// on demand).
+/// A path in the running test's own scratch folder, build/Testing/Filters/Scratch/Suite.Test/
+/// (created on demand).
 std::string scratchFile(const std::string& name);
 
 /// The bundled default model and its features (features resolved through vtkFeatureJSONReader).

@@ -1,6 +1,6 @@
 // Stage 1 timings: the whole vtkHarmonicCellDecomposition on a ~25K-vertex mesh (armadillo) and a
-// ~290K-vertex mesh (fertility, Loop-subdivided three times), each with 80 sites placed by farthest-point
-// sampling; and the linear-solver backends on the 25K case.
+// ~290K-vertex mesh (fertility, Loop-subdivided three times), each with 80 sites placed by
+// farthest-point sampling; and the linear-solver backends on the 25K case.
 //
 //   build/Utilities/Benchmarks/BenchmarkHarmonicCellDecomposition --benchmark_repetitions=5
 //
@@ -58,7 +58,8 @@ vtkPolyData* sharedMesh(const std::string& name, int subdivisions)
   return mesh;
 }
 
-/// kSites vertices by farthest-point sampling (Euclidean), starting at vertex 0, as a feature polydata.
+/// kSites vertices by farthest-point sampling (Euclidean), starting at vertex 0, as a feature
+/// polydata.
 vtkSmartPointer<vtkPolyData> farthestSites(vtkPolyData* mesh)
 {
   const vtkIdType n = mesh->GetNumberOfPoints();
@@ -79,7 +80,8 @@ vtkSmartPointer<vtkPolyData> farthestSites(vtkPolyData* mesh)
     for (vtkIdType v = 0; v < n; ++v)
     {
       mesh->GetPoint(v, q);
-      const double d = (q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) + (q[2] - p[2]) * (q[2] - p[2]);
+      const double d = (q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) +
+        (q[2] - p[2]) * (q[2] - p[2]);
       distance[v] = std::min(distance[v], d);
       farthest = distance[v] > distance[farthest] ? v : farthest;
     }
@@ -116,7 +118,9 @@ void StageOne(benchmark::State& state, const char* name, int subdivisions)
   state.counters["solve_s"] = t ? t->GetComponent(0, 2) : -1;
 }
 
-void Backend(benchmark::State& state, tqm::PositiveDefiniteSolver::Backend backend, const char* name,
+void Backend(benchmark::State& state,
+  tqm::PositiveDefiniteSolver::Backend backend,
+  const char* name,
   int subdivisions)
 {
   vtkPolyData* mesh = sharedMesh(name, subdivisions);
@@ -146,8 +150,8 @@ void Backend(benchmark::State& state, tqm::PositiveDefiniteSolver::Backend backe
   state.counters["factor_s"] = result.FactorSeconds;
   state.counters["solve_s"] = result.SolveSeconds;
 }
-/// The parts of the stage around the solves, on the 25K case: 0 the mesh adjacency, 1 the features, 2 the
-/// decomposition topology.
+/// The parts of the stage around the solves, on the 25K case: 0 the mesh adjacency, 1 the features,
+/// 2 the decomposition topology.
 void Parts(benchmark::State& state)
 {
   vtkPolyData* mesh = sharedMesh("armadillo.off", 0);
@@ -165,7 +169,8 @@ void Parts(benchmark::State& state)
   tqm::surfaceMeshFromPolyData(mesh, surface);
   tqm::featureInputFromPolyData(sites, mesh, surface, 0.01, input);
   tqm::buildFeatureSet(surface, input, features);
-  tqm::harmonicCellDecomposition(surface, features, tqm::HarmonicCellDecompositionOptions(), result);
+  tqm::harmonicCellDecomposition(
+    surface, features, tqm::HarmonicCellDecompositionOptions(), result);
   for (auto _ : state)
   {
     switch (state.range(0))
@@ -197,11 +202,13 @@ BENCHMARK_CAPTURE(StageOne, fertility_loop3_288K_80sites, "fertility.off", 3)
   ->Arg(80)
   ->Unit(benchmark::kMillisecond)
   ->Iterations(2);
-#define TQM_BACKEND_BENCHMARKS(mode)                                                                 \
-  BENCHMARK_CAPTURE(Backend, mode##_26K, tqm::PositiveDefiniteSolver::Backend::mode, "armadillo.off", 0)      \
-    ->Unit(benchmark::kMillisecond);                                                                        \
-  BENCHMARK_CAPTURE(Backend, mode##_288K, tqm::PositiveDefiniteSolver::Backend::mode, "fertility.off", 3)     \
-    ->Unit(benchmark::kMillisecond)                                                                         \
+#define TQM_BACKEND_BENCHMARKS(mode)                                                               \
+  BENCHMARK_CAPTURE(                                                                               \
+    Backend, mode##_26K, tqm::PositiveDefiniteSolver::Backend::mode, "armadillo.off", 0)           \
+    ->Unit(benchmark::kMillisecond);                                                               \
+  BENCHMARK_CAPTURE(                                                                               \
+    Backend, mode##_288K, tqm::PositiveDefiniteSolver::Backend::mode, "fertility.off", 3)          \
+    ->Unit(benchmark::kMillisecond)                                                                \
     ->Iterations(2)
 TQM_BACKEND_BENCHMARKS(Automatic);
 TQM_BACKEND_BENCHMARKS(CholmodSimplicial);

@@ -27,6 +27,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -69,9 +70,35 @@ bool writeOFF(vtkPolyData* mesh, const std::string& path)
   return static_cast<bool>(out);
 }
 
+template <typename Reader>
+vtkSmartPointer<vtkAlgorithm> makeReader(const std::string& path)
+{
+  auto reader = vtkSmartPointer<Reader>::New();
+  reader->SetFileName(path.c_str());
+  return reader;
+}
+
+/// Writes with a VTK writer, after an optional setting such as binary mode.
+template <typename Writer>
+bool writeWith(vtkPolyData* mesh, const std::string& path, void (*configure)(Writer*) = nullptr)
+{
+  vtkNew<Writer> writer;
+  writer->SetInputData(mesh);
+  writer->SetFileName(path.c_str());
+  if (configure)
+  {
+    configure(writer);
+  }
+  return writer->Write() == 1;
+}
+
+/// "out.ply" -> "out.partial-PID.ply": beside the target, same extension (some writers, vtkPLYWriter among
+/// them, append their own extension otherwise).
 std::string temporaryNameFor(const std::string& path)
 {
-  return path + ".partial-" + std::to_string(::getpid());
+  const std::string ext = extensionOf(path);
+  const std::string stem = ext.empty() ? path : path.substr(0, path.size() - ext.size() - 1);
+  return stem + ".partial-" + std::to_string(::getpid()) + (ext.empty() ? "" : "." + ext);
 }
 
 bool moveIntoPlace(const std::string& temporary, const std::string& path, std::string& error)
@@ -91,17 +118,19 @@ bool runAlgorithm(vtkAlgorithm* algorithm, std::string& error)
   std::string first;
   vtkNew<vtkCallbackCommand> onError;
   onError->SetClientData(&first);
-  onError->SetCallback([](vtkObject*, unsigned long, void* target, void* text) {
-    std::string& message = *static_cast<std::string*>(target);
-    if (message.empty() && text)
+  onError->SetCallback(
+    [](vtkObject*, unsigned long, void* target, void* text)
     {
-      // "ERROR: In file, line N\nvtkClass (0x...): message\n\n": keep the message.
-      message = static_cast<const char*>(text);
-      const size_t prefix = message.find("): ");
-      message = prefix != std::string::npos ? message.substr(prefix + 3) : message;
-      message = message.substr(0, message.find_last_not_of("\n") + 1);
-    }
-  });
+      std::string& message = *static_cast<std::string*>(target);
+      if (message.empty() && text)
+      {
+        // "ERROR: In file, line N\nvtkClass (0x...): message\n\n": keep the message.
+        message = static_cast<const char*>(text);
+        const size_t prefix = message.find("): ");
+        message = prefix != std::string::npos ? message.substr(prefix + 3) : message;
+        message = message.substr(0, message.find_last_not_of("\n") + 1);
+      }
+    });
   const unsigned long tag = algorithm->AddObserver(vtkCommand::ErrorEvent, onError);
   const int status = algorithm->GetExecutive()->Update();
   algorithm->RemoveObserver(tag);
@@ -122,60 +151,31 @@ std::string extensionOf(const std::string& path)
     return "";
   }
   std::string ext = path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(
+    ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
 
 vtkSmartPointer<vtkPolyData> readMesh(const std::string& path, std::string& error)
 {
+  using Factory = vtkSmartPointer<vtkAlgorithm> (*)(const std::string&);
+  static const std::map<std::string, Factory> readers = { { "obj", &makeReader<vtkIndexedOBJReader> },
+    { "ply", &makeReader<vtkPLYReader> }, { "stl", &makeReader<vtkSTLReader> },
+    { "vtp", &makeReader<vtkXMLPolyDataReader> }, { "vtk", &makeReader<vtkPolyDataReader> },
+    { "off", &makeReader<vtkOFFReader> } };
   if (!fileExists(path))
   {
     error = "cannot open " + path;
     return nullptr;
   }
   const std::string ext = extensionOf(path);
-  vtkSmartPointer<vtkAlgorithm> reader;
-  if (ext == "obj")
-  {
-    auto r = vtkSmartPointer<vtkIndexedOBJReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (ext == "ply")
-  {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (ext == "stl")
-  {
-    auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (ext == "vtp")
-  {
-    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (ext == "vtk")
-  {
-    auto r = vtkSmartPointer<vtkPolyDataReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else if (ext == "off")
-  {
-    auto r = vtkSmartPointer<vtkOFFReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
-  }
-  else
+  const auto factory = readers.find(ext);
+  if (factory == readers.end())
   {
     error = path + ": unknown mesh format '." + ext + "' (use .obj, .ply, .stl, .vtp, .vtk or .off)";
     return nullptr;
   }
+  vtkSmartPointer<vtkAlgorithm> reader = factory->second(path);
   if (!runAlgorithm(reader, error))
   {
     return nullptr;
@@ -189,7 +189,9 @@ vtkSmartPointer<vtkPolyData> readMesh(const std::string& path, std::string& erro
   return output;
 }
 
-vtkSmartPointer<vtkPolyData> readFeatures(const std::string& path, vtkPolyData* mesh, std::string& error)
+vtkSmartPointer<vtkPolyData> readFeatures(const std::string& path,
+  vtkPolyData* mesh,
+  std::string& error)
 {
   if (extensionOf(path) != "json")
   {
@@ -212,59 +214,38 @@ vtkSmartPointer<vtkPolyData> readFeatures(const std::string& path, vtkPolyData* 
 
 bool writeMesh(vtkPolyData* mesh, const std::string& path, std::string& error)
 {
+  using Writer = bool (*)(vtkPolyData*, const std::string&);
+  static const std::map<std::string, Writer> writers = {
+    { "vtp",
+      [](vtkPolyData* m, const std::string& p) {
+        return writeWith<vtkXMLPolyDataWriter>(m, p, [](vtkXMLPolyDataWriter* w) {
+          w->SetDataModeToAppended();
+          w->SetCompressorTypeToZLib();
+        });
+      } },
+    { "vtk",
+      [](vtkPolyData* m, const std::string& p) {
+        return writeWith<vtkPolyDataWriter>(m, p, [](vtkPolyDataWriter* w) { w->SetFileTypeToBinary(); });
+      } },
+    { "obj", [](vtkPolyData* m, const std::string& p) { return writeWith<vtkOBJWriter>(m, p); } },
+    { "ply",
+      [](vtkPolyData* m, const std::string& p) {
+        return writeWith<vtkPLYWriter>(m, p, [](vtkPLYWriter* w) { w->SetFileTypeToBinary(); });
+      } },
+    { "stl",
+      [](vtkPolyData* m, const std::string& p) {
+        return writeWith<vtkSTLWriter>(m, p, [](vtkSTLWriter* w) { w->SetFileTypeToBinary(); });
+      } },
+    { "off", &writeOFF } };
   const std::string ext = extensionOf(path);
-  const std::string temporary = temporaryNameFor(path);
-  bool written = false;
-  if (ext == "vtp")
-  {
-    vtkNew<vtkXMLPolyDataWriter> w;
-    w->SetInputData(mesh);
-    w->SetFileName(temporary.c_str());
-    w->SetDataModeToAppended();
-    w->SetCompressorTypeToZLib();
-    written = w->Write() == 1;
-  }
-  else if (ext == "vtk")
-  {
-    vtkNew<vtkPolyDataWriter> w;
-    w->SetInputData(mesh);
-    w->SetFileName(temporary.c_str());
-    w->SetFileTypeToBinary();
-    written = w->Write() == 1;
-  }
-  else if (ext == "obj")
-  {
-    vtkNew<vtkOBJWriter> w;
-    w->SetInputData(mesh);
-    w->SetFileName(temporary.c_str());
-    written = w->Write() == 1;
-  }
-  else if (ext == "ply")
-  {
-    vtkNew<vtkPLYWriter> w;
-    w->SetInputData(mesh);
-    w->SetFileName(temporary.c_str());
-    w->SetFileTypeToBinary();
-    written = w->Write() == 1;
-  }
-  else if (ext == "stl")
-  {
-    vtkNew<vtkSTLWriter> w;
-    w->SetInputData(mesh);
-    w->SetFileName(temporary.c_str());
-    w->SetFileTypeToBinary();
-    written = w->Write() == 1;
-  }
-  else if (ext == "off")
-  {
-    written = writeOFF(mesh, temporary);
-  }
-  else
+  const auto writer = writers.find(ext);
+  if (writer == writers.end())
   {
     error = path + ": unknown output format '." + ext + "' (use .vtp, .vtk, .obj, .ply, .stl or .off)";
     return false;
   }
-  if (!written || !fileExists(temporary))
+  const std::string temporary = temporaryNameFor(path);
+  if (!writer->second(mesh, temporary) || !fileExists(temporary))
   {
     std::remove(temporary.c_str());
     error = "cannot write " + path;

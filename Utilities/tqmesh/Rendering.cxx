@@ -33,7 +33,9 @@ void labelColor(int k, double rgb[3])
   const int sector = static_cast<int>(hue) % 6;
   const double f = hue - std::floor(hue);
   const double p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
-  const double table[6][3] = { { v, t, p }, { q, v, p }, { p, v, t }, { p, q, v }, { t, p, v }, { v, p, q } };
+  const double table[6][3] = {
+    { v, t, p }, { q, v, p }, { p, v, t }, { p, q, v }, { t, p, v }, { v, p, q }
+  };
   for (int c = 0; c < 3; ++c)
   {
     rgb[c] = table[sector][c];
@@ -41,7 +43,9 @@ void labelColor(int k, double rgb[3])
 }
 } // namespace
 
-vtkSmartPointer<vtkRenderWindow> renderCellDecomposition(vtkPolyData* decomposition, int width, int height)
+vtkSmartPointer<vtkRenderWindow> renderCellDecomposition(vtkPolyData* decomposition,
+  int width,
+  int height)
 {
   vtkDataArray* labels = decomposition->GetPointData()->GetArray("FeatureLabel");
   vtkNew<vtkPolyData> shown;
@@ -70,7 +74,8 @@ vtkSmartPointer<vtkRenderWindow> renderCellDecomposition(vtkPolyData* decomposit
       }
     }
     const unsigned char value[3] = { static_cast<unsigned char>(255 * rgb[0] + 0.5),
-      static_cast<unsigned char>(255 * rgb[1] + 0.5), static_cast<unsigned char>(255 * rgb[2] + 0.5) };
+      static_cast<unsigned char>(255 * rgb[1] + 0.5),
+      static_cast<unsigned char>(255 * rgb[2] + 0.5) };
     colors->SetTypedTuple(c, value);
   }
   shown->GetCellData()->SetScalars(colors);

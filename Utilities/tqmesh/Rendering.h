@@ -1,4 +1,5 @@
-// Rendering: offscreen pictures of stage outputs, shared by `tqmesh --screenshot` and the image tests.
+// Rendering: offscreen pictures of stage outputs, shared by `tqmesh --screenshot` and the image
+// tests.
 #ifndef tqmesh_Rendering_h
 #define tqmesh_Rendering_h
 
@@ -12,11 +13,13 @@ class vtkRenderWindow;
 namespace tqmesh
 {
 
-/// A render window (offscreen, width x height) showing a stage-1 output: triangles inside one cell in that
-/// cell's colour (point data "FeatureLabel"), triangles between two cells darkened, junction triangles
-/// (3 labels) black. The camera looks from a fixed direction, so pictures are reproducible.
-/// Needs an X display (run under xvfb-run on a headless machine).
-vtkSmartPointer<vtkRenderWindow> renderCellDecomposition(vtkPolyData* decomposition, int width, int height);
+/// A render window (offscreen, width x height) showing a stage-1 output: triangles inside one cell
+/// in that cell's colour (point data "FeatureLabel"), triangles between two cells darkened,
+/// junction triangles (3 labels) black. The camera looks from a fixed direction, so pictures are
+/// reproducible. Needs an X display (run under xvfb-run on a headless machine).
+vtkSmartPointer<vtkRenderWindow> renderCellDecomposition(vtkPolyData* decomposition,
+  int width,
+  int height);
 
 /// Renders a window into a PNG file (written, then renamed into place).
 bool writePNG(vtkRenderWindow* window, const std::string& path, std::string& error);

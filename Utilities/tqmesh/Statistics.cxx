@@ -159,8 +159,9 @@ std::string Statistics::summary() const
   if (this->Root.isMember("decomposition"))
   {
     const Json::Value& d = this->Root["decomposition"];
-    out << "features: " << this->Root["features"]["count"].asInt() << "; cells that are not disks: "
-        << d["nonDiskCells"].size() << ", junctions: " << d["junctions"].asInt64()
+    out << "features: " << this->Root["features"]["count"].asInt()
+        << "; cells that are not disks: " << d["nonDiskCells"].size()
+        << ", junctions: " << d["junctions"].asInt64()
         << " (not triangular: " << d["nonTriangularJunctions"].size()
         << "), repeated interfaces: " << d["repeatedInterfaces"].size() << " -> "
         << (d["closedBallProperty"].asBool() ? "dual is a triangulation"

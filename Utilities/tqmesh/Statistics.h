@@ -18,7 +18,8 @@ class Statistics
 public:
   /// Input size: vertices, triangles, Euler characteristic; feature sites and curves as given.
   void setInput(vtkPolyData* mesh, vtkPolyData* features);
-  /// Stage 1: feature count and the topology report from the field data of vtkHarmonicCellDecomposition.
+  /// Stage 1: feature count and the topology report from the field data of
+  /// vtkHarmonicCellDecomposition.
   void setDecomposition(vtkPolyData* decomposition);
   void addStageTime(const std::string& stage, double seconds);
 

@@ -2,9 +2,10 @@
 //
 //   tqmesh INPUT -f FEATURES -o OUTPUT [--stage harmonic] [--stats STATS.json] [--screenshot PNG]
 //
-// Reads the mesh and the features, runs the stages up to --stage, writes the result by extension, and
-// optionally a JSON report and an offscreen picture. Errors are one line on stderr and exit code 1; output
-// files are written under temporary names and renamed, so a failure leaves none behind.
+// Reads the mesh and the features, runs the stages up to --stage, writes the result by extension,
+// and optionally a JSON report and an offscreen picture. Errors are one line on stderr and exit
+// code 1; output files are written under temporary names and renamed, so a failure leaves none
+// behind.
 #include "MeshIO.h"
 #include "Rendering.h"
 #include "Statistics.h"
@@ -36,7 +37,8 @@ const char* const usage =
   "              [--screenshot PNG] [--harmonic-fields] [--snap-tolerance T]\n"
   "\n"
   "  INPUT               triangle mesh: .obj .ply .stl .vtp .vtk .off\n"
-  "  -f FEATURES         feature file: .json ({\"sites\": [...], \"curves\": [[...], ...]}) or .vtp\n"
+  "  -f FEATURES         feature file: .json ({\"sites\": [...], \"curves\": [[...], ...]}) or "
+  ".vtp\n"
   "  -o OUTPUT           result, format by extension: .vtp (all arrays) .vtk .obj .ply .stl .off\n"
   "  --stage NAME        last stage to run: harmonic (the cell decomposition) [harmonic]\n"
   "  --stats FILE        write sizes, decomposition topology and stage times as JSON\n"
@@ -57,7 +59,8 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
-    auto value = [&](std::string& target) {
+    auto value = [&](std::string& target)
+    {
       if (i + 1 >= argc)
       {
         error = arg + " needs a value";
@@ -136,8 +139,9 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
   return true;
 }
 
-/// Prints VTK's warnings as one line each. Errors are caught where they arise (tqmesh::runAlgorithm); the
-/// pipeline's own follow-up reports ("returned failure for request") are dropped.
+/// Prints VTK's warnings as one line each. Errors are caught where they arise
+/// (tqmesh::runAlgorithm); the pipeline's own follow-up reports ("returned failure for request")
+/// are dropped.
 class WarningOutputWindow : public vtkOutputWindow
 {
 public:
@@ -149,7 +153,8 @@ public:
     std::string message = text;
     const size_t prefix = message.find("): ");
     message = prefix != std::string::npos ? message.substr(prefix + 3) : message;
-    std::cerr << "tqmesh: warning: " << message.substr(0, message.find_last_not_of('\n') + 1) << "\n";
+    std::cerr << "tqmesh: warning: " << message.substr(0, message.find_last_not_of('\n') + 1)
+              << "\n";
   }
   void DisplayGenericWarningText(const char* text) override { this->DisplayWarningText(text); }
   void DisplayErrorText(const char*) override {}
@@ -169,8 +174,11 @@ void showProgress(vtkObject* caller, unsigned long, void* label, void* data)
   const double progress = *static_cast<double*>(data);
   const int width = 30;
   const int filled = static_cast<int>(progress * width + 0.5);
-  std::fprintf(stderr, "\r%-10s [%s%s] %3d%%", static_cast<const char*>(label),
-    std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
+  std::fprintf(stderr,
+    "\r%-10s [%s%s] %3d%%",
+    static_cast<const char*>(label),
+    std::string(filled, '#').c_str(),
+    std::string(width - filled, '.').c_str(),
     static_cast<int>(progress * 100 + 0.5));
   if (progress >= 1.0)
   {
