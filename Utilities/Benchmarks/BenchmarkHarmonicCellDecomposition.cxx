@@ -1,6 +1,8 @@
-// Stage 1 timings: the whole vtkHarmonicCellDecomposition on a ~25K-vertex mesh (armadillo) and a
-// ~290K-vertex mesh (fertility, Loop-subdivided three times), each with 80 sites placed by
-// farthest-point sampling; and the linear-solver backends on the 25K case.
+// Stage 1 timings, each case with 80 sites placed by farthest-point sampling:
+//  - StageOne: the whole vtkHarmonicCellDecomposition on a ~25K-vertex mesh (armadillo) and a
+//    ~290K-vertex mesh (fertility, Loop-subdivided three times); the argument is the BlockSize;
+//  - Backend: the core decomposition with each linear-solver backend, on both meshes;
+//  - Parts: the mesh adjacency, the feature set and the topology report on the 25K mesh.
 //
 //   build/Utilities/Benchmarks/BenchmarkHarmonicCellDecomposition --benchmark_repetitions=5
 //
@@ -118,26 +120,41 @@ void StageOne(benchmark::State& state, const char* name, int subdivisions)
   state.counters["solve_s"] = t ? t->GetComponent(0, 2) : -1;
 }
 
+/// A shared mesh with its 80 sites, resolved for the core algorithms.
+struct CoreCase
+{
+  vtkPolyData* Mesh = nullptr;
+  tqm::SurfaceMesh Surface;
+  tqm::FeatureInput Input;
+  tqm::FeatureSet Features;
+};
+
+bool setUp(benchmark::State& state, const char* name, int subdivisions, CoreCase& c)
+{
+  c.Mesh = sharedMesh(name, subdivisions);
+  if (!c.Mesh)
+  {
+    state.SkipWithError("../shared/data is not here");
+    return false;
+  }
+  if (!tqm::surfaceMeshFromPolyData(c.Mesh, c.Surface) ||
+    !tqm::featureInputFromPolyData(farthestSites(c.Mesh), c.Mesh, c.Surface, 0.01, c.Input) ||
+    !tqm::buildFeatureSet(c.Surface, c.Input, c.Features))
+  {
+    state.SkipWithError("could not set up the features");
+    return false;
+  }
+  return true;
+}
+
 void Backend(benchmark::State& state,
   tqm::PositiveDefiniteSolver::Backend backend,
   const char* name,
   int subdivisions)
 {
-  vtkPolyData* mesh = sharedMesh(name, subdivisions);
-  if (!mesh)
+  CoreCase c;
+  if (!setUp(state, name, subdivisions, c))
   {
-    state.SkipWithError("../shared/data is not here");
-    return;
-  }
-  auto sites = farthestSites(mesh);
-  tqm::SurfaceMesh surface;
-  tqm::FeatureInput input;
-  tqm::FeatureSet features;
-  if (!tqm::surfaceMeshFromPolyData(mesh, surface) ||
-    !tqm::featureInputFromPolyData(sites, mesh, surface, 0.01, input) ||
-    !tqm::buildFeatureSet(surface, input, features))
-  {
-    state.SkipWithError("could not set up the features");
     return;
   }
   tqm::HarmonicCellDecompositionOptions options;
@@ -145,44 +162,37 @@ void Backend(benchmark::State& state,
   tqm::HarmonicCellDecompositionResult result;
   for (auto _ : state)
   {
-    tqm::harmonicCellDecomposition(surface, features, options, result);
+    tqm::harmonicCellDecomposition(c.Surface, c.Features, options, result);
   }
   state.counters["factor_s"] = result.FactorSeconds;
   state.counters["solve_s"] = result.SolveSeconds;
 }
+
 /// The parts of the stage around the solves, on the 25K case: 0 the mesh adjacency, 1 the features,
 /// 2 the decomposition topology.
 void Parts(benchmark::State& state)
 {
-  vtkPolyData* mesh = sharedMesh("armadillo.off", 0);
-  if (!mesh)
+  CoreCase c;
+  if (!setUp(state, "armadillo.off", 0, c))
   {
-    state.SkipWithError("../shared/data is not here");
     return;
   }
-  auto sites = farthestSites(mesh);
-  tqm::SurfaceMesh surface;
-  tqm::FeatureInput input;
-  tqm::FeatureSet features;
   tqm::HarmonicCellDecompositionResult result;
-  tqm::DecompositionTopology topology;
-  tqm::surfaceMeshFromPolyData(mesh, surface);
-  tqm::featureInputFromPolyData(sites, mesh, surface, 0.01, input);
-  tqm::buildFeatureSet(surface, input, features);
   tqm::harmonicCellDecomposition(
-    surface, features, tqm::HarmonicCellDecompositionOptions(), result);
+    c.Surface, c.Features, tqm::HarmonicCellDecompositionOptions(), result);
+  tqm::DecompositionTopology topology;
   for (auto _ : state)
   {
     switch (state.range(0))
     {
       case 0:
-        tqm::surfaceMeshFromPolyData(mesh, surface);
+        tqm::surfaceMeshFromPolyData(c.Mesh, c.Surface);
         break;
       case 1:
-        tqm::buildFeatureSet(surface, input, features);
+        tqm::buildFeatureSet(c.Surface, c.Input, c.Features);
         break;
       default:
-        tqm::decompositionTopology(surface, result.Label, features.size(), topology);
+        tqm::decompositionTopology(c.Surface, result.Label, c.Features.size(), topology);
         break;
     }
   }
@@ -190,15 +200,12 @@ void Parts(benchmark::State& state)
 } // namespace
 
 BENCHMARK(Parts)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
-// The argument is the filter's BlockSize.
 BENCHMARK_CAPTURE(StageOne, armadillo_26K_80sites, "armadillo.off", 0)
   ->Arg(16)
-  ->Arg(40)
   ->Arg(80)
   ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(StageOne, fertility_loop3_288K_80sites, "fertility.off", 3)
   ->Arg(16)
-  ->Arg(40)
   ->Arg(80)
   ->Unit(benchmark::kMillisecond)
   ->Iterations(2);

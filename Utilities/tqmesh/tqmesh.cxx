@@ -25,6 +25,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -56,60 +57,31 @@ struct Options
 
 bool parseArguments(int argc, char* argv[], Options& options, std::string& error)
 {
+  std::string tolerance;
+  const std::map<std::string, std::string*> valued = { { "-f", &options.Features },
+    { "--features", &options.Features },
+    { "-o", &options.Output },
+    { "--output", &options.Output },
+    { "--stage", &options.Stage },
+    { "--stats", &options.Stats },
+    { "--screenshot", &options.Screenshot },
+    { "--snap-tolerance", &tolerance } };
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
-    auto value = [&](std::string& target)
+    const auto option = valued.find(arg);
+    if (option != valued.end())
     {
       if (i + 1 >= argc)
       {
         error = arg + " needs a value";
         return false;
       }
-      target = argv[++i];
-      return true;
-    };
-    std::string number;
-    if (arg == "-f" || arg == "--features")
-    {
-      if (!value(options.Features))
-        return false;
-    }
-    else if (arg == "-o" || arg == "--output")
-    {
-      if (!value(options.Output))
-        return false;
-    }
-    else if (arg == "--stage")
-    {
-      if (!value(options.Stage))
-        return false;
-    }
-    else if (arg == "--stats")
-    {
-      if (!value(options.Stats))
-        return false;
-    }
-    else if (arg == "--screenshot")
-    {
-      if (!value(options.Screenshot))
-        return false;
+      *option->second = argv[++i];
     }
     else if (arg == "--harmonic-fields")
     {
       options.HarmonicFields = true;
-    }
-    else if (arg == "--snap-tolerance")
-    {
-      if (!value(number))
-        return false;
-      char* end = nullptr;
-      options.SnapTolerance = std::strtod(number.c_str(), &end);
-      if (end == number.c_str() || *end != '\0' || !(options.SnapTolerance >= 0.0))
-      {
-        error = "--snap-tolerance needs a non-negative number, not '" + number + "'";
-        return false;
-      }
     }
     else if (!arg.empty() && arg[0] == '-')
     {
@@ -123,6 +95,16 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     else
     {
       error = "unexpected argument " + arg;
+      return false;
+    }
+  }
+  if (!tolerance.empty())
+  {
+    char* end = nullptr;
+    options.SnapTolerance = std::strtod(tolerance.c_str(), &end);
+    if (end == tolerance.c_str() || *end != '\0' || !(options.SnapTolerance >= 0.0))
+    {
+      error = "--snap-tolerance needs a non-negative number, not '" + tolerance + "'";
       return false;
     }
   }
