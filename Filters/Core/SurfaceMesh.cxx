@@ -171,10 +171,12 @@ int SurfaceMesh::findEdge(int a, int b) const
 
 void SurfaceMesh::buildBoundaryLoops()
 {
-  // Boundary edges directed as in their face; at a vertex where several loops touch, the outgoing
-  // edges are taken in increasing edge order.
-  std::vector<std::vector<int>> outgoing(this->vertexCount());
-  std::vector<int> target(this->edgeCount(), -1);
+  // Each loop starts along the direction of its first edge's face and walks boundary edges, preferring at
+  // every vertex an edge whose face leaves from there (so loops follow the faces on oriented meshes); on a
+  // mesh that is not oriented consistently it still closes, since every vertex has an even number of
+  // boundary edges. Ties (loops touching at a vertex) go to the smaller edge index.
+  std::vector<std::vector<int>> incident(this->vertexCount());
+  std::vector<int> from(this->edgeCount(), -1); // the vertex the edge's face leaves from
   for (int e = 0; e < this->edgeCount(); ++e)
   {
     if (!this->isBoundaryEdge(e))
@@ -186,33 +188,32 @@ void SurfaceMesh::buildBoundaryLoops()
     {
       if (this->FaceEdgeList[f][c] == e)
       {
-        const int from = this->Faces(f, c);
-        target[e] = this->Faces(f, (c + 1) % 3);
-        outgoing[from].push_back(e);
+        from[e] = this->Faces(f, c);
       }
     }
+    incident[this->Edges[e][0]].push_back(e);
+    incident[this->Edges[e][1]].push_back(e);
   }
   std::vector<char> used(this->edgeCount(), 0);
   for (int e0 = 0; e0 < this->edgeCount(); ++e0)
   {
-    if (target[e0] < 0 || used[e0])
+    if (from[e0] < 0 || used[e0])
     {
       continue;
     }
     std::vector<int> loop;
-    int e = e0;
-    while (e >= 0 && !used[e])
+    int vertex = from[e0];
+    for (int e = e0; e >= 0;)
     {
       used[e] = 1;
-      const auto& ev = this->Edges[e];
-      loop.push_back(ev[0] == target[e] ? ev[1] : ev[0]);
+      loop.push_back(vertex);
+      vertex = this->Edges[e][0] == vertex ? this->Edges[e][1] : this->Edges[e][0];
       int next = -1;
-      for (int candidate : outgoing[target[e]])
+      for (int candidate : incident[vertex])
       {
-        if (!used[candidate])
+        if (!used[candidate] && (next < 0 || (from[candidate] == vertex && from[next] != vertex)))
         {
           next = candidate;
-          break;
         }
       }
       e = next;

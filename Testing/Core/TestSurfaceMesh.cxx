@@ -73,3 +73,53 @@ TEST(SurfaceMesh, RejectsDegenerateFacesAndUnreferencedVertices)
   ASSERT_FALSE(st.ok());
   EXPECT_NE(st.message().find("triangle 0 refers to vertex 7"), std::string::npos) << st.message();
 }
+
+TEST(SurfaceMesh, BoundaryLoopsCloseOnMeshesThatAreNotOriented)
+{
+  test::MeshData data = test::grid(3);
+  for (int f = 0; f < data.F.rows(); f += 3)
+  {
+    data.F.row(f) = Eigen::RowVector3i(data.F(f, 0), data.F(f, 2), data.F(f, 1));
+  }
+  const SurfaceMesh mesh = test::buildMesh(data);
+  EXPECT_FALSE(mesh.orientedConsistently());
+  ASSERT_EQ(mesh.boundaryLoops().size(), 1u);
+  const auto& loop = mesh.boundaryLoops()[0];
+  ASSERT_EQ(loop.size(), 12u);
+  for (size_t i = 0; i < loop.size(); ++i)
+  {
+    const int e = mesh.findEdge(loop[i], loop[(i + 1) % loop.size()]);
+    ASSERT_GE(e, 0);
+    EXPECT_TRUE(mesh.isBoundaryEdge(e));
+  }
+}
+
+TEST(SurfaceMesh, TwoHolesGiveTwoLoops)
+{
+  // A 5 x 5 grid with two interior squares removed: three loops (the outer one and two holes).
+  test::MeshData data = test::grid(5);
+  std::vector<int> keep;
+  for (int f = 0; f < data.F.rows(); ++f)
+  {
+    const int square = f / 2;
+    if (square != 6 && square != 18)
+    {
+      keep.push_back(f);
+    }
+  }
+  Eigen::MatrixX3i F(static_cast<int>(keep.size()), 3);
+  for (size_t i = 0; i < keep.size(); ++i)
+  {
+    F.row(static_cast<int>(i)) = data.F.row(keep[i]);
+  }
+  data.F = F;
+  const SurfaceMesh mesh = test::buildMesh(data);
+  ASSERT_EQ(mesh.boundaryLoops().size(), 3u);
+  size_t total = 0;
+  for (const auto& loop : mesh.boundaryLoops())
+  {
+    total += loop.size();
+  }
+  EXPECT_EQ(total, 20u + 4u + 4u);
+  EXPECT_EQ(mesh.eulerCharacteristic(), -1);
+}
