@@ -86,6 +86,13 @@ public:
       const double id = this->Ids->GetComponent(point, 0);
       if (id >= 0)
       {
+        if (id != std::floor(id) || id >= this->Mesh.vertexCount())
+        {
+          std::ostringstream msg;
+          msg << name << ": MeshVertexId " << id << " is not a vertex id of the mesh (it has "
+              << this->Mesh.vertexCount() << " vertices)";
+          return Status::Error(msg.str());
+        }
         vertex = static_cast<int>(id);
         return Status();
       }

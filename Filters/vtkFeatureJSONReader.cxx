@@ -36,7 +36,12 @@ public:
     vtkIdType id = -1;
     if (value.isIntegral())
     {
-      id = static_cast<vtkIdType>(value.asLargestInt());
+      if (!value.isInt64())
+      {
+        error = where + ": the vertex id is too large";
+        return false;
+      }
+      id = static_cast<vtkIdType>(value.asInt64());
       const vtkIdType count = this->Mesh ? this->Mesh->GetNumberOfPoints() : 0;
       if (!this->Mesh)
       {
@@ -109,7 +114,16 @@ int vtkFeatureJSONReader::RequestData(vtkInformation*,
   Json::Value root;
   Json::CharReaderBuilder builder;
   std::string parseErrors;
-  if (!Json::parseFromStream(builder, file, &root, &parseErrors))
+  bool parsed = false;
+  try
+  {
+    parsed = Json::parseFromStream(builder, file, &root, &parseErrors);
+  }
+  catch (const std::exception& e) // jsoncpp throws on pathological input (e.g. very deep nesting)
+  {
+    parseErrors = e.what();
+  }
+  if (!parsed)
   {
     std::string firstLine = parseErrors.substr(0, parseErrors.find('\n'));
     vtkErrorMacro(<< this->FileName << ": not valid JSON: " << firstLine);

@@ -86,11 +86,16 @@ std::vector<std::string> describeProblems(const tqm::DecompositionTopology& topo
   for (size_t c = 0; c < topology.Cells.size(); ++c)
   {
     const tqm::CellTopology& cell = topology.Cells[c];
-    if (!cell.isDisk())
+    std::ostringstream s;
+    s << "cell " << c << " (" << features.describe(static_cast<int>(c)) << ") ";
+    if (cell.VertexCount == 0)
     {
-      std::ostringstream s;
-      s << "cell " << c << " (" << features.describe(static_cast<int>(c))
-        << ") is not a disk: " << cell.ComponentCount << " component(s), Euler characteristic "
+      s << "is empty: the segment is a single edge between the ends of other features";
+      problems.push_back(s.str());
+    }
+    else if (!cell.isDisk())
+    {
+      s << "is not a disk: " << cell.ComponentCount << " component(s), Euler characteristic "
         << cell.EulerCharacteristic;
       problems.push_back(s.str());
     }

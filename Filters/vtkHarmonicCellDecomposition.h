@@ -12,7 +12,8 @@
  * Input 0: a triangle mesh (vtkPolyData with triangles only; every point used; edge-manifold).
  * Input 1: the features as vtkPolyData: each point of a vertex cell is a site, each line or
  * polyline cell a curve. A point with a non-negative "MeshVertexId" point-data value names that
- * mesh vertex; other points are snapped to the nearest mesh vertex (within SnapTolerance).
+ * mesh vertex; other points are snapped to the nearest corner of the closest triangle and must lie
+ * within SnapTolerance of the surface.
  * Consecutive curve points that are not adjacent are joined by the shortest edge path, closed
  * curves are cut into 3 segments, and boundary loops become curve segments. Features are numbered:
  * sites, then curve segments, then boundary segments.
@@ -57,7 +58,7 @@ public:
   ///@{
   /**
    * How far a feature point given by coordinates may lie from the surface, as a fraction of the
-   * mesh's bounding-box diagonal. Range [0, 1], default 0.01.
+   * mesh's bounding-box diagonal. Range [0, 1] (values outside are clamped), default 0.01.
    */
   vtkSetClampMacro(SnapTolerance, double, 0.0, 1.0);
   vtkGetMacro(SnapTolerance, double);

@@ -49,7 +49,8 @@ bool vtkIndexedOBJReader::ReadMesh(std::istream& file, vtkPolyData* output)
                         << "'");
           return false;
         }
-        face.push_back(id);
+        // Negative indices count back from the vertices read so far.
+        face.push_back(id > 0 ? id - 1 : points->GetNumberOfPoints() + id);
       }
       if (face.size() < 3)
       {
@@ -69,14 +70,13 @@ bool vtkIndexedOBJReader::ReadMesh(std::istream& file, vtkPolyData* output)
     ids.clear();
     for (long long id : faces[f])
     {
-      const long long resolved = id > 0 ? id - 1 : nv + id;
-      if (resolved < 0 || resolved >= nv)
+      if (id < 0 || id >= nv)
       {
-        vtkErrorMacro(<< this->FileName << ": face " << f << " refers to vertex " << id
+        vtkErrorMacro(<< this->FileName << ": face " << f << " refers to vertex " << id + 1
                       << ", but the file has " << nv << " vertices");
         return false;
       }
-      ids.push_back(static_cast<vtkIdType>(resolved));
+      ids.push_back(static_cast<vtkIdType>(id));
     }
     polys->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
   }

@@ -6,8 +6,8 @@
  * so vertex ids in feature files (which count the file's "v" lines) would no longer match, and the
  * surface would fall apart into pieces. This reader keeps point i = the i-th "v" line and ignores
  * normals, texture coordinates, groups and materials. Faces may have any number of corners ("f
- * a/b/c ..."; negative indices count from the end). A malformed line gives an error naming it and
- * an empty output.
+ * a/b/c ..."; negative indices count back from the vertices read so far). A malformed line gives an
+ * error naming it and an empty output.
  */
 #ifndef vtkIndexedOBJReader_h
 #define vtkIndexedOBJReader_h

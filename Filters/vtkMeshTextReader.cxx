@@ -10,8 +10,9 @@ vtkMeshTextReader::vtkMeshTextReader()
   this->SetNumberOfInputPorts(0);
 }
 
-int vtkMeshTextReader::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkMeshTextReader::RequestData(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   std::ifstream file(this->FileName);

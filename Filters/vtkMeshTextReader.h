@@ -2,8 +2,8 @@
  * @class vtkMeshTextReader
  * @brief Base of the text mesh readers: a file name, no inputs, one vtkPolyData output.
  *
- * RequestData opens FileName and hands the stream to ReadMesh(); a subclass parses it, reporting problems
- * with vtkErrorMacro (naming the line) and returning false, which leaves the output empty.
+ * RequestData opens FileName and hands the stream to ReadMesh(); a subclass parses it, reporting
+ * problems with vtkErrorMacro (naming the line) and returning false, which leaves the output empty.
  * @sa vtkOFFReader vtkIndexedOBJReader
  */
 #ifndef vtkMeshTextReader_h

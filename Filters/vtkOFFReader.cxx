@@ -89,7 +89,6 @@ bool vtkOFFReader::ReadMesh(std::istream& file, vtkPolyData* output)
   }
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(nv);
   for (long long i = 0; i < nv; ++i)
   {
     double p[3];
@@ -104,10 +103,9 @@ bool vtkOFFReader::ReadMesh(std::istream& file, vtkPolyData* output)
       double ignored;
       tokens.next(ignored);
     }
-    points->SetPoint(i, p);
+    points->InsertNextPoint(p); // not preallocated: the header's counts are not trusted
   }
   vtkNew<vtkCellArray> polys;
-  polys->AllocateEstimate(nf, 3);
   std::vector<vtkIdType> ids;
   for (long long f = 0; f < nf; ++f)
   {

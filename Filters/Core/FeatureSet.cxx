@@ -25,17 +25,19 @@ std::vector<std::vector<int>> cutByLength(const SurfaceMesh& mesh,
       along[i - 1] + (mesh.positions().row(path[i]) - mesh.positions().row(path[i - 1])).norm();
   }
   const int edges = static_cast<int>(path.size()) - 1;
+  // Two edges per piece where there are enough, so that every piece has an inner vertex (its own
+  // cell).
+  const int least = edges >= 2 * pieces ? 2 : 1;
   std::vector<int> cuts{ 0 };
   for (int k = 1; k < pieces; ++k)
   {
     const double goal = along.back() * k / pieces;
-    int i = cuts.back() + 1;
+    int i = cuts.back() + least;
     while (i < edges && along[i] < goal)
     {
       ++i;
     }
-    // Leave at least one edge for every piece still to come.
-    cuts.push_back(std::min(i, edges - (pieces - k)));
+    cuts.push_back(std::min(i, edges - least * (pieces - k)));
   }
   cuts.push_back(edges);
   std::vector<std::vector<int>> result;
@@ -171,7 +173,7 @@ std::vector<std::vector<int>> boundarySegments(const SurfaceMesh& mesh,
     const int i = start + k;
     if (curveEdge[edgeAt(i)])
     {
-      followed += (k == 0 || !curveEdge[edgeAt(i + m - 1)]) ? 1 : 0;
+      followed += curveEdge[edgeAt(i + m - 1)] ? 0 : 1; // count each run once, at its start
       continue;
     }
     if (current.empty())
@@ -250,7 +252,6 @@ public:
     : Mesh(mesh)
     , Features(features)
     , LoopOf(mesh.vertexCount(), -1)
-    , BoundaryCut(mesh.vertexCount(), 0)
   {
     const auto& loops = mesh.boundaryLoops();
     for (size_t l = 0; l < loops.size(); ++l)
@@ -262,8 +263,8 @@ public:
     }
   }
 
-  /// A site on a boundary loop cannot have a cell of its own (the loop is a curve); the loop is cut there
-  /// instead, which makes it a base vertex all the same.
+  /// A site on a boundary loop cannot have a cell of its own (the loop is a curve); the loop is cut
+  /// there instead, which makes it a base vertex all the same.
   Status addSites(const std::vector<int>& sites)
   {
     std::map<int, int> siteAt; // vertex -> site
@@ -284,9 +285,10 @@ public:
       }
       if (this->LoopOf[v] >= 0)
       {
-        this->BoundaryCut[v] = 1;
+        this->BoundarySites[v] = static_cast<int>(s);
         this->Features.Notes.push_back(name + " (vertex " + std::to_string(v) +
-          ") lies on boundary loop " + std::to_string(this->LoopOf[v]) + ": the loop is cut there instead");
+          ") lies on boundary loop " + std::to_string(this->LoopOf[v]) +
+          ": the loop is cut there instead");
         continue;
       }
       this->append(FeatureKind::Site, static_cast<int>(s), { { v } });
@@ -322,7 +324,8 @@ public:
       segments = cutAtBoundaryContacts(this->Mesh, segments, this->LoopOf);
       if (segments.size() > uncut)
       {
-        this->Features.Notes.push_back(name + " meets the boundary away from its ends: cut there into " +
+        this->Features.Notes.push_back(name +
+          " meets the boundary away from its ends: cut there into " +
           std::to_string(segments.size()) + " segments");
       }
       this->append(FeatureKind::Curve, static_cast<int>(c), std::move(segments));
@@ -331,10 +334,44 @@ public:
   }
 
   /// Boundary loops, after the user curves: their edges and vertices decide where loops are cut.
-  void addBoundaries()
+  /// Fails where a loop touches itself (a non-manifold boundary vertex) and where a site that cuts
+  /// a loop lies inside a user curve running along it.
+  Status addBoundaries()
   {
+    const auto& loops = this->Mesh.boundaryLoops();
+    for (size_t l = 0; l < loops.size(); ++l)
+    {
+      std::vector<int> sorted(loops[l]);
+      std::sort(sorted.begin(), sorted.end());
+      const auto repeat = std::adjacent_find(sorted.begin(), sorted.end());
+      if (repeat != sorted.end())
+      {
+        std::ostringstream msg;
+        msg << "boundary loop " << l << " passes twice through vertex " << *repeat
+            << " (two holes touch there: a non-manifold vertex)";
+        return Status::Error(msg.str());
+      }
+    }
+    for (const Feature& f : this->Features.Features)
+    {
+      for (size_t i = 1; f.Kind == FeatureKind::Curve && i + 1 < f.Vertices.size(); ++i)
+      {
+        const auto cut = this->BoundarySites.find(f.Vertices[i]);
+        if (cut != this->BoundarySites.end())
+        {
+          std::ostringstream msg;
+          msg << "site " << cut->second << " (vertex " << cut->first << ") lies on curve "
+              << f.Source;
+          return Status::Error(msg.str());
+        }
+      }
+    }
     std::vector<char> curveEdge(this->Mesh.edgeCount(), 0);
-    std::vector<char> breakVertex(this->BoundaryCut);
+    std::vector<char> breakVertex(this->Mesh.vertexCount(), 0);
+    for (const auto& cut : this->BoundarySites)
+    {
+      breakVertex[cut.first] = 1;
+    }
     for (const Feature& f : this->Features.Features)
     {
       for (size_t i = 0; f.Kind == FeatureKind::Curve && i < f.Vertices.size(); ++i)
@@ -346,7 +383,6 @@ public:
         }
       }
     }
-    const auto& loops = this->Mesh.boundaryLoops();
     for (size_t l = 0; l < loops.size(); ++l)
     {
       auto segments = boundarySegments(this->Mesh, loops[l], curveEdge, breakVertex);
@@ -359,6 +395,7 @@ public:
       }
       this->append(FeatureKind::Boundary, static_cast<int>(l), std::move(segments));
     }
+    return Status();
   }
 
   /// Fills VertexFeature; fails on a site on a curve and on curves meeting other than at endpoints.
@@ -398,7 +435,8 @@ public:
     return Status();
   }
 
-  /// Every connected component needs a feature, or its harmonic problems have no boundary condition.
+  /// Every connected component needs a feature, or its harmonic problems have no boundary
+  /// condition.
   Status checkComponents() const
   {
     std::vector<char> featured(this->Mesh.componentCount(), 0);
@@ -437,8 +475,8 @@ private:
 
   const SurfaceMesh& Mesh;
   FeatureSet& Features;
-  std::vector<int> LoopOf;       // vertex -> boundary loop, or -1
-  std::vector<char> BoundaryCut; // vertices where a site cuts a boundary loop
+  std::vector<int> LoopOf;          // vertex -> boundary loop, or -1
+  std::map<int, int> BoundarySites; // vertex where a site cuts a boundary loop -> that site
 };
 } // namespace
 
@@ -448,11 +486,8 @@ Status buildFeatureSet(const SurfaceMesh& mesh, const FeatureInput& input, Featu
   FeatureSetBuilder builder(mesh, features);
   Status st = builder.addSites(input.Sites);
   st = st ? builder.addCurves(input.Curves) : st;
-  if (st)
-  {
-    builder.addBoundaries();
-    st = builder.assignVertices();
-  }
+  st = st ? builder.addBoundaries() : st;
+  st = st ? builder.assignVertices() : st;
   st = st ? builder.checkComponents() : st;
   if (st && features.size() < 4)
   {

@@ -70,6 +70,9 @@ PositiveDefiniteSolver::PositiveDefiniteSolver(Backend backend)
   : Impl(new Internals)
 {
   this->Impl->Requested = backend;
+#ifdef TQM_HAVE_CHOLMOD
+  this->Impl->Cholmod.cholmod().print = 0; // failures are reported through Status, not on stdout
+#endif
 }
 
 PositiveDefiniteSolver::~PositiveDefiniteSolver() = default;

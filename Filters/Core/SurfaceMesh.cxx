@@ -25,6 +25,15 @@ Status SurfaceMesh::build(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, 
   {
     return Status::Error("the mesh has no triangles");
   }
+  for (int v = 0; v < nv; ++v)
+  {
+    if (!V.row(v).allFinite())
+    {
+      std::ostringstream msg;
+      msg << "vertex " << v << " has a coordinate that is not a finite number";
+      return Status::Error(msg.str());
+    }
+  }
   for (int f = 0; f < nf; ++f)
   {
     for (int c = 0; c < 3; ++c)
@@ -171,10 +180,11 @@ int SurfaceMesh::findEdge(int a, int b) const
 
 void SurfaceMesh::buildBoundaryLoops()
 {
-  // Each loop starts along the direction of its first edge's face and walks boundary edges, preferring at
-  // every vertex an edge whose face leaves from there (so loops follow the faces on oriented meshes); on a
-  // mesh that is not oriented consistently it still closes, since every vertex has an even number of
-  // boundary edges. Ties (loops touching at a vertex) go to the smaller edge index.
+  // Each loop starts along the direction of its first edge's face and walks boundary edges,
+  // preferring at every vertex an edge whose face leaves from there (so loops follow the faces on
+  // oriented meshes); on a mesh that is not oriented consistently it still closes, since every
+  // vertex has an even number of boundary edges. Ties (loops touching at a vertex) go to the
+  // smaller edge index.
   std::vector<std::vector<int>> incident(this->vertexCount());
   std::vector<int> from(this->edgeCount(), -1); // the vertex the edge's face leaves from
   for (int e = 0; e < this->edgeCount(); ++e)

@@ -212,3 +212,43 @@ TEST(FeatureSetComponents, EveryComponentNeedsAFeature)
   EXPECT_NE(st.message().find("connected component 1"), std::string::npos) << st.message();
   EXPECT_TRUE(buildFeatureSet(mesh, FeatureInput{ { 0, 1, 2, nv + 3 }, {} }, features).ok());
 }
+
+TEST(FeatureSetBoundary, ACurveAlongTheBoundaryStillLeavesThreeSegmentsOnTheLoop)
+{
+  // A 3 x 3 grid: the curve 4 -> 0 -> 1 follows the boundary around corner 0, where the loop
+  // starts.
+  const SurfaceMesh mesh = test::buildMesh(test::grid(3));
+  FeatureSet features;
+  ASSERT_TRUE(buildFeatureSet(mesh, FeatureInput{ { 5, 10 }, { { 4, 0, 1 } } }, features).ok());
+  int boundarySegments = 0;
+  for (const Feature& f : features.Features)
+  {
+    boundarySegments += f.Kind == FeatureKind::Boundary;
+  }
+  EXPECT_GE(boundarySegments, 2);
+}
+
+TEST(FeatureSetBoundary, RejectsASiteInsideACurveAlongTheBoundary)
+{
+  const SurfaceMesh mesh = test::buildMesh(test::grid(3));
+  FeatureSet features;
+  const Status st = buildFeatureSet(mesh, FeatureInput{ { 5, 10, 0 }, { { 4, 0, 1 } } }, features);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.message().find("site 2 (vertex 0) lies on curve 0"), std::string::npos)
+    << st.message();
+}
+
+TEST(FeatureSetBoundary, RejectsHolesTouchingAtAVertex)
+{
+  // Two triangles joined only at vertex 0.
+  test::MeshData bowtie;
+  bowtie.V.resize(5, 3);
+  bowtie.V << 0, 0, 0, 1, 0, 0, 0, 1, 0, -1, 0, 0, 0, -1, 0;
+  bowtie.F.resize(2, 3);
+  bowtie.F << 0, 1, 2, 0, 3, 4;
+  const SurfaceMesh mesh = test::buildMesh(bowtie);
+  FeatureSet features;
+  const Status st = buildFeatureSet(mesh, FeatureInput(), features);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.message().find("vertex 0"), std::string::npos) << st.message();
+}

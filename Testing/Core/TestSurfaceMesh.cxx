@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 using namespace tqm;
 
 TEST(SurfaceMesh, GridHasOneBoundaryLoopAndEulerCharacteristicOne)
@@ -122,4 +124,16 @@ TEST(SurfaceMesh, TwoHolesGiveTwoLoops)
   }
   EXPECT_EQ(total, 20u + 4u + 4u);
   EXPECT_EQ(mesh.eulerCharacteristic(), -1);
+}
+
+TEST(SurfaceMesh, RejectsNonFiniteCoordinates)
+{
+  test::MeshData data = test::grid(1);
+  data.V(2, 1) = std::numeric_limits<double>::quiet_NaN();
+  SurfaceMesh mesh;
+  const Status st = SurfaceMesh::build(data.V, data.F, mesh);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(
+    st.message().find("vertex 2 has a coordinate that is not a finite number"), std::string::npos)
+    << st.message();
 }

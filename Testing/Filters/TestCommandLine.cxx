@@ -167,6 +167,12 @@ TEST(tqmesh, ReportsUsageAndIOErrors)
     " -o /nonexistent-folder/out.vtp");
   EXPECT_EQ(run.ExitCode, 1);
   EXPECT_NE(run.Err.find("cannot write /nonexistent-folder/out.vtp"), std::string::npos) << run.Err;
+  const std::string output = scratchFile("kept-out.vtp");
+  run = runTqmesh(dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json") +
+    " -o " + output + " --stats /nonexistent-folder/s.json");
+  EXPECT_EQ(run.ExitCode, 1);
+  EXPECT_NE(run.Err.find("cannot write /nonexistent-folder/s.json"), std::string::npos) << run.Err;
+  EXPECT_FALSE(exists(output)) << "a failed run must leave no output at all";
   run = runTqmesh(dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json") +
     " -o out.vtp --stage quads");
   EXPECT_EQ(run.ExitCode, 2);
@@ -184,7 +190,8 @@ TEST(MeshIO, WritesEveryFormatAndReadsItBack)
     auto back = tqmesh::readMesh(path, error);
     ASSERT_TRUE(back) << ext << ": " << error;
     EXPECT_EQ(back->GetNumberOfPolys(), mesh->GetNumberOfPolys()) << ext;
-    if (std::string(ext) != "stl") // STL stores triangles only, and vtkSTLReader merges their corners
+    if (std::string(ext) !=
+      "stl") // STL stores triangles only, and vtkSTLReader merges their corners
     {
       EXPECT_EQ(back->GetNumberOfPoints(), mesh->GetNumberOfPoints()) << ext;
     }

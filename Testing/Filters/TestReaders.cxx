@@ -156,3 +156,37 @@ TEST(vtkIndexedOBJReader, ReportsBadFaces)
     std::string::npos)
     << errors->Messages;
 }
+
+TEST(vtkFeatureJSONReader, SurvivesPathologicalNumbersAndNesting)
+{
+  EXPECT_NE(featureError(R"({"sites": [1e19]})").find("sites[0]: the vertex id is too large"),
+    std::string::npos);
+  const std::string deep = "{\"sites\": " + std::string(5000, '[') + std::string(5000, ']') + "}";
+  EXPECT_NE(featureError(deep).find("not valid JSON"), std::string::npos);
+}
+
+TEST(vtkIndexedOBJReader, ResolvesNegativeIndicesAgainstTheVerticesReadSoFar)
+{
+  const std::string path = writeFile("relative.obj",
+    "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\nv 5 0 0\nv 6 0 0\nv 5 1 0\nf -3 -2 -1\n");
+  vtkNew<vtkIndexedOBJReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkIdType npts;
+  const vtkIdType* pts;
+  reader->GetOutput()->GetCellPoints(1, npts, pts);
+  ASSERT_EQ(npts, 3);
+  EXPECT_EQ(pts[0], 3);
+  EXPECT_EQ(pts[2], 5);
+}
+
+TEST(vtkOFFReader, DoesNotTrustHeaderCounts)
+{
+  vtkNew<vtkOFFReader> reader;
+  vtkNew<ErrorCatcher> errors;
+  errors->watch(reader);
+  reader->SetFileName(writeFile("huge.off", "OFF\n1000000000000 1 0\n0 0 0\n").c_str());
+  EXPECT_EQ(reader->GetExecutive()->Update(), 0);
+  EXPECT_NE(errors->Messages.find("bad coordinates of vertex 1"), std::string::npos)
+    << errors->Messages;
+}

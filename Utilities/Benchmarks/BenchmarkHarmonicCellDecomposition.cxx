@@ -201,10 +201,14 @@ void Parts(benchmark::State& state)
 
 BENCHMARK(Parts)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(StageOne, armadillo_26K_80sites, "armadillo.off", 0)
+  ->Arg(4)
+  ->Arg(8)
   ->Arg(16)
   ->Arg(80)
   ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(StageOne, fertility_loop3_288K_80sites, "fertility.off", 3)
+  ->Arg(4)
+  ->Arg(8)
   ->Arg(16)
   ->Arg(80)
   ->Unit(benchmark::kMillisecond)

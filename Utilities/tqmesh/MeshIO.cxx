@@ -70,7 +70,7 @@ bool writeOFF(vtkPolyData* mesh, const std::string& path)
   return static_cast<bool>(out);
 }
 
-template <typename Reader>
+template<typename Reader>
 vtkSmartPointer<vtkAlgorithm> makeReader(const std::string& path)
 {
   auto reader = vtkSmartPointer<Reader>::New();
@@ -79,7 +79,7 @@ vtkSmartPointer<vtkAlgorithm> makeReader(const std::string& path)
 }
 
 /// Writes with a VTK writer, after an optional setting such as binary mode.
-template <typename Writer>
+template<typename Writer>
 bool writeWith(vtkPolyData* mesh, const std::string& path, void (*configure)(Writer*) = nullptr)
 {
   vtkNew<Writer> writer;
@@ -92,8 +92,8 @@ bool writeWith(vtkPolyData* mesh, const std::string& path, void (*configure)(Wri
   return writer->Write() == 1;
 }
 
-/// "out.ply" -> "out.partial-PID.ply": beside the target, same extension (some writers, vtkPLYWriter among
-/// them, append their own extension otherwise).
+/// "out.ply" -> "out.partial-PID.ply": beside the target, same extension (some writers,
+/// vtkPLYWriter among them, append their own extension otherwise).
 std::string temporaryNameFor(const std::string& path)
 {
   const std::string ext = extensionOf(path);
@@ -101,16 +101,6 @@ std::string temporaryNameFor(const std::string& path)
   return stem + ".partial-" + std::to_string(::getpid()) + (ext.empty() ? "" : "." + ext);
 }
 
-bool moveIntoPlace(const std::string& temporary, const std::string& path, std::string& error)
-{
-  if (std::rename(temporary.c_str(), path.c_str()) != 0)
-  {
-    std::remove(temporary.c_str());
-    error = "cannot write " + path;
-    return false;
-  }
-  return true;
-}
 } // namespace
 
 bool runAlgorithm(vtkAlgorithm* algorithm, std::string& error)
@@ -159,9 +149,12 @@ std::string extensionOf(const std::string& path)
 vtkSmartPointer<vtkPolyData> readMesh(const std::string& path, std::string& error)
 {
   using Factory = vtkSmartPointer<vtkAlgorithm> (*)(const std::string&);
-  static const std::map<std::string, Factory> readers = { { "obj", &makeReader<vtkIndexedOBJReader> },
-    { "ply", &makeReader<vtkPLYReader> }, { "stl", &makeReader<vtkSTLReader> },
-    { "vtp", &makeReader<vtkXMLPolyDataReader> }, { "vtk", &makeReader<vtkPolyDataReader> },
+  static const std::map<std::string, Factory> readers = { { "obj",
+                                                            &makeReader<vtkIndexedOBJReader> },
+    { "ply", &makeReader<vtkPLYReader> },
+    { "stl", &makeReader<vtkSTLReader> },
+    { "vtp", &makeReader<vtkXMLPolyDataReader> },
+    { "vtk", &makeReader<vtkPolyDataReader> },
     { "off", &makeReader<vtkOFFReader> } };
   if (!fileExists(path))
   {
@@ -172,7 +165,8 @@ vtkSmartPointer<vtkPolyData> readMesh(const std::string& path, std::string& erro
   const auto factory = readers.find(ext);
   if (factory == readers.end())
   {
-    error = path + ": unknown mesh format '." + ext + "' (use .obj, .ply, .stl, .vtp, .vtk or .off)";
+    error =
+      path + ": unknown mesh format '." + ext + "' (use .obj, .ply, .stl, .vtp, .vtk or .off)";
     return nullptr;
   }
   vtkSmartPointer<vtkAlgorithm> reader = factory->second(path);
@@ -215,17 +209,23 @@ vtkSmartPointer<vtkPolyData> readFeatures(const std::string& path,
 bool writeMesh(vtkPolyData* mesh, const std::string& path, std::string& error)
 {
   using Writer = bool (*)(vtkPolyData*, const std::string&);
-  static const std::map<std::string, Writer> writers = {
-    { "vtp",
-      [](vtkPolyData* m, const std::string& p) {
-        return writeWith<vtkXMLPolyDataWriter>(m, p, [](vtkXMLPolyDataWriter* w) {
-          w->SetDataModeToAppended();
-          w->SetCompressorTypeToZLib();
-        });
-      } },
+  static const std::map<std::string, Writer> writers = { { "vtp",
+                                                           [](vtkPolyData* m, const std::string& p)
+                                                           {
+                                                             return writeWith<vtkXMLPolyDataWriter>(
+                                                               m,
+                                                               p,
+                                                               [](vtkXMLPolyDataWriter* w)
+                                                               {
+                                                                 w->SetDataModeToAppended();
+                                                                 w->SetCompressorTypeToZLib();
+                                                               });
+                                                           } },
     { "vtk",
-      [](vtkPolyData* m, const std::string& p) {
-        return writeWith<vtkPolyDataWriter>(m, p, [](vtkPolyDataWriter* w) { w->SetFileTypeToBinary(); });
+      [](vtkPolyData* m, const std::string& p)
+      {
+        return writeWith<vtkPolyDataWriter>(
+          m, p, [](vtkPolyDataWriter* w) { w->SetFileTypeToBinary(); });
       } },
     { "obj", [](vtkPolyData* m, const std::string& p) { return writeWith<vtkOBJWriter>(m, p); } },
     { "ply",
@@ -241,32 +241,60 @@ bool writeMesh(vtkPolyData* mesh, const std::string& path, std::string& error)
   const auto writer = writers.find(ext);
   if (writer == writers.end())
   {
-    error = path + ": unknown output format '." + ext + "' (use .vtp, .vtk, .obj, .ply, .stl or .off)";
+    error =
+      path + ": unknown output format '." + ext + "' (use .vtp, .vtk, .obj, .ply, .stl or .off)";
     return false;
   }
-  const std::string temporary = temporaryNameFor(path);
-  if (!writer->second(mesh, temporary) || !fileExists(temporary))
+  if (!writer->second(mesh, path) || !fileExists(path))
   {
-    std::remove(temporary.c_str());
+    std::remove(path.c_str());
     error = "cannot write " + path;
     return false;
   }
-  return moveIntoPlace(temporary, path, error);
+  return true;
 }
 
 bool writeText(const std::string& text, const std::string& path, std::string& error)
 {
-  const std::string temporary = temporaryNameFor(path);
-  std::ofstream out(temporary);
+  std::ofstream out(path);
   out << text;
   out.close();
   if (!out)
   {
-    std::remove(temporary.c_str());
+    std::remove(path.c_str());
     error = "cannot write " + path;
     return false;
   }
-  return moveIntoPlace(temporary, path, error);
+  return true;
+}
+
+StagedOutputs::~StagedOutputs()
+{
+  for (const auto& file : this->Files)
+  {
+    std::remove(file.first.c_str());
+  }
+}
+
+std::string StagedOutputs::stage(const std::string& target)
+{
+  const std::string temporary = temporaryNameFor(target);
+  this->Files.emplace_back(temporary, target);
+  return temporary;
+}
+
+bool StagedOutputs::commit(std::string& error)
+{
+  for (const auto& [temporary, target] : this->Files)
+  {
+    if (std::rename(temporary.c_str(), target.c_str()) != 0)
+    {
+      error = "cannot write " + target;
+      return false;
+    }
+  }
+  this->Files.clear();
+  return true;
 }
 
 } // namespace tqmesh

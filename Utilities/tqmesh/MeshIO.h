@@ -5,6 +5,8 @@
 #include <vtkSmartPointer.h>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 class vtkAlgorithm;
 class vtkPolyData;
@@ -30,12 +32,31 @@ vtkSmartPointer<vtkPolyData> readFeatures(const std::string& path,
   std::string& error);
 
 /// Writes by extension (.vtp keeps every array; .vtk, .obj, .ply, .stl, .off keep what the format
-/// holds). The file is written beside the target under a temporary name and renamed into place, so
-/// a failure never leaves a partial file at `path`.
+/// holds). A failed write removes what it left at `path`.
 bool writeMesh(vtkPolyData* mesh, const std::string& path, std::string& error);
 
-/// Writes text the same way (temporary file, then rename).
+/// Writes a text file.
 bool writeText(const std::string& text, const std::string& path, std::string& error);
+
+/// Output files written under temporary names beside their targets ("out.partial-PID.vtp") and
+/// renamed into place together by commit(); whatever is not committed is removed when the object
+/// goes away, so a run that fails half-way leaves no output behind.
+class StagedOutputs
+{
+public:
+  StagedOutputs() = default;
+  StagedOutputs(const StagedOutputs&) = delete;
+  StagedOutputs& operator=(const StagedOutputs&) = delete;
+  ~StagedOutputs();
+
+  /// The temporary name to write `target` to (same extension, so writers pick the same format).
+  std::string stage(const std::string& target);
+  /// Renames every staged file into place.
+  bool commit(std::string& error);
+
+private:
+  std::vector<std::pair<std::string, std::string>> Files; // (temporary, target)
+};
 
 } // namespace tqmesh
 

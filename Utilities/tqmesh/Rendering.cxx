@@ -113,14 +113,13 @@ bool writePNG(vtkRenderWindow* window, const std::string& path, std::string& err
   grab->SetInput(window);
   grab->ReadFrontBufferOff();
   grab->Update();
-  const std::string temporary = path + ".partial.png";
   vtkNew<vtkPNGWriter> writer;
   writer->SetInputConnection(grab->GetOutputPort());
-  writer->SetFileName(temporary.c_str());
+  writer->SetFileName(path.c_str());
   writer->Write();
-  if (writer->GetErrorCode() != 0 || std::rename(temporary.c_str(), path.c_str()) != 0)
+  if (writer->GetErrorCode() != 0)
   {
-    std::remove(temporary.c_str());
+    std::remove(path.c_str());
     error = "cannot write " + path;
     return false;
   }

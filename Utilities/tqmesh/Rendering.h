@@ -21,7 +21,7 @@ vtkSmartPointer<vtkRenderWindow> renderCellDecomposition(vtkPolyData* decomposit
   int width,
   int height);
 
-/// Renders a window into a PNG file (written, then renamed into place).
+/// Renders a window into a PNG file.
 bool writePNG(vtkRenderWindow* window, const std::string& path, std::string& error);
 
 /// True when an X display is available for rendering.

@@ -102,9 +102,10 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
   {
     char* end = nullptr;
     options.SnapTolerance = std::strtod(tolerance.c_str(), &end);
-    if (end == tolerance.c_str() || *end != '\0' || !(options.SnapTolerance >= 0.0))
+    if (end == tolerance.c_str() || *end != '\0' || !(options.SnapTolerance >= 0.0) ||
+      options.SnapTolerance > 1.0)
     {
-      error = "--snap-tolerance needs a non-negative number, not '" + tolerance + "'";
+      error = "--snap-tolerance needs a number from 0 to 1, not '" + tolerance + "'";
       return false;
     }
   }
@@ -246,21 +247,28 @@ int main(int argc, char* argv[])
   stats.setDecomposition(result);
   stats.addStageTime("harmonic", clock.lap());
 
-  if (!tqmesh::writeMesh(result, options.Output, error))
+  // Everything is written under temporary names first and renamed at the end: all or nothing.
+  tqmesh::StagedOutputs outputs;
+  if (!tqmesh::writeMesh(result, outputs.stage(options.Output), error))
   {
-    return fail(error);
+    return fail("cannot write " + options.Output);
   }
   stats.addStageTime("write", clock.lap());
   if (!options.Screenshot.empty())
   {
     auto window = tqmesh::renderCellDecomposition(result, 1000, 750);
-    if (!tqmesh::writePNG(window, options.Screenshot, error))
+    if (!tqmesh::writePNG(window, outputs.stage(options.Screenshot), error))
     {
-      return fail(error);
+      return fail("cannot write " + options.Screenshot);
     }
     stats.addStageTime("screenshot", clock.lap());
   }
-  if (!options.Stats.empty() && !tqmesh::writeText(stats.toJSON(), options.Stats, error))
+  if (!options.Stats.empty() &&
+    !tqmesh::writeText(stats.toJSON(), outputs.stage(options.Stats), error))
+  {
+    return fail("cannot write " + options.Stats);
+  }
+  if (!outputs.commit(error))
   {
     return fail(error);
   }
