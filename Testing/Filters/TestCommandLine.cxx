@@ -4,6 +4,8 @@
 
 #include "MeshIO.h"
 
+#include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 
 #include <vtk_jsoncpp.h>
@@ -196,4 +198,21 @@ TEST(MeshIO, WritesEveryFormatAndReadsItBack)
       EXPECT_EQ(back->GetNumberOfPoints(), mesh->GetNumberOfPoints()) << ext;
     }
   }
+}
+
+TEST(tqmesh, AcceptsFeaturesAsVTP)
+{
+  // The bundled features as a .vtp with positions only (no MeshVertexId): they must snap back.
+  auto mesh = readHexnut();
+  vtkSmartPointer<vtkPolyData> features = readHexnutFeatures(mesh);
+  vtkNew<vtkPolyData> positions;
+  positions->ShallowCopy(features);
+  positions->GetPointData()->RemoveArray("MeshVertexId");
+  const std::string path = scratchFile("hexnut-features.vtp"), output = scratchFile("out.vtp");
+  std::string error;
+  ASSERT_TRUE(tqmesh::writeMesh(positions, path, error)) << error;
+  const CommandResult run =
+    runTqmesh(dataFile("Models/hexnut.vtp") + " -f " + path + " -o " + output);
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  EXPECT_NE(run.Out.find("features: 27;"), std::string::npos) << run.Out;
 }
