@@ -1,5 +1,8 @@
 # The algorithms in plain C++ (Eigen, CHOLMOD, std): no VTK includes, testable without a pipeline.
 set(sources
+  BaseTriangulation.cxx
+  BaseTriangulationConstruction.cxx
+  BaseVertexLabeling.cxx
   CotangentLaplacian.cxx
   DecompositionTopology.cxx
   FeatureSet.cxx

@@ -1,5 +1,6 @@
 # Unit tests of the pure C++ algorithms: no VTK.
 add_executable(TestCore
+  TestBaseTriangulation.cxx
   TestCotangentLaplacian.cxx
   TestFeatureSet.cxx
   TestHarmonicCellDecomposition.cxx

@@ -1,5 +1,6 @@
 # Tests of the VTK filters, the readers, the rendering and the command-line tool.
 add_executable(TestFilters
+  TestBaseTriangulation.cxx
   TestBaselineImages.cxx
   TestCommandLine.cxx
   TestHarmonicCellDecompositionFilter.cxx

@@ -1,0 +1,175 @@
+#include "BaseTriangulationConstruction.h"
+
+#include <functional>
+#include <limits>
+#include <queue>
+#include <set>
+#include <sstream>
+
+namespace tqm
+{
+
+namespace
+{
+/// Edge-path distance from the nearest feature vertex, for every vertex.
+std::vector<double> distanceFromFeatures(const SurfaceMesh& mesh, const FeatureSet& features)
+{
+  const Eigen::MatrixX3d& V = mesh.positions();
+  std::vector<double> distance(mesh.vertexCount(), std::numeric_limits<double>::infinity());
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+  {
+    if (features.VertexFeature[v] >= 0)
+    {
+      distance[v] = 0.0;
+      queue.emplace(0.0, v);
+    }
+  }
+  while (!queue.empty())
+  {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if (d > distance[v])
+    {
+      continue;
+    }
+    for (const int* n = mesh.neighborsBegin(v); n != mesh.neighborsEnd(v); ++n)
+    {
+      const double nd = d + (V.row(*n) - V.row(v)).norm();
+      if (nd < distance[*n])
+      {
+        distance[*n] = nd;
+        queue.emplace(nd, *n);
+      }
+    }
+  }
+  return distance;
+}
+
+/// One new site per problem: the free vertex farthest from all features among the vertices of the
+/// faces concerned (a junction), else of the cells concerned; a problem naming neither takes the
+/// farthest vertex of the whole surface.
+std::vector<int> sitesToInsert(const SurfaceMesh& mesh, const BaseTriangulationResult& result)
+{
+  const std::vector<double> distance = distanceFromFeatures(mesh, result.Features);
+  std::vector<char> onBoundary(mesh.vertexCount(), 0);
+  for (const auto& loop : mesh.boundaryLoops())
+  {
+    for (int v : loop)
+    {
+      onBoundary[v] = 1;
+    }
+  }
+  std::set<int> chosen;
+  // Derived problems (edges, fans, Euler characteristic) follow from the cells' own; insert for
+  // those only when nothing else is wrong.
+  std::vector<BaseTriangulationProblem> roots;
+  for (const BaseTriangulationProblem& problem : result.Problems)
+  {
+    if (problem.Root)
+    {
+      roots.push_back(problem);
+    }
+  }
+  for (const BaseTriangulationProblem& problem : roots.empty() ? result.Problems : roots)
+  {
+    const std::set<int> cells(problem.Cells.begin(), problem.Cells.end());
+    std::set<int> region;
+    for (int f : problem.Faces)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        region.insert(mesh.faces()(f, c));
+      }
+    }
+    int best = -1;
+    for (int v = 0; v < mesh.vertexCount(); ++v)
+    {
+      const bool inside = problem.Faces.empty()
+        ? (problem.Cells.empty() || cells.count(result.Labeling.Label[v]))
+        : region.count(v) > 0;
+      if (inside && !onBoundary[v] && distance[v] > 0.0 && !chosen.count(v) &&
+        (best < 0 || distance[v] > distance[best]))
+      {
+        best = v;
+      }
+    }
+    if (best >= 0)
+    {
+      chosen.insert(best);
+    }
+  }
+  return std::vector<int>(chosen.begin(), chosen.end());
+}
+
+std::string describeProblems(const std::vector<BaseTriangulationProblem>& problems)
+{
+  std::ostringstream s;
+  const size_t shown = std::min<size_t>(problems.size(), 5);
+  for (size_t i = 0; i < shown; ++i)
+  {
+    s << (i ? "; " : "") << problems[i].Description;
+  }
+  if (problems.size() > shown)
+  {
+    s << "; and " << problems.size() - shown << " more";
+  }
+  return s.str();
+}
+} // namespace
+
+Status constructBaseTriangulation(const SurfaceMesh& mesh,
+  const FeatureInput& input,
+  const BaseTriangulationOptions& options,
+  BaseTriangulationResult& result,
+  const ProgressCallback& progress)
+{
+  result = BaseTriangulationResult();
+  FeatureInput current = input;
+  for (int round = 1; round <= std::max(1, options.MaxRounds); ++round)
+  {
+    result.Rounds = round;
+    if (Status st = buildFeatureSet(mesh, current, result.Features); !st)
+    {
+      return st;
+    }
+    if (Status st =
+          harmonicCellDecomposition(mesh, result.Features, options.Harmonic, result.Harmonic);
+        !st)
+    {
+      return st;
+    }
+    baseVertexLabeling(mesh, result.Features, result.Harmonic.Label, result.Labeling);
+    extractBaseTriangulation(
+      mesh, result.Features, result.Labeling, result.Triangulation, result.Problems);
+    if (result.Problems.empty())
+    {
+      return Status();
+    }
+    if (!options.AutoInsertSites)
+    {
+      return Status::Error("no valid base triangulation (automatic site insertion is off): " +
+        describeProblems(result.Problems));
+    }
+    const std::vector<int> sites = sitesToInsert(mesh, result);
+    if (sites.empty())
+    {
+      return Status::Error(
+        "no valid base triangulation, and no free vertex left to insert a site: " +
+        describeProblems(result.Problems));
+    }
+    current.Sites.insert(current.Sites.end(), sites.begin(), sites.end());
+    result.InsertedSites.insert(result.InsertedSites.end(), sites.begin(), sites.end());
+    if (progress && !progress(static_cast<double>(round) / options.MaxRounds))
+    {
+      return Status::Error("aborted");
+    }
+  }
+  std::ostringstream msg;
+  msg << "no valid base triangulation after " << result.Rounds << " rounds and "
+      << result.InsertedSites.size() << " inserted sites: " << describeProblems(result.Problems);
+  return Status::Error(msg.str());
+}
+
+} // namespace tqm

@@ -1,0 +1,56 @@
+// BaseTriangulationConstruction: stage 2's combinatorial part, with the topological guarantee the
+// paper lacks.
+//
+// Runs stage 1 (HarmonicCellDecomposition), splits curve cells at their endpoints
+// (BaseVertexLabeling), reads off T (BaseTriangulation) and checks it. Where T is not valid, it
+// inserts sites, all problems of a round at once, one site per problem of the cells themselves (a
+// cell that is not a disk, two cells meeting twice, a junction that is not a disk or cannot be
+// split); the problems of T's edges and fans follow from those and are used only when nothing else
+// is wrong. The site is the free vertex farthest along edges from every feature (farthest-point
+// insertion) inside the junction, or else inside the cells, concerned. Then stage 1 runs again (one
+// factorization per round), until T is valid or MaxRounds is reached. With AutoInsertSites off it
+// fails at once, naming the problems.
+#ifndef tqm_BaseTriangulationConstruction_h
+#define tqm_BaseTriangulationConstruction_h
+
+#include "BaseTriangulation.h"
+#include "HarmonicCellDecomposition.h"
+
+namespace tqm
+{
+
+struct BaseTriangulationOptions
+{
+  HarmonicCellDecompositionOptions Harmonic;
+  /// Insert sites until T is valid. Default: true.
+  bool AutoInsertSites = true;
+  /// Rounds of insertion before giving up. Default: 40.
+  int MaxRounds = 40;
+};
+
+struct BaseTriangulationResult
+{
+  FeatureSet Features; ///< the features of the last round (inserted sites included)
+  HarmonicCellDecompositionResult Harmonic; ///< stage 1 of the last round
+  BaseVertexLabeling Labeling;
+  BaseTriangulation Triangulation;
+  std::vector<int> InsertedSites;                 ///< mesh vertices of the sites added, in order
+  int Rounds = 0;                                 ///< stage-1 runs
+  std::vector<BaseTriangulationProblem> Problems; ///< of the last round (empty on success)
+};
+
+/// Builds a valid base triangulation, inserting sites where needed.
+/// @param[in] mesh  the surface
+/// @param[in] input  the user's features
+/// @param[in] options  see BaseTriangulationOptions
+/// @param[out] result  T and everything it was read from
+/// @param[in] progress  called after every round; may be empty
+Status constructBaseTriangulation(const SurfaceMesh& mesh,
+  const FeatureInput& input,
+  const BaseTriangulationOptions& options,
+  BaseTriangulationResult& result,
+  const ProgressCallback& progress = ProgressCallback());
+
+} // namespace tqm
+
+#endif

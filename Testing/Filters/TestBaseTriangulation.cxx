@@ -1,0 +1,145 @@
+// Stage 2's combinatorial part (vertex splits, T, site insertion) on the bundled model and the
+// shared meshes.
+#include "TestUtilities.h"
+
+#include "BaseTriangulationConstruction.h"
+#include "MeshIO.h"
+#include "PolyDataAdapters.h"
+
+#include <vtkPolyData.h>
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+using namespace tqm::test;
+
+namespace
+{
+tqm::Status construct(vtkPolyData* mesh,
+  vtkPolyData* features,
+  tqm::SurfaceMesh& surface,
+  tqm::BaseTriangulationResult& result,
+  bool autoInsert = true)
+{
+  tqm::FeatureInput input;
+  tqm::Status st = tqm::surfaceMeshFromPolyData(mesh, surface);
+  st = st ? tqm::featureInputFromPolyData(features, mesh, surface, 0.01, input) : st;
+  if (!st)
+  {
+    return st;
+  }
+  tqm::BaseTriangulationOptions options;
+  options.AutoInsertSites = autoInsert;
+  return tqm::constructBaseTriangulation(surface, input, options, result);
+}
+
+/// What T must be, whatever the input: closed (or bounded by the boundary segments) and
+/// consistently oriented, with the surface's Euler characteristic, and every curve segment one edge
+/// of it.
+void expectValid(const tqm::SurfaceMesh& surface,
+  const tqm::BaseTriangulationResult& result,
+  const std::string& name)
+{
+  const tqm::BaseTriangulation& T = result.Triangulation;
+  EXPECT_TRUE(result.Problems.empty()) << name;
+  EXPECT_EQ(T.eulerCharacteristic(), surface.eulerCharacteristic()) << name;
+  std::map<std::pair<int, int>, int> directed;
+  for (const auto& t : T.Triangles)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      ++directed[std::make_pair(t[c], t[(c + 1) % 3])];
+    }
+  }
+  int segments = 0, curveEdges = 0;
+  for (const tqm::Feature& f : result.Features.Features)
+  {
+    segments += f.Kind != tqm::FeatureKind::Site;
+  }
+  for (size_t e = 0; e < T.Edges.size(); ++e)
+  {
+    const int a = T.Edges[e][0], b = T.Edges[e][1];
+    const int forward = directed[std::make_pair(a, b)], backward = directed[std::make_pair(b, a)];
+    EXPECT_EQ(forward + backward, T.EdgeOnBoundary[e] ? 1 : 2)
+      << name << ": edge (" << a << ", " << b << ")";
+    EXPECT_LE(forward, 1) << name;
+    EXPECT_LE(backward, 1) << name;
+    curveEdges += T.EdgeFeature[e] >= 0;
+  }
+  EXPECT_EQ(curveEdges, segments) << name;
+  // The base vertices of curve segments are the segments' ends, on the surface.
+  for (int i = 0; i < result.Features.size(); ++i)
+  {
+    const tqm::Feature& f = result.Features.Features[i];
+    if (f.Kind != tqm::FeatureKind::Site)
+    {
+      const int e =
+        T.findEdge(result.Labeling.FeatureEnds[i][0], result.Labeling.FeatureEnds[i][1]);
+      ASSERT_GE(e, 0) << name;
+      EXPECT_EQ(T.EdgeFeature[e], i) << name;
+      EXPECT_TRUE(T.Vertices[T.Edges[e][0]].MeshVertex == f.Vertices.front() ||
+        T.Vertices[T.Edges[e][1]].MeshVertex == f.Vertices.front())
+        << name;
+    }
+  }
+}
+} // namespace
+
+TEST(BaseTriangulation, BundledModelNeedsAndGetsInsertedSites)
+{
+  auto mesh = readHexnut();
+  tqm::SurfaceMesh surface;
+  tqm::BaseTriangulationResult result;
+  // The cells of the hole's cut points meet twice around the sites: no T without help ...
+  tqm::Status st = construct(mesh, readHexnutFeatures(mesh), surface, result, false);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.message().find("automatic site insertion is off"), std::string::npos)
+    << st.message();
+  EXPECT_NE(st.message().find("meet along 2 separate interfaces"), std::string::npos)
+    << st.message();
+  // ... and a valid one with it.
+  st = construct(mesh, readHexnutFeatures(mesh), surface, result);
+  ASSERT_TRUE(st.ok()) << st.message();
+  expectValid(surface, result, "hexnut");
+  EXPECT_FALSE(result.InsertedSites.empty());
+  for (int v : result.InsertedSites)
+  {
+    EXPECT_EQ(result.Features.VertexFeature[v] >= 0, true);
+    EXPECT_EQ(
+      result.Features.Features[result.Features.VertexFeature[v]].Kind, tqm::FeatureKind::Site);
+  }
+}
+
+TEST(BaseTriangulation, SharedMeshesConverge)
+{
+  // The sharp40 files of rocker-arm and mech-holes-shark do not converge yet (see the issue notes).
+  const std::vector<std::pair<std::string, std::string>> cases = { { "armadillo.off",
+                                                                     "armadillo-sites48" },
+    { "bunny.obj", "bunny-sites16" },
+    { "camelhead.off", "camelhead-sites12" },
+    { "eight.off", "eight-sites16" },
+    { "fandisk.off", "fandisk-sharp40" },
+    { "fertility.off", "fertility-sites24" },
+    { "rocker-arm.off", "rocker-arm-sites24" } };
+  if (sharedFile("meshes/MANIFEST.md").empty())
+  {
+    GTEST_SKIP() << "../shared/data is not here";
+  }
+  for (const auto& [meshName, featureName] : cases)
+  {
+    std::string error;
+    auto mesh = tqmesh::readMesh(sharedFile("meshes/" + meshName), error);
+    auto features =
+      tqmesh::readFeatures(sharedFile("features/" + featureName + ".json"), mesh, error);
+    ASSERT_TRUE(mesh && features) << error;
+    tqm::SurfaceMesh surface;
+    tqm::BaseTriangulationResult result;
+    const tqm::Status st = construct(mesh, features, surface, result);
+    ASSERT_TRUE(st.ok()) << featureName << ": " << st.message();
+    expectValid(surface, result, featureName);
+    std::cout << featureName << ": " << result.Rounds << " rounds, " << result.InsertedSites.size()
+              << " inserted sites, T with " << result.Triangulation.Vertices.size()
+              << " vertices and " << result.Triangulation.Triangles.size() << " triangles\n";
+  }
+}
