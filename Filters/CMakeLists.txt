@@ -1,5 +1,6 @@
 # The VTK layer: thin filters that convert data and call the algorithms in Core/.
 set(classes
+  vtkBaseTriangulation
   vtkFeatureJSONReader
   vtkHarmonicCellDecomposition
   vtkIndexedOBJReader

@@ -191,4 +191,18 @@ Status featureInputFromPolyData(vtkPolyData* features,
   return Status();
 }
 
+Status meshAndFeaturesFromPolyData(vtkPolyData* surface, vtkPolyData* features, double tolerance,
+  SurfaceMesh& mesh, FeatureInput& input)
+{
+  if (Status st = surfaceMeshFromPolyData(surface, mesh); !st)
+  {
+    return st;
+  }
+  if (Status st = featureInputFromPolyData(features, surface, mesh, tolerance, input); !st)
+  {
+    return Status::Error("invalid features: " + st.message());
+  }
+  return Status();
+}
+
 } // namespace tqm

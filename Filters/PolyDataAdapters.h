@@ -30,6 +30,11 @@ Status featureInputFromPolyData(vtkPolyData* features,
   double tolerance,
   FeatureInput& input);
 
+/// Both inputs of a meshing filter: the surface (surfaceMeshFromPolyData) and the user's features
+/// (featureInputFromPolyData). Messages about the features start with "invalid features: ".
+Status meshAndFeaturesFromPolyData(vtkPolyData* surface, vtkPolyData* features, double tolerance,
+  SurfaceMesh& mesh, FeatureInput& input);
+
 } // namespace tqm
 
 #endif

@@ -232,7 +232,10 @@ int vtkHarmonicCellDecomposition::RequestData(vtkInformation*,
 
   // Convert and validate the inputs.
   tqm::SurfaceMesh mesh;
-  if (tqm::Status st = tqm::surfaceMeshFromPolyData(input, mesh); !st)
+  tqm::FeatureInput featureInput;
+  tqm::Status st =
+    tqm::meshAndFeaturesFromPolyData(input, featureData, this->SnapTolerance, mesh, featureInput);
+  if (!st)
   {
     vtkErrorMacro(<< st.message());
     return 0;
@@ -241,15 +244,8 @@ int vtkHarmonicCellDecomposition::RequestData(vtkInformation*,
   {
     vtkWarningMacro(<< "the input mesh is not consistently oriented; later stages need it to be");
   }
-  tqm::FeatureInput featureInput;
   tqm::FeatureSet features;
-  tqm::Status st =
-    tqm::featureInputFromPolyData(featureData, input, mesh, this->SnapTolerance, featureInput);
-  if (st)
-  {
-    st = tqm::buildFeatureSet(mesh, featureInput, features);
-  }
-  if (!st)
+  if (st = tqm::buildFeatureSet(mesh, featureInput, features); !st)
   {
     vtkErrorMacro(<< "invalid features: " << st.message());
     return 0;

@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -215,4 +216,44 @@ TEST(tqmesh, AcceptsFeaturesAsVTP)
     runTqmesh(dataFile("Models/hexnut.vtp") + " -f " + path + " -o " + output);
   ASSERT_EQ(run.ExitCode, 0) << run.Err;
   EXPECT_NE(run.Out.find("features: 27;"), std::string::npos) << run.Out;
+}
+
+TEST(tqmesh, WritesTheBaseTriangulation)
+{
+  const std::string output = scratchFile("T.obj"), stats = scratchFile("T.json");
+  const CommandResult run = runTqmesh(dataFile("Models/hexnut.vtp") + " -f " +
+    dataFile("Models/hexnut-features.json") + " --stage base -o " + output + " --stats " + stats);
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  std::ifstream in(stats);
+  Json::Value report;
+  in >> report;
+  const Json::Value& base = report["base"];
+  EXPECT_EQ(base["eulerCharacteristic"].asInt(), 0);
+  EXPECT_GT(base["insertedSites"].asInt(), 0);
+  EXPECT_EQ(base["vertices"].asInt() - base["edges"].asInt() + base["triangles"].asInt(), 0);
+  EXPECT_EQ(
+    3 * base["triangles"].asInt(), 2 * base["edges"].asInt()); // closed: two triangles an edge
+  // The OBJ holds T's triangles, closed and consistently oriented.
+  std::string error;
+  auto T = tqmesh::readMesh(output, error);
+  ASSERT_TRUE(T) << error;
+  EXPECT_EQ(T->GetNumberOfPolys(), base["triangles"].asInt());
+  EXPECT_EQ(T->GetNumberOfLines(), 0);
+  std::map<std::pair<vtkIdType, vtkIdType>, int> directed;
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (vtkIdType c = 0; c < T->GetNumberOfCells(); ++c)
+  {
+    T->GetCellPoints(c, npts, pts);
+    ASSERT_EQ(npts, 3);
+    for (int k = 0; k < 3; ++k)
+    {
+      ++directed[{ pts[k], pts[(k + 1) % 3] }];
+    }
+  }
+  for (const auto& [edge, count] : directed)
+  {
+    EXPECT_EQ(count, 1);
+    EXPECT_EQ(directed.count({ edge.second, edge.first }), 1u);
+  }
 }

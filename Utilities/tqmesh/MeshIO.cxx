@@ -239,6 +239,14 @@ bool writeMesh(vtkPolyData* mesh, const std::string& path, std::string& error)
     { "off", &writeOFF } };
   const std::string ext = extensionOf(path);
   const auto writer = writers.find(ext);
+  // Surface formats get the surface: polygons only (T's edge cells are for .vtp and .vtk).
+  vtkNew<vtkPolyData> polygons;
+  if (ext != "vtp" && ext != "vtk" && mesh->GetNumberOfLines() > 0)
+  {
+    polygons->SetPoints(mesh->GetPoints());
+    polygons->SetPolys(mesh->GetPolys());
+    mesh = polygons;
+  }
   if (writer == writers.end())
   {
     error =

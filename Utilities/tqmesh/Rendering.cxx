@@ -16,6 +16,7 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <cstdio>
 #include <cstdlib>
 
@@ -40,6 +41,45 @@ void labelColor(int k, double rgb[3])
   {
     rgb[c] = table[sector][c];
   }
+}
+
+/// An actor colouring cells by their direct RGB cell scalars.
+vtkSmartPointer<vtkActor> coloredActor(vtkPolyData* data)
+{
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(data);
+  mapper->SetColorModeToDirectScalars();
+  mapper->SetScalarModeToUseCellData();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetAmbient(0.25);
+  actor->GetProperty()->SetDiffuse(0.75);
+  return actor;
+}
+
+/// An offscreen window on a white background, seen from a fixed direction, rendered once.
+vtkSmartPointer<vtkRenderWindow> windowShowing(std::initializer_list<vtkActor*> actors,
+  int width,
+  int height)
+{
+  vtkNew<vtkRenderer> renderer;
+  for (vtkActor* actor : actors)
+  {
+    renderer->AddActor(actor);
+  }
+  renderer->SetBackground(1.0, 1.0, 1.0);
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Azimuth(30.0);
+  renderer->GetActiveCamera()->Elevation(25.0);
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Zoom(1.15);
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetOffScreenRendering(1);
+  window->SetSize(width, height);
+  window->SetMultiSamples(0);
+  window->AddRenderer(renderer);
+  window->Render();
+  return window;
 }
 } // namespace
 
@@ -79,32 +119,37 @@ vtkSmartPointer<vtkRenderWindow> renderCellDecomposition(vtkPolyData* decomposit
     colors->SetTypedTuple(c, value);
   }
   shown->GetCellData()->SetScalars(colors);
+  return windowShowing({ coloredActor(shown) }, width, height);
+}
 
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(shown);
-  mapper->SetColorModeToDirectScalars();
-  mapper->SetScalarModeToUseCellData();
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetAmbient(0.25);
-  actor->GetProperty()->SetDiffuse(0.75);
-
-  vtkNew<vtkRenderer> renderer;
-  renderer->AddActor(actor);
-  renderer->SetBackground(1.0, 1.0, 1.0);
-  renderer->ResetCamera();
-  renderer->GetActiveCamera()->Azimuth(30.0);
-  renderer->GetActiveCamera()->Elevation(25.0);
-  renderer->ResetCamera();
-  renderer->GetActiveCamera()->Zoom(1.15);
-
-  auto window = vtkSmartPointer<vtkRenderWindow>::New();
-  window->SetOffScreenRendering(1);
-  window->SetSize(width, height);
-  window->SetMultiSamples(0);
-  window->AddRenderer(renderer);
-  window->Render();
-  return window;
+vtkSmartPointer<vtkRenderWindow> renderBaseTriangulation(vtkPolyData* triangulation,
+  int width,
+  int height)
+{
+  vtkNew<vtkPolyData> faces, edges;
+  faces->SetPoints(triangulation->GetPoints());
+  faces->SetPolys(triangulation->GetPolys());
+  edges->SetPoints(triangulation->GetPoints());
+  edges->SetLines(triangulation->GetLines());
+  vtkDataArray* curve = triangulation->GetCellData()->GetArray("CurveId");
+  vtkNew<vtkUnsignedCharArray> colors;
+  colors->SetNumberOfComponents(3);
+  colors->SetNumberOfTuples(edges->GetNumberOfCells());
+  const unsigned char red[3] = { 220, 30, 30 }, blue[3] = { 30, 60, 220 }, black[3] = { 0, 0, 0 };
+  for (vtkIdType e = 0; e < edges->GetNumberOfCells(); ++e)
+  {
+    const int id = curve ? static_cast<int>(curve->GetComponent(e, 0)) : -1; // lines come first
+    colors->SetTypedTuple(e, id >= 0 ? red : (id == -2 ? blue : black));
+  }
+  edges->GetCellData()->SetScalars(colors);
+  vtkNew<vtkPolyDataMapper> surfaceMapper;
+  surfaceMapper->SetInputData(faces);
+  vtkNew<vtkActor> surface;
+  surface->SetMapper(surfaceMapper);
+  surface->GetProperty()->SetColor(0.85, 0.85, 0.8);
+  vtkSmartPointer<vtkActor> lines = coloredActor(edges);
+  lines->GetProperty()->SetLineWidth(3.0);
+  return windowShowing({ surface, lines }, width, height);
 }
 
 bool writePNG(vtkRenderWindow* window, const std::string& path, std::string& error)

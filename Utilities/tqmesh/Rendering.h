@@ -21,6 +21,12 @@ vtkSmartPointer<vtkRenderWindow> renderCellDecomposition(vtkPolyData* decomposit
   int width,
   int height);
 
+/// A render window showing a base triangulation (vtkBaseTriangulation's output): light triangles,
+/// edges that reproduce curves red, boundary segments blue, free edges black.
+vtkSmartPointer<vtkRenderWindow> renderBaseTriangulation(vtkPolyData* triangulation,
+  int width,
+  int height);
+
 /// Renders a window into a PNG file.
 bool writePNG(vtkRenderWindow* window, const std::string& path, std::string& error);
 

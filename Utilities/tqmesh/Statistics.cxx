@@ -137,6 +137,18 @@ void Statistics::setDecomposition(vtkPolyData* decomposition)
   }
 }
 
+void Statistics::setBaseTriangulation(vtkPolyData* triangulation)
+{
+  vtkFieldData* fd = triangulation->GetFieldData();
+  Json::Value& base = this->Root["base"];
+  base["vertices"] = static_cast<Json::Int64>(triangulation->GetNumberOfPoints());
+  base["edges"] = static_cast<Json::Int64>(triangulation->GetNumberOfLines());
+  base["triangles"] = static_cast<Json::Int64>(triangulation->GetNumberOfPolys());
+  base["eulerCharacteristic"] = intValue(fd, "EulerCharacteristic");
+  base["insertedSites"] = intValue(fd, "InsertedSiteCount");
+  base["rounds"] = intValue(fd, "Rounds");
+}
+
 void Statistics::addStageTime(const std::string& stage, double seconds)
 {
   this->Root["seconds"][stage] = seconds;
@@ -167,6 +179,15 @@ std::string Statistics::summary() const
         << (d["closedBallProperty"].asBool() ? "dual is a triangulation"
                                              : "dual is not yet a triangulation")
         << "\n";
+  }
+  if (this->Root.isMember("base"))
+  {
+    const Json::Value& b = this->Root["base"];
+    out << "base triangulation: " << b["vertices"].asInt64() << " vertices, "
+        << b["edges"].asInt64() << " edges, " << b["triangles"].asInt64()
+        << " triangles, Euler characteristic " << b["eulerCharacteristic"].asInt() << "; "
+        << b["insertedSites"].asInt() << " sites inserted in " << b["rounds"].asInt()
+        << " rounds\n";
   }
   out << "time:";
   for (const auto& [stage, seconds] : this->Times)

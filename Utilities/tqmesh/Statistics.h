@@ -21,6 +21,9 @@ public:
   /// Stage 1: feature count and the topology report from the field data of
   /// vtkHarmonicCellDecomposition.
   void setDecomposition(vtkPolyData* decomposition);
+  /// Stage 2: counts of T, its Euler characteristic, the inserted sites and rounds
+  /// (vtkBaseTriangulation).
+  void setBaseTriangulation(vtkPolyData* triangulation);
   void addStageTime(const std::string& stage, double seconds);
 
   std::string toJSON() const;

@@ -1,6 +1,7 @@
 // tqmesh: the command-line front end of TemplateQuadMeshing.
 //
-//   tqmesh INPUT -f FEATURES -o OUTPUT [--stage harmonic] [--stats STATS.json] [--screenshot PNG]
+//   tqmesh INPUT -f FEATURES -o OUTPUT [--stage harmonic|base] [--stats STATS.json] [--screenshot
+//   PNG]
 //
 // Reads the mesh and the features, runs the stages up to --stage, writes the result by extension,
 // and optionally a JSON report and an offscreen picture. Errors are one line on stderr and exit
@@ -10,6 +11,7 @@
 #include "Rendering.h"
 #include "Statistics.h"
 
+#include "vtkBaseTriangulation.h"
 #include "vtkHarmonicCellDecomposition.h"
 
 #include <vtkCallbackCommand.h>
@@ -34,14 +36,15 @@ namespace
 {
 
 const char* const usage =
-  "usage: tqmesh INPUT -f FEATURES -o OUTPUT [--stage harmonic] [--stats STATS.json]\n"
+  "usage: tqmesh INPUT -f FEATURES -o OUTPUT [--stage harmonic|base] [--stats STATS.json]\n"
   "              [--screenshot PNG] [--harmonic-fields] [--snap-tolerance T]\n"
   "\n"
   "  INPUT               triangle mesh: .obj .ply .stl .vtp .vtk .off\n"
   "  -f FEATURES         feature file: .json ({\"sites\": [...], \"curves\": [[...], ...]}) or "
   ".vtp\n"
   "  -o OUTPUT           result, format by extension: .vtp (all arrays) .vtk .obj .ply .stl .off\n"
-  "  --stage NAME        last stage to run: harmonic (the cell decomposition) [harmonic]\n"
+  "  --stage NAME        last stage to run: harmonic (the cell decomposition) or base (the\n"
+  "                      base triangulation T; .obj .ply .stl .off get its triangles) [harmonic]\n"
   "  --stats FILE        write sizes, decomposition topology and stage times as JSON\n"
   "  --screenshot PNG    render the result offscreen (needs an X display, e.g. xvfb-run)\n"
   "  --harmonic-fields   also output every harmonic function (array HarmonicFields)\n"
@@ -114,9 +117,9 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     error = "INPUT, -f FEATURES and -o OUTPUT are required";
     return false;
   }
-  if (options.Stage != "harmonic")
+  if (options.Stage != "harmonic" && options.Stage != "base")
   {
-    error = "unknown stage '" + options.Stage + "' (available: harmonic)";
+    error = "unknown stage '" + options.Stage + "' (available: harmonic, base)";
     return false;
   }
   return true;
@@ -247,6 +250,23 @@ int main(int argc, char* argv[])
   stats.setDecomposition(result);
   stats.addStageTime("harmonic", clock.lap());
 
+  vtkNew<vtkBaseTriangulation> base;
+  if (options.Stage == "base")
+  {
+    base->SetInputConnection(0, harmonic->GetOutputPort());
+    base->SetInputData(1, features);
+    base->SetSnapTolerance(options.SnapTolerance);
+    progress->SetClientData(const_cast<char*>("base"));
+    base->AddObserver(vtkCommand::ProgressEvent, progress);
+    if (!tqmesh::runAlgorithm(base, error))
+    {
+      return fail(error);
+    }
+    result = base->GetOutput();
+    stats.setBaseTriangulation(result);
+    stats.addStageTime("base", clock.lap());
+  }
+
   // Everything is written under temporary names first and renamed at the end: all or nothing.
   tqmesh::StagedOutputs outputs;
   if (!tqmesh::writeMesh(result, outputs.stage(options.Output), error))
@@ -256,7 +276,8 @@ int main(int argc, char* argv[])
   stats.addStageTime("write", clock.lap());
   if (!options.Screenshot.empty())
   {
-    auto window = tqmesh::renderCellDecomposition(result, 1000, 750);
+    auto window = options.Stage == "base" ? tqmesh::renderBaseTriangulation(result, 1000, 750)
+                                          : tqmesh::renderCellDecomposition(result, 1000, 750);
     if (!tqmesh::writePNG(window, outputs.stage(options.Screenshot), error))
     {
       return fail("cannot write " + options.Screenshot);

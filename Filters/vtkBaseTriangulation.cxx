@@ -1,0 +1,159 @@
+// vtkBaseTriangulation: a thin adapter over tqm::constructBaseTriangulation.
+#include "vtkBaseTriangulation.h"
+
+#include "BaseTriangulationConstruction.h"
+#include "PolyDataAdapters.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <set>
+
+vtkStandardNewMacro(vtkBaseTriangulation);
+
+namespace
+{
+vtkSmartPointer<vtkIntArray> intArray(const char* name, vtkIdType size)
+{
+  auto array = vtkSmartPointer<vtkIntArray>::New();
+  array->SetName(name);
+  array->SetNumberOfTuples(size);
+  return array;
+}
+
+/// T as polydata: points, edges as lines (with CurveId), triangles.
+void fillOutput(const tqm::SurfaceMesh& mesh,
+  const tqm::BaseTriangulationResult& result,
+  vtkPolyData* output)
+{
+  const tqm::BaseTriangulation& T = result.Triangulation;
+  const std::set<int> inserted(result.InsertedSites.begin(), result.InsertedSites.end());
+  const vtkIdType nv = static_cast<vtkIdType>(T.Vertices.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(nv);
+  auto featureIndex = intArray("FeatureIndex", nv);
+  auto insertedFlag = intArray("Inserted", nv);
+  vtkNew<vtkIdTypeArray> meshVertex;
+  meshVertex->SetName("MeshVertexId");
+  meshVertex->SetNumberOfTuples(nv);
+  for (vtkIdType b = 0; b < nv; ++b)
+  {
+    const tqm::BaseVertex& v = T.Vertices[b];
+    const Eigen::RowVector3d p = mesh.positions().row(v.MeshVertex);
+    points->SetPoint(b, p(0), p(1), p(2));
+    featureIndex->SetValue(b, v.Feature);
+    insertedFlag->SetValue(b, inserted.count(v.MeshVertex) ? 1 : 0);
+    meshVertex->SetValue(b, v.MeshVertex);
+  }
+  vtkNew<vtkCellArray> lines, polys;
+  const vtkIdType ne = static_cast<vtkIdType>(T.Edges.size());
+  auto curveId = intArray("CurveId", ne + static_cast<vtkIdType>(T.Triangles.size()));
+  for (vtkIdType e = 0; e < ne; ++e)
+  {
+    const vtkIdType ids[2] = { T.Edges[e][0], T.Edges[e][1] };
+    lines->InsertNextCell(2, ids);
+    curveId->SetValue(e, T.EdgeOnBoundary[e] ? -2 : T.EdgeFeature[e]);
+  }
+  for (size_t t = 0; t < T.Triangles.size(); ++t)
+  {
+    const vtkIdType ids[3] = { T.Triangles[t][0], T.Triangles[t][1], T.Triangles[t][2] };
+    polys->InsertNextCell(3, ids);
+    curveId->SetValue(ne + static_cast<vtkIdType>(t), -1);
+  }
+  output->SetPoints(points);
+  output->SetLines(lines);
+  output->SetPolys(polys);
+  output->GetPointData()->AddArray(featureIndex);
+  output->GetPointData()->AddArray(meshVertex);
+  output->GetPointData()->AddArray(insertedFlag);
+  output->GetCellData()->AddArray(curveId);
+  auto count = [](const char* name, int value)
+  {
+    auto a = intArray(name, 1);
+    a->SetValue(0, value);
+    return a;
+  };
+  output->GetFieldData()->AddArray(
+    count("InsertedSiteCount", static_cast<int>(result.InsertedSites.size())));
+  output->GetFieldData()->AddArray(count("Rounds", result.Rounds));
+  output->GetFieldData()->AddArray(count("EulerCharacteristic", T.eulerCharacteristic()));
+}
+} // namespace
+
+vtkBaseTriangulation::vtkBaseTriangulation()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+int vtkBaseTriangulation::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkBaseTriangulation::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* featureData = vtkPolyData::GetData(inputVector[1]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  output->Initialize();
+
+  tqm::SurfaceMesh mesh;
+  tqm::FeatureInput features;
+  tqm::Status st =
+    tqm::meshAndFeaturesFromPolyData(input, featureData, this->SnapTolerance, mesh, features);
+  if (st && !mesh.orientedConsistently())
+  {
+    st = tqm::Status::Error("the input mesh is not consistently oriented (use vtkPolyDataNormals)");
+  }
+  if (!st)
+  {
+    vtkErrorMacro(<< st.message());
+    return 0;
+  }
+
+  tqm::BaseTriangulationOptions options;
+  options.AutoInsertSites = this->AutoInsertSites;
+  options.MaxRounds = this->MaxRounds;
+  options.Harmonic.Laplacian.ClampNegativeWeights = this->ClampNegativeWeights;
+  tqm::BaseTriangulationResult result;
+  st = tqm::constructBaseTriangulation(mesh,
+    features,
+    options,
+    result,
+    [this](double progress)
+    {
+      this->UpdateProgress(0.95 * progress);
+      return !this->GetAbortExecute();
+    });
+  if (!st)
+  {
+    vtkErrorMacro(<< st.message());
+    return 0;
+  }
+  fillOutput(mesh, result, output);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkBaseTriangulation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "AutoInsertSites: " << (this->AutoInsertSites ? "On" : "Off") << "\n";
+  os << indent << "MaxRounds: " << this->MaxRounds << "\n";
+  os << indent << "SnapTolerance: " << this->SnapTolerance << "\n";
+  os << indent << "ClampNegativeWeights: " << (this->ClampNegativeWeights ? "On" : "Off") << "\n";
+}

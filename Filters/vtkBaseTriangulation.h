@@ -1,0 +1,92 @@
+/**
+ * @class vtkBaseTriangulation
+ * @brief Stage 2: the base triangulation T of a surface with features, with automatic site
+ * insertion.
+ *
+ * T has one vertex per site and per curve-segment endpoint. It is read off the harmonic cell
+ * decomposition (vtkHarmonicCellDecomposition, which this filter runs itself) as its dual: curve
+ * cells are split at their endpoints (the vertex splits of section 4.2 of the paper "Template-based
+ * Quadrilateral Meshing"), every junction of three cells becomes a triangle, a junction of more
+ * cells a fan. Unlike the paper, T is guaranteed to be what the later stages need: a closed
+ * 2-manifold (or one bounded by the mesh's boundary loops) with the surface's Euler characteristic,
+ * consistently oriented with it, in which every curve segment is one edge. Where the decomposition
+ * does not give that, the filter inserts sites (farthest-point insertion in the offending cells)
+ * and decomposes again, until it does (AutoInsertSites) or fails with an error naming the offending
+ * cells.
+ *
+ * Input 0: the triangle mesh (consistently oriented), for example the output of stage 1.
+ * Input 1: the features, as for vtkHarmonicCellDecomposition.
+ *
+ * Output: T as vtkPolyData: points at the base vertices; line cells for T's edges and triangles for
+ * its faces (in VTK's order: all lines, then all triangles). Cell data "CurveId" (int): on an edge,
+ * the feature index of the curve segment it reproduces, -1 for a free edge, -2 for a boundary
+ * segment; -1 on triangles. Point data "FeatureIndex" (int: the site, or the first curve segment
+ * ending there), "MeshVertexId" (vtkIdType: the surface vertex), "Inserted" (int: 1 for sites the
+ * filter added). Field data "InsertedSiteCount", "Rounds" (stage-1 runs) and "EulerCharacteristic".
+ *
+ * The patch layout (the map from the surface to T) is not produced yet.
+ * @sa vtkHarmonicCellDecomposition
+ */
+#ifndef vtkBaseTriangulation_h
+#define vtkBaseTriangulation_h
+
+#include "TemplateQuadMeshingFiltersModule.h"
+#include <vtkPolyDataAlgorithm.h>
+
+class TEMPLATEQUADMESHINGFILTERS_EXPORT vtkBaseTriangulation : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkBaseTriangulation* New();
+  vtkTypeMacro(vtkBaseTriangulation, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Connect the features (vtkPolyData) to port 1.
+  void SetFeaturesConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetFeaturesData(vtkDataObject* features) { this->SetInputData(1, features); }
+
+  ///@{
+  /**
+   * Insert sites until T is valid; off: fail with an error naming the offending cells. Default on.
+   */
+  vtkSetMacro(AutoInsertSites, bool);
+  vtkGetMacro(AutoInsertSites, bool);
+  vtkBooleanMacro(AutoInsertSites, bool);
+  ///@}
+
+  ///@{
+  /// Rounds of site insertion before giving up. Range [1, 1000], default 40.
+  vtkSetClampMacro(MaxRounds, int, 1, 1000);
+  vtkGetMacro(MaxRounds, int);
+  ///@}
+
+  ///@{
+  /// As in vtkHarmonicCellDecomposition. Range [0, 1], default 0.01.
+  vtkSetClampMacro(SnapTolerance, double, 0.0, 1.0);
+  vtkGetMacro(SnapTolerance, double);
+  ///@}
+
+  ///@{
+  /// As in vtkHarmonicCellDecomposition. Default on.
+  vtkSetMacro(ClampNegativeWeights, bool);
+  vtkGetMacro(ClampNegativeWeights, bool);
+  vtkBooleanMacro(ClampNegativeWeights, bool);
+  ///@}
+
+protected:
+  vtkBaseTriangulation();
+  ~vtkBaseTriangulation() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  bool AutoInsertSites = true;
+  int MaxRounds = 40;
+  double SnapTolerance = 0.01;
+  bool ClampNegativeWeights = true;
+
+private:
+  vtkBaseTriangulation(const vtkBaseTriangulation&) = delete;
+  void operator=(const vtkBaseTriangulation&) = delete;
+};
+
+#endif
