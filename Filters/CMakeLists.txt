@@ -5,7 +5,8 @@ set(classes
   vtkHarmonicCellDecomposition
   vtkIndexedOBJReader
   vtkMeshTextReader
-  vtkOFFReader)
+  vtkOFFReader
+  vtkSurfaceFeaturesAlgorithm)
 
 vtk_module_add_module(TemplateQuadMeshing::Filters
   CLASSES ${classes}

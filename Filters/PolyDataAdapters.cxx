@@ -191,8 +191,11 @@ Status featureInputFromPolyData(vtkPolyData* features,
   return Status();
 }
 
-Status meshAndFeaturesFromPolyData(vtkPolyData* surface, vtkPolyData* features, double tolerance,
-  SurfaceMesh& mesh, FeatureInput& input)
+Status meshAndFeaturesFromPolyData(vtkPolyData* surface,
+  vtkPolyData* features,
+  double tolerance,
+  SurfaceMesh& mesh,
+  FeatureInput& input)
 {
   if (Status st = surfaceMeshFromPolyData(surface, mesh); !st)
   {

@@ -32,8 +32,11 @@ Status featureInputFromPolyData(vtkPolyData* features,
 
 /// Both inputs of a meshing filter: the surface (surfaceMeshFromPolyData) and the user's features
 /// (featureInputFromPolyData). Messages about the features start with "invalid features: ".
-Status meshAndFeaturesFromPolyData(vtkPolyData* surface, vtkPolyData* features, double tolerance,
-  SurfaceMesh& mesh, FeatureInput& input);
+Status meshAndFeaturesFromPolyData(vtkPolyData* surface,
+  vtkPolyData* features,
+  double tolerance,
+  SurfaceMesh& mesh,
+  FeatureInput& input);
 
 } // namespace tqm
 

@@ -2,7 +2,7 @@
 #include "vtkBaseTriangulation.h"
 
 #include "BaseTriangulationConstruction.h"
-#include "PolyDataAdapters.h"
+#include "SurfaceMesh.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -91,46 +91,22 @@ void fillOutput(const tqm::SurfaceMesh& mesh,
 }
 } // namespace
 
-vtkBaseTriangulation::vtkBaseTriangulation()
+int vtkBaseTriangulation::ExecuteStage(const tqm::SurfaceMesh& mesh,
+  const tqm::FeatureInput& features,
+  vtkPolyData*,
+  vtkPolyData* output)
 {
-  this->SetNumberOfInputPorts(2);
-}
-
-int vtkBaseTriangulation::FillInputPortInformation(int, vtkInformation* info)
-{
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  return 1;
-}
-
-int vtkBaseTriangulation::RequestData(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
-{
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* featureData = vtkPolyData::GetData(inputVector[1]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  output->Initialize();
-
-  tqm::SurfaceMesh mesh;
-  tqm::FeatureInput features;
-  tqm::Status st =
-    tqm::meshAndFeaturesFromPolyData(input, featureData, this->SnapTolerance, mesh, features);
-  if (st && !mesh.orientedConsistently())
+  if (!mesh.orientedConsistently())
   {
-    st = tqm::Status::Error("the input mesh is not consistently oriented (use vtkPolyDataNormals)");
-  }
-  if (!st)
-  {
-    vtkErrorMacro(<< st.message());
+    vtkErrorMacro(<< "the input mesh is not consistently oriented (use vtkPolyDataNormals)");
     return 0;
   }
-
   tqm::BaseTriangulationOptions options;
   options.AutoInsertSites = this->AutoInsertSites;
   options.MaxRounds = this->MaxRounds;
   options.Harmonic.Laplacian.ClampNegativeWeights = this->ClampNegativeWeights;
   tqm::BaseTriangulationResult result;
-  st = tqm::constructBaseTriangulation(mesh,
+  const tqm::Status st = tqm::constructBaseTriangulation(mesh,
     features,
     options,
     result,
@@ -145,7 +121,6 @@ int vtkBaseTriangulation::RequestData(vtkInformation*,
     return 0;
   }
   fillOutput(mesh, result, output);
-  this->UpdateProgress(1.0);
   return 1;
 }
 
@@ -154,6 +129,4 @@ void vtkBaseTriangulation::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "AutoInsertSites: " << (this->AutoInsertSites ? "On" : "Off") << "\n";
   os << indent << "MaxRounds: " << this->MaxRounds << "\n";
-  os << indent << "SnapTolerance: " << this->SnapTolerance << "\n";
-  os << indent << "ClampNegativeWeights: " << (this->ClampNegativeWeights ? "On" : "Off") << "\n";
 }

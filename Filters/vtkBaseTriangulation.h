@@ -31,18 +31,14 @@
 #define vtkBaseTriangulation_h
 
 #include "TemplateQuadMeshingFiltersModule.h"
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkSurfaceFeaturesAlgorithm.h"
 
-class TEMPLATEQUADMESHINGFILTERS_EXPORT vtkBaseTriangulation : public vtkPolyDataAlgorithm
+class TEMPLATEQUADMESHINGFILTERS_EXPORT vtkBaseTriangulation : public vtkSurfaceFeaturesAlgorithm
 {
 public:
   static vtkBaseTriangulation* New();
-  vtkTypeMacro(vtkBaseTriangulation, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkBaseTriangulation, vtkSurfaceFeaturesAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  /// Connect the features (vtkPolyData) to port 1.
-  void SetFeaturesConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
-  void SetFeaturesData(vtkDataObject* features) { this->SetInputData(1, features); }
 
   ///@{
   /**
@@ -59,30 +55,17 @@ public:
   vtkGetMacro(MaxRounds, int);
   ///@}
 
-  ///@{
-  /// As in vtkHarmonicCellDecomposition. Range [0, 1], default 0.01.
-  vtkSetClampMacro(SnapTolerance, double, 0.0, 1.0);
-  vtkGetMacro(SnapTolerance, double);
-  ///@}
-
-  ///@{
-  /// As in vtkHarmonicCellDecomposition. Default on.
-  vtkSetMacro(ClampNegativeWeights, bool);
-  vtkGetMacro(ClampNegativeWeights, bool);
-  vtkBooleanMacro(ClampNegativeWeights, bool);
-  ///@}
-
 protected:
-  vtkBaseTriangulation();
+  vtkBaseTriangulation() = default;
   ~vtkBaseTriangulation() override = default;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int ExecuteStage(const tqm::SurfaceMesh& mesh,
+    const tqm::FeatureInput& features,
+    vtkPolyData* input,
+    vtkPolyData* output) override;
 
   bool AutoInsertSites = true;
   int MaxRounds = 40;
-  double SnapTolerance = 0.01;
-  bool ClampNegativeWeights = true;
 
 private:
   vtkBaseTriangulation(const vtkBaseTriangulation&) = delete;

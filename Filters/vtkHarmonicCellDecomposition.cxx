@@ -1,11 +1,12 @@
-// vtkHarmonicCellDecomposition: a thin adapter. RequestData converts the inputs to a
-// tqm::SurfaceMesh and tqm::FeatureSet, calls tqm::harmonicCellDecomposition and
-// tqm::decompositionTopology, and attaches their results as named arrays.
+// vtkHarmonicCellDecomposition: a thin adapter. ExecuteStage resolves the features, calls
+// tqm::harmonicCellDecomposition and tqm::decompositionTopology, and attaches their results as
+// named arrays.
 #include "vtkHarmonicCellDecomposition.h"
 
 #include "DecompositionTopology.h"
 #include "HarmonicCellDecomposition.h"
-#include "PolyDataAdapters.h"
+#include "FeatureSet.h"
+#include "SurfaceMesh.h"
 
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
@@ -209,43 +210,18 @@ void attachTopology(vtkPolyData* output,
 
 } // namespace
 
-vtkHarmonicCellDecomposition::vtkHarmonicCellDecomposition()
+int vtkHarmonicCellDecomposition::ExecuteStage(const tqm::SurfaceMesh& mesh,
+  const tqm::FeatureInput& featureInput,
+  vtkPolyData* input,
+  vtkPolyData* output)
 {
-  this->SetNumberOfInputPorts(2);
-}
-
-int vtkHarmonicCellDecomposition::FillInputPortInformation(int port, vtkInformation* info)
-{
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  (void)port;
-  return 1;
-}
-
-int vtkHarmonicCellDecomposition::RequestData(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
-{
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* featureData = vtkPolyData::GetData(inputVector[1]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  output->Initialize();
-
-  // Convert and validate the inputs.
-  tqm::SurfaceMesh mesh;
-  tqm::FeatureInput featureInput;
-  tqm::Status st =
-    tqm::meshAndFeaturesFromPolyData(input, featureData, this->SnapTolerance, mesh, featureInput);
-  if (!st)
-  {
-    vtkErrorMacro(<< st.message());
-    return 0;
-  }
   if (!mesh.orientedConsistently())
   {
     vtkWarningMacro(<< "the input mesh is not consistently oriented; later stages need it to be");
   }
   tqm::FeatureSet features;
-  if (st = tqm::buildFeatureSet(mesh, featureInput, features); !st)
+  tqm::Status st = tqm::buildFeatureSet(mesh, featureInput, features);
+  if (!st)
   {
     vtkErrorMacro(<< "invalid features: " << st.message());
     return 0;
@@ -284,15 +260,12 @@ int vtkHarmonicCellDecomposition::RequestData(vtkInformation*,
   output->CopyStructure(input);
   attachPointData(output, features, result, this->ComputeHarmonicFields);
   attachTopology(output, topology, features, result);
-  this->UpdateProgress(1.0);
   return 1;
 }
 
 void vtkHarmonicCellDecomposition::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "SnapTolerance: " << this->SnapTolerance << "\n";
   os << indent << "ComputeHarmonicFields: " << (this->ComputeHarmonicFields ? "On" : "Off") << "\n";
-  os << indent << "ClampNegativeWeights: " << (this->ClampNegativeWeights ? "On" : "Off") << "\n";
   os << indent << "BlockSize: " << this->BlockSize << "\n";
 }

@@ -42,27 +42,15 @@
 #define vtkHarmonicCellDecomposition_h
 
 #include "TemplateQuadMeshingFiltersModule.h"
-#include <vtkPolyDataAlgorithm.h>
+#include "vtkSurfaceFeaturesAlgorithm.h"
 
-class TEMPLATEQUADMESHINGFILTERS_EXPORT vtkHarmonicCellDecomposition : public vtkPolyDataAlgorithm
+class TEMPLATEQUADMESHINGFILTERS_EXPORT vtkHarmonicCellDecomposition
+  : public vtkSurfaceFeaturesAlgorithm
 {
 public:
   static vtkHarmonicCellDecomposition* New();
-  vtkTypeMacro(vtkHarmonicCellDecomposition, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkHarmonicCellDecomposition, vtkSurfaceFeaturesAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  /// Connect the features (vtkPolyData) to port 1.
-  void SetFeaturesConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
-  void SetFeaturesData(vtkDataObject* features) { this->SetInputData(1, features); }
-
-  ///@{
-  /**
-   * How far a feature point given by coordinates may lie from the surface, as a fraction of the
-   * mesh's bounding-box diagonal. Range [0, 1] (values outside are clamped), default 0.01.
-   */
-  vtkSetClampMacro(SnapTolerance, double, 0.0, 1.0);
-  vtkGetMacro(SnapTolerance, double);
-  ///@}
 
   ///@{
   /**
@@ -76,16 +64,6 @@ public:
 
   ///@{
   /**
-   * Clamp negative cotangent weights (edges opposite obtuse angles) to zero, so that the harmonic
-   * functions obey the discrete maximum principle on any mesh. Default on.
-   */
-  vtkSetMacro(ClampNegativeWeights, bool);
-  vtkGetMacro(ClampNegativeWeights, bool);
-  vtkBooleanMacro(ClampNegativeWeights, bool);
-  ///@}
-
-  ///@{
-  /**
    * Number of right-hand sides solved together. Larger blocks are faster and use #V * BlockSize
    * doubles. Range [1, 1024], default 16.
    */
@@ -94,15 +72,15 @@ public:
   ///@}
 
 protected:
-  vtkHarmonicCellDecomposition();
+  vtkHarmonicCellDecomposition() = default;
   ~vtkHarmonicCellDecomposition() override = default;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int ExecuteStage(const tqm::SurfaceMesh& mesh,
+    const tqm::FeatureInput& features,
+    vtkPolyData* input,
+    vtkPolyData* output) override;
 
-  double SnapTolerance = 0.01;
   bool ComputeHarmonicFields = false;
-  bool ClampNegativeWeights = true;
   int BlockSize = 16;
 
 private:

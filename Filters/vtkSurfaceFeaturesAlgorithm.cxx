@@ -1,0 +1,51 @@
+#include "vtkSurfaceFeaturesAlgorithm.h"
+
+#include "PolyDataAdapters.h"
+
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkPolyData.h>
+
+vtkSurfaceFeaturesAlgorithm::vtkSurfaceFeaturesAlgorithm()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+int vtkSurfaceFeaturesAlgorithm::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkSurfaceFeaturesAlgorithm::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* featureData = vtkPolyData::GetData(inputVector[1]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  output->Initialize();
+  tqm::SurfaceMesh mesh;
+  tqm::FeatureInput features;
+  if (tqm::Status st =
+        tqm::meshAndFeaturesFromPolyData(input, featureData, this->SnapTolerance, mesh, features);
+      !st)
+  {
+    vtkErrorMacro(<< st.message());
+    return 0;
+  }
+  if (!this->ExecuteStage(mesh, features, input, output))
+  {
+    output->Initialize();
+    return 0;
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkSurfaceFeaturesAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SnapTolerance: " << this->SnapTolerance << "\n";
+  os << indent << "ClampNegativeWeights: " << (this->ClampNegativeWeights ? "On" : "Off") << "\n";
+}
