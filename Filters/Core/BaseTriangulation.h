@@ -7,14 +7,14 @@
 // extractBaseTriangulation() also checks that T is what the later stages need, and otherwise says
 // why, naming the cells (base vertices) concerned, so that sites can be inserted there:
 //  - every cell is a disk and two cells meet along at most one interface (the closed-ball
-//  property);
+//    property);
 //  - every junction is a disk whose boundary visits each of its cells once;
 //  - every edge of T has two triangles, in opposite directions, or one when it is a boundary
-//  segment;
+//    segment;
 //  - the triangles around every vertex form one fan; V - E + F equals the surface's Euler
-//  characteristic;
+//    characteristic;
 //  - every curve segment is an edge of T between its two endpoints, and no two segments are the
-//  same edge.
+//    same edge.
 #ifndef tqm_BaseTriangulation_h
 #define tqm_BaseTriangulation_h
 

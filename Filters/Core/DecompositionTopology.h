@@ -2,14 +2,11 @@
 //
 // From the labels alone (no geometry):
 //  - cells: cell i is the subcomplex of the vertices labelled i (with the edges and faces they
-//  span); it is a
-//    disk when it is connected and its Euler characteristic V - E + F is 1;
-//  - junctions: faces whose corners carry 3 or more labels, grouped into clusters of faces sharing
-//  edges; a
-//    junction is dual to a base triangle only when its cluster carries exactly 3 labels;
+//    span); it is a disk when it is connected and its Euler characteristic V - E + F is 1;
+//  - junctions: faces whose corners carry 3 or more labels, grouped into clusters of faces
+//    sharing edges; a junction is dual to a base triangle only when it carries exactly 3 labels;
 //  - interfaces: for each pair of labels, the edges joining the two, grouped into pieces of edges
-//  sharing a
-//    face; two cells may meet along at most one piece.
+//    sharing a face; two cells may meet along at most one piece.
 // The dual is a triangulation homeomorphic to the surface only when all three hold (the closed-ball
 // property); stage 2 repairs the decomposition where it does not.
 #ifndef tqm_DecompositionTopology_h

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace tqm
@@ -398,6 +399,79 @@ public:
     return Status();
   }
 
+  /// Two segments joining the same two ends would be a double edge of the base triangulation: the
+  /// later one (a boundary segment, where there is one) is cut at its middle.
+  void cutDoubleSegments()
+  {
+    std::vector<Feature> result;
+    std::map<std::pair<int, int>, size_t> ends; // (end, end) -> index in result
+    auto cut = [&](const Feature& f)
+    {
+      std::vector<Feature> halves;
+      for (std::vector<int>& half : cutByLength(this->Mesh, f.Vertices, 2))
+      {
+        halves.push_back(f);
+        halves.back().Vertices = std::move(half);
+      }
+      return halves;
+    };
+    for (size_t i = 0; i < this->Features.Features.size(); ++i)
+    {
+      const Feature& f = this->Features.Features[i];
+      const auto key = std::minmax(f.Vertices.front(), f.Vertices.back());
+      const auto earlier = f.Kind == FeatureKind::Site ? ends.end() : ends.find(key);
+      if (earlier == ends.end())
+      {
+        if (f.Kind != FeatureKind::Site)
+        {
+          ends[key] = result.size();
+        }
+        result.push_back(f);
+        continue;
+      }
+      // Cut the later segment, or the earlier one where the later is a single edge.
+      Feature& other = result[earlier->second];
+      const bool cutLater = f.Vertices.size() >= 3 || other.Vertices.size() < 3;
+      const Feature& victim = cutLater ? f : other;
+      this->Features.Notes.push_back(this->Features.describe(static_cast<int>(i)) +
+        " joins the same two ends as an earlier segment: " +
+        (victim.Vertices.size() >= 3 ? "cut at the middle of one of them" : "left as it is"));
+      if (victim.Vertices.size() < 3)
+      {
+        result.push_back(f);
+        continue;
+      }
+      std::vector<Feature> halves = cut(victim);
+      if (cutLater)
+      {
+        result.insert(result.end(), halves.begin(), halves.end());
+      }
+      else
+      {
+        other = halves[0];
+        result.insert(result.begin() + static_cast<long>(earlier->second) + 1, halves[1]);
+        for (auto& entry : ends)
+        {
+          entry.second += entry.second > earlier->second ? 1 : 0;
+        }
+        result.push_back(f);
+      }
+    }
+    // Number the segments of each source again.
+    std::map<std::pair<FeatureKind, int>, int> count;
+    for (const Feature& f : result)
+    {
+      ++count[{ f.Kind, f.Source }];
+    }
+    std::map<std::pair<FeatureKind, int>, int> next;
+    for (Feature& f : result)
+    {
+      f.Segment = next[{ f.Kind, f.Source }]++;
+      f.SegmentCount = count[{ f.Kind, f.Source }];
+    }
+    this->Features.Features.swap(result);
+  }
+
   /// Fills VertexFeature; fails on a site on a curve and on curves meeting other than at endpoints.
   Status assignVertices()
   {
@@ -487,6 +561,10 @@ Status buildFeatureSet(const SurfaceMesh& mesh, const FeatureInput& input, Featu
   Status st = builder.addSites(input.Sites);
   st = st ? builder.addCurves(input.Curves) : st;
   st = st ? builder.addBoundaries() : st;
+  if (st)
+  {
+    builder.cutDoubleSegments();
+  }
   st = st ? builder.assignVertices() : st;
   st = st ? builder.checkComponents() : st;
   if (st && features.size() < 4)

@@ -5,13 +5,13 @@
 // segment (a path along mesh edges whose two ends become base-triangulation vertices):
 //  - consecutive control vertices that are not adjacent are joined by the shortest edge path;
 //  - a closed curve (first control vertex equal to the last) is cut into 3 segments of equal
-//  length;
+//    length;
 //  - every boundary loop of the mesh becomes curve segments (at least 3 per loop), cut where user
-//  curves
-//    meet it and skipping the boundary edges that user curves already follow;
+//    curves meet it and skipping the boundary edges that user curves already follow;
 //  - a site on a boundary loop cuts the loop there instead of becoming a cell of its own, and a
-//  curve that
-//    touches a boundary loop away from its ends is cut there.
+//    curve that touches a boundary loop away from its ends is cut there;
+//  - a segment joining the same two ends as an earlier one (which would make a double edge of the
+//    base triangulation) is cut at its middle.
 // Features are numbered sites first (in input order), then user curve segments, then boundary
 // segments.
 //

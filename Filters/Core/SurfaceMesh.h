@@ -5,8 +5,9 @@
 // are F(f, 0..2); the edge of face f *at corner c* joins corners c and c+1 (mod 3).
 //
 // build() checks the invariants every stage relies on and fails with a message naming the element:
+//  - every coordinate is finite;
 //  - every index is a valid vertex and no face repeats a vertex (no topologically degenerate
-//  faces);
+//    faces);
 //  - every edge has one or two faces (edge-manifold);
 //  - every vertex is used by a face (no unreferenced vertices).
 // Consistent orientation is measured, not required (orientedConsistently()).
