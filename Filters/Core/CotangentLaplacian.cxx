@@ -57,19 +57,42 @@ void cotangentLaplacian(const SurfaceMesh& mesh,
   }
   const double floor = 1e-8 * (count > 0 && sum > 0.0 ? sum / count : 1.0);
 
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(4 * static_cast<size_t>(mesh.edgeCount()));
-  for (int e = 0; e < mesh.edgeCount(); ++e)
+  // Column v holds v's sorted neighbours and v itself: the pattern is the mesh's adjacency, so the
+  // compressed storage is filled directly, in order (setFromTriplets would sort it again).
+  const int nv = mesh.vertexCount();
+  L.resize(nv, nv);
+  L.resizeNonZeros(2 * mesh.edgeCount() + nv);
+  int* outer = L.outerIndexPtr();
+  int* inner = L.innerIndexPtr();
+  double* value = L.valuePtr();
+  int k = 0;
+  for (int v = 0; v < nv; ++v)
   {
-    const double w = supported[e] ? weight[e] : floor;
-    const auto& ev = mesh.edgeVertices(e);
-    triplets.emplace_back(ev[0], ev[1], -w);
-    triplets.emplace_back(ev[1], ev[0], -w);
-    triplets.emplace_back(ev[0], ev[0], w);
-    triplets.emplace_back(ev[1], ev[1], w);
+    outer[v] = k;
+    const int count = static_cast<int>(mesh.neighborsEnd(v) - mesh.neighborsBegin(v));
+    int diagonal = -1;
+    double sum = 0.0;
+    for (int i = 0; i < count; ++i)
+    {
+      const int n = mesh.neighborsBegin(v)[i];
+      if (diagonal < 0 && n > v)
+      {
+        diagonal = k++;
+      }
+      const int e = mesh.neighborEdge(v, i);
+      const double w = supported[e] ? weight[e] : floor;
+      inner[k] = n;
+      value[k++] = -w;
+      sum += w;
+    }
+    if (diagonal < 0)
+    {
+      diagonal = k++;
+    }
+    inner[diagonal] = v;
+    value[diagonal] = sum;
   }
-  L.resize(mesh.vertexCount(), mesh.vertexCount());
-  L.setFromTriplets(triplets.begin(), triplets.end());
+  outer[nv] = k;
 }
 
 } // namespace tqm

@@ -51,17 +51,21 @@ Status HarmonicSolver::precompute(const Eigen::SparseMatrix<double>& L, const Fe
   }
   const int nfree = this->freeVertexCount();
 
-  // L_FF (lower triangle) and the right-hand sides -L_FC g_C, read column by column.
-  std::vector<Eigen::Triplet<double>> lff;
+  // L_FF (lower triangle) and the right-hand sides -L_FC g_C, read column by column. Free indices
+  // keep the vertex order, so L_FF's columns come out sorted and are stored directly.
+  Eigen::SparseMatrix<double> A(nfree, nfree);
+  A.reserve(L.nonZeros());
   std::vector<Eigen::Triplet<double>> rhs;
-  lff.reserve(L.nonZeros());
   for (int col = 0; col < L.outerSize(); ++col)
   {
     const int fc = freeIndex[col];
+    if (fc >= 0)
+    {
+      A.startVec(fc);
+    }
     for (Eigen::SparseMatrix<double>::InnerIterator it(L, col); it; ++it)
     {
-      const int row = static_cast<int>(it.row());
-      const int fr = freeIndex[row];
+      const int fr = freeIndex[it.row()];
       if (fr < 0)
       {
         continue;
@@ -70,7 +74,7 @@ Status HarmonicSolver::precompute(const Eigen::SparseMatrix<double>& L, const Fe
       {
         if (fr >= fc)
         {
-          lff.emplace_back(fr, fc, it.value());
+          A.insertBack(fr, fc) = it.value();
         }
         continue;
       }
@@ -81,8 +85,7 @@ Status HarmonicSolver::precompute(const Eigen::SparseMatrix<double>& L, const Fe
       }
     }
   }
-  Eigen::SparseMatrix<double> A(nfree, nfree);
-  A.setFromTriplets(lff.begin(), lff.end());
+  A.finalize();
   this->Rhs.resize(nfree, nf);
   this->Rhs.setFromTriplets(rhs.begin(), rhs.end());
 

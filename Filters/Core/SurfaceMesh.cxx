@@ -55,22 +55,37 @@ Status SurfaceMesh::build(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, 
     }
   }
 
-  std::vector<FaceSide> sides;
-  sides.reserve(3 * static_cast<size_t>(nf));
+  // Face sides ordered by (low vertex, high vertex, face, corner): a counting sort on the low
+  // vertex, then a stable sort of each (small) bucket on the high one.
+  std::vector<int> bucket(nv + 1, 0);
+  for (int f = 0; f < nf; ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      ++bucket[std::min(F(f, c), F(f, (c + 1) % 3)) + 1];
+    }
+  }
+  for (int v = 0; v < nv; ++v)
+  {
+    bucket[v + 1] += bucket[v];
+  }
+  std::vector<FaceSide> sides(3 * static_cast<size_t>(nf));
+  std::vector<int> next(bucket.begin(), bucket.end() - 1);
   for (int f = 0; f < nf; ++f)
   {
     for (int c = 0; c < 3; ++c)
     {
       const int a = F(f, c);
       const int b = F(f, (c + 1) % 3);
-      sides.push_back({ std::min(a, b), std::max(a, b), f, c });
+      sides[next[std::min(a, b)]++] = { std::min(a, b), std::max(a, b), f, c };
     }
   }
-  std::sort(sides.begin(),
-    sides.end(),
-    [](const FaceSide& x, const FaceSide& y) {
-      return std::tie(x.Low, x.High, x.Face, x.Corner) < std::tie(y.Low, y.High, y.Face, y.Corner);
-    });
+  for (int v = 0; v < nv; ++v)
+  {
+    std::stable_sort(sides.begin() + bucket[v],
+      sides.begin() + bucket[v + 1],
+      [](const FaceSide& x, const FaceSide& y) { return x.High < y.High; });
+  }
 
   SurfaceMesh result;
   result.Positions = V;

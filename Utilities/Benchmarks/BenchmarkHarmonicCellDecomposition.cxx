@@ -2,7 +2,7 @@
 //  - StageOne: the whole vtkHarmonicCellDecomposition on a ~25K-vertex mesh (armadillo) and a
 //    ~290K-vertex mesh (fertility, Loop-subdivided three times); the argument is the BlockSize;
 //  - Backend: the core decomposition with each linear-solver backend, on both meshes;
-//  - Parts: the mesh adjacency, the feature set and the topology report on the 25K mesh.
+//  - Parts: the mesh adjacency, the feature set, the Laplacian and the topology report.
 //
 //   build/Utilities/Benchmarks/BenchmarkHarmonicCellDecomposition --benchmark_repetitions=5
 //
@@ -168,12 +168,12 @@ void Backend(benchmark::State& state,
   state.counters["solve_s"] = result.SolveSeconds;
 }
 
-/// The parts of the stage around the solves, on the 25K case: 0 the mesh adjacency, 1 the features,
-/// 2 the decomposition topology.
-void Parts(benchmark::State& state)
+/// The parts of the stage around the solves: 0 the mesh adjacency, 1 the features, 2 the Laplacian,
+/// 3 the decomposition topology.
+void Parts(benchmark::State& state, const char* name, int subdivisions)
 {
   CoreCase c;
-  if (!setUp(state, "armadillo.off", 0, c))
+  if (!setUp(state, name, subdivisions, c))
   {
     return;
   }
@@ -191,6 +191,13 @@ void Parts(benchmark::State& state)
       case 1:
         tqm::buildFeatureSet(c.Surface, c.Input, c.Features);
         break;
+      case 2:
+      {
+        Eigen::SparseMatrix<double> L;
+        tqm::CotangentLaplacianReport report;
+        tqm::cotangentLaplacian(c.Surface, tqm::CotangentLaplacianOptions(), L, report);
+        break;
+      }
       default:
         tqm::decompositionTopology(c.Surface, result.Label, c.Features.size(), topology);
         break;
@@ -199,7 +206,18 @@ void Parts(benchmark::State& state)
 }
 } // namespace
 
-BENCHMARK(Parts)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Parts, armadillo_26K, "armadillo.off", 0)
+  ->Arg(0)
+  ->Arg(1)
+  ->Arg(2)
+  ->Arg(3)
+  ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Parts, fertility_loop3_288K, "fertility.off", 3)
+  ->Arg(0)
+  ->Arg(1)
+  ->Arg(2)
+  ->Arg(3)
+  ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(StageOne, armadillo_26K_80sites, "armadillo.off", 0)
   ->Arg(4)
   ->Arg(8)
