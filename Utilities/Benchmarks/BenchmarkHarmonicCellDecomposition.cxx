@@ -8,93 +8,22 @@
 //
 // Counters: factor and solve seconds of the last run (from the filter's "HarmonicTimings").
 // Needs ../shared/data; skips with a message without it.
+#include "BenchmarkCases.h"
 #include "DecompositionTopology.h"
 #include "HarmonicCellDecomposition.h"
-#include "MeshIO.h"
 #include "PolyDataAdapters.h"
 #include "vtkHarmonicCellDecomposition.h"
 
-#include <vtkCellArray.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
-#include <vtkIdTypeArray.h>
-#include <vtkLoopSubdivisionFilter.h>
 #include <vtkNew.h>
-#include <vtkPointData.h>
-#include <vtkPoints.h>
 #include <vtkPolyData.h>
 
 #include <benchmark/benchmark.h>
 
-#include <map>
-#include <sys/stat.h>
-
 namespace
 {
-constexpr int kSites = 80;
-
-/// A mesh from ../shared/data, optionally Loop-subdivided; cached across benchmarks.
-vtkPolyData* sharedMesh(const std::string& name, int subdivisions)
-{
-  static std::map<std::pair<std::string, int>, vtkSmartPointer<vtkPolyData>> cache;
-  auto& mesh = cache[{ name, subdivisions }];
-  if (!mesh)
-  {
-    const std::string path = std::string(TQM_SHARED_DATA_DIR) + "/meshes/" + name;
-    struct stat info;
-    if (::stat(path.c_str(), &info) != 0)
-    {
-      return nullptr;
-    }
-    std::string error;
-    mesh = tqmesh::readMesh(path, error);
-    if (mesh && subdivisions > 0)
-    {
-      vtkNew<vtkLoopSubdivisionFilter> loop;
-      loop->SetInputData(mesh);
-      loop->SetNumberOfSubdivisions(subdivisions);
-      loop->Update();
-      mesh = loop->GetOutput();
-    }
-  }
-  return mesh;
-}
-
-/// kSites vertices by farthest-point sampling (Euclidean), starting at vertex 0, as a feature
-/// polydata.
-vtkSmartPointer<vtkPolyData> farthestSites(vtkPolyData* mesh)
-{
-  const vtkIdType n = mesh->GetNumberOfPoints();
-  std::vector<double> distance(n, std::numeric_limits<double>::infinity());
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> verts;
-  vtkNew<vtkIdTypeArray> ids;
-  ids->SetName("MeshVertexId");
-  vtkIdType next = 0;
-  for (int s = 0; s < kSites; ++s)
-  {
-    double p[3], q[3];
-    mesh->GetPoint(next, p);
-    const vtkIdType id = points->InsertNextPoint(p);
-    verts->InsertNextCell(1, &id);
-    ids->InsertNextValue(next);
-    vtkIdType farthest = 0;
-    for (vtkIdType v = 0; v < n; ++v)
-    {
-      mesh->GetPoint(v, q);
-      const double d = (q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) +
-        (q[2] - p[2]) * (q[2] - p[2]);
-      distance[v] = std::min(distance[v], d);
-      farthest = distance[v] > distance[farthest] ? v : farthest;
-    }
-    next = farthest;
-  }
-  auto features = vtkSmartPointer<vtkPolyData>::New();
-  features->SetPoints(points);
-  features->SetVerts(verts);
-  features->GetPointData()->AddArray(ids);
-  return features;
-}
+using namespace tqm::benchmarks;
 
 void StageOne(benchmark::State& state, const char* name, int subdivisions)
 {
@@ -118,33 +47,6 @@ void StageOne(benchmark::State& state, const char* name, int subdivisions)
   state.counters["vertices"] = static_cast<double>(mesh->GetNumberOfPoints());
   state.counters["factor_s"] = t ? t->GetComponent(0, 1) : -1;
   state.counters["solve_s"] = t ? t->GetComponent(0, 2) : -1;
-}
-
-/// A shared mesh with its 80 sites, resolved for the core algorithms.
-struct CoreCase
-{
-  vtkPolyData* Mesh = nullptr;
-  tqm::SurfaceMesh Surface;
-  tqm::FeatureInput Input;
-  tqm::FeatureSet Features;
-};
-
-bool setUp(benchmark::State& state, const char* name, int subdivisions, CoreCase& c)
-{
-  c.Mesh = sharedMesh(name, subdivisions);
-  if (!c.Mesh)
-  {
-    state.SkipWithError("../shared/data is not here");
-    return false;
-  }
-  if (!tqm::surfaceMeshFromPolyData(c.Mesh, c.Surface) ||
-    !tqm::featureInputFromPolyData(farthestSites(c.Mesh), c.Mesh, c.Surface, 0.01, c.Input) ||
-    !tqm::buildFeatureSet(c.Surface, c.Input, c.Features))
-  {
-    state.SkipWithError("could not set up the features");
-    return false;
-  }
-  return true;
 }
 
 void Backend(benchmark::State& state,

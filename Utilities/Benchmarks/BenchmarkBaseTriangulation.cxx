@@ -1,0 +1,45 @@
+// Stage 2's combinatorial part (stage 1, vertex splits, T, site insertion until T is valid), with
+// 80 farthest-point sites, on a ~25K-vertex mesh (armadillo) and a ~72K one (fertility,
+// Loop-subdivided twice):
+//
+//   build/Utilities/Benchmarks/BenchmarkBaseTriangulation --benchmark_repetitions=5
+//
+// Counters: rounds (stage-1 runs) and inserted sites. Needs ../shared/data; skips without it.
+#include "BaseTriangulationConstruction.h"
+#include "BenchmarkCases.h"
+
+#include <benchmark/benchmark.h>
+
+namespace
+{
+using namespace tqm::benchmarks;
+
+void BaseTriangulation(benchmark::State& state, const char* name, int subdivisions)
+{
+  CoreCase c;
+  if (!setUp(state, name, subdivisions, c))
+  {
+    return;
+  }
+  tqm::BaseTriangulationResult result;
+  for (auto _ : state)
+  {
+    if (!tqm::constructBaseTriangulation(
+          c.Surface, c.Input, tqm::BaseTriangulationOptions(), result))
+    {
+      state.SkipWithError("no valid base triangulation");
+      return;
+    }
+  }
+  state.counters["rounds"] = result.Rounds;
+  state.counters["inserted"] = static_cast<double>(result.InsertedSites.size());
+  state.counters["base_triangles"] = static_cast<double>(result.Triangulation.Triangles.size());
+}
+} // namespace
+
+BENCHMARK_CAPTURE(BaseTriangulation, armadillo_26K_80sites, "armadillo.off", 0)
+  ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BaseTriangulation, fertility_loop2_72K_80sites, "fertility.off", 2)
+  ->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();
