@@ -131,8 +131,7 @@ std::vector<std::string> describeProblems(const tqm::DecompositionTopology& topo
 
 void attachTopology(vtkPolyData* output,
   const tqm::DecompositionTopology& topology,
-  const tqm::FeatureSet& features,
-  const tqm::HarmonicCellDecompositionResult& result)
+  const tqm::FeatureSet& features)
 {
   output->GetCellData()->AddArray(makeIntArray("LabelCount", topology.FaceLabelCount));
   output->GetCellData()->AddArray(makeIntArray("JunctionId", topology.FaceJunction));
@@ -196,16 +195,6 @@ void attachTopology(vtkPolyData* output,
     problems->InsertNextValue(p);
   }
   fd->AddArray(problems);
-
-  vtkNew<vtkDoubleArray> timings;
-  timings->SetName("HarmonicTimings");
-  timings->SetNumberOfComponents(3);
-  timings->SetComponentName(0, "Laplacian");
-  timings->SetComponentName(1, "Factorization");
-  timings->SetComponentName(2, "Solves");
-  const double t[3] = { result.LaplacianSeconds, result.FactorSeconds, result.SolveSeconds };
-  timings->InsertNextTypedTuple(t);
-  fd->AddArray(timings);
 }
 
 } // namespace
@@ -259,7 +248,10 @@ int vtkHarmonicCellDecomposition::ExecuteStage(const tqm::SurfaceMesh& mesh,
   tqm::decompositionTopology(mesh, result.Label, features.size(), topology);
   output->CopyStructure(input);
   attachPointData(output, features, result, this->ComputeHarmonicFields);
-  attachTopology(output, topology, features, result);
+  attachTopology(output, topology, features);
+  this->LaplacianSeconds = result.LaplacianSeconds;
+  this->FactorizationSeconds = result.FactorSeconds;
+  this->SolveSeconds = result.SolveSeconds;
   return 1;
 }
 

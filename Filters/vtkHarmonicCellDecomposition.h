@@ -30,7 +30,8 @@
  *    junction); "RepeatedInterfaces" (2 components: pairs of cells meeting along more than one
  * interface); "NonDiskCellCount", "NonTriangularJunctionCount", "RepeatedInterfaceCount",
  * "ClosedBallProperty" (1 when a base triangulation can be taken as the dual); "TopologyProblems"
- * (one sentence per problem); "HarmonicTimings" (seconds: Laplacian, factorization, solves).
+ * (one sentence per problem). Timings are not part of the output (so that the same input gives
+ * the same output); the Get...Seconds() accessors report those of the last run.
  *
  * On bad input (non-triangle cells, non-manifold edges, unreferenced points, invalid features) the
  * filter reports an error naming the element and produces an empty output.
@@ -71,6 +72,14 @@ public:
   vtkGetMacro(BlockSize, int);
   ///@}
 
+  ///@{
+  /// Seconds spent by the last run in the Laplacian, the factorization (with its analysis) and the
+  /// solves.
+  vtkGetMacro(LaplacianSeconds, double);
+  vtkGetMacro(FactorizationSeconds, double);
+  vtkGetMacro(SolveSeconds, double);
+  ///@}
+
 protected:
   vtkHarmonicCellDecomposition() = default;
   ~vtkHarmonicCellDecomposition() override = default;
@@ -82,6 +91,9 @@ protected:
 
   bool ComputeHarmonicFields = false;
   int BlockSize = 16;
+  double LaplacianSeconds = 0.0;
+  double FactorizationSeconds = 0.0;
+  double SolveSeconds = 0.0;
 
 private:
   vtkHarmonicCellDecomposition(const vtkHarmonicCellDecomposition&) = delete;

@@ -15,6 +15,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
+#include <vtkXMLPolyDataWriter.h>
 
 #include <gtest/gtest.h>
 
@@ -256,4 +257,25 @@ TEST(vtkHarmonicCellDecomposition, LabelsDoNotDependOnTheSolver)
     }
     EXPECT_EQ(result.Label, reference) << tqm::toString(backend);
   }
+}
+
+TEST(vtkHarmonicCellDecomposition, SameInputSameOutput)
+{
+  // Two runs by two filters, written out: byte for byte the same (no timings, no hash order).
+  auto mesh = readHexnut();
+  auto features = readHexnutFeatures(mesh);
+  std::string written[2];
+  for (std::string& text : written)
+  {
+    vtkNew<vtkHarmonicCellDecomposition> filter;
+    ASSERT_EQ(run(filter, mesh, features), 1);
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetInputData(filter->GetOutput());
+    writer->WriteToOutputStringOn();
+    writer->SetDataModeToAscii();
+    writer->Write();
+    text = writer->GetOutputString();
+  }
+  EXPECT_FALSE(written[0].empty());
+  EXPECT_TRUE(written[0] == written[1]);
 }

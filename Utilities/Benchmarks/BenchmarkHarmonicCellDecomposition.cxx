@@ -6,7 +6,7 @@
 //
 //   build/Utilities/Benchmarks/BenchmarkHarmonicCellDecomposition --benchmark_repetitions=5
 //
-// Counters: factor and solve seconds of the last run (from the filter's "HarmonicTimings").
+// Counters: factor and solve seconds of the last run.
 // Needs ../shared/data; skips with a message without it.
 #include "BenchmarkCases.h"
 #include "DecompositionTopology.h"
@@ -43,10 +43,9 @@ void StageOne(benchmark::State& state, const char* name, int subdivisions)
     filter->Modified();
     filter->Update();
   }
-  vtkDataArray* t = filter->GetOutput()->GetFieldData()->GetArray("HarmonicTimings");
   state.counters["vertices"] = static_cast<double>(mesh->GetNumberOfPoints());
-  state.counters["factor_s"] = t ? t->GetComponent(0, 1) : -1;
-  state.counters["solve_s"] = t ? t->GetComponent(0, 2) : -1;
+  state.counters["factor_s"] = filter->GetFactorizationSeconds();
+  state.counters["solve_s"] = filter->GetSolveSeconds();
 }
 
 void Backend(benchmark::State& state,

@@ -128,13 +128,14 @@ void Statistics::setDecomposition(vtkPolyData* decomposition)
       problems.append(text->GetValue(i));
     }
   }
-  if (vtkDataArray* t = fd->GetArray("HarmonicTimings"))
-  {
-    Json::Value& detail = this->Root["harmonicSeconds"];
-    detail["laplacian"] = t->GetComponent(0, 0);
-    detail["factorization"] = t->GetComponent(0, 1);
-    detail["solves"] = t->GetComponent(0, 2);
-  }
+}
+
+void Statistics::setHarmonicTimings(double laplacian, double factorization, double solves)
+{
+  Json::Value& detail = this->Root["harmonicSeconds"];
+  detail["laplacian"] = laplacian;
+  detail["factorization"] = factorization;
+  detail["solves"] = solves;
 }
 
 void Statistics::setBaseTriangulation(vtkPolyData* triangulation)

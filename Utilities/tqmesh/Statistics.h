@@ -21,6 +21,8 @@ public:
   /// Stage 1: feature count and the topology report from the field data of
   /// vtkHarmonicCellDecomposition.
   void setDecomposition(vtkPolyData* decomposition);
+  /// Stage 1's solver timings.
+  void setHarmonicTimings(double laplacian, double factorization, double solves);
   /// Stage 2: counts of T, its Euler characteristic, the inserted sites and rounds
   /// (vtkBaseTriangulation).
   void setBaseTriangulation(vtkPolyData* triangulation);

@@ -248,6 +248,9 @@ int main(int argc, char* argv[])
   }
   vtkPolyData* result = harmonic->GetOutput();
   stats.setDecomposition(result);
+  stats.setHarmonicTimings(harmonic->GetLaplacianSeconds(),
+    harmonic->GetFactorizationSeconds(),
+    harmonic->GetSolveSeconds());
   stats.addStageTime("harmonic", clock.lap());
 
   vtkNew<vtkBaseTriangulation> base;
