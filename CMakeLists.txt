@@ -31,7 +31,7 @@ endif()
 
 set(TQM_VTK_COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc FiltersCore FiltersGeneral FiltersModeling
-  FiltersSources IOCore IOGeometry IOLegacy IOPLY IOXML IOImage jsoncpp
+  FiltersSources IOCore IOGeometry IOLegacy IOPLY IOXML IOImage jsoncpp zlib
   RenderingCore RenderingOpenGL2 InteractionStyle TestingRendering)
 find_package(VTK 9.1 REQUIRED COMPONENTS ${TQM_VTK_COMPONENTS})
 message(STATUS "TemplateQuadMeshing: VTK ${VTK_VERSION} from ${VTK_DIR}")

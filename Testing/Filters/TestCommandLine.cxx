@@ -9,6 +9,7 @@
 #include <vtkPolyData.h>
 
 #include <vtk_jsoncpp.h>
+#include <vtk_zlib.h>
 
 #include <gtest/gtest.h>
 
@@ -256,4 +257,23 @@ TEST(tqmesh, WritesTheBaseTriangulation)
     EXPECT_EQ(count, 1);
     EXPECT_EQ(directed.count({ edge.second, edge.first }), 1u);
   }
+}
+
+TEST(MeshIO, ReadsGzipCompressedMeshes)
+{
+  auto mesh = readHexnut();
+  const std::string plain = scratchFile("hexnut.off"), packed = scratchFile("hexnut.off.gz");
+  std::string error;
+  ASSERT_TRUE(tqmesh::writeMesh(mesh, plain, error)) << error;
+  std::ifstream in(plain, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  gzFile out = gzopen(packed.c_str(), "wb");
+  ASSERT_NE(out, nullptr);
+  EXPECT_EQ(gzwrite(out, bytes.data(), static_cast<unsigned>(bytes.size())),
+    static_cast<int>(bytes.size()));
+  gzclose(out);
+  auto back = tqmesh::readMesh(packed, error);
+  ASSERT_TRUE(back) << error;
+  EXPECT_EQ(back->GetNumberOfPoints(), mesh->GetNumberOfPoints());
+  EXPECT_EQ(back->GetNumberOfPolys(), mesh->GetNumberOfPolys());
 }

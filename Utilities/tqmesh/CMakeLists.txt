@@ -4,7 +4,7 @@ add_library(tqmeshCommon STATIC MeshIO.cxx Rendering.cxx Statistics.cxx)
 target_include_directories(tqmeshCommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tqmeshCommon PUBLIC
   TemplateQuadMeshing::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOGeometry VTK::IOLegacy
-  VTK::IOPLY VTK::IOXML VTK::IOImage VTK::jsoncpp VTK::RenderingCore VTK::RenderingOpenGL2
+  VTK::IOPLY VTK::IOXML VTK::IOImage VTK::jsoncpp VTK::zlib VTK::RenderingCore VTK::RenderingOpenGL2
   VTK::InteractionStyle)
 target_compile_options(tqmeshCommon PRIVATE ${TQM_WARNING_FLAGS})
 vtk_module_autoinit(TARGETS tqmeshCommon MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)

@@ -21,6 +21,7 @@
 #include <vtkSTLWriter.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
+#include <vtk_zlib.h>
 
 #include <algorithm>
 #include <cctype>
@@ -29,6 +30,7 @@
 #include <iomanip>
 #include <map>
 #include <sys/stat.h>
+#include <cstdlib>
 #include <unistd.h>
 
 namespace tqmesh
@@ -146,8 +148,69 @@ std::string extensionOf(const std::string& path)
   return ext;
 }
 
+/// Decompresses a gzip file into a temporary file with the inner extension; "" on failure.
+std::string gunzipToTemporary(const std::string& path, const std::string& innerExtension)
+{
+  std::string name = "/tmp/tqmesh-XXXXXX." + innerExtension;
+  const int fd = ::mkstemps(name.data(), static_cast<int>(innerExtension.size()) + 1);
+  gzFile in = gzopen(path.c_str(), "rb");
+  if (fd < 0 || !in)
+  {
+    if (fd >= 0)
+    {
+      ::close(fd);
+      std::remove(name.c_str());
+    }
+    if (in)
+    {
+      gzclose(in);
+    }
+    return "";
+  }
+  char buffer[1 << 16];
+  int n = 0;
+  bool ok = true;
+  while (ok && (n = gzread(in, buffer, sizeof(buffer))) > 0)
+  {
+    ok = ::write(fd, buffer, static_cast<size_t>(n)) == n;
+  }
+  ok = ok && n == 0;
+  gzclose(in);
+  ::close(fd);
+  if (!ok)
+  {
+    std::remove(name.c_str());
+    return "";
+  }
+  return name;
+}
+
 vtkSmartPointer<vtkPolyData> readMesh(const std::string& path, std::string& error)
 {
+  // "mesh.stl.gz": read the decompressed copy.
+  if (extensionOf(path) == "gz")
+  {
+    const std::string inner = extensionOf(path.substr(0, path.size() - 3));
+    if (!fileExists(path))
+    {
+      error = "cannot open " + path;
+      return nullptr;
+    }
+    const std::string plain = gunzipToTemporary(path, inner);
+    if (plain.empty())
+    {
+      error = path + ": cannot decompress (not a gzip file?)";
+      return nullptr;
+    }
+    vtkSmartPointer<vtkPolyData> mesh = readMesh(plain, error);
+    std::remove(plain.c_str());
+    if (!mesh)
+    {
+      error = path + ": " +
+        error.substr(error.find(": ") == std::string::npos ? 0 : error.find(": ") + 2);
+    }
+    return mesh;
+  }
   using Factory = vtkSmartPointer<vtkAlgorithm> (*)(const std::string&);
   static const std::map<std::string, Factory> readers = { { "obj",
                                                             &makeReader<vtkIndexedOBJReader> },

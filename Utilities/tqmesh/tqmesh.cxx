@@ -39,7 +39,7 @@ const char* const usage =
   "usage: tqmesh INPUT -f FEATURES -o OUTPUT [--stage harmonic|base] [--stats STATS.json]\n"
   "              [--screenshot PNG] [--harmonic-fields] [--snap-tolerance T]\n"
   "\n"
-  "  INPUT               triangle mesh: .obj .ply .stl .vtp .vtk .off\n"
+  "  INPUT               triangle mesh: .obj .ply .stl .vtp .vtk .off, or any of them .gz\n"
   "  -f FEATURES         feature file: .json ({\"sites\": [...], \"curves\": [[...], ...]}) or "
   ".vtp\n"
   "  -o OUTPUT           result, format by extension: .vtp (all arrays) .vtk .obj .ply .stl .off\n"
