@@ -55,65 +55,6 @@ std::string describe(const std::vector<BaseTriangulationProblem>& problems)
   return text;
 }
 
-/// The surface of [-1, 1]^3 with n x n squares per face, each split into two triangles, outward.
-test::MeshData cube(int n)
-{
-  std::map<std::array<int, 3>, int> index; // integer lattice point -> vertex
-  std::vector<Eigen::RowVector3d> points;
-  std::vector<std::array<int, 3>> faces;
-  auto vertex = [&](const std::array<int, 3>& q)
-  {
-    const auto [it, inserted] = index.emplace(q, static_cast<int>(points.size()));
-    if (inserted)
-    {
-      points.emplace_back(2.0 * q[0] / n - 1, 2.0 * q[1] / n - 1, 2.0 * q[2] / n - 1);
-    }
-    return it->second;
-  };
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    for (int side : { 0, n })
-    {
-      const int u = (axis + 1) % 3, w = (axis + 2) % 3;
-      for (int i = 0; i < n; ++i)
-      {
-        for (int j = 0; j < n; ++j)
-        {
-          std::array<int, 3> q[4];
-          for (int k = 0; k < 4; ++k)
-          {
-            q[k][axis] = side;
-            q[k][u] = i + (k == 1 || k == 2);
-            q[k][w] = j + (k >= 2);
-          }
-          const int a = vertex(q[0]), b = vertex(q[1]), c = vertex(q[2]), d = vertex(q[3]);
-          if (side == n)
-          {
-            faces.push_back({ a, b, c });
-            faces.push_back({ a, c, d });
-          }
-          else
-          {
-            faces.push_back({ a, c, b });
-            faces.push_back({ a, d, c });
-          }
-        }
-      }
-    }
-  }
-  test::MeshData m;
-  m.V.resize(static_cast<int>(points.size()), 3);
-  for (size_t i = 0; i < points.size(); ++i)
-  {
-    m.V.row(static_cast<int>(i)) = points[i];
-  }
-  m.F.resize(static_cast<int>(faces.size()), 3);
-  for (size_t f = 0; f < faces.size(); ++f)
-  {
-    m.F.row(static_cast<int>(f)) << faces[f][0], faces[f][1], faces[f][2];
-  }
-  return m;
-}
 } // namespace
 
 TEST(BaseTriangulation, OctahedralSitesGiveAnOctahedron)
@@ -151,7 +92,7 @@ TEST(BaseTriangulation, OctahedralSitesGiveAnOctahedron)
 
 TEST(BaseTriangulation, CubeEdgesAsCurvesAreEdgesOfT)
 {
-  const test::MeshData box = cube(12);
+  const test::MeshData box = test::cube(12);
   const SurfaceMesh mesh = test::buildMesh(box);
   FeatureInput input;
   auto corner = [&](int x, int y, int z)

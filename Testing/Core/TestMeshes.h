@@ -24,6 +24,9 @@ MeshData grid(int n);
 /// axis points (use nearestVertex()) give no exact ties.
 MeshData icosphere(int levels);
 
+/// The surface of [-1, 1]^3 with n x n squares per face, each split into two triangles, outward.
+MeshData cube(int n);
+
 /// Index of the vertex nearest to p.
 int nearestVertex(const Eigen::MatrixX3d& V, const Eigen::RowVector3d& p);
 

@@ -3,7 +3,6 @@
 #include "TestUtilities.h"
 
 #include "BaseTriangulationConstruction.h"
-#include "MeshIO.h"
 #include "PolyDataAdapters.h"
 
 #include <vtkPolyData.h>
@@ -105,7 +104,7 @@ TEST(BaseTriangulation, BundledModelNeedsAndGetsInsertedSites)
   EXPECT_FALSE(result.InsertedSites.empty());
   for (int v : result.InsertedSites)
   {
-    EXPECT_EQ(result.Features.VertexFeature[v] >= 0, true);
+    ASSERT_GE(result.Features.VertexFeature[v], 0);
     EXPECT_EQ(
       result.Features.Features[result.Features.VertexFeature[v]].Kind, tqm::FeatureKind::Site);
   }
@@ -113,26 +112,21 @@ TEST(BaseTriangulation, BundledModelNeedsAndGetsInsertedSites)
 
 TEST(BaseTriangulation, SharedMeshesConverge)
 {
-  // The sharp40 files of rocker-arm and mech-holes-shark do not converge yet (see the issue notes).
-  const std::vector<std::pair<std::string, std::string>> cases = { { "armadillo.off",
-                                                                     "armadillo-sites48" },
-    { "bunny.obj", "bunny-sites16" },
-    { "camelhead.off", "camelhead-sites12" },
-    { "eight.off", "eight-sites16" },
-    { "fandisk.off", "fandisk-sharp40" },
-    { "fertility.off", "fertility-sites24" },
-    { "rocker-arm.off", "rocker-arm-sites24" } };
   if (sharedFile("meshes/MANIFEST.md").empty())
   {
     GTEST_SKIP() << "../shared/data is not here";
   }
-  for (const auto& [meshName, featureName] : cases)
+  for (const auto& sharedCase : sharedFeatureCases())
   {
+    const std::string& featureName = sharedCase.second;
+    // The dense crease sets of these two do not converge yet (see the issue notes).
+    if (featureName == "rocker-arm-sharp40" || featureName == "mech-holes-shark-sharp40")
+    {
+      continue;
+    }
+    vtkSmartPointer<vtkPolyData> mesh, features;
     std::string error;
-    auto mesh = tqmesh::readMesh(sharedFile("meshes/" + meshName), error);
-    auto features =
-      tqmesh::readFeatures(sharedFile("features/" + featureName + ".json"), mesh, error);
-    ASSERT_TRUE(mesh && features) << error;
+    ASSERT_TRUE(readSharedCase(sharedCase, mesh, features, error)) << error;
     tqm::SurfaceMesh surface;
     tqm::BaseTriangulationResult result;
     const tqm::Status st = construct(mesh, features, surface, result);

@@ -1,7 +1,6 @@
 // Stage 1 on the real meshes in ../shared/data (skipped where that folder is absent).
 #include "TestUtilities.h"
 
-#include "MeshIO.h"
 #include "vtkHarmonicCellDecomposition.h"
 
 #include <vtkDataArray.h>
@@ -19,18 +18,12 @@ using namespace tqm::test;
 
 namespace
 {
-vtkSmartPointer<vtkPolyData> decompose(const std::string& meshFile,
-  const std::string& featureFile,
+vtkSmartPointer<vtkPolyData> decompose(const std::pair<std::string, std::string>& sharedCase,
   std::string& error,
   vtkSmartPointer<vtkPolyData>* featuresOut = nullptr)
 {
-  auto mesh = tqmesh::readMesh(meshFile, error);
-  if (!mesh)
-  {
-    return nullptr;
-  }
-  auto features = tqmesh::readFeatures(featureFile, mesh, error);
-  if (!features)
+  vtkSmartPointer<vtkPolyData> mesh, features;
+  if (!readSharedCase(sharedCase, mesh, features, error))
   {
     return nullptr;
   }
@@ -54,15 +47,13 @@ vtkSmartPointer<vtkPolyData> decompose(const std::string& meshFile,
 
 TEST(SharedMeshes, FertilityWithTwentyFourSites)
 {
-  const std::string mesh = sharedFile("meshes/fertility.off");
-  const std::string features = sharedFile("features/fertility-sites24.json");
-  if (mesh.empty() || features.empty())
+  if (sharedFile("features/fertility-sites24.json").empty())
   {
     GTEST_SKIP() << "../shared/data is not here";
   }
   std::string error;
   vtkSmartPointer<vtkPolyData> sites;
-  auto out = decompose(mesh, features, error, &sites);
+  auto out = decompose({ "fertility.off", "fertility-sites24" }, error, &sites);
   ASSERT_TRUE(out) << error;
   vtkDataArray* labels = out->GetPointData()->GetArray("FeatureLabel");
   std::set<int> seen;
@@ -86,41 +77,30 @@ TEST(SharedMeshes, FertilityWithTwentyFourSites)
 
 TEST(SharedMeshes, EveryFeatureFileDecomposes)
 {
-  const std::vector<std::pair<std::string, std::string>> cases = { { "armadillo.off",
-                                                                     "armadillo-sites48" },
-    { "bunny.obj", "bunny-sites16" },
-    { "camelhead.off", "camelhead-sites12" },
-    { "eight.off", "eight-sites16" },
-    { "fandisk.off", "fandisk-sharp40" },
-    { "fertility.off", "fertility-sites24" },
-    { "mech-holes-shark.off", "mech-holes-shark-sharp40" },
-    { "rocker-arm.off", "rocker-arm-sharp40" },
-    { "rocker-arm.off", "rocker-arm-sites24" } };
   if (sharedFile("meshes/MANIFEST.md").empty())
   {
     GTEST_SKIP() << "../shared/data is not here";
   }
-  for (const auto& [meshName, featureName] : cases)
+  for (const auto& sharedCase : sharedFeatureCases())
   {
     std::string error;
-    auto out = decompose(
-      sharedFile("meshes/" + meshName), sharedFile("features/" + featureName + ".json"), error);
-    ASSERT_TRUE(out) << featureName << ": " << error;
-    EXPECT_GE(out->GetFieldData()->GetArray("FeatureCount")->GetComponent(0, 0), 4) << featureName;
+    auto out = decompose(sharedCase, error);
+    ASSERT_TRUE(out) << sharedCase.second << ": " << error;
+    EXPECT_GE(out->GetFieldData()->GetArray("FeatureCount")->GetComponent(0, 0), 4)
+      << sharedCase.second;
     vtkDataArray* labels = out->GetPointData()->GetArray("FeatureLabel");
-    EXPECT_GE(labels->GetRange()[0], 0) << featureName;
+    EXPECT_GE(labels->GetRange()[0], 0) << sharedCase.second;
   }
 }
 
 TEST(SharedMeshes, NonManifoldCrankIsRejected)
 {
-  const std::string mesh = sharedFile("meshes/crank.off");
-  if (mesh.empty())
+  if (sharedFile("meshes/crank.off").empty())
   {
     GTEST_SKIP() << "../shared/data is not here";
   }
   std::string error;
-  auto out = decompose(mesh, sharedFile("features/fertility-sites24.json"), error);
+  auto out = decompose({ "crank.off", "fertility-sites24" }, error);
   EXPECT_FALSE(out);
   EXPECT_NE(error.find("non-manifold edge"), std::string::npos) << error;
 }

@@ -1,5 +1,6 @@
 #include "TestUtilities.h"
 
+#include "MeshIO.h"
 #include "vtkFeatureJSONReader.h"
 
 #include <vtkNew.h>
@@ -35,6 +36,33 @@ std::string scratchFile(const std::string& name)
   ::mkdir(TQM_SCRATCH_DIR, 0755);
   ::mkdir(folder.c_str(), 0755);
   return folder + "/" + name;
+}
+
+const std::vector<std::pair<std::string, std::string>>& sharedFeatureCases()
+{
+  static const std::vector<std::pair<std::string, std::string>> cases = { { "armadillo.off",
+                                                                            "armadillo-sites48" },
+    { "bunny.obj", "bunny-sites16" },
+    { "camelhead.off", "camelhead-sites12" },
+    { "eight.off", "eight-sites16" },
+    { "fandisk.off", "fandisk-sharp40" },
+    { "fertility.off", "fertility-sites24" },
+    { "mech-holes-shark.off", "mech-holes-shark-sharp40" },
+    { "rocker-arm.off", "rocker-arm-sharp40" },
+    { "rocker-arm.off", "rocker-arm-sites24" } };
+  return cases;
+}
+
+bool readSharedCase(const std::pair<std::string, std::string>& sharedCase,
+  vtkSmartPointer<vtkPolyData>& mesh,
+  vtkSmartPointer<vtkPolyData>& features,
+  std::string& error)
+{
+  mesh = tqmesh::readMesh(sharedFile("meshes/" + sharedCase.first), error);
+  features = mesh
+    ? tqmesh::readFeatures(sharedFile("features/" + sharedCase.second + ".json"), mesh, error)
+    : nullptr;
+  return mesh && features;
 }
 
 vtkSmartPointer<vtkPolyData> readHexnut()

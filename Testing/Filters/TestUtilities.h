@@ -6,6 +6,8 @@
 #include <vtkSmartPointer.h>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 class vtkObject;
 class vtkPolyData;
@@ -20,6 +22,15 @@ std::string sharedFile(const std::string& relative);
 /// A path in the running test's own scratch folder, build/Testing/Filters/Scratch/Suite.Test/
 /// (created on demand).
 std::string scratchFile(const std::string& name);
+
+/// Every shared mesh with a feature file: (mesh file, feature file name without ".json").
+const std::vector<std::pair<std::string, std::string>>& sharedFeatureCases();
+/// Reads a shared mesh and its feature file (through tqmesh's readers); false, with `error`, if
+/// not.
+bool readSharedCase(const std::pair<std::string, std::string>& sharedCase,
+  vtkSmartPointer<vtkPolyData>& mesh,
+  vtkSmartPointer<vtkPolyData>& features,
+  std::string& error);
 
 /// The bundled default model and its features (features resolved through vtkFeatureJSONReader).
 vtkSmartPointer<vtkPolyData> readHexnut();
