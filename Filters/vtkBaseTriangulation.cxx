@@ -32,9 +32,7 @@ vtkSmartPointer<vtkIntArray> intArray(const char* name, vtkIdType size)
 }
 
 /// T as polydata: points, edges as lines (with CurveId), triangles.
-void fillOutput(const tqm::SurfaceMesh& mesh,
-  const tqm::BaseTriangulationResult& result,
-  vtkPolyData* output)
+void fillOutput(const tqm::BaseTriangulationResult& result, vtkPolyData* output)
 {
   const tqm::BaseTriangulation& T = result.Triangulation;
   const std::set<int> inserted(result.InsertedSites.begin(), result.InsertedSites.end());
@@ -50,7 +48,7 @@ void fillOutput(const tqm::SurfaceMesh& mesh,
   for (vtkIdType b = 0; b < nv; ++b)
   {
     const tqm::BaseVertex& v = T.Vertices[b];
-    const Eigen::RowVector3d p = mesh.positions().row(v.MeshVertex);
+    const Eigen::RowVector3d p = result.Mesh.positions().row(v.MeshVertex);
     points->SetPoint(b, p(0), p(1), p(2));
     featureIndex->SetValue(b, v.Feature);
     insertedFlag->SetValue(b, inserted.count(v.MeshVertex) ? 1 : 0);
@@ -87,6 +85,7 @@ void fillOutput(const tqm::SurfaceMesh& mesh,
   output->GetFieldData()->AddArray(
     count("InsertedSiteCount", static_cast<int>(result.InsertedSites.size())));
   output->GetFieldData()->AddArray(count("Rounds", result.Rounds));
+  output->GetFieldData()->AddArray(count("Refinements", result.Refinements));
   output->GetFieldData()->AddArray(count("EulerCharacteristic", T.eulerCharacteristic()));
 }
 } // namespace
@@ -104,6 +103,7 @@ int vtkBaseTriangulation::ExecuteStage(const tqm::SurfaceMesh& mesh,
   tqm::BaseTriangulationOptions options;
   options.AutoInsertSites = this->AutoInsertSites;
   options.MaxRounds = this->MaxRounds;
+  options.MaxRefinements = this->MaxRefinements;
   options.Harmonic.Laplacian.ClampNegativeWeights = this->ClampNegativeWeights;
   tqm::BaseTriangulationResult result;
   const tqm::Status st = tqm::constructBaseTriangulation(mesh,
@@ -120,7 +120,7 @@ int vtkBaseTriangulation::ExecuteStage(const tqm::SurfaceMesh& mesh,
     vtkErrorMacro(<< st.message());
     return 0;
   }
-  fillOutput(mesh, result, output);
+  fillOutput(result, output);
   return 1;
 }
 
@@ -129,4 +129,5 @@ void vtkBaseTriangulation::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "AutoInsertSites: " << (this->AutoInsertSites ? "On" : "Off") << "\n";
   os << indent << "MaxRounds: " << this->MaxRounds << "\n";
+  os << indent << "MaxRefinements: " << this->MaxRefinements << "\n";
 }

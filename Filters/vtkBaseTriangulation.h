@@ -22,7 +22,8 @@
  * the feature index of the curve segment it reproduces, -1 for a free edge, -2 for a boundary
  * segment; -1 on triangles. Point data "FeatureIndex" (int: the site, or the first curve segment
  * ending there), "MeshVertexId" (vtkIdType: the surface vertex), "Inserted" (int: 1 for sites the
- * filter added). Field data "InsertedSiteCount", "Rounds" (stage-1 runs) and "EulerCharacteristic".
+ * filter added). Field data "InsertedSiteCount", "Rounds" (stage-1 runs), "Refinements" (1-to-4
+ * splits of the mesh) and "EulerCharacteristic".
  *
  * The patch layout (the map from the surface to T) is not produced yet.
  * @sa vtkHarmonicCellDecomposition
@@ -50,9 +51,20 @@ public:
   ///@}
 
   ///@{
-  /// Rounds of site insertion before giving up. Range [1, 1000], default 40.
+  /// Rounds of site insertion on one mesh before giving up. Range [1, 1000], default 40.
   vtkSetClampMacro(MaxRounds, int, 1, 1000);
   vtkGetMacro(MaxRounds, int);
+  ///@}
+
+  ///@{
+  /**
+   * Where site insertion gets stuck because the features are denser than the mesh, split every
+   * triangle in four and start again, at most this many times. The mesh of the output's
+   * "MeshVertexId" is then the refined one, whose first vertices are the input's. Range [0, 4],
+   * default 2.
+   */
+  vtkSetClampMacro(MaxRefinements, int, 0, 4);
+  vtkGetMacro(MaxRefinements, int);
   ///@}
 
 protected:
@@ -66,6 +78,7 @@ protected:
 
   bool AutoInsertSites = true;
   int MaxRounds = 40;
+  int MaxRefinements = 2;
 
 private:
   vtkBaseTriangulation(const vtkBaseTriangulation&) = delete;

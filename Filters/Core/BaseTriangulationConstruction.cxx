@@ -1,5 +1,7 @@
 #include "BaseTriangulationConstruction.h"
 
+#include "LinearSubdivision.h"
+
 #include <functional>
 #include <limits>
 #include <queue>
@@ -119,6 +121,73 @@ std::string describeProblems(const std::vector<BaseTriangulationProblem>& proble
 }
 } // namespace
 
+namespace
+{
+enum class Outcome
+{
+  Valid,
+  Failed, ///< bad input, or insertion switched off: final
+  Stuck,  ///< insertion ran out of rounds or of free vertices: a finer mesh may help
+};
+
+/// Rounds of stage 1, T and site insertion on one mesh.
+Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
+  const FeatureInput& input,
+  const BaseTriangulationOptions& options,
+  BaseTriangulationResult& result,
+  Status& status,
+  const ProgressCallback& progress)
+{
+  FeatureInput current = input;
+  result.InsertedSites.clear();
+  for (int round = 1; round <= std::max(1, options.MaxRounds); ++round)
+  {
+    ++result.Rounds;
+    status = buildFeatureSet(mesh, current, result.Features);
+    status = status
+      ? harmonicCellDecomposition(mesh, result.Features, options.Harmonic, result.Harmonic)
+      : status;
+    if (!status)
+    {
+      return Outcome::Failed;
+    }
+    baseVertexLabeling(mesh, result.Features, result.Harmonic.Label, result.Labeling);
+    extractBaseTriangulation(
+      mesh, result.Features, result.Labeling, result.Triangulation, result.Problems);
+    if (result.Problems.empty())
+    {
+      return Outcome::Valid;
+    }
+    if (!options.AutoInsertSites)
+    {
+      status = Status::Error("no valid base triangulation (automatic site insertion is off): " +
+        describeProblems(result.Problems));
+      return Outcome::Failed;
+    }
+    const std::vector<int> sites = sitesToInsert(mesh, result);
+    if (sites.empty())
+    {
+      status =
+        Status::Error("no valid base triangulation, and no free vertex left to insert a site: " +
+          describeProblems(result.Problems));
+      return Outcome::Stuck;
+    }
+    current.Sites.insert(current.Sites.end(), sites.begin(), sites.end());
+    result.InsertedSites.insert(result.InsertedSites.end(), sites.begin(), sites.end());
+    if (progress && !progress(static_cast<double>(round) / options.MaxRounds))
+    {
+      status = Status::Error("aborted");
+      return Outcome::Failed;
+    }
+  }
+  std::ostringstream msg;
+  msg << "no valid base triangulation after " << options.MaxRounds << " rounds and "
+      << result.InsertedSites.size() << " inserted sites: " << describeProblems(result.Problems);
+  status = Status::Error(msg.str());
+  return Outcome::Stuck;
+}
+} // namespace
+
 Status constructBaseTriangulation(const SurfaceMesh& mesh,
   const FeatureInput& input,
   const BaseTriangulationOptions& options,
@@ -126,50 +195,25 @@ Status constructBaseTriangulation(const SurfaceMesh& mesh,
   const ProgressCallback& progress)
 {
   result = BaseTriangulationResult();
-  FeatureInput current = input;
-  for (int round = 1; round <= std::max(1, options.MaxRounds); ++round)
+  result.Mesh = mesh;
+  for (;;)
   {
-    result.Rounds = round;
-    if (Status st = buildFeatureSet(mesh, current, result.Features); !st)
+    Status status;
+    const Outcome outcome =
+      insertSitesUntilValid(result.Mesh, input, options, result, status, progress);
+    if (outcome != Outcome::Stuck || result.Refinements >= options.MaxRefinements)
+    {
+      return status;
+    }
+    // Too coarse for the features: split every triangle in four (vertex ids stay) and start again.
+    SurfaceMesh refined;
+    if (Status st = linearSubdivision(result.Mesh, refined); !st)
     {
       return st;
     }
-    if (Status st =
-          harmonicCellDecomposition(mesh, result.Features, options.Harmonic, result.Harmonic);
-        !st)
-    {
-      return st;
-    }
-    baseVertexLabeling(mesh, result.Features, result.Harmonic.Label, result.Labeling);
-    extractBaseTriangulation(
-      mesh, result.Features, result.Labeling, result.Triangulation, result.Problems);
-    if (result.Problems.empty())
-    {
-      return Status();
-    }
-    if (!options.AutoInsertSites)
-    {
-      return Status::Error("no valid base triangulation (automatic site insertion is off): " +
-        describeProblems(result.Problems));
-    }
-    const std::vector<int> sites = sitesToInsert(mesh, result);
-    if (sites.empty())
-    {
-      return Status::Error(
-        "no valid base triangulation, and no free vertex left to insert a site: " +
-        describeProblems(result.Problems));
-    }
-    current.Sites.insert(current.Sites.end(), sites.begin(), sites.end());
-    result.InsertedSites.insert(result.InsertedSites.end(), sites.begin(), sites.end());
-    if (progress && !progress(static_cast<double>(round) / options.MaxRounds))
-    {
-      return Status::Error("aborted");
-    }
+    result.Mesh = std::move(refined);
+    ++result.Refinements;
   }
-  std::ostringstream msg;
-  msg << "no valid base triangulation after " << result.Rounds << " rounds and "
-      << result.InsertedSites.size() << " inserted sites: " << describeProblems(result.Problems);
-  return Status::Error(msg.str());
 }
 
 } // namespace tqm

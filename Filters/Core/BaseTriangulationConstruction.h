@@ -8,8 +8,10 @@
 // split); the problems of T's edges and fans follow from those and are used only when nothing else
 // is wrong. The site is the free vertex farthest along edges from every feature (farthest-point
 // insertion) inside the junction, or else inside the cells, concerned. Then stage 1 runs again (one
-// factorization per round), until T is valid or MaxRounds is reached. With AutoInsertSites off it
-// fails at once, naming the problems.
+// factorization per round), until T is valid or MaxRounds is reached. Where insertion gets stuck
+// (no free vertex left in a junction: the features are denser than the mesh), the mesh is split
+// 1-to-4 (LinearSubdivision) and everything starts again, at most MaxRefinements times. With
+// AutoInsertSites off it fails at once, naming the problems.
 #ifndef tqm_BaseTriangulationConstruction_h
 #define tqm_BaseTriangulationConstruction_h
 
@@ -24,18 +26,25 @@ struct BaseTriangulationOptions
   HarmonicCellDecompositionOptions Harmonic;
   /// Insert sites until T is valid. Default: true.
   bool AutoInsertSites = true;
-  /// Rounds of insertion before giving up. Default: 40.
+  /// Rounds of insertion before giving up on a mesh. Default: 40.
   int MaxRounds = 40;
+  /// When insertion gets stuck (the features are too dense for the mesh), split every triangle in
+  /// four and start again, at most this many times. Default: 2.
+  int MaxRefinements = 2;
 };
 
 struct BaseTriangulationResult
 {
+  /// The surface T was read from: the input, or its linear subdivision (Refinements times), whose
+  /// first vertices are the input's. Every vertex id in the result refers to it.
+  SurfaceMesh Mesh;
+  int Refinements = 0;
   FeatureSet Features; ///< the features of the last round (inserted sites included)
   HarmonicCellDecompositionResult Harmonic; ///< stage 1 of the last round
   BaseVertexLabeling Labeling;
   BaseTriangulation Triangulation;
   std::vector<int> InsertedSites;                 ///< mesh vertices of the sites added, in order
-  int Rounds = 0;                                 ///< stage-1 runs
+  int Rounds = 0;                                 ///< stage-1 runs, over all refinements
   std::vector<BaseTriangulationProblem> Problems; ///< of the last round (empty on success)
 };
 

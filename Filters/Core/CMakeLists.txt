@@ -8,6 +8,7 @@ set(sources
   FeatureSet.cxx
   HarmonicCellDecomposition.cxx
   HarmonicSolver.cxx
+  LinearSubdivision.cxx
   PositiveDefiniteSolver.cxx
   ShortestEdgePath.cxx
   SurfaceMesh.cxx)

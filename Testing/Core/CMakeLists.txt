@@ -4,6 +4,7 @@ add_executable(TestCore
   TestCotangentLaplacian.cxx
   TestFeatureSet.cxx
   TestHarmonicCellDecomposition.cxx
+  TestLinearSubdivision.cxx
   TestMeshes.cxx
   TestSurfaceMesh.cxx)
 target_link_libraries(TestCore PRIVATE TemplateQuadMeshingCore GTest::gtest GTest::gtest_main)

@@ -119,11 +119,6 @@ TEST(BaseTriangulation, SharedMeshesConverge)
   for (const auto& sharedCase : sharedFeatureCases())
   {
     const std::string& featureName = sharedCase.second;
-    // The dense crease sets of these two do not converge yet (see the issue notes).
-    if (featureName == "rocker-arm-sharp40" || featureName == "mech-holes-shark-sharp40")
-    {
-      continue;
-    }
     vtkSmartPointer<vtkPolyData> mesh, features;
     std::string error;
     ASSERT_TRUE(readSharedCase(sharedCase, mesh, features, error)) << error;
@@ -132,6 +127,10 @@ TEST(BaseTriangulation, SharedMeshesConverge)
     const tqm::Status st = construct(mesh, features, surface, result);
     ASSERT_TRUE(st.ok()) << featureName << ": " << st.message();
     expectValid(surface, result, featureName);
+    // The dense crease sets need the mesh refined once; the others must not.
+    const bool dense =
+      featureName == "rocker-arm-sharp40" || featureName == "mech-holes-shark-sharp40";
+    EXPECT_EQ(result.Refinements, dense ? 1 : 0) << featureName;
     std::cout << featureName << ": " << result.Rounds << " rounds, " << result.InsertedSites.size()
               << " inserted sites, T with " << result.Triangulation.Vertices.size()
               << " vertices and " << result.Triangulation.Triangles.size() << " triangles\n";

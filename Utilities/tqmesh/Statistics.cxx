@@ -148,6 +148,7 @@ void Statistics::setBaseTriangulation(vtkPolyData* triangulation)
   base["eulerCharacteristic"] = intValue(fd, "EulerCharacteristic");
   base["insertedSites"] = intValue(fd, "InsertedSiteCount");
   base["rounds"] = intValue(fd, "Rounds");
+  base["refinements"] = intValue(fd, "Refinements");
 }
 
 void Statistics::addStageTime(const std::string& stage, double seconds)
@@ -187,8 +188,12 @@ std::string Statistics::summary() const
     out << "base triangulation: " << b["vertices"].asInt64() << " vertices, "
         << b["edges"].asInt64() << " edges, " << b["triangles"].asInt64()
         << " triangles, Euler characteristic " << b["eulerCharacteristic"].asInt() << "; "
-        << b["insertedSites"].asInt() << " sites inserted in " << b["rounds"].asInt()
-        << " rounds\n";
+        << b["insertedSites"].asInt() << " sites inserted in " << b["rounds"].asInt() << " rounds";
+    if (b["refinements"].asInt() > 0)
+    {
+      out << ", on the mesh split 1-to-4 " << b["refinements"].asInt() << " time(s)";
+    }
+    out << "\n";
   }
   out << "time:";
   for (const auto& [stage, seconds] : this->Times)
