@@ -4,7 +4,14 @@
 
 #include "BaseTriangulationConstruction.h"
 #include "PolyDataAdapters.h"
+#include "vtkBaseTriangulation.h"
 
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkExecutive.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 
 #include <gtest/gtest.h>
@@ -135,4 +142,82 @@ TEST(BaseTriangulation, SharedMeshesConverge)
               << " inserted sites, T with " << result.Triangulation.Vertices.size()
               << " vertices and " << result.Triangulation.Triangles.size() << " triangles\n";
   }
+}
+
+TEST(vtkBaseTriangulation, OutputsTWithNamedArrays)
+{
+  auto mesh = readHexnut();
+  vtkNew<vtkBaseTriangulation> filter;
+  filter->SetInputData(0, mesh);
+  filter->SetFeaturesData(readHexnutFeatures(mesh));
+  ASSERT_EQ(filter->GetExecutive()->Update(), 1);
+  vtkPolyData* T = filter->GetOutput();
+  ASSERT_GT(T->GetNumberOfPolys(), 0);
+  EXPECT_EQ(T->GetNumberOfPoints() - T->GetNumberOfLines() + T->GetNumberOfPolys(), 0);
+  vtkDataArray* curve = T->GetCellData()->GetArray("CurveId");
+  ASSERT_NE(curve, nullptr);
+  int curveEdges = 0;
+  for (vtkIdType c = 0; c < T->GetNumberOfLines(); ++c)
+  {
+    curveEdges += curve->GetComponent(c, 0) >= 0;
+  }
+  EXPECT_EQ(curveEdges, 18 + 6); // 18 straight creases and the two hole circles in thirds
+  for (const char* name : { "FeatureIndex", "MeshVertexId", "Inserted" })
+  {
+    EXPECT_NE(T->GetPointData()->GetArray(name), nullptr) << name;
+  }
+  vtkDataArray* inserted = T->GetPointData()->GetArray("Inserted");
+  EXPECT_EQ(inserted->GetRange()[1], 1);
+  EXPECT_EQ(T->GetFieldData()->GetArray("EulerCharacteristic")->GetComponent(0, 0), 0);
+  // Points sit on their surface vertices.
+  vtkDataArray* ids = T->GetPointData()->GetArray("MeshVertexId");
+  for (vtkIdType b = 0; b < T->GetNumberOfPoints(); ++b)
+  {
+    double p[3], q[3];
+    T->GetPoint(b, p);
+    mesh->GetPoint(static_cast<vtkIdType>(ids->GetComponent(b, 0)), q);
+    EXPECT_EQ(p[0], q[0]);
+    EXPECT_EQ(p[2], q[2]);
+  }
+}
+
+TEST(vtkBaseTriangulation, ReportsWhyWithoutInsertion)
+{
+  auto mesh = readHexnut();
+  vtkNew<vtkBaseTriangulation> filter;
+  filter->AutoInsertSitesOff();
+  filter->SetInputData(0, mesh);
+  filter->SetFeaturesData(readHexnutFeatures(mesh));
+  vtkNew<ErrorCatcher> errors;
+  errors->watch(filter);
+  EXPECT_EQ(filter->GetExecutive()->Update(), 0);
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_NE(errors->Messages.find("the cells of base vertices"), std::string::npos)
+    << errors->Messages;
+  std::ostringstream os;
+  filter->Print(os);
+  for (const char* name : { "AutoInsertSites: Off",
+         "MaxRounds: 40",
+         "MaxRefinements: 2",
+         "SnapTolerance: 0.01",
+         "ClampNegativeWeights: On" })
+  {
+    EXPECT_NE(os.str().find(name), std::string::npos) << name;
+  }
+}
+
+TEST(vtkBaseTriangulation, NeedsAConsistentlyOrientedSurface)
+{
+  auto mesh = readHexnut();
+  vtkNew<vtkPolyData> flipped;
+  flipped->DeepCopy(mesh);
+  flipped->ReverseCell(0);
+  vtkNew<vtkBaseTriangulation> filter;
+  filter->SetInputData(0, flipped);
+  filter->SetFeaturesData(readHexnutFeatures(mesh));
+  vtkNew<ErrorCatcher> errors;
+  errors->watch(filter);
+  EXPECT_EQ(filter->GetExecutive()->Update(), 0);
+  EXPECT_NE(errors->Messages.find("not consistently oriented"), std::string::npos)
+    << errors->Messages;
 }
