@@ -277,3 +277,19 @@ TEST(MeshIO, ReadsGzipCompressedMeshes)
   EXPECT_EQ(back->GetNumberOfPoints(), mesh->GetNumberOfPoints());
   EXPECT_EQ(back->GetNumberOfPolys(), mesh->GetNumberOfPolys());
 }
+
+TEST(MeshIO, RejectsBinarySTLThatPromisesMoreThanItHolds)
+{
+  // 80-byte header, then a count of 10^9 triangles, then almost nothing.
+  std::string bytes(80, ' ');
+  const unsigned count = 1000000000u;
+  for (int k = 0; k < 4; ++k)
+  {
+    bytes.push_back(static_cast<char>((count >> (8 * k)) & 0xff));
+  }
+  bytes += std::string(100, '\0');
+  const std::string path = writeFile("huge.stl", bytes);
+  std::string error;
+  EXPECT_FALSE(tqmesh::readMesh(path, error));
+  EXPECT_NE(error.find("not a valid STL file"), std::string::npos) << error;
+}

@@ -148,6 +148,34 @@ std::string extensionOf(const std::string& path)
   return ext;
 }
 
+/// vtkSTLReader trusts a binary file's triangle count (and aborts when the allocation fails): check
+/// that the file holds the triangles it announces. ASCII files ("solid ... facet") pass.
+bool plausibleSTL(const std::string& path, std::string& error)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string head(1024, '\0');
+  in.read(&head[0], static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  if (head.compare(0, 5, "solid") == 0 && head.find("facet") != std::string::npos)
+  {
+    return true;
+  }
+  struct stat info;
+  ::stat(path.c_str(), &info);
+  const unsigned char* count = reinterpret_cast<const unsigned char*>(head.data()) + 80;
+  const unsigned long long triangles = head.size() < 84 ? 0
+                                                        : count[0] | (count[1] << 8) |
+      (count[2] << 16) | (static_cast<unsigned long long>(count[3]) << 24);
+  if (head.size() < 84 || triangles == 0 ||
+    84 + 50 * triangles > static_cast<unsigned long long>(info.st_size))
+  {
+    error =
+      path + ": not a valid STL file (a binary STL must hold the triangles its header counts)";
+    return false;
+  }
+  return true;
+}
+
 /// Decompresses a gzip file into a temporary file with the inner extension; "" on failure.
 std::string gunzipToTemporary(const std::string& path, const std::string& innerExtension)
 {
@@ -225,6 +253,10 @@ vtkSmartPointer<vtkPolyData> readMesh(const std::string& path, std::string& erro
     return nullptr;
   }
   const std::string ext = extensionOf(path);
+  if (ext == "stl" && !plausibleSTL(path, error))
+  {
+    return nullptr;
+  }
   const auto factory = readers.find(ext);
   if (factory == readers.end())
   {
