@@ -293,3 +293,18 @@ TEST(MeshIO, RejectsBinarySTLThatPromisesMoreThanItHolds)
   EXPECT_FALSE(tqmesh::readMesh(path, error));
   EXPECT_NE(error.find("not a valid STL file"), std::string::npos) << error;
 }
+
+TEST(MeshIO, RejectsHeadersDeclaringMoreThanTheFileHolds)
+{
+  const std::string ply = writeFile("huge.ply",
+    "ply\nformat ascii 1.0\nelement vertex 1000000000000\nproperty float x\nproperty float y\n"
+    "property float z\nend_header\n0 0 0\n");
+  const std::string vtk = writeFile("huge.vtk",
+    "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 1000000000000 float\n0 0 0\n");
+  for (const std::string& path : { ply, vtk })
+  {
+    std::string error;
+    EXPECT_FALSE(tqmesh::readMesh(path, error));
+    EXPECT_NE(error.find("more than the file can hold"), std::string::npos) << error;
+  }
+}

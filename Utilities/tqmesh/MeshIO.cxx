@@ -29,6 +29,7 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
+#include <regex>
 #include <sys/stat.h>
 #include <cstdlib>
 #include <unistd.h>
@@ -124,7 +125,16 @@ bool runAlgorithm(vtkAlgorithm* algorithm, std::string& error)
       }
     });
   const unsigned long tag = algorithm->AddObserver(vtkCommand::ErrorEvent, onError);
-  const int status = algorithm->GetExecutive()->Update();
+  int status = 0;
+  try
+  {
+    status = algorithm->GetExecutive()->Update();
+  }
+  catch (
+    const std::exception& e) // some readers throw on corrupt files (std::length_error from PLY)
+  {
+    first = std::string(algorithm->GetClassName()) + " failed: " + e.what();
+  }
   algorithm->RemoveObserver(tag);
   if (status == 1 && first.empty())
   {
@@ -172,6 +182,34 @@ bool plausibleSTL(const std::string& path, std::string& error)
     error =
       path + ": not a valid STL file (a binary STL must hold the triangles its header counts)";
     return false;
+  }
+  return true;
+}
+
+/// PLY and legacy VTK headers declare element counts that their readers allocate for before reading
+/// (and VTK aborts when that fails): every declared count must fit in the file, one byte an element
+/// at the very least.
+bool plausibleHeaderCounts(const std::string& path, const std::string& ext, std::string& error)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string head(1 << 16, '\0');
+  in.read(&head[0], static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  struct stat info;
+  ::stat(path.c_str(), &info);
+  const std::regex declaration(ext == "ply"
+      ? "element\\s+\\w+\\s+(\\d+)"
+      : "(?:POINTS|VERTICES|LINES|POLYGONS|TRIANGLE_STRIPS|CELLS|POINT_DATA|CELL_DATA)\\s+(\\d+)");
+  for (auto it = std::sregex_iterator(head.begin(), head.end(), declaration);
+       it != std::sregex_iterator();
+       ++it)
+  {
+    const std::string digits = (*it)[1].str();
+    if (digits.size() > 15 || std::stoull(digits) > static_cast<unsigned long long>(info.st_size))
+    {
+      error = path + ": the header declares " + digits + " elements, more than the file can hold";
+      return false;
+    }
   }
   return true;
 }
@@ -253,7 +291,8 @@ vtkSmartPointer<vtkPolyData> readMesh(const std::string& path, std::string& erro
     return nullptr;
   }
   const std::string ext = extensionOf(path);
-  if (ext == "stl" && !plausibleSTL(path, error))
+  if ((ext == "stl" && !plausibleSTL(path, error)) ||
+    ((ext == "ply" || ext == "vtk") && !plausibleHeaderCounts(path, ext, error)))
   {
     return nullptr;
   }
