@@ -6,6 +6,7 @@ set(classes
   vtkIndexedOBJReader
   vtkMeshTextReader
   vtkOFFReader
+  vtkPLYMeshReader
   vtkSurfaceFeaturesAlgorithm)
 
 vtk_module_add_module(TemplateQuadMeshing::Filters

@@ -301,10 +301,9 @@ TEST(MeshIO, RejectsHeadersDeclaringMoreThanTheFileHolds)
     "property float z\nend_header\n0 0 0\n");
   const std::string vtk = writeFile("huge.vtk",
     "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTS 1000000000000 float\n0 0 0\n");
-  for (const std::string& path : { ply, vtk })
-  {
-    std::string error;
-    EXPECT_FALSE(tqmesh::readMesh(path, error));
-    EXPECT_NE(error.find("more than the file can hold"), std::string::npos) << error;
-  }
+  std::string error;
+  EXPECT_FALSE(tqmesh::readMesh(ply, error));
+  EXPECT_NE(error.find("element 'vertex' has a bad count"), std::string::npos) << error;
+  EXPECT_FALSE(tqmesh::readMesh(vtk, error));
+  EXPECT_NE(error.find("more than the file can hold"), std::string::npos) << error;
 }

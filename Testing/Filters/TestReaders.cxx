@@ -3,6 +3,7 @@
 #include "vtkFeatureJSONReader.h"
 #include "vtkIndexedOBJReader.h"
 #include "vtkOFFReader.h"
+#include "vtkPLYMeshReader.h"
 
 #include <vtkDataArray.h>
 #include <vtkExecutive.h>
@@ -189,4 +190,42 @@ TEST(vtkOFFReader, DoesNotTrustHeaderCounts)
   EXPECT_EQ(reader->GetExecutive()->Update(), 0);
   EXPECT_NE(errors->Messages.find("bad coordinates of vertex 1"), std::string::npos)
     << errors->Messages;
+}
+
+TEST(vtkPLYMeshReader, ReadsAsciiAndSkipsOtherProperties)
+{
+  const std::string path = writeFile("square.ply",
+    "ply\nformat ascii 1.0\ncomment made by hand\nelement vertex 4\nproperty float x\nproperty "
+    "float y\n"
+    "property float z\nproperty uchar red\nelement face 2\nproperty list uchar int vertex_indices\n"
+    "property int flags\nelement edge 1\nproperty int vertex1\nproperty int vertex2\nend_header\n"
+    "0 0 0 255\n1 0 0 255\n1 1 0 0\n0 1 0 0\n3 0 1 2 7\n3 0 2 3 7\n0 1\n");
+  vtkNew<vtkPLYMeshReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  ASSERT_EQ(reader->GetOutput()->GetNumberOfPoints(), 4);
+  ASSERT_EQ(reader->GetOutput()->GetNumberOfPolys(), 2);
+  double p[3];
+  reader->GetOutput()->GetPoint(2, p);
+  EXPECT_EQ(p[0], 1.0);
+  EXPECT_EQ(p[1], 1.0);
+}
+
+TEST(vtkPLYMeshReader, ReportsBadIndicesAndShortBodies)
+{
+  vtkNew<vtkPLYMeshReader> reader;
+  vtkNew<ErrorCatcher> errors;
+  errors->watch(reader);
+  const std::string header =
+    "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float "
+    "y\nproperty float z\nelement face 1\nproperty list uchar int "
+    "vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n";
+  reader->SetFileName(writeFile("badindex.ply", header + "3 0 1 7\n").c_str());
+  EXPECT_EQ(reader->GetExecutive()->Update(), 0);
+  EXPECT_NE(errors->Messages.find("face 0 refers to vertex 7, but the file has 3 vertices"),
+    std::string::npos)
+    << errors->Messages;
+  reader->SetFileName(writeFile("short.ply", header + "3 0 1\n").c_str());
+  EXPECT_EQ(reader->GetExecutive()->Update(), 0);
+  EXPECT_NE(errors->Messages.find("face 0 ends early"), std::string::npos) << errors->Messages;
 }

@@ -3,6 +3,7 @@
 #include "vtkFeatureJSONReader.h"
 #include "vtkIndexedOBJReader.h"
 #include "vtkOFFReader.h"
+#include "vtkPLYMeshReader.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
@@ -12,7 +13,6 @@
 #include <vtkExecutive.h>
 #include <vtkNew.h>
 #include <vtkOBJWriter.h>
-#include <vtkPLYReader.h>
 #include <vtkPLYWriter.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataReader.h>
@@ -186,10 +186,9 @@ bool plausibleSTL(const std::string& path, std::string& error)
   return true;
 }
 
-/// PLY and legacy VTK headers declare element counts that their readers allocate for before reading
-/// (and VTK aborts when that fails): every declared count must fit in the file, one byte an element
-/// at the very least.
-bool plausibleHeaderCounts(const std::string& path, const std::string& ext, std::string& error)
+/// Legacy VTK headers declare counts that vtkPolyDataReader allocates for before reading (and VTK
+/// aborts when that fails): every declared count must fit in the file, one byte an element at least.
+bool plausibleHeaderCounts(const std::string& path, std::string& error)
 {
   std::ifstream in(path, std::ios::binary);
   std::string head(1 << 16, '\0');
@@ -197,9 +196,8 @@ bool plausibleHeaderCounts(const std::string& path, const std::string& ext, std:
   head.resize(static_cast<size_t>(in.gcount()));
   struct stat info;
   ::stat(path.c_str(), &info);
-  const std::regex declaration(ext == "ply"
-      ? "element\\s+\\w+\\s+(\\d+)"
-      : "(?:POINTS|VERTICES|LINES|POLYGONS|TRIANGLE_STRIPS|CELLS|POINT_DATA|CELL_DATA)\\s+(\\d+)");
+  const std::regex declaration(
+    "(?:POINTS|VERTICES|LINES|POLYGONS|TRIANGLE_STRIPS|CELLS|POINT_DATA|CELL_DATA)\\s+(\\d+)");
   for (auto it = std::sregex_iterator(head.begin(), head.end(), declaration);
        it != std::sregex_iterator();
        ++it)
@@ -280,7 +278,7 @@ vtkSmartPointer<vtkPolyData> readMesh(const std::string& path, std::string& erro
   using Factory = vtkSmartPointer<vtkAlgorithm> (*)(const std::string&);
   static const std::map<std::string, Factory> readers = { { "obj",
                                                             &makeReader<vtkIndexedOBJReader> },
-    { "ply", &makeReader<vtkPLYReader> },
+    { "ply", &makeReader<vtkPLYMeshReader> },
     { "stl", &makeReader<vtkSTLReader> },
     { "vtp", &makeReader<vtkXMLPolyDataReader> },
     { "vtk", &makeReader<vtkPolyDataReader> },
@@ -292,7 +290,7 @@ vtkSmartPointer<vtkPolyData> readMesh(const std::string& path, std::string& erro
   }
   const std::string ext = extensionOf(path);
   if ((ext == "stl" && !plausibleSTL(path, error)) ||
-    ((ext == "ply" || ext == "vtk") && !plausibleHeaderCounts(path, ext, error)))
+    (ext == "vtk" && !plausibleHeaderCounts(path, error)))
   {
     return nullptr;
   }

@@ -1,0 +1,34 @@
+/**
+ * @class vtkPLYMeshReader
+ * @brief Reads the vertices and faces of a PLY file (ASCII or binary), checking everything it
+ * reads.
+ *
+ * vtkPLYReader trusts the file: a face index out of range or a truncated binary body makes it read
+ * out of bounds and crash. This reader takes the "x", "y", "z" properties of the "vertex" element
+ * and the "vertex_indices" (or "vertex_index") list of the "face" element, skips every other
+ * element and property, and fails with an error naming the element on anything malformed: unknown
+ * types, counts larger than the file, indices out of range, a body that ends early.
+ */
+#ifndef vtkPLYMeshReader_h
+#define vtkPLYMeshReader_h
+
+#include "TemplateQuadMeshingFiltersModule.h"
+#include "vtkMeshTextReader.h"
+
+class TEMPLATEQUADMESHINGFILTERS_EXPORT vtkPLYMeshReader : public vtkMeshTextReader
+{
+public:
+  static vtkPLYMeshReader* New();
+  vtkTypeMacro(vtkPLYMeshReader, vtkMeshTextReader);
+
+protected:
+  vtkPLYMeshReader() = default;
+  ~vtkPLYMeshReader() override = default;
+  bool ReadMesh(std::istream& file, vtkPolyData* output) override;
+
+private:
+  vtkPLYMeshReader(const vtkPLYMeshReader&) = delete;
+  void operator=(const vtkPLYMeshReader&) = delete;
+};
+
+#endif
