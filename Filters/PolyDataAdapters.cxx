@@ -10,6 +10,7 @@
 #include <vtkSmartPointer.h>
 #include <vtkStaticCellLocator.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -189,6 +190,20 @@ Status featureInputFromPolyData(vtkPolyData* features,
     input.Curves.push_back(std::move(curve));
   }
   return Status();
+}
+
+vtkSmartPointer<vtkIntArray> intArray(const char* name, const std::vector<int>& values)
+{
+  auto array = vtkSmartPointer<vtkIntArray>::New();
+  array->SetName(name);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), array->GetPointer(0));
+  return array;
+}
+
+vtkSmartPointer<vtkIntArray> intValue(const char* name, int value)
+{
+  return intArray(name, std::vector<int>{ value });
 }
 
 Status meshAndFeaturesFromPolyData(vtkPolyData* surface,

@@ -6,6 +6,11 @@
 #include "FeatureSet.h"
 #include "SurfaceMesh.h"
 
+#include <vtkIntArray.h>
+#include <vtkSmartPointer.h>
+
+#include <vector>
+
 class vtkPolyData;
 
 namespace tqm
@@ -29,6 +34,12 @@ Status featureInputFromPolyData(vtkPolyData* features,
   const SurfaceMesh& mesh,
   double tolerance,
   FeatureInput& input);
+
+/// A named int array holding `values` (one component).
+vtkSmartPointer<vtkIntArray> intArray(const char* name, const std::vector<int>& values);
+
+/// A named one-value int array, for field data.
+vtkSmartPointer<vtkIntArray> intValue(const char* name, int value);
 
 /// Both inputs of a meshing filter: the surface (surfaceMeshFromPolyData) and the user's features
 /// (featureInputFromPolyData). Messages about the features start with "invalid features: ".

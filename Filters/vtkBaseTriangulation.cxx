@@ -2,6 +2,7 @@
 #include "vtkBaseTriangulation.h"
 
 #include "BaseTriangulationConstruction.h"
+#include "PolyDataAdapters.h"
 #include "SurfaceMesh.h"
 
 #include <vtkCellArray.h>
@@ -23,14 +24,6 @@ vtkStandardNewMacro(vtkBaseTriangulation);
 
 namespace
 {
-vtkSmartPointer<vtkIntArray> intArray(const char* name, vtkIdType size)
-{
-  auto array = vtkSmartPointer<vtkIntArray>::New();
-  array->SetName(name);
-  array->SetNumberOfTuples(size);
-  return array;
-}
-
 /// T as polydata: points, edges as lines (with CurveId), triangles.
 void fillOutput(const tqm::BaseTriangulationResult& result, vtkPolyData* output)
 {
@@ -40,8 +33,7 @@ void fillOutput(const tqm::BaseTriangulationResult& result, vtkPolyData* output)
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(nv);
-  auto featureIndex = intArray("FeatureIndex", nv);
-  auto insertedFlag = intArray("Inserted", nv);
+  std::vector<int> featureIndex(nv), insertedFlag(nv);
   vtkNew<vtkIdTypeArray> meshVertex;
   meshVertex->SetName("MeshVertexId");
   meshVertex->SetNumberOfTuples(nv);
@@ -50,43 +42,36 @@ void fillOutput(const tqm::BaseTriangulationResult& result, vtkPolyData* output)
     const tqm::BaseVertex& v = T.Vertices[b];
     const Eigen::RowVector3d p = result.Mesh.positions().row(v.MeshVertex);
     points->SetPoint(b, p(0), p(1), p(2));
-    featureIndex->SetValue(b, v.Feature);
-    insertedFlag->SetValue(b, inserted.count(v.MeshVertex) ? 1 : 0);
+    featureIndex[b] = v.Feature;
+    insertedFlag[b] = inserted.count(v.MeshVertex) ? 1 : 0;
     meshVertex->SetValue(b, v.MeshVertex);
   }
   vtkNew<vtkCellArray> lines, polys;
   const vtkIdType ne = static_cast<vtkIdType>(T.Edges.size());
-  auto curveId = intArray("CurveId", ne + static_cast<vtkIdType>(T.Triangles.size()));
+  std::vector<int> curveId(ne + T.Triangles.size(), -1); // -1 on the triangles
   for (vtkIdType e = 0; e < ne; ++e)
   {
     const vtkIdType ids[2] = { T.Edges[e][0], T.Edges[e][1] };
     lines->InsertNextCell(2, ids);
-    curveId->SetValue(e, T.EdgeOnBoundary[e] ? -2 : T.EdgeFeature[e]);
+    curveId[e] = T.EdgeOnBoundary[e] ? -2 : T.EdgeFeature[e];
   }
   for (size_t t = 0; t < T.Triangles.size(); ++t)
   {
     const vtkIdType ids[3] = { T.Triangles[t][0], T.Triangles[t][1], T.Triangles[t][2] };
     polys->InsertNextCell(3, ids);
-    curveId->SetValue(ne + static_cast<vtkIdType>(t), -1);
   }
   output->SetPoints(points);
   output->SetLines(lines);
   output->SetPolys(polys);
-  output->GetPointData()->AddArray(featureIndex);
+  output->GetPointData()->AddArray(tqm::intArray("FeatureIndex", featureIndex));
   output->GetPointData()->AddArray(meshVertex);
-  output->GetPointData()->AddArray(insertedFlag);
-  output->GetCellData()->AddArray(curveId);
-  auto count = [](const char* name, int value)
-  {
-    auto a = intArray(name, 1);
-    a->SetValue(0, value);
-    return a;
-  };
+  output->GetPointData()->AddArray(tqm::intArray("Inserted", insertedFlag));
+  output->GetCellData()->AddArray(tqm::intArray("CurveId", curveId));
   output->GetFieldData()->AddArray(
-    count("InsertedSiteCount", static_cast<int>(result.InsertedSites.size())));
-  output->GetFieldData()->AddArray(count("Rounds", result.Rounds));
-  output->GetFieldData()->AddArray(count("Refinements", result.Refinements));
-  output->GetFieldData()->AddArray(count("EulerCharacteristic", T.eulerCharacteristic()));
+    tqm::intValue("InsertedSiteCount", static_cast<int>(result.InsertedSites.size())));
+  output->GetFieldData()->AddArray(tqm::intValue("Rounds", result.Rounds));
+  output->GetFieldData()->AddArray(tqm::intValue("Refinements", result.Refinements));
+  output->GetFieldData()->AddArray(tqm::intValue("EulerCharacteristic", T.eulerCharacteristic()));
 }
 } // namespace
 

@@ -6,6 +6,7 @@
 #include "DecompositionTopology.h"
 #include "HarmonicCellDecomposition.h"
 #include "FeatureSet.h"
+#include "PolyDataAdapters.h"
 #include "SurfaceMesh.h"
 
 #include <vtkCellData.h>
@@ -27,32 +28,14 @@ vtkStandardNewMacro(vtkHarmonicCellDecomposition);
 namespace
 {
 
-template<typename Values>
-vtkSmartPointer<vtkIntArray> makeIntArray(const char* name, const Values& values)
-{
-  auto array = vtkSmartPointer<vtkIntArray>::New();
-  array->SetName(name);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-  for (size_t i = 0; i < values.size(); ++i)
-  {
-    array->SetValue(static_cast<vtkIdType>(i), static_cast<int>(values[i]));
-  }
-  return array;
-}
-
-vtkSmartPointer<vtkIntArray> makeCount(const char* name, int value)
-{
-  return makeIntArray(name, std::vector<int>{ value });
-}
-
 void attachPointData(vtkPolyData* output,
   const tqm::FeatureSet& features,
   const tqm::HarmonicCellDecompositionResult& result,
   bool withFields)
 {
   vtkPointData* pd = output->GetPointData();
-  pd->AddArray(makeIntArray("FeatureLabel", result.Label));
-  pd->AddArray(makeIntArray("FeatureVertex", features.VertexFeature));
+  pd->AddArray(tqm::intArray("FeatureLabel", result.Label));
+  pd->AddArray(tqm::intArray("FeatureVertex", features.VertexFeature));
   vtkNew<vtkDoubleArray> max;
   max->SetName("HarmonicMax");
   max->SetNumberOfTuples(static_cast<vtkIdType>(result.Max.size()));
@@ -133,11 +116,11 @@ void attachTopology(vtkPolyData* output,
   const tqm::DecompositionTopology& topology,
   const tqm::FeatureSet& features)
 {
-  output->GetCellData()->AddArray(makeIntArray("LabelCount", topology.FaceLabelCount));
-  output->GetCellData()->AddArray(makeIntArray("JunctionId", topology.FaceJunction));
+  output->GetCellData()->AddArray(tqm::intArray("LabelCount", topology.FaceLabelCount));
+  output->GetCellData()->AddArray(tqm::intArray("JunctionId", topology.FaceJunction));
 
   vtkFieldData* fd = output->GetFieldData();
-  fd->AddArray(makeCount("FeatureCount", features.size()));
+  fd->AddArray(tqm::intValue("FeatureCount", features.size()));
   vtkNew<vtkStringArray> names;
   names->SetName("FeatureNames");
   for (int i = 0; i < features.size(); ++i)
@@ -165,11 +148,11 @@ void attachTopology(vtkPolyData* output,
   {
     junctionCells.push_back(static_cast<int>(junction.Labels.size()));
   }
-  fd->AddArray(makeIntArray("CellVertexCount", vertexCount));
-  fd->AddArray(makeIntArray("CellComponentCount", componentCount));
-  fd->AddArray(makeIntArray("CellEulerCharacteristic", euler));
-  fd->AddArray(makeIntArray("CellIsDisk", disk));
-  fd->AddArray(makeIntArray("JunctionCellCount", junctionCells));
+  fd->AddArray(tqm::intArray("CellVertexCount", vertexCount));
+  fd->AddArray(tqm::intArray("CellComponentCount", componentCount));
+  fd->AddArray(tqm::intArray("CellEulerCharacteristic", euler));
+  fd->AddArray(tqm::intArray("CellIsDisk", disk));
+  fd->AddArray(tqm::intArray("JunctionCellCount", junctionCells));
 
   vtkNew<vtkIntArray> repeated;
   repeated->SetName("RepeatedInterfaces");
@@ -183,10 +166,10 @@ void attachTopology(vtkPolyData* output,
     }
   }
   fd->AddArray(repeated);
-  fd->AddArray(makeCount("NonDiskCellCount", topology.nonDiskCellCount()));
-  fd->AddArray(makeCount("NonTriangularJunctionCount", topology.nonTriangularJunctionCount()));
-  fd->AddArray(makeCount("RepeatedInterfaceCount", topology.repeatedInterfaceCount()));
-  fd->AddArray(makeCount("ClosedBallProperty", topology.closedBallProperty() ? 1 : 0));
+  fd->AddArray(tqm::intValue("NonDiskCellCount", topology.nonDiskCellCount()));
+  fd->AddArray(tqm::intValue("NonTriangularJunctionCount", topology.nonTriangularJunctionCount()));
+  fd->AddArray(tqm::intValue("RepeatedInterfaceCount", topology.repeatedInterfaceCount()));
+  fd->AddArray(tqm::intValue("ClosedBallProperty", topology.closedBallProperty() ? 1 : 0));
 
   vtkNew<vtkStringArray> problems;
   problems->SetName("TopologyProblems");
