@@ -18,107 +18,6 @@ int BaseTriangulation::findEdge(int a, int b) const
 namespace
 {
 
-std::string cellList(const std::vector<int>& cells)
-{
-  std::ostringstream s;
-  for (size_t i = 0; i < cells.size(); ++i)
-  {
-    s << (i ? ", " : "") << cells[i];
-  }
-  return s.str();
-}
-
-/// The cells around a junction in the surface's orientation: the labels met walking the boundary of
-/// its faces, with repeats removed. Empty when that boundary is not one simple loop.
-std::vector<int> junctionPolygon(const SurfaceMesh& mesh,
-  const std::vector<int>& faces,
-  const std::vector<int>& label)
-{
-  const std::set<int> inside(faces.begin(), faces.end());
-  std::map<int, int> next; // boundary half-edges, from -> to
-  for (int f : faces)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      const auto& ef = mesh.edgeFaces(mesh.faceEdge(f, c));
-      const int other = ef[0] == f ? ef[1] : ef[0];
-      if (other >= 0 && inside.count(other))
-      {
-        continue;
-      }
-      if (!next.emplace(mesh.faces()(f, c), mesh.faces()(f, (c + 1) % 3)).second)
-      {
-        return {}; // pinched: two boundary half-edges leave one vertex
-      }
-    }
-  }
-  std::vector<int> loop;
-  int v = next.begin()->first;
-  for (size_t steps = 0; steps < next.size(); ++steps)
-  {
-    loop.push_back(v);
-    const auto it = next.find(v);
-    if (it == next.end())
-    {
-      return {};
-    }
-    v = it->second;
-  }
-  if (v != loop.front())
-  {
-    return {}; // more than one boundary loop (a junction with a hole)
-  }
-  std::vector<int> polygon;
-  for (int u : loop)
-  {
-    if (polygon.empty() || polygon.back() != label[u])
-    {
-      polygon.push_back(label[u]);
-    }
-  }
-  while (polygon.size() > 1 && polygon.back() == polygon.front())
-  {
-    polygon.pop_back();
-  }
-  std::vector<int> sorted(polygon);
-  std::sort(sorted.begin(), sorted.end());
-  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
-  {
-    return {}; // a cell met twice around the junction
-  }
-  // Start at the smallest cell, so equal junctions give equal polygons.
-  std::rotate(polygon.begin(), std::min_element(polygon.begin(), polygon.end()), polygon.end());
-  return polygon;
-}
-
-/// Splits a k-gon of cells into k - 2 triangles from one corner, choosing a corner whose diagonals
-/// join cells that do not meet elsewhere (else the diagonal would be an edge of T twice). False if
-/// none does.
-bool fanSplit(const std::vector<int>& polygon,
-  const std::set<std::pair<int, int>>& adjacent,
-  std::vector<std::array<int, 3>>& triangles)
-{
-  const int k = static_cast<int>(polygon.size());
-  for (int r = 0; r < k; ++r)
-  {
-    bool clear = true;
-    for (int j = 2; j < k - 1 && clear; ++j)
-    {
-      const int a = polygon[r], b = polygon[(r + j) % k];
-      clear = !adjacent.count(std::minmax(a, b));
-    }
-    if (clear)
-    {
-      for (int i = 1; i + 1 < k; ++i)
-      {
-        triangles.push_back({ polygon[r], polygon[(r + i) % k], polygon[(r + i + 1) % k] });
-      }
-      return true;
-    }
-  }
-  return false;
-}
-
 /// Is the link of every vertex one fan (a cycle inside, a path on the boundary)? Reports those that
 /// are not.
 void checkVertexFans(const BaseTriangulation& T, std::vector<BaseTriangulationProblem>& problems)
@@ -211,10 +110,8 @@ void extractBaseTriangulation(const SurfaceMesh& mesh,
       problems.push_back({ { b }, {}, s.str(), true });
     }
   }
-  std::set<std::pair<int, int>> adjacent;
   for (const Interface& i : topology.Interfaces)
   {
-    adjacent.emplace(i.CellA, i.CellB);
     if (i.PieceCount > 1)
     {
       std::ostringstream s;
@@ -224,52 +121,17 @@ void extractBaseTriangulation(const SurfaceMesh& mesh,
     }
   }
 
-  // Triangles from junctions. A junction seen twice (same polygon, touching at a vertex) is one.
-  std::map<std::vector<int>, std::vector<int>> seen; // polygon -> vertices of its junctions
-  for (size_t j = 0; j < topology.Junctions.size(); ++j)
+  // One triangle per face whose corners carry three labels: the point where the three cells meet
+  // when every face is split into the pieces around its corners (see the header).
+  for (int f = 0; f < mesh.faceCount(); ++f)
   {
-    const Junction& junction = topology.Junctions[j];
-    const std::vector<int> polygon = junctionPolygon(mesh, junction.Faces, labeling.Label);
-    if (polygon.size() < 3)
+    if (topology.FaceLabelCount[f] == 3)
     {
-      problems.push_back({ junction.Labels,
-        junction.Faces,
-        "the junction of cells " + cellList(junction.Labels) + " (triangle " +
-          std::to_string(junction.Faces[0]) + ") is not a disk meeting each of them once",
-        true });
-      continue;
+      const auto& F = mesh.faces();
+      const auto& L = labeling.Label;
+      T.Triangles.push_back({ L[F(f, 0)], L[F(f, 1)], L[F(f, 2)] });
+      T.TriangleFace.push_back(f);
     }
-    std::vector<int> corners;
-    for (int f : junction.Faces)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        corners.push_back(mesh.faces()(f, c));
-      }
-    }
-    std::sort(corners.begin(), corners.end());
-    auto& earlier = seen[polygon];
-    std::vector<int> common;
-    std::set_intersection(
-      earlier.begin(), earlier.end(), corners.begin(), corners.end(), std::back_inserter(common));
-    const bool duplicate = !earlier.empty() && !common.empty();
-    std::vector<int> merged;
-    std::set_union(
-      earlier.begin(), earlier.end(), corners.begin(), corners.end(), std::back_inserter(merged));
-    earlier.swap(merged);
-    if (duplicate)
-    {
-      continue;
-    }
-    if (!fanSplit(polygon, adjacent, T.Triangles))
-    {
-      problems.push_back({ polygon,
-        junction.Faces,
-        "the junction of cells " + cellList(polygon) + " cannot be split into triangles",
-        true });
-      continue;
-    }
-    T.TriangleJunction.resize(T.Triangles.size(), static_cast<int>(j));
   }
 
   // Edges, with how often and in which directions triangles use them.

@@ -1,14 +1,18 @@
 // BaseTriangulation: the coarse triangulation T whose vertices are the sites and curve endpoints,
-// read off a labelling of the surface by base vertex (BaseVertexLabeling) as its dual: every
-// junction (a cluster of faces whose corners carry 3 labels) is a triangle of T; a junction of k >
-// 3 cells is a k-gon, split into a fan. Triangles are oriented like the surface around their
-// junction.
+// read off a labelling of the surface by base vertex (BaseVertexLabeling) as its dual.
+//
+// The labelling partitions the surface exactly once every face is split into the pieces around its
+// corners (through its edge midpoints and, on a face with three labels, its centroid), each piece
+// going to its corner's cell. A cell is then a surface with boundary homotopic to the subcomplex of
+// its vertices; two cells meet along arcs through edge midpoints; three meet only at the centroids
+// of the faces whose corners carry three labels. So T has one triangle per such face, oriented like
+// it, and no junction of four or more cells can occur. PatchLayout cuts the surface along this
+// partition.
 //
 // extractBaseTriangulation() also checks that T is what the later stages need, and otherwise says
 // why, naming the cells (base vertices) concerned, so that sites can be inserted there:
 //  - every cell is a disk and two cells meet along at most one interface (the closed-ball
 //    property);
-//  - every junction is a disk whose boundary visits each of its cells once;
 //  - every edge of T has two triangles, in opposite directions, or one when it is a boundary
 //    segment;
 //  - the triangles around every vertex form one fan; V - E + F equals the surface's Euler
@@ -35,8 +39,8 @@ struct BaseTriangulation
   std::vector<int> EdgeFeature;
   /// Per edge: 1 when it is a boundary segment (one triangle).
   std::vector<char> EdgeOnBoundary;
-  /// Per triangle: the junction of the labelling it is dual to.
-  std::vector<int> TriangleJunction;
+  /// Per triangle: the surface face whose three corners carry its three base vertices as labels.
+  std::vector<int> TriangleFace;
 
   int eulerCharacteristic() const
   {

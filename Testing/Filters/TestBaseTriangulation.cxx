@@ -134,10 +134,10 @@ TEST(BaseTriangulation, SharedMeshesConverge)
     const tqm::Status st = construct(mesh, features, surface, result);
     ASSERT_TRUE(st.ok()) << featureName << ": " << st.message();
     expectValid(surface, result, featureName);
-    // The dense crease sets need the mesh refined once; the others must not.
-    const bool dense =
-      featureName == "rocker-arm-sharp40" || featureName == "mech-holes-shark-sharp40";
-    EXPECT_EQ(result.Refinements, dense ? 1 : 0) << featureName;
+    // With one triangle of T per three-label face, even the dense crease sets converge on the
+    // input mesh, in few rounds.
+    EXPECT_EQ(result.Refinements, 0) << featureName;
+    EXPECT_LE(result.Rounds, 15) << featureName;
     std::cout << featureName << ": " << result.Rounds << " rounds, " << result.InsertedSites.size()
               << " inserted sites, T with " << result.Triangulation.Vertices.size()
               << " vertices and " << result.Triangulation.Triangles.size() << " triangles\n";
