@@ -7,12 +7,12 @@
  * decomposition (vtkHarmonicCellDecomposition, which this filter runs itself) as its dual: curve
  * cells are split at their endpoints (the vertex splits of section 4.2 of the paper "Template-based
  * Quadrilateral Meshing"), and every face whose corners lie in three cells, the point where the
- * three meet, becomes a triangle. Unlike the paper, T is guaranteed to be what the later stages need: a closed
- * 2-manifold (or one bounded by the mesh's boundary loops) with the surface's Euler characteristic,
- * consistently oriented with it, in which every curve segment is one edge. Where the decomposition
- * does not give that, the filter inserts sites (farthest-point insertion in the offending cells)
- * and decomposes again, until it does (AutoInsertSites) or fails with an error naming the offending
- * cells.
+ * three meet, becomes a triangle. Unlike the paper, T is guaranteed to be what the later stages
+ * need: a closed 2-manifold (or one bounded by the mesh's boundary loops) with the surface's Euler
+ * characteristic, consistently oriented with it, in which every curve segment is one edge. Where
+ * the decomposition does not give that, the filter inserts sites (farthest-point insertion in the
+ * offending cells) and decomposes again, until it does (AutoInsertSites) or fails with an error
+ * naming the offending cells.
  *
  * Input 0: the triangle mesh (consistently oriented), for example the output of stage 1.
  * Input 1: the features, as for vtkHarmonicCellDecomposition.

@@ -201,7 +201,12 @@ Status constructBaseTriangulation(const SurfaceMesh& mesh,
     Status status;
     const Outcome outcome =
       insertSitesUntilValid(result.Mesh, input, options, result, status, progress);
-    if (outcome != Outcome::Stuck || result.Refinements >= options.MaxRefinements)
+    if (outcome == Outcome::Valid)
+    {
+      return buildPatchLayout(
+        result.Mesh, result.Features, result.Labeling, result.Triangulation, result.Layout);
+    }
+    if (outcome == Outcome::Failed || result.Refinements >= options.MaxRefinements)
     {
       return status;
     }

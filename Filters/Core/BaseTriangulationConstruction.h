@@ -11,12 +11,14 @@
 // factorization per round), until T is valid or MaxRounds is reached. Where insertion gets stuck
 // (no free vertex left in a junction: the features are denser than the mesh), the mesh is split
 // 1-to-4 (LinearSubdivision) and everything starts again, at most MaxRefinements times. With
-// AutoInsertSites off it fails at once, naming the problems.
+// AutoInsertSites off it fails at once, naming the problems. Once T is valid, the surface is cut
+// into its patches and mapped onto it (PatchLayout).
 #ifndef tqm_BaseTriangulationConstruction_h
 #define tqm_BaseTriangulationConstruction_h
 
 #include "BaseTriangulation.h"
 #include "HarmonicCellDecomposition.h"
+#include "PatchLayout.h"
 
 namespace tqm
 {
@@ -43,8 +45,9 @@ struct BaseTriangulationResult
   HarmonicCellDecompositionResult Harmonic; ///< stage 1 of the last round
   BaseVertexLabeling Labeling;
   BaseTriangulation Triangulation;
-  std::vector<int> InsertedSites;                 ///< mesh vertices of the sites added, in order
-  int Rounds = 0;                                 ///< stage-1 runs, over all refinements
+  PatchLayout Layout;             ///< the map from Mesh onto T (buildPatchLayout), once T is valid
+  std::vector<int> InsertedSites; ///< mesh vertices of the sites added, in order
+  int Rounds = 0;                 ///< stage-1 runs, over all refinements
   std::vector<BaseTriangulationProblem> Problems; ///< of the last round (empty on success)
 };
 

@@ -8,7 +8,10 @@ set(sources
   FeatureSet.cxx
   HarmonicCellDecomposition.cxx
   HarmonicSolver.cxx
+  EditableTriangleMesh.cxx
   LinearSubdivision.cxx
+  MeanValueParametrization.cxx
+  PatchLayout.cxx
   PositiveDefiniteSolver.cxx
   ShortestEdgePath.cxx
   SurfaceMesh.cxx)

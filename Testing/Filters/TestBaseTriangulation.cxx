@@ -14,8 +14,10 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 
 using namespace tqm::test;
@@ -38,6 +40,60 @@ tqm::Status construct(vtkPolyData* mesh,
   tqm::BaseTriangulationOptions options;
   options.AutoInsertSites = autoInsert;
   return tqm::constructBaseTriangulation(surface, input, options, result);
+}
+
+double triangleArea(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
+{
+  return 0.5 * (b - a).cross(c - a).norm();
+}
+
+/// What the patch layout must be: every refined face in one patch, each patch mapped one-to-one
+/// into its base triangle, the patches' areas summing to the surface's, and paths meeting only at
+/// base vertices.
+void expectValidLayout(const tqm::SurfaceMesh& surface,
+  const tqm::BaseTriangulationResult& result,
+  const std::string& name)
+{
+  const tqm::PatchLayout& layout = result.Layout;
+  const tqm::BaseTriangulation& T = result.Triangulation;
+  double surfaceArea = 0.0, patchArea = 0.0;
+  for (int f = 0; f < surface.faceCount(); ++f)
+  {
+    const auto& F = surface.faces();
+    const auto& V = surface.positions();
+    surfaceArea += triangleArea(V.row(F(f, 0)), V.row(F(f, 1)), V.row(F(f, 2)));
+  }
+  std::vector<int> patchFaceCount(T.Triangles.size(), 0);
+  ASSERT_EQ(layout.FacePatch.size(), layout.Faces.size()) << name;
+  for (size_t f = 0; f < layout.Faces.size(); ++f)
+  {
+    const auto& c = layout.Faces[f];
+    patchArea +=
+      triangleArea(layout.Positions[c[0]], layout.Positions[c[1]], layout.Positions[c[2]]);
+    ASSERT_GE(layout.FacePatch[f], 0) << name;
+    ++patchFaceCount[layout.FacePatch[f]];
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_EQ(layout.PatchVertexOrigin[layout.PatchFaces[f][k]], c[k]) << name;
+    }
+  }
+  EXPECT_NEAR(patchArea, surfaceArea, 1e-9 * surfaceArea) << name;
+  EXPECT_EQ(std::count(patchFaceCount.begin(), patchFaceCount.end(), 0), 0) << name;
+  EXPECT_EQ(layout.InvertedFaceCount, 0) << name;
+  EXPECT_GT(layout.SmallestRelativeArea, 0.0) << name;
+  // Barycentric coordinates: in [0, 1], summing to 1.
+  const auto& B = layout.PatchVertexCoordinates;
+  EXPECT_NEAR((B.rowwise().sum().array() - 1.0).abs().maxCoeff(), 0.0, 1e-9) << name;
+  EXPECT_GE(B.minCoeff(), -1e-9) << name;
+  // Paths meet only at base vertices.
+  std::map<int, int> uses;
+  for (const auto& path : layout.EdgePaths)
+  {
+    for (size_t k = 1; k + 1 < path.size(); ++k)
+    {
+      EXPECT_EQ(++uses[path[k]], 1) << name << ": vertex " << path[k] << " is on two paths";
+    }
+  }
 }
 
 /// What T must be, whatever the input: closed (or bounded by the boundary segments) and
@@ -87,8 +143,25 @@ void expectValid(const tqm::SurfaceMesh& surface,
       EXPECT_TRUE(T.Vertices[T.Edges[e][0]].MeshVertex == f.Vertices.front() ||
         T.Vertices[T.Edges[e][1]].MeshVertex == f.Vertices.front())
         << name;
+      // Its path is the curve's, vertex by vertex (the refined surface adds one vertex, where it
+      // crosses from one end's cell into the other's).
+      std::vector<int> path;
+      for (int v : result.Layout.EdgePaths[e])
+      {
+        if (v < surface.vertexCount())
+        {
+          path.push_back(v);
+        }
+      }
+      if (path.front() != f.Vertices.front())
+      {
+        std::reverse(path.begin(), path.end());
+      }
+      EXPECT_EQ(path, f.Vertices) << name << ": " << result.Features.describe(i);
+      EXPECT_EQ(result.Layout.EdgePaths[e].size(), f.Vertices.size() + 1) << name;
     }
   }
+  expectValidLayout(surface, result, name);
 }
 } // namespace
 
@@ -140,7 +213,9 @@ TEST(BaseTriangulation, SharedMeshesConverge)
     EXPECT_LE(result.Rounds, 15) << featureName;
     std::cout << featureName << ": " << result.Rounds << " rounds, " << result.InsertedSites.size()
               << " inserted sites, T with " << result.Triangulation.Vertices.size()
-              << " vertices and " << result.Triangulation.Triangles.size() << " triangles\n";
+              << " vertices and " << result.Triangulation.Triangles.size() << " triangles; "
+              << result.Layout.Faces.size() << " faces in the patches, smallest relative area "
+              << result.Layout.SmallestRelativeArea << "\n";
   }
 }
 

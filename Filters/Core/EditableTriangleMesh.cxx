@@ -1,0 +1,219 @@
+#include "EditableTriangleMesh.h"
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+
+namespace tqm
+{
+
+int EditableTriangleMesh::addVertex(const Eigen::Vector3d& position)
+{
+  this->Positions.push_back(position);
+  this->VertexFaces.emplace_back();
+  return this->vertexCount() - 1;
+}
+
+int EditableTriangleMesh::addFace(const std::array<int, 3>& corners, int region, int origin)
+{
+  const int f = this->faceCount();
+  this->Faces.push_back(corners);
+  this->UV.push_back({ Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero() });
+  this->Region.push_back(region);
+  this->Sector.push_back(-1);
+  this->Origin.push_back(origin);
+  for (int v : corners)
+  {
+    this->VertexFaces[v].push_back(f);
+  }
+  return f;
+}
+
+int EditableTriangleMesh::corner(int f, int v) const
+{
+  const auto& c = this->Faces[f];
+  return c[0] == v ? 0 : c[1] == v ? 1 : c[2] == v ? 2 : -1;
+}
+
+int EditableTriangleMesh::across(int f, int a, int b) const
+{
+  for (int g : this->VertexFaces[a])
+  {
+    if (g != f && this->corner(g, b) >= 0)
+    {
+      return g;
+    }
+  }
+  return -1;
+}
+
+int EditableTriangleMesh::splitEdge(int q, int r, double t)
+{
+  const int w = this->addVertex(this->Positions[q] + t * (this->Positions[r] - this->Positions[q]));
+  std::vector<int> faces;
+  for (int f : this->VertexFaces[q])
+  {
+    if (this->corner(f, r) >= 0)
+    {
+      faces.push_back(f);
+    }
+  }
+  for (int f : faces)
+  {
+    // Corners x -> y along the edge in the face's direction, z opposite.
+    const int cq = this->corner(f, q), cr = this->corner(f, r);
+    const int cx = (cq + 1) % 3 == cr ? cq : cr;
+    const int x = this->Faces[f][cx], y = this->Faces[f][(cx + 1) % 3];
+    const int z = this->Faces[f][(cx + 2) % 3];
+    const double s = x == q ? t : 1.0 - t;
+    const Eigen::Vector2d uvx = this->UV[f][cx], uvy = this->UV[f][(cx + 1) % 3];
+    const Eigen::Vector2d uvz = this->UV[f][(cx + 2) % 3], uvw = uvx + s * (uvy - uvx);
+
+    const int g = this->addFace({ w, y, z }, this->Region[f], this->Origin[f]);
+    this->Sector[g] = this->Sector[f];
+    this->UV[g] = { uvw, uvy, uvz };
+    this->Faces[f] = { x, w, z };
+    this->UV[f] = { uvx, uvw, uvz };
+    auto& yf = this->VertexFaces[y];
+    yf.erase(std::find(yf.begin(), yf.end(), f));
+    this->VertexFaces[w].push_back(f);
+  }
+  return w;
+}
+
+std::vector<std::vector<int>> EditableTriangleMesh::components(const std::vector<int>& faces,
+  const std::function<bool(int, int)>& separated) const
+{
+  std::map<int, int> piece; // face -> component, -1 before it is reached
+  for (int f : faces)
+  {
+    piece[f] = -1;
+  }
+  std::vector<std::vector<int>> result;
+  for (int seed : faces)
+  {
+    if (piece[seed] >= 0)
+    {
+      continue;
+    }
+    const int id = static_cast<int>(result.size());
+    result.emplace_back();
+    std::vector<int> stack{ seed };
+    piece[seed] = id;
+    while (!stack.empty())
+    {
+      const int f = stack.back();
+      stack.pop_back();
+      result[id].push_back(f);
+      for (int c = 0; c < 3; ++c)
+      {
+        const int a = this->Faces[f][c], b = this->Faces[f][(c + 1) % 3];
+        const int g = this->across(f, a, b);
+        const auto it = g < 0 ? piece.end() : piece.find(g);
+        if (it != piece.end() && it->second < 0 && !separated(a, b))
+        {
+          it->second = id;
+          stack.push_back(g);
+        }
+      }
+    }
+    std::sort(result[id].begin(), result[id].end());
+  }
+  return result;
+}
+
+Status EditableTriangleMesh::localDisk(const std::vector<int>& faces,
+  const std::function<bool(int, int)>& separated,
+  LocalDisk& disk) const
+{
+  disk = LocalDisk();
+  disk.Faces = faces;
+  std::map<int, int> index; // mesh face -> position in faces
+  for (size_t i = 0; i < faces.size(); ++i)
+  {
+    index[faces[i]] = static_cast<int>(i);
+  }
+  // Union-find over corners: corners at one vertex of two joined faces are the same local vertex.
+  std::vector<int> parent(3 * faces.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  std::function<int(int)> root = [&](int x)
+  { return parent[x] == x ? x : parent[x] = root(parent[x]); };
+  std::vector<char> open(3 * faces.size(), 0); // the edge at this corner is on the boundary
+  for (size_t i = 0; i < faces.size(); ++i)
+  {
+    const int f = faces[i];
+    for (int c = 0; c < 3; ++c)
+    {
+      const int a = this->Faces[f][c], b = this->Faces[f][(c + 1) % 3];
+      const int g = this->across(f, a, b);
+      const auto it = g < 0 ? index.end() : index.find(g);
+      if (it == index.end() || separated(a, b))
+      {
+        open[3 * i + c] = 1;
+        continue;
+      }
+      const int j = it->second;
+      parent[root(3 * static_cast<int>(i) + c)] = root(3 * j + this->corner(g, a));
+      parent[root(3 * static_cast<int>(i) + (c + 1) % 3)] = root(3 * j + this->corner(g, b));
+    }
+  }
+  std::map<int, int> local; // root corner -> local vertex, numbered in order of first corner
+  disk.Corners.resize(faces.size());
+  for (size_t i = 0; i < faces.size(); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const auto [it, inserted] =
+        local.emplace(root(3 * static_cast<int>(i) + c), static_cast<int>(local.size()));
+      if (inserted)
+      {
+        disk.VertexOrigin.push_back(this->Faces[faces[i]][c]);
+      }
+      disk.Corners[i][c] = it->second;
+    }
+  }
+  std::map<int, int> next; // boundary half-edges
+  int openEdges = 0;
+  for (size_t i = 0; i < faces.size(); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      if (open[3 * i + c])
+      {
+        ++openEdges;
+        if (!next.emplace(disk.Corners[i][c], disk.Corners[i][(c + 1) % 3]).second)
+        {
+          return Status::Error(
+            "it is pinched at vertex " + std::to_string(disk.VertexOrigin[disk.Corners[i][c]]));
+        }
+      }
+    }
+  }
+  const int V = static_cast<int>(disk.VertexOrigin.size()), F = static_cast<int>(faces.size());
+  const int E = (3 * F + openEdges) / 2;
+  if (next.empty() || V - E + F != 1)
+  {
+    return Status::Error("it is not a disk (Euler characteristic " + std::to_string(V - E + F) +
+      ", " + std::to_string(next.size()) + " boundary edges)");
+  }
+  int v = next.begin()->first;
+  do
+  {
+    disk.Boundary.push_back(v);
+    const auto it = next.find(v);
+    if (it == next.end())
+    {
+      return Status::Error("its boundary is not closed");
+    }
+    v = it->second;
+  } while (v != disk.Boundary.front() && disk.Boundary.size() <= next.size());
+  if (disk.Boundary.size() != next.size())
+  {
+    return Status::Error("it has " +
+      std::string(disk.Boundary.size() < next.size() ? "more than one" : "a self-touching") +
+      " boundary loop");
+  }
+  return Status();
+}
+
+} // namespace tqm

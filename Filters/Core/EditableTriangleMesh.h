@@ -1,0 +1,90 @@
+// EditableTriangleMesh: a triangle mesh that can be cut along edges and refined by edge splits,
+// for building the patch layout.
+//
+// Faces carry what the layout needs: the cell (Region) and piece of it (Sector) they lie in, the
+// input face they come from (Origin) and a plane position per corner (UV; a vertex on a cut has
+// different positions on either side). Faces of a region are *joined* across an edge when both
+// contain it and the caller's separator does not cut it; localDisk() turns a set of faces into a
+// separate mesh, one local vertex per fan of joined corners, so a vertex on a cut is repeated
+// once per side.
+#ifndef tqm_EditableTriangleMesh_h
+#define tqm_EditableTriangleMesh_h
+
+#include "Status.h"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <unordered_set>
+#include <vector>
+
+namespace tqm
+{
+
+/// A set of edges, as unordered vertex pairs.
+class EdgeSet
+{
+public:
+  void insert(int a, int b) { this->Keys.insert(key(a, b)); }
+  bool contains(int a, int b) const { return this->Keys.count(key(a, b)) > 0; }
+
+private:
+  static std::uint64_t key(int a, int b)
+  {
+    return (static_cast<std::uint64_t>(std::min(a, b)) << 32) |
+      static_cast<std::uint32_t>(std::max(a, b));
+  }
+  std::unordered_set<std::uint64_t> Keys;
+};
+
+/// A set of faces cut out of the mesh as a disk of its own.
+struct LocalDisk
+{
+  std::vector<int> Faces;                  ///< mesh faces
+  std::vector<std::array<int, 3>> Corners; ///< per face: local vertices
+  std::vector<int> VertexOrigin;           ///< local vertex -> mesh vertex
+  std::vector<int> Boundary;               ///< the boundary loop, local vertices, face direction
+};
+
+class EditableTriangleMesh
+{
+public:
+  std::vector<Eigen::Vector3d> Positions;
+  std::vector<std::array<int, 3>> Faces;
+  std::vector<std::array<Eigen::Vector2d, 3>> UV;
+  std::vector<int> Region, Sector, Origin;
+
+  int vertexCount() const { return static_cast<int>(this->Positions.size()); }
+  int faceCount() const { return static_cast<int>(this->Faces.size()); }
+  const std::vector<int>& vertexFaces(int v) const { return this->VertexFaces[v]; }
+
+  int addVertex(const Eigen::Vector3d& position);
+  int addFace(const std::array<int, 3>& corners, int region, int origin);
+  /// The corner of face f at vertex v (0, 1 or 2), or -1.
+  int corner(int f, int v) const;
+  /// The plane position of vertex v in face f.
+  const Eigen::Vector2d& uv(int f, int v) const { return this->UV[f][this->corner(f, v)]; }
+  /// The face other than f that contains edge (a, b), or -1.
+  int across(int f, int a, int b) const;
+  /// Splits edge (q, r) at q + t (r - q), and the faces on it through their opposite corners;
+  /// returns the new vertex. New faces copy the region, sector, origin of the face they split.
+  int splitEdge(int q, int r, double t);
+
+  /// The connected pieces of a set of faces, joined across edges the separator does not cut.
+  std::vector<std::vector<int>> components(const std::vector<int>& faces,
+    const std::function<bool(int, int)>& separated) const;
+  /// Cuts a set of faces out as a separate mesh and checks that it is a disk (connected, one
+  /// boundary loop, Euler characteristic 1).
+  Status localDisk(const std::vector<int>& faces,
+    const std::function<bool(int, int)>& separated,
+    LocalDisk& disk) const;
+
+private:
+  std::vector<std::vector<int>> VertexFaces;
+};
+
+} // namespace tqm
+
+#endif

@@ -1,0 +1,99 @@
+#include "MeanValueParametrization.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+
+#include <cmath>
+
+namespace tqm
+{
+
+namespace
+{
+/// tan(theta / 2) of the angle between e1 and e2, as |e1 x e2| / (|e1||e2| + e1.e2): no
+/// trigonometry, and positive for every angle below pi.
+double halfAngleTangent(const Eigen::Vector3d& e1, const Eigen::Vector3d& e2)
+{
+  const double denominator = e1.norm() * e2.norm() + e1.dot(e2);
+  const double numerator = e1.cross(e2).norm();
+  // An angle of pi (a flat sliver) has an infinite tangent: a large, still finite, weight.
+  return denominator > 1e-300 ? numerator / denominator : 1e12;
+}
+} // namespace
+
+Status meanValueParametrization(const std::vector<Eigen::Vector3d>& V,
+  const std::vector<std::array<int, 3>>& F,
+  const std::vector<int>& boundary,
+  const Eigen::MatrixX2d& boundaryUV,
+  Eigen::MatrixX2d& UV)
+{
+  const int n = static_cast<int>(V.size());
+  UV.setZero(n, 2);
+  std::vector<int> unknown(n, 0); // index among the interior vertices, or -1 on the boundary
+  for (size_t k = 0; k < boundary.size(); ++k)
+  {
+    unknown[boundary[k]] = -1;
+    UV.row(boundary[k]) = boundaryUV.row(static_cast<Eigen::Index>(k));
+  }
+  int m = 0;
+  for (int& u : unknown)
+  {
+    u = u < 0 ? -1 : m++;
+  }
+  if (m == 0)
+  {
+    return Status();
+  }
+
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(F.size() * 9);
+  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(m, 2);
+  for (const auto& f : F)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int i = f[c];
+      if (unknown[i] < 0)
+      {
+        continue;
+      }
+      const Eigen::Vector3d e1 = V[f[(c + 1) % 3]] - V[i], e2 = V[f[(c + 2) % 3]] - V[i];
+      const double t = halfAngleTangent(e1, e2);
+      for (const auto& [j, length] :
+        { std::pair<int, double>(f[(c + 1) % 3], e1.norm()), { f[(c + 2) % 3], e2.norm() } })
+      {
+        const double w = t / std::max(length, 1e-300);
+        entries.emplace_back(unknown[i], unknown[i], w);
+        if (unknown[j] >= 0)
+        {
+          entries.emplace_back(unknown[i], unknown[j], -w);
+        }
+        else
+        {
+          rhs.row(unknown[i]) += w * UV.row(j);
+        }
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> A(m, m);
+  A.setFromTriplets(entries.begin(), entries.end());
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+  lu.compute(A);
+  if (lu.info() != Eigen::Success)
+  {
+    return Status::Error("the mean value system is singular: a part of the disk does not reach "
+                         "its boundary");
+  }
+  const Eigen::MatrixX2d x = lu.solve(rhs);
+  for (int v = 0; v < n; ++v)
+  {
+    if (unknown[v] >= 0)
+    {
+      UV.row(v) = x.row(unknown[v]);
+    }
+  }
+  return Status();
+}
+
+} // namespace tqm
