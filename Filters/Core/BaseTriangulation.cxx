@@ -117,7 +117,21 @@ void extractBaseTriangulation(const SurfaceMesh& mesh,
       std::ostringstream s;
       s << "the cells of base vertices " << i.CellA << " and " << i.CellB << " meet along "
         << i.PieceCount << " separate interfaces";
-      problems.push_back({ { i.CellA, i.CellB }, {}, s.str(), true });
+      // Insert where they meet the least: on the smallest piece.
+      std::vector<int> faces;
+      for (int e : i.SmallestPiece)
+      {
+        for (int f : mesh.edgeFaces(e))
+        {
+          if (f >= 0)
+          {
+            faces.push_back(f);
+          }
+        }
+      }
+      std::sort(faces.begin(), faces.end());
+      faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+      problems.push_back({ { i.CellA, i.CellB }, faces, s.str(), true });
     }
   }
 

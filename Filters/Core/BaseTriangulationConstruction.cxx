@@ -2,6 +2,7 @@
 
 #include "LinearSubdivision.h"
 
+#include <algorithm>
 #include <functional>
 #include <limits>
 #include <queue>
@@ -50,8 +51,8 @@ std::vector<double> distanceFromFeatures(const SurfaceMesh& mesh, const FeatureS
 }
 
 /// One new site per problem: the free vertex farthest from all features among the vertices of the
-/// faces concerned (a junction), else of the cells concerned; a problem naming neither takes the
-/// farthest vertex of the whole surface.
+/// faces concerned (where two cells meet a second time), else of the cells concerned; a problem
+/// naming neither takes the farthest vertex of the whole surface.
 std::vector<int> sitesToInsert(const SurfaceMesh& mesh, const BaseTriangulationResult& result)
 {
   const std::vector<double> distance = distanceFromFeatures(mesh, result.Features);
@@ -85,16 +86,29 @@ std::vector<int> sitesToInsert(const SurfaceMesh& mesh, const BaseTriangulationR
         region.insert(mesh.faces()(f, c));
       }
     }
-    int best = -1;
-    for (int v = 0; v < mesh.vertexCount(); ++v)
+    // The faces first; when none of their vertices is free, the cells; then the vertices next to
+    // the cells (a cell may hold nothing but curve vertices).
+    const auto inCells = [&](int v)
+    { return problem.Cells.empty() || cells.count(result.Labeling.Label[v]) > 0; };
+    const auto nextToCells = [&](int v)
     {
-      const bool inside = problem.Faces.empty()
-        ? (problem.Cells.empty() || cells.count(result.Labeling.Label[v]))
-        : region.count(v) > 0;
-      if (inside && !onBoundary[v] && distance[v] > 0.0 && !chosen.count(v) &&
-        (best < 0 || distance[v] > distance[best]))
+      return inCells(v) ||
+        std::any_of(
+          mesh.neighborsBegin(v), mesh.neighborsEnd(v), [&](int n) { return inCells(n); });
+    };
+    const std::function<bool(int)> levels[3] = {
+      [&](int v) { return region.count(v) > 0; }, inCells, nextToCells
+    };
+    int best = -1;
+    for (int level = problem.Faces.empty() ? 1 : 0; level < 3 && best < 0; ++level)
+    {
+      for (int v = 0; v < mesh.vertexCount(); ++v)
       {
-        best = v;
+        if (levels[level](v) && !onBoundary[v] && distance[v] > 0.0 && !chosen.count(v) &&
+          (best < 0 || distance[v] > distance[best]))
+        {
+          best = v;
+        }
       }
     }
     if (best >= 0)

@@ -196,6 +196,24 @@ void decompositionTopology(const SurfaceMesh& mesh,
       ++item.PieceCount;
     }
   }
+  std::map<int, std::vector<int>> pieceEdges; // root -> edges, for pairs meeting more than once
+  for (size_t i = 0; i < edges.size(); ++i)
+  {
+    const auto& ev = mesh.edgeVertices(edges[i]);
+    if (byPair[std::minmax(labels[ev[0]], labels[ev[1]])].PieceCount > 1)
+    {
+      pieceEdges[pieces.find(static_cast<int>(i))].push_back(edges[i]);
+    }
+  }
+  for (const auto& [root, list] : pieceEdges)
+  {
+    const auto& ev = mesh.edgeVertices(list.front());
+    auto& smallest = byPair[std::minmax(labels[ev[0]], labels[ev[1]])].SmallestPiece;
+    if (smallest.empty() || list.size() < smallest.size())
+    {
+      smallest = list;
+    }
+  }
   for (const auto& entry : byPair)
   {
     topology.Interfaces.push_back(entry.second);

@@ -38,6 +38,9 @@ struct Interface
   int CellA = 0, CellB = 0; ///< CellA < CellB
   int EdgeCount = 0;
   int PieceCount = 0;
+  /// When the cells meet more than once: the edges of the piece with fewest edges (where a new
+  /// site separates them most cheaply), increasing.
+  std::vector<int> SmallestPiece;
 };
 
 struct DecompositionTopology
