@@ -7,6 +7,7 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
@@ -73,7 +74,57 @@ void fillOutput(const tqm::BaseTriangulationResult& result, vtkPolyData* output)
   output->GetFieldData()->AddArray(tqm::intValue("Refinements", result.Refinements));
   output->GetFieldData()->AddArray(tqm::intValue("EulerCharacteristic", T.eulerCharacteristic()));
 }
+/// The patch layout as polydata: one patch vertex per surface vertex and patch.
+void fillPatchOutput(const tqm::PatchLayout& layout, vtkPolyData* output)
+{
+  const vtkIdType nv = static_cast<vtkIdType>(layout.PatchVertexOrigin.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(nv);
+  vtkNew<vtkIdTypeArray> origin;
+  origin->SetName("OriginalPointId");
+  origin->SetNumberOfTuples(nv);
+  vtkNew<vtkDoubleArray> coordinates;
+  coordinates->SetName("BaseCoordinates");
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(nv);
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    const int o = layout.PatchVertexOrigin[v];
+    points->SetPoint(v, layout.Positions[o].data());
+    origin->SetValue(v, o);
+    for (int c = 0; c < 3; ++c)
+    {
+      coordinates->SetComponent(v, c, layout.PatchVertexCoordinates(v, c));
+    }
+  }
+  vtkNew<vtkCellArray> polys;
+  polys->AllocateExact(layout.PatchFaces.size(), 3 * layout.PatchFaces.size());
+  for (const auto& f : layout.PatchFaces)
+  {
+    const vtkIdType ids[3] = { f[0], f[1], f[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  output->SetPoints(points);
+  output->SetPolys(polys);
+  output->GetPointData()->AddArray(origin);
+  output->GetPointData()->AddArray(coordinates);
+  output->GetCellData()->AddArray(tqm::intArray("BaseTriangle", layout.FacePatch));
+  output->GetCellData()->AddArray(tqm::intArray("InputTriangle", layout.FaceOrigin));
+  output->GetFieldData()->AddArray(
+    tqm::intValue("InvertedTriangleCount", layout.InvertedFaceCount));
+}
 } // namespace
+
+vtkBaseTriangulation::vtkBaseTriangulation()
+{
+  this->SetNumberOfOutputPorts(2);
+}
+
+vtkPolyData* vtkBaseTriangulation::GetPatchLayout()
+{
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(1));
+}
 
 int vtkBaseTriangulation::ExecuteStage(const tqm::SurfaceMesh& mesh,
   const tqm::FeatureInput& features,
@@ -106,6 +157,7 @@ int vtkBaseTriangulation::ExecuteStage(const tqm::SurfaceMesh& mesh,
     return 0;
   }
   fillOutput(result, output);
+  fillPatchOutput(result.Layout, this->GetPatchLayout());
   return 1;
 }
 

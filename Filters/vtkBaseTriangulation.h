@@ -17,15 +17,24 @@
  * Input 0: the triangle mesh (consistently oriented), for example the output of stage 1.
  * Input 1: the features, as for vtkHarmonicCellDecomposition.
  *
- * Output: T as vtkPolyData: points at the base vertices; line cells for T's edges and triangles for
- * its faces (in VTK's order: all lines, then all triangles). Cell data "CurveId" (int): on an edge,
- * the feature index of the curve segment it reproduces, -1 for a free edge, -2 for a boundary
+ * Output 0: T as vtkPolyData: points at the base vertices; line cells for T's edges and triangles
+ * for its faces (in VTK's order: all lines, then all triangles). Cell data "CurveId" (int): on an
+ * edge, the feature index of the curve segment it reproduces, -1 for a free edge, -2 for a boundary
  * segment; -1 on triangles. Point data "FeatureIndex" (int: the site, or the first curve segment
  * ending there), "MeshVertexId" (vtkIdType: the surface vertex), "Inserted" (int: 1 for sites the
  * filter added). Field data "InsertedSiteCount", "Rounds" (stage-1 runs), "Refinements" (1-to-4
  * splits of the mesh) and "EulerCharacteristic".
  *
- * The patch layout (the map from the surface to T) is not produced yet.
+ * Output 1, the patch layout (the map from the surface onto T): the surface, refined where the
+ * paths between base vertices cross its triangles, cut into one disk per triangle of T (a patch),
+ * each a separate piece: a point on a patch boundary is repeated in every patch it bounds. Cell
+ * data "BaseTriangle" (int: the triangle of T, the index among T's triangles) and "InputTriangle"
+ * (int: the surface triangle the cell lies in). Point data "BaseCoordinates" (3 doubles:
+ * barycentric coordinates in the base triangle, weights of its corners in T's order) and
+ * "OriginalPointId" (vtkIdType: the point of the refined surface, whose first points are the
+ * input's; equal ids are one surface point). Field data "InvertedTriangleCount" (cells with no
+ * positive area in their base triangle: 0 when the map is one-to-one, which the filter checks). The
+ * paths meet only at base vertices, and a curve segment's path is the curve's own.
  * @sa vtkHarmonicCellDecomposition
  */
 #ifndef vtkBaseTriangulation_h
@@ -67,8 +76,11 @@ public:
   vtkGetMacro(MaxRefinements, int);
   ///@}
 
+  /// The patch layout (output port 1).
+  vtkPolyData* GetPatchLayout();
+
 protected:
-  vtkBaseTriangulation() = default;
+  vtkBaseTriangulation();
   ~vtkBaseTriangulation() override = default;
 
   int ExecuteStage(const tqm::SurfaceMesh& mesh,

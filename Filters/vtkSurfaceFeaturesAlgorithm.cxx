@@ -24,7 +24,14 @@ int vtkSurfaceFeaturesAlgorithm::RequestData(vtkInformation*,
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* featureData = vtkPolyData::GetData(inputVector[1]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  output->Initialize();
+  const auto clearOutputs = [outputVector]
+  {
+    for (int port = 0; port < outputVector->GetNumberOfInformationObjects(); ++port)
+    {
+      vtkPolyData::GetData(outputVector, port)->Initialize();
+    }
+  };
+  clearOutputs();
   tqm::SurfaceMesh mesh;
   tqm::FeatureInput features;
   if (tqm::Status st =
@@ -36,7 +43,7 @@ int vtkSurfaceFeaturesAlgorithm::RequestData(vtkInformation*,
   }
   if (!this->ExecuteStage(mesh, features, input, output))
   {
-    output->Initialize();
+    clearOutputs();
     return 0;
   }
   this->UpdateProgress(1.0);

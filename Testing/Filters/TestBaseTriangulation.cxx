@@ -148,7 +148,7 @@ void expectValid(const tqm::SurfaceMesh& surface,
       std::vector<int> path;
       for (int v : result.Layout.EdgePaths[e])
       {
-        if (v < surface.vertexCount())
+        if (v < result.Mesh.vertexCount())
         {
           path.push_back(v);
         }
@@ -241,6 +241,38 @@ TEST(vtkBaseTriangulation, OutputsTWithNamedArrays)
   {
     EXPECT_NE(T->GetPointData()->GetArray(name), nullptr) << name;
   }
+  // Output 1, the patch layout: every patch a separate disk, its points' coordinates barycentric.
+  vtkPolyData* patches = filter->GetPatchLayout();
+  ASSERT_GT(patches->GetNumberOfPolys(), 0);
+  vtkDataArray* baseTriangle = patches->GetCellData()->GetArray("BaseTriangle");
+  vtkDataArray* coordinates = patches->GetPointData()->GetArray("BaseCoordinates");
+  vtkDataArray* original = patches->GetPointData()->GetArray("OriginalPointId");
+  ASSERT_NE(baseTriangle, nullptr);
+  ASSERT_NE(coordinates, nullptr);
+  ASSERT_NE(original, nullptr);
+  ASSERT_NE(patches->GetCellData()->GetArray("InputTriangle"), nullptr);
+  EXPECT_EQ(baseTriangle->GetRange()[1], T->GetNumberOfPolys() - 1);
+  EXPECT_EQ(coordinates->GetNumberOfComponents(), 3);
+  EXPECT_EQ(patches->GetFieldData()->GetArray("InvertedTriangleCount")->GetComponent(0, 0), 0);
+  // A base vertex's point has coordinates (1, 0, 0), (0, 1, 0) or (0, 0, 1) in every patch.
+  std::map<vtkIdType, vtkIdType> baseVertexAt; // surface point -> base vertex
+  for (vtkIdType b = 0; b < T->GetNumberOfPoints(); ++b)
+  {
+    baseVertexAt[T->GetPointData()->GetArray("MeshVertexId")->GetComponent(b, 0)] = b;
+  }
+  int corners = 0;
+  for (vtkIdType p = 0; p < patches->GetNumberOfPoints(); ++p)
+  {
+    if (baseVertexAt.count(static_cast<vtkIdType>(original->GetComponent(p, 0))))
+    {
+      const double largest = std::max({ coordinates->GetComponent(p, 0),
+        coordinates->GetComponent(p, 1),
+        coordinates->GetComponent(p, 2) });
+      EXPECT_NEAR(largest, 1.0, 1e-12);
+      ++corners;
+    }
+  }
+  EXPECT_EQ(corners, 3 * T->GetNumberOfPolys());
   vtkDataArray* inserted = T->GetPointData()->GetArray("Inserted");
   EXPECT_EQ(inserted->GetRange()[1], 1);
   EXPECT_EQ(T->GetFieldData()->GetArray("EulerCharacteristic")->GetComponent(0, 0), 0);

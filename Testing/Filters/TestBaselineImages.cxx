@@ -6,6 +6,7 @@
 #include "TestUtilities.h"
 
 #include "Rendering.h"
+#include "vtkBaseTriangulation.h"
 #include "vtkHarmonicCellDecomposition.h"
 
 #include <vtkNew.h>
@@ -61,4 +62,18 @@ TEST(BaselineImages, HexnutFeatureLabels)
   filter->Update();
   auto window = tqmesh::renderCellDecomposition(filter->GetOutput(), 600, 450);
   compareWithBaseline(window, "HexnutFeatureLabels");
+}
+
+TEST(BaselineImages, HexnutPatchLayout)
+{
+  ASSERT_TRUE(tqmesh::haveDisplay())
+    << "image tests need an X display: run ctest under xvfb-run -a";
+  auto mesh = readHexnut();
+  vtkNew<vtkBaseTriangulation> filter;
+  filter->SetInputData(0, mesh);
+  filter->SetFeaturesData(readHexnutFeatures(mesh));
+  filter->Update();
+  ASSERT_GT(filter->GetPatchLayout()->GetNumberOfCells(), 0);
+  auto window = tqmesh::renderPatchLayout(filter->GetPatchLayout(), 600, 450);
+  compareWithBaseline(window, "HexnutPatchLayout");
 }

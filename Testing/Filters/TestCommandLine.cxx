@@ -4,6 +4,8 @@
 
 #include "MeshIO.h"
 
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -222,8 +224,10 @@ TEST(tqmesh, AcceptsFeaturesAsVTP)
 TEST(tqmesh, WritesTheBaseTriangulation)
 {
   const std::string output = scratchFile("T.obj"), stats = scratchFile("T.json");
-  const CommandResult run = runTqmesh(dataFile("Models/hexnut.vtp") + " -f " +
-    dataFile("Models/hexnut-features.json") + " --stage base -o " + output + " --stats " + stats);
+  const std::string patches = scratchFile("patches.vtp");
+  const CommandResult run =
+    runTqmesh(dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json") +
+      " --stage base -o " + output + " --stats " + stats + " --patches " + patches);
   ASSERT_EQ(run.ExitCode, 0) << run.Err;
   std::ifstream in(stats);
   Json::Value report;
@@ -234,6 +238,18 @@ TEST(tqmesh, WritesTheBaseTriangulation)
   EXPECT_EQ(base["vertices"].asInt() - base["edges"].asInt() + base["triangles"].asInt(), 0);
   EXPECT_EQ(
     3 * base["triangles"].asInt(), 2 * base["edges"].asInt()); // closed: two triangles an edge
+  EXPECT_EQ(base["invertedPatchTriangles"].asInt(), 0);
+  // The patch layout: one patch per triangle of T, every cell in one.
+  std::string patchError;
+  auto layout = tqmesh::readMesh(patches, patchError);
+  ASSERT_TRUE(layout) << patchError;
+  EXPECT_EQ(layout->GetNumberOfPolys(), base["patchTriangles"].asInt());
+  vtkDataArray* patch = layout->GetCellData()->GetArray("BaseTriangle");
+  ASSERT_NE(patch, nullptr);
+  EXPECT_EQ(patch->GetRange()[0], 0);
+  EXPECT_EQ(patch->GetRange()[1], base["triangles"].asInt() - 1);
+  ASSERT_NE(layout->GetPointData()->GetArray("BaseCoordinates"), nullptr);
+  ASSERT_NE(layout->GetPointData()->GetArray("OriginalPointId"), nullptr);
   // The OBJ holds T's triangles, closed and consistently oriented.
   std::string error;
   auto T = tqmesh::readMesh(output, error);
@@ -257,6 +273,15 @@ TEST(tqmesh, WritesTheBaseTriangulation)
     EXPECT_EQ(count, 1);
     EXPECT_EQ(directed.count({ edge.second, edge.first }), 1u);
   }
+}
+
+TEST(tqmesh, PatchesNeedTheBaseStage)
+{
+  const CommandResult run =
+    runTqmesh(dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json") +
+      " -o " + scratchFile("cells.vtp") + " --patches " + scratchFile("never.vtp"));
+  EXPECT_EQ(run.ExitCode, 2);
+  EXPECT_NE(run.Err.find("--patches needs --stage base"), std::string::npos) << run.Err;
 }
 
 TEST(MeshIO, ReadsGzipCompressedMeshes)

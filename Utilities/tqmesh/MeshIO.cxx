@@ -187,7 +187,8 @@ bool plausibleSTL(const std::string& path, std::string& error)
 }
 
 /// Legacy VTK headers declare counts that vtkPolyDataReader allocates for before reading (and VTK
-/// aborts when that fails): every declared count must fit in the file, one byte an element at least.
+/// aborts when that fails): every declared count must fit in the file, one byte an element at
+/// least.
 bool plausibleHeaderCounts(const std::string& path, std::string& error)
 {
   std::ifstream in(path, std::ios::binary);

@@ -4,6 +4,7 @@
 #include <vtkCamera.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkFeatureEdges.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
@@ -15,6 +16,7 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <array>
 #include <cmath>
 #include <initializer_list>
 #include <cstdio>
@@ -41,6 +43,13 @@ void labelColor(int k, double rgb[3])
   {
     rgb[c] = table[sector][c];
   }
+}
+
+std::array<unsigned char, 3> byteColor(const double rgb[3])
+{
+  return { static_cast<unsigned char>(255 * rgb[0] + 0.5),
+    static_cast<unsigned char>(255 * rgb[1] + 0.5),
+    static_cast<unsigned char>(255 * rgb[2] + 0.5) };
 }
 
 /// An actor colouring cells by their direct RGB cell scalars.
@@ -113,10 +122,7 @@ vtkSmartPointer<vtkRenderWindow> renderCellDecomposition(vtkPolyData* decomposit
         x *= shade;
       }
     }
-    const unsigned char value[3] = { static_cast<unsigned char>(255 * rgb[0] + 0.5),
-      static_cast<unsigned char>(255 * rgb[1] + 0.5),
-      static_cast<unsigned char>(255 * rgb[2] + 0.5) };
-    colors->SetTypedTuple(c, value);
+    colors->SetTypedTuple(c, byteColor(rgb).data());
   }
   shown->GetCellData()->SetScalars(colors);
   return windowShowing({ coloredActor(shown) }, width, height);
@@ -150,6 +156,45 @@ vtkSmartPointer<vtkRenderWindow> renderBaseTriangulation(vtkPolyData* triangulat
   vtkSmartPointer<vtkActor> lines = coloredActor(edges);
   lines->GetProperty()->SetLineWidth(3.0);
   return windowShowing({ surface, lines }, width, height);
+}
+
+vtkSmartPointer<vtkRenderWindow> renderPatchLayout(vtkPolyData* patches, int width, int height)
+{
+  vtkDataArray* patch = patches->GetCellData()->GetArray("BaseTriangle");
+  vtkNew<vtkPolyData> shown;
+  shown->CopyStructure(patches);
+  vtkNew<vtkUnsignedCharArray> colors;
+  colors->SetNumberOfComponents(3);
+  colors->SetNumberOfTuples(patches->GetNumberOfCells());
+  for (vtkIdType c = 0; c < patches->GetNumberOfCells(); ++c)
+  {
+    double rgb[3] = { 0.7, 0.7, 0.7 };
+    if (patch)
+    {
+      labelColor(static_cast<int>(patch->GetComponent(c, 0)), rgb);
+    }
+    colors->SetTypedTuple(c, byteColor(rgb).data());
+  }
+  shown->GetCellData()->SetScalars(colors);
+  // Every patch is a separate piece, so the paths are the boundary edges.
+  vtkNew<vtkFeatureEdges> paths;
+  paths->SetInputData(shown);
+  paths->BoundaryEdgesOn();
+  paths->FeatureEdgesOff();
+  paths->NonManifoldEdgesOff();
+  paths->ManifoldEdgesOff();
+  paths->ColoringOff();
+  paths->Update();
+  vtkNew<vtkPolyDataMapper> pathMapper;
+  pathMapper->SetInputConnection(paths->GetOutputPort());
+  pathMapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> pathActor;
+  pathActor->SetMapper(pathMapper);
+  pathActor->GetProperty()->SetColor(0.0, 0.0, 0.0);
+  pathActor->GetProperty()->SetLineWidth(2.0);
+  vtkSmartPointer<vtkActor> surface = coloredActor(shown);
+  surface->GetMapper()->SetResolveCoincidentTopologyToPolygonOffset();
+  return windowShowing({ surface, pathActor }, width, height);
 }
 
 bool writePNG(vtkRenderWindow* window, const std::string& path, std::string& error)

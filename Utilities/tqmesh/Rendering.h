@@ -27,6 +27,10 @@ vtkSmartPointer<vtkRenderWindow> renderBaseTriangulation(vtkPolyData* triangulat
   int width,
   int height);
 
+/// A render window showing a patch layout (vtkBaseTriangulation's output 1): every patch in its
+/// own colour (cell data "BaseTriangle"), the paths between base vertices black.
+vtkSmartPointer<vtkRenderWindow> renderPatchLayout(vtkPolyData* patches, int width, int height);
+
 /// Renders a window into a PNG file.
 bool writePNG(vtkRenderWindow* window, const std::string& path, std::string& error);
 

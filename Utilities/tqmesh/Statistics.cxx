@@ -138,7 +138,7 @@ void Statistics::setHarmonicTimings(double laplacian, double factorization, doub
   detail["solves"] = solves;
 }
 
-void Statistics::setBaseTriangulation(vtkPolyData* triangulation)
+void Statistics::setBaseTriangulation(vtkPolyData* triangulation, vtkPolyData* patches)
 {
   vtkFieldData* fd = triangulation->GetFieldData();
   Json::Value& base = this->Root["base"];
@@ -149,6 +149,8 @@ void Statistics::setBaseTriangulation(vtkPolyData* triangulation)
   base["insertedSites"] = intValue(fd, "InsertedSiteCount");
   base["rounds"] = intValue(fd, "Rounds");
   base["refinements"] = intValue(fd, "Refinements");
+  base["patchTriangles"] = static_cast<Json::Int64>(patches->GetNumberOfPolys());
+  base["invertedPatchTriangles"] = intValue(patches->GetFieldData(), "InvertedTriangleCount");
 }
 
 void Statistics::addStageTime(const std::string& stage, double seconds)
@@ -193,6 +195,8 @@ std::string Statistics::summary() const
     {
       out << ", on the mesh split 1-to-4 " << b["refinements"].asInt() << " time(s)";
     }
+    out << "; " << b["patchTriangles"].asInt64() << " triangles in the patches, "
+        << b["invertedPatchTriangles"].asInt() << " inverted";
     out << "\n";
   }
   out << "time:";

@@ -23,9 +23,9 @@ public:
   void setDecomposition(vtkPolyData* decomposition);
   /// Stage 1's solver timings.
   void setHarmonicTimings(double laplacian, double factorization, double solves);
-  /// Stage 2: counts of T, its Euler characteristic, the inserted sites and rounds
-  /// (vtkBaseTriangulation).
-  void setBaseTriangulation(vtkPolyData* triangulation);
+  /// Stage 2: counts of T, its Euler characteristic, the inserted sites and rounds, and the size
+  /// of the patch layout (vtkBaseTriangulation's two outputs).
+  void setBaseTriangulation(vtkPolyData* triangulation, vtkPolyData* patches);
   void addStageTime(const std::string& stage, double seconds);
 
   std::string toJSON() const;

@@ -37,7 +37,8 @@ namespace
 
 const char* const usage =
   "usage: tqmesh INPUT -f FEATURES -o OUTPUT [--stage harmonic|base] [--stats STATS.json]\n"
-  "              [--screenshot PNG] [--harmonic-fields] [--snap-tolerance T]\n"
+  "              [--patches PATCHES.vtp] [--screenshot PNG] [--harmonic-fields]\n"
+  "              [--snap-tolerance T]\n"
   "\n"
   "  INPUT               triangle mesh: .obj .ply .stl .vtp .vtk .off, or any of them .gz\n"
   "  -f FEATURES         feature file: .json ({\"sites\": [...], \"curves\": [[...], ...]}) or "
@@ -45,15 +46,18 @@ const char* const usage =
   "  -o OUTPUT           result, format by extension: .vtp (all arrays) .vtk .obj .ply .stl .off\n"
   "  --stage NAME        last stage to run: harmonic (the cell decomposition) or base (the\n"
   "                      base triangulation T; .obj .ply .stl .off get its triangles) [harmonic]\n"
+  "  --patches FILE      with --stage base: also write the patch layout (the surface cut into\n"
+  "                      one patch per triangle of T, with BaseTriangle and BaseCoordinates)\n"
   "  --stats FILE        write sizes, decomposition topology and stage times as JSON\n"
-  "  --screenshot PNG    render the result offscreen (needs an X display, e.g. xvfb-run)\n"
+  "  --screenshot PNG    render the result offscreen (needs an X display, e.g. xvfb-run); with\n"
+  "                      --stage base, the patches coloured by base triangle\n"
   "  --harmonic-fields   also output every harmonic function (array HarmonicFields)\n"
   "  --snap-tolerance T  max distance of feature points from the mesh, relative to the\n"
   "                      bounding-box diagonal [0.01]\n";
 
 struct Options
 {
-  std::string Input, Features, Output, Stage = "harmonic", Stats, Screenshot;
+  std::string Input, Features, Output, Stage = "harmonic", Stats, Screenshot, Patches;
   bool HarmonicFields = false;
   double SnapTolerance = 0.01;
 };
@@ -68,6 +72,7 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     { "--stage", &options.Stage },
     { "--stats", &options.Stats },
     { "--screenshot", &options.Screenshot },
+    { "--patches", &options.Patches },
     { "--snap-tolerance", &tolerance } };
   for (int i = 1; i < argc; ++i)
   {
@@ -120,6 +125,11 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
   if (options.Stage != "harmonic" && options.Stage != "base")
   {
     error = "unknown stage '" + options.Stage + "' (available: harmonic, base)";
+    return false;
+  }
+  if (!options.Patches.empty() && options.Stage != "base")
+  {
+    error = "--patches needs --stage base";
     return false;
   }
   return true;
@@ -266,7 +276,7 @@ int main(int argc, char* argv[])
       return fail(error);
     }
     result = base->GetOutput();
-    stats.setBaseTriangulation(result);
+    stats.setBaseTriangulation(result, base->GetPatchLayout());
     stats.addStageTime("base", clock.lap());
   }
 
@@ -276,11 +286,17 @@ int main(int argc, char* argv[])
   {
     return fail("cannot write " + options.Output);
   }
+  if (!options.Patches.empty() &&
+    !tqmesh::writeMesh(base->GetPatchLayout(), outputs.stage(options.Patches), error))
+  {
+    return fail("cannot write " + options.Patches);
+  }
   stats.addStageTime("write", clock.lap());
   if (!options.Screenshot.empty())
   {
-    auto window = options.Stage == "base" ? tqmesh::renderBaseTriangulation(result, 1000, 750)
-                                          : tqmesh::renderCellDecomposition(result, 1000, 750);
+    auto window = options.Stage == "base"
+      ? tqmesh::renderPatchLayout(base->GetPatchLayout(), 1000, 750)
+      : tqmesh::renderCellDecomposition(result, 1000, 750);
     if (!tqmesh::writePNG(window, outputs.stage(options.Screenshot), error))
     {
       return fail("cannot write " + options.Screenshot);
