@@ -84,11 +84,8 @@ int EditableTriangleMesh::splitEdge(int q, int r, double t)
 std::vector<std::vector<int>> EditableTriangleMesh::components(const std::vector<int>& faces,
   const std::function<bool(int, int)>& separated) const
 {
-  std::map<int, int> piece; // face -> component, -1 before it is reached
-  for (int f : faces)
-  {
-    piece[f] = -1;
-  }
+  // piece[f]: -2 outside the set, -1 in it and not reached yet, else its component.
+  std::vector<int>& piece = this->markFaces(faces);
   std::vector<std::vector<int>> result;
   for (int seed : faces)
   {
@@ -109,16 +106,16 @@ std::vector<std::vector<int>> EditableTriangleMesh::components(const std::vector
       {
         const int a = this->Faces[f][c], b = this->Faces[f][(c + 1) % 3];
         const int g = this->across(f, a, b);
-        const auto it = g < 0 ? piece.end() : piece.find(g);
-        if (it != piece.end() && it->second < 0 && !separated(a, b))
+        if (g >= 0 && piece[g] == -1 && !separated(a, b))
         {
-          it->second = id;
+          piece[g] = id;
           stack.push_back(g);
         }
       }
     }
     std::sort(result[id].begin(), result[id].end());
   }
+  this->unmarkFaces(faces);
   return result;
 }
 
@@ -128,7 +125,7 @@ Status EditableTriangleMesh::localDisk(const std::vector<int>& faces,
 {
   disk = LocalDisk();
   disk.Faces = faces;
-  std::map<int, int> index; // mesh face -> position in faces
+  std::vector<int>& index = this->markFaces(faces); // mesh face -> position in faces, or -2
   for (size_t i = 0; i < faces.size(); ++i)
   {
     index[faces[i]] = static_cast<int>(i);
@@ -146,30 +143,31 @@ Status EditableTriangleMesh::localDisk(const std::vector<int>& faces,
     {
       const int a = this->Faces[f][c], b = this->Faces[f][(c + 1) % 3];
       const int g = this->across(f, a, b);
-      const auto it = g < 0 ? index.end() : index.find(g);
-      if (it == index.end() || separated(a, b))
+      if (g < 0 || index[g] < 0 || separated(a, b))
       {
         open[3 * i + c] = 1;
         continue;
       }
-      const int j = it->second;
+      const int j = index[g];
       parent[root(3 * static_cast<int>(i) + c)] = root(3 * j + this->corner(g, a));
       parent[root(3 * static_cast<int>(i) + (c + 1) % 3)] = root(3 * j + this->corner(g, b));
     }
   }
-  std::map<int, int> local; // root corner -> local vertex, numbered in order of first corner
+  this->unmarkFaces(faces);
+  std::vector<int> local(
+    3 * faces.size(), -1); // root corner -> local vertex, in order of first use
   disk.Corners.resize(faces.size());
   for (size_t i = 0; i < faces.size(); ++i)
   {
     for (int c = 0; c < 3; ++c)
     {
-      const auto [it, inserted] =
-        local.emplace(root(3 * static_cast<int>(i) + c), static_cast<int>(local.size()));
-      if (inserted)
+      int& l = local[root(3 * static_cast<int>(i) + c)];
+      if (l < 0)
       {
+        l = static_cast<int>(disk.VertexOrigin.size());
         disk.VertexOrigin.push_back(this->Faces[faces[i]][c]);
       }
-      disk.Corners[i][c] = it->second;
+      disk.Corners[i][c] = l;
     }
   }
   std::map<int, int> next; // boundary half-edges
@@ -214,6 +212,24 @@ Status EditableTriangleMesh::localDisk(const std::vector<int>& faces,
       " boundary loop");
   }
   return Status();
+}
+
+std::vector<int>& EditableTriangleMesh::markFaces(const std::vector<int>& faces) const
+{
+  this->FaceMark.resize(this->Faces.size(), -2);
+  for (int f : faces)
+  {
+    this->FaceMark[f] = -1;
+  }
+  return this->FaceMark;
+}
+
+void EditableTriangleMesh::unmarkFaces(const std::vector<int>& faces) const
+{
+  for (int f : faces)
+  {
+    this->FaceMark[f] = -2;
+  }
 }
 
 } // namespace tqm

@@ -82,7 +82,13 @@ public:
     LocalDisk& disk) const;
 
 private:
+  /// Marks the faces of a set in FaceMark (-1; -2 elsewhere) for constant-time membership;
+  /// unmarkFaces() restores it, so each call costs the size of its set, not of the mesh.
+  std::vector<int>& markFaces(const std::vector<int>& faces) const;
+  void unmarkFaces(const std::vector<int>& faces) const;
+
   std::vector<std::vector<int>> VertexFaces;
+  mutable std::vector<int> FaceMark;
 };
 
 } // namespace tqm

@@ -78,6 +78,21 @@ void expectValidLayout(const tqm::SurfaceMesh& surface,
     }
   }
   EXPECT_NEAR(patchArea, surfaceArea, 1e-9 * surfaceArea) << name;
+  // The pieces of every input triangle tile it: each lies in one patch, none overlap.
+  std::vector<double> pieceArea(result.Mesh.faceCount(), 0.0);
+  for (size_t f = 0; f < layout.Faces.size(); ++f)
+  {
+    const auto& c = layout.Faces[f];
+    pieceArea[layout.FaceOrigin[f]] +=
+      triangleArea(layout.Positions[c[0]], layout.Positions[c[1]], layout.Positions[c[2]]);
+  }
+  for (int f = 0; f < result.Mesh.faceCount(); ++f)
+  {
+    const auto& F = result.Mesh.faces();
+    const auto& V = result.Mesh.positions();
+    const double area = triangleArea(V.row(F(f, 0)), V.row(F(f, 1)), V.row(F(f, 2)));
+    ASSERT_NEAR(pieceArea[f], area, 1e-9 * area + 1e-15) << name << ": triangle " << f;
+  }
   EXPECT_EQ(std::count(patchFaceCount.begin(), patchFaceCount.end(), 0), 0) << name;
   EXPECT_EQ(layout.InvertedFaceCount, 0) << name;
   EXPECT_GT(layout.SmallestRelativeArea, 0.0) << name;

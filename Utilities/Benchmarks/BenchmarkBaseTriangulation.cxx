@@ -4,7 +4,9 @@
 //
 //   build/Utilities/Benchmarks/BenchmarkBaseTriangulation --benchmark_repetitions=5
 //
-// Counters: rounds (stage-1 runs) and inserted sites. Needs ../shared/data; skips without it.
+// Counters: rounds (stage-1 runs) and inserted sites. PatchLayout times the map from the surface
+// onto a valid T alone (refinement along the cells, mean value maps of the cells, chords,
+// patches and their mean value parametrization). Needs ../shared/data; skips without it.
 #include "BaseTriangulationConstruction.h"
 #include "BenchmarkCases.h"
 
@@ -35,8 +37,37 @@ void BaseTriangulation(benchmark::State& state, const char* name, int subdivisio
   state.counters["inserted"] = static_cast<double>(result.InsertedSites.size());
   state.counters["base_triangles"] = static_cast<double>(result.Triangulation.Triangles.size());
 }
+void PatchLayout(benchmark::State& state, const char* name, int subdivisions)
+{
+  CoreCase c;
+  if (!setUp(state, name, subdivisions, c))
+  {
+    return;
+  }
+  tqm::BaseTriangulationResult result;
+  if (!tqm::constructBaseTriangulation(c.Surface, c.Input, tqm::BaseTriangulationOptions(), result))
+  {
+    state.SkipWithError("no valid base triangulation");
+    return;
+  }
+  tqm::PatchLayout layout;
+  for (auto _ : state)
+  {
+    if (!tqm::buildPatchLayout(
+          result.Mesh, result.Features, result.Labeling, result.Triangulation, layout))
+    {
+      state.SkipWithError("no patch layout");
+      return;
+    }
+  }
+  state.counters["patch_faces"] = static_cast<double>(layout.Faces.size());
+}
 } // namespace
 
+BENCHMARK_CAPTURE(PatchLayout, armadillo_26K_80sites, "armadillo.off", 0)
+  ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(PatchLayout, fertility_loop2_72K_80sites, "fertility.off", 2)
+  ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BaseTriangulation, armadillo_26K_80sites, "armadillo.off", 0)
   ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BaseTriangulation, fertility_loop2_72K_80sites, "fertility.off", 2)
