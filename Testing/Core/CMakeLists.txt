@@ -5,6 +5,7 @@ add_executable(TestCore
   TestFeatureSet.cxx
   TestHarmonicCellDecomposition.cxx
   TestLinearSubdivision.cxx
+  TestMeanValueParametrization.cxx
   TestMeshes.cxx
   TestSurfaceMesh.cxx)
 target_link_libraries(TestCore PRIVATE TemplateQuadMeshingCore GTest::gtest GTest::gtest_main)

@@ -1,4 +1,5 @@
 #include "BaseTriangulation.h"
+#include "BaseTriangulationConstruction.h"
 #include "HarmonicCellDecomposition.h"
 #include "TestMeshes.h"
 
@@ -55,6 +56,30 @@ std::string describe(const std::vector<BaseTriangulationProblem>& problems)
   return text;
 }
 
+/// The 12 edges of test::cube() as curves, each from its corner at -1 to its corner at +1.
+FeatureInput cubeEdgeCurves(const test::MeshData& box)
+{
+  FeatureInput input;
+  auto corner = [&](int x, int y, int z)
+  { return test::nearestVertex(box.V, Eigen::RowVector3d(x, y, z)); };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (int s : { -1, 1 })
+    {
+      for (int t : { -1, 1 })
+      {
+        int a[3], b[3];
+        a[axis] = -1;
+        b[axis] = 1;
+        a[(axis + 1) % 3] = b[(axis + 1) % 3] = s;
+        a[(axis + 2) % 3] = b[(axis + 2) % 3] = t;
+        input.Curves.push_back({ corner(a[0], a[1], a[2]), corner(b[0], b[1], b[2]) });
+      }
+    }
+  }
+  return input;
+}
+
 } // namespace
 
 TEST(BaseTriangulation, OctahedralSitesGiveAnOctahedron)
@@ -94,30 +119,14 @@ TEST(BaseTriangulation, CubeEdgesAsCurvesAreEdgesOfT)
 {
   const test::MeshData box = test::cube(12);
   const SurfaceMesh mesh = test::buildMesh(box);
-  FeatureInput input;
-  auto corner = [&](int x, int y, int z)
-  { return test::nearestVertex(box.V, Eigen::RowVector3d(x, y, z)); };
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    for (int s : { -1, 1 })
-    {
-      for (int t : { -1, 1 })
-      {
-        int a[3], b[3];
-        a[axis] = -1;
-        b[axis] = 1;
-        a[(axis + 1) % 3] = b[(axis + 1) % 3] = s;
-        a[(axis + 2) % 3] = b[(axis + 2) % 3] = t;
-        input.Curves.push_back({ corner(a[0], a[1], a[2]), corner(b[0], b[1], b[2]) });
-      }
-    }
-  }
+  const FeatureInput input = cubeEdgeCurves(box);
   FeatureSet features;
   BaseTriangulation T;
   std::vector<BaseTriangulationProblem> problems;
   triangulate(mesh, input, features, T, problems);
   ASSERT_TRUE(problems.empty()) << describe(problems);
-  // 8 corners; each square face is a 4-cell junction split into 2 triangles.
+  // 8 corners; the four corner cells of each square meet at two points (two faces with three
+  // labels), so each square gives 2 triangles.
   EXPECT_EQ(T.Vertices.size(), 8u);
   EXPECT_EQ(T.Triangles.size(), 12u);
   EXPECT_EQ(T.Edges.size(), 18u);
@@ -128,4 +137,106 @@ TEST(BaseTriangulation, CubeEdgesAsCurvesAreEdgesOfT)
     curveEdges += T.EdgeFeature[e] >= 0;
   }
   EXPECT_EQ(curveEdges, 12);
+}
+
+namespace
+{
+/// Stage 2 without site insertion, with the patch layout, which must be one-to-one.
+void layOut(const SurfaceMesh& mesh, const FeatureInput& input, BaseTriangulationResult& result)
+{
+  BaseTriangulationOptions options;
+  options.AutoInsertSites = false;
+  const Status st = constructBaseTriangulation(mesh, input, options, result);
+  ASSERT_TRUE(st.ok()) << st.message();
+  EXPECT_EQ(result.Layout.InvertedFaceCount, 0);
+}
+
+double area(const std::vector<Eigen::Vector3d>& P, const std::array<int, 3>& f)
+{
+  return 0.5 * (P[f[1]] - P[f[0]]).cross(P[f[2]] - P[f[0]]).norm();
+}
+} // namespace
+
+TEST(PatchLayout, OctahedralSitesCutTheSphereIntoEightPatches)
+{
+  const test::MeshData sphere = test::icosphere(4);
+  const SurfaceMesh mesh = test::buildMesh(sphere);
+  FeatureInput input;
+  for (const Eigen::RowVector3d& p : { Eigen::RowVector3d(1, 0, 0),
+         Eigen::RowVector3d(-1, 0, 0),
+         Eigen::RowVector3d(0, 1, 0),
+         Eigen::RowVector3d(0, -1, 0),
+         Eigen::RowVector3d(0, 0, 1),
+         Eigen::RowVector3d(0, 0, -1) })
+  {
+    input.Sites.push_back(test::nearestVertex(sphere.V, p));
+  }
+  BaseTriangulationResult result;
+  ASSERT_NO_FATAL_FAILURE(layOut(mesh, input, result));
+  const PatchLayout& layout = result.Layout;
+  std::vector<double> patchArea(8, 0.0);
+  double total = 0.0;
+  for (size_t f = 0; f < layout.Faces.size(); ++f)
+  {
+    patchArea[layout.FacePatch[f]] += area(layout.Positions, layout.Faces[f]);
+  }
+  for (int f = 0; f < mesh.faceCount(); ++f)
+  {
+    const auto& F = mesh.faces();
+    total += 0.5 *
+      (mesh.positions().row(F(f, 1)) - mesh.positions().row(F(f, 0)))
+        .cross(mesh.positions().row(F(f, 2)) - mesh.positions().row(F(f, 0)))
+        .norm();
+  }
+  // Nearly symmetric sites: every patch is close to an eighth of the sphere.
+  for (double a : patchArea)
+  {
+    EXPECT_NEAR(a, total / 8.0, 0.1 * total / 8.0);
+  }
+  // A base vertex is a corner (coordinate 1) of each of its four patches.
+  for (const BaseVertex& b : result.Triangulation.Vertices)
+  {
+    int corners = 0;
+    for (size_t p = 0; p < layout.PatchVertexOrigin.size(); ++p)
+    {
+      if (layout.PatchVertexOrigin[p] == b.MeshVertex)
+      {
+        EXPECT_NEAR(layout.PatchVertexCoordinates.row(p).maxCoeff(), 1.0, 1e-12);
+        ++corners;
+      }
+    }
+    EXPECT_EQ(corners, 4);
+  }
+}
+
+TEST(PatchLayout, CubeEdgesBoundPatchesThatTileTheSquares)
+{
+  const test::MeshData box = test::cube(8);
+  const SurfaceMesh mesh = test::buildMesh(box);
+  const FeatureInput input = cubeEdgeCurves(box);
+  BaseTriangulationResult result;
+  ASSERT_NO_FATAL_FAILURE(layOut(mesh, input, result));
+  const PatchLayout& layout = result.Layout;
+  // The sharp edges are paths, so every patch lies in one square, and the two patches of a square
+  // cover exactly its area, 4.
+  std::map<int, int> squareOfPatch;
+  std::map<int, double> squareArea;
+  for (size_t f = 0; f < layout.Faces.size(); ++f)
+  {
+    const auto& c = layout.Faces[f];
+    const Eigen::Vector3d n = (layout.Positions[c[1]] - layout.Positions[c[0]])
+                                .cross(layout.Positions[c[2]] - layout.Positions[c[0]]);
+    int axis;
+    n.cwiseAbs().maxCoeff(&axis);
+    const int square = 2 * axis + (n(axis) > 0);
+    const auto [it, inserted] = squareOfPatch.emplace(layout.FacePatch[f], square);
+    EXPECT_EQ(it->second, square) << "patch " << layout.FacePatch[f] << " folds over an edge";
+    squareArea[square] += area(layout.Positions, c);
+  }
+  ASSERT_EQ(squareArea.size(), 6u);
+  for (const auto& [square, a] : squareArea)
+  {
+    EXPECT_NEAR(a, 4.0, 1e-12) << "square " << square;
+  }
+  EXPECT_EQ(squareOfPatch.size(), 12u);
 }
