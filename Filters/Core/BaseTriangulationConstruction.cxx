@@ -3,6 +3,7 @@
 #include "LinearSubdivision.h"
 
 #include <algorithm>
+#include <chrono>
 #include <functional>
 #include <limits>
 #include <queue>
@@ -14,6 +15,22 @@ namespace tqm
 
 namespace
 {
+/// Seconds since construction or the last lap.
+class Stopwatch
+{
+public:
+  double lap()
+  {
+    const auto now = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(now - this->Start).count();
+    this->Start = now;
+    return seconds;
+  }
+
+private:
+  std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
+};
+
 /// Edge-path distance from the nearest feature vertex, for every vertex.
 std::vector<double> distanceFromFeatures(const SurfaceMesh& mesh, const FeatureSet& features)
 {
@@ -157,6 +174,7 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
   for (int round = 1; round <= std::max(1, options.MaxRounds); ++round)
   {
     ++result.Rounds;
+    Stopwatch clock;
     status = buildFeatureSet(mesh, current, result.Features);
     status = status
       ? harmonicCellDecomposition(mesh, result.Features, options.Harmonic, result.Harmonic)
@@ -165,9 +183,11 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
     {
       return Outcome::Failed;
     }
+    result.HarmonicSeconds += clock.lap();
     baseVertexLabeling(mesh, result.Features, result.Harmonic.Label, result.Labeling);
     extractBaseTriangulation(
       mesh, result.Features, result.Labeling, result.Triangulation, result.Problems);
+    result.TriangulationSeconds += clock.lap();
     if (result.Problems.empty())
     {
       return Outcome::Valid;
@@ -179,6 +199,7 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
       return Outcome::Failed;
     }
     const std::vector<int> sites = sitesToInsert(mesh, result);
+    result.InsertionSeconds += clock.lap();
     if (sites.empty())
     {
       status =
@@ -217,8 +238,11 @@ Status constructBaseTriangulation(const SurfaceMesh& mesh,
       insertSitesUntilValid(result.Mesh, input, options, result, status, progress);
     if (outcome == Outcome::Valid)
     {
-      return buildPatchLayout(
+      Stopwatch clock;
+      status = buildPatchLayout(
         result.Mesh, result.Features, result.Labeling, result.Triangulation, result.Layout);
+      result.LayoutSeconds = clock.lap();
+      return status;
     }
     if (outcome == Outcome::Failed || result.Refinements >= options.MaxRefinements)
     {

@@ -49,6 +49,10 @@ struct BaseTriangulationResult
   std::vector<int> InsertedSites; ///< mesh vertices of the sites added, in order
   int Rounds = 0;                 ///< stage-1 runs, over all refinements
   std::vector<BaseTriangulationProblem> Problems; ///< of the last round (empty on success)
+  /// Wall-clock seconds, over all rounds: features and stage 1; vertex splits, T and its checks;
+  /// choosing sites; the patch layout.
+  double HarmonicSeconds = 0.0, TriangulationSeconds = 0.0, InsertionSeconds = 0.0,
+         LayoutSeconds = 0.0;
 };
 
 /// Builds a valid base triangulation, inserting sites where needed.

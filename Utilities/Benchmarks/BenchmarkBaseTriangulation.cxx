@@ -36,6 +36,10 @@ void BaseTriangulation(benchmark::State& state, const char* name, int subdivisio
   state.counters["rounds"] = result.Rounds;
   state.counters["inserted"] = static_cast<double>(result.InsertedSites.size());
   state.counters["base_triangles"] = static_cast<double>(result.Triangulation.Triangles.size());
+  state.counters["harmonic_s"] = result.HarmonicSeconds;
+  state.counters["T_s"] = result.TriangulationSeconds;
+  state.counters["insertion_s"] = result.InsertionSeconds;
+  state.counters["layout_s"] = result.LayoutSeconds;
 }
 void PatchLayout(benchmark::State& state, const char* name, int subdivisions)
 {
