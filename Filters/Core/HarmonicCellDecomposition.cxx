@@ -1,6 +1,6 @@
 #include "HarmonicCellDecomposition.h"
 
-#include "HarmonicSolver.h"
+#include "HarmonicArgmax.h"
 
 #include <algorithm>
 #include <chrono>
@@ -10,7 +10,6 @@ namespace tqm
 
 namespace
 {
-constexpr double kTieTolerance = 1e-10;
 
 double secondsSince(std::chrono::steady_clock::time_point start)
 {
@@ -21,6 +20,18 @@ double secondsSince(std::chrono::steady_clock::time_point start)
 Status harmonicCellDecomposition(const SurfaceMesh& mesh,
   const FeatureSet& features,
   const HarmonicCellDecompositionOptions& options,
+  HarmonicCellDecompositionResult& result,
+  const ProgressCallback& progress)
+{
+  HarmonicSolver solver(options.Backend);
+  return harmonicCellDecomposition(mesh, features, options, solver, nullptr, result, progress);
+}
+
+Status harmonicCellDecomposition(const SurfaceMesh& mesh,
+  const FeatureSet& features,
+  const HarmonicCellDecompositionOptions& options,
+  HarmonicSolver& solver,
+  Eigen::MatrixXd* freeFields,
   HarmonicCellDecompositionResult& result,
   const ProgressCallback& progress)
 {
@@ -39,7 +50,6 @@ Status harmonicCellDecomposition(const SurfaceMesh& mesh,
   result.DegenerateFaces = std::move(report.DegenerateFaces);
   result.LaplacianSeconds = secondsSince(start);
 
-  HarmonicSolver solver(options.Backend);
   if (Status st = solver.precompute(L, features); !st)
   {
     return st;
@@ -52,13 +62,20 @@ Status harmonicCellDecomposition(const SurfaceMesh& mesh,
   }
 
   start = std::chrono::steady_clock::now();
-  result.Label.assign(nv, -1);
-  result.Max.assign(nv, -1.0);
-  std::vector<double> labelValue(nv, -1.0);
   if (options.KeepFields)
   {
     result.Fields.resize(nv, nf);
   }
+  if (freeFields)
+  {
+    freeFields->resize(solver.freeVertexCount(), nf);
+  }
+  std::vector<int> vertices(nv);
+  for (int v = 0; v < nv; ++v)
+  {
+    vertices[v] = v;
+  }
+  HarmonicArgmax argmax(nv);
   const int block = std::max(1, options.BlockSize);
   Eigen::MatrixXd H;
   for (int first = 0; first < nf; first += block)
@@ -70,35 +87,25 @@ Status harmonicCellDecomposition(const SurfaceMesh& mesh,
     }
     for (int k = 0; k < count; ++k)
     {
-      for (int v = 0; v < nv; ++v)
-      {
-        // Values closer than the tolerance are a tie, which the smaller index keeps; so labels do
-        // not depend on the solver's rounding where a symmetric model makes two functions equal.
-        if (H(v, k) > labelValue[v] + kTieTolerance)
-        {
-          labelValue[v] = H(v, k);
-          result.Label[v] = first + k;
-        }
-        result.Max[v] = std::max(result.Max[v], H(v, k));
-      }
+      argmax.add(first + k, H.col(k).data(), vertices);
     }
     if (options.KeepFields)
     {
       result.Fields.middleCols(first, count) = H;
+    }
+    if (freeFields)
+    {
+      for (int i = 0; i < solver.freeVertexCount(); ++i)
+      {
+        freeFields->row(i).segment(first, count) = H.row(solver.freeVertices()[i]);
+      }
     }
     if (progress && !progress(0.1 + 0.9 * (first + count) / nf))
     {
       return Status::Error("aborted");
     }
   }
-  // A feature vertex keeps its feature, whatever roundoff says about neighbouring functions.
-  for (int v = 0; v < nv; ++v)
-  {
-    if (features.VertexFeature[v] >= 0)
-    {
-      result.Label[v] = features.VertexFeature[v];
-    }
-  }
+  argmax.finish(features, result.Label, result.Max);
   result.SolveSeconds = secondsSince(start);
   return Status();
 }

@@ -14,6 +14,7 @@
 
 #include "CotangentLaplacian.h"
 #include "FeatureSet.h"
+#include "HarmonicSolver.h"
 #include "PositiveDefiniteSolver.h"
 
 #include <Eigen/Core>
@@ -58,6 +59,18 @@ using ProgressCallback = std::function<bool(double)>;
 Status harmonicCellDecomposition(const SurfaceMesh& mesh,
   const FeatureSet& features,
   const HarmonicCellDecompositionOptions& options,
+  HarmonicCellDecompositionResult& result,
+  const ProgressCallback& progress = ProgressCallback());
+
+/// The same with a caller's solver, which stays factored for further solves
+/// (IncrementalHarmonicDecomposition), and optionally every function at the free vertices.
+/// @param[in,out] solver  factored here (its Backend is used, not options.Backend)
+/// @param[out] freeFields  #free by #features (rows in solver.freeVertices() order); may be null
+Status harmonicCellDecomposition(const SurfaceMesh& mesh,
+  const FeatureSet& features,
+  const HarmonicCellDecompositionOptions& options,
+  HarmonicSolver& solver,
+  Eigen::MatrixXd* freeFields,
   HarmonicCellDecompositionResult& result,
   const ProgressCallback& progress = ProgressCallback());
 

@@ -39,7 +39,8 @@ Status HarmonicSolver::precompute(const Eigen::SparseMatrix<double>& L, const Fe
     }
   }
 
-  std::vector<int> freeIndex(nv, -1);
+  std::vector<int>& freeIndex = this->FreeIndex;
+  freeIndex.assign(nv, -1);
   this->FreeVertices.clear();
   for (int v = 0; v < nv; ++v)
   {
@@ -99,6 +100,21 @@ Status HarmonicSolver::precompute(const Eigen::SparseMatrix<double>& L, const Fe
       "the Laplacian of the free vertices could not be factored (" + st.message() + ")");
   }
   return Status();
+}
+
+Status HarmonicSolver::solveUnitSources(const std::vector<int>& vertices, Eigen::MatrixXd& X) const
+{
+  Eigen::MatrixXd E = Eigen::MatrixXd::Zero(this->freeVertexCount(), vertices.size());
+  for (size_t k = 0; k < vertices.size(); ++k)
+  {
+    const int i = this->FreeIndex[vertices[k]];
+    if (i < 0)
+    {
+      return Status::Error("vertex " + std::to_string(vertices[k]) + " is not free");
+    }
+    E(i, static_cast<Eigen::Index>(k)) = 1.0;
+  }
+  return this->Solver.solve(E, X);
 }
 
 Status HarmonicSolver::solve(int first, int count, Eigen::MatrixXd& H) const

@@ -39,7 +39,15 @@ public:
   /// @param[out] H  #V by count; column k is h_{first+k}
   Status solve(int first, int count, Eigen::MatrixXd& H) const;
 
+  /// Solves L_FF X = E, E the unit columns of the given free vertices: how the free values respond
+  /// to a unit source at each of them.
+  /// @param[out] X  #free by #vertices
+  Status solveUnitSources(const std::vector<int>& vertices, Eigen::MatrixXd& X) const;
+
   int featureCount() const { return static_cast<int>(this->Rhs.cols()); }
+  /// The free vertices (in no feature), increasing; freeIndex(v) is v's position, or -1.
+  const std::vector<int>& freeVertices() const { return this->FreeVertices; }
+  int freeIndex(int v) const { return this->FreeIndex[v]; }
   int freeVertexCount() const { return static_cast<int>(this->FreeVertices.size()); }
   PositiveDefiniteSolver::Backend backend() const { return this->Solver.backend(); }
   /// Wall-clock seconds spent by precompute() in the factorization (analysis included).
@@ -48,6 +56,7 @@ public:
 private:
   PositiveDefiniteSolver Solver;
   std::vector<int> FreeVertices;      // free row -> vertex
+  std::vector<int> FreeIndex;         // vertex -> free row, or -1
   std::vector<int> ConstraintOffsets; // CSR over vertices: the features constraining each vertex
   std::vector<int> ConstraintFeatures;
   Eigen::SparseMatrix<double> Rhs; // #free by #features: -L_FC g_C for every feature
