@@ -1,5 +1,6 @@
 #include "BaseTriangulationConstruction.h"
 
+#include "IncrementalHarmonicDecomposition.h"
 #include "LinearSubdivision.h"
 
 #include <algorithm>
@@ -171,14 +172,22 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
 {
   FeatureInput current = input;
   result.InsertedSites.clear();
+  IncrementalHarmonicDecomposition incremental;
   for (int round = 1; round <= std::max(1, options.MaxRounds); ++round)
   {
     ++result.Rounds;
     Stopwatch clock;
     status = buildFeatureSet(mesh, current, result.Features);
-    status = status
-      ? harmonicCellDecomposition(mesh, result.Features, options.Harmonic, result.Harmonic)
-      : status;
+    if (status)
+    {
+      // Later rounds correct the first round's functions for the inserted sites; should that not
+      // apply (it always should), decompose afresh.
+      const bool updated = round > 1 &&
+        incremental.update(result.Features, result.InsertedSites, result.Harmonic).ok();
+      status = updated
+        ? status
+        : incremental.initialize(mesh, result.Features, options.Harmonic, result.Harmonic);
+    }
     if (!status)
     {
       return Outcome::Failed;

@@ -8,6 +8,7 @@ set(sources
   FeatureSet.cxx
   HarmonicCellDecomposition.cxx
   HarmonicSolver.cxx
+  IncrementalHarmonicDecomposition.cxx
   EditableTriangleMesh.cxx
   LinearSubdivision.cxx
   MeanValueParametrization.cxx

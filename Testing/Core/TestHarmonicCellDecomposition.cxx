@@ -1,6 +1,7 @@
 #include "DecompositionTopology.h"
 #include "HarmonicCellDecomposition.h"
 #include "HarmonicSolver.h"
+#include "IncrementalHarmonicDecomposition.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>
@@ -195,4 +196,47 @@ TEST(HarmonicSolver, SolvesALinearProblemOnAGridExactly)
     EXPECT_NEAR(H(v, 0), 1.0 - x, 1e-12);
     EXPECT_NEAR(H(v, 1), x, 1e-12);
   }
+}
+
+TEST(IncrementalHarmonicDecomposition, AddedSitesGiveTheFreshDecomposition)
+{
+  // A curve (so that feature indices shift when sites are added) and the octahedral sites; then
+  // sites added in two rounds. Each update must equal decomposing the larger set afresh.
+  const SurfaceMesh mesh = test::buildMesh(test::icosphere(3));
+  FeatureInput input = octahedralSites(mesh.positions());
+  input.Curves.push_back({ test::nearestVertex(mesh.positions(), Eigen::RowVector3d(0.6, 0.6, 0.5)),
+    test::nearestVertex(mesh.positions(), Eigen::RowVector3d(0.5, 0.6, -0.6)) });
+  IncrementalHarmonicDecomposition incremental;
+  HarmonicCellDecompositionResult first;
+  ASSERT_TRUE(
+    incremental.initialize(mesh, resolve(mesh, input), HarmonicCellDecompositionOptions(), first)
+      .ok());
+  std::vector<int> added;
+  for (const std::vector<Eigen::RowVector3d>& round :
+    { std::vector<Eigen::RowVector3d>{ { -0.6, 0.6, 0.5 }, { 0.6, -0.6, -0.5 } },
+      std::vector<Eigen::RowVector3d>{
+        { -0.5, -0.6, 0.6 }, { 0.2, 0.9, 0.3 }, { -0.7, 0.1, -0.7 } } })
+  {
+    for (const auto& p : round)
+    {
+      added.push_back(test::nearestVertex(mesh.positions(), p));
+      input.Sites.push_back(added.back());
+    }
+    const FeatureSet features = resolve(mesh, input);
+    HarmonicCellDecompositionResult updated;
+    const Status st = incremental.update(features, added, updated);
+    ASSERT_TRUE(st.ok()) << st.message();
+    const HarmonicCellDecompositionResult fresh = decompose(mesh, features);
+    EXPECT_EQ(updated.Label, fresh.Label);
+    EXPECT_NE(updated.Label, first.Label); // the added sites have cells of their own
+    for (int v = 0; v < mesh.vertexCount(); ++v)
+    {
+      ASSERT_NEAR(updated.Max[v], fresh.Max[v], 1e-9) << "vertex " << v;
+    }
+  }
+  // Features that are not the first ones plus sites are refused.
+  FeatureInput other = input;
+  other.Curves.clear();
+  HarmonicCellDecompositionResult refused;
+  EXPECT_FALSE(incremental.update(resolve(mesh, other), added, refused).ok());
 }
