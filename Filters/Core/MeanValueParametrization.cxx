@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/SparseCore>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 
 #include <cmath>
@@ -26,7 +27,8 @@ Status meanValueParametrization(const std::vector<Eigen::Vector3d>& V,
   const std::vector<std::array<int, 3>>& F,
   const std::vector<int>& boundary,
   const Eigen::MatrixX2d& boundaryUV,
-  Eigen::MatrixX2d& UV)
+  Eigen::MatrixX2d& UV,
+  EdgeWeights weights)
 {
   const int n = static_cast<int>(V.size());
   UV.setZero(n, 2);
@@ -47,45 +49,66 @@ Status meanValueParametrization(const std::vector<Eigen::Vector3d>& V,
   }
 
   std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(F.size() * 9);
+  entries.reserve(F.size() * (weights == EdgeWeights::MeanValue ? 9 : 18));
   Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(m, 2);
+  // Row i of the system: w (u_i - u_j), u_j known or not.
+  const auto addToRow = [&](int i, int j, double w)
+  {
+    if (unknown[i] < 0)
+    {
+      return;
+    }
+    entries.emplace_back(unknown[i], unknown[i], w);
+    if (unknown[j] >= 0)
+    {
+      entries.emplace_back(unknown[i], unknown[j], -w);
+    }
+    else
+    {
+      rhs.row(unknown[i]) += w * UV.row(j);
+    }
+  };
   for (const auto& f : F)
   {
     for (int c = 0; c < 3; ++c)
     {
       const int i = f[c];
-      if (unknown[i] < 0)
-      {
-        continue;
-      }
       const Eigen::Vector3d e1 = V[f[(c + 1) % 3]] - V[i], e2 = V[f[(c + 2) % 3]] - V[i];
       const double t = halfAngleTangent(e1, e2);
       for (const auto& [j, length] :
         { std::pair<int, double>(f[(c + 1) % 3], e1.norm()), { f[(c + 2) % 3], e2.norm() } })
       {
         const double w = t / std::max(length, 1e-300);
-        entries.emplace_back(unknown[i], unknown[i], w);
-        if (unknown[j] >= 0)
+        addToRow(i, j, w);
+        if (weights == EdgeWeights::SymmetrizedMeanValue)
         {
-          entries.emplace_back(unknown[i], unknown[j], -w);
-        }
-        else
-        {
-          rhs.row(unknown[i]) += w * UV.row(j);
+          addToRow(j, i, w);
         }
       }
     }
   }
   Eigen::SparseMatrix<double> A(m, m);
   A.setFromTriplets(entries.begin(), entries.end());
-  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
-  lu.compute(A);
-  if (lu.info() != Eigen::Success)
+  Eigen::MatrixX2d x;
+  const char* singular = "the system is singular: a part of the disk does not reach its boundary";
+  if (weights == EdgeWeights::SymmetrizedMeanValue)
   {
-    return Status::Error("the mean value system is singular: a part of the disk does not reach "
-                         "its boundary");
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
+    if (ldlt.info() != Eigen::Success)
+    {
+      return Status::Error(singular);
+    }
+    x = ldlt.solve(rhs);
   }
-  const Eigen::MatrixX2d x = lu.solve(rhs);
+  else
+  {
+    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
+    if (lu.info() != Eigen::Success)
+    {
+      return Status::Error(singular);
+    }
+    x = lu.solve(rhs);
+  }
   for (int v = 0; v < n; ++v)
   {
     if (unknown[v] >= 0)

@@ -5,7 +5,9 @@
 // (i, j) equal to (tan(a/2) + tan(b/2)) / |x_i - x_j|, a and b the angles at x_i of the two faces
 // on the edge. The weights are positive, so when the boundary goes to a convex polygon and no
 // interior edge joins two vertices of one straight side, the map is one-to-one (Floater 2003). The
-// weights are not symmetric: one sparse LU solve with two right-hand sides.
+// weights are not symmetric: one sparse LU solve with two right-hand sides. Where only a one-to-one
+// map is needed, not Floater's, the symmetrized weights w_ij + w_ji (positive too, so Tutte's
+// theorem still applies) give a positive definite system and a cheaper Cholesky solve.
 #ifndef tqm_MeanValueParametrization_h
 #define tqm_MeanValueParametrization_h
 
@@ -19,18 +21,26 @@
 namespace tqm
 {
 
+enum class EdgeWeights
+{
+  MeanValue,            ///< Floater's mean value weights
+  SymmetrizedMeanValue, ///< w_ij + w_ji
+};
+
 /// Places the interior vertices of a disk.
 /// @param[in] V  #V by 3 positions
 /// @param[in] F  faces (indices into V), consistently oriented
 /// @param[in] boundary  the vertices whose positions are given
 /// @param[in] boundaryUV  #boundary by 2: their positions in the plane
 /// @param[out] UV  #V by 2 positions in the plane (the boundary's copied)
+/// @param[in] weights  see EdgeWeights
 /// @return an error when the system is singular (a vertex not connected to the boundary)
 Status meanValueParametrization(const std::vector<Eigen::Vector3d>& V,
   const std::vector<std::array<int, 3>>& F,
   const std::vector<int>& boundary,
   const Eigen::MatrixX2d& boundaryUV,
-  Eigen::MatrixX2d& UV);
+  Eigen::MatrixX2d& UV,
+  EdgeWeights weights = EdgeWeights::MeanValue);
 
 } // namespace tqm
 

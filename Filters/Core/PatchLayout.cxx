@@ -433,7 +433,8 @@ Status buildPatchLayout(const SurfaceMesh& mesh,
         P[l] = refined.Positions[disk.VertexOrigin[l]];
       }
       Eigen::MatrixX2d UV;
-      st = meanValueParametrization(P, disk.Corners, loop, circleByArcLength(P, loop), UV);
+      st = meanValueParametrization(
+        P, disk.Corners, loop, circleByArcLength(P, loop), UV, EdgeWeights::SymmetrizedMeanValue);
       if (!st)
       {
         return Status::Error(where + " cannot be mapped: " + st.message());

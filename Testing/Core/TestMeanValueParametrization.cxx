@@ -95,18 +95,21 @@ TEST(MeanValueParametrization, MapsACurvedDiskOntoACircleWithoutFolds)
     const double angle = 2.0 * 3.14159265358979323846 * k / n;
     circle.row(k) << std::cos(angle), std::sin(angle);
   }
-  Eigen::MatrixX2d UV;
-  ASSERT_TRUE(meanValueParametrization(d.V, d.F, d.Boundary, circle, UV).ok());
-  double area = 0.0;
-  for (const auto& f : d.F)
+  for (const EdgeWeights weights : { EdgeWeights::MeanValue, EdgeWeights::SymmetrizedMeanValue })
   {
-    const Eigen::Vector2d a = UV.row(f[0]), b = UV.row(f[1]), c = UV.row(f[2]);
-    const double doubled = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
-    EXPECT_GT(doubled, 0.0);
-    area += 0.5 * doubled;
+    Eigen::MatrixX2d UV;
+    ASSERT_TRUE(meanValueParametrization(d.V, d.F, d.Boundary, circle, UV, weights).ok());
+    double area = 0.0;
+    for (const auto& f : d.F)
+    {
+      const Eigen::Vector2d a = UV.row(f[0]), b = UV.row(f[1]), c = UV.row(f[2]);
+      const double doubled = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+      EXPECT_GT(doubled, 0.0);
+      area += 0.5 * doubled;
+    }
+    // The images tile the inscribed polygon: their areas sum to its area.
+    EXPECT_NEAR(area, 0.5 * n * std::sin(2.0 * 3.14159265358979323846 / n), 1e-12);
   }
-  // The images tile the inscribed polygon: their areas sum to its area.
-  EXPECT_NEAR(area, 0.5 * n * std::sin(2.0 * 3.14159265358979323846 / n), 1e-12);
 }
 
 TEST(MeanValueParametrization, ReportsVerticesThatDoNotReachTheBoundary)
