@@ -7,6 +7,7 @@
 #include <chrono>
 #include <functional>
 #include <limits>
+#include <numeric>
 #include <queue>
 #include <set>
 #include <sstream>
@@ -93,40 +94,52 @@ std::vector<int> sitesToInsert(const SurfaceMesh& mesh, const BaseTriangulationR
       roots.push_back(problem);
     }
   }
+  std::vector<std::vector<int>> cellVertices(result.Labeling.Vertices.size());
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+  {
+    cellVertices[result.Labeling.Label[v]].push_back(v);
+  }
+  std::vector<int> all(mesh.vertexCount());
+  std::iota(all.begin(), all.end(), 0);
   for (const BaseTriangulationProblem& problem : roots.empty() ? result.Problems : roots)
   {
-    const std::set<int> cells(problem.Cells.begin(), problem.Cells.end());
-    std::set<int> region;
+    // The candidates, level by level: the faces' vertices; when none of them is free, the cells';
+    // then the vertices next to the cells (a cell may hold nothing but curve vertices).
+    std::vector<std::vector<int>> levels(3);
     for (int f : problem.Faces)
     {
       for (int c = 0; c < 3; ++c)
       {
-        region.insert(mesh.faces()(f, c));
+        levels[0].push_back(mesh.faces()(f, c));
       }
     }
-    // The faces first; when none of their vertices is free, the cells; then the vertices next to
-    // the cells (a cell may hold nothing but curve vertices).
-    const auto inCells = [&](int v)
-    { return problem.Cells.empty() || cells.count(result.Labeling.Label[v]) > 0; };
-    const auto nextToCells = [&](int v)
+    for (int cell : problem.Cells)
     {
-      return inCells(v) ||
-        std::any_of(
-          mesh.neighborsBegin(v), mesh.neighborsEnd(v), [&](int n) { return inCells(n); });
-    };
-    const std::function<bool(int)> levels[3] = {
-      [&](int v) { return region.count(v) > 0; }, inCells, nextToCells
-    };
+      levels[1].insert(levels[1].end(), cellVertices[cell].begin(), cellVertices[cell].end());
+    }
+    if (problem.Cells.empty())
+    {
+      levels[1] = all;
+    }
+    for (int v : levels[1])
+    {
+      levels[2].insert(levels[2].end(), mesh.neighborsBegin(v), mesh.neighborsEnd(v));
+    }
     int best = -1;
-    for (int level = problem.Faces.empty() ? 1 : 0; level < 3 && best < 0; ++level)
+    for (const std::vector<int>& candidates : levels)
     {
-      for (int v = 0; v < mesh.vertexCount(); ++v)
+      for (int v : candidates)
       {
-        if (levels[level](v) && !onBoundary[v] && distance[v] > 0.0 && !chosen.count(v) &&
-          (best < 0 || distance[v] > distance[best]))
+        // Ties go to the smaller vertex, whatever the order of the candidates.
+        if (!onBoundary[v] && distance[v] > 0.0 && !chosen.count(v) &&
+          (best < 0 || distance[v] > distance[best] || (distance[v] == distance[best] && v < best)))
         {
           best = v;
         }
+      }
+      if (best >= 0)
+      {
+        break;
       }
     }
     if (best >= 0)
