@@ -307,13 +307,17 @@ TEST(vtkBaseTriangulation, ReportsWhyWithoutInsertion)
 {
   auto mesh = readHexnut();
   vtkNew<vtkBaseTriangulation> filter;
-  filter->AutoInsertSitesOff();
   filter->SetInputData(0, mesh);
   filter->SetFeaturesData(readHexnutFeatures(mesh));
+  ASSERT_EQ(filter->GetExecutive()->Update(), 1);
+  ASSERT_GT(filter->GetPatchLayout()->GetNumberOfPoints(), 0);
+  // The same features without insertion fail, and neither output keeps the earlier result.
+  filter->AutoInsertSitesOff();
   vtkNew<ErrorCatcher> errors;
   errors->watch(filter);
   EXPECT_EQ(filter->GetExecutive()->Update(), 0);
   EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(filter->GetPatchLayout()->GetNumberOfPoints(), 0);
   EXPECT_NE(errors->Messages.find("the cells of base vertices"), std::string::npos)
     << errors->Messages;
   std::ostringstream os;
