@@ -4,6 +4,7 @@
 
 #include <Eigen/Cholesky>
 
+#include <algorithm>
 #include <chrono>
 
 namespace tqm
@@ -53,24 +54,30 @@ Status IncrementalHarmonicDecomposition::update(const FeatureSet& features,
     return Status::Error("the features are not the first ones with sites added");
   }
 
-  // New columns of Z, one solve per new site.
-  if (m > static_cast<int>(this->Sites.size()))
+  // New columns of Z, one solve per new site; Z keeps spare columns, so growing it rarely copies.
+  const int known = static_cast<int>(this->Sites.size());
+  if (m > known)
   {
-    const std::vector<int> added(sites.begin() + this->Sites.size(), sites.end());
+    const std::vector<int> added(sites.begin() + known, sites.end());
     Eigen::MatrixXd X;
     if (Status st = this->Solver->solveUnitSources(added, X); !st)
     {
       return st;
     }
-    Eigen::MatrixXd grown(X.rows(), m);
-    grown << this->Z, X;
-    this->Z.swap(grown);
+    if (this->Z.cols() < m)
+    {
+      Eigen::MatrixXd grown(X.rows(), std::max<Eigen::Index>(2 * this->Z.cols(), m + 8));
+      grown.leftCols(known) = this->Z.leftCols(known);
+      this->Z.swap(grown);
+    }
+    this->Z.middleCols(known, m - known) = X;
     this->Sites = sites;
   }
+  const auto Z = this->Z.leftCols(m);
   Eigen::MatrixXd ZSS(m, m);
   for (int r = 0; r < m; ++r)
   {
-    ZSS.row(r) = this->Z.row(this->Solver->freeIndex(sites[r]));
+    ZSS.row(r) = Z.row(this->Solver->freeIndex(sites[r]));
   }
   const Eigen::LDLT<Eigen::MatrixXd> inverse(ZSS);
   if (inverse.info() != Eigen::Success || !inverse.isPositive())
@@ -78,31 +85,43 @@ Status IncrementalHarmonicDecomposition::update(const FeatureSet& features,
     return Status::Error("the added sites make a singular system");
   }
 
+  // The corrected functions, a block of columns at a time (bounded memory), reduced on the fly in
+  // feature order for the tie rule: first sites, added sites, the rest.
   const std::vector<int>& freeVertices = this->Solver->freeVertices();
-  const int nv = static_cast<int>(features.VertexFeature.size());
-  HarmonicArgmax argmax(nv);
+  HarmonicArgmax argmax(static_cast<int>(features.VertexFeature.size()));
   Eigen::MatrixXd firstAtSites(m, k0);
   for (int r = 0; r < m; ++r)
   {
     firstAtSites.row(r) = this->FirstFields.row(this->Solver->freeIndex(sites[r]));
   }
-  const Eigen::MatrixXd corrected =
-    this->FirstFields - this->Z * inverse.solve(firstAtSites); // old features
-  const Eigen::MatrixXd added =
-    this->Z * inverse.solve(Eigen::MatrixXd::Identity(m, m)); // added sites
-  // In feature order, for the tie rule: first sites, added sites, the rest.
-  for (int i = 0; i < s0; ++i)
+  const Eigen::MatrixXd oldWeights = inverse.solve(firstAtSites); // m by k0
+  const Eigen::MatrixXd addedWeights = inverse.solve(Eigen::MatrixXd::Identity(m, m));
+  constexpr int block = 16;
+  const auto reduce = [&](int first, int count, int feature, bool added)
   {
-    argmax.add(i, corrected.col(i).data(), freeVertices);
-  }
-  for (int t = 0; t < m; ++t)
-  {
-    argmax.add(s0 + t, added.col(t).data(), freeVertices);
-  }
-  for (int i = s0; i < k0; ++i)
-  {
-    argmax.add(i + m, corrected.col(i).data(), freeVertices);
-  }
+    for (int j = first; j < first + count; j += block)
+    {
+      const int c = std::min(block, first + count - j);
+      auto H = this->Block.leftCols(c);
+      if (added)
+      {
+        H.noalias() = Z * addedWeights.middleCols(j, c);
+      }
+      else
+      {
+        H = this->FirstFields.middleCols(j, c);
+        H.noalias() -= Z * oldWeights.middleCols(j, c);
+      }
+      for (int k = 0; k < c; ++k)
+      {
+        argmax.add(feature + (j - first) + k, H.col(k).data(), freeVertices);
+      }
+    }
+  };
+  this->Block.resize(this->FirstFields.rows(), block);
+  reduce(0, s0, 0, false);
+  reduce(0, m, s0, true);
+  reduce(s0, k0 - s0, s0 + m, false);
   result = HarmonicCellDecompositionResult();
   argmax.finish(features, result.Label, result.Max);
   result.Backend = this->Solver->backend();

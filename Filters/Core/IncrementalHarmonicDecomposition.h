@@ -11,7 +11,8 @@
 // feature. The labels are those harmonicCellDecomposition gives for the larger feature set (the
 // same tie rule, HarmonicArgmax), up to rounding.
 //
-// Memory: the first functions at the free vertices (#V x #features doubles) and Z (#V x |S|).
+// Memory: the first functions at the free vertices (#V x #features doubles), Z (#V x |S|) and a
+// block of 16 functions.
 #ifndef tqm_IncrementalHarmonicDecomposition_h
 #define tqm_IncrementalHarmonicDecomposition_h
 
@@ -44,7 +45,8 @@ private:
   FeatureSet First;
   Eigen::MatrixXd FirstFields; ///< #free by #first features
   std::vector<int> Sites;      ///< added sites with a column in Z, in order
-  Eigen::MatrixXd Z;           ///< #free by Sites.size()
+  Eigen::MatrixXd Z;           ///< #free by at least Sites.size() (spare columns unused)
+  Eigen::MatrixXd Block;       ///< workspace: a block of corrected functions
 };
 
 } // namespace tqm

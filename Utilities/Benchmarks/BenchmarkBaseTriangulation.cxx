@@ -1,6 +1,6 @@
 // Stage 2's combinatorial part (stage 1, vertex splits, T, site insertion until T is valid), with
-// 80 farthest-point sites, on a ~25K-vertex mesh (armadillo) and a ~72K one (fertility,
-// Loop-subdivided twice):
+// 80 farthest-point sites, on a ~25K-vertex mesh (armadillo), a ~72K one and a ~288K one
+// (fertility, Loop-subdivided twice and three times):
 //
 //   build/Utilities/Benchmarks/BenchmarkBaseTriangulation --benchmark_repetitions=5
 //
@@ -76,5 +76,8 @@ BENCHMARK_CAPTURE(BaseTriangulation, armadillo_26K_80sites, "armadillo.off", 0)
   ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BaseTriangulation, fertility_loop2_72K_80sites, "fertility.off", 2)
   ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BaseTriangulation, fertility_loop3_288K_80sites, "fertility.off", 3)
+  ->Unit(benchmark::kMillisecond)
+  ->Iterations(1);
 
 BENCHMARK_MAIN();
