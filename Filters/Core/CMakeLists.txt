@@ -11,6 +11,7 @@ set(sources
   IncrementalHarmonicDecomposition.cxx
   EditableTriangleMesh.cxx
   LinearSubdivision.cxx
+  MaximumWeightMatching.cxx
   MeanValueParametrization.cxx
   PatchLayout.cxx
   PositiveDefiniteSolver.cxx

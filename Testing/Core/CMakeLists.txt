@@ -5,6 +5,7 @@ add_executable(TestCore
   TestFeatureSet.cxx
   TestHarmonicCellDecomposition.cxx
   TestLinearSubdivision.cxx
+  TestMaximumWeightMatching.cxx
   TestMeanValueParametrization.cxx
   TestMeshes.cxx
   TestSurfaceMesh.cxx)
