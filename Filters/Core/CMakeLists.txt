@@ -1,28 +1,29 @@
-# The algorithms in plain C++ (Eigen, CHOLMOD, std): no VTK includes, testable without a pipeline.
+# The algorithms in plain C++ (Eigen, CHOLMOD, Boost.Graph, std): no VTK includes, testable without a pipeline.
 set(sources
   BaseTriangulation.cxx
   BaseTriangulationConstruction.cxx
   BaseVertexLabeling.cxx
   CotangentLaplacian.cxx
   DecompositionTopology.cxx
+  EditableTriangleMesh.cxx
   FeatureSet.cxx
   HarmonicCellDecomposition.cxx
   HarmonicSolver.cxx
   IncrementalHarmonicDecomposition.cxx
-  EditableTriangleMesh.cxx
   LinearSubdivision.cxx
   MaximumWeightMatching.cxx
   MeanValueParametrization.cxx
   PatchLayout.cxx
   PositiveDefiniteSolver.cxx
   ShortestEdgePath.cxx
-  SurfaceMesh.cxx)
+  SurfaceMesh.cxx
+  TemplateArrangement.cxx)
 
 add_library(TemplateQuadMeshingCore STATIC ${sources})
 target_include_directories(TemplateQuadMeshingCore PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include/TemplateQuadMeshing/Core>)
-target_link_libraries(TemplateQuadMeshingCore PUBLIC Eigen3::Eigen)
+target_link_libraries(TemplateQuadMeshingCore PUBLIC Eigen3::Eigen PRIVATE Boost::headers)
 target_compile_options(TemplateQuadMeshingCore PRIVATE ${TQM_WARNING_FLAGS})
 if(CHOLMOD_FOUND)
   target_link_libraries(TemplateQuadMeshingCore PRIVATE CHOLMOD::CHOLMOD)
