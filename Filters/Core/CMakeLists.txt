@@ -1,5 +1,6 @@
 # The algorithms in plain C++ (Eigen, CHOLMOD, Boost.Graph, std): no VTK includes, testable without a pipeline.
 set(sources
+  BaseDomain.cxx
   BaseTriangulation.cxx
   BaseTriangulationConstruction.cxx
   BaseVertexLabeling.cxx
@@ -15,9 +16,11 @@ set(sources
   MeanValueParametrization.cxx
   PatchLayout.cxx
   PositiveDefiniteSolver.cxx
+  QuadTemplates.cxx
   ShortestEdgePath.cxx
   SurfaceMesh.cxx
-  TemplateArrangement.cxx)
+  TemplateArrangement.cxx
+  TemplateQuadMesh.cxx)
 
 add_library(TemplateQuadMeshingCore STATIC ${sources})
 target_include_directories(TemplateQuadMeshingCore PUBLIC

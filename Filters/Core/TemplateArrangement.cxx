@@ -51,9 +51,9 @@ double pairingWeight(const Eigen::Vector3d& a,
   const TemplateArrangementOptions& options)
 {
   // The quad (a, d, b, c): corners c and d are single triangle corners, a and b the sums of two.
-  const double o = (std::sin(angle(c, a, b)) + std::sin(angle(d, b, a)) +
-                     std::sin(angle(a, b, c) + angle(a, d, b)) +
-                     std::sin(angle(b, c, a) + angle(b, a, d))) /
+  const double o =
+    (std::sin(angle(c, a, b)) + std::sin(angle(d, b, a)) +
+      std::sin(angle(a, b, c) + angle(a, d, b)) + std::sin(angle(b, c, a) + angle(b, a, d))) /
     4.0;
   const Eigen::Vector3d na = (b - a).cross(c - a).normalized();
   const Eigen::Vector3d nb = (a - b).cross(d - b).normalized();
@@ -120,7 +120,8 @@ Status arrangeTemplates(const std::vector<Eigen::Vector3d>& positions,
     {
       edges.push_back({ arrangement.DualEdges[k][0], arrangement.DualEdges[k][1], scaled[k] });
     }
-    arrangement.Partner = maximumWeightMatching(n, edges,
+    arrangement.Partner = maximumWeightMatching(n,
+      edges,
       options.Mode == MatchingMode::MaximumWeight
         ? MatchingObjective::MaximumWeight
         : MatchingObjective::MaximumWeightMaximumCardinality);

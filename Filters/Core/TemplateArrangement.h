@@ -5,8 +5,8 @@
 // triangles share and that is not an alignment edge (a feature curve or a boundary segment, which
 // quads must follow). A matching on it pairs triangles: a pair gets the regular template (a quad
 // whose diagonal is the shared edge), an unmatched triangle the singular one. The weight of a pair
-// (paper Eq. 3-5) rewards a quad with right angles (o: the mean sine of its four corner angles) that
-// is flat (p: (1 + n_a . n_b) / 2): w = exp(-Lambda (1 - (Mu o + (1 - Mu) p))).
+// (paper Eq. 3-5) rewards a quad with right angles (o: the mean sine of its four corner angles)
+// that is flat (p: (1 + n_a . n_b) / 2): w = exp(-Lambda (1 - (Mu o + (1 - Mu) p))).
 #ifndef tqm_TemplateArrangement_h
 #define tqm_TemplateArrangement_h
 
@@ -32,7 +32,7 @@ enum class MatchingMode
 struct TemplateArrangementOptions
 {
   MatchingMode Mode = MatchingMode::MaximumWeightOfMaximumCardinality;
-  double Mu = 0.5;     ///< orthogonality against planarity, in [0, 1]
+  double Mu = 0.5;      ///< orthogonality against planarity, in [0, 1]
   double Lambda = 10.0; ///< sharpness of the weight, > 0
 };
 

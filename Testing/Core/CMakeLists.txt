@@ -8,7 +8,8 @@ add_executable(TestCore
   TestMaximumWeightMatching.cxx
   TestMeanValueParametrization.cxx
   TestMeshes.cxx
-  TestSurfaceMesh.cxx)
+  TestSurfaceMesh.cxx
+  TestTemplateQuadMesh.cxx)
 target_link_libraries(TestCore PRIVATE TemplateQuadMeshingCore GTest::gtest GTest::gtest_main)
 target_compile_options(TestCore PRIVATE ${TQM_WARNING_FLAGS})
 gtest_discover_tests(TestCore DISCOVERY_TIMEOUT 60)

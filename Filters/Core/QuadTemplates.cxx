@@ -1,0 +1,180 @@
+#include "QuadTemplates.h"
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <tuple>
+
+namespace tqm
+{
+
+namespace
+{
+/// Collects the points of one template, merging equal ones (a point on a line two of its grids
+/// share), and classifies them as base vertex, base edge step or inside.
+class TemplateBuilder
+{
+public:
+  TemplateBuilder(const std::vector<std::array<int, 3>>& triangles, int n)
+    : Triangles(triangles)
+    , N(n)
+  {
+  }
+
+  /// The point with weights w of the corners of triangle t.
+  int point(int t, const Eigen::Vector3d& w)
+  {
+    // Distinct grid points differ in weight by at least 1 / (6 n^2); copies of one point by
+    // rounding only: quantized weights merge the copies and nothing else.
+    const double q = 1 << 30;
+    const std::array<long long, 3> key{
+      std::llround(w(0) * q), std::llround(w(1) * q), std::llround(w(2) * q)
+    };
+    const auto& c = this->Triangles[t];
+    // Key on the base vertices' weights, not on t's corner order: the same point seen from two
+    // triangles of a regular template is one point.
+    std::map<int, long long> byVertex{ { c[0], key[0] }, { c[1], key[1] }, { c[2], key[2] } };
+    std::vector<std::pair<int, long long>> nonZero;
+    for (const auto& [v, k] : byVertex)
+    {
+      if (k != 0)
+      {
+        nonZero.emplace_back(v, k);
+      }
+    }
+    const auto [it, inserted] =
+      this->Index.emplace(nonZero, static_cast<int>(this->Result.Points.size()));
+    if (!inserted)
+    {
+      return it->second;
+    }
+    TemplatePoint p;
+    p.Triangle = t;
+    p.Barycentric = w;
+    if (nonZero.size() == 1)
+    {
+      p.Kind = TemplatePoint::Where::BaseVertex;
+      p.Vertex = nonZero[0].first;
+    }
+    else if (nonZero.size() == 2)
+    {
+      p.Kind = TemplatePoint::Where::BaseEdge;
+      p.Edge = { nonZero[0].first, nonZero[1].first };
+      p.Step = static_cast<int>(std::llround(nonZero[1].second / q * this->N)); // Edge[1]'s weight
+    }
+    this->Result.Points.push_back(p);
+    return it->second;
+  }
+
+  /// An m x m grid of quads over the unit square, whose point (u, v) lies in triangle
+  /// triangleAt(u, v) with weights weightsAt(t, u, v).
+  template<typename Weights>
+  void grid(int m, const Weights& weightsAt, const std::function<int(double, double)>& triangleAt)
+  {
+    std::vector<int> ids((m + 1) * (m + 1));
+    for (int j = 0; j <= m; ++j)
+    {
+      for (int i = 0; i <= m; ++i)
+      {
+        const double u = static_cast<double>(i) / m, v = static_cast<double>(j) / m;
+        const int t = triangleAt(u, v);
+        ids[i + (m + 1) * j] = this->point(t, weightsAt(t, u, v));
+      }
+    }
+    for (int j = 0; j < m; ++j)
+    {
+      for (int i = 0; i < m; ++i)
+      {
+        const int k = i + (m + 1) * j;
+        this->Result.Quads.push_back({ ids[k], ids[k + 1], ids[k + m + 2], ids[k + m + 1] });
+        this->Result.QuadTriangle.push_back(triangleAt((i + 0.5) / m, (j + 0.5) / m));
+      }
+    }
+  }
+
+  QuadTemplate Result;
+
+private:
+  const std::vector<std::array<int, 3>>& Triangles;
+  const int N;
+  std::map<std::vector<std::pair<int, long long>>, int> Index;
+};
+
+/// Weights in triangle t's corner order from weights of named base vertices.
+Eigen::Vector3d inCornerOrder(const std::array<int, 3>& corners,
+  std::initializer_list<std::pair<int, double>> weights)
+{
+  Eigen::Vector3d w = Eigen::Vector3d::Zero();
+  for (const auto& [vertex, weight] : weights)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      if (corners[c] == vertex)
+      {
+        w(c) += weight;
+      }
+    }
+  }
+  return w;
+}
+} // namespace
+
+QuadTemplate regularTemplate(const std::vector<std::array<int, 3>>& triangles,
+  int first,
+  int second,
+  int n)
+{
+  // first = (a, b, c) with (a, b) the shared edge in its direction; second has (b, a, d).
+  const auto& f = triangles[first];
+  const auto& s = triangles[second];
+  int a = -1, b = -1, c = -1, d = -1;
+  for (int k = 0; k < 3; ++k)
+  {
+    const int x = f[k], y = f[(k + 1) % 3];
+    for (int l = 0; l < 3; ++l)
+    {
+      if (s[l] == y && s[(l + 1) % 3] == x)
+      {
+        a = x;
+        b = y;
+        c = f[(k + 2) % 3];
+        d = s[(l + 2) % 3];
+      }
+    }
+  }
+  TemplateBuilder builder(triangles, n);
+  builder.Result.Type = TemplateType::Regular;
+  builder.Result.Triangles = { first, second };
+  // The square a (0, 0), d (1, 0), b (1, 1), c (0, 1): below its diagonal a-b lies (a, d, b).
+  const auto triangleAt = [&](double u, double v) { return u >= v ? second : first; };
+  const auto weightsAt = [&](int t, double u, double v)
+  {
+    return t == second ? inCornerOrder(s, { { a, 1.0 - u }, { d, u - v }, { b, v } })
+                       : inCornerOrder(f, { { a, 1.0 - v }, { b, u }, { c, v - u } });
+  };
+  builder.grid(n, weightsAt, triangleAt);
+  return builder.Result;
+}
+
+QuadTemplate singularTemplate(const std::vector<std::array<int, 3>>& triangles, int t, int n)
+{
+  TemplateBuilder builder(triangles, n);
+  builder.Result.Type = TemplateType::Singular;
+  builder.Result.Triangles = { t };
+  const Eigen::Vector3d centre = Eigen::Vector3d::Constant(1.0 / 3.0);
+  for (int k = 0; k < 3; ++k)
+  {
+    // The quad at corner k: corner, midpoint towards the next, centre, midpoint from the previous.
+    const Eigen::Vector3d p00 = Eigen::Vector3d::Unit(k);
+    const Eigen::Vector3d p10 =
+      0.5 * (Eigen::Vector3d::Unit(k) + Eigen::Vector3d::Unit((k + 1) % 3));
+    const Eigen::Vector3d p01 =
+      0.5 * (Eigen::Vector3d::Unit(k) + Eigen::Vector3d::Unit((k + 2) % 3));
+    const auto weightsAt = [&](int, double u, double v) -> Eigen::Vector3d
+    { return (1 - u) * (1 - v) * p00 + u * (1 - v) * p10 + u * v * centre + (1 - u) * v * p01; };
+    builder.grid(n / 2, weightsAt, [t](double, double) { return t; });
+  }
+  return builder.Result;
+}
+
+} // namespace tqm

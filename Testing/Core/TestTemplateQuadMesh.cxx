@@ -1,0 +1,227 @@
+// Stage 3 on code-made surfaces: templates, the conforming quad mesh and its placement.
+#include "BaseTriangulationConstruction.h"
+#include "TemplateQuadMesh.h"
+#include "TestMeshes.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+using namespace tqm;
+
+namespace
+{
+struct Staged
+{
+  BaseTriangulationResult Stage2;
+  BaseDomain Domain;
+  TemplateArrangement Arrangement;
+  QuadMesh Quads;
+};
+
+void quadMesh(const SurfaceMesh& mesh,
+  const FeatureInput& input,
+  int n,
+  MatchingMode mode,
+  Staged& s)
+{
+  ASSERT_TRUE(constructBaseTriangulation(mesh, input, BaseTriangulationOptions(), s.Stage2).ok());
+  ASSERT_TRUE(
+    baseDomainFromLayout(s.Stage2.Mesh, s.Stage2.Triangulation, s.Stage2.Layout, s.Domain).ok());
+  std::vector<std::array<int, 2>> aligned;
+  for (size_t e = 0; e < s.Domain.Edges.size(); ++e)
+  {
+    if (s.Domain.EdgeCurve[e] != -1)
+    {
+      aligned.push_back(s.Domain.Edges[e]);
+    }
+  }
+  TemplateArrangementOptions options;
+  options.Mode = mode;
+  ASSERT_TRUE(
+    arrangeTemplates(s.Domain.Vertices, s.Domain.Triangles, aligned, options, s.Arrangement).ok());
+  const Status st = buildTemplateQuadMesh(s.Domain, s.Arrangement, n, s.Quads);
+  ASSERT_TRUE(st.ok()) << st.message();
+}
+
+/// Closed, edge-manifold, consistently oriented, no repeated point, the given Euler
+/// characteristic; valences as the arrangement predicts.
+void expectValidClosedQuadMesh(const Staged& s, int euler)
+{
+  const QuadMesh& q = s.Quads;
+  std::map<std::pair<int, int>, int> directed;
+  std::vector<int> valence(q.Points.size(), 0);
+  for (const auto& quad : q.Quads)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      EXPECT_EQ(++directed[std::make_pair(quad[c], quad[(c + 1) % 4])], 1);
+      ++valence[quad[c]];
+    }
+  }
+  for (const auto& [edge, count] : directed)
+  {
+    EXPECT_EQ(directed.count({ edge.second, edge.first }), 1u) << "open or misoriented edge";
+  }
+  const int V = static_cast<int>(q.Points.size()), E = static_cast<int>(directed.size()) / 2;
+  EXPECT_EQ(V - E + static_cast<int>(q.Quads.size()), euler);
+  int defect = 0;
+  for (int v : valence)
+  {
+    defect += 4 - v;
+  }
+  EXPECT_EQ(defect, 4 * euler);
+  std::set<std::array<long long, 3>> seen;
+  for (const auto& p : q.Points)
+  {
+    EXPECT_TRUE(
+      seen
+        .insert({ std::llround(p.x() * 1e9), std::llround(p.y() * 1e9), std::llround(p.z() * 1e9) })
+        .second)
+      << "two points at " << p.transpose();
+  }
+  // Valences: a base vertex has one quad per triangle around it, less one per paired triangle pair
+  // whose shared edge ends there; a singular template's centre has 3; every other point 4.
+  std::vector<int> expected(s.Domain.Vertices.size(), 0);
+  for (const auto& t : s.Domain.Triangles)
+  {
+    for (int v : t)
+    {
+      ++expected[v];
+    }
+  }
+  for (int t = 0; t < static_cast<int>(s.Domain.Triangles.size()); ++t)
+  {
+    const int u = s.Arrangement.Partner[t];
+    if (u > t)
+    {
+      for (int a : s.Domain.Triangles[t])
+      {
+        for (int b : s.Domain.Triangles[u])
+        {
+          expected[a] -= a == b;
+        }
+      }
+    }
+  }
+  int valenceThree = 0;
+  for (size_t v = 0; v < q.Points.size(); ++v)
+  {
+    if (q.PointBaseVertex[v] >= 0)
+    {
+      EXPECT_EQ(valence[v], expected[q.PointBaseVertex[v]])
+        << "base vertex " << q.PointBaseVertex[v];
+    }
+    else if (valence[v] != 4)
+    {
+      EXPECT_EQ(valence[v], 3);
+      ++valenceThree;
+    }
+  }
+  EXPECT_EQ(valenceThree, s.Arrangement.SingularCount);
+}
+} // namespace
+
+TEST(TemplateQuadMesh, OctahedralSitesGiveAClosedQuadSphere)
+{
+  const test::MeshData sphere = test::icosphere(4);
+  const SurfaceMesh mesh = test::buildMesh(sphere);
+  FeatureInput input;
+  for (const Eigen::RowVector3d& p : { Eigen::RowVector3d(1, 0, 0),
+         Eigen::RowVector3d(-1, 0, 0),
+         Eigen::RowVector3d(0, 1, 0),
+         Eigen::RowVector3d(0, -1, 0),
+         Eigen::RowVector3d(0, 0, 1),
+         Eigen::RowVector3d(0, 0, -1) })
+  {
+    input.Sites.push_back(test::nearestVertex(sphere.V, p));
+  }
+  Staged s;
+  ASSERT_NO_FATAL_FAILURE(
+    quadMesh(mesh, input, 4, MatchingMode::MaximumWeightOfMaximumCardinality, s));
+  EXPECT_EQ(s.Arrangement.PairCount, 4); // the octahedron's dual (a cube) has a perfect matching
+  EXPECT_EQ(s.Quads.Quads.size(), 4u * 16u);
+  expectValidClosedQuadMesh(s, 2);
+  // Every point on the unit sphere, up to the mesh's chordal error.
+  for (const auto& p : s.Quads.Points)
+  {
+    EXPECT_NEAR(p.norm(), 1.0, 0.01);
+  }
+}
+
+TEST(TemplateQuadMesh, CubeEdgesAreChainsOfQuadEdges)
+{
+  const test::MeshData box = test::cube(8);
+  const SurfaceMesh mesh = test::buildMesh(box);
+  FeatureInput input;
+  auto corner = [&](int x, int y, int z)
+  { return test::nearestVertex(box.V, Eigen::RowVector3d(x, y, z)); };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (int s : { -1, 1 })
+    {
+      for (int t : { -1, 1 })
+      {
+        int a[3], b[3];
+        a[axis] = -1;
+        b[axis] = 1;
+        a[(axis + 1) % 3] = b[(axis + 1) % 3] = s;
+        a[(axis + 2) % 3] = b[(axis + 2) % 3] = t;
+        input.Curves.push_back({ corner(a[0], a[1], a[2]), corner(b[0], b[1], b[2]) });
+      }
+    }
+  }
+  Staged s;
+  ASSERT_NO_FATAL_FAILURE(
+    quadMesh(mesh, input, 4, MatchingMode::MaximumWeightOfMaximumCardinality, s));
+  EXPECT_EQ(s.Arrangement.PairCount, 6); // the two triangles of every square
+  EXPECT_EQ(s.Arrangement.SingularCount, 0);
+  expectValidClosedQuadMesh(s, 2);
+  // Each of the 12 edges: 3 points inside it, on the cube's edge (two coordinates +-1).
+  std::map<int, int> onCurve;
+  for (size_t v = 0; v < s.Quads.Points.size(); ++v)
+  {
+    if (s.Quads.PointCurve[v] >= 0)
+    {
+      ++onCurve[s.Quads.PointCurve[v]];
+      const Eigen::Vector3d p = s.Quads.Points[v];
+      EXPECT_EQ((p.array().abs() > 1.0 - 1e-12).count(), 2) << p.transpose();
+    }
+  }
+  EXPECT_EQ(onCurve.size(), 12u);
+  for (const auto& [curve, count] : onCurve)
+  {
+    EXPECT_EQ(count, 3) << "curve " << curve;
+  }
+  // Every quad lies in one face of the cube (flat): the cube's edges are quad edges.
+  for (const auto& quad : s.Quads.Quads)
+  {
+    int flatAxes = 0;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      bool same = true;
+      for (int c = 1; c < 4; ++c)
+      {
+        same =
+          same && std::abs(s.Quads.Points[quad[c]](axis) - s.Quads.Points[quad[0]](axis)) < 1e-12;
+      }
+      flatAxes += same;
+    }
+    EXPECT_GE(flatAxes, 1);
+  }
+}
+
+TEST(TemplateQuadMesh, OddResolutionWithSingularTrianglesIsAnError)
+{
+  // An arrangement with an unpaired triangle at an odd resolution.
+  BaseDomain domain;
+  domain.Triangles = { { 0, 1, 2 } };
+  TemplateArrangement arrangement;
+  arrangement.Partner = { -1 };
+  arrangement.SingularCount = 1;
+  QuadMesh q;
+  const Status st = buildTemplateQuadMesh(domain, arrangement, 3, q);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.message().find("triangle 0 of T is unpaired"), std::string::npos) << st.message();
+}
