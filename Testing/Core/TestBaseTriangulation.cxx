@@ -56,46 +56,13 @@ std::string describe(const std::vector<BaseTriangulationProblem>& problems)
   return text;
 }
 
-/// The 12 edges of test::cube() as curves, each from its corner at -1 to its corner at +1.
-FeatureInput cubeEdgeCurves(const test::MeshData& box)
-{
-  FeatureInput input;
-  auto corner = [&](int x, int y, int z)
-  { return test::nearestVertex(box.V, Eigen::RowVector3d(x, y, z)); };
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    for (int s : { -1, 1 })
-    {
-      for (int t : { -1, 1 })
-      {
-        int a[3], b[3];
-        a[axis] = -1;
-        b[axis] = 1;
-        a[(axis + 1) % 3] = b[(axis + 1) % 3] = s;
-        a[(axis + 2) % 3] = b[(axis + 2) % 3] = t;
-        input.Curves.push_back({ corner(a[0], a[1], a[2]), corner(b[0], b[1], b[2]) });
-      }
-    }
-  }
-  return input;
-}
-
 } // namespace
 
 TEST(BaseTriangulation, OctahedralSitesGiveAnOctahedron)
 {
   const test::MeshData sphere = test::icosphere(4);
   const SurfaceMesh mesh = test::buildMesh(sphere);
-  FeatureInput input;
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    for (double sign : { 1.0, -1.0 })
-    {
-      Eigen::RowVector3d p = Eigen::RowVector3d::Zero();
-      p(axis) = sign;
-      input.Sites.push_back(test::nearestVertex(sphere.V, p));
-    }
-  }
+  const FeatureInput input = test::octahedralSites(sphere.V);
   FeatureSet features;
   BaseTriangulation T;
   std::vector<BaseTriangulationProblem> problems;
@@ -119,7 +86,7 @@ TEST(BaseTriangulation, CubeEdgesAsCurvesAreEdgesOfT)
 {
   const test::MeshData box = test::cube(12);
   const SurfaceMesh mesh = test::buildMesh(box);
-  const FeatureInput input = cubeEdgeCurves(box);
+  const FeatureInput input = test::cubeEdgeCurves(box);
   FeatureSet features;
   BaseTriangulation T;
   std::vector<BaseTriangulationProblem> problems;
@@ -161,16 +128,7 @@ TEST(PatchLayout, OctahedralSitesCutTheSphereIntoEightPatches)
 {
   const test::MeshData sphere = test::icosphere(4);
   const SurfaceMesh mesh = test::buildMesh(sphere);
-  FeatureInput input;
-  for (const Eigen::RowVector3d& p : { Eigen::RowVector3d(1, 0, 0),
-         Eigen::RowVector3d(-1, 0, 0),
-         Eigen::RowVector3d(0, 1, 0),
-         Eigen::RowVector3d(0, -1, 0),
-         Eigen::RowVector3d(0, 0, 1),
-         Eigen::RowVector3d(0, 0, -1) })
-  {
-    input.Sites.push_back(test::nearestVertex(sphere.V, p));
-  }
+  const FeatureInput input = test::octahedralSites(sphere.V);
   BaseTriangulationResult result;
   ASSERT_NO_FATAL_FAILURE(layOut(mesh, input, result));
   const PatchLayout& layout = result.Layout;
@@ -213,7 +171,7 @@ TEST(PatchLayout, CubeEdgesBoundPatchesThatTileTheSquares)
 {
   const test::MeshData box = test::cube(8);
   const SurfaceMesh mesh = test::buildMesh(box);
-  const FeatureInput input = cubeEdgeCurves(box);
+  const FeatureInput input = test::cubeEdgeCurves(box);
   BaseTriangulationResult result;
   ASSERT_NO_FATAL_FAILURE(layOut(mesh, input, result));
   const PatchLayout& layout = result.Layout;

@@ -12,22 +12,6 @@ using namespace tqm;
 
 namespace
 {
-/// Six sites at the vertices nearest to the six axis points of the unit sphere.
-FeatureInput octahedralSites(const Eigen::MatrixX3d& V)
-{
-  FeatureInput input;
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    for (double sign : { 1.0, -1.0 })
-    {
-      Eigen::RowVector3d p = Eigen::RowVector3d::Zero();
-      p(axis) = sign;
-      input.Sites.push_back(test::nearestVertex(V, p));
-    }
-  }
-  return input;
-}
-
 FeatureSet resolve(const SurfaceMesh& mesh, const FeatureInput& input)
 {
   FeatureSet features;
@@ -52,7 +36,7 @@ TEST(HarmonicCellDecomposition, OctahedralSitesGiveSixDiskCellsAndEightJunctions
 {
   const test::MeshData sphere = test::icosphere(4);
   const SurfaceMesh mesh = test::buildMesh(sphere);
-  const FeatureSet features = resolve(mesh, octahedralSites(sphere.V));
+  const FeatureSet features = resolve(mesh, test::octahedralSites(sphere.V));
   const HarmonicCellDecompositionResult result = decompose(mesh, features);
 
   DecompositionTopology topology;
@@ -87,7 +71,7 @@ TEST(HarmonicCellDecomposition, FieldsSumToOneAndObeyTheMaximumPrinciple)
 {
   const test::MeshData sphere = test::icosphere(3);
   const SurfaceMesh mesh = test::buildMesh(sphere);
-  FeatureInput input = octahedralSites(sphere.V);
+  FeatureInput input = test::octahedralSites(sphere.V);
   // A curve of two segments sharing an endpoint, so shared-endpoint values are exercised too.
   const int a = test::nearestVertex(sphere.V, Eigen::RowVector3d(0.6, 0.6, 0.52).normalized());
   const int b = test::nearestVertex(sphere.V, Eigen::RowVector3d(0.7, 0.3, 0.65).normalized());
@@ -203,7 +187,7 @@ TEST(IncrementalHarmonicDecomposition, AddedSitesGiveTheFreshDecomposition)
   // A curve (so that feature indices shift when sites are added) and the octahedral sites; then
   // sites added in two rounds. Each update must equal decomposing the larger set afresh.
   const SurfaceMesh mesh = test::buildMesh(test::icosphere(3));
-  FeatureInput input = octahedralSites(mesh.positions());
+  FeatureInput input = test::octahedralSites(mesh.positions());
   input.Curves.push_back({ test::nearestVertex(mesh.positions(), Eigen::RowVector3d(0.6, 0.6, 0.5)),
     test::nearestVertex(mesh.positions(), Eigen::RowVector3d(0.5, 0.6, -0.6)) });
   IncrementalHarmonicDecomposition incremental;

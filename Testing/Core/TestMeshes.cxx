@@ -182,4 +182,42 @@ SurfaceMesh buildMesh(const MeshData& data)
   return mesh;
 }
 
+FeatureInput octahedralSites(const Eigen::MatrixX3d& V)
+{
+  FeatureInput input;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (double sign : { 1.0, -1.0 })
+    {
+      Eigen::RowVector3d p = Eigen::RowVector3d::Zero();
+      p(axis) = sign;
+      input.Sites.push_back(nearestVertex(V, p));
+    }
+  }
+  return input;
+}
+
+FeatureInput cubeEdgeCurves(const MeshData& box)
+{
+  FeatureInput input;
+  auto corner = [&](int x, int y, int z)
+  { return nearestVertex(box.V, Eigen::RowVector3d(x, y, z)); };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (int s : { -1, 1 })
+    {
+      for (int t : { -1, 1 })
+      {
+        int a[3], b[3];
+        a[axis] = -1;
+        b[axis] = 1;
+        a[(axis + 1) % 3] = b[(axis + 1) % 3] = s;
+        a[(axis + 2) % 3] = b[(axis + 2) % 3] = t;
+        input.Curves.push_back({ corner(a[0], a[1], a[2]), corner(b[0], b[1], b[2]) });
+      }
+    }
+  }
+  return input;
+}
+
 } // namespace tqm::test

@@ -2,6 +2,7 @@
 #ifndef tqm_TestMeshes_h
 #define tqm_TestMeshes_h
 
+#include "FeatureSet.h"
 #include "SurfaceMesh.h"
 
 #include <Eigen/Core>
@@ -29,6 +30,12 @@ MeshData cube(int n);
 
 /// Index of the vertex nearest to p.
 int nearestVertex(const Eigen::MatrixX3d& V, const Eigen::RowVector3d& p);
+
+/// Six sites at the vertices nearest to the six axis points of the unit sphere.
+FeatureInput octahedralSites(const Eigen::MatrixX3d& V);
+
+/// The 12 edges of cube() as curves, each from its corner at -1 to its corner at +1.
+FeatureInput cubeEdgeCurves(const MeshData& box);
 
 /// Builds a SurfaceMesh and fails the current test if that fails.
 SurfaceMesh buildMesh(const MeshData& data);

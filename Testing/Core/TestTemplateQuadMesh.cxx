@@ -127,16 +127,7 @@ TEST(TemplateQuadMesh, OctahedralSitesGiveAClosedQuadSphere)
 {
   const test::MeshData sphere = test::icosphere(4);
   const SurfaceMesh mesh = test::buildMesh(sphere);
-  FeatureInput input;
-  for (const Eigen::RowVector3d& p : { Eigen::RowVector3d(1, 0, 0),
-         Eigen::RowVector3d(-1, 0, 0),
-         Eigen::RowVector3d(0, 1, 0),
-         Eigen::RowVector3d(0, -1, 0),
-         Eigen::RowVector3d(0, 0, 1),
-         Eigen::RowVector3d(0, 0, -1) })
-  {
-    input.Sites.push_back(test::nearestVertex(sphere.V, p));
-  }
+  const FeatureInput input = test::octahedralSites(sphere.V);
   Staged s;
   ASSERT_NO_FATAL_FAILURE(
     quadMesh(mesh, input, 4, MatchingMode::MaximumWeightOfMaximumCardinality, s));
@@ -154,24 +145,7 @@ TEST(TemplateQuadMesh, CubeEdgesAreChainsOfQuadEdges)
 {
   const test::MeshData box = test::cube(8);
   const SurfaceMesh mesh = test::buildMesh(box);
-  FeatureInput input;
-  auto corner = [&](int x, int y, int z)
-  { return test::nearestVertex(box.V, Eigen::RowVector3d(x, y, z)); };
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    for (int s : { -1, 1 })
-    {
-      for (int t : { -1, 1 })
-      {
-        int a[3], b[3];
-        a[axis] = -1;
-        b[axis] = 1;
-        a[(axis + 1) % 3] = b[(axis + 1) % 3] = s;
-        a[(axis + 2) % 3] = b[(axis + 2) % 3] = t;
-        input.Curves.push_back({ corner(a[0], a[1], a[2]), corner(b[0], b[1], b[2]) });
-      }
-    }
-  }
+  const FeatureInput input = test::cubeEdgeCurves(box);
   Staged s;
   ASSERT_NO_FATAL_FAILURE(
     quadMesh(mesh, input, 4, MatchingMode::MaximumWeightOfMaximumCardinality, s));
