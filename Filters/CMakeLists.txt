@@ -7,6 +7,7 @@ set(classes
   vtkMeshTextReader
   vtkOFFReader
   vtkPLYMeshReader
+  vtkQuadTemplateArrangement
   vtkSurfaceFeaturesAlgorithm)
 
 vtk_module_add_module(TemplateQuadMeshing::Filters

@@ -52,6 +52,28 @@ std::array<unsigned char, 3> byteColor(const double rgb[3])
     static_cast<unsigned char>(255 * rgb[2] + 0.5) };
 }
 
+/// A copy of the cells coloured by an integer cell array (grey without it).
+vtkSmartPointer<vtkPolyData> coloredByLabel(vtkPolyData* data, const char* name)
+{
+  vtkDataArray* label = data->GetCellData()->GetArray(name);
+  auto shown = vtkSmartPointer<vtkPolyData>::New();
+  shown->CopyStructure(data);
+  vtkNew<vtkUnsignedCharArray> colors;
+  colors->SetNumberOfComponents(3);
+  colors->SetNumberOfTuples(data->GetNumberOfCells());
+  for (vtkIdType c = 0; c < data->GetNumberOfCells(); ++c)
+  {
+    double rgb[3] = { 0.7, 0.7, 0.7 };
+    if (label)
+    {
+      labelColor(static_cast<int>(label->GetComponent(c, 0)), rgb);
+    }
+    colors->SetTypedTuple(c, byteColor(rgb).data());
+  }
+  shown->GetCellData()->SetScalars(colors);
+  return shown;
+}
+
 /// An actor colouring cells by their direct RGB cell scalars.
 vtkSmartPointer<vtkActor> coloredActor(vtkPolyData* data)
 {
@@ -160,22 +182,7 @@ vtkSmartPointer<vtkRenderWindow> renderBaseTriangulation(vtkPolyData* triangulat
 
 vtkSmartPointer<vtkRenderWindow> renderPatchLayout(vtkPolyData* patches, int width, int height)
 {
-  vtkDataArray* patch = patches->GetCellData()->GetArray("BaseTriangle");
-  vtkNew<vtkPolyData> shown;
-  shown->CopyStructure(patches);
-  vtkNew<vtkUnsignedCharArray> colors;
-  colors->SetNumberOfComponents(3);
-  colors->SetNumberOfTuples(patches->GetNumberOfCells());
-  for (vtkIdType c = 0; c < patches->GetNumberOfCells(); ++c)
-  {
-    double rgb[3] = { 0.7, 0.7, 0.7 };
-    if (patch)
-    {
-      labelColor(static_cast<int>(patch->GetComponent(c, 0)), rgb);
-    }
-    colors->SetTypedTuple(c, byteColor(rgb).data());
-  }
-  shown->GetCellData()->SetScalars(colors);
+  vtkSmartPointer<vtkPolyData> shown = coloredByLabel(patches, "BaseTriangle");
   // Every patch is a separate piece, so the paths are the boundary edges.
   vtkNew<vtkFeatureEdges> paths;
   paths->SetInputData(shown);
@@ -195,6 +202,14 @@ vtkSmartPointer<vtkRenderWindow> renderPatchLayout(vtkPolyData* patches, int wid
   vtkSmartPointer<vtkActor> surface = coloredActor(shown);
   surface->GetMapper()->SetResolveCoincidentTopologyToPolygonOffset();
   return windowShowing({ surface, pathActor }, width, height);
+}
+
+vtkSmartPointer<vtkRenderWindow> renderQuadMesh(vtkPolyData* quads, int width, int height)
+{
+  vtkSmartPointer<vtkActor> surface = coloredActor(coloredByLabel(quads, "TemplatePatch"));
+  surface->GetProperty()->EdgeVisibilityOn();
+  surface->GetProperty()->SetEdgeColor(0.15, 0.15, 0.15);
+  return windowShowing({ surface }, width, height);
 }
 
 bool writePNG(vtkRenderWindow* window, const std::string& path, std::string& error)

@@ -31,6 +31,10 @@ vtkSmartPointer<vtkRenderWindow> renderBaseTriangulation(vtkPolyData* triangulat
 /// own colour (cell data "BaseTriangle"), the paths between base vertices black.
 vtkSmartPointer<vtkRenderWindow> renderPatchLayout(vtkPolyData* patches, int width, int height);
 
+/// A render window showing a quad mesh (vtkQuadTemplateArrangement's output): every template in
+/// its own colour (cell data "TemplatePatch"), the quad edges dark.
+vtkSmartPointer<vtkRenderWindow> renderQuadMesh(vtkPolyData* quads, int width, int height);
+
 /// Renders a window into a PNG file.
 bool writePNG(vtkRenderWindow* window, const std::string& path, std::string& error);
 

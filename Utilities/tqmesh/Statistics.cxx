@@ -153,6 +153,17 @@ void Statistics::setBaseTriangulation(vtkPolyData* triangulation, vtkPolyData* p
   base["invertedPatchTriangles"] = intValue(patches->GetFieldData(), "InvertedTriangleCount");
 }
 
+void Statistics::setQuadMesh(vtkPolyData* quads)
+{
+  vtkFieldData* fd = quads->GetFieldData();
+  Json::Value& q = this->Root["quads"];
+  q["quads"] = static_cast<Json::Int64>(quads->GetNumberOfPolys());
+  q["vertices"] = static_cast<Json::Int64>(quads->GetNumberOfPoints());
+  q["matchedPairs"] = intValue(fd, "PairCount");
+  q["unmatchedTriangles"] = intValue(fd, "SingularCount");
+  q["extraordinaryVertices"] = intValue(fd, "ExtraordinaryVertexCount");
+}
+
 void Statistics::addStageTime(const std::string& stage, double seconds)
 {
   this->Root["seconds"][stage] = seconds;
@@ -196,8 +207,15 @@ std::string Statistics::summary() const
       out << ", on the mesh split 1-to-4 " << b["refinements"].asInt() << " time(s)";
     }
     out << "; " << b["patchTriangles"].asInt64() << " triangles in the patches, "
-        << b["invertedPatchTriangles"].asInt() << " inverted";
-    out << "\n";
+        << b["invertedPatchTriangles"].asInt() << " inverted\n";
+  }
+  if (this->Root.isMember("quads"))
+  {
+    const Json::Value& q = this->Root["quads"];
+    out << "quad mesh: " << q["quads"].asInt64() << " quads, " << q["vertices"].asInt64()
+        << " vertices, " << q["extraordinaryVertices"].asInt() << " extraordinary; "
+        << q["matchedPairs"].asInt() << " paired and " << q["unmatchedTriangles"].asInt()
+        << " unpaired triangles of T\n";
   }
   out << "time:";
   for (const auto& [stage, seconds] : this->Times)

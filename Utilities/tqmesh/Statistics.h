@@ -26,6 +26,9 @@ public:
   /// Stage 2: counts of T, its Euler characteristic, the inserted sites and rounds, and the size
   /// of the patch layout (vtkBaseTriangulation's two outputs).
   void setBaseTriangulation(vtkPolyData* triangulation, vtkPolyData* patches);
+  /// Stage 3: pairs, singular templates, quads, points, extraordinary vertices
+  /// (vtkQuadTemplateArrangement).
+  void setQuadMesh(vtkPolyData* quads);
   void addStageTime(const std::string& stage, double seconds);
 
   std::string toJSON() const;

@@ -13,6 +13,7 @@
 
 #include "vtkBaseTriangulation.h"
 #include "vtkHarmonicCellDecomposition.h"
+#include "vtkQuadTemplateArrangement.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
@@ -36,16 +37,23 @@ namespace
 {
 
 const char* const usage =
-  "usage: tqmesh INPUT -f FEATURES -o OUTPUT [--stage harmonic|base] [--stats STATS.json]\n"
+  "usage: tqmesh INPUT -f FEATURES -o OUTPUT [--stage harmonic|base|quads] [--stats STATS.json]\n"
   "              [--patches PATCHES.vtp] [--screenshot PNG] [--harmonic-fields]\n"
-  "              [--snap-tolerance T]\n"
+  "              [--snap-tolerance T] [--resolution N] [--matching default|weight|cardinality]\n"
+  "              [--mu M] [--lambda L]\n"
   "\n"
   "  INPUT               triangle mesh: .obj .ply .stl .vtp .vtk .off, or any of them .gz\n"
   "  -f FEATURES         feature file: .json ({\"sites\": [...], \"curves\": [[...], ...]}) or "
   ".vtp\n"
   "  -o OUTPUT           result, format by extension: .vtp (all arrays) .vtk .obj .ply .stl .off\n"
-  "  --stage NAME        last stage to run: harmonic (the cell decomposition) or base (the\n"
-  "                      base triangulation T; .obj .ply .stl .off get its triangles) [harmonic]\n"
+  "  --stage NAME        last stage to run: harmonic (the cell decomposition), base (the\n"
+  "                      base triangulation T; .obj .ply .stl .off get its triangles) or quads\n"
+  "                      (the all-quad mesh of templates on T) [harmonic]\n"
+  "  --resolution N      with --stage quads: quad edges per edge of T, 1-64 (even where a\n"
+  "                      triangle stays unpaired) [4]\n"
+  "  --matching M        with --stage quads: default (heaviest among the pairings with fewest\n"
+  "                      unpaired triangles), weight (heaviest, the paper's) or cardinality\n"
+  "  --mu M, --lambda L  pairing weight: orthogonality against planarity [0.5], sharpness [10]\n"
   "  --patches FILE      with --stage base: also write the patch layout (the surface cut into\n"
   "                      one patch per triangle of T, with BaseTriangle and BaseCoordinates)\n"
   "  --stats FILE        write sizes, decomposition topology and stage times as JSON\n"
@@ -58,13 +66,16 @@ const char* const usage =
 struct Options
 {
   std::string Input, Features, Output, Stage = "harmonic", Stats, Screenshot, Patches;
+  std::string Matching = "default";
+  int Resolution = 4;
+  double Mu = 0.5, Lambda = 10.0;
   bool HarmonicFields = false;
   double SnapTolerance = 0.01;
 };
 
 bool parseArguments(int argc, char* argv[], Options& options, std::string& error)
 {
-  std::string tolerance;
+  std::string tolerance, resolution, mu, lambda;
   const std::map<std::string, std::string*> valued = { { "-f", &options.Features },
     { "--features", &options.Features },
     { "-o", &options.Output },
@@ -73,7 +84,11 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     { "--stats", &options.Stats },
     { "--screenshot", &options.Screenshot },
     { "--patches", &options.Patches },
-    { "--snap-tolerance", &tolerance } };
+    { "--snap-tolerance", &tolerance },
+    { "--resolution", &resolution },
+    { "--matching", &options.Matching },
+    { "--mu", &mu },
+    { "--lambda", &lambda } };
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
@@ -106,30 +121,53 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
       return false;
     }
   }
-  if (!tolerance.empty())
+  const auto number =
+    [&error](const std::string& text, const char* name, double lo, double hi, double& value)
   {
     char* end = nullptr;
-    options.SnapTolerance = std::strtod(tolerance.c_str(), &end);
-    if (end == tolerance.c_str() || *end != '\0' || !(options.SnapTolerance >= 0.0) ||
-      options.SnapTolerance > 1.0)
+    value = std::strtod(text.c_str(), &end);
+    if (end == text.c_str() || *end != '\0' || !(value >= lo && value <= hi))
     {
-      error = "--snap-tolerance needs a number from 0 to 1, not '" + tolerance + "'";
+      std::ostringstream message;
+      message << name << " needs a number from " << lo << " to " << hi << ", not '" << text << "'";
+      error = message.str();
       return false;
     }
-  }
+    return true;
+  };
   if (options.Input.empty() || options.Features.empty() || options.Output.empty())
   {
     error = "INPUT, -f FEATURES and -o OUTPUT are required";
     return false;
   }
-  if (options.Stage != "harmonic" && options.Stage != "base")
+  if (options.Stage != "harmonic" && options.Stage != "base" && options.Stage != "quads")
   {
-    error = "unknown stage '" + options.Stage + "' (available: harmonic, base)";
+    error = "unknown stage '" + options.Stage + "' (available: harmonic, base, quads)";
     return false;
   }
-  if (!options.Patches.empty() && options.Stage != "base")
+  double n = options.Resolution;
+  if ((!tolerance.empty() && !number(tolerance, "--snap-tolerance", 0, 1, options.SnapTolerance)) ||
+    (!resolution.empty() && !number(resolution, "--resolution", 1, 64, n)) ||
+    (!mu.empty() && !number(mu, "--mu", 0, 1, options.Mu)) ||
+    (!lambda.empty() && !number(lambda, "--lambda", 0.001, 1000, options.Lambda)))
   {
-    error = "--patches needs --stage base";
+    return false;
+  }
+  if (n != static_cast<int>(n))
+  {
+    error = "--resolution needs a whole number, not '" + resolution + "'";
+    return false;
+  }
+  options.Resolution = static_cast<int>(n);
+  if (options.Matching != "default" && options.Matching != "weight" &&
+    options.Matching != "cardinality")
+  {
+    error = "unknown matching '" + options.Matching + "' (available: default, weight, cardinality)";
+    return false;
+  }
+  if (!options.Patches.empty() && options.Stage == "harmonic")
+  {
+    error = "--patches needs --stage base or quads";
     return false;
   }
   return true;
@@ -264,7 +302,7 @@ int main(int argc, char* argv[])
   stats.addStageTime("harmonic", clock.lap());
 
   vtkNew<vtkBaseTriangulation> base;
-  if (options.Stage == "base")
+  if (options.Stage != "harmonic")
   {
     base->SetInputConnection(0, harmonic->GetOutputPort());
     base->SetInputData(1, features);
@@ -278,6 +316,29 @@ int main(int argc, char* argv[])
     result = base->GetOutput();
     stats.setBaseTriangulation(result, base->GetPatchLayout());
     stats.addStageTime("base", clock.lap());
+  }
+  vtkNew<vtkQuadTemplateArrangement> quads;
+  if (options.Stage == "quads")
+  {
+    quads->SetInputConnection(0, base->GetOutputPort(0));
+    quads->SetPatchLayoutConnection(base->GetOutputPort(1));
+    quads->SetResolution(options.Resolution);
+    quads->SetMatchingMode(options.Matching == "cardinality"
+        ? vtkQuadTemplateArrangement::MAXIMUM_CARDINALITY
+        : (options.Matching == "weight"
+              ? vtkQuadTemplateArrangement::MAXIMUM_WEIGHT
+              : vtkQuadTemplateArrangement::MAXIMUM_WEIGHT_OF_MAXIMUM_CARDINALITY));
+    quads->SetMu(options.Mu);
+    quads->SetLambda(options.Lambda);
+    progress->SetClientData(const_cast<char*>("quads"));
+    quads->AddObserver(vtkCommand::ProgressEvent, progress);
+    if (!tqmesh::runAlgorithm(quads, error))
+    {
+      return fail(error);
+    }
+    result = quads->GetOutput();
+    stats.setQuadMesh(result);
+    stats.addStageTime("quads", clock.lap());
   }
 
   // Everything is written under temporary names first and renamed at the end: all or nothing.
@@ -294,9 +355,10 @@ int main(int argc, char* argv[])
   stats.addStageTime("write", clock.lap());
   if (!options.Screenshot.empty())
   {
-    auto window = options.Stage == "base"
-      ? tqmesh::renderPatchLayout(base->GetPatchLayout(), 1000, 750)
-      : tqmesh::renderCellDecomposition(result, 1000, 750);
+    auto window = options.Stage == "quads"
+      ? tqmesh::renderQuadMesh(result, 1000, 750)
+      : (options.Stage == "base" ? tqmesh::renderPatchLayout(base->GetPatchLayout(), 1000, 750)
+                                 : tqmesh::renderCellDecomposition(result, 1000, 750));
     if (!tqmesh::writePNG(window, outputs.stage(options.Screenshot), error))
     {
       return fail("cannot write " + options.Screenshot);

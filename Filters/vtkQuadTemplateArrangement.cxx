@@ -1,0 +1,210 @@
+// vtkQuadTemplateArrangement: a thin adapter over tqm::arrangeTemplates and
+// tqm::buildTemplateQuadMesh.
+#include "vtkQuadTemplateArrangement.h"
+
+#include "PolyDataAdapters.h"
+#include "TemplateQuadMesh.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <map>
+
+vtkStandardNewMacro(vtkQuadTemplateArrangement);
+
+namespace
+{
+/// T and its patches from vtkBaseTriangulation's outputs.
+tqm::Status domainFromPolyData(vtkPolyData* T, vtkPolyData* patches, tqm::BaseDomain& domain)
+{
+  domain = tqm::BaseDomain();
+  if (!T || !patches || T->GetNumberOfPolys() == 0 || patches->GetNumberOfPolys() == 0)
+  {
+    return tqm::Status::Error(
+      "both inputs are needed: the base triangulation (vtkBaseTriangulation "
+      "output 0) and its patch layout (output 1)");
+  }
+  vtkDataArray* curve = T->GetCellData()->GetArray("CurveId");
+  vtkDataArray* coordinates = patches->GetPointData()->GetArray("BaseCoordinates");
+  vtkDataArray* triangle = patches->GetCellData()->GetArray("BaseTriangle");
+  if (!curve || !coordinates || coordinates->GetNumberOfComponents() != 3 || !triangle)
+  {
+    return tqm::Status::Error("input 0 needs cell data CurveId, input 1 point data BaseCoordinates "
+                              "(3 components) and cell data BaseTriangle");
+  }
+  for (vtkIdType p = 0; p < T->GetNumberOfPoints(); ++p)
+  {
+    domain.Vertices.emplace_back(T->GetPoint(p));
+  }
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (vtkIdType c = 0; c < T->GetNumberOfCells(); ++c)
+  {
+    T->GetCellPoints(c, npts, pts);
+    if (npts == 2)
+    {
+      domain.Edges.push_back(
+        { static_cast<int>(std::min(pts[0], pts[1])), static_cast<int>(std::max(pts[0], pts[1])) });
+      domain.EdgeCurve.push_back(static_cast<int>(curve->GetComponent(c, 0)));
+    }
+    else if (npts == 3)
+    {
+      domain.Triangles.push_back(
+        { static_cast<int>(pts[0]), static_cast<int>(pts[1]), static_cast<int>(pts[2]) });
+    }
+    else
+    {
+      return tqm::Status::Error(
+        "cell " + std::to_string(c) + " of T is neither an edge nor a triangle");
+    }
+  }
+  for (vtkIdType p = 0; p < patches->GetNumberOfPoints(); ++p)
+  {
+    domain.PatchPoints.emplace_back(patches->GetPoint(p));
+    domain.PatchCoordinates.emplace_back(coordinates->GetComponent(p, 0),
+      coordinates->GetComponent(p, 1),
+      coordinates->GetComponent(p, 2));
+  }
+  for (vtkIdType c = 0; c < patches->GetNumberOfCells(); ++c)
+  {
+    patches->GetCellPoints(c, npts, pts);
+    if (npts != 3)
+    {
+      return tqm::Status::Error("patch cell " + std::to_string(c) + " is not a triangle");
+    }
+    domain.PatchFaces.push_back(
+      { static_cast<int>(pts[0]), static_cast<int>(pts[1]), static_cast<int>(pts[2]) });
+    domain.PatchFaceTriangle.push_back(static_cast<int>(triangle->GetComponent(c, 0)));
+  }
+  return domain.prepare();
+}
+
+void fillOutput(const tqm::QuadMesh& q,
+  const tqm::TemplateArrangement& arrangement,
+  vtkPolyData* output)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(q.Points.size()));
+  for (size_t v = 0; v < q.Points.size(); ++v)
+  {
+    points->SetPoint(static_cast<vtkIdType>(v), q.Points[v].data());
+  }
+  vtkNew<vtkCellArray> polys;
+  polys->AllocateExact(q.Quads.size(), 4 * q.Quads.size());
+  std::vector<int> type, valence(q.Points.size(), 0);
+  for (size_t c = 0; c < q.Quads.size(); ++c)
+  {
+    const vtkIdType ids[4] = { q.Quads[c][0], q.Quads[c][1], q.Quads[c][2], q.Quads[c][3] };
+    polys->InsertNextCell(4, ids);
+    type.push_back(static_cast<int>(q.QuadTemplateType[c]));
+    for (int v : q.Quads[c])
+    {
+      ++valence[v];
+    }
+  }
+  output->SetPoints(points);
+  output->SetPolys(polys);
+  output->GetCellData()->AddArray(tqm::intArray("BaseTriangle", q.QuadTriangle));
+  output->GetCellData()->AddArray(tqm::intArray("TemplateType", type));
+  output->GetCellData()->AddArray(tqm::intArray("TemplatePatch", q.QuadTemplate));
+  output->GetPointData()->AddArray(tqm::intArray("FeatureCurve", q.PointCurve));
+  output->GetPointData()->AddArray(tqm::intArray("BaseVertex", q.PointBaseVertex));
+  // Extraordinary: interior points of valence other than 4 (boundary points are told apart by
+  // having an edge used once).
+  std::vector<char> onBoundary(q.Points.size(), 0);
+  std::map<std::pair<int, int>, int> uses;
+  for (const auto& quad : q.Quads)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      ++uses[std::minmax(quad[c], quad[(c + 1) % 4])];
+    }
+  }
+  for (const auto& [edge, count] : uses)
+  {
+    if (count == 1)
+    {
+      onBoundary[edge.first] = onBoundary[edge.second] = 1;
+    }
+  }
+  int extraordinary = 0;
+  for (size_t v = 0; v < q.Points.size(); ++v)
+  {
+    extraordinary += !onBoundary[v] && valence[v] != 4;
+  }
+  output->GetFieldData()->AddArray(tqm::intValue("PairCount", arrangement.PairCount));
+  output->GetFieldData()->AddArray(tqm::intValue("SingularCount", arrangement.SingularCount));
+  output->GetFieldData()->AddArray(tqm::intValue("ExtraordinaryVertexCount", extraordinary));
+}
+} // namespace
+
+vtkQuadTemplateArrangement::vtkQuadTemplateArrangement()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+int vtkQuadTemplateArrangement::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkQuadTemplateArrangement::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  output->Initialize();
+  tqm::BaseDomain domain;
+  tqm::Status st = domainFromPolyData(
+    vtkPolyData::GetData(inputVector[0]), vtkPolyData::GetData(inputVector[1]), domain);
+  std::vector<std::array<int, 2>> aligned;
+  for (size_t e = 0; e < domain.Edges.size(); ++e)
+  {
+    if (domain.EdgeCurve[e] != -1)
+    {
+      aligned.push_back(domain.Edges[e]);
+    }
+  }
+  tqm::TemplateArrangementOptions options;
+  options.Mode = static_cast<tqm::MatchingMode>(this->MatchingMode);
+  options.Mu = this->Mu;
+  options.Lambda = this->Lambda;
+  tqm::TemplateArrangement arrangement;
+  st = st ? tqm::arrangeTemplates(domain.Vertices, domain.Triangles, aligned, options, arrangement)
+          : st;
+  this->UpdateProgress(0.3);
+  tqm::QuadMesh quads;
+  st = st ? tqm::buildTemplateQuadMesh(domain, arrangement, this->Resolution, quads) : st;
+  if (!st)
+  {
+    vtkErrorMacro(<< st.message());
+    output->Initialize();
+    return 0;
+  }
+  fillOutput(quads, arrangement, output);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkQuadTemplateArrangement::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  const char* modes[] = {
+    "MaximumCardinality", "MaximumWeight", "MaximumWeightOfMaximumCardinality"
+  };
+  os << indent << "MatchingMode: " << modes[this->MatchingMode] << "\n";
+  os << indent << "Resolution: " << this->Resolution << "\n";
+  os << indent << "Mu: " << this->Mu << "\n";
+  os << indent << "Lambda: " << this->Lambda << "\n";
+}

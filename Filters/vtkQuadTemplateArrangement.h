@@ -1,0 +1,95 @@
+/**
+ * @class vtkQuadTemplateArrangement
+ * @brief Stage 3: pairs the triangles of the base triangulation by graph matching and lays quad
+ * templates on them, giving an all-quad mesh on the surface.
+ *
+ * Input 0: the base triangulation T (vtkBaseTriangulation's output 0: points, edges as lines with
+ * cell data "CurveId", triangles). Input 1: its patch layout (vtkBaseTriangulation's output 1, with
+ * "BaseTriangle" and "BaseCoordinates").
+ *
+ * The restricted dual graph of T (its triangles, joined across every edge that is neither a feature
+ * curve nor a boundary segment) is matched; a matched pair gets the regular template, a quad grid
+ * of Resolution x Resolution whose diagonal is their shared edge, an unmatched triangle the
+ * singular one, three Resolution/2 x Resolution/2 grids meeting at its centre. Points on T's
+ * vertices and edges are shared by the templates on both sides, and placed on the surface through
+ * the patches (on an edge: along its path by arc length, so points of a curve edge lie on the
+ * curve).
+ *
+ * Output: the quads. Cell data "BaseTriangle" (the triangle of T holding the quad's centre),
+ * "TemplateType" (0 regular, 1 singular), "TemplatePatch" (the template: matched pairs first, then
+ * unmatched triangles). Point data "FeatureCurve" (the curve segment a point lies on, or -1) and
+ * "BaseVertex" (the base vertex it is, or -1). Field data "PairCount", "SingularCount" and
+ * "ExtraordinaryVertexCount" (points of valence other than 4, the boundary excepted).
+ *
+ * With an odd Resolution and an unmatched triangle the filter fails naming the triangle (the
+ * singular template needs an even Resolution).
+ * @sa vtkBaseTriangulation
+ */
+#ifndef vtkQuadTemplateArrangement_h
+#define vtkQuadTemplateArrangement_h
+
+#include "TemplateQuadMeshingFiltersModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+class TEMPLATEQUADMESHINGFILTERS_EXPORT vtkQuadTemplateArrangement : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkQuadTemplateArrangement* New();
+  vtkTypeMacro(vtkQuadTemplateArrangement, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum MatchingModes
+  {
+    MAXIMUM_CARDINALITY = 0, ///< fewest singular templates, weights ignored
+    MAXIMUM_WEIGHT = 1,      ///< the paper's: the heaviest matching of any size
+    /// the heaviest among the matchings with fewest singular templates
+    MAXIMUM_WEIGHT_OF_MAXIMUM_CARDINALITY = 2,
+  };
+
+  ///@{
+  /// How triangles are paired. Default MAXIMUM_WEIGHT_OF_MAXIMUM_CARDINALITY.
+  vtkSetClampMacro(MatchingMode, int, MAXIMUM_CARDINALITY, MAXIMUM_WEIGHT_OF_MAXIMUM_CARDINALITY);
+  vtkGetMacro(MatchingMode, int);
+  ///@}
+
+  ///@{
+  /// Quad edges per edge of T. Range [1, 64], default 4.
+  vtkSetClampMacro(Resolution, int, 1, 64);
+  vtkGetMacro(Resolution, int);
+  ///@}
+
+  ///@{
+  /// Weight of orthogonality against planarity in the pairing weight (paper Eq. 3). Range [0, 1],
+  /// default 0.5.
+  vtkSetClampMacro(Mu, double, 0.0, 1.0);
+  vtkGetMacro(Mu, double);
+  ///@}
+
+  ///@{
+  /// Sharpness of the pairing weight (paper Eq. 3). Range [0.001, 1000], default 10.
+  vtkSetClampMacro(Lambda, double, 0.001, 1000.0);
+  vtkGetMacro(Lambda, double);
+  ///@}
+
+  /// The patch layout (input 1).
+  void SetPatchLayoutConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetPatchLayoutData(vtkDataObject* patches) { this->SetInputData(1, patches); }
+
+protected:
+  vtkQuadTemplateArrangement();
+  ~vtkQuadTemplateArrangement() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int MatchingMode = MAXIMUM_WEIGHT_OF_MAXIMUM_CARDINALITY;
+  int Resolution = 4;
+  double Mu = 0.5;
+  double Lambda = 10.0;
+
+private:
+  vtkQuadTemplateArrangement(const vtkQuadTemplateArrangement&) = delete;
+  void operator=(const vtkQuadTemplateArrangement&) = delete;
+};
+
+#endif
