@@ -30,6 +30,11 @@ void fillOutput(const tqm::BaseTriangulationResult& result, vtkPolyData* output)
 {
   const tqm::BaseTriangulation& T = result.Triangulation;
   const std::set<int> inserted(result.InsertedSites.begin(), result.InsertedSites.end());
+  // Inserted sites come after the user's sites in the final numbering: report the user's.
+  const int added = static_cast<int>(result.InsertedSites.size());
+  const int userSites = result.Features.siteCount() - added;
+  const auto userIndex = [&](int feature)
+  { return feature < userSites ? feature : (feature < userSites + added ? -1 : feature - added); };
   const vtkIdType nv = static_cast<vtkIdType>(T.Vertices.size());
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -43,7 +48,7 @@ void fillOutput(const tqm::BaseTriangulationResult& result, vtkPolyData* output)
     const tqm::BaseVertex& v = T.Vertices[b];
     const Eigen::RowVector3d p = result.Mesh.positions().row(v.MeshVertex);
     points->SetPoint(b, p(0), p(1), p(2));
-    featureIndex[b] = v.Feature;
+    featureIndex[b] = userIndex(v.Feature);
     insertedFlag[b] = inserted.count(v.MeshVertex) ? 1 : 0;
     meshVertex->SetValue(b, v.MeshVertex);
   }
@@ -54,7 +59,8 @@ void fillOutput(const tqm::BaseTriangulationResult& result, vtkPolyData* output)
   {
     const vtkIdType ids[2] = { T.Edges[e][0], T.Edges[e][1] };
     lines->InsertNextCell(2, ids);
-    curveId[e] = T.EdgeOnBoundary[e] ? -2 : T.EdgeFeature[e];
+    curveId[e] =
+      T.EdgeOnBoundary[e] ? -2 : (T.EdgeFeature[e] < 0 ? -1 : userIndex(T.EdgeFeature[e]));
   }
   for (size_t t = 0; t < T.Triangles.size(); ++t)
   {

@@ -19,11 +19,12 @@
  *
  * Output 0: T as vtkPolyData: points at the base vertices; line cells for T's edges and triangles
  * for its faces (in VTK's order: all lines, then all triangles). Cell data "CurveId" (int): on an
- * edge, the feature index of the curve segment it reproduces, -1 for a free edge, -2 for a boundary
- * segment; -1 on triangles. Point data "FeatureIndex" (int: the site, or the first curve segment
- * ending there), "MeshVertexId" (vtkIdType: the surface vertex), "Inserted" (int: 1 for sites the
- * filter added). Field data "InsertedSiteCount", "Rounds" (stage-1 runs), "Refinements" (1-to-4
- * splits of the mesh) and "EulerCharacteristic".
+ * edge, the feature index of the curve segment it reproduces (numbered as in stage 1's
+ * FeatureNames: inserted sites do not shift it), -1 for a free edge, -2 for a boundary segment; -1
+ * on triangles. Point data "FeatureIndex" (int: the site, or the first curve segment
+ * ending there; -1 for inserted sites), "MeshVertexId" (vtkIdType: the surface vertex), "Inserted"
+ * (int: 1 for sites the filter added). Field data "InsertedSiteCount", "Rounds" (stage-1 runs),
+ * "Refinements" (1-to-4 splits of the mesh) and "EulerCharacteristic".
  *
  * Output 1, the patch layout (the map from the surface onto T): the surface, refined where the
  * paths between base vertices cross its triangles, cut into one disk per triangle of T (a patch),

@@ -17,7 +17,8 @@
  *
  * Output: the quads. Cell data "BaseTriangle" (the triangle of T holding the quad's centre),
  * "TemplateType" (0 regular, 1 singular), "TemplatePatch" (the template: matched pairs first, then
- * unmatched triangles). Point data "FeatureCurve" (the curve segment a point lies on, or -1) and
+ * unmatched triangles). Point data "FeatureCurve" (the curve segment a point lies inside, as T's
+ * "CurveId": -2 on a boundary segment, -1 elsewhere) and
  * "BaseVertex" (the base vertex it is, or -1). Field data "PairCount", "SingularCount" and
  * "ExtraordinaryVertexCount" (points of valence other than 4, the boundary excepted).
  *

@@ -85,7 +85,7 @@ Status buildTemplateQuadMesh(const BaseDomain& domain,
           return Status::Error("a template point lies on no edge of T");
         }
         x = domain.edgePoint(e, static_cast<double>(p.Step) / n);
-        curve = domain.EdgeCurve[e] >= 0 ? domain.EdgeCurve[e] : -1;
+        curve = domain.EdgeCurve[e] >= -2 ? domain.EdgeCurve[e] : -1;
       }
       else
       {

@@ -4,6 +4,7 @@ add_executable(TestFilters
   TestBaselineImages.cxx
   TestCommandLine.cxx
   TestHarmonicCellDecompositionFilter.cxx
+  TestQuadTemplateArrangement.cxx
   TestReaders.cxx
   TestSharedMeshes.cxx
   TestUtilities.cxx)

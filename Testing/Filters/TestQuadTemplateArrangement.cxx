@@ -1,0 +1,290 @@
+// Stage 3 through the pipeline: vtkBaseTriangulation's two outputs into vtkQuadTemplateArrangement,
+// on the bundled model and the shared meshes.
+#include "TestUtilities.h"
+
+#include "FeatureSet.h"
+#include "PolyDataAdapters.h"
+#include "vtkBaseTriangulation.h"
+#include "vtkQuadTemplateArrangement.h"
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkExecutive.h>
+#include <vtkFieldData.h>
+#include <vtkMath.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <Eigen/Core>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+using namespace tqm::test;
+
+namespace
+{
+struct QuadStats
+{
+  int Extraordinary = 0;
+  double MeanAngleDeviation = 0.0; ///< degrees from 90, over all quad corners
+};
+
+/// All quads, edge-manifold, consistently oriented, closed where the surface is, with the surface's
+/// Euler characteristic; sum over interior points of 4 - valence is 4 chi on closed surfaces.
+QuadStats expectValidQuadMesh(vtkPolyData* q, int euler, bool closed, const std::string& name)
+{
+  QuadStats stats;
+  std::map<std::pair<vtkIdType, vtkIdType>, int> directed;
+  std::vector<int> valence(q->GetNumberOfPoints(), 0);
+  vtkIdType npts;
+  const vtkIdType* pts;
+  double deviation = 0.0;
+  for (vtkIdType c = 0; c < q->GetNumberOfCells(); ++c)
+  {
+    q->GetCellPoints(c, npts, pts);
+    EXPECT_EQ(npts, 4) << name << ": cell " << c;
+    for (int k = 0; k < npts; ++k)
+    {
+      EXPECT_EQ(++directed[std::make_pair(pts[k], pts[(k + 1) % npts])], 1) << name;
+      ++valence[pts[k]];
+      double a[3], b[3], d[3], u[3], v[3];
+      q->GetPoint(pts[k], a);
+      q->GetPoint(pts[(k + 1) % npts], b);
+      q->GetPoint(pts[(k + npts - 1) % npts], d);
+      vtkMath::Subtract(b, a, u);
+      vtkMath::Subtract(d, a, v);
+      deviation += std::abs(90.0 - vtkMath::DegreesFromRadians(vtkMath::AngleBetweenVectors(u, v)));
+    }
+  }
+  stats.MeanAngleDeviation = deviation / (4.0 * q->GetNumberOfCells());
+  std::set<vtkIdType> boundary;
+  for (const auto& [edge, count] : directed)
+  {
+    if (!directed.count({ edge.second, edge.first }))
+    {
+      boundary.insert(edge.first);
+      boundary.insert(edge.second);
+    }
+  }
+  EXPECT_EQ(boundary.empty(), closed) << name;
+  const int E = static_cast<int>((directed.size() + (closed ? 0 : boundary.size())) / 2);
+  EXPECT_EQ(q->GetNumberOfPoints() - E + q->GetNumberOfCells(), euler) << name;
+  int defect = 0;
+  for (vtkIdType v = 0; v < q->GetNumberOfPoints(); ++v)
+  {
+    EXPECT_GT(valence[v], 0) << name << ": unused point " << v;
+    if (!boundary.count(v))
+    {
+      defect += 4 - valence[v];
+      stats.Extraordinary += valence[v] != 4;
+    }
+  }
+  if (closed)
+  {
+    EXPECT_EQ(defect, 4 * euler) << name;
+  }
+  EXPECT_EQ(stats.Extraordinary,
+    q->GetFieldData()->GetArray("ExtraordinaryVertexCount")->GetComponent(0, 0))
+    << name;
+  return stats;
+}
+
+/// Every curve segment is a chain of `n` quad edges from one end to the other, its points on the
+/// curve's path (within 1e-9 of the bounding-box diagonal).
+void expectCurvesReproduced(vtkPolyData* q,
+  vtkPolyData* mesh,
+  vtkPolyData* features,
+  int n,
+  const std::string& name)
+{
+  tqm::SurfaceMesh surface;
+  tqm::FeatureInput input;
+  ASSERT_TRUE(tqm::surfaceMeshFromPolyData(mesh, surface).ok());
+  ASSERT_TRUE(tqm::featureInputFromPolyData(features, mesh, surface, 0.01, input).ok());
+  tqm::FeatureSet set;
+  ASSERT_TRUE(tqm::buildFeatureSet(surface, input, set).ok());
+  const double tolerance = 1e-9 * surface.boundingBoxDiagonal();
+  vtkDataArray* curve = q->GetPointData()->GetArray("FeatureCurve");
+  ASSERT_NE(curve, nullptr);
+  std::map<int, std::vector<vtkIdType>> onCurve;
+  for (vtkIdType v = 0; v < q->GetNumberOfPoints(); ++v)
+  {
+    const int c = static_cast<int>(curve->GetComponent(v, 0));
+    if (c >= 0 || c == -2)
+    {
+      onCurve[c].push_back(v);
+    }
+  }
+  std::set<std::pair<vtkIdType, vtkIdType>> edges;
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (vtkIdType c = 0; c < q->GetNumberOfCells(); ++c)
+  {
+    q->GetCellPoints(c, npts, pts);
+    for (int k = 0; k < npts; ++k)
+    {
+      edges.insert(std::minmax(pts[k], pts[(k + 1) % npts]));
+    }
+  }
+  int boundarySegments = 0;
+  for (int i = 0; i < set.size(); ++i)
+  {
+    const tqm::Feature& f = set.Features[i];
+    boundarySegments += f.Kind == tqm::FeatureKind::Boundary;
+    if (f.Kind != tqm::FeatureKind::Curve)
+    {
+      continue; // boundary segments: counted below
+    }
+    ASSERT_EQ(onCurve[i].size(), static_cast<size_t>(n - 1)) << name << ": " << set.describe(i);
+    const auto distanceToPath = [&](const Eigen::Vector3d& p)
+    {
+      double best = 1e300;
+      for (size_t k = 0; k + 1 < f.Vertices.size(); ++k)
+      {
+        const Eigen::Vector3d a = surface.positions().row(f.Vertices[k]);
+        const Eigen::Vector3d b = surface.positions().row(f.Vertices[k + 1]);
+        const double s = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+        best = std::min(best, (a + s * (b - a) - p).norm());
+      }
+      return best;
+    };
+    // The chain: from the point at the curve's first end, each next point one quad edge away.
+    std::set<vtkIdType> rest(onCurve[i].begin(), onCurve[i].end());
+    vtkIdType at = -1;
+    const Eigen::Vector3d first = surface.positions().row(f.Vertices.front());
+    for (vtkIdType v = 0; v < q->GetNumberOfPoints() && at < 0; ++v)
+    {
+      if ((Eigen::Vector3d(q->GetPoint(v)) - first).norm() < tolerance)
+      {
+        at = v;
+      }
+    }
+    ASSERT_GE(at, 0) << name << ": no quad point at the start of " << set.describe(i);
+    for (int step = 0; step < n - 1; ++step)
+    {
+      vtkIdType next = -1;
+      for (vtkIdType v : rest)
+      {
+        if (edges.count(std::minmax(at, v)))
+        {
+          next = v;
+        }
+      }
+      ASSERT_GE(next, 0) << name << ": " << set.describe(i) << " is not a chain of quad edges";
+      EXPECT_LT(distanceToPath(Eigen::Vector3d(q->GetPoint(next))), tolerance) << name;
+      rest.erase(next);
+      at = next;
+    }
+    const Eigen::Vector3d last = surface.positions().row(f.Vertices.back());
+    bool reachesEnd = false;
+    for (vtkIdType v = 0; v < q->GetNumberOfPoints(); ++v)
+    {
+      reachesEnd = reachesEnd ||
+        ((Eigen::Vector3d(q->GetPoint(v)) - last).norm() < tolerance &&
+          edges.count(std::minmax(at, v)));
+    }
+    EXPECT_TRUE(reachesEnd) << name << ": " << set.describe(i) << " does not end at its end";
+  }
+  // The boundary: n quad edges per boundary segment, their inner points marked -2.
+  EXPECT_EQ(onCurve[-2].size(), static_cast<size_t>((n - 1) * boundarySegments)) << name;
+}
+
+vtkSmartPointer<vtkPolyData> quadsOf(vtkPolyData* mesh,
+  vtkPolyData* features,
+  int resolution,
+  int mode = vtkQuadTemplateArrangement::MAXIMUM_WEIGHT_OF_MAXIMUM_CARDINALITY)
+{
+  vtkNew<vtkBaseTriangulation> base;
+  base->SetInputData(0, mesh);
+  base->SetFeaturesData(features);
+  vtkNew<vtkQuadTemplateArrangement> quads;
+  quads->SetInputConnection(0, base->GetOutputPort(0));
+  quads->SetPatchLayoutConnection(base->GetOutputPort(1));
+  quads->SetResolution(resolution);
+  quads->SetMatchingMode(mode);
+  EXPECT_EQ(quads->GetExecutive()->Update(), 1);
+  return quads->GetOutput();
+}
+} // namespace
+
+TEST(vtkQuadTemplateArrangement, BundledModelGivesAClosedQuadMeshAlongItsCreases)
+{
+  auto mesh = readHexnut();
+  auto features = readHexnutFeatures(mesh);
+  auto q = quadsOf(mesh, features, 4);
+  ASSERT_GT(q->GetNumberOfCells(), 0);
+  expectValidQuadMesh(q, 0, true, "hexnut");
+  expectCurvesReproduced(q, mesh, features, 4, "hexnut");
+  for (const char* name : { "BaseTriangle", "TemplateType", "TemplatePatch" })
+  {
+    EXPECT_NE(q->GetCellData()->GetArray(name), nullptr) << name;
+  }
+  EXPECT_NE(q->GetPointData()->GetArray("BaseVertex"), nullptr);
+}
+
+TEST(vtkQuadTemplateArrangement, SingularTemplatesNeedAnEvenResolution)
+{
+  auto mesh = readHexnut();
+  vtkNew<vtkBaseTriangulation> base;
+  base->SetInputData(0, mesh);
+  base->SetFeaturesData(readHexnutFeatures(mesh));
+  vtkNew<vtkQuadTemplateArrangement> quads;
+  quads->SetInputConnection(0, base->GetOutputPort(0));
+  quads->SetPatchLayoutConnection(base->GetOutputPort(1));
+  quads->SetResolution(3);
+  vtkNew<ErrorCatcher> errors;
+  errors->watch(quads);
+  ASSERT_EQ(quads->GetExecutive()->Update(), 0);
+  EXPECT_EQ(quads->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_NE(errors->Messages.find("needs an even resolution, not 3"), std::string::npos)
+    << errors->Messages;
+  std::ostringstream os;
+  quads->Print(os);
+  for (const char* name :
+    { "MatchingMode: MaximumWeightOfMaximumCardinality", "Resolution: 3", "Mu: 0.5", "Lambda: 10" })
+  {
+    EXPECT_NE(os.str().find(name), std::string::npos) << name;
+  }
+}
+
+TEST(vtkQuadTemplateArrangement, NeedsBothOutputsOfStageTwo)
+{
+  vtkNew<vtkQuadTemplateArrangement> quads;
+  vtkNew<vtkPolyData> empty;
+  quads->SetInputData(0, empty);
+  quads->SetPatchLayoutData(empty);
+  vtkNew<ErrorCatcher> errors;
+  errors->watch(quads);
+  EXPECT_EQ(quads->GetExecutive()->Update(), 0);
+  EXPECT_NE(errors->Messages.find("both inputs are needed"), std::string::npos) << errors->Messages;
+}
+
+TEST(vtkQuadTemplateArrangement, SharedMeshes)
+{
+  if (sharedFile("meshes/MANIFEST.md").empty())
+  {
+    GTEST_SKIP() << "../shared/data is not here";
+  }
+  for (const auto& sharedCase : sharedFeatureCases())
+  {
+    const std::string& name = sharedCase.second;
+    vtkSmartPointer<vtkPolyData> mesh, features;
+    std::string error;
+    ASSERT_TRUE(readSharedCase(sharedCase, mesh, features, error)) << error;
+    tqm::SurfaceMesh surface;
+    ASSERT_TRUE(tqm::surfaceMeshFromPolyData(mesh, surface).ok());
+    auto q = quadsOf(mesh, features, 4);
+    ASSERT_GT(q->GetNumberOfCells(), 0) << name;
+    const QuadStats s =
+      expectValidQuadMesh(q, surface.eulerCharacteristic(), surface.boundaryLoops().empty(), name);
+    expectCurvesReproduced(q, mesh, features, 4, name);
+    std::cout << name << ": " << q->GetNumberOfCells() << " quads, " << s.Extraordinary
+              << " extraordinary vertices, mean corner deviation " << s.MeanAngleDeviation
+              << " degrees\n";
+  }
+}
