@@ -280,6 +280,11 @@ TEST(vtkQuadTemplateArrangement, SharedMeshes)
     ASSERT_TRUE(tqm::surfaceMeshFromPolyData(mesh, surface).ok());
     auto q = quadsOf(mesh, features, 4);
     ASSERT_GT(q->GetNumberOfCells(), 0) << name;
+    // The default never leaves more triangles unpaired than the maximum cardinality matching.
+    auto byCount = quadsOf(mesh, features, 4, vtkQuadTemplateArrangement::MAXIMUM_CARDINALITY);
+    EXPECT_EQ(q->GetFieldData()->GetArray("SingularCount")->GetComponent(0, 0),
+      byCount->GetFieldData()->GetArray("SingularCount")->GetComponent(0, 0))
+      << name;
     const QuadStats s =
       expectValidQuadMesh(q, surface.eulerCharacteristic(), surface.boundaryLoops().empty(), name);
     expectCurvesReproduced(q, mesh, features, 4, name);
@@ -287,4 +292,35 @@ TEST(vtkQuadTemplateArrangement, SharedMeshes)
               << " extraordinary vertices, mean corner deviation " << s.MeanAngleDeviation
               << " degrees\n";
   }
+}
+
+TEST(vtkQuadTemplateArrangement, WeightedMatchingGivesSquarerQuads)
+{
+  // The paper's Fig. 7: pairing by the orthogonality-planarity weight gives quads whose corners
+  // are closer to 90 degrees than pairing by count alone; the default keeps the count's number of
+  // singular templates and is in between.
+  auto mesh = readHexnut();
+  auto features = readHexnutFeatures(mesh);
+  std::map<int, QuadStats> stats;
+  std::map<int, int> singular;
+  for (const int mode : { vtkQuadTemplateArrangement::MAXIMUM_CARDINALITY,
+         vtkQuadTemplateArrangement::MAXIMUM_WEIGHT,
+         vtkQuadTemplateArrangement::MAXIMUM_WEIGHT_OF_MAXIMUM_CARDINALITY })
+  {
+    auto q = quadsOf(mesh, features, 4, mode);
+    stats[mode] = expectValidQuadMesh(q, 0, true, "hexnut");
+    singular[mode] =
+      static_cast<int>(q->GetFieldData()->GetArray("SingularCount")->GetComponent(0, 0));
+  }
+  const double cardinality =
+    stats[vtkQuadTemplateArrangement::MAXIMUM_CARDINALITY].MeanAngleDeviation;
+  const double weight = stats[vtkQuadTemplateArrangement::MAXIMUM_WEIGHT].MeanAngleDeviation;
+  const double both =
+    stats[vtkQuadTemplateArrangement::MAXIMUM_WEIGHT_OF_MAXIMUM_CARDINALITY].MeanAngleDeviation;
+  EXPECT_LT(weight, cardinality - 3.0);
+  EXPECT_LT(both, cardinality);
+  EXPECT_EQ(singular[vtkQuadTemplateArrangement::MAXIMUM_WEIGHT_OF_MAXIMUM_CARDINALITY],
+    singular[vtkQuadTemplateArrangement::MAXIMUM_CARDINALITY]);
+  EXPECT_GE(singular[vtkQuadTemplateArrangement::MAXIMUM_WEIGHT],
+    singular[vtkQuadTemplateArrangement::MAXIMUM_CARDINALITY]);
 }
