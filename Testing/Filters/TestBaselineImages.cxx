@@ -77,3 +77,14 @@ TEST(BaselineImages, HexnutPatchLayout)
   auto window = tqmesh::renderPatchLayout(filter->GetPatchLayout(), 600, 450);
   compareWithBaseline(window, "HexnutPatchLayout");
 }
+
+TEST(BaselineImages, HexnutQuadMesh)
+{
+  ASSERT_TRUE(tqmesh::haveDisplay())
+    << "image tests need an X display: run ctest under xvfb-run -a";
+  auto mesh = readHexnut();
+  auto quads = templateQuadMesh(mesh, readHexnutFeatures(mesh));
+  ASSERT_GT(quads->GetNumberOfCells(), 0);
+  auto window = tqmesh::renderQuadMesh(quads, 600, 450);
+  compareWithBaseline(window, "HexnutQuadMesh");
+}

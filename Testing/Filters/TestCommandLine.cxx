@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -180,9 +181,9 @@ TEST(tqmesh, ReportsUsageAndIOErrors)
   EXPECT_NE(run.Err.find("cannot write /nonexistent-folder/s.json"), std::string::npos) << run.Err;
   EXPECT_FALSE(exists(output)) << "a failed run must leave no output at all";
   run = runTqmesh(dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json") +
-    " -o out.vtp --stage quads");
+    " -o out.vtp --stage smooth");
   EXPECT_EQ(run.ExitCode, 2);
-  EXPECT_NE(run.Err.find("unknown stage 'quads'"), std::string::npos) << run.Err;
+  EXPECT_NE(run.Err.find("unknown stage 'smooth'"), std::string::npos) << run.Err;
 }
 
 TEST(MeshIO, WritesEveryFormatAndReadsItBack)
@@ -275,13 +276,44 @@ TEST(tqmesh, WritesTheBaseTriangulation)
   }
 }
 
+TEST(tqmesh, WritesTheQuadMesh)
+{
+  const std::string output = scratchFile("Q.obj"), stats = scratchFile("Q.json");
+  const CommandResult run =
+    runTqmesh(dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json") +
+      " --stage quads --resolution 6 --matching weight -o " + output + " --stats " + stats);
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  std::ifstream in(stats);
+  Json::Value report;
+  in >> report;
+  const Json::Value& q = report["quads"];
+  EXPECT_GT(q["matchedPairs"].asInt(), 0);
+  // Regular templates have 36 quads at resolution 6, singular ones 27.
+  EXPECT_EQ(
+    q["quads"].asInt(), 36 * q["matchedPairs"].asInt() + 27 * q["unmatchedTriangles"].asInt());
+  EXPECT_TRUE(report["seconds"].isMember("quads"));
+  std::string error;
+  auto mesh = tqmesh::readMesh(output, error);
+  ASSERT_TRUE(mesh) << error;
+  EXPECT_EQ(mesh->GetNumberOfPolys(), q["quads"].asInt());
+  EXPECT_EQ(mesh->GetNumberOfPoints(), q["vertices"].asInt());
+  for (const char* bad : { "--resolution 0", "--resolution 2.5", "--matching best", "--mu 2" })
+  {
+    const CommandResult wrong =
+      runTqmesh(dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json") +
+        " --stage quads -o " + scratchFile("never.obj") + " " + bad);
+    EXPECT_EQ(wrong.ExitCode, 2) << bad;
+    EXPECT_EQ(std::count(wrong.Err.begin(), wrong.Err.end(), '\n'), 1) << wrong.Err;
+  }
+}
+
 TEST(tqmesh, PatchesNeedTheBaseStage)
 {
   const CommandResult run =
     runTqmesh(dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json") +
       " -o " + scratchFile("cells.vtp") + " --patches " + scratchFile("never.vtp"));
   EXPECT_EQ(run.ExitCode, 2);
-  EXPECT_NE(run.Err.find("--patches needs --stage base"), std::string::npos) << run.Err;
+  EXPECT_NE(run.Err.find("--patches needs --stage base or quads"), std::string::npos) << run.Err;
 }
 
 TEST(MeshIO, ReadsGzipCompressedMeshes)

@@ -194,29 +194,13 @@ void expectCurvesReproduced(vtkPolyData* q,
   EXPECT_EQ(onCurve[-2].size(), static_cast<size_t>((n - 1) * boundarySegments)) << name;
 }
 
-vtkSmartPointer<vtkPolyData> quadsOf(vtkPolyData* mesh,
-  vtkPolyData* features,
-  int resolution,
-  int mode = vtkQuadTemplateArrangement::MAXIMUM_WEIGHT_OF_MAXIMUM_CARDINALITY)
-{
-  vtkNew<vtkBaseTriangulation> base;
-  base->SetInputData(0, mesh);
-  base->SetFeaturesData(features);
-  vtkNew<vtkQuadTemplateArrangement> quads;
-  quads->SetInputConnection(0, base->GetOutputPort(0));
-  quads->SetPatchLayoutConnection(base->GetOutputPort(1));
-  quads->SetResolution(resolution);
-  quads->SetMatchingMode(mode);
-  EXPECT_EQ(quads->GetExecutive()->Update(), 1);
-  return quads->GetOutput();
-}
 } // namespace
 
 TEST(vtkQuadTemplateArrangement, BundledModelGivesAClosedQuadMeshAlongItsCreases)
 {
   auto mesh = readHexnut();
   auto features = readHexnutFeatures(mesh);
-  auto q = quadsOf(mesh, features, 4);
+  auto q = templateQuadMesh(mesh, features, 4);
   ASSERT_GT(q->GetNumberOfCells(), 0);
   expectValidQuadMesh(q, 0, true, "hexnut");
   expectCurvesReproduced(q, mesh, features, 4, "hexnut");
@@ -278,10 +262,11 @@ TEST(vtkQuadTemplateArrangement, SharedMeshes)
     ASSERT_TRUE(readSharedCase(sharedCase, mesh, features, error)) << error;
     tqm::SurfaceMesh surface;
     ASSERT_TRUE(tqm::surfaceMeshFromPolyData(mesh, surface).ok());
-    auto q = quadsOf(mesh, features, 4);
+    auto q = templateQuadMesh(mesh, features, 4);
     ASSERT_GT(q->GetNumberOfCells(), 0) << name;
     // The default never leaves more triangles unpaired than the maximum cardinality matching.
-    auto byCount = quadsOf(mesh, features, 4, vtkQuadTemplateArrangement::MAXIMUM_CARDINALITY);
+    auto byCount =
+      templateQuadMesh(mesh, features, 4, vtkQuadTemplateArrangement::MAXIMUM_CARDINALITY);
     EXPECT_EQ(q->GetFieldData()->GetArray("SingularCount")->GetComponent(0, 0),
       byCount->GetFieldData()->GetArray("SingularCount")->GetComponent(0, 0))
       << name;
@@ -307,7 +292,7 @@ TEST(vtkQuadTemplateArrangement, WeightedMatchingGivesSquarerQuads)
          vtkQuadTemplateArrangement::MAXIMUM_WEIGHT,
          vtkQuadTemplateArrangement::MAXIMUM_WEIGHT_OF_MAXIMUM_CARDINALITY })
   {
-    auto q = quadsOf(mesh, features, 4, mode);
+    auto q = templateQuadMesh(mesh, features, 4, mode);
     stats[mode] = expectValidQuadMesh(q, 0, true, "hexnut");
     singular[mode] =
       static_cast<int>(q->GetFieldData()->GetArray("SingularCount")->GetComponent(0, 0));

@@ -1,8 +1,11 @@
 #include "TestUtilities.h"
 
 #include "MeshIO.h"
+#include "vtkBaseTriangulation.h"
 #include "vtkFeatureJSONReader.h"
+#include "vtkQuadTemplateArrangement.h"
 
+#include <vtkExecutive.h>
 #include <vtkNew.h>
 #include <vtkObject.h>
 #include <vtkPolyData.h>
@@ -94,6 +97,26 @@ void ErrorCatcher::Execute(vtkObject*, unsigned long, void* data)
 void ErrorCatcher::watch(vtkObject* object)
 {
   object->AddObserver(vtkCommand::ErrorEvent, this);
+}
+
+vtkSmartPointer<vtkPolyData> templateQuadMesh(vtkPolyData* mesh,
+  vtkPolyData* features,
+  int resolution,
+  int mode)
+{
+  vtkNew<vtkBaseTriangulation> base;
+  base->SetInputData(0, mesh);
+  base->SetFeaturesData(features);
+  vtkNew<vtkQuadTemplateArrangement> quads;
+  quads->SetInputConnection(0, base->GetOutputPort(0));
+  quads->SetPatchLayoutConnection(base->GetOutputPort(1));
+  quads->SetResolution(resolution);
+  if (mode >= 0)
+  {
+    quads->SetMatchingMode(mode);
+  }
+  EXPECT_EQ(quads->GetExecutive()->Update(), 1);
+  return quads->GetOutput();
 }
 
 } // namespace tqm::test

@@ -35,6 +35,12 @@ bool readSharedCase(const std::pair<std::string, std::string>& sharedCase,
 /// The bundled default model and its features (features resolved through vtkFeatureJSONReader).
 vtkSmartPointer<vtkPolyData> readHexnut();
 vtkSmartPointer<vtkPolyData> readHexnutFeatures(vtkPolyData* mesh);
+/// Stages 2 and 3 through the pipeline (vtkBaseTriangulation into vtkQuadTemplateArrangement);
+/// mode is a vtkQuadTemplateArrangement::MatchingModes value, -1 for the default.
+vtkSmartPointer<vtkPolyData> templateQuadMesh(vtkPolyData* mesh,
+  vtkPolyData* features,
+  int resolution = 4,
+  int mode = -1);
 
 /// Records the error messages an object raises (instead of printing them).
 class ErrorCatcher : public vtkCommand
