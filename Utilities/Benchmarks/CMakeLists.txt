@@ -9,7 +9,8 @@ target_include_directories(tqmBenchmarkCases PUBLIC "${CMAKE_SOURCE_DIR}/Filters
 target_compile_definitions(tqmBenchmarkCases PRIVATE TQM_SHARED_DATA_DIR="${TQM_SHARED_DATA_DIR}")
 target_compile_options(tqmBenchmarkCases PRIVATE ${TQM_WARNING_FLAGS})
 
-foreach(name BenchmarkHarmonicCellDecomposition BenchmarkBaseTriangulation BenchmarkMaximumWeightMatching)
+foreach(name BenchmarkHarmonicCellDecomposition BenchmarkBaseTriangulation BenchmarkMaximumWeightMatching
+  BenchmarkTemplateQuadMesh)
   add_executable(${name} ${name}.cxx)
   target_link_libraries(${name} PRIVATE tqmBenchmarkCases)
   target_compile_options(${name} PRIVATE ${TQM_WARNING_FLAGS})
