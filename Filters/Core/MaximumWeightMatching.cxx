@@ -1,6 +1,7 @@
 #include "MaximumWeightMatching.h"
 
 #include <algorithm>
+#include <set>
 
 namespace tqm
 {
@@ -81,7 +82,8 @@ public:
         break;
       }
       // Outer blossoms whose dual reached zero are expanded between stages.
-      for (int b = this->N; b < 2 * this->N; ++b)
+      const std::vector<int> active(this->Active.begin(), this->Active.end());
+      for (int b : active)
       {
         if (this->Parent[b] < 0 && this->Base[b] >= 0 && this->LabelOf[b] == Outer &&
           this->Dual[b] == 0)
@@ -192,6 +194,7 @@ private:
     int bv = this->InBlossom[v], bw = this->InBlossom[w];
     const int b = this->Unused.back();
     this->Unused.pop_back();
+    this->Active.insert(b);
     this->Base[b] = base;
     this->Parent[b] = -1;
     this->Parent[bb] = b;
@@ -389,6 +392,7 @@ private:
     this->HasBestEdges[b] = 0;
     this->BestEdge[b] = -1;
     this->Unused.push_back(b);
+    this->Active.erase(b);
   }
 
   /// Swaps matched and unmatched edges on the even path from v to the base of blossom b, and
@@ -484,7 +488,7 @@ private:
     const int n = this->N;
     std::fill(this->LabelOf.begin(), this->LabelOf.end(), Free);
     std::fill(this->BestEdge.begin(), this->BestEdge.end(), -1);
-    for (int b = n; b < 2 * n; ++b)
+    for (int b : this->Active)
     {
       this->BestEdges[b].clear();
       this->HasBestEdges[b] = 0;
@@ -584,7 +588,7 @@ private:
           }
         }
       }
-      for (int b = 0; b < 2 * n; ++b)
+      const auto outerBlossom = [&](int b)
       {
         if (this->Parent[b] < 0 && this->LabelOf[b] == Outer && this->BestEdge[b] >= 0)
         {
@@ -596,11 +600,18 @@ private:
             edge = this->BestEdge[b];
           }
         }
-      }
-      for (int b = n; b < 2 * n; ++b)
+      };
+      for (int v = 0; v < n; ++v)
       {
-        if (this->Base[b] >= 0 && this->Parent[b] < 0 && this->LabelOf[b] == Inner &&
-          (kind < 0 || this->Dual[b] < delta))
+        outerBlossom(v);
+      }
+      for (int b : this->Active)
+      {
+        outerBlossom(b);
+      }
+      for (int b : this->Active)
+      {
+        if (this->Parent[b] < 0 && this->LabelOf[b] == Inner && (kind < 0 || this->Dual[b] < delta))
         {
           delta = this->Dual[b];
           kind = 4; // an inner blossom's dual reaches zero: expand it
@@ -618,9 +629,9 @@ private:
         const int label = this->LabelOf[this->InBlossom[v]];
         this->Dual[v] += label == Outer ? -delta : (label == Inner ? delta : 0);
       }
-      for (int b = n; b < 2 * n; ++b)
+      for (int b : this->Active)
       {
-        if (this->Base[b] >= 0 && this->Parent[b] < 0)
+        if (this->Parent[b] < 0)
         {
           this->Dual[b] +=
             this->LabelOf[b] == Outer ? delta : (this->LabelOf[b] == Inner ? -delta : 0);
@@ -655,6 +666,7 @@ private:
   std::vector<std::vector<int>> Children, ChildEnds, BestEdges;
   std::vector<char> HasBestEdges, Allowed;
   std::vector<int> Unused, Queue, BestTo;
+  std::set<int> Active; ///< non-trivial blossoms in use, so loops over blossoms skip the unused
   std::vector<Weight> Dual;
 };
 } // namespace
