@@ -71,6 +71,8 @@ public:
     std::fill(this->Dual.begin(), this->Dual.begin() + n, heaviest);
     this->Allowed.assign(m, 0);
     this->BestTo.assign(2 * n, -1);
+    this->InLabelled.assign(2 * n, 0);
+    this->InFreeList.assign(n, 0);
   }
 
   std::vector<int> run()
@@ -126,6 +128,17 @@ private:
     }
   }
 
+  /// Remembers that top-level blossom b got a label this stage: the dual updates and the searches
+  /// for the next step visit only these, not every vertex.
+  void markLabelled(int b)
+  {
+    if (!this->InLabelled[b])
+    {
+      this->InLabelled[b] = 1;
+      this->Labelled.push_back(b);
+    }
+  }
+
   /// Index j of a child list of length L, counted cyclically (j may be negative).
   static int cyclic(int j, int L) { return ((j % L) + L) % L; }
 
@@ -136,6 +149,7 @@ private:
     const int b = this->InBlossom[v];
     this->LabelOf[v] = this->LabelOf[b] = t;
     this->LabelEnd[v] = this->LabelEnd[b] = p;
+    this->markLabelled(b);
     this->BestEdge[v] = this->BestEdge[b] = -1;
     if (t == Outer)
     {
@@ -225,6 +239,7 @@ private:
     this->LabelOf[b] = Outer;
     this->LabelEnd[b] = this->LabelEnd[bb];
     this->Dual[b] = 0;
+    this->markLabelled(b);
     this->forEachLeaf(b,
       [this, b](int leaf)
       {
@@ -354,6 +369,7 @@ private:
       int bv = children[cyclic(j, L)];
       this->LabelOf[this->Endpoint[p ^ 1]] = this->LabelOf[bv] = Inner;
       this->LabelEnd[this->Endpoint[p ^ 1]] = this->LabelEnd[bv] = p;
+      this->markLabelled(bv);
       this->BestEdge[bv] = -1;
       j += step;
       // The other children: those reached from outside stay reachable.
@@ -495,12 +511,28 @@ private:
     }
     std::fill(this->Allowed.begin(), this->Allowed.end(), 0);
     this->Queue.clear();
+    for (int b : this->Labelled)
+    {
+      this->InLabelled[b] = 0;
+    }
+    this->Labelled.clear();
+    for (int v : this->FreeWithBestEdge)
+    {
+      this->InFreeList[v] = 0;
+    }
+    this->FreeWithBestEdge.clear();
+    int root = -1; // an unmatched vertex: all of them have the smallest vertex dual
     for (int v = 0; v < n; ++v)
     {
       if (this->Mate[v] < 0 && this->LabelOf[this->InBlossom[v]] == Free)
       {
         this->assignLabel(v, Outer, -1);
+        root = v;
       }
+    }
+    if (root < 0)
+    {
+      return false; // perfect: nothing left to augment
     }
     for (;;)
     {
@@ -562,6 +594,11 @@ private:
             {
               this->BestEdge[w] = k;
             }
+            if (!this->InFreeList[w])
+            {
+              this->InFreeList[w] = 1;
+              this->FreeWithBestEdge.push_back(w);
+            }
           }
         }
       }
@@ -573,9 +610,9 @@ private:
       if (!this->MaximumCardinality)
       {
         kind = 1; // a vertex dual reaches zero: no augmentation can gain weight
-        delta = *std::min_element(this->Dual.begin(), this->Dual.begin() + n);
+        delta = this->Dual[root];
       }
-      for (int v = 0; v < n; ++v)
+      for (int v : this->FreeWithBestEdge)
       {
         if (this->LabelOf[this->InBlossom[v]] == Free && this->BestEdge[v] >= 0)
         {
@@ -588,9 +625,13 @@ private:
           }
         }
       }
-      const auto outerBlossom = [&](int b)
+      for (int b : this->Labelled)
       {
-        if (this->Parent[b] < 0 && this->LabelOf[b] == Outer && this->BestEdge[b] >= 0)
+        if (this->Parent[b] >= 0 || this->Base[b] < 0)
+        {
+          continue; // inside another blossom now, or expanded
+        }
+        if (this->LabelOf[b] == Outer && this->BestEdge[b] >= 0)
         {
           const Weight d = this->slack(this->BestEdge[b]) / 2;
           if (kind < 0 || d < delta)
@@ -600,18 +641,7 @@ private:
             edge = this->BestEdge[b];
           }
         }
-      };
-      for (int v = 0; v < n; ++v)
-      {
-        outerBlossom(v);
-      }
-      for (int b : this->Active)
-      {
-        outerBlossom(b);
-      }
-      for (int b : this->Active)
-      {
-        if (this->Parent[b] < 0 && this->LabelOf[b] == Inner && (kind < 0 || this->Dual[b] < delta))
+        else if (b >= n && this->LabelOf[b] == Inner && (kind < 0 || this->Dual[b] < delta))
         {
           delta = this->Dual[b];
           kind = 4; // an inner blossom's dual reaches zero: expand it
@@ -624,17 +654,17 @@ private:
         kind = 1;
         delta = std::max<Weight>(0, *std::min_element(this->Dual.begin(), this->Dual.begin() + n));
       }
-      for (int v = 0; v < n; ++v)
+      for (int b : this->Labelled)
       {
-        const int label = this->LabelOf[this->InBlossom[v]];
-        this->Dual[v] += label == Outer ? -delta : (label == Inner ? delta : 0);
-      }
-      for (int b : this->Active)
-      {
-        if (this->Parent[b] < 0)
+        if (this->Parent[b] >= 0 || this->Base[b] < 0 || this->LabelOf[b] == Free)
         {
-          this->Dual[b] +=
-            this->LabelOf[b] == Outer ? delta : (this->LabelOf[b] == Inner ? -delta : 0);
+          continue;
+        }
+        const Weight step = this->LabelOf[b] == Outer ? -delta : delta;
+        this->forEachLeaf(b, [this, step](int v) { this->Dual[v] += step; });
+        if (b >= n)
+        {
+          this->Dual[b] -= step;
         }
       }
       if (kind == 1)
@@ -667,6 +697,8 @@ private:
   std::vector<char> HasBestEdges, Allowed;
   std::vector<int> Unused, Queue, BestTo;
   std::set<int> Active; ///< non-trivial blossoms in use, so loops over blossoms skip the unused
+  std::vector<int> Labelled, FreeWithBestEdge; ///< of this stage
+  std::vector<char> InLabelled, InFreeList;
   std::vector<Weight> Dual;
 };
 } // namespace
