@@ -201,6 +201,10 @@ Eigen::Vector3d BaseDomain::insidePoint(int t, const Eigen::Vector3d& w) const
       consider(f);
     }
   }
+  if (best < 0)
+  {
+    return this->PatchPoints[this->PatchFaces[patch.Faces.front()][0]]; // every face degenerate
+  }
   const auto& c = this->PatchFaces[best];
   return bestWeights(0) * this->PatchPoints[c[0]] + bestWeights(1) * this->PatchPoints[c[1]] +
     bestWeights(2) * this->PatchPoints[c[2]];
