@@ -16,6 +16,7 @@ set(sources
   MeanValueParametrization.cxx
   PatchLayout.cxx
   PositiveDefiniteSolver.cxx
+  QuadMeshSmoothing.cxx
   QuadTemplates.cxx
   ShortestEdgePath.cxx
   SurfaceMesh.cxx

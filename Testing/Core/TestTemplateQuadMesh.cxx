@@ -1,10 +1,13 @@
 // Stage 3 on code-made surfaces: templates, the conforming quad mesh and its placement.
 #include "BaseTriangulationConstruction.h"
+#include "QuadMeshSmoothing.h"
 #include "TemplateQuadMesh.h"
 #include "TestMeshes.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -198,4 +201,145 @@ TEST(TemplateQuadMesh, OddResolutionWithSingularTrianglesIsAnError)
   const Status st = buildTemplateQuadMesh(domain, arrangement, 3, q);
   ASSERT_FALSE(st.ok());
   EXPECT_NE(st.message().find("triangle 0 of T is unpaired"), std::string::npos) << st.message();
+}
+
+namespace
+{
+/// Mean deviation of the quads' corner angles from 90 degrees, and the smallest scaled Jacobian.
+std::pair<double, double> cornerQuality(const QuadMesh& q)
+{
+  double deviation = 0.0, smallest = 1.0;
+  for (const auto& quad : q.Quads)
+  {
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    for (int c = 0; c < 4; ++c)
+    {
+      n += (q.Points[quad[(c + 1) % 4]] - q.Points[quad[c]])
+             .cross(q.Points[quad[(c + 3) % 4]] - q.Points[quad[c]]);
+    }
+    n.normalize();
+    for (int c = 0; c < 4; ++c)
+    {
+      const Eigen::Vector3d e1 = q.Points[quad[(c + 1) % 4]] - q.Points[quad[c]];
+      const Eigen::Vector3d e2 = q.Points[quad[(c + 3) % 4]] - q.Points[quad[c]];
+      deviation += std::abs(90.0 - std::acos(e1.normalized().dot(e2.normalized())) * 180.0 / M_PI);
+      smallest = std::min(smallest, cornerScaledJacobian(q.Points, quad, c, n));
+    }
+  }
+  return { deviation / (4.0 * q.Quads.size()), smallest };
+}
+
+/// Constraints as the pipeline sets them: base vertices fixed, curve points on their curve.
+std::vector<PointConstraint> constraintsOf(const QuadMesh& q)
+{
+  std::vector<PointConstraint> constraints(q.Points.size());
+  for (size_t v = 0; v < q.Points.size(); ++v)
+  {
+    constraints[v].Kind = q.PointBaseVertex[v] >= 0
+      ? PointConstraint::Fixed
+      : (q.PointCurve[v] >= 0 ? q.PointCurve[v] : PointConstraint::Free);
+  }
+  return constraints;
+}
+} // namespace
+
+TEST(QuadMeshSmoothing, KeepsTheSphereAndSquaresItsQuads)
+{
+  const test::MeshData sphere = test::icosphere(4);
+  Staged s;
+  ASSERT_NO_FATAL_FAILURE(quadMesh(test::buildMesh(sphere),
+    test::octahedralSites(sphere.V),
+    8,
+    MatchingMode::MaximumWeightOfMaximumCardinality,
+    s));
+  const auto [deviationBefore, jacobianBefore] = cornerQuality(s.Quads);
+  std::vector<Eigen::Vector3d> points = s.Quads.Points;
+  const SurfaceProjection onSphere = [](const Eigen::Vector3d& p, Eigen::Vector3d& normal)
+  {
+    normal = p.normalized();
+    return normal;
+  };
+  QuadMeshSmoothingReport report;
+  ASSERT_TRUE(smoothQuadMesh(
+    points, s.Quads.Quads, constraintsOf(s.Quads), {}, onSphere, QuadMeshSmoothingOptions(), report)
+                .ok());
+  QuadMesh smoothed = s.Quads;
+  smoothed.Points = points;
+  const auto [deviationAfter, jacobianAfter] = cornerQuality(smoothed);
+  // Stage 3's placement through the coarse patches leaves a slightly folded corner here; the
+  // smoothing straightens it and folds nothing.
+  EXPECT_LT(jacobianBefore, 0.0);
+  EXPECT_GT(jacobianAfter, 0.0);
+  EXPECT_LT(deviationAfter, deviationBefore);
+  for (size_t v = 0; v < points.size(); ++v)
+  {
+    if (points[v] != s.Quads.Points[v])
+    {
+      EXPECT_NEAR(points[v].norm(), 1.0, 1e-12) << "moved points are on the sphere";
+    }
+    if (s.Quads.PointBaseVertex[v] >= 0)
+    {
+      EXPECT_EQ(points[v], s.Quads.Points[v]) << "base vertices stay";
+    }
+  }
+  EXPECT_GT(report.Iterations, 0);
+}
+
+TEST(QuadMeshSmoothing, CurvePointsSlideAlongTheCubeEdges)
+{
+  const test::MeshData box = test::cube(8);
+  Staged s;
+  ASSERT_NO_FATAL_FAILURE(quadMesh(test::buildMesh(box),
+    test::cubeEdgeCurves(box),
+    6,
+    MatchingMode::MaximumWeightOfMaximumCardinality,
+    s));
+  // The curves' polylines: their paths on the surface.
+  std::vector<std::vector<Eigen::Vector3d>> curves(s.Stage2.Features.size());
+  for (int i = 0; i < s.Stage2.Features.size(); ++i)
+  {
+    for (int v : s.Stage2.Features.Features[i].Vertices)
+    {
+      curves[i].push_back(s.Stage2.Mesh.positions().row(v).transpose());
+    }
+  }
+  // Nudge the free points off the faces' grids, so there is something to smooth.
+  std::vector<Eigen::Vector3d> points = s.Quads.Points;
+  const SurfaceProjection onCube = [](const Eigen::Vector3d& p, Eigen::Vector3d& normal)
+  {
+    int axis;
+    p.cwiseAbs().maxCoeff(&axis);
+    Eigen::Vector3d q = p.cwiseMax(-1.0).cwiseMin(1.0);
+    q(axis) = p(axis) > 0 ? 1.0 : -1.0;
+    normal = Eigen::Vector3d::Unit(axis) * q(axis);
+    return q;
+  };
+  const std::vector<PointConstraint> constraints = constraintsOf(s.Quads);
+  for (size_t v = 0; v < points.size(); ++v)
+  {
+    if (constraints[v].Kind == PointConstraint::Free)
+    {
+      Eigen::Vector3d normal;
+      points[v] = onCube(
+        points[v] + 0.02 * Eigen::Vector3d(std::sin(3.0 * v), std::cos(5.0 * v), 0.0), normal);
+    }
+  }
+  QuadMeshSmoothingReport report;
+  ASSERT_TRUE(smoothQuadMesh(
+    points, s.Quads.Quads, constraints, curves, onCube, QuadMeshSmoothingOptions(), report)
+                .ok());
+  for (size_t v = 0; v < points.size(); ++v)
+  {
+    if (constraints[v].Kind >= 0)
+    {
+      EXPECT_EQ((points[v].array().abs() > 1.0 - 1e-12).count(), 2)
+        << "off its edge: " << points[v].transpose();
+    }
+    EXPECT_NEAR(points[v].cwiseAbs().maxCoeff(), 1.0, 1e-12) << "off the cube";
+  }
+  QuadMesh smoothed = s.Quads;
+  smoothed.Points = points;
+  EXPECT_GT(cornerQuality(smoothed).second, 0.0);
+  // The cube's squares come back to square grids.
+  EXPECT_LT(cornerQuality(smoothed).first, 1.0);
 }

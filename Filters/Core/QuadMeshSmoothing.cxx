@@ -1,0 +1,191 @@
+#include "QuadMeshSmoothing.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+
+namespace tqm
+{
+
+double cornerScaledJacobian(const std::vector<Eigen::Vector3d>& points,
+  const std::array<int, 4>& quad,
+  int c,
+  const Eigen::Vector3d& n)
+{
+  const Eigen::Vector3d& p = points[quad[c]];
+  const Eigen::Vector3d e1 = points[quad[(c + 1) % 4]] - p;
+  const Eigen::Vector3d e2 = points[quad[(c + 3) % 4]] - p;
+  const double lengths = e1.norm() * e2.norm();
+  return lengths > 0.0 ? e1.cross(e2).dot(n) / lengths : 0.0;
+}
+
+namespace
+{
+Eigen::Vector3d closestOnPolyline(const std::vector<Eigen::Vector3d>& line,
+  const Eigen::Vector3d& p)
+{
+  Eigen::Vector3d best = line.front();
+  double bestDistance = (p - best).squaredNorm();
+  for (size_t k = 0; k + 1 < line.size(); ++k)
+  {
+    const Eigen::Vector3d a = line[k], d = line[k + 1] - line[k];
+    const double len2 = d.squaredNorm();
+    const double s = len2 > 0.0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+    const Eigen::Vector3d q = a + s * d;
+    const double distance = (p - q).squaredNorm();
+    if (distance < bestDistance)
+    {
+      bestDistance = distance;
+      best = q;
+    }
+  }
+  return best;
+}
+
+/// The surface's normal over a quad: the mean of its points' surface normals.
+Eigen::Vector3d quadNormal(const std::vector<Eigen::Vector3d>& pointNormal,
+  const std::array<int, 4>& q)
+{
+  const Eigen::Vector3d n =
+    pointNormal[q[0]] + pointNormal[q[1]] + pointNormal[q[2]] + pointNormal[q[3]];
+  const double length = n.norm();
+  return length > 0.0 ? Eigen::Vector3d(n / length) : n;
+}
+
+/// The worst corner of a quad against normal n.
+double worstCorner(const std::vector<Eigen::Vector3d>& points,
+  const std::array<int, 4>& q,
+  const Eigen::Vector3d& n)
+{
+  double worst = 1.0;
+  for (int c = 0; c < 4; ++c)
+  {
+    worst = std::min(worst, cornerScaledJacobian(points, q, c, n));
+  }
+  return worst;
+}
+} // namespace
+
+Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
+  const std::vector<std::array<int, 4>>& quads,
+  const std::vector<PointConstraint>& constraints,
+  const std::vector<std::vector<Eigen::Vector3d>>& polylines,
+  const SurfaceProjection& project,
+  const QuadMeshSmoothingOptions& options,
+  QuadMeshSmoothingReport& report)
+{
+  report = QuadMeshSmoothingReport();
+  const int n = static_cast<int>(points.size());
+  if (static_cast<int>(constraints.size()) != n)
+  {
+    return Status::Error("one constraint per point is needed");
+  }
+  for (const PointConstraint& c : constraints)
+  {
+    if (c.Kind >= static_cast<int>(polylines.size()) || (c.Kind >= 0 && polylines[c.Kind].empty()))
+    {
+      return Status::Error("a point names a curve that has no polyline");
+    }
+  }
+  // Neighbours along quad edges; a point on a curve keeps only those on the same curve or fixed.
+  std::vector<std::vector<int>> neighbors(n), around(n);
+  for (size_t q = 0; q < quads.size(); ++q)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      const int a = quads[q][c], b = quads[q][(c + 1) % 4];
+      neighbors[a].push_back(b);
+      neighbors[b].push_back(a);
+      around[a].push_back(static_cast<int>(q));
+    }
+  }
+  for (int v = 0; v < n; ++v)
+  {
+    auto& list = neighbors[v];
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    if (constraints[v].Kind >= 0)
+    {
+      list.erase(std::remove_if(list.begin(),
+                   list.end(),
+                   [&](int u)
+                   {
+                     return constraints[u].Kind != constraints[v].Kind &&
+                       constraints[u].Kind != PointConstraint::Fixed;
+                   }),
+        list.end());
+    }
+  }
+  // The surface normal at every point, for judging fold-overs against the surface (a quad's own
+  // normal flips with the quad).
+  std::vector<Eigen::Vector3d> pointNormal(n);
+  for (int v = 0; v < n; ++v)
+  {
+    project(points[v], pointNormal[v]);
+  }
+  for (int iteration = 0; iteration < options.Iterations; ++iteration)
+  {
+    double largest = 0.0;
+    for (int v = 0; v < n; ++v)
+    {
+      if (constraints[v].Kind == PointConstraint::Fixed || neighbors[v].empty())
+      {
+        continue;
+      }
+      Eigen::Vector3d average = Eigen::Vector3d::Zero();
+      for (int u : neighbors[v])
+      {
+        average += points[u];
+      }
+      average /= static_cast<double>(neighbors[v].size());
+      // The corner quality of the quads around the point before the move.
+      std::vector<double> before;
+      for (int q : around[v])
+      {
+        before.push_back(worstCorner(points, quads[q], quadNormal(pointNormal, quads[q])));
+      }
+      const Eigen::Vector3d old = points[v], oldNormal = pointNormal[v];
+      double step = options.Relaxation;
+      bool accepted = false;
+      for (int attempt = 0; attempt < 5 && !accepted; ++attempt, step *= 0.5)
+      {
+        Eigen::Vector3d target = old + step * (average - old);
+        if (constraints[v].Kind >= 0)
+        {
+          target = closestOnPolyline(polylines[constraints[v].Kind], target);
+          project(target, pointNormal[v]);
+        }
+        else
+        {
+          target = project(target, pointNormal[v]);
+        }
+        points[v] = target;
+        accepted = true;
+        for (size_t k = 0; k < around[v].size() && accepted; ++k)
+        {
+          const auto& q = quads[around[v][k]];
+          const double worst = worstCorner(points, q, quadNormal(pointNormal, q));
+          accepted = worst > 0.0 || worst >= before[k];
+        }
+      }
+      if (!accepted)
+      {
+        points[v] = old;
+        pointNormal[v] = oldNormal;
+        ++report.RejectedMoves;
+        continue;
+      }
+      largest = std::max(largest, (points[v] - old).norm());
+    }
+    report.Iterations = iteration + 1;
+    report.LastMove = largest;
+    if (largest < options.Tolerance)
+    {
+      break;
+    }
+  }
+  return Status();
+}
+
+} // namespace tqm

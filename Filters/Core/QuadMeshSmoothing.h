@@ -1,0 +1,78 @@
+// QuadMeshSmoothing: stage 4, vertex optimization of the template quad mesh on the input surface
+// (paper section 6), with guarantees the paper lacks.
+//
+// Every iteration moves each point a fraction (Relaxation) of the way to the average of its
+// neighbours, then back onto where it must stay:
+//  - free points onto the surface (the caller's closest-point projection);
+//  - points inside a feature curve (or a boundary segment) average only their neighbours along the
+//    curve, and are projected onto the curve's polyline, so they slide along it;
+//  - fixed points (base vertices: sites and curve ends) do not move.
+// A move that would give a quad around the point a corner with non-positive scaled Jacobian
+// (measured against the surface's normal there), where it had none, or make an already bad corner
+// worse, is halved up to four times and otherwise dropped: no fold-overs are created.
+// Iterations stop early when the largest move falls below Tolerance.
+#ifndef tqm_QuadMeshSmoothing_h
+#define tqm_QuadMeshSmoothing_h
+
+#include "Status.h"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <functional>
+#include <vector>
+
+namespace tqm
+{
+
+struct QuadMeshSmoothingOptions
+{
+  int Iterations = 30;     ///< at most this many sweeps
+  double Relaxation = 0.5; ///< fraction of the way to the neighbours' average, in (0, 1]
+  double Tolerance = 1e-6; ///< stop when no point moves farther (absolute length)
+};
+
+struct QuadMeshSmoothingReport
+{
+  int Iterations = 0;    ///< sweeps done
+  int RejectedMoves = 0; ///< moves dropped to avoid a fold-over
+  double LastMove = 0.0; ///< largest move of the last sweep
+};
+
+/// How a point may move.
+struct PointConstraint
+{
+  static constexpr int Free = -1;
+  static constexpr int Fixed = -2;
+  /// Free, Fixed, or the index of the polyline the point must stay on.
+  int Kind = Free;
+};
+
+/// Projects a point onto the surface: the closest point, and the surface's unit normal there.
+using SurfaceProjection = std::function<Eigen::Vector3d(const Eigen::Vector3d&, Eigen::Vector3d&)>;
+
+/// Smooths a quad mesh in place.
+/// @param[in,out] points  the quad mesh's points
+/// @param[in] quads  its quads, consistently oriented
+/// @param[in] constraints  per point
+/// @param[in] polylines  the curves points may slide on
+/// @param[in] project  the surface projection
+/// @param[in] options  see QuadMeshSmoothingOptions
+/// @param[out] report  what was done
+Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
+  const std::vector<std::array<int, 4>>& quads,
+  const std::vector<PointConstraint>& constraints,
+  const std::vector<std::vector<Eigen::Vector3d>>& polylines,
+  const SurfaceProjection& project,
+  const QuadMeshSmoothingOptions& options,
+  QuadMeshSmoothingReport& report);
+
+/// Scaled Jacobian of corner c of a quad against normal n: sin of the corner angle, signed.
+double cornerScaledJacobian(const std::vector<Eigen::Vector3d>& points,
+  const std::array<int, 4>& quad,
+  int c,
+  const Eigen::Vector3d& n);
+
+} // namespace tqm
+
+#endif
