@@ -181,9 +181,9 @@ TEST(tqmesh, ReportsUsageAndIOErrors)
   EXPECT_NE(run.Err.find("cannot write /nonexistent-folder/s.json"), std::string::npos) << run.Err;
   EXPECT_FALSE(exists(output)) << "a failed run must leave no output at all";
   run = runTqmesh(dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json") +
-    " -o out.vtp --stage smooth");
+    " -o out.vtp --stage optimal");
   EXPECT_EQ(run.ExitCode, 2);
-  EXPECT_NE(run.Err.find("unknown stage 'smooth'"), std::string::npos) << run.Err;
+  EXPECT_NE(run.Err.find("unknown stage 'optimal'"), std::string::npos) << run.Err;
 }
 
 TEST(MeshIO, WritesEveryFormatAndReadsItBack)

@@ -13,6 +13,7 @@
 
 #include "vtkBaseTriangulation.h"
 #include "vtkHarmonicCellDecomposition.h"
+#include "vtkQuadMeshSmoothing.h"
 #include "vtkQuadTemplateArrangement.h"
 
 #include <vtkCallbackCommand.h>
@@ -37,7 +38,8 @@ namespace
 {
 
 const char* const usage =
-  "usage: tqmesh INPUT -f FEATURES -o OUTPUT [--stage harmonic|base|quads] [--stats STATS.json]\n"
+  "usage: tqmesh INPUT -f FEATURES -o OUTPUT [--stage harmonic|base|quads|smooth]\n"
+  "              [--stats STATS.json]\n"
   "              [--patches PATCHES.vtp] [--screenshot PNG] [--harmonic-fields]\n"
   "              [--snap-tolerance T] [--resolution N] [--matching default|weight|cardinality]\n"
   "              [--mu M] [--lambda L]\n"
@@ -48,7 +50,9 @@ const char* const usage =
   "  -o OUTPUT           result, format by extension: .vtp (all arrays) .vtk .obj .ply .stl .off\n"
   "  --stage NAME        last stage to run: harmonic (the cell decomposition), base (the\n"
   "                      base triangulation T; .obj .ply .stl .off get its triangles) or quads\n"
-  "                      (the all-quad mesh of templates on T) [harmonic]\n"
+  "                      (the all-quad mesh of templates on T) or smooth (that mesh smoothed\n"
+  "                      on the surface) [harmonic]\n"
+  "  --iterations N      with --stage smooth: smoothing sweeps, 0-1000 [30]\n"
   "  --resolution N      with --stage quads: quad edges per edge of T, 1-64 (even where a\n"
   "                      triangle stays unpaired) [4]\n"
   "  --matching M        with --stage quads: default (heaviest among the pairings with fewest\n"
@@ -68,6 +72,7 @@ struct Options
   std::string Input, Features, Output, Stage = "harmonic", Stats, Screenshot, Patches;
   std::string Matching = "default";
   int Resolution = 4;
+  int Iterations = 30;
   double Mu = 0.5, Lambda = 10.0;
   bool HarmonicFields = false;
   double SnapTolerance = 0.01;
@@ -75,7 +80,7 @@ struct Options
 
 bool parseArguments(int argc, char* argv[], Options& options, std::string& error)
 {
-  std::string tolerance, resolution, mu, lambda;
+  std::string tolerance, resolution, mu, lambda, iterations;
   const std::map<std::string, std::string*> valued = { { "-f", &options.Features },
     { "--features", &options.Features },
     { "-o", &options.Output },
@@ -88,7 +93,8 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     { "--resolution", &resolution },
     { "--matching", &options.Matching },
     { "--mu", &mu },
-    { "--lambda", &lambda } };
+    { "--lambda", &lambda },
+    { "--iterations", &iterations } };
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
@@ -140,25 +146,29 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     error = "INPUT, -f FEATURES and -o OUTPUT are required";
     return false;
   }
-  if (options.Stage != "harmonic" && options.Stage != "base" && options.Stage != "quads")
+  if (options.Stage != "harmonic" && options.Stage != "base" && options.Stage != "quads" &&
+    options.Stage != "smooth")
   {
-    error = "unknown stage '" + options.Stage + "' (available: harmonic, base, quads)";
+    error = "unknown stage '" + options.Stage + "' (available: harmonic, base, quads, smooth)";
     return false;
   }
-  double n = options.Resolution;
+  double n = options.Resolution, sweeps = options.Iterations;
   if ((!tolerance.empty() && !number(tolerance, "--snap-tolerance", 0, 1, options.SnapTolerance)) ||
     (!resolution.empty() && !number(resolution, "--resolution", 1, 64, n)) ||
     (!mu.empty() && !number(mu, "--mu", 0, 1, options.Mu)) ||
-    (!lambda.empty() && !number(lambda, "--lambda", 0.001, 1000, options.Lambda)))
+    (!lambda.empty() && !number(lambda, "--lambda", 0.001, 1000, options.Lambda)) ||
+    (!iterations.empty() && !number(iterations, "--iterations", 0, 1000, sweeps)))
   {
     return false;
   }
-  if (n != static_cast<int>(n))
+  if (n != static_cast<int>(n) || sweeps != static_cast<int>(sweeps))
   {
-    error = "--resolution needs a whole number, not '" + resolution + "'";
+    error = std::string(n != static_cast<int>(n) ? "--resolution" : "--iterations") +
+      " needs a whole number";
     return false;
   }
   options.Resolution = static_cast<int>(n);
+  options.Iterations = static_cast<int>(sweeps);
   if (options.Matching != "default" && options.Matching != "weight" &&
     options.Matching != "cardinality")
   {
@@ -318,7 +328,7 @@ int main(int argc, char* argv[])
     stats.addStageTime("base", clock.lap());
   }
   vtkNew<vtkQuadTemplateArrangement> quads;
-  if (options.Stage == "quads")
+  if (options.Stage == "quads" || options.Stage == "smooth")
   {
     quads->SetInputConnection(0, base->GetOutputPort(0));
     quads->SetPatchLayoutConnection(base->GetOutputPort(1));
@@ -340,6 +350,24 @@ int main(int argc, char* argv[])
     stats.setQuadMesh(result);
     stats.addStageTime("quads", clock.lap());
   }
+  vtkNew<vtkQuadMeshSmoothing> smoothing;
+  if (options.Stage == "smooth")
+  {
+    smoothing->SetInputConnection(0, quads->GetOutputPort());
+    smoothing->SetSurfaceData(mesh);
+    smoothing->SetFeaturesData(features);
+    smoothing->SetSnapTolerance(options.SnapTolerance);
+    smoothing->SetNumberOfIterations(options.Iterations);
+    progress->SetClientData(const_cast<char*>("smooth"));
+    smoothing->AddObserver(vtkCommand::ProgressEvent, progress);
+    if (!tqmesh::runAlgorithm(smoothing, error))
+    {
+      return fail(error);
+    }
+    result = smoothing->GetOutput();
+    stats.setQuadMesh(result);
+    stats.addStageTime("smooth", clock.lap());
+  }
 
   // Everything is written under temporary names first and renamed at the end: all or nothing.
   tqmesh::StagedOutputs outputs;
@@ -355,7 +383,7 @@ int main(int argc, char* argv[])
   stats.addStageTime("write", clock.lap());
   if (!options.Screenshot.empty())
   {
-    auto window = options.Stage == "quads"
+    auto window = options.Stage == "quads" || options.Stage == "smooth"
       ? tqmesh::renderQuadMesh(result, 1000, 750)
       : (options.Stage == "base" ? tqmesh::renderPatchLayout(base->GetPatchLayout(), 1000, 750)
                                  : tqmesh::renderCellDecomposition(result, 1000, 750));

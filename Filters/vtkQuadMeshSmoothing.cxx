@@ -1,0 +1,186 @@
+// vtkQuadMeshSmoothing: a thin adapter over tqm::smoothQuadMesh, projecting with a
+// vtkStaticCellLocator.
+#include "vtkQuadMeshSmoothing.h"
+
+#include "FeatureSet.h"
+#include "PolyDataAdapters.h"
+#include "QuadMeshSmoothing.h"
+
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkStaticCellLocator.h>
+
+#include <Eigen/Geometry>
+
+vtkStandardNewMacro(vtkQuadMeshSmoothing);
+
+namespace
+{
+double distanceToPolyline(const std::vector<Eigen::Vector3d>& line, const Eigen::Vector3d& p)
+{
+  double best = 1e300;
+  for (size_t k = 0; k + 1 < line.size(); ++k)
+  {
+    const Eigen::Vector3d d = line[k + 1] - line[k];
+    const double s = std::clamp((p - line[k]).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
+    best = std::min(best, (line[k] + s * d - p).norm());
+  }
+  return best;
+}
+} // namespace
+
+vtkQuadMeshSmoothing::vtkQuadMeshSmoothing()
+{
+  this->SetNumberOfInputPorts(3);
+}
+
+int vtkQuadMeshSmoothing::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  vtkPolyData* quads = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* surface = vtkPolyData::GetData(inputVector[1]);
+  vtkPolyData* featureData = vtkPolyData::GetData(inputVector[2]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  output->Initialize();
+  tqm::SurfaceMesh mesh;
+  tqm::FeatureInput input;
+  tqm::FeatureSet features;
+  tqm::Status st =
+    tqm::meshAndFeaturesFromPolyData(surface, featureData, this->SnapTolerance, mesh, input);
+  st = st ? tqm::buildFeatureSet(mesh, input, features) : st;
+  vtkDataArray* curve = quads ? quads->GetPointData()->GetArray("FeatureCurve") : nullptr;
+  vtkDataArray* base = quads ? quads->GetPointData()->GetArray("BaseVertex") : nullptr;
+  if (st && (!curve || !base))
+  {
+    st = tqm::Status::Error(
+      "input 0 must be a quad mesh with point data FeatureCurve and BaseVertex (stage 3's output)");
+  }
+  if (!st)
+  {
+    vtkErrorMacro(<< st.message());
+    return 0;
+  }
+
+  // The polylines points slide on: every curve segment's path; boundary points take the nearest
+  // boundary segment.
+  std::vector<std::vector<Eigen::Vector3d>> paths(features.size());
+  std::vector<int> boundarySegments;
+  for (int i = 0; i < features.size(); ++i)
+  {
+    for (int v : features.Features[i].Vertices)
+    {
+      paths[i].push_back(mesh.positions().row(v).transpose());
+    }
+    if (features.Features[i].Kind == tqm::FeatureKind::Boundary)
+    {
+      boundarySegments.push_back(i);
+    }
+  }
+  const vtkIdType np = quads->GetNumberOfPoints();
+  std::vector<Eigen::Vector3d> points(np);
+  std::vector<tqm::PointConstraint> constraints(np);
+  for (vtkIdType v = 0; v < np; ++v)
+  {
+    points[v] = Eigen::Vector3d(quads->GetPoint(v));
+    const int c = static_cast<int>(curve->GetComponent(v, 0));
+    if (base->GetComponent(v, 0) >= 0)
+    {
+      constraints[v].Kind = tqm::PointConstraint::Fixed;
+    }
+    else if (c >= 0 && c < features.size() && features.Features[c].Kind != tqm::FeatureKind::Site)
+    {
+      constraints[v].Kind = c;
+    }
+    else if (c == -2 && !boundarySegments.empty())
+    {
+      int nearest = boundarySegments.front();
+      for (int i : boundarySegments)
+      {
+        nearest =
+          distanceToPolyline(paths[i], points[v]) < distanceToPolyline(paths[nearest], points[v])
+          ? i
+          : nearest;
+      }
+      constraints[v].Kind = nearest;
+    }
+  }
+  std::vector<std::array<int, 4>> cells;
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (vtkIdType c = 0; c < quads->GetNumberOfCells(); ++c)
+  {
+    quads->GetCellPoints(c, npts, pts);
+    if (npts != 4)
+    {
+      vtkErrorMacro(<< "cell " << c << " of the quad mesh has " << npts << " points");
+      return 0;
+    }
+    cells.push_back({ static_cast<int>(pts[0]),
+      static_cast<int>(pts[1]),
+      static_cast<int>(pts[2]),
+      static_cast<int>(pts[3]) });
+  }
+
+  vtkNew<vtkStaticCellLocator> locator;
+  locator->SetDataSet(surface);
+  locator->BuildLocator();
+  const auto& V = mesh.positions();
+  const auto& F = mesh.faces();
+  const tqm::SurfaceProjection project = [&](const Eigen::Vector3d& p, Eigen::Vector3d& normal)
+  {
+    double x[3] = { p.x(), p.y(), p.z() }, closest[3], distance2;
+    vtkIdType cell;
+    int sub;
+    locator->FindClosestPoint(x, closest, cell, sub, distance2);
+    const Eigen::Vector3d a = V.row(F(cell, 0)), b = V.row(F(cell, 1)), c = V.row(F(cell, 2));
+    normal = (b - a).cross(c - a).normalized();
+    return Eigen::Vector3d(closest[0], closest[1], closest[2]);
+  };
+  tqm::QuadMeshSmoothingOptions options;
+  options.Iterations = this->NumberOfIterations;
+  options.Relaxation = this->RelaxationFactor;
+  options.Tolerance = this->ConvergenceTolerance * mesh.boundingBoxDiagonal();
+  tqm::QuadMeshSmoothingReport report;
+  st = tqm::smoothQuadMesh(points, cells, constraints, paths, project, options, report);
+  if (!st)
+  {
+    vtkErrorMacro(<< st.message());
+    return 0;
+  }
+  output->ShallowCopy(quads);
+  vtkNew<vtkPoints> moved;
+  moved->SetDataTypeToDouble();
+  moved->SetNumberOfPoints(np);
+  for (vtkIdType v = 0; v < np; ++v)
+  {
+    moved->SetPoint(v, points[v].data());
+  }
+  output->SetPoints(moved);
+  output->GetFieldData()->AddArray(tqm::intValue("SmoothingIterations", report.Iterations));
+  output->GetFieldData()->AddArray(tqm::intValue("RejectedMoves", report.RejectedMoves));
+  return 1;
+}
+
+void vtkQuadMeshSmoothing::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
+  os << indent << "RelaxationFactor: " << this->RelaxationFactor << "\n";
+  os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
+  os << indent << "SnapTolerance: " << this->SnapTolerance << "\n";
+}

@@ -1,0 +1,83 @@
+/**
+ * @class vtkQuadMeshSmoothing
+ * @brief Stage 4: smooths the template quad mesh on the input surface without folding it, keeping
+ * feature points on their curves.
+ *
+ * Input 0: the quad mesh (vtkQuadTemplateArrangement's output, with point data "FeatureCurve" and
+ * "BaseVertex"). Input 1: the input triangle surface. Input 2: the features (as for
+ * vtkHarmonicCellDecomposition).
+ *
+ * Every iteration moves each point RelaxationFactor of the way to the average of its neighbours and
+ * back onto the surface (the closest point, found with a vtkStaticCellLocator); points inside a
+ * feature curve or a boundary segment average their neighbours along it and are projected onto its
+ * path; base vertices (sites, curve ends) stay. A move that would create a fold-over (a quad corner
+ * with non-positive scaled Jacobian against the surface normal) is shortened or dropped. Iterations
+ * stop early once no point moves farther than ConvergenceTolerance times the bounding-box diagonal.
+ *
+ * Output: the quad mesh with its points moved, every array kept. Field data "SmoothingIterations"
+ * and "RejectedMoves".
+ * @sa vtkQuadTemplateArrangement
+ */
+#ifndef vtkQuadMeshSmoothing_h
+#define vtkQuadMeshSmoothing_h
+
+#include "TemplateQuadMeshingFiltersModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+class TEMPLATEQUADMESHINGFILTERS_EXPORT vtkQuadMeshSmoothing : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkQuadMeshSmoothing* New();
+  vtkTypeMacro(vtkQuadMeshSmoothing, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Most sweeps over the points. Range [0, 1000], default 30.
+  vtkSetClampMacro(NumberOfIterations, int, 0, 1000);
+  vtkGetMacro(NumberOfIterations, int);
+  ///@}
+
+  ///@{
+  /// Fraction of the way to the neighbours' average per sweep. Range [0.01, 1], default 0.5.
+  vtkSetClampMacro(RelaxationFactor, double, 0.01, 1.0);
+  vtkGetMacro(RelaxationFactor, double);
+  ///@}
+
+  ///@{
+  /// Stop when no point moves farther than this fraction of the bounding-box diagonal. Range
+  /// [0, 1], default 1e-6.
+  vtkSetClampMacro(ConvergenceTolerance, double, 0.0, 1.0);
+  vtkGetMacro(ConvergenceTolerance, double);
+  ///@}
+
+  ///@{
+  /// As vtkHarmonicCellDecomposition's: how far feature points given by coordinates may lie from
+  /// the surface, relative to its bounding-box diagonal. Range [0, 1], default 0.01.
+  vtkSetClampMacro(SnapTolerance, double, 0.0, 1.0);
+  vtkGetMacro(SnapTolerance, double);
+  ///@}
+
+  /// The input surface (port 1) and the features (port 2).
+  void SetSurfaceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetSurfaceData(vtkDataObject* surface) { this->SetInputData(1, surface); }
+  void SetFeaturesConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(2, output); }
+  void SetFeaturesData(vtkDataObject* features) { this->SetInputData(2, features); }
+
+protected:
+  vtkQuadMeshSmoothing();
+  ~vtkQuadMeshSmoothing() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int NumberOfIterations = 30;
+  double RelaxationFactor = 0.5;
+  double ConvergenceTolerance = 1e-6;
+  double SnapTolerance = 0.01;
+
+private:
+  vtkQuadMeshSmoothing(const vtkQuadMeshSmoothing&) = delete;
+  void operator=(const vtkQuadMeshSmoothing&) = delete;
+};
+
+#endif
