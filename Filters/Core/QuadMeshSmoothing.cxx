@@ -53,15 +53,27 @@ Eigen::Vector3d quadNormal(const std::vector<Eigen::Vector3d>& pointNormal,
   return length > 0.0 ? Eigen::Vector3d(n / length) : n;
 }
 
-/// The worst corner of a quad against normal n.
+/// The quality of a quad: its worst corner's scaled Jacobian against the quad's own normal (as
+/// vtkMeshQuality measures it), or below -1 when that normal opposes the surface's normal n.
 double worstCorner(const std::vector<Eigen::Vector3d>& points,
   const std::array<int, 4>& q,
   const Eigen::Vector3d& n)
 {
+  Eigen::Vector3d own = Eigen::Vector3d::Zero();
+  for (int c = 0; c < 4; ++c)
+  {
+    own += (points[q[(c + 1) % 4]] - points[q[c]]).cross(points[q[(c + 3) % 4]] - points[q[c]]);
+  }
+  const double alignment = own.dot(n);
+  if (!(alignment > 0.0))
+  {
+    return -1.0 - std::abs(alignment); // flipped against the surface
+  }
+  own.normalize();
   double worst = 1.0;
   for (int c = 0; c < 4; ++c)
   {
-    worst = std::min(worst, cornerScaledJacobian(points, q, c, n));
+    worst = std::min(worst, cornerScaledJacobian(points, q, c, own));
   }
   return worst;
 }

@@ -7,9 +7,10 @@
 //  - points inside a feature curve (or a boundary segment) average only their neighbours along the
 //    curve, and are projected onto the curve's polyline, so they slide along it;
 //  - fixed points (base vertices: sites and curve ends) do not move.
-// A move that would give a quad around the point a corner with non-positive scaled Jacobian
-// (measured against the surface's normal there), where it had none, or make an already bad corner
-// worse, is halved up to four times and otherwise dropped: no fold-overs are created.
+// A move that would turn a quad around the point against the surface's normal, or give it a corner
+// with non-positive scaled Jacobian (against the quad's own normal, as vtkMeshQuality measures it),
+// where it had none, or make an already bad quad worse, is halved up to four times and otherwise
+// dropped: no fold-overs are created.
 // Iterations stop early when the largest move falls below Tolerance.
 #ifndef tqm_QuadMeshSmoothing_h
 #define tqm_QuadMeshSmoothing_h

@@ -5,6 +5,7 @@
 #include "FeatureSet.h"
 #include "PolyDataAdapters.h"
 #include "vtkBaseTriangulation.h"
+#include "vtkQuadMeshSmoothing.h"
 #include "vtkQuadTemplateArrangement.h"
 
 #include <vtkCellData.h>
@@ -17,6 +18,7 @@
 #include <vtkPolyData.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -31,6 +33,7 @@ namespace
 struct QuadStats
 {
   int Extraordinary = 0;
+  int FoldedCorners = 0; ///< corners turning against their quad's normal (scaled Jacobian <= 0)
   double MeanAngleDeviation = 0.0; ///< degrees from 90, over all quad corners
 };
 
@@ -48,6 +51,19 @@ QuadStats expectValidQuadMesh(vtkPolyData* q, int euler, bool closed, const std:
   {
     q->GetCellPoints(c, npts, pts);
     EXPECT_EQ(npts, 4) << name << ": cell " << c;
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+    for (int k = 0; k < npts; ++k)
+    {
+      const Eigen::Vector3d a(q->GetPoint(pts[k])), b(q->GetPoint(pts[(k + 1) % npts]));
+      const Eigen::Vector3d d(q->GetPoint(pts[(k + npts - 1) % npts]));
+      normal += (b - a).cross(d - a);
+    }
+    for (int k = 0; k < npts; ++k)
+    {
+      const Eigen::Vector3d a(q->GetPoint(pts[k])), b(q->GetPoint(pts[(k + 1) % npts]));
+      const Eigen::Vector3d d(q->GetPoint(pts[(k + npts - 1) % npts]));
+      stats.FoldedCorners += (b - a).cross(d - a).dot(normal) <= 0.0;
+    }
     for (int k = 0; k < npts; ++k)
     {
       EXPECT_EQ(++directed[std::make_pair(pts[k], pts[(k + 1) % npts])], 1) << name;
@@ -273,9 +289,24 @@ TEST(vtkQuadTemplateArrangement, SharedMeshes)
     const QuadStats s =
       expectValidQuadMesh(q, surface.eulerCharacteristic(), surface.boundaryLoops().empty(), name);
     expectCurvesReproduced(q, mesh, features, 4, name);
+    // Stage 4 on it: curves kept, no corner folded that was not, corners squarer.
+    vtkNew<vtkQuadMeshSmoothing> smoothing;
+    smoothing->SetInputData(0, q);
+    smoothing->SetSurfaceData(mesh);
+    smoothing->SetFeaturesData(features);
+    ASSERT_EQ(smoothing->GetExecutive()->Update(), 1) << name;
+    const QuadStats smoothed = expectValidQuadMesh(smoothing->GetOutput(),
+      surface.eulerCharacteristic(),
+      surface.boundaryLoops().empty(),
+      name + ", smoothed");
+    expectCurvesReproduced(smoothing->GetOutput(), mesh, features, 4, name + ", smoothed");
+    EXPECT_LE(smoothed.FoldedCorners, s.FoldedCorners) << name;
+    EXPECT_LT(smoothed.MeanAngleDeviation, s.MeanAngleDeviation) << name;
+    std::cout << name << ": smoothed: mean corner deviation " << smoothed.MeanAngleDeviation
+              << " degrees, " << smoothed.FoldedCorners << " folded corners\n";
     std::cout << name << ": " << q->GetNumberOfCells() << " quads, " << s.Extraordinary
               << " extraordinary vertices, mean corner deviation " << s.MeanAngleDeviation
-              << " degrees\n";
+              << " degrees, " << s.FoldedCorners << " folded corners\n";
   }
 }
 
@@ -308,4 +339,31 @@ TEST(vtkQuadTemplateArrangement, WeightedMatchingGivesSquarerQuads)
     singular[vtkQuadTemplateArrangement::MAXIMUM_CARDINALITY]);
   EXPECT_GE(singular[vtkQuadTemplateArrangement::MAXIMUM_WEIGHT],
     singular[vtkQuadTemplateArrangement::MAXIMUM_CARDINALITY]);
+}
+
+TEST(vtkQuadMeshSmoothing, SmoothsWithoutFoldingAndKeepsTheCurves)
+{
+  auto mesh = readHexnut();
+  auto features = readHexnutFeatures(mesh);
+  auto quads = templateQuadMesh(mesh, features, 4);
+  const QuadStats before = expectValidQuadMesh(quads, 0, true, "hexnut, stage 3");
+  vtkNew<vtkQuadMeshSmoothing> smoothing;
+  smoothing->SetInputData(0, quads);
+  smoothing->SetSurfaceData(mesh);
+  smoothing->SetFeaturesData(features);
+  ASSERT_EQ(smoothing->GetExecutive()->Update(), 1);
+  vtkPolyData* smoothed = smoothing->GetOutput();
+  ASSERT_EQ(smoothed->GetNumberOfCells(), quads->GetNumberOfCells());
+  const QuadStats after = expectValidQuadMesh(smoothed, 0, true, "hexnut, stage 4");
+  EXPECT_LT(after.MeanAngleDeviation, before.MeanAngleDeviation - 3.0);
+  EXPECT_LE(after.FoldedCorners, before.FoldedCorners);
+  expectCurvesReproduced(smoothed, mesh, features, 4, "hexnut, stage 4");
+  EXPECT_GT(smoothed->GetFieldData()->GetArray("SmoothingIterations")->GetComponent(0, 0), 0);
+  std::ostringstream os;
+  smoothing->Print(os);
+  for (const char* name :
+    { "NumberOfIterations: 30", "RelaxationFactor: 0.5", "SnapTolerance: 0.01" })
+  {
+    EXPECT_NE(os.str().find(name), std::string::npos) << name;
+  }
 }
