@@ -1,10 +1,11 @@
-// vtkQuadMeshSmoothing: a thin adapter over tqm::smoothQuadMesh, projecting with a
-// vtkStaticCellLocator.
+// vtkQuadMeshSmoothing: a thin adapter over tqm::smoothQuadMesh, projecting with
+// tqm::SurfaceProjector.
 #include "vtkQuadMeshSmoothing.h"
 
 #include "FeatureSet.h"
 #include "PolyDataAdapters.h"
 #include "QuadMeshSmoothing.h"
+#include "SurfaceProjector.h"
 
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
@@ -16,7 +17,6 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkStaticCellLocator.h>
 
 #include <Eigen/Geometry>
 
@@ -136,20 +136,12 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
       static_cast<int>(pts[3]) });
   }
 
-  vtkNew<vtkStaticCellLocator> locator;
-  locator->SetDataSet(surface);
-  locator->BuildLocator();
-  const auto& V = mesh.positions();
-  const auto& F = mesh.faces();
-  const tqm::SurfaceProjection project = [&](const Eigen::Vector3d& p, Eigen::Vector3d& normal)
+  const tqm::SurfaceProjector projector(mesh);
+  const tqm::SurfaceProjection project = [&projector](
+                                           const Eigen::Vector3d& p, Eigen::Vector3d& normal)
   {
-    double x[3] = { p.x(), p.y(), p.z() }, closest[3], distance2;
-    vtkIdType cell;
-    int sub;
-    locator->FindClosestPoint(x, closest, cell, sub, distance2);
-    const Eigen::Vector3d a = V.row(F(cell, 0)), b = V.row(F(cell, 1)), c = V.row(F(cell, 2));
-    normal = (b - a).cross(c - a).normalized();
-    return Eigen::Vector3d(closest[0], closest[1], closest[2]);
+    int face;
+    return projector.closestPoint(p, face, normal);
   };
   tqm::QuadMeshSmoothingOptions options;
   options.Iterations = this->NumberOfIterations;

@@ -8,7 +8,7 @@
  * vtkHarmonicCellDecomposition).
  *
  * Every iteration moves each point RelaxationFactor of the way to the average of its neighbours and
- * back onto the surface (the closest point, found with a vtkStaticCellLocator); points inside a
+ * back onto the surface (the closest point); points inside a
  * feature curve or a boundary segment average their neighbours along it and are projected onto its
  * path; base vertices (sites, curve ends) stay. A move that would create a fold-over (a quad corner
  * with non-positive scaled Jacobian against the surface normal) is shortened or dropped. Iterations

@@ -20,6 +20,7 @@ set(sources
   QuadTemplates.cxx
   ShortestEdgePath.cxx
   SurfaceMesh.cxx
+  SurfaceProjector.cxx
   TemplateArrangement.cxx
   TemplateQuadMesh.cxx)
 

@@ -1,6 +1,7 @@
 // Stage 3 on code-made surfaces: templates, the conforming quad mesh and its placement.
 #include "BaseTriangulationConstruction.h"
 #include "QuadMeshSmoothing.h"
+#include "SurfaceProjector.h"
 #include "TemplateQuadMesh.h"
 #include "TestMeshes.h"
 
@@ -9,6 +10,7 @@
 
 #include <cmath>
 #include <map>
+#include <random>
 #include <set>
 
 using namespace tqm;
@@ -342,4 +344,35 @@ TEST(QuadMeshSmoothing, CurvePointsSlideAlongTheCubeEdges)
   EXPECT_GT(cornerQuality(smoothed).second, 0.0);
   // The cube's squares come back to square grids.
   EXPECT_LT(cornerQuality(smoothed).first, 1.0);
+}
+
+TEST(SurfaceProjector, AgreesWithBruteForce)
+{
+  const test::MeshData box = test::cube(5);
+  const SurfaceMesh mesh = test::buildMesh(box);
+  const SurfaceProjector projector(mesh);
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> coordinate(-2.0, 2.0);
+  for (int trial = 0; trial < 500; ++trial)
+  {
+    const Eigen::Vector3d p(coordinate(random), coordinate(random), coordinate(random));
+    double best = 1e300;
+    for (int f = 0; f < mesh.faceCount(); ++f)
+    {
+      const auto& F = mesh.faces();
+      best = std::min(best,
+        (closestPointOnTriangle(p,
+           mesh.positions().row(F(f, 0)),
+           mesh.positions().row(F(f, 1)),
+           mesh.positions().row(F(f, 2))) -
+          p)
+          .norm());
+    }
+    int face;
+    Eigen::Vector3d normal;
+    const Eigen::Vector3d q = projector.closestPoint(p, face, normal);
+    ASSERT_NEAR((q - p).norm(), best, 1e-12) << p.transpose();
+    EXPECT_NEAR(q.cwiseAbs().maxCoeff(), 1.0, 1e-12); // on the cube
+    EXPECT_NEAR(normal.norm(), 1.0, 1e-12);
+  }
 }

@@ -1,0 +1,46 @@
+// SurfaceProjector: the closest point of a triangle surface to a query point, with the surface's
+// normal there.
+//
+// Triangles are binned in a uniform grid of about one triangle per cell; a query visits shells of
+// cells around the query's cell, nearest first, and stops once no farther shell can hold a closer
+// point. Stage 4 projects every point after every move, so this is its inner loop (a
+// vtkStaticCellLocator query, which builds a generic cell per candidate, was 60 % of the time).
+#ifndef tqm_SurfaceProjector_h
+#define tqm_SurfaceProjector_h
+
+#include "SurfaceMesh.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace tqm
+{
+
+class SurfaceProjector
+{
+public:
+  explicit SurfaceProjector(const SurfaceMesh& mesh);
+
+  /// The closest point of the surface to p; `face` receives its triangle, `normal` that
+  /// triangle's unit normal.
+  Eigen::Vector3d closestPoint(const Eigen::Vector3d& p, int& face, Eigen::Vector3d& normal) const;
+
+private:
+  const SurfaceMesh& Mesh;
+  Eigen::Vector3d Origin;
+  double CellSize = 1.0;
+  int Resolution[3] = { 1, 1, 1 };
+  std::vector<int> CellStart; ///< CSR over cells
+  std::vector<int> CellFaces;
+};
+
+/// The closest point to p of triangle (a, b, c).
+Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p,
+  const Eigen::Vector3d& a,
+  const Eigen::Vector3d& b,
+  const Eigen::Vector3d& c);
+
+} // namespace tqm
+
+#endif
