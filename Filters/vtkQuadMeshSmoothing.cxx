@@ -20,6 +20,8 @@
 
 #include <Eigen/Geometry>
 
+#include <set>
+
 vtkStandardNewMacro(vtkQuadMeshSmoothing);
 
 namespace
@@ -91,6 +93,14 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
       boundarySegments.push_back(i);
     }
   }
+  std::set<std::array<double, 3>> userFixed; // positions of sites and curve ends
+  for (const tqm::Feature& f : features.Features)
+  {
+    for (int v : { f.Vertices.front(), f.Vertices.back() })
+    {
+      userFixed.insert({ mesh.positions()(v, 0), mesh.positions()(v, 1), mesh.positions()(v, 2) });
+    }
+  }
   const vtkIdType np = quads->GetNumberOfPoints();
   std::vector<Eigen::Vector3d> points(np);
   std::vector<tqm::PointConstraint> constraints(np);
@@ -100,7 +110,10 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
     const int c = static_cast<int>(curve->GetComponent(v, 0));
     if (base->GetComponent(v, 0) >= 0)
     {
-      constraints[v].Kind = tqm::PointConstraint::Fixed;
+      // The user's sites and curve ends stay; sites stage 2 inserted are free.
+      constraints[v].Kind = userFixed.count({ points[v].x(), points[v].y(), points[v].z() })
+        ? tqm::PointConstraint::Fixed
+        : tqm::PointConstraint::Free;
     }
     else if (c >= 0 && c < features.size() && features.Features[c].Kind != tqm::FeatureKind::Site)
     {

@@ -8,11 +8,12 @@
  * vtkHarmonicCellDecomposition).
  *
  * Every iteration moves each point RelaxationFactor of the way to the average of its neighbours and
- * back onto the surface (the closest point); points inside a
- * feature curve or a boundary segment average their neighbours along it and are projected onto its
- * path; base vertices (sites, curve ends) stay. A move that would create a fold-over (a quad corner
- * with non-positive scaled Jacobian against the surface normal) is shortened or dropped. Iterations
- * stop early once no point moves farther than ConvergenceTolerance times the bounding-box diagonal.
+ * back onto the surface (the closest point); points inside a feature curve or a boundary segment
+ * average their neighbours along it and are projected onto its path; the user's sites and curve
+ * ends stay (sites stage 2 inserted move freely). A move that would create a fold-over (a quad
+ * turning against the surface, or a corner with non-positive scaled Jacobian) is shortened or
+ * dropped. Iterations stop early once no point moves farther than ConvergenceTolerance times the
+ * bounding-box diagonal.
  *
  * Output: the quad mesh with its points moved, every array kept. Field data "SmoothingIterations"
  * and "RejectedMoves".
