@@ -9,7 +9,8 @@ set(classes
   vtkPLYMeshReader
   vtkQuadMeshSmoothing
   vtkQuadTemplateArrangement
-  vtkSurfaceFeaturesAlgorithm)
+  vtkSurfaceFeaturesAlgorithm
+  vtkTemplateQuadRemesher)
 
 vtk_module_add_module(TemplateQuadMeshing::Filters
   CLASSES ${classes}

@@ -1,5 +1,6 @@
 #include "QuadTemplates.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -154,6 +155,12 @@ QuadTemplate regularTemplate(const std::vector<std::array<int, 3>>& triangles,
   };
   builder.grid(n, weightsAt, triangleAt);
   return builder.Result;
+}
+
+int automaticTemplateResolution(int surfaceVertexCount, int baseTriangleCount)
+{
+  const double n = std::sqrt(static_cast<double>(surfaceVertexCount) / std::max(1, baseTriangleCount));
+  return std::clamp(2 * static_cast<int>(std::lround(n / 2.0)), 2, 64);
 }
 
 QuadTemplate singularTemplate(const std::vector<std::array<int, 3>>& triangles, int t, int n)

@@ -60,6 +60,11 @@ QuadTemplate regularTemplate(const std::vector<std::array<int, 3>>& triangles,
   int second,
   int n);
 
+/// The resolution giving a quad mesh with about half the surface's vertices (mean edge about 1.5
+/// times the surface's): a template pair of resolution n holds about n^2 points, so n is
+/// sqrt(#V / #triangles of T), rounded to an even number (singular templates need one), at least 2.
+int automaticTemplateResolution(int surfaceVertexCount, int baseTriangleCount);
+
 /// The singular template on triangle t of T; n must be even.
 QuadTemplate singularTemplate(const std::vector<std::array<int, 3>>& triangles, int t, int n);
 

@@ -7,6 +7,7 @@
 #include "vtkBaseTriangulation.h"
 #include "vtkQuadMeshSmoothing.h"
 #include "vtkQuadTemplateArrangement.h"
+#include "vtkTemplateQuadRemesher.h"
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -366,4 +367,32 @@ TEST(vtkQuadMeshSmoothing, SmoothsWithoutFoldingAndKeepsTheCurves)
   {
     EXPECT_NE(os.str().find(name), std::string::npos) << name;
   }
+}
+
+TEST(vtkTemplateQuadRemesher, OneFilterFromTrianglesToSmoothedQuads)
+{
+  auto mesh = readHexnut();
+  auto features = readHexnutFeatures(mesh);
+  vtkNew<vtkTemplateQuadRemesher> remesher;
+  remesher->SetInputData(0, mesh);
+  remesher->SetFeaturesData(features);
+  ASSERT_EQ(remesher->GetExecutive()->Update(), 1);
+  vtkPolyData* q = remesher->GetOutput();
+  const int n = static_cast<int>(q->GetFieldData()->GetArray("Resolution")->GetComponent(0, 0));
+  EXPECT_EQ(n % 2, 0);
+  // About half the input's vertices.
+  EXPECT_GT(q->GetNumberOfPoints(), mesh->GetNumberOfPoints() / 4);
+  EXPECT_LT(q->GetNumberOfPoints(), mesh->GetNumberOfPoints());
+  const QuadStats s = expectValidQuadMesh(q, 0, true, "hexnut remeshed");
+  expectCurvesReproduced(q, mesh, features, n, "hexnut remeshed");
+  std::cout << "hexnut remeshed at resolution " << n << ": " << q->GetNumberOfCells() << " quads, "
+            << s.MeanAngleDeviation << " degrees, " << s.FoldedCorners << " folded corners\n";
+  // A stage's error is the remesher's, with an empty output.
+  remesher->AutoInsertSitesOff();
+  vtkNew<ErrorCatcher> errors;
+  errors->watch(remesher);
+  EXPECT_EQ(remesher->GetExecutive()->Update(), 0);
+  EXPECT_EQ(remesher->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_NE(errors->Messages.find("meet along 2 separate interfaces"), std::string::npos)
+    << errors->Messages;
 }

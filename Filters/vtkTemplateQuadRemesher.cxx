@@ -1,0 +1,120 @@
+// vtkTemplateQuadRemesher: the stage filters chained, their errors and progress forwarded.
+#include "vtkTemplateQuadRemesher.h"
+
+#include "PolyDataAdapters.h"
+#include "QuadTemplates.h"
+#include "SurfaceMesh.h"
+#include "vtkBaseTriangulation.h"
+#include "vtkQuadMeshSmoothing.h"
+#include "vtkQuadTemplateArrangement.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkExecutive.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+
+#include <string>
+
+vtkStandardNewMacro(vtkTemplateQuadRemesher);
+
+namespace
+{
+/// Keeps the first error a stage reports.
+void keepError(vtkObject*, unsigned long, void* clientData, void* callData)
+{
+  auto* message = static_cast<std::string*>(clientData);
+  if (message->empty() && callData)
+  {
+    // VTK's text is "ERROR: In file, line n\nclass (address): message": keep the message.
+    const std::string text = static_cast<const char*>(callData);
+    const size_t start = text.find("): ");
+    *message = start == std::string::npos ? text : text.substr(start + 3);
+    message->erase(message->find_last_not_of("\n") + 1);
+  }
+}
+} // namespace
+
+int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
+  const tqm::FeatureInput&,
+  vtkPolyData* input,
+  vtkPolyData* output)
+{
+  vtkPolyData* features = vtkPolyData::SafeDownCast(this->GetInputDataObject(1, 0));
+  vtkNew<vtkPolyData> surface;
+  surface->ShallowCopy(input);
+  std::string error;
+  vtkNew<vtkCallbackCommand> onError;
+  onError->SetCallback(keepError);
+  onError->SetClientData(&error);
+  const auto run = [&](vtkAlgorithm* stage, double done)
+  {
+    stage->AddObserver(vtkCommand::ErrorEvent, onError);
+    if (stage->GetExecutive()->Update() == 1 && error.empty())
+    {
+      this->UpdateProgress(done);
+      return true;
+    }
+    vtkErrorMacro(<< (error.empty() ? std::string("a stage failed") : error));
+    return false;
+  };
+
+  vtkNew<vtkBaseTriangulation> base;
+  base->SetInputData(0, surface);
+  base->SetFeaturesData(features);
+  base->SetSnapTolerance(this->SnapTolerance);
+  base->SetClampNegativeWeights(this->ClampNegativeWeights);
+  base->SetAutoInsertSites(this->AutoInsertSites);
+  base->SetMaxRounds(this->MaxRounds);
+  base->SetMaxRefinements(this->MaxRefinements);
+  if (!run(base, 0.5))
+  {
+    return 0;
+  }
+  const int resolution = this->Resolution > 0
+    ? this->Resolution
+    : tqm::automaticTemplateResolution(
+        mesh.vertexCount(), static_cast<int>(base->GetOutput()->GetNumberOfPolys()));
+  vtkNew<vtkQuadTemplateArrangement> quads;
+  quads->SetInputConnection(0, base->GetOutputPort(0));
+  quads->SetPatchLayoutConnection(base->GetOutputPort(1));
+  quads->SetResolution(resolution);
+  quads->SetMatchingMode(this->MatchingMode);
+  quads->SetMu(this->Mu);
+  quads->SetLambda(this->Lambda);
+  if (!run(quads, 0.6))
+  {
+    return 0;
+  }
+  vtkNew<vtkQuadMeshSmoothing> smoothing;
+  smoothing->SetInputConnection(0, quads->GetOutputPort());
+  smoothing->SetSurfaceData(surface);
+  smoothing->SetFeaturesData(features);
+  smoothing->SetSnapTolerance(this->SnapTolerance);
+  smoothing->SetNumberOfIterations(this->NumberOfIterations);
+  smoothing->SetRelaxationFactor(this->RelaxationFactor);
+  if (!run(smoothing, 1.0))
+  {
+    return 0;
+  }
+  output->ShallowCopy(smoothing->GetOutput());
+  output->GetFieldData()->AddArray(tqm::intValue("Resolution", resolution));
+  return 1;
+}
+
+void vtkTemplateQuadRemesher::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "AutoInsertSites: " << (this->AutoInsertSites ? "On" : "Off") << "\n";
+  os << indent << "MaxRounds: " << this->MaxRounds << "\n";
+  os << indent << "MaxRefinements: " << this->MaxRefinements << "\n";
+  os << indent << "Resolution: " << this->Resolution << (this->Resolution ? "" : " (automatic)")
+     << "\n";
+  os << indent << "MatchingMode: " << this->MatchingMode << "\n";
+  os << indent << "Mu: " << this->Mu << "\n";
+  os << indent << "Lambda: " << this->Lambda << "\n";
+  os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
+  os << indent << "RelaxationFactor: " << this->RelaxationFactor << "\n";
+}

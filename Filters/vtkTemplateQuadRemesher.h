@@ -1,0 +1,89 @@
+/**
+ * @class vtkTemplateQuadRemesher
+ * @brief The whole method in one filter: a triangle surface and its features in, an all-quad mesh
+ * along the features out.
+ *
+ * Runs vtkBaseTriangulation (which runs vtkHarmonicCellDecomposition), vtkQuadTemplateArrangement
+ * and vtkQuadMeshSmoothing with the parameters below, for users who want the result rather than the
+ * pipeline (use the stage filters to inspect intermediate results). Errors of any stage are
+ * reported as this filter's, with an empty output.
+ *
+ * Input 0: the triangle mesh (consistently oriented). Input 1: the features (vertex cells: sites;
+ * polylines: curves), as for vtkHarmonicCellDecomposition.
+ *
+ * Output: the smoothed quad mesh, with the arrays of vtkQuadTemplateArrangement and the field data
+ * of vtkQuadMeshSmoothing, plus "Resolution" (the one used).
+ */
+#ifndef vtkTemplateQuadRemesher_h
+#define vtkTemplateQuadRemesher_h
+
+#include "TemplateQuadMeshingFiltersModule.h"
+#include "vtkSurfaceFeaturesAlgorithm.h"
+
+class TEMPLATEQUADMESHINGFILTERS_EXPORT vtkTemplateQuadRemesher : public vtkSurfaceFeaturesAlgorithm
+{
+public:
+  static vtkTemplateQuadRemesher* New();
+  vtkTypeMacro(vtkTemplateQuadRemesher, vtkSurfaceFeaturesAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Stage 2 (see vtkBaseTriangulation). Defaults on, 40, 2.
+  vtkSetMacro(AutoInsertSites, bool);
+  vtkGetMacro(AutoInsertSites, bool);
+  vtkBooleanMacro(AutoInsertSites, bool);
+  vtkSetClampMacro(MaxRounds, int, 1, 1000);
+  vtkGetMacro(MaxRounds, int);
+  vtkSetClampMacro(MaxRefinements, int, 0, 4);
+  vtkGetMacro(MaxRefinements, int);
+  ///@}
+
+  ///@{
+  /**
+   * Stage 3 (see vtkQuadTemplateArrangement). Resolution 0 (the default) chooses it so that the
+   * output has about half the input's vertices; MatchingMode default
+   * MAXIMUM_WEIGHT_OF_MAXIMUM_CARDINALITY; Mu 0.5; Lambda 10.
+   */
+  vtkSetClampMacro(Resolution, int, 0, 64);
+  vtkGetMacro(Resolution, int);
+  vtkSetClampMacro(MatchingMode, int, 0, 2);
+  vtkGetMacro(MatchingMode, int);
+  vtkSetClampMacro(Mu, double, 0.0, 1.0);
+  vtkGetMacro(Mu, double);
+  vtkSetClampMacro(Lambda, double, 0.001, 1000.0);
+  vtkGetMacro(Lambda, double);
+  ///@}
+
+  ///@{
+  /// Stage 4 (see vtkQuadMeshSmoothing). Defaults 30, 0.5.
+  vtkSetClampMacro(NumberOfIterations, int, 0, 1000);
+  vtkGetMacro(NumberOfIterations, int);
+  vtkSetClampMacro(RelaxationFactor, double, 0.01, 1.0);
+  vtkGetMacro(RelaxationFactor, double);
+  ///@}
+
+protected:
+  vtkTemplateQuadRemesher() = default;
+  ~vtkTemplateQuadRemesher() override = default;
+
+  int ExecuteStage(const tqm::SurfaceMesh& mesh,
+    const tqm::FeatureInput& features,
+    vtkPolyData* input,
+    vtkPolyData* output) override;
+
+  bool AutoInsertSites = true;
+  int MaxRounds = 40;
+  int MaxRefinements = 2;
+  int Resolution = 0;
+  int MatchingMode = 2;
+  double Mu = 0.5;
+  double Lambda = 10.0;
+  int NumberOfIterations = 30;
+  double RelaxationFactor = 0.5;
+
+private:
+  vtkTemplateQuadRemesher(const vtkTemplateQuadRemesher&) = delete;
+  void operator=(const vtkTemplateQuadRemesher&) = delete;
+};
+
+#endif
