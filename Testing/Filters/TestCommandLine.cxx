@@ -309,11 +309,11 @@ TEST(tqmesh, WritesTheQuadMesh)
 
 TEST(tqmesh, PatchesNeedTheBaseStage)
 {
-  const CommandResult run =
-    runTqmesh(dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json") +
-      " -o " + scratchFile("cells.vtp") + " --patches " + scratchFile("never.vtp"));
+  const CommandResult run = runTqmesh(dataFile("Models/hexnut.vtp") + " -f " +
+    dataFile("Models/hexnut-features.json") + " --stage harmonic -o " + scratchFile("cells.vtp") +
+    " --patches " + scratchFile("never.vtp"));
   EXPECT_EQ(run.ExitCode, 2);
-  EXPECT_NE(run.Err.find("--patches needs --stage base or quads"), std::string::npos) << run.Err;
+  EXPECT_NE(run.Err.find("--patches needs a stage after harmonic"), std::string::npos) << run.Err;
 }
 
 TEST(MeshIO, ReadsGzipCompressedMeshes)

@@ -10,5 +10,5 @@ target_compile_options(tqmeshCommon PRIVATE ${TQM_WARNING_FLAGS})
 vtk_module_autoinit(TARGETS tqmeshCommon MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 
 add_executable(tqmesh tqmesh.cxx)
-target_link_libraries(tqmesh PRIVATE tqmeshCommon)
+target_link_libraries(tqmesh PRIVATE tqmeshCommon TemplateQuadMeshingCore)
 target_compile_options(tqmesh PRIVATE ${TQM_WARNING_FLAGS})

@@ -9,6 +9,7 @@
 // behind.
 #include "MeshIO.h"
 #include "Rendering.h"
+#include "QuadTemplates.h"
 #include "Statistics.h"
 
 #include "vtkBaseTriangulation.h"
@@ -39,10 +40,9 @@ namespace
 
 const char* const usage =
   "usage: tqmesh INPUT -f FEATURES -o OUTPUT [--stage harmonic|base|quads|smooth]\n"
-  "              [--stats STATS.json]\n"
-  "              [--patches PATCHES.vtp] [--screenshot PNG] [--harmonic-fields]\n"
-  "              [--snap-tolerance T] [--resolution N] [--matching default|weight|cardinality]\n"
-  "              [--mu M] [--lambda L]\n"
+  "              [--resolution N] [--iterations N] [--matching default|weight|cardinality]\n"
+  "              [--mu M] [--lambda L] [--patches PATCHES.vtp] [--stats STATS.json]\n"
+  "              [--screenshot PNG] [--harmonic-fields] [--snap-tolerance T]\n"
   "\n"
   "  INPUT               triangle mesh: .obj .ply .stl .vtp .vtk .off, or any of them .gz\n"
   "  -f FEATURES         feature file: .json ({\"sites\": [...], \"curves\": [[...], ...]}) or "
@@ -51,27 +51,27 @@ const char* const usage =
   "  --stage NAME        last stage to run: harmonic (the cell decomposition), base (the\n"
   "                      base triangulation T; .obj .ply .stl .off get its triangles) or quads\n"
   "                      (the all-quad mesh of templates on T) or smooth (that mesh smoothed\n"
-  "                      on the surface) [harmonic]\n"
-  "  --iterations N      with --stage smooth: smoothing sweeps, 0-1000 [30]\n"
-  "  --resolution N      with --stage quads: quad edges per edge of T, 1-64 (even where a\n"
-  "                      triangle stays unpaired) [4]\n"
-  "  --matching M        with --stage quads: default (heaviest among the pairings with fewest\n"
+  "                      on the surface, all four stages) [smooth]\n"
+  "  --iterations N      smoothing sweeps, 0-1000 [30]\n"
+  "  --resolution N      quad edges per edge of T, 1-64 (even where a triangle stays\n"
+  "                      unpaired) [automatic: about half the input's vertices]\n"
+  "  --matching M        default (heaviest among the pairings with fewest\n"
   "                      unpaired triangles), weight (heaviest, the paper's) or cardinality\n"
   "  --mu M, --lambda L  pairing weight: orthogonality against planarity [0.5], sharpness [10]\n"
-  "  --patches FILE      with --stage base: also write the patch layout (the surface cut into\n"
+  "  --patches FILE      after stage 2: also write the patch layout (the surface cut into\n"
   "                      one patch per triangle of T, with BaseTriangle and BaseCoordinates)\n"
   "  --stats FILE        write sizes, decomposition topology and stage times as JSON\n"
-  "  --screenshot PNG    render the result offscreen (needs an X display, e.g. xvfb-run); with\n"
-  "                      --stage base, the patches coloured by base triangle\n"
+  "  --screenshot PNG    render the result offscreen (needs an X display, e.g. xvfb-run): the\n"
+  "                      cells, the patches (--stage base) or the quads by template\n"
   "  --harmonic-fields   also output every harmonic function (array HarmonicFields)\n"
   "  --snap-tolerance T  max distance of feature points from the mesh, relative to the\n"
   "                      bounding-box diagonal [0.01]\n";
 
 struct Options
 {
-  std::string Input, Features, Output, Stage = "harmonic", Stats, Screenshot, Patches;
+  std::string Input, Features, Output, Stage = "smooth", Stats, Screenshot, Patches;
   std::string Matching = "default";
-  int Resolution = 4;
+  int Resolution = 0; // automatic
   int Iterations = 30;
   double Mu = 0.5, Lambda = 10.0;
   bool HarmonicFields = false;
@@ -177,7 +177,7 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
   }
   if (!options.Patches.empty() && options.Stage == "harmonic")
   {
-    error = "--patches needs --stage base or quads";
+    error = "--patches needs a stage after harmonic";
     return false;
   }
   return true;
@@ -332,7 +332,10 @@ int main(int argc, char* argv[])
   {
     quads->SetInputConnection(0, base->GetOutputPort(0));
     quads->SetPatchLayoutConnection(base->GetOutputPort(1));
-    quads->SetResolution(options.Resolution);
+    quads->SetResolution(options.Resolution > 0
+        ? options.Resolution
+        : tqm::automaticTemplateResolution(static_cast<int>(mesh->GetNumberOfPoints()),
+            static_cast<int>(base->GetOutput()->GetNumberOfPolys())));
     quads->SetMatchingMode(options.Matching == "cardinality"
         ? vtkQuadTemplateArrangement::MAXIMUM_CARDINALITY
         : (options.Matching == "weight"
