@@ -30,7 +30,7 @@ if(TQM_USE_PARAVIEW)
 endif()
 
 set(TQM_VTK_COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonMisc FiltersCore FiltersGeneral FiltersModeling
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc FiltersCore FiltersGeneral FiltersModeling FiltersVerdict
   FiltersSources IOCore IOGeometry IOLegacy IOPLY IOXML IOImage jsoncpp zlib
   RenderingCore RenderingOpenGL2 InteractionStyle TestingRendering)
 find_package(VTK 9.1 REQUIRED COMPONENTS ${TQM_VTK_COMPONENTS})

@@ -7,6 +7,7 @@ set(classes
   vtkMeshTextReader
   vtkOFFReader
   vtkPLYMeshReader
+  vtkQuadMeshQuality
   vtkQuadMeshSmoothing
   vtkQuadTemplateArrangement
   vtkSurfaceFeaturesAlgorithm

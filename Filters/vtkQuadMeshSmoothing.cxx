@@ -28,14 +28,7 @@ namespace
 {
 double distanceToPolyline(const std::vector<Eigen::Vector3d>& line, const Eigen::Vector3d& p)
 {
-  double best = 1e300;
-  for (size_t k = 0; k + 1 < line.size(); ++k)
-  {
-    const Eigen::Vector3d d = line[k + 1] - line[k];
-    const double s = std::clamp((p - line[k]).dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
-    best = std::min(best, (line[k] + s * d - p).norm());
-  }
-  return best;
+  return (tqm::closestPointOnPolyline(line, p) - p).norm();
 }
 } // namespace
 

@@ -17,6 +17,7 @@ set(sources
   PatchLayout.cxx
   PositiveDefiniteSolver.cxx
   QuadMeshSmoothing.cxx
+  QuadMeshStatistics.cxx
   QuadTemplates.cxx
   ShortestEdgePath.cxx
   SurfaceMesh.cxx

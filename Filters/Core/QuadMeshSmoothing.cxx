@@ -1,5 +1,7 @@
 #include "QuadMeshSmoothing.h"
 
+#include "SurfaceProjector.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -22,27 +24,6 @@ double cornerScaledJacobian(const std::vector<Eigen::Vector3d>& points,
 
 namespace
 {
-Eigen::Vector3d closestOnPolyline(const std::vector<Eigen::Vector3d>& line,
-  const Eigen::Vector3d& p)
-{
-  Eigen::Vector3d best = line.front();
-  double bestDistance = (p - best).squaredNorm();
-  for (size_t k = 0; k + 1 < line.size(); ++k)
-  {
-    const Eigen::Vector3d a = line[k], d = line[k + 1] - line[k];
-    const double len2 = d.squaredNorm();
-    const double s = len2 > 0.0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-    const Eigen::Vector3d q = a + s * d;
-    const double distance = (p - q).squaredNorm();
-    if (distance < bestDistance)
-    {
-      bestDistance = distance;
-      best = q;
-    }
-  }
-  return best;
-}
-
 /// The surface's normal over a quad: the mean of its points' surface normals.
 Eigen::Vector3d quadNormal(const std::vector<Eigen::Vector3d>& pointNormal,
   const std::array<int, 4>& q)
@@ -165,7 +146,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
         Eigen::Vector3d target = old + step * (average - old);
         if (constraints[v].Kind >= 0)
         {
-          target = closestOnPolyline(polylines[constraints[v].Kind], target);
+          target = closestPointOnPolyline(polylines[constraints[v].Kind], target);
           project(target, pointNormal[v]);
         }
         else

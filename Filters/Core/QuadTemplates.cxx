@@ -159,7 +159,8 @@ QuadTemplate regularTemplate(const std::vector<std::array<int, 3>>& triangles,
 
 int automaticTemplateResolution(int surfaceVertexCount, int baseTriangleCount)
 {
-  const double n = std::sqrt(static_cast<double>(surfaceVertexCount) / std::max(1, baseTriangleCount));
+  const double n =
+    std::sqrt(static_cast<double>(surfaceVertexCount) / std::max(1, baseTriangleCount));
   return std::clamp(2 * static_cast<int>(std::lround(n / 2.0)), 2, 64);
 }
 

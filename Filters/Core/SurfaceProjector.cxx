@@ -56,6 +56,26 @@ Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p,
   return a + ab * (vb / denominator) + ac * (vc / denominator);
 }
 
+Eigen::Vector3d closestPointOnPolyline(const std::vector<Eigen::Vector3d>& line,
+  const Eigen::Vector3d& p)
+{
+  Eigen::Vector3d best = line.front();
+  double bestDistance = (p - best).squaredNorm();
+  for (size_t k = 0; k + 1 < line.size(); ++k)
+  {
+    const Eigen::Vector3d d = line[k + 1] - line[k];
+    const double len2 = d.squaredNorm();
+    const double s = len2 > 0.0 ? std::clamp((p - line[k]).dot(d) / len2, 0.0, 1.0) : 0.0;
+    const Eigen::Vector3d q = line[k] + s * d;
+    if ((p - q).squaredNorm() < bestDistance)
+    {
+      bestDistance = (p - q).squaredNorm();
+      best = q;
+    }
+  }
+  return best;
+}
+
 SurfaceProjector::SurfaceProjector(const SurfaceMesh& mesh)
   : Mesh(mesh)
 {

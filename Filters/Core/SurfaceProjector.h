@@ -41,6 +41,10 @@ Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p,
   const Eigen::Vector3d& b,
   const Eigen::Vector3d& c);
 
+/// The closest point to p of a polyline (at least one point).
+Eigen::Vector3d closestPointOnPolyline(
+  const std::vector<Eigen::Vector3d>& line, const Eigen::Vector3d& p);
+
 } // namespace tqm
 
 #endif

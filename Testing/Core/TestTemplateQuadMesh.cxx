@@ -1,6 +1,7 @@
 // Stage 3 on code-made surfaces: templates, the conforming quad mesh and its placement.
 #include "BaseTriangulationConstruction.h"
 #include "QuadMeshSmoothing.h"
+#include "QuadMeshStatistics.h"
 #include "SurfaceProjector.h"
 #include "TemplateQuadMesh.h"
 #include "TestMeshes.h"
@@ -375,4 +376,47 @@ TEST(SurfaceProjector, AgreesWithBruteForce)
     EXPECT_NEAR(q.cwiseAbs().maxCoeff(), 1.0, 1e-12); // on the cube
     EXPECT_NEAR(normal.norm(), 1.0, 1e-12);
   }
+}
+
+TEST(QuadMeshStatistics, AFlatGridIsPerfect)
+{
+  // The 4 x 4 grid's squares as quads, measured against the grid's own triangles.
+  const test::MeshData g = test::grid(4);
+  const SurfaceMesh surface = test::buildMesh(g);
+  std::vector<Eigen::Vector3d> points;
+  for (int v = 0; v < g.V.rows(); ++v)
+  {
+    points.push_back(g.V.row(v).transpose());
+  }
+  std::vector<std::array<int, 4>> quads;
+  for (int j = 0; j < 4; ++j)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      const int k = i + 5 * j;
+      quads.push_back({ k, k + 1, k + 6, k + 5 });
+    }
+  }
+  // The bottom edge as a curve, its points marked on it.
+  std::vector<int> pointCurve(points.size(), -1);
+  std::vector<std::vector<Eigen::Vector3d>> curves(1);
+  for (int i = 0; i <= 4; ++i)
+  {
+    pointCurve[i] = 0;
+    curves[0].push_back(points[i]);
+  }
+  QuadMeshStatistics s;
+  quadMeshStatistics(points, quads, surface, pointCurve, curves, s);
+  EXPECT_NEAR(s.MeanCornerDeviation, 0.0, 1e-9);
+  EXPECT_NEAR(s.MaxCornerDeviation, 0.0, 1e-9);
+  EXPECT_EQ(s.ExtraordinaryVertices, 0);
+  EXPECT_EQ(s.IrregularBoundaryVertices, 4); // the corners, valence 2
+  EXPECT_EQ(s.ValenceHistogram, (std::map<int, int>{ { 2, 4 }, { 3, 12 }, { 4, 9 } }));
+  EXPECT_NEAR(s.HausdorffDistance, 0.0, 1e-12);
+  EXPECT_NEAR(s.FeatureAlignmentError, 0.0, 1e-12);
+  // Lifting the middle point shows in the Hausdorff distance and the corners.
+  points[12].z() = 0.5;
+  quadMeshStatistics(points, quads, surface, pointCurve, curves, s);
+  EXPECT_NEAR(s.HausdorffDistance, 0.5, 1e-12);
+  EXPECT_GT(s.MaxCornerDeviation, 10.0);
 }

@@ -307,6 +307,39 @@ TEST(tqmesh, WritesTheQuadMesh)
   }
 }
 
+TEST(tqmesh, RunsTheWholePipelineByDefault)
+{
+  const std::string output = scratchFile("final.vtp"), stats = scratchFile("final.json");
+  const CommandResult run = runTqmesh(dataFile("Models/hexnut.vtp") + " -f " +
+    dataFile("Models/hexnut-features.json") + " -o " + output + " --stats " + stats);
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  std::ifstream in(stats);
+  Json::Value report;
+  in >> report;
+  const Json::Value& q = report["quality"];
+  for (const char* key : { "meanCornerDeviation",
+         "p95CornerDeviation",
+         "minScaledJacobian",
+         "relativeHausdorffDistance",
+         "relativeFeatureAlignmentError",
+         "valenceHistogram",
+         "extraordinaryVertexCount" })
+  {
+    EXPECT_TRUE(q.isMember(key)) << key;
+  }
+  EXPECT_LT(q["relativeHausdorffDistance"].asDouble(), 0.01);
+  EXPECT_LT(q["relativeFeatureAlignmentError"].asDouble(), 1e-6);
+  EXPECT_TRUE(report["seconds"].isMember("smooth"));
+  std::string error;
+  auto mesh = tqmesh::readMesh(output, error);
+  ASSERT_TRUE(mesh) << error;
+  for (const char* name : { "ScaledJacobian", "MinAngle", "MaxAngle", "TemplatePatch" })
+  {
+    EXPECT_NE(mesh->GetCellData()->GetArray(name), nullptr) << name;
+  }
+  EXPECT_NE(mesh->GetPointData()->GetArray("Valence"), nullptr);
+}
+
 TEST(tqmesh, PatchesNeedTheBaseStage)
 {
   const CommandResult run = runTqmesh(dataFile("Models/hexnut.vtp") + " -f " +

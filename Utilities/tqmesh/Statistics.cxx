@@ -1,5 +1,7 @@
 #include "Statistics.h"
 
+#include <cctype>
+
 #include <vtkAbstractArray.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
@@ -164,6 +166,47 @@ void Statistics::setQuadMesh(vtkPolyData* quads)
   q["extraordinaryVertices"] = intValue(fd, "ExtraordinaryVertexCount");
 }
 
+void Statistics::setQuality(vtkPolyData* measured)
+{
+  vtkFieldData* fd = measured->GetFieldData();
+  Json::Value& q = this->Root["quality"];
+  for (const char* name : { "MinScaledJacobian",
+         "MeanScaledJacobian",
+         "MinCornerAngle",
+         "MaxCornerAngle",
+         "MeanCornerDeviation",
+         "P95CornerDeviation",
+         "MaxCornerDeviation",
+         "RelativeHausdorffDistance",
+         "RelativeFeatureAlignmentError" })
+  {
+    if (vtkDataArray* a = fd->GetArray(name))
+    {
+      std::string key = name;
+      key[0] = static_cast<char>(std::tolower(key[0]));
+      q[key] = a->GetComponent(0, 0);
+    }
+  }
+  for (const char* name : { "ScaledJacobianBelow03",
+         "ScaledJacobianBelow0",
+         "ExtraordinaryVertexCount",
+         "IrregularBoundaryVertexCount" })
+  {
+    std::string key = name;
+    key[0] = static_cast<char>(std::tolower(key[0]));
+    q[key] = intValue(fd, name);
+  }
+  if (vtkDataArray* h = fd->GetArray("ValenceHistogram"))
+  {
+    Json::Value& histogram = q["valenceHistogram"];
+    for (vtkIdType t = 0; t < h->GetNumberOfTuples(); ++t)
+    {
+      histogram[std::to_string(static_cast<int>(h->GetComponent(t, 0)))] =
+        static_cast<int>(h->GetComponent(t, 1));
+    }
+  }
+}
+
 void Statistics::addStageTime(const std::string& stage, double seconds)
 {
   this->Root["seconds"][stage] = seconds;
@@ -216,6 +259,15 @@ std::string Statistics::summary() const
         << " vertices, " << q["extraordinaryVertices"].asInt() << " extraordinary; "
         << q["matchedPairs"].asInt() << " paired and " << q["unmatchedTriangles"].asInt()
         << " unpaired triangles of T\n";
+  }
+  if (this->Root.isMember("quality"))
+  {
+    const Json::Value& q = this->Root["quality"];
+    out << "quality: corners " << q["meanCornerDeviation"].asDouble()
+        << " degrees from square on average (95 % within " << q["p95CornerDeviation"].asDouble()
+        << "), scaled Jacobian min " << q["minScaledJacobian"].asDouble() << " ("
+        << q["scaledJacobianBelow0"].asInt() << " quads below 0), Hausdorff "
+        << 100.0 * q["relativeHausdorffDistance"].asDouble() << " % of the diagonal\n";
   }
   out << "time:";
   for (const auto& [stage, seconds] : this->Times)

@@ -29,6 +29,8 @@ public:
   /// Stage 3: pairs, singular templates, quads, points, extraordinary vertices
   /// (vtkQuadTemplateArrangement).
   void setQuadMesh(vtkPolyData* quads);
+  /// The final mesh's quality (vtkQuadMeshQuality's field data).
+  void setQuality(vtkPolyData* measured);
   void addStageTime(const std::string& stage, double seconds);
 
   std::string toJSON() const;

@@ -14,6 +14,7 @@
 
 #include "vtkBaseTriangulation.h"
 #include "vtkHarmonicCellDecomposition.h"
+#include "vtkQuadMeshQuality.h"
 #include "vtkQuadMeshSmoothing.h"
 #include "vtkQuadTemplateArrangement.h"
 
@@ -354,6 +355,7 @@ int main(int argc, char* argv[])
     stats.addStageTime("quads", clock.lap());
   }
   vtkNew<vtkQuadMeshSmoothing> smoothing;
+  vtkNew<vtkQuadMeshQuality> measure;
   if (options.Stage == "smooth")
   {
     smoothing->SetInputConnection(0, quads->GetOutputPort());
@@ -367,9 +369,18 @@ int main(int argc, char* argv[])
     {
       return fail(error);
     }
-    result = smoothing->GetOutput();
-    stats.setQuadMesh(result);
     stats.addStageTime("smooth", clock.lap());
+    measure->SetInputConnection(0, smoothing->GetOutputPort());
+    measure->SetSurfaceData(mesh);
+    measure->SetFeaturesData(features);
+    if (!tqmesh::runAlgorithm(measure, error))
+    {
+      return fail(error);
+    }
+    result = measure->GetOutput();
+    stats.setQuadMesh(result);
+    stats.setQuality(result);
+    stats.addStageTime("quality", clock.lap());
   }
 
   // Everything is written under temporary names first and renamed at the end: all or nothing.

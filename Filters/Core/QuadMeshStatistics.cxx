@@ -1,0 +1,132 @@
+#include "QuadMeshStatistics.h"
+
+#include "SurfaceProjector.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+
+namespace tqm
+{
+
+void quadMeshStatistics(const std::vector<Eigen::Vector3d>& points,
+  const std::vector<std::array<int, 4>>& quads,
+  const SurfaceMesh& surface,
+  const std::vector<int>& pointCurve,
+  const std::vector<std::vector<Eigen::Vector3d>>& curves,
+  QuadMeshStatistics& statistics)
+{
+  statistics = QuadMeshStatistics();
+  if (quads.empty())
+  {
+    return;
+  }
+  constexpr double degrees = 180.0 / 3.14159265358979323846;
+  std::vector<double> deviation;
+  std::vector<int> valence(points.size(), 0);
+  std::map<std::pair<int, int>, int> edgeUses;
+  for (const auto& q : quads)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      const Eigen::Vector3d e1 = points[q[(c + 1) % 4]] - points[q[c]];
+      const Eigen::Vector3d e2 = points[q[(c + 3) % 4]] - points[q[c]];
+      const double angle = std::atan2(e1.cross(e2).norm(), e1.dot(e2)) * degrees;
+      deviation.push_back(std::abs(90.0 - angle));
+      ++edgeUses[std::minmax(q[c], q[(c + 1) % 4])];
+    }
+  }
+  std::sort(deviation.begin(), deviation.end());
+  double sum = 0.0;
+  for (double d : deviation)
+  {
+    sum += d;
+  }
+  statistics.MeanCornerDeviation = sum / deviation.size();
+  statistics.P95CornerDeviation =
+    deviation[std::min(deviation.size() - 1, static_cast<size_t>(0.95 * deviation.size()))];
+  statistics.MaxCornerDeviation = deviation.back();
+
+  // Valence: edges at a point.
+  std::vector<char> onBoundary(points.size(), 0);
+  for (const auto& [edge, uses] : edgeUses)
+  {
+    ++valence[edge.first];
+    ++valence[edge.second];
+    if (uses == 1)
+    {
+      onBoundary[edge.first] = onBoundary[edge.second] = 1;
+    }
+  }
+  for (size_t v = 0; v < points.size(); ++v)
+  {
+    if (valence[v] == 0)
+    {
+      continue;
+    }
+    ++statistics.ValenceHistogram[valence[v]];
+    if (onBoundary[v])
+    {
+      statistics.IrregularBoundaryVertices += valence[v] != 3;
+    }
+    else
+    {
+      statistics.ExtraordinaryVertices += valence[v] != 4;
+    }
+  }
+
+  statistics.Valence = valence;
+  if (surface.faceCount() == 0)
+  {
+    return; // nothing to measure distances against
+  }
+  // Hausdorff, both ways: quad points to the surface, surface vertices to the quads' triangles.
+  const SurfaceProjector toSurface(surface);
+  double hausdorff = 0.0;
+  int face;
+  Eigen::Vector3d normal;
+  for (size_t v = 0; v < points.size(); ++v)
+  {
+    if (valence[v] > 0)
+    {
+      hausdorff =
+        std::max(hausdorff, (toSurface.closestPoint(points[v], face, normal) - points[v]).norm());
+    }
+  }
+  Eigen::MatrixX3d QV(points.size(), 3);
+  for (size_t v = 0; v < points.size(); ++v)
+  {
+    QV.row(v) = points[v].transpose();
+  }
+  Eigen::MatrixX3i QF(2 * quads.size(), 3);
+  for (size_t q = 0; q < quads.size(); ++q)
+  {
+    QF.row(2 * q) << quads[q][0], quads[q][1], quads[q][2];
+    QF.row(2 * q + 1) << quads[q][0], quads[q][2], quads[q][3];
+  }
+  SurfaceMesh quadSurface;
+  if (SurfaceMesh::build(QV, QF, quadSurface))
+  {
+    const SurfaceProjector toQuads(quadSurface);
+    for (int v = 0; v < surface.vertexCount(); ++v)
+    {
+      const Eigen::Vector3d p = surface.positions().row(v).transpose();
+      hausdorff = std::max(hausdorff, (toQuads.closestPoint(p, face, normal) - p).norm());
+    }
+  }
+  statistics.HausdorffDistance = hausdorff;
+
+  for (size_t v = 0; v < points.size(); ++v)
+  {
+    const int c = v < pointCurve.size() ? pointCurve[v] : -1;
+    if (c < 0 || c >= static_cast<int>(curves.size()) || curves[c].size() < 2)
+    {
+      continue;
+    }
+    const double nearest = (tqm::closestPointOnPolyline(curves[c], points[v]) - points[v]).norm();
+    statistics.FeatureAlignmentError = std::max(statistics.FeatureAlignmentError, nearest);
+  }
+}
+
+} // namespace tqm

@@ -1,0 +1,200 @@
+// vtkQuadMeshQuality: vtkMeshQuality for the per-quad measures, tqm::quadMeshStatistics for the
+// rest.
+#include "vtkQuadMeshQuality.h"
+
+#include "FeatureSet.h"
+#include "PolyDataAdapters.h"
+#include "QuadMeshStatistics.h"
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkMeshQuality.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+vtkStandardNewMacro(vtkQuadMeshQuality);
+
+namespace
+{
+vtkSmartPointer<vtkDoubleArray> doubleValue(const char* name, double value)
+{
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->InsertNextValue(value);
+  return a;
+}
+
+/// One vtkMeshQuality quad measure as a named cell array.
+vtkSmartPointer<vtkDataArray> quadMeasure(vtkPolyData* quads,
+  vtkMeshQuality::QualityMeasureTypes measure,
+  const char* name)
+{
+  vtkNew<vtkMeshQuality> quality;
+  quality->SetInputData(quads);
+  quality->SetQuadQualityMeasure(measure);
+  quality->Update();
+  vtkSmartPointer<vtkDataArray> values =
+    vtkDataArray::SafeDownCast(quality->GetOutput()->GetCellData()->GetArray("Quality"));
+  values->SetName(name);
+  return values;
+}
+} // namespace
+
+vtkQuadMeshQuality::vtkQuadMeshQuality()
+{
+  this->SetNumberOfInputPorts(3);
+}
+
+int vtkQuadMeshQuality::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port > 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+int vtkQuadMeshQuality::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  vtkPolyData* quads = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* surface = vtkPolyData::GetData(inputVector[1]);
+  vtkPolyData* featureData = vtkPolyData::GetData(inputVector[2]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  output->Initialize();
+  std::vector<Eigen::Vector3d> points(quads->GetNumberOfPoints());
+  for (vtkIdType v = 0; v < quads->GetNumberOfPoints(); ++v)
+  {
+    points[v] = Eigen::Vector3d(quads->GetPoint(v));
+  }
+  std::vector<std::array<int, 4>> cells;
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (vtkIdType c = 0; c < quads->GetNumberOfCells(); ++c)
+  {
+    quads->GetCellPoints(c, npts, pts);
+    if (npts != 4)
+    {
+      vtkErrorMacro(<< "cell " << c << " has " << npts << " points, not 4");
+      return 0;
+    }
+    cells.push_back({ static_cast<int>(pts[0]),
+      static_cast<int>(pts[1]),
+      static_cast<int>(pts[2]),
+      static_cast<int>(pts[3]) });
+  }
+
+  // The surface and the curves' paths, when given.
+  tqm::SurfaceMesh mesh;
+  std::vector<std::vector<Eigen::Vector3d>> curves;
+  std::vector<int> pointCurve(points.size(), -1);
+  const bool measuredAgainstSurface = surface && surface->GetNumberOfPolys() > 0;
+  if (measuredAgainstSurface)
+  {
+    tqm::Status st = tqm::surfaceMeshFromPolyData(surface, mesh);
+    tqm::FeatureInput input;
+    tqm::FeatureSet features;
+    vtkDataArray* curve = quads->GetPointData()->GetArray("FeatureCurve");
+    if (st && featureData && curve)
+    {
+      st = tqm::featureInputFromPolyData(featureData, surface, mesh, 0.01, input);
+      st = st ? tqm::buildFeatureSet(mesh, input, features) : st;
+      for (int i = 0; st && i < features.size(); ++i)
+      {
+        curves.emplace_back();
+        for (int v : features.Features[i].Vertices)
+        {
+          curves.back().push_back(mesh.positions().row(v).transpose());
+        }
+      }
+      for (size_t v = 0; st && v < points.size(); ++v)
+      {
+        const int c = static_cast<int>(curve->GetComponent(static_cast<vtkIdType>(v), 0));
+        pointCurve[v] = c >= 0 && c < features.size() ? c : -1;
+      }
+    }
+    if (!st)
+    {
+      vtkErrorMacro(<< st.message());
+      return 0;
+    }
+  }
+  tqm::QuadMeshStatistics s;
+  if (measuredAgainstSurface)
+  {
+    tqm::quadMeshStatistics(points, cells, mesh, pointCurve, curves, s);
+  }
+  else
+  {
+    tqm::SurfaceMesh none;
+    tqm::quadMeshStatistics(points, cells, none, pointCurve, curves, s);
+  }
+
+  output->ShallowCopy(quads);
+  vtkSmartPointer<vtkDataArray> jacobian =
+    quadMeasure(quads, vtkMeshQuality::QualityMeasureTypes::SCALED_JACOBIAN, "ScaledJacobian");
+  vtkSmartPointer<vtkDataArray> minAngle =
+    quadMeasure(quads, vtkMeshQuality::QualityMeasureTypes::MIN_ANGLE, "MinAngle");
+  vtkSmartPointer<vtkDataArray> maxAngle =
+    quadMeasure(quads, vtkMeshQuality::QualityMeasureTypes::MAX_ANGLE, "MaxAngle");
+  output->GetCellData()->AddArray(jacobian);
+  output->GetCellData()->AddArray(minAngle);
+  output->GetCellData()->AddArray(maxAngle);
+  output->GetPointData()->AddArray(tqm::intArray("Valence", s.Valence));
+
+  double jMin = 1.0, jSum = 0.0, aMin = 360.0, aMax = 0.0;
+  int below03 = 0, below0 = 0;
+  for (vtkIdType c = 0; c < jacobian->GetNumberOfTuples(); ++c)
+  {
+    const double j = jacobian->GetComponent(c, 0);
+    jMin = std::min(jMin, j);
+    jSum += j;
+    below03 += j < 0.3;
+    below0 += j < 0.0;
+    aMin = std::min(aMin, minAngle->GetComponent(c, 0));
+    aMax = std::max(aMax, maxAngle->GetComponent(c, 0));
+  }
+  vtkFieldData* fd = output->GetFieldData();
+  const double count = std::max<vtkIdType>(1, jacobian->GetNumberOfTuples());
+  fd->AddArray(doubleValue("MinScaledJacobian", jMin));
+  fd->AddArray(doubleValue("MeanScaledJacobian", jSum / count));
+  fd->AddArray(tqm::intValue("ScaledJacobianBelow03", below03));
+  fd->AddArray(tqm::intValue("ScaledJacobianBelow0", below0));
+  fd->AddArray(doubleValue("MinCornerAngle", aMin));
+  fd->AddArray(doubleValue("MaxCornerAngle", aMax));
+  fd->AddArray(doubleValue("MeanCornerDeviation", s.MeanCornerDeviation));
+  fd->AddArray(doubleValue("P95CornerDeviation", s.P95CornerDeviation));
+  fd->AddArray(doubleValue("MaxCornerDeviation", s.MaxCornerDeviation));
+  fd->AddArray(tqm::intValue("ExtraordinaryVertexCount", s.ExtraordinaryVertices));
+  fd->AddArray(tqm::intValue("IrregularBoundaryVertexCount", s.IrregularBoundaryVertices));
+  vtkNew<vtkIntArray> histogram;
+  histogram->SetName("ValenceHistogram");
+  histogram->SetNumberOfComponents(2);
+  for (const auto& [v, n] : s.ValenceHistogram)
+  {
+    const int tuple[2] = { v, n };
+    histogram->InsertNextTypedTuple(tuple);
+  }
+  fd->AddArray(histogram);
+  if (measuredAgainstSurface)
+  {
+    const double diagonal = mesh.boundingBoxDiagonal();
+    fd->AddArray(doubleValue("RelativeHausdorffDistance", s.HausdorffDistance / diagonal));
+    fd->AddArray(doubleValue("RelativeFeatureAlignmentError", s.FeatureAlignmentError / diagonal));
+  }
+  return 1;
+}
+
+void vtkQuadMeshQuality::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+}
