@@ -223,4 +223,32 @@ Status meshAndFeaturesFromPolyData(vtkPolyData* surface,
   return Status();
 }
 
+Status quadMeshFromPolyData(vtkPolyData* polyData,
+  std::vector<Eigen::Vector3d>& points,
+  std::vector<std::array<int, 4>>& quads)
+{
+  points.resize(polyData->GetNumberOfPoints());
+  for (vtkIdType v = 0; v < polyData->GetNumberOfPoints(); ++v)
+  {
+    points[v] = Eigen::Vector3d(polyData->GetPoint(v));
+  }
+  quads.clear();
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (vtkIdType c = 0; c < polyData->GetNumberOfCells(); ++c)
+  {
+    polyData->GetCellPoints(c, npts, pts);
+    if (npts != 4)
+    {
+      return Status::Error("cell " + std::to_string(c) + " of the quad mesh has " +
+        std::to_string(npts) + " points, not 4");
+    }
+    quads.push_back({ static_cast<int>(pts[0]),
+      static_cast<int>(pts[1]),
+      static_cast<int>(pts[2]),
+      static_cast<int>(pts[3]) });
+  }
+  return Status();
+}
+
 } // namespace tqm

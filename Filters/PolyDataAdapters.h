@@ -9,6 +9,7 @@
 #include <vtkIntArray.h>
 #include <vtkSmartPointer.h>
 
+#include <array>
 #include <vector>
 
 class vtkPolyData;
@@ -48,6 +49,11 @@ Status meshAndFeaturesFromPolyData(vtkPolyData* surface,
   double tolerance,
   SurfaceMesh& mesh,
   FeatureInput& input);
+
+/// The points and quads of a quad mesh; fails naming the first cell that is not a quad.
+Status quadMeshFromPolyData(vtkPolyData* polyData,
+  std::vector<Eigen::Vector3d>& points,
+  std::vector<std::array<int, 4>>& quads);
 
 } // namespace tqm
 

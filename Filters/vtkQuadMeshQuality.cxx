@@ -71,26 +71,12 @@ int vtkQuadMeshQuality::RequestData(vtkInformation*,
   vtkPolyData* featureData = vtkPolyData::GetData(inputVector[2]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   output->Initialize();
-  std::vector<Eigen::Vector3d> points(quads->GetNumberOfPoints());
-  for (vtkIdType v = 0; v < quads->GetNumberOfPoints(); ++v)
-  {
-    points[v] = Eigen::Vector3d(quads->GetPoint(v));
-  }
+  std::vector<Eigen::Vector3d> points;
   std::vector<std::array<int, 4>> cells;
-  vtkIdType npts;
-  const vtkIdType* pts;
-  for (vtkIdType c = 0; c < quads->GetNumberOfCells(); ++c)
+  if (tqm::Status st = tqm::quadMeshFromPolyData(quads, points, cells); !st)
   {
-    quads->GetCellPoints(c, npts, pts);
-    if (npts != 4)
-    {
-      vtkErrorMacro(<< "cell " << c << " has " << npts << " points, not 4");
-      return 0;
-    }
-    cells.push_back({ static_cast<int>(pts[0]),
-      static_cast<int>(pts[1]),
-      static_cast<int>(pts[2]),
-      static_cast<int>(pts[3]) });
+    vtkErrorMacro(<< st.message());
+    return 0;
   }
 
   // The surface and the curves' paths, when given.

@@ -95,11 +95,16 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
     }
   }
   const vtkIdType np = quads->GetNumberOfPoints();
-  std::vector<Eigen::Vector3d> points(np);
+  std::vector<Eigen::Vector3d> points;
+  std::vector<std::array<int, 4>> cells;
+  if (tqm::Status cellsOk = tqm::quadMeshFromPolyData(quads, points, cells); !cellsOk)
+  {
+    vtkErrorMacro(<< cellsOk.message());
+    return 0;
+  }
   std::vector<tqm::PointConstraint> constraints(np);
   for (vtkIdType v = 0; v < np; ++v)
   {
-    points[v] = Eigen::Vector3d(quads->GetPoint(v));
     const int c = static_cast<int>(curve->GetComponent(v, 0));
     if (base->GetComponent(v, 0) >= 0)
     {
@@ -125,23 +130,6 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
       constraints[v].Kind = nearest;
     }
   }
-  std::vector<std::array<int, 4>> cells;
-  vtkIdType npts;
-  const vtkIdType* pts;
-  for (vtkIdType c = 0; c < quads->GetNumberOfCells(); ++c)
-  {
-    quads->GetCellPoints(c, npts, pts);
-    if (npts != 4)
-    {
-      vtkErrorMacro(<< "cell " << c << " of the quad mesh has " << npts << " points");
-      return 0;
-    }
-    cells.push_back({ static_cast<int>(pts[0]),
-      static_cast<int>(pts[1]),
-      static_cast<int>(pts[2]),
-      static_cast<int>(pts[3]) });
-  }
-
   const tqm::SurfaceProjector projector(mesh);
   const tqm::SurfaceProjection project = [&projector](
                                            const Eigen::Vector3d& p, Eigen::Vector3d& normal)
