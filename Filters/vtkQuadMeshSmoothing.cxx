@@ -131,12 +131,9 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
     }
   }
   const tqm::SurfaceProjector projector(mesh);
-  const tqm::SurfaceProjection project = [&projector](
-                                           const Eigen::Vector3d& p, Eigen::Vector3d& normal)
-  {
-    int face;
-    return projector.closestPoint(p, face, normal);
-  };
+  const tqm::SurfaceProjection project =
+    [&projector](const Eigen::Vector3d& p, int& hint, Eigen::Vector3d& normal)
+  { return projector.closestPointNear(p, hint, normal); };
   tqm::QuadMeshSmoothingOptions options;
   options.Iterations = this->NumberOfIterations;
   options.Relaxation = this->RelaxationFactor;

@@ -113,9 +113,10 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
   // The surface normal at every point, for judging fold-overs against the surface (a quad's own
   // normal flips with the quad).
   std::vector<Eigen::Vector3d> pointNormal(n);
+  std::vector<int> pointFace(n, -1);
   for (int v = 0; v < n; ++v)
   {
-    project(points[v], pointNormal[v]);
+    project(points[v], pointFace[v], pointNormal[v]);
   }
   for (int iteration = 0; iteration < options.Iterations; ++iteration)
   {
@@ -147,11 +148,11 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
         if (constraints[v].Kind >= 0)
         {
           target = closestPointOnPolyline(polylines[constraints[v].Kind], target);
-          project(target, pointNormal[v]);
+          project(target, pointFace[v], pointNormal[v]);
         }
         else
         {
-          target = project(target, pointNormal[v]);
+          target = project(target, pointFace[v], pointNormal[v]);
         }
         points[v] = target;
         accepted = true;

@@ -50,7 +50,10 @@ struct PointConstraint
 };
 
 /// Projects a point onto the surface: the closest point, and the surface's unit normal there.
-using SurfaceProjection = std::function<Eigen::Vector3d(const Eigen::Vector3d&, Eigen::Vector3d&)>;
+/// `hint` is the point's face from its last projection (-1 at first), updated: a projection may
+/// search near it only, since points move little between sweeps.
+using SurfaceProjection =
+  std::function<Eigen::Vector3d(const Eigen::Vector3d&, int& hint, Eigen::Vector3d&)>;
 
 /// Smooths a quad mesh in place.
 /// @param[in,out] points  the quad mesh's points

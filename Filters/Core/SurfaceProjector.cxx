@@ -76,28 +76,34 @@ Eigen::Vector3d closestPointOnPolyline(const std::vector<Eigen::Vector3d>& line,
   return best;
 }
 
+std::int64_t SurfaceProjector::key(int x, int y, int z)
+{
+  // 21 bits per axis, offset so that negative indices (points outside the box) are keys too.
+  const auto part = [](int i) { return static_cast<std::int64_t>(i + (1 << 20)) & 0x1FFFFF; };
+  return (part(x) << 42) | (part(y) << 21) | part(z);
+}
+
 SurfaceProjector::SurfaceProjector(const SurfaceMesh& mesh)
   : Mesh(mesh)
 {
   const Eigen::MatrixX3d& V = mesh.positions();
   const Eigen::MatrixX3i& F = mesh.faces();
-  this->Origin = V.colwise().minCoeff().transpose();
-  const Eigen::Vector3d extent = V.colwise().maxCoeff().transpose() - this->Origin;
-  // About one face per cell.
-  const double volume = std::max(extent.prod(), 1e-300);
-  this->CellSize =
-    std::max(std::cbrt(volume / std::max(1, mesh.faceCount())), 1e-12 * extent.maxCoeff());
-  for (int k = 0; k < 3; ++k)
+  if (mesh.faceCount() == 0)
   {
-    this->Resolution[k] = std::clamp(static_cast<int>(extent(k) / this->CellSize) + 1, 1, 1024);
+    return;
   }
-  const auto cellOf = [this](const Eigen::Vector3d& x, int k)
+  this->Origin = V.colwise().minCoeff().transpose();
+  double edges = 0.0;
+  for (int e = 0; e < mesh.edgeCount(); ++e)
   {
-    return std::clamp(
-      static_cast<int>((x(k) - this->Origin(k)) / this->CellSize), 0, this->Resolution[k] - 1);
-  };
-  const int cells = this->Resolution[0] * this->Resolution[1] * this->Resolution[2];
-  std::vector<std::vector<int>> bins(cells);
+    const auto& ev = mesh.edgeVertices(e);
+    edges += (V.row(ev[0]) - V.row(ev[1])).norm();
+  }
+  const double extent = (V.colwise().maxCoeff() - V.colwise().minCoeff()).maxCoeff();
+  // About 1.5 edges a cell, but at most 2^20 cells along the box.
+  this->CellSize = std::max(1.5 * edges / std::max(1, mesh.edgeCount()), extent / (1 << 20));
+  this->CellSize = this->CellSize > 0.0 ? this->CellSize : 1.0;
+  std::vector<std::pair<std::int64_t, int>> binned;
   for (int f = 0; f < mesh.faceCount(); ++f)
   {
     Eigen::Vector3d lo = V.row(F(f, 0)), hi = lo;
@@ -106,23 +112,94 @@ SurfaceProjector::SurfaceProjector(const SurfaceMesh& mesh)
       lo = lo.cwiseMin(V.row(F(f, c)).transpose());
       hi = hi.cwiseMax(V.row(F(f, c)).transpose());
     }
-    for (int z = cellOf(lo, 2); z <= cellOf(hi, 2); ++z)
+    const Eigen::Vector3i a = ((lo - this->Origin) / this->CellSize).array().floor().cast<int>();
+    const Eigen::Vector3i b = ((hi - this->Origin) / this->CellSize).array().floor().cast<int>();
+    for (int z = a.z(); z <= b.z(); ++z)
     {
-      for (int y = cellOf(lo, 1); y <= cellOf(hi, 1); ++y)
+      for (int y = a.y(); y <= b.y(); ++y)
       {
-        for (int x = cellOf(lo, 0); x <= cellOf(hi, 0); ++x)
+        for (int x = a.x(); x <= b.x(); ++x)
         {
-          bins[x + this->Resolution[0] * (y + this->Resolution[1] * z)].push_back(f);
+          binned.emplace_back(key(x, y, z), f);
         }
       }
     }
   }
-  this->CellStart.assign(cells + 1, 0);
-  for (int c = 0; c < cells; ++c)
+  std::sort(binned.begin(), binned.end());
+  for (const auto& [k, f] : binned)
   {
-    this->CellStart[c + 1] = this->CellStart[c] + static_cast<int>(bins[c].size());
-    this->CellFaces.insert(this->CellFaces.end(), bins[c].begin(), bins[c].end());
+    if (this->CellKeys.empty() || this->CellKeys.back() != k)
+    {
+      this->CellKeys.push_back(k);
+      this->CellStart.push_back(static_cast<int>(this->CellFaces.size()));
+    }
+    this->CellFaces.push_back(f);
   }
+  this->CellStart.push_back(static_cast<int>(this->CellFaces.size()));
+  this->VertexFaceStart.assign(mesh.vertexCount() + 1, 0);
+  for (int f = 0; f < mesh.faceCount(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      ++this->VertexFaceStart[F(f, c) + 1];
+    }
+  }
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+  {
+    this->VertexFaceStart[v + 1] += this->VertexFaceStart[v];
+  }
+  this->VertexFaces.resize(this->VertexFaceStart.back());
+  std::vector<int> fill(this->VertexFaceStart.begin(), this->VertexFaceStart.end() - 1);
+  for (int f = 0; f < mesh.faceCount(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      this->VertexFaces[fill[F(f, c)]++] = f;
+    }
+  }
+}
+
+Eigen::Vector3d SurfaceProjector::closestPointNear(const Eigen::Vector3d& p,
+  int& face,
+  Eigen::Vector3d& normal) const
+{
+  if (face < 0 || face >= this->Mesh.faceCount())
+  {
+    return this->closestPoint(p, face, normal);
+  }
+  const Eigen::MatrixX3d& V = this->Mesh.positions();
+  const Eigen::MatrixX3i& F = this->Mesh.faces();
+  Eigen::Vector3d closest = p;
+  for (int step = 0; step < 16; ++step)
+  {
+    double best = std::numeric_limits<double>::infinity();
+    int next = face;
+    for (int c = 0; c < 3; ++c)
+    {
+      const int v = F(face, c);
+      for (int i = this->VertexFaceStart[v]; i < this->VertexFaceStart[v + 1]; ++i)
+      {
+        const int f = this->VertexFaces[i];
+        const Eigen::Vector3d q =
+          closestPointOnTriangle(p, V.row(F(f, 0)), V.row(F(f, 1)), V.row(F(f, 2)));
+        const double d = (q - p).squaredNorm();
+        if (d < best || (d == best && f < next))
+        {
+          best = d;
+          closest = q;
+          next = f;
+        }
+      }
+    }
+    if (next == face)
+    {
+      break;
+    }
+    face = next;
+  }
+  const Eigen::Vector3d a = V.row(F(face, 0)), b = V.row(F(face, 1)), c = V.row(F(face, 2));
+  normal = (b - a).cross(c - a).normalized();
+  return closest;
 }
 
 Eigen::Vector3d SurfaceProjector::closestPoint(const Eigen::Vector3d& p,
@@ -131,63 +208,64 @@ Eigen::Vector3d SurfaceProjector::closestPoint(const Eigen::Vector3d& p,
 {
   const Eigen::MatrixX3d& V = this->Mesh.positions();
   const Eigen::MatrixX3i& F = this->Mesh.faces();
-  int centre[3];
-  for (int k = 0; k < 3; ++k)
-  {
-    centre[k] = std::clamp(static_cast<int>(std::floor((p(k) - this->Origin(k)) / this->CellSize)),
-      0,
-      this->Resolution[k] - 1);
-  }
-  // How far p lies outside the grid: shells nearer than that hold nothing closer.
-  double outside = 0.0;
-  for (int k = 0; k < 3; ++k)
-  {
-    const double lo = this->Origin(k), hi = lo + this->Resolution[k] * this->CellSize;
-    outside = std::max({ outside, lo - p(k), p(k) - hi });
-  }
   double best = std::numeric_limits<double>::infinity();
   Eigen::Vector3d closest = p;
   face = -1;
-  const int maxRing = std::max({ this->Resolution[0], this->Resolution[1], this->Resolution[2] });
-  for (int ring = 0; ring <= maxRing; ++ring)
+  const auto consider = [&](int f)
+  {
+    const Eigen::Vector3d q =
+      closestPointOnTriangle(p, V.row(F(f, 0)), V.row(F(f, 1)), V.row(F(f, 2)));
+    const double d = (q - p).squaredNorm();
+    if (d < best || (d == best && f < face))
+    {
+      best = d;
+      closest = q;
+      face = f;
+    }
+  };
+  const Eigen::Vector3i centre = ((p - this->Origin) / this->CellSize).array().floor().cast<int>();
+  constexpr int maxRing = 8;
+  int ring = 0;
+  for (; ring <= maxRing; ++ring)
   {
     // Every point outside the shells searched so far is at least this far from p.
-    const double reach = std::max(0.0, (ring - 1) * this->CellSize) + std::max(0.0, outside);
+    const double reach = std::max(0, ring - 1) * this->CellSize;
     if (face >= 0 && reach * reach > best)
     {
       break;
     }
-    for (int z = centre[2] - ring; z <= centre[2] + ring; ++z)
+    for (int z = centre.z() - ring; z <= centre.z() + ring; ++z)
     {
-      for (int y = centre[1] - ring; y <= centre[1] + ring; ++y)
+      for (int y = centre.y() - ring; y <= centre.y() + ring; ++y)
       {
-        for (int x = centre[0] - ring; x <= centre[0] + ring; ++x)
+        for (int x = centre.x() - ring; x <= centre.x() + ring; ++x)
         {
-          const bool onShell =
-            std::max(
-              { std::abs(x - centre[0]), std::abs(y - centre[1]), std::abs(z - centre[2]) }) ==
-            ring;
-          if (!onShell || x < 0 || y < 0 || z < 0 || x >= this->Resolution[0] ||
-            y >= this->Resolution[1] || z >= this->Resolution[2])
+          if (std::max(
+                { std::abs(x - centre.x()), std::abs(y - centre.y()), std::abs(z - centre.z()) }) !=
+            ring)
+          {
+            continue; // inside the shell: seen
+          }
+          const auto it =
+            std::lower_bound(this->CellKeys.begin(), this->CellKeys.end(), key(x, y, z));
+          if (it == this->CellKeys.end() || *it != key(x, y, z))
           {
             continue;
           }
-          const int cell = x + this->Resolution[0] * (y + this->Resolution[1] * z);
-          for (int i = this->CellStart[cell]; i < this->CellStart[cell + 1]; ++i)
+          const size_t c = static_cast<size_t>(it - this->CellKeys.begin());
+          for (int i = this->CellStart[c]; i < this->CellStart[c + 1]; ++i)
           {
-            const int f = this->CellFaces[i];
-            const Eigen::Vector3d q =
-              closestPointOnTriangle(p, V.row(F(f, 0)), V.row(F(f, 1)), V.row(F(f, 2)));
-            const double d = (q - p).squaredNorm();
-            if (d < best || (d == best && f < face))
-            {
-              best = d;
-              closest = q;
-              face = f;
-            }
+            consider(this->CellFaces[i]);
           }
         }
       }
+    }
+  }
+  if (ring > maxRing && (face < 0 || std::pow((maxRing - 1) * this->CellSize, 2) <= best))
+  {
+    for (int f = 0; f < this->Mesh.faceCount(); ++f) // far from the surface: every triangle
+    {
+      consider(f);
     }
   }
   const Eigen::Vector3d a = V.row(F(face, 0)), b = V.row(F(face, 1)), c = V.row(F(face, 2));

@@ -1,9 +1,10 @@
 // SurfaceProjector: the closest point of a triangle surface to a query point, with the surface's
 // normal there.
 //
-// Triangles are binned in a uniform grid of about one triangle per cell; a query visits shells of
-// cells around the query's cell, nearest first, and stops once no farther shell can hold a closer
-// point. Stage 4 projects every point after every move, so this is its inner loop (a
+// Triangles are binned in a uniform grid of cells about 1.5 mean edge lengths wide, only the
+// occupied cells stored (sorted keys); a query visits shells of cells around the query's cell,
+// nearest first, and stops once no farther shell can hold a closer point (past 8 shells it tests
+// every triangle). Stage 4 projects every point after every move, so this is its inner loop (a
 // vtkStaticCellLocator query, which builds a generic cell per candidate, was 60 % of the time).
 #ifndef tqm_SurfaceProjector_h
 #define tqm_SurfaceProjector_h
@@ -12,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <vector>
 
 namespace tqm
@@ -26,13 +28,24 @@ public:
   /// triangle's unit normal.
   Eigen::Vector3d closestPoint(const Eigen::Vector3d& p, int& face, Eigen::Vector3d& normal) const;
 
+  /// The closest point among the faces around `face` (those sharing a corner with it), walking to
+  /// the best of them until it stays: the nearest point on the sheet of surface the point was on,
+  /// found in a few dozen triangle tests. Without a face (-1) it is closestPoint().
+  Eigen::Vector3d closestPointNear(const Eigen::Vector3d& p,
+    int& face,
+    Eigen::Vector3d& normal) const;
+
 private:
+  static std::int64_t key(int x, int y, int z);
+
   const SurfaceMesh& Mesh;
   Eigen::Vector3d Origin;
   double CellSize = 1.0;
-  int Resolution[3] = { 1, 1, 1 };
-  std::vector<int> CellStart; ///< CSR over cells
+  std::vector<std::int64_t> CellKeys; ///< occupied cells, increasing
+  std::vector<int> CellStart;         ///< CSR over CellKeys
   std::vector<int> CellFaces;
+  std::vector<int> VertexFaceStart; ///< CSR: the faces at every vertex
+  std::vector<int> VertexFaces;
 };
 
 /// The closest point to p of triangle (a, b, c).
@@ -42,8 +55,8 @@ Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p,
   const Eigen::Vector3d& c);
 
 /// The closest point to p of a polyline (at least one point).
-Eigen::Vector3d closestPointOnPolyline(
-  const std::vector<Eigen::Vector3d>& line, const Eigen::Vector3d& p);
+Eigen::Vector3d closestPointOnPolyline(const std::vector<Eigen::Vector3d>& line,
+  const Eigen::Vector3d& p);
 
 } // namespace tqm
 

@@ -257,7 +257,7 @@ TEST(QuadMeshSmoothing, KeepsTheSphereAndSquaresItsQuads)
     s));
   const auto [deviationBefore, jacobianBefore] = cornerQuality(s.Quads);
   std::vector<Eigen::Vector3d> points = s.Quads.Points;
-  const SurfaceProjection onSphere = [](const Eigen::Vector3d& p, Eigen::Vector3d& normal)
+  const SurfaceProjection onSphere = [](const Eigen::Vector3d& p, int&, Eigen::Vector3d& normal)
   {
     normal = p.normalized();
     return normal;
@@ -308,7 +308,7 @@ TEST(QuadMeshSmoothing, CurvePointsSlideAlongTheCubeEdges)
   }
   // Nudge the free points off the faces' grids, so there is something to smooth.
   std::vector<Eigen::Vector3d> points = s.Quads.Points;
-  const SurfaceProjection onCube = [](const Eigen::Vector3d& p, Eigen::Vector3d& normal)
+  const SurfaceProjection onCube = [](const Eigen::Vector3d& p, int&, Eigen::Vector3d& normal)
   {
     int axis;
     p.cwiseAbs().maxCoeff(&axis);
@@ -323,8 +323,11 @@ TEST(QuadMeshSmoothing, CurvePointsSlideAlongTheCubeEdges)
     if (constraints[v].Kind == PointConstraint::Free)
     {
       Eigen::Vector3d normal;
-      points[v] = onCube(
-        points[v] + 0.02 * Eigen::Vector3d(std::sin(3.0 * v), std::cos(5.0 * v), 0.0), normal);
+      int face = -1;
+      points[v] =
+        onCube(points[v] + 0.02 * Eigen::Vector3d(std::sin(3.0 * v), std::cos(5.0 * v), 0.0),
+          face,
+          normal);
     }
   }
   QuadMeshSmoothingReport report;

@@ -1,0 +1,52 @@
+// The whole pipeline (vtkTemplateQuadRemesher: stages 1-4) on shared meshes with 80 farthest-point
+// sites, at the automatic resolution:
+//
+//   build/Utilities/Benchmarks/BenchmarkTemplateQuadRemesher --benchmark_repetitions=3
+//
+// Goal (issue 5): 25K input vertices, ~80 features, ~5K quads under 0.5 s; ~250K under 5 s.
+// Counters: quads. Needs ../shared/data; skips without it.
+#include "BenchmarkCases.h"
+#include "vtkTemplateQuadRemesher.h"
+
+#include <vtkExecutive.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+
+#include <benchmark/benchmark.h>
+
+namespace
+{
+using namespace tqm::benchmarks;
+
+void Remesh(benchmark::State& state, const char* name, int subdivisions)
+{
+  vtkPolyData* mesh = sharedMesh(name, subdivisions);
+  if (!mesh)
+  {
+    state.SkipWithError("../shared/data is not here");
+    return;
+  }
+  vtkSmartPointer<vtkPolyData> sites = farthestSites(mesh);
+  vtkNew<vtkTemplateQuadRemesher> remesher;
+  remesher->SetInputData(0, mesh);
+  remesher->SetFeaturesData(sites);
+  for (auto _ : state)
+  {
+    remesher->Modified();
+    if (remesher->GetExecutive()->Update() != 1)
+    {
+      state.SkipWithError("the remesher failed");
+      return;
+    }
+  }
+  state.counters["quads"] = static_cast<double>(remesher->GetOutput()->GetNumberOfCells());
+  state.counters["input_vertices"] = static_cast<double>(mesh->GetNumberOfPoints());
+}
+} // namespace
+
+BENCHMARK_CAPTURE(Remesh, armadillo_26K_80sites, "armadillo.off", 0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Remesh, fertility_loop3_288K_80sites, "fertility.off", 3)
+  ->Unit(benchmark::kMillisecond)
+  ->Iterations(1);
+
+BENCHMARK_MAIN();
