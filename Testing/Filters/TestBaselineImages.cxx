@@ -8,6 +8,7 @@
 #include "Rendering.h"
 #include "vtkBaseTriangulation.h"
 #include "vtkHarmonicCellDecomposition.h"
+#include "vtkTemplateQuadRemesher.h"
 
 #include <vtkNew.h>
 #include <vtkPolyData.h>
@@ -87,4 +88,42 @@ TEST(BaselineImages, HexnutQuadMesh)
   ASSERT_GT(quads->GetNumberOfCells(), 0);
   auto window = tqmesh::renderQuadMesh(quads, 600, 450);
   compareWithBaseline(window, "HexnutQuadMesh");
+}
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> remeshed(vtkPolyData* mesh, vtkPolyData* features)
+{
+  vtkNew<vtkTemplateQuadRemesher> remesher;
+  remesher->SetInputData(0, mesh);
+  remesher->SetFeaturesData(features);
+  remesher->Update();
+  return remesher->GetOutput();
+}
+} // namespace
+
+TEST(BaselineImages, HexnutRemeshed)
+{
+  ASSERT_TRUE(tqmesh::haveDisplay())
+    << "image tests need an X display: run ctest under xvfb-run -a";
+  auto mesh = readHexnut();
+  auto quads = remeshed(mesh, readHexnutFeatures(mesh));
+  ASSERT_GT(quads->GetNumberOfCells(), 0);
+  compareWithBaseline(tqmesh::renderQuadMesh(quads, 600, 450), "HexnutRemeshed");
+}
+
+TEST(BaselineImages, BunnyRemeshed)
+{
+  ASSERT_TRUE(tqmesh::haveDisplay())
+    << "image tests need an X display: run ctest under xvfb-run -a";
+  if (sharedFile("meshes/MANIFEST.md").empty())
+  {
+    GTEST_SKIP() << "../shared/data is not here";
+  }
+  vtkSmartPointer<vtkPolyData> mesh, features;
+  std::string error;
+  ASSERT_TRUE(readSharedCase({ "bunny.obj", "bunny-sites16" }, mesh, features, error)) << error;
+  auto quads = remeshed(mesh, features);
+  ASSERT_GT(quads->GetNumberOfCells(), 0);
+  compareWithBaseline(tqmesh::renderQuadMesh(quads, 600, 450), "BunnyRemeshed");
 }

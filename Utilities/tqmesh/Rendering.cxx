@@ -4,10 +4,12 @@
 #include <vtkCamera.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkCellArray.h>
 #include <vtkFeatureEdges.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -19,6 +21,8 @@
 #include <array>
 #include <cmath>
 #include <initializer_list>
+#include <map>
+#include <vector>
 #include <cstdio>
 #include <cstdlib>
 
@@ -209,7 +213,53 @@ vtkSmartPointer<vtkRenderWindow> renderQuadMesh(vtkPolyData* quads, int width, i
   vtkSmartPointer<vtkActor> surface = coloredActor(coloredByLabel(quads, "TemplatePatch"));
   surface->GetProperty()->EdgeVisibilityOn();
   surface->GetProperty()->SetEdgeColor(0.15, 0.15, 0.15);
-  return windowShowing({ surface }, width, height);
+  // Extraordinary vertices: interior points with other than 4 edges, blue for 3, red for 5,
+  // black otherwise.
+  std::map<std::pair<vtkIdType, vtkIdType>, int> uses;
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (vtkIdType c = 0; c < quads->GetNumberOfCells(); ++c)
+  {
+    quads->GetCellPoints(c, npts, pts);
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      ++uses[std::minmax(pts[k], pts[(k + 1) % npts])];
+    }
+  }
+  std::vector<int> valence(quads->GetNumberOfPoints(), 0);
+  std::vector<char> onBoundary(quads->GetNumberOfPoints(), 0);
+  for (const auto& [edge, count] : uses)
+  {
+    ++valence[edge.first];
+    ++valence[edge.second];
+    if (count == 1)
+    {
+      onBoundary[edge.first] = onBoundary[edge.second] = 1;
+    }
+  }
+  vtkNew<vtkPoints> marks;
+  vtkNew<vtkCellArray> vertices;
+  vtkNew<vtkUnsignedCharArray> colors;
+  colors->SetNumberOfComponents(3);
+  for (vtkIdType v = 0; v < quads->GetNumberOfPoints(); ++v)
+  {
+    if (onBoundary[v] || valence[v] == 4 || valence[v] == 0)
+    {
+      continue;
+    }
+    const vtkIdType id = marks->InsertNextPoint(quads->GetPoint(v));
+    vertices->InsertNextCell(1, &id);
+    const double rgb[3] = { valence[v] > 4 ? 0.86 : 0.0, 0.1, valence[v] == 3 ? 0.86 : 0.0 };
+    colors->InsertNextTypedTuple(byteColor(rgb).data());
+  }
+  vtkNew<vtkPolyData> extraordinary;
+  extraordinary->SetPoints(marks);
+  extraordinary->SetVerts(vertices);
+  extraordinary->GetCellData()->SetScalars(colors);
+  vtkSmartPointer<vtkActor> points = coloredActor(extraordinary);
+  points->GetProperty()->SetPointSize(9.0);
+  points->GetProperty()->RenderPointsAsSpheresOn();
+  return windowShowing({ surface, points }, width, height);
 }
 
 bool writePNG(vtkRenderWindow* window, const std::string& path, std::string& error)

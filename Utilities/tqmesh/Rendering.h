@@ -31,8 +31,9 @@ vtkSmartPointer<vtkRenderWindow> renderBaseTriangulation(vtkPolyData* triangulat
 /// own colour (cell data "BaseTriangle"), the paths between base vertices black.
 vtkSmartPointer<vtkRenderWindow> renderPatchLayout(vtkPolyData* patches, int width, int height);
 
-/// A render window showing a quad mesh (vtkQuadTemplateArrangement's output): every template in
-/// its own colour (cell data "TemplatePatch"), the quad edges dark.
+/// A render window showing a quad mesh (vtkQuadTemplateArrangement's or a later stage's output):
+/// every template in its own colour (cell data "TemplatePatch"), the quad edges dark, extraordinary
+/// vertices marked (valence 3 blue, 5 red, others black).
 vtkSmartPointer<vtkRenderWindow> renderQuadMesh(vtkPolyData* quads, int width, int height);
 
 /// Renders a window into a PNG file.
