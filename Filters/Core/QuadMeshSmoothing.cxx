@@ -144,7 +144,14 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
       bool accepted = false;
       for (int attempt = 0; attempt < 5 && !accepted; ++attempt, step *= 0.5)
       {
-        Eigen::Vector3d target = old + step * (average - old);
+        // Free points move in the surface's tangent plane only: the normal part of the Laplacian
+        // shrinks the mesh across thin parts, and the projection would undo it anyway.
+        Eigen::Vector3d move = average - old;
+        if (constraints[v].Kind == PointConstraint::Free)
+        {
+          move -= move.dot(oldNormal) * oldNormal;
+        }
+        Eigen::Vector3d target = old + step * move;
         if (constraints[v].Kind >= 0)
         {
           target = closestPointOnPolyline(polylines[constraints[v].Kind], target);
