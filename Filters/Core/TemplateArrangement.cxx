@@ -86,6 +86,16 @@ Status arrangeTemplates(const std::vector<Eigen::Vector3d>& positions,
       triangleOf[{ triangles[t][c], triangles[t][(c + 1) % 3] }] = static_cast<int>(t);
     }
   }
+  // A pair's shared edge costs each of its ends one quad: at a vertex of three triangles that
+  // leaves a valence-2 point, a degenerate corner. Such edges are not matched.
+  std::map<int, int> degree;
+  for (const auto& t : triangles)
+  {
+    for (int v : t)
+    {
+      ++degree[v];
+    }
+  }
   std::vector<std::int64_t> scaled;
   for (size_t t = 0; t < triangles.size(); ++t)
   {
@@ -93,7 +103,8 @@ Status arrangeTemplates(const std::vector<Eigen::Vector3d>& positions,
     {
       const int a = triangles[t][c], b = triangles[t][(c + 1) % 3];
       const auto other = triangleOf.find({ b, a });
-      if (aligned.count(std::minmax(a, b)) || other == triangleOf.end() ||
+      if (aligned.count(std::minmax(a, b)) || other == triangleOf.end() || degree[a] <= 3 ||
+        degree[b] <= 3 ||
         other->second <= static_cast<int>(t))
       {
         continue; // an alignment edge, a boundary, or seen from the other side
