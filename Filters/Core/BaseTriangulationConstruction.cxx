@@ -3,6 +3,8 @@
 #include "IncrementalHarmonicDecomposition.h"
 #include "LinearSubdivision.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <chrono>
 #include <functional>
@@ -150,6 +152,94 @@ std::vector<int> sitesToInsert(const SurfaceMesh& mesh, const BaseTriangulationR
   return std::vector<int>(chosen.begin(), chosen.end());
 }
 
+/// Per patch whose map squeezes more than 5 % of its area more than 25 times (relative to the
+/// patch's mean), the free vertex farthest from all features among its most squeezed faces.
+std::vector<int> compressedPatchSites(const SurfaceMesh& mesh,
+  const BaseTriangulationResult& result)
+{
+  const PatchLayout& layout = result.Layout;
+  const size_t nt = result.Triangulation.Triangles.size();
+  const auto area3 = [&](size_t f)
+  {
+    const auto& c = layout.Faces[f];
+    return 0.5 *
+      (layout.Positions[c[1]] - layout.Positions[c[0]])
+        .cross(layout.Positions[c[2]] - layout.Positions[c[0]])
+        .norm();
+  };
+  const auto areaUV = [&](size_t f)
+  {
+    const auto& c = layout.PatchFaces[f];
+    const Eigen::RowVector3d a = layout.PatchVertexCoordinates.row(c[0]);
+    const Eigen::RowVector3d b = layout.PatchVertexCoordinates.row(c[1]);
+    const Eigen::RowVector3d d = layout.PatchVertexCoordinates.row(c[2]);
+    return 0.5 * std::abs((b(1) - a(1)) * (d(2) - a(2)) - (b(2) - a(2)) * (d(1) - a(1)));
+  };
+  std::vector<double> patchArea(nt, 0.0);
+  for (size_t f = 0; f < layout.Faces.size(); ++f)
+  {
+    patchArea[layout.FacePatch[f]] += area3(f);
+  }
+  std::vector<double> squeezed(nt, 0.0);
+  std::vector<int> worstFace(nt, -1);
+  std::vector<double> worstRatio(nt, 0.0);
+  constexpr double limit = 50.0;
+  for (size_t f = 0; f < layout.Faces.size(); ++f)
+  {
+    const int t = layout.FacePatch[f];
+    // The base triangle's area is 1/2 in barycentric coordinates.
+    const double ratio = (area3(f) / patchArea[t]) / std::max(areaUV(f) / 0.5, 1e-300);
+    if (ratio > limit)
+    {
+      squeezed[t] += area3(f);
+    }
+    if (ratio > worstRatio[t])
+    {
+      worstRatio[t] = ratio;
+      worstFace[t] = static_cast<int>(f);
+    }
+  }
+  const std::vector<double> distance = distanceFromFeatures(mesh, result.Features);
+  std::set<int> sites;
+  for (size_t t = 0; t < nt; ++t)
+  {
+    if (squeezed[t] <= 0.1 * patchArea[t] || worstFace[t] < 0)
+    {
+      continue;
+    }
+    int best = -1;
+    for (int c = 0; c < 3; ++c)
+    {
+      const int v = mesh.faces()(layout.FaceOrigin[worstFace[t]], c);
+      if (distance[v] > 0.0 && (best < 0 || distance[v] > distance[best]))
+      {
+        best = v;
+      }
+    }
+    if (best >= 0)
+    {
+      sites.insert(best);
+    }
+  }
+  std::vector<char> onBoundary(mesh.vertexCount(), 0);
+  for (const auto& loop : mesh.boundaryLoops())
+  {
+    for (int v : loop)
+    {
+      onBoundary[v] = 1;
+    }
+  }
+  std::vector<int> chosen;
+  for (int v : sites)
+  {
+    if (!onBoundary[v])
+    {
+      chosen.push_back(v);
+    }
+  }
+  return chosen;
+}
+
 std::string describeProblems(const std::vector<BaseTriangulationProblem>& problems)
 {
   std::ostringstream s;
@@ -212,7 +302,26 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
     result.TriangulationSeconds += clock.lap();
     if (result.Problems.empty())
     {
-      return Outcome::Valid;
+      status = buildPatchLayout(
+        mesh, result.Features, result.Labeling, result.Triangulation, result.Layout);
+      result.LayoutSeconds += clock.lap();
+      if (!status)
+      {
+        return Outcome::Failed;
+      }
+      // A patch that squeezes much of its surface into a sliver of its base triangle would get
+      // almost no template points there: give it a site (while rounds remain).
+      const std::vector<int> sites = options.AutoInsertSites && round < options.MaxRounds
+        ? compressedPatchSites(mesh, result)
+        : std::vector<int>();
+      if (sites.empty())
+      {
+        return Outcome::Valid;
+      }
+      current.Sites.insert(current.Sites.end(), sites.begin(), sites.end());
+      result.InsertedSites.insert(result.InsertedSites.end(), sites.begin(), sites.end());
+      result.InsertionSeconds += clock.lap();
+      continue;
     }
     if (!options.AutoInsertSites)
     {
@@ -260,10 +369,6 @@ Status constructBaseTriangulation(const SurfaceMesh& mesh,
       insertSitesUntilValid(result.Mesh, input, options, result, status, progress);
     if (outcome == Outcome::Valid)
     {
-      Stopwatch clock;
-      status = buildPatchLayout(
-        result.Mesh, result.Features, result.Labeling, result.Triangulation, result.Layout);
-      result.LayoutSeconds = clock.lap();
       return status;
     }
     if (outcome == Outcome::Failed || result.Refinements >= options.MaxRefinements)

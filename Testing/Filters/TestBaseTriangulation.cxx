@@ -223,9 +223,9 @@ TEST(BaseTriangulation, SharedMeshesConverge)
     ASSERT_TRUE(st.ok()) << featureName << ": " << st.message();
     expectValid(surface, result, featureName);
     // With one triangle of T per three-label face, even the dense crease sets converge on the
-    // input mesh, in few rounds.
+    // input mesh, in few rounds (those that give squeezed patches a site included).
     EXPECT_EQ(result.Refinements, 0) << featureName;
-    EXPECT_LE(result.Rounds, 15) << featureName;
+    EXPECT_LE(result.Rounds, 20) << featureName;
     std::cout << featureName << ": " << result.Rounds << " rounds, " << result.InsertedSites.size()
               << " inserted sites, T with " << result.Triangulation.Vertices.size()
               << " vertices and " << result.Triangulation.Triangles.size() << " triangles; "

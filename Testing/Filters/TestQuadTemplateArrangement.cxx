@@ -5,6 +5,7 @@
 #include "FeatureSet.h"
 #include "PolyDataAdapters.h"
 #include "vtkBaseTriangulation.h"
+#include "vtkQuadMeshQuality.h"
 #include "vtkQuadMeshSmoothing.h"
 #include "vtkQuadTemplateArrangement.h"
 #include "vtkTemplateQuadRemesher.h"
@@ -303,8 +304,20 @@ TEST(vtkQuadTemplateArrangement, SharedMeshes)
     expectCurvesReproduced(smoothing->GetOutput(), mesh, features, 4, name + ", smoothed");
     EXPECT_LE(smoothed.FoldedCorners, s.FoldedCorners) << name;
     EXPECT_LT(smoothed.MeanAngleDeviation, s.MeanAngleDeviation) << name;
+    // The quad mesh covers the surface: stage 2 gives squeezed patches sites, so no protrusion is
+    // left out (armadillo's were 15 % of the diagonal away before).
+    vtkNew<vtkQuadMeshQuality> quality;
+    quality->SetInputConnection(0, smoothing->GetOutputPort());
+    quality->SetSurfaceData(mesh);
+    quality->SetFeaturesData(features);
+    ASSERT_EQ(quality->GetExecutive()->Update(), 1) << name;
+    vtkFieldData* fd = quality->GetOutput()->GetFieldData();
+    const double hausdorff = fd->GetArray("RelativeHausdorffDistance")->GetComponent(0, 0);
+    EXPECT_LT(hausdorff, name == "armadillo-sites48" ? 0.06 : 0.2) << name; // resolution 4
+    EXPECT_LT(fd->GetArray("RelativeFeatureAlignmentError")->GetComponent(0, 0), 1e-6) << name;
     std::cout << name << ": smoothed: mean corner deviation " << smoothed.MeanAngleDeviation
-              << " degrees, " << smoothed.FoldedCorners << " folded corners\n";
+              << " degrees, " << smoothed.FoldedCorners << " folded corners, Hausdorff "
+              << 100.0 * hausdorff << " % of the diagonal\n";
     std::cout << name << ": " << q->GetNumberOfCells() << " quads, " << s.Extraordinary
               << " extraordinary vertices, mean corner deviation " << s.MeanAngleDeviation
               << " degrees, " << s.FoldedCorners << " folded corners\n";
