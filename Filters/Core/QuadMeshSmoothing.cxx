@@ -186,6 +186,109 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
       break;
     }
   }
+
+  // Untangling: the points of quads still folded (or nearly) try short moves in their tangent
+  // plane (along their curve, for curve points) and keep the one that most improves their worst
+  // quad, so folds the averaging could not undo are worked out locally.
+  constexpr double wanted = 0.05;
+  for (int sweep = 0; sweep < options.UntangleSweeps; ++sweep)
+  {
+    std::vector<char> bad(n, 0);
+    bool any = false;
+    for (const auto& q : quads)
+    {
+      if (worstCorner(points, q, quadNormal(pointNormal, q)) < wanted)
+      {
+        for (int v : q)
+        {
+          bad[v] = constraints[v].Kind != PointConstraint::Fixed;
+          any = any || bad[v];
+        }
+      }
+    }
+    if (!any)
+    {
+      break;
+    }
+    for (int v = 0; v < n; ++v)
+    {
+      if (!bad[v] || neighbors[v].empty())
+      {
+        continue;
+      }
+      const auto quality = [&]()
+      {
+        double worst = 1.0;
+        for (int q : around[v])
+        {
+          worst = std::min(worst, worstCorner(points, quads[q], quadNormal(pointNormal, quads[q])));
+        }
+        return worst;
+      };
+      double length = 0.0;
+      for (int u : neighbors[v])
+      {
+        length += (points[u] - points[v]).norm();
+      }
+      length /= static_cast<double>(neighbors[v].size());
+      const Eigen::Vector3d old = points[v], oldNormal = pointNormal[v];
+      const int oldFace = pointFace[v];
+      Eigen::Vector3d best = old, bestNormal = oldNormal;
+      int bestFace = oldFace;
+      double bestQuality = quality();
+      // Directions: eight in the tangent plane, or the two along the curve.
+      std::vector<Eigen::Vector3d> directions;
+      if (constraints[v].Kind >= 0)
+      {
+        // The curve's direction here: a nudge towards a neighbour on the curve, projected back.
+        const Eigen::Vector3d toward = (points[neighbors[v][0]] - old).normalized();
+        const Eigen::Vector3d along =
+          closestPointOnPolyline(polylines[constraints[v].Kind], old + 0.1 * length * toward) - old;
+        if (along.norm() > 0.0)
+        {
+          directions = { along.normalized(), -along.normalized() };
+        }
+      }
+      else
+      {
+        const Eigen::Vector3d t1 = oldNormal.unitOrthogonal(), t2 = oldNormal.cross(t1);
+        for (int k = 0; k < 8; ++k)
+        {
+          const double angle = k * 3.14159265358979323846 / 4.0;
+          directions.push_back(std::cos(angle) * t1 + std::sin(angle) * t2);
+        }
+      }
+      for (const Eigen::Vector3d& direction : directions)
+      {
+        for (const double step : { 0.3, 0.1, 0.03 })
+        {
+          Eigen::Vector3d target = old + step * length * direction;
+          pointFace[v] = oldFace;
+          if (constraints[v].Kind >= 0)
+          {
+            target = closestPointOnPolyline(polylines[constraints[v].Kind], target);
+            project(target, pointFace[v], pointNormal[v]);
+          }
+          else
+          {
+            target = project(target, pointFace[v], pointNormal[v]);
+          }
+          points[v] = target;
+          const double q = quality();
+          if (q > bestQuality)
+          {
+            bestQuality = q;
+            best = target;
+            bestNormal = pointNormal[v];
+            bestFace = pointFace[v];
+          }
+        }
+      }
+      points[v] = best;
+      pointNormal[v] = bestNormal;
+      pointFace[v] = bestFace;
+    }
+  }
   return Status();
 }
 

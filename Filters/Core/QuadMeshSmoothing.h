@@ -11,7 +11,9 @@
 // with non-positive scaled Jacobian (against the quad's own normal, as vtkMeshQuality measures it),
 // where it had none, or make an already bad quad worse, is halved up to four times and otherwise
 // dropped: no fold-overs are created.
-// Iterations stop early when the largest move falls below Tolerance.
+// Iterations stop early when the largest move falls below Tolerance. Then the points of quads
+// still folded or nearly so (worst scaled Jacobian below 0.05) try short moves in their tangent
+// plane (along their curve) and keep the best for their worst quad (UntangleSweeps sweeps).
 #ifndef tqm_QuadMeshSmoothing_h
 #define tqm_QuadMeshSmoothing_h
 
@@ -31,6 +33,8 @@ struct QuadMeshSmoothingOptions
   int Iterations = 30;     ///< at most this many sweeps
   double Relaxation = 0.5; ///< fraction of the way to the neighbours' average, in (0, 1]
   double Tolerance = 1e-6; ///< stop when no point moves farther (absolute length)
+  /// Then, sweeps of local moves for the points of folded or nearly folded quads.
+  int UntangleSweeps = 10;
 };
 
 struct QuadMeshSmoothingReport

@@ -398,6 +398,16 @@ TEST(vtkTemplateQuadRemesher, OneFilterFromTrianglesToSmoothedQuads)
   EXPECT_LT(q->GetNumberOfPoints(), mesh->GetNumberOfPoints());
   const QuadStats s = expectValidQuadMesh(q, 0, true, "hexnut remeshed");
   expectCurvesReproduced(q, mesh, features, n, "hexnut remeshed");
+  // No inverted quad (vtkMeshQuality's scaled Jacobian): the untangling sweeps work out the folds
+  // the averaging leaves.
+  vtkNew<vtkQuadMeshQuality> quality;
+  quality->SetInputData(0, q);
+  quality->SetSurfaceData(mesh);
+  ASSERT_EQ(quality->GetExecutive()->Update(), 1);
+  EXPECT_EQ(
+    quality->GetOutput()->GetFieldData()->GetArray("ScaledJacobianBelow0")->GetComponent(0, 0), 0);
+  EXPECT_GT(
+    quality->GetOutput()->GetFieldData()->GetArray("MinScaledJacobian")->GetComponent(0, 0), 0.0);
   std::cout << "hexnut remeshed at resolution " << n << ": " << q->GetNumberOfCells() << " quads, "
             << s.MeanAngleDeviation << " degrees, " << s.FoldedCorners << " folded corners\n";
   // A stage's error is the remesher's, with an empty output.
