@@ -118,6 +118,19 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
   {
     project(points[v], pointFace[v], pointNormal[v]);
   }
+  // Puts point v at the place of `target` it may take: on its curve, or on the surface.
+  const auto placePoint = [&](int v, const Eigen::Vector3d& target)
+  {
+    if (constraints[v].Kind >= 0)
+    {
+      points[v] = closestPointOnPolyline(polylines[constraints[v].Kind], target);
+      project(points[v], pointFace[v], pointNormal[v]);
+    }
+    else
+    {
+      points[v] = project(target, pointFace[v], pointNormal[v]);
+    }
+  };
   for (int iteration = 0; iteration < options.Iterations; ++iteration)
   {
     double largest = 0.0;
@@ -151,17 +164,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
         {
           move -= move.dot(oldNormal) * oldNormal;
         }
-        Eigen::Vector3d target = old + step * move;
-        if (constraints[v].Kind >= 0)
-        {
-          target = closestPointOnPolyline(polylines[constraints[v].Kind], target);
-          project(target, pointFace[v], pointNormal[v]);
-        }
-        else
-        {
-          target = project(target, pointFace[v], pointNormal[v]);
-        }
-        points[v] = target;
+        placePoint(v, old + step * move);
         accepted = true;
         for (size_t k = 0; k < around[v].size() && accepted; ++k)
         {
@@ -262,18 +265,9 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
       {
         for (const double step : { 0.3, 0.1, 0.03 })
         {
-          Eigen::Vector3d target = old + step * length * direction;
           pointFace[v] = oldFace;
-          if (constraints[v].Kind >= 0)
-          {
-            target = closestPointOnPolyline(polylines[constraints[v].Kind], target);
-            project(target, pointFace[v], pointNormal[v]);
-          }
-          else
-          {
-            target = project(target, pointFace[v], pointNormal[v]);
-          }
-          points[v] = target;
+          placePoint(v, old + step * length * direction);
+          const Eigen::Vector3d target = points[v];
           const double q = quality();
           if (q > bestQuality)
           {
