@@ -152,8 +152,8 @@ std::vector<int> sitesToInsert(const SurfaceMesh& mesh, const BaseTriangulationR
   return std::vector<int>(chosen.begin(), chosen.end());
 }
 
-/// Per patch whose map squeezes more than 5 % of its area more than 25 times (relative to the
-/// patch's mean), the free vertex farthest from all features among its most squeezed faces.
+/// Per patch whose map squeezes more than 15 % of its area more than 10 times (relative to the
+/// patch's mean), the free vertex farthest from all features on its most squeezed face.
 std::vector<int> compressedPatchSites(const SurfaceMesh& mesh,
   const BaseTriangulationResult& result)
 {
@@ -183,7 +183,7 @@ std::vector<int> compressedPatchSites(const SurfaceMesh& mesh,
   std::vector<double> squeezed(nt, 0.0);
   std::vector<int> worstFace(nt, -1);
   std::vector<double> worstRatio(nt, 0.0);
-  constexpr double limit = 50.0;
+  constexpr double limit = 10.0;
   for (size_t f = 0; f < layout.Faces.size(); ++f)
   {
     const int t = layout.FacePatch[f];
@@ -203,7 +203,7 @@ std::vector<int> compressedPatchSites(const SurfaceMesh& mesh,
   std::set<int> sites;
   for (size_t t = 0; t < nt; ++t)
   {
-    if (squeezed[t] <= 0.1 * patchArea[t] || worstFace[t] < 0)
+    if (squeezed[t] <= 0.15 * patchArea[t] || worstFace[t] < 0)
     {
       continue;
     }

@@ -12,9 +12,9 @@
 // (no free vertex left in a junction: the features are denser than the mesh), the mesh is split
 // 1-to-4 (LinearSubdivision) and everything starts again, at most MaxRefinements times. With
 // AutoInsertSites off it fails at once, naming the problems. Once T is valid, the surface is cut
-// into its patches and mapped onto it (PatchLayout); a patch whose map squeezes more than a tenth
-// of its area more than 50 times (stage 3's points, spread evenly over the base triangle, would
-// miss it: a protrusion) gets a site too, and the rounds go on.
+// into its patches and mapped onto it (PatchLayout); a patch whose map squeezes more than 15 % of
+// its area more than 10 times (stage 3's points, spread evenly over the base triangle, would miss
+// it: a protrusion) gets a site too, and the rounds go on.
 #ifndef tqm_BaseTriangulationConstruction_h
 #define tqm_BaseTriangulationConstruction_h
 
