@@ -1,4 +1,4 @@
-// Stage 2's combinatorial part (stage 1, vertex splits, T, site insertion until T is valid), with
+// Stage 2 (stage 1, vertex splits, T, site insertion until T is valid, the patch layout), with
 // 80 farthest-point sites, on a ~25K-vertex mesh (armadillo), a ~72K one and a ~288K one
 // (fertility, Loop-subdivided twice and three times):
 //
