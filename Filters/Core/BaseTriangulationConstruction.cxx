@@ -2,11 +2,11 @@
 
 #include "IncrementalHarmonicDecomposition.h"
 #include "LinearSubdivision.h"
+#include "Stopwatch.h"
 
 #include <Eigen/Geometry>
 
 #include <algorithm>
-#include <chrono>
 #include <functional>
 #include <limits>
 #include <numeric>
@@ -19,22 +19,6 @@ namespace tqm
 
 namespace
 {
-/// Seconds since construction or the last lap.
-class Stopwatch
-{
-public:
-  double lap()
-  {
-    const auto now = std::chrono::steady_clock::now();
-    const double seconds = std::chrono::duration<double>(now - this->Start).count();
-    this->Start = now;
-    return seconds;
-  }
-
-private:
-  std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
-};
-
 /// Edge-path distance from the nearest feature vertex, for every vertex.
 std::vector<double> distanceFromFeatures(const SurfaceMesh& mesh, const FeatureSet& features)
 {

@@ -11,6 +11,7 @@
 #include "Rendering.h"
 #include "QuadTemplates.h"
 #include "Statistics.h"
+#include "Stopwatch.h"
 
 #include "vtkBaseTriangulation.h"
 #include "vtkHarmonicCellDecomposition.h"
@@ -27,7 +28,6 @@
 #include <vtkPolyData.h>
 #include <vtkRenderWindow.h>
 
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -237,21 +237,6 @@ int fail(const std::string& message)
   return 1;
 }
 
-class Stopwatch
-{
-public:
-  double lap()
-  {
-    const auto now = std::chrono::steady_clock::now();
-    const double seconds = std::chrono::duration<double>(now - this->Start).count();
-    this->Start = now;
-    return seconds;
-  }
-
-private:
-  std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
-};
-
 } // namespace
 
 int main(int argc, char* argv[])
@@ -278,7 +263,7 @@ int main(int argc, char* argv[])
   vtkOutputWindow::SetInstance(messages);
 
   tqmesh::Statistics stats;
-  Stopwatch clock;
+  tqm::Stopwatch clock;
   vtkSmartPointer<vtkPolyData> mesh = tqmesh::readMesh(options.Input, error);
   if (!mesh)
   {
