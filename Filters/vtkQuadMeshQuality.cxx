@@ -94,14 +94,7 @@ int vtkQuadMeshQuality::RequestData(vtkInformation*,
     {
       st = tqm::featureInputFromPolyData(featureData, surface, mesh, 0.01, input);
       st = st ? tqm::buildFeatureSet(mesh, input, features) : st;
-      for (int i = 0; st && i < features.size(); ++i)
-      {
-        curves.emplace_back();
-        for (int v : features.Features[i].Vertices)
-        {
-          curves.back().push_back(mesh.positions().row(v).transpose());
-        }
-      }
+      curves = st ? features.paths(mesh.positions()) : curves;
       for (size_t v = 0; st && v < points.size(); ++v)
       {
         const int c = static_cast<int>(curve->GetComponent(static_cast<vtkIdType>(v), 0));

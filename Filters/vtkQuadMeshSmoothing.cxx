@@ -73,14 +73,10 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
 
   // The polylines points slide on: every curve segment's path; boundary points take the nearest
   // boundary segment.
-  std::vector<std::vector<Eigen::Vector3d>> paths(features.size());
+  const std::vector<std::vector<Eigen::Vector3d>> paths = features.paths(mesh.positions());
   std::vector<int> boundarySegments;
   for (int i = 0; i < features.size(); ++i)
   {
-    for (int v : features.Features[i].Vertices)
-    {
-      paths[i].push_back(mesh.positions().row(v).transpose());
-    }
     if (features.Features[i].Kind == tqm::FeatureKind::Boundary)
     {
       boundarySegments.push_back(i);

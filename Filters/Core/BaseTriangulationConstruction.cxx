@@ -19,6 +19,20 @@ namespace tqm
 
 namespace
 {
+/// Per vertex: 1 on a boundary loop.
+std::vector<char> boundaryVertices(const SurfaceMesh& mesh)
+{
+  std::vector<char> onBoundary(mesh.vertexCount(), 0);
+  for (const auto& loop : mesh.boundaryLoops())
+  {
+    for (int v : loop)
+    {
+      onBoundary[v] = 1;
+    }
+  }
+  return onBoundary;
+}
+
 /// Edge-path distance from the nearest feature vertex, for every vertex.
 std::vector<double> distanceFromFeatures(const SurfaceMesh& mesh, const FeatureSet& features)
 {
@@ -61,14 +75,7 @@ std::vector<double> distanceFromFeatures(const SurfaceMesh& mesh, const FeatureS
 std::vector<int> sitesToInsert(const SurfaceMesh& mesh, const BaseTriangulationResult& result)
 {
   const std::vector<double> distance = distanceFromFeatures(mesh, result.Features);
-  std::vector<char> onBoundary(mesh.vertexCount(), 0);
-  for (const auto& loop : mesh.boundaryLoops())
-  {
-    for (int v : loop)
-    {
-      onBoundary[v] = 1;
-    }
-  }
+  const std::vector<char> onBoundary = boundaryVertices(mesh);
   std::set<int> chosen;
   // Derived problems (edges, fans, Euler characteristic) follow from the cells' own; insert for
   // those only when nothing else is wrong.
@@ -205,14 +212,7 @@ std::vector<int> compressedPatchSites(const SurfaceMesh& mesh,
       sites.insert(best);
     }
   }
-  std::vector<char> onBoundary(mesh.vertexCount(), 0);
-  for (const auto& loop : mesh.boundaryLoops())
-  {
-    for (int v : loop)
-    {
-      onBoundary[v] = 1;
-    }
-  }
+  const std::vector<char> onBoundary = boundaryVertices(mesh);
   std::vector<int> chosen;
   for (int v : sites)
   {

@@ -220,6 +220,19 @@ int FeatureSet::siteCount() const
     [](const Feature& f) { return f.Kind == FeatureKind::Site; }));
 }
 
+std::vector<std::vector<Eigen::Vector3d>> FeatureSet::paths(const Eigen::MatrixX3d& positions) const
+{
+  std::vector<std::vector<Eigen::Vector3d>> lines(this->Features.size());
+  for (size_t i = 0; i < this->Features.size(); ++i)
+  {
+    for (int v : this->Features[i].Vertices)
+    {
+      lines[i].push_back(positions.row(v).transpose());
+    }
+  }
+  return lines;
+}
+
 std::string FeatureSet::describe(int feature) const
 {
   const Feature& f = this->Features[feature];

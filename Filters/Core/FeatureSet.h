@@ -74,6 +74,9 @@ public:
   /// A name for messages: "site 2", "curve 5", "curve 5 (segment 2 of 3)", "boundary loop 1
   /// (segment 1 of 3)".
   std::string describe(int feature) const;
+
+  /// Every feature's vertices as a polyline of positions (a site: one point).
+  std::vector<std::vector<Eigen::Vector3d>> paths(const Eigen::MatrixX3d& positions) const;
 };
 
 /// Resolves and validates features on a mesh (see the file comment).

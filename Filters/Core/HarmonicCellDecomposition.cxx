@@ -1,21 +1,12 @@
 #include "HarmonicCellDecomposition.h"
 
 #include "HarmonicArgmax.h"
+#include "Stopwatch.h"
 
 #include <algorithm>
-#include <chrono>
 
 namespace tqm
 {
-
-namespace
-{
-
-double secondsSince(std::chrono::steady_clock::time_point start)
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-} // namespace
 
 Status harmonicCellDecomposition(const SurfaceMesh& mesh,
   const FeatureSet& features,
@@ -43,12 +34,12 @@ Status harmonicCellDecomposition(const SurfaceMesh& mesh,
   }
   result = HarmonicCellDecompositionResult();
 
-  auto start = std::chrono::steady_clock::now();
+  Stopwatch clock;
   Eigen::SparseMatrix<double> L;
   CotangentLaplacianReport report;
   cotangentLaplacian(mesh, options.Laplacian, L, report);
   result.DegenerateFaces = std::move(report.DegenerateFaces);
-  result.LaplacianSeconds = secondsSince(start);
+  result.LaplacianSeconds = clock.lap();
 
   if (Status st = solver.precompute(L, features); !st)
   {
@@ -61,7 +52,7 @@ Status harmonicCellDecomposition(const SurfaceMesh& mesh,
     return Status::Error("aborted");
   }
 
-  start = std::chrono::steady_clock::now();
+  clock.lap();
   if (options.KeepFields)
   {
     result.Fields.resize(nv, nf);
@@ -106,7 +97,7 @@ Status harmonicCellDecomposition(const SurfaceMesh& mesh,
     }
   }
   argmax.finish(features, result.Label, result.Max);
-  result.SolveSeconds = secondsSince(start);
+  result.SolveSeconds = clock.lap();
   return Status();
 }
 

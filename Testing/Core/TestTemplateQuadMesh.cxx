@@ -298,14 +298,8 @@ TEST(QuadMeshSmoothing, CurvePointsSlideAlongTheCubeEdges)
     MatchingMode::MaximumWeightOfMaximumCardinality,
     s));
   // The curves' polylines: their paths on the surface.
-  std::vector<std::vector<Eigen::Vector3d>> curves(s.Stage2.Features.size());
-  for (int i = 0; i < s.Stage2.Features.size(); ++i)
-  {
-    for (int v : s.Stage2.Features.Features[i].Vertices)
-    {
-      curves[i].push_back(s.Stage2.Mesh.positions().row(v).transpose());
-    }
-  }
+  const std::vector<std::vector<Eigen::Vector3d>> curves =
+    s.Stage2.Features.paths(s.Stage2.Mesh.positions());
   // Nudge the free points off the faces' grids, so there is something to smooth.
   std::vector<Eigen::Vector3d> points = s.Quads.Points;
   const SurfaceProjection onCube = [](const Eigen::Vector3d& p, int&, Eigen::Vector3d& normal)
