@@ -180,6 +180,7 @@ int vtkQuadTemplateArrangement::RequestData(vtkInformation*,
   options.Mode = static_cast<tqm::MatchingMode>(this->MatchingMode);
   options.Mu = this->Mu;
   options.Lambda = this->Lambda;
+  options.ConvexPairsOnly = this->ConvexPairsOnly;
   tqm::TemplateArrangement arrangement;
   st = st ? tqm::arrangeTemplates(domain.Vertices, domain.Triangles, aligned, options, arrangement)
           : st;
@@ -207,4 +208,5 @@ void vtkQuadTemplateArrangement::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Resolution: " << this->Resolution << "\n";
   os << indent << "Mu: " << this->Mu << "\n";
   os << indent << "Lambda: " << this->Lambda << "\n";
+  os << indent << "ConvexPairsOnly: " << (this->ConvexPairsOnly ? "On" : "Off") << "\n";
 }

@@ -72,6 +72,15 @@ public:
   vtkGetMacro(Lambda, double);
   ///@}
 
+  ///@{
+  /// Never pair two triangles of T whose quad would have a corner wider than about 172 degrees
+  /// (the regular template folds there; they get singular templates instead). Default on; off is
+  /// the paper's pairing.
+  vtkSetMacro(ConvexPairsOnly, bool);
+  vtkGetMacro(ConvexPairsOnly, bool);
+  vtkBooleanMacro(ConvexPairsOnly, bool);
+  ///@}
+
   /// The patch layout (input 1).
   void SetPatchLayoutConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
   void SetPatchLayoutData(vtkDataObject* patches) { this->SetInputData(1, patches); }
@@ -87,6 +96,7 @@ protected:
   int Resolution = 4;
   double Mu = 0.5;
   double Lambda = 10.0;
+  bool ConvexPairsOnly = true;
 
 private:
   vtkQuadTemplateArrangement(const vtkQuadTemplateArrangement&) = delete;

@@ -84,6 +84,7 @@ int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
   quads->SetMatchingMode(this->MatchingMode);
   quads->SetMu(this->Mu);
   quads->SetLambda(this->Lambda);
+  quads->SetConvexPairsOnly(this->ConvexPairsOnly);
   if (!run(quads, 0.6))
   {
     return 0;
@@ -115,6 +116,7 @@ void vtkTemplateQuadRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MatchingMode: " << this->MatchingMode << "\n";
   os << indent << "Mu: " << this->Mu << "\n";
   os << indent << "Lambda: " << this->Lambda << "\n";
+  os << indent << "ConvexPairsOnly: " << (this->ConvexPairsOnly ? "On" : "Off") << "\n";
   os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
   os << indent << "RelaxationFactor: " << this->RelaxationFactor << "\n";
 }

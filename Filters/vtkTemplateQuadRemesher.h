@@ -42,7 +42,7 @@ public:
   /**
    * Stage 3 (see vtkQuadTemplateArrangement). Resolution 0 (the default) chooses it so that the
    * output has about half the input's vertices; MatchingMode default
-   * MAXIMUM_WEIGHT_OF_MAXIMUM_CARDINALITY; Mu 0.5; Lambda 10.
+   * MAXIMUM_WEIGHT_OF_MAXIMUM_CARDINALITY; Mu 0.5; Lambda 10; ConvexPairsOnly on.
    */
   vtkSetClampMacro(Resolution, int, 0, 64);
   vtkGetMacro(Resolution, int);
@@ -52,6 +52,9 @@ public:
   vtkGetMacro(Mu, double);
   vtkSetClampMacro(Lambda, double, 0.001, 1000.0);
   vtkGetMacro(Lambda, double);
+  vtkSetMacro(ConvexPairsOnly, bool);
+  vtkGetMacro(ConvexPairsOnly, bool);
+  vtkBooleanMacro(ConvexPairsOnly, bool);
   ///@}
 
   ///@{
@@ -78,6 +81,7 @@ protected:
   int MatchingMode = 2;
   double Mu = 0.5;
   double Lambda = 10.0;
+  bool ConvexPairsOnly = true;
   int NumberOfIterations = 30;
   double RelaxationFactor = 0.5;
 

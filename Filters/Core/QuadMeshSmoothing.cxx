@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace tqm
 {
@@ -34,29 +35,37 @@ Eigen::Vector3d quadNormal(const std::vector<Eigen::Vector3d>& pointNormal,
   return length > 0.0 ? Eigen::Vector3d(n / length) : n;
 }
 
-/// The quality of a quad: its worst corner's scaled Jacobian against the quad's own normal (as
-/// vtkMeshQuality measures it), or below -1 when that normal opposes the surface's normal n.
+/// Twice a quad's vector area: the cross product of its diagonals, along its own normal.
+Eigen::Vector3d vectorArea(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& q)
+{
+  return (points[q[2]] - points[q[0]]).cross(points[q[3]] - points[q[1]]);
+}
+
+/// A quad's worst corner scaled Jacobian against its own normal, as vtkMeshQuality measures it:
+/// not positive means the quad is inverted.
+double ownWorstCorner(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& q)
+{
+  const Eigen::Vector3d own = vectorArea(points, q);
+  if (!(own.norm() > 0.0))
+  {
+    return 0.0;
+  }
+  double worst = 1.0;
+  for (int c = 0; c < 4; ++c)
+  {
+    worst = std::min(worst, cornerScaledJacobian(points, q, c, own.normalized()));
+  }
+  return worst;
+}
+
+/// The quality of a quad: its own worst corner, or below -1 when its normal opposes the surface's
+/// normal n.
 double worstCorner(const std::vector<Eigen::Vector3d>& points,
   const std::array<int, 4>& q,
   const Eigen::Vector3d& n)
 {
-  Eigen::Vector3d own = Eigen::Vector3d::Zero();
-  for (int c = 0; c < 4; ++c)
-  {
-    own += (points[q[(c + 1) % 4]] - points[q[c]]).cross(points[q[(c + 3) % 4]] - points[q[c]]);
-  }
-  const double alignment = own.dot(n);
-  if (!(alignment > 0.0))
-  {
-    return -1.0 - std::abs(alignment); // flipped against the surface
-  }
-  own.normalize();
-  double worst = 1.0;
-  for (int c = 0; c < 4; ++c)
-  {
-    worst = std::min(worst, cornerScaledJacobian(points, q, c, own));
-  }
-  return worst;
+  const double alignment = vectorArea(points, q).dot(n);
+  return alignment > 0.0 ? ownWorstCorner(points, q) : -1.0 - std::abs(alignment);
 }
 } // namespace
 
@@ -147,10 +156,11 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
       }
       average /= static_cast<double>(neighbors[v].size());
       // The corner quality of the quads around the point before the move.
-      std::vector<double> before;
+      std::vector<double> before, ownBefore;
       for (int q : around[v])
       {
         before.push_back(worstCorner(points, quads[q], quadNormal(pointNormal, quads[q])));
+        ownBefore.push_back(ownWorstCorner(points, quads[q]));
       }
       const Eigen::Vector3d old = points[v], oldNormal = pointNormal[v];
       double step = options.Relaxation;
@@ -170,7 +180,8 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
         {
           const auto& q = quads[around[v][k]];
           const double worst = worstCorner(points, q, quadNormal(pointNormal, q));
-          accepted = worst > 0.0 || worst >= before[k];
+          accepted = worst > 0.0 ||
+            (worst >= before[k] && (ownBefore[k] <= 0.0 || ownWorstCorner(points, q) > 0.0));
         }
       }
       if (!accepted)
@@ -219,12 +230,23 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
       {
         continue;
       }
+      // The worst quad around v; a place that inverts a quad that was not is never better.
+      std::vector<char> wasValid;
+      for (int q : around[v])
+      {
+        wasValid.push_back(ownWorstCorner(points, quads[q]) > 0.0);
+      }
       const auto quality = [&]()
       {
         double worst = 1.0;
-        for (int q : around[v])
+        for (size_t k = 0; k < around[v].size(); ++k)
         {
-          worst = std::min(worst, worstCorner(points, quads[q], quadNormal(pointNormal, quads[q])));
+          const auto& q = quads[around[v][k]];
+          if (wasValid[k] && !(ownWorstCorner(points, q) > 0.0))
+          {
+            return -std::numeric_limits<double>::infinity();
+          }
+          worst = std::min(worst, worstCorner(points, q, quadNormal(pointNormal, q)));
         }
         return worst;
       };

@@ -104,16 +104,23 @@ Status arrangeTemplates(const std::vector<Eigen::Vector3d>& positions,
       const int a = triangles[t][c], b = triangles[t][(c + 1) % 3];
       const auto other = triangleOf.find({ b, a });
       if (aligned.count(std::minmax(a, b)) || other == triangleOf.end() || degree[a] <= 3 ||
-        degree[b] <= 3 ||
-        other->second <= static_cast<int>(t))
+        degree[b] <= 3 || other->second <= static_cast<int>(t))
       {
         continue; // an alignment edge, a boundary, or seen from the other side
       }
       const int u = other->second;
       const auto& ut = triangles[u];
       const int d = ut[0] != a && ut[0] != b ? ut[0] : (ut[1] != a && ut[1] != b ? ut[1] : ut[2]);
-      const double w = pairingWeight(
-        positions[a], positions[b], positions[triangles[t][(c + 2) % 3]], positions[d], options);
+      const Eigen::Vector3d &pa = positions[a], &pb = positions[b],
+                            &pc = positions[triangles[t][(c + 2) % 3]], &pd = positions[d];
+      constexpr double widestCorner = 3.0; // radians, about 172 degrees
+      if (options.ConvexPairsOnly &&
+        (angle(pa, pb, pc) + angle(pa, pd, pb) > widestCorner ||
+          angle(pb, pc, pa) + angle(pb, pa, pd) > widestCorner))
+      {
+        continue;
+      }
+      const double w = pairingWeight(pa, pb, pc, pd, options);
       arrangement.DualEdges.push_back({ static_cast<int>(t), u });
       arrangement.DualWeights.push_back(w);
       scaled.push_back(std::llround(w * (1 << 30))); // w in (0, 1]: exact integers for the matcher

@@ -5,7 +5,9 @@
 // triangles share and that is not an alignment edge (a feature curve or a boundary segment, which
 // quads must follow) nor ends at a vertex of only three triangles (pairing across it would leave a
 // valence-2 point there, a flat corner; on the shared meshes this removes about 40 % of the folded
-// quads). A matching on it pairs triangles: a pair gets the regular template (a quad
+// quads), and, with ConvexPairsOnly, not shared by two triangles whose quad would have a corner
+// of more than 172 degrees (measured on T's straight triangles): the template's grid folds at such
+// a corner. A matching on it pairs triangles: a pair gets the regular template (a quad
 // whose diagonal is the shared edge), an unmatched triangle the singular one. The weight of a pair
 // (paper Eq. 3-5) rewards a quad with right angles (o: the mean sine of its four corner angles)
 // that is flat (p: (1 + n_a . n_b) / 2): w = exp(-Lambda (1 - (Mu o + (1 - Mu) p))).
@@ -34,8 +36,9 @@ enum class MatchingMode
 struct TemplateArrangementOptions
 {
   MatchingMode Mode = MatchingMode::MaximumWeightOfMaximumCardinality;
-  double Mu = 0.5;      ///< orthogonality against planarity, in [0, 1]
-  double Lambda = 10.0; ///< sharpness of the weight, > 0
+  double Mu = 0.5;             ///< orthogonality against planarity, in [0, 1]
+  double Lambda = 10.0;        ///< sharpness of the weight, > 0
+  bool ConvexPairsOnly = true; ///< never pair two triangles into a (nearly) non-convex quad
 };
 
 struct TemplateArrangement

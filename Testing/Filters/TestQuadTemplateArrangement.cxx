@@ -326,9 +326,9 @@ TEST(vtkQuadTemplateArrangement, SharedMeshes)
 
 TEST(vtkQuadTemplateArrangement, WeightedMatchingGivesSquarerQuads)
 {
-  // The paper's Fig. 7: pairing by the orthogonality-planarity weight gives quads whose corners
-  // are closer to 90 degrees than pairing by count alone; the default keeps the count's number of
-  // singular templates and is in between.
+  // The paper's Fig. 7 (with the paper's pairing, non-convex pairs allowed): pairing by the
+  // orthogonality-planarity weight gives quads whose corners are closer to 90 degrees than pairing
+  // by count alone; the default keeps the count's number of singular templates and is in between.
   auto mesh = readHexnut();
   auto features = readHexnutFeatures(mesh);
   std::map<int, QuadStats> stats;
@@ -337,7 +337,7 @@ TEST(vtkQuadTemplateArrangement, WeightedMatchingGivesSquarerQuads)
          vtkQuadTemplateArrangement::MAXIMUM_WEIGHT,
          vtkQuadTemplateArrangement::MAXIMUM_WEIGHT_OF_MAXIMUM_CARDINALITY })
   {
-    auto q = templateQuadMesh(mesh, features, 4, mode);
+    auto q = templateQuadMesh(mesh, features, 4, mode, false);
     stats[mode] = expectValidQuadMesh(q, 0, true, "hexnut");
     singular[mode] =
       static_cast<int>(q->GetFieldData()->GetArray("SingularCount")->GetComponent(0, 0));
@@ -353,6 +353,20 @@ TEST(vtkQuadTemplateArrangement, WeightedMatchingGivesSquarerQuads)
     singular[vtkQuadTemplateArrangement::MAXIMUM_CARDINALITY]);
   EXPECT_GE(singular[vtkQuadTemplateArrangement::MAXIMUM_WEIGHT],
     singular[vtkQuadTemplateArrangement::MAXIMUM_CARDINALITY]);
+}
+
+TEST(vtkQuadTemplateArrangement, ConvexPairsGiveSquarerQuads)
+{
+  // Pairs whose quad would have a corner of nearly 180 degrees or more fold their template's grid;
+  // leaving them unpaired (singular templates) gives squarer corners on the hex nut.
+  auto mesh = readHexnut();
+  auto features = readHexnutFeatures(mesh);
+  const QuadStats convex =
+    expectValidQuadMesh(templateQuadMesh(mesh, features, 4, -1, true), 0, true, "convex");
+  const QuadStats any =
+    expectValidQuadMesh(templateQuadMesh(mesh, features, 4, -1, false), 0, true, "any");
+  EXPECT_LT(convex.MeanAngleDeviation, any.MeanAngleDeviation - 2.0);
+  EXPECT_LE(convex.FoldedCorners, any.FoldedCorners);
 }
 
 TEST(vtkQuadMeshSmoothing, SmoothsWithoutFoldingAndKeepsTheCurves)

@@ -102,7 +102,8 @@ void ErrorCatcher::watch(vtkObject* object)
 vtkSmartPointer<vtkPolyData> templateQuadMesh(vtkPolyData* mesh,
   vtkPolyData* features,
   int resolution,
-  int mode)
+  int mode,
+  bool convexPairsOnly)
 {
   vtkNew<vtkBaseTriangulation> base;
   base->SetInputData(0, mesh);
@@ -111,6 +112,7 @@ vtkSmartPointer<vtkPolyData> templateQuadMesh(vtkPolyData* mesh,
   quads->SetInputConnection(0, base->GetOutputPort(0));
   quads->SetPatchLayoutConnection(base->GetOutputPort(1));
   quads->SetResolution(resolution);
+  quads->SetConvexPairsOnly(convexPairsOnly);
   if (mode >= 0)
   {
     quads->SetMatchingMode(mode);

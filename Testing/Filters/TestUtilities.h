@@ -40,7 +40,8 @@ vtkSmartPointer<vtkPolyData> readHexnutFeatures(vtkPolyData* mesh);
 vtkSmartPointer<vtkPolyData> templateQuadMesh(vtkPolyData* mesh,
   vtkPolyData* features,
   int resolution = 4,
-  int mode = -1);
+  int mode = -1,
+  bool convexPairsOnly = true);
 
 /// Records the error messages an object raises (instead of printing them).
 class ErrorCatcher : public vtkCommand

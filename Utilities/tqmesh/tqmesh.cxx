@@ -42,8 +42,9 @@ namespace
 const char* const usage =
   "usage: tqmesh INPUT -f FEATURES -o OUTPUT [--stage harmonic|base|quads|smooth]\n"
   "              [--resolution N] [--iterations N] [--matching default|weight|cardinality]\n"
-  "              [--mu M] [--lambda L] [--patches PATCHES.vtp] [--stats STATS.json]\n"
-  "              [--screenshot PNG] [--harmonic-fields] [--snap-tolerance T]\n"
+  "              [--mu M] [--lambda L] [--nonconvex-pairs] [--patches PATCHES.vtp]\n"
+  "              [--stats STATS.json] [--screenshot PNG] [--harmonic-fields]\n"
+  "              [--snap-tolerance T]\n"
   "\n"
   "  INPUT               triangle mesh: .obj .ply .stl .vtp .vtk .off, or any of them .gz\n"
   "  -f FEATURES         feature file: .json ({\"sites\": [...], \"curves\": [[...], ...]}) or "
@@ -59,6 +60,8 @@ const char* const usage =
   "  --matching M        default (heaviest among the pairings with fewest\n"
   "                      unpaired triangles), weight (heaviest, the paper's) or cardinality\n"
   "  --mu M, --lambda L  pairing weight: orthogonality against planarity [0.5], sharpness [10]\n"
+  "  --nonconvex-pairs   also pair triangles whose quad has a corner over ~172 degrees (the\n"
+  "                      paper's pairing; their templates fold there)\n"
   "  --patches FILE      after stage 2: also write the patch layout (the surface cut into\n"
   "                      one patch per triangle of T, with BaseTriangle and BaseCoordinates)\n"
   "  --stats FILE        write sizes, decomposition topology and stage times as JSON\n"
@@ -76,6 +79,7 @@ struct Options
   int Iterations = 30;
   double Mu = 0.5, Lambda = 10.0;
   bool HarmonicFields = false;
+  bool ConvexPairsOnly = true;
   double SnapTolerance = 0.01;
 };
 
@@ -112,6 +116,10 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     else if (arg == "--harmonic-fields")
     {
       options.HarmonicFields = true;
+    }
+    else if (arg == "--nonconvex-pairs")
+    {
+      options.ConvexPairsOnly = false;
     }
     else if (!arg.empty() && arg[0] == '-')
     {
@@ -329,6 +337,7 @@ int main(int argc, char* argv[])
               : vtkQuadTemplateArrangement::MAXIMUM_WEIGHT_OF_MAXIMUM_CARDINALITY));
     quads->SetMu(options.Mu);
     quads->SetLambda(options.Lambda);
+    quads->SetConvexPairsOnly(options.ConvexPairsOnly);
     progress->SetClientData(const_cast<char*>("quads"));
     quads->AddObserver(vtkCommand::ProgressEvent, progress);
     if (!tqmesh::runAlgorithm(quads, error))
