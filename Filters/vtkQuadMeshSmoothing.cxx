@@ -135,7 +135,18 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   options.Relaxation = this->RelaxationFactor;
   options.Tolerance = this->ConvergenceTolerance * mesh.boundingBoxDiagonal();
   tqm::QuadMeshSmoothingReport report;
-  st = tqm::smoothQuadMesh(points, cells, constraints, paths, project, options, report);
+  st = tqm::smoothQuadMesh(points,
+    cells,
+    constraints,
+    paths,
+    project,
+    options,
+    report,
+    [this](double progress)
+    {
+      this->UpdateProgress(progress);
+      return !this->GetAbortExecute();
+    });
   if (!st)
   {
     vtkErrorMacro(<< st.message());

@@ -16,6 +16,7 @@
 #include "FeatureSet.h"
 #include "HarmonicSolver.h"
 #include "PositiveDefiniteSolver.h"
+#include "ProgressCallback.h"
 
 #include <Eigen/Core>
 
@@ -46,9 +47,6 @@ struct HarmonicCellDecompositionResult
   double FactorSeconds = 0.0;
   double SolveSeconds = 0.0;
 };
-
-/// Progress in [0, 1]; return false to abort.
-using ProgressCallback = std::function<bool(double)>;
 
 /// Computes the harmonic cell decomposition.
 /// @param[in] mesh  the surface

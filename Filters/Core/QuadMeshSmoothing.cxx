@@ -75,7 +75,8 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
   const std::vector<std::vector<Eigen::Vector3d>>& polylines,
   const SurfaceProjection& project,
   const QuadMeshSmoothingOptions& options,
-  QuadMeshSmoothingReport& report)
+  QuadMeshSmoothingReport& report,
+  const ProgressCallback& progress)
 {
   report = QuadMeshSmoothingReport();
   const int n = static_cast<int>(points.size());
@@ -195,6 +196,11 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
     }
     report.Iterations = iteration + 1;
     report.LastMove = largest;
+    const int sweeps = options.Iterations + options.UntangleSweeps;
+    if (progress && !progress(static_cast<double>(iteration + 1) / std::max(1, sweeps)))
+    {
+      return Status::Error("smoothing cancelled");
+    }
     if (largest < options.Tolerance)
     {
       break;

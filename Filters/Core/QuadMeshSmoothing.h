@@ -17,6 +17,7 @@
 #ifndef tqm_QuadMeshSmoothing_h
 #define tqm_QuadMeshSmoothing_h
 
+#include "ProgressCallback.h"
 #include "Status.h"
 
 #include <Eigen/Core>
@@ -67,13 +68,15 @@ using SurfaceProjection =
 /// @param[in] project  the surface projection
 /// @param[in] options  see QuadMeshSmoothingOptions
 /// @param[out] report  what was done
+/// @param[in] progress  called after every sweep; returning false stops with an error
 Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
   const std::vector<std::array<int, 4>>& quads,
   const std::vector<PointConstraint>& constraints,
   const std::vector<std::vector<Eigen::Vector3d>>& polylines,
   const SurfaceProjection& project,
   const QuadMeshSmoothingOptions& options,
-  QuadMeshSmoothingReport& report);
+  QuadMeshSmoothingReport& report,
+  const ProgressCallback& progress = ProgressCallback());
 
 /// Scaled Jacobian of corner c of a quad against normal n: sin of the corner angle, signed.
 double cornerScaledJacobian(const std::vector<Eigen::Vector3d>& points,
