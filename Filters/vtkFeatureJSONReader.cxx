@@ -23,8 +23,9 @@ namespace
 class FeaturePointBuilder
 {
 public:
-  explicit FeaturePointBuilder(vtkPolyData* mesh)
+  FeaturePointBuilder(vtkPolyData* mesh, bool requireMesh)
     : Mesh(mesh)
+    , RequireMesh(requireMesh)
   {
     this->Points->SetDataTypeToDouble();
     this->Ids->SetName("MeshVertexId");
@@ -43,12 +44,12 @@ public:
       }
       id = static_cast<vtkIdType>(value.asInt64());
       const vtkIdType count = this->Mesh ? this->Mesh->GetNumberOfPoints() : 0;
-      if (!this->Mesh)
+      if (!this->Mesh && this->RequireMesh)
       {
         error = where + ": a vertex id needs the mesh (connect it to the reader's input)";
         return false;
       }
-      if (id < 0 || id >= count)
+      if (id < 0 || (this->Mesh && id >= count))
       {
         std::ostringstream msg;
         msg << where << ": vertex id " << id << " is out of range (the mesh has " << count
@@ -56,7 +57,14 @@ public:
         error = msg.str();
         return false;
       }
-      this->Mesh->GetPoint(id, p);
+      if (this->Mesh)
+      {
+        this->Mesh->GetPoint(id, p);
+      }
+      else
+      {
+        ++this->Unplaced; // stays at the origin; MeshVertexId says where it belongs
+      }
     }
     else if (value.isArray() && value.size() == 3 && value[0].isNumeric() && value[1].isNumeric() &&
       value[2].isNumeric())
@@ -82,6 +90,8 @@ public:
   }
 
   vtkPolyData* Mesh;
+  bool RequireMesh;
+  vtkIdType Unplaced = 0;
   vtkNew<vtkPoints> Points;
   vtkNew<vtkIdTypeArray> Ids;
 };
@@ -151,7 +161,7 @@ int vtkFeatureJSONReader::RequestData(vtkInformation*,
     return 0;
   }
 
-  FeaturePointBuilder builderOfPoints(mesh);
+  FeaturePointBuilder builderOfPoints(mesh, this->RequireMesh);
   vtkNew<vtkCellArray> verts;
   vtkNew<vtkCellArray> lines;
   std::string error;
@@ -189,6 +199,12 @@ int vtkFeatureJSONReader::RequestData(vtkInformation*,
   output->SetVerts(verts);
   output->SetLines(lines);
   output->GetPointData()->AddArray(builderOfPoints.Ids);
+  if (builderOfPoints.Unplaced > 0)
+  {
+    vtkWarningMacro(<< this->FileName << ": " << builderOfPoints.Unplaced
+                    << " vertex ids without a mesh: their points are at the origin (the meshing "
+                       "filters place them by MeshVertexId)");
+  }
   return 1;
 }
 
@@ -196,4 +212,5 @@ void vtkFeatureJSONReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << this->FileName << "\n";
+  os << indent << "RequireMesh: " << (this->RequireMesh ? "On" : "Off") << "\n";
 }

@@ -34,6 +34,17 @@ public:
   vtkGetCharFromStdStringMacro(FileName);
   ///@}
 
+  ///@{
+  /**
+   * Vertex ids with no mesh connected: an error (on, the default), or (off) points left at the
+   * origin, which the meshing filters still place by their "MeshVertexId", with a warning. Off
+   * lets a feature file be opened on its own, as ParaView opens files.
+   */
+  vtkSetMacro(RequireMesh, bool);
+  vtkGetMacro(RequireMesh, bool);
+  vtkBooleanMacro(RequireMesh, bool);
+  ///@}
+
   /// The mesh the vertex ids refer to (optional input port 0).
   void SetMeshConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(0, output); }
   void SetMeshData(vtkDataObject* mesh) { this->SetInputData(0, mesh); }
@@ -45,6 +56,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   std::string FileName;
+  bool RequireMesh = true;
 
 private:
   vtkFeatureJSONReader(const vtkFeatureJSONReader&) = delete;

@@ -1,3 +1,6 @@
 include(GoogleTest)
 add_subdirectory(Core)
 add_subdirectory(Filters)
+if(TQM_WRAP_PYTHON)
+  add_subdirectory(Python)
+endif()

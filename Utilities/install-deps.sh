@@ -11,7 +11,7 @@ packages=(
   # toolchain
   build-essential cmake pkg-config
   # ParaView SDK with its VTK 9.2, and what its CMake config needs but does not pull in
-  paraview paraview-dev python3-paraview
+  paraview paraview-dev python3-paraview python3-dev
   mpi-default-dev libdouble-conversion-dev liblz4-dev liblzma-dev libutfcpp-dev libexpat1-dev
   libfreetype-dev libglew-dev libgl2ps-dev libpng-dev libjpeg-dev libtiff-dev zlib1g-dev libxml2-dev
   libx11-dev libxt-dev libgl-dev

@@ -1,0 +1,503 @@
+<ServerManagerConfiguration>
+  <!-- Readers: feature files, and meshes whose vertex numbering feature files rely on. -->
+  <ProxyGroup name="sources">
+    <SourceProxy name="TQMFeatureJSONReader" class="vtkFeatureJSONReader"
+      label="Quad Meshing Feature File">
+      <Documentation short_help="Reads a feature file (sites and curves) for quad meshing."
+        long_help="Reads a JSON feature file into the feature polydata the Quad Meshing filters take.">
+        The format is {"sites": [s, ...], "curves": [[p, p, ...], ...]}; each entry is a mesh vertex
+        id or a position [x, y, z]. Output: one point per entry, a vertex cell per site, a polyline
+        per curve, and the point array MeshVertexId (the vertex id, -1 for a position). The meshing
+        filters place an entry with a vertex id on that vertex of their mesh input. Opened on its
+        own, a file of vertex ids has no positions (its points are at the origin, with a warning):
+        the meshing filters still place them by MeshVertexId; to see them where they are, apply
+        the Feature File On Mesh filter to the mesh instead.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+        animateable="0" panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The feature file (.json).</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="RequireMesh" command="SetRequireMesh" number_of_elements="1"
+        default_values="0" panel_visibility="never">
+        <BooleanDomain name="bool"/>
+        <Documentation>Off: vertex ids need no mesh (their points stay at the origin).</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="json" file_description="Quad Meshing Feature Files"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="TQMOFFReader" class="vtkOFFReader" label="OFF Mesh Reader">
+      <Documentation short_help="Reads Object File Format (.off) polygon meshes."
+        long_help="Reads ASCII OFF (and COFF/NOFF) meshes, keeping the file's vertex numbering.">
+        Faces may have any number of corners; comments, vertex and face colours are skipped. A
+        malformed file gives an error naming the line and an empty output.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+        animateable="0" panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The mesh file (.off).</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="off" file_description="Object File Format Meshes"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="TQMIndexedOBJReader" class="vtkIndexedOBJReader"
+      label="Indexed OBJ Mesh Reader">
+      <Documentation short_help="Reads Wavefront OBJ vertices and faces, one point per v line."
+        long_help="Reads an OBJ mesh keeping point i as the file's i-th vertex.">
+        ParaView's OBJ reader splits vertices where normals or texture coordinates differ, which
+        breaks the vertex ids of feature files and cuts the surface apart; this reader keeps the
+        file's numbering and ignores normals, texture coordinates, groups and materials.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+        animateable="0" panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The mesh file (.obj).</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="obj" file_description="Wavefront OBJ Meshes (vertex numbering kept)"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="TQMPLYMeshReader" class="vtkPLYMeshReader" label="Checked PLY Mesh Reader">
+      <Documentation short_help="Reads the vertices and faces of a PLY file, checking all of it."
+        long_help="Reads x, y, z and the face index lists of ASCII or binary PLY files.">
+        Every other element and property is skipped; counts larger than the file, indices out of
+        range and short bodies are errors naming the element, where ParaView's PLY reader may read
+        out of bounds.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+        animateable="0" panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The mesh file (.ply).</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="ply" file_description="PLY Meshes (checked)"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <!-- Properties shared by the filters that read a surface and its features (never shown). -->
+  <ProxyGroup name="tqm_base">
+    <SourceProxy name="TQMSurfaceFeaturesBase" class="vtkHarmonicCellDecomposition">
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>
+          The triangle surface: triangles only, edge-manifold, consistently oriented, every point
+          used.
+        </Documentation>
+      </InputProperty>
+      <InputProperty name="Features" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>
+          The features, any polydata: every point of a vertex cell is a site, every line or polyline
+          a curve (for example a Point Source, a Poly Line Source, a Spline Source, or a feature
+          file). A point with a non-negative MeshVertexId value is that mesh vertex; other points
+          snap to the nearest vertex within Snap Tolerance.
+        </Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="SnapTolerance" command="SetSnapTolerance"
+        number_of_elements="1" default_values="0.01">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          How far a feature point given by its position may lie from the surface, as a fraction of
+          the surface's bounding-box diagonal. Default 0.01.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ClampNegativeWeights" command="SetClampNegativeWeights"
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Clamp negative cotangent weights (edges opposite obtuse angles) to zero, so that the
+          harmonic functions obey the maximum principle on any mesh. Default on.
+        </Documentation>
+      </IntVectorProperty>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="filters">
+    <SourceProxy name="TQMFeatureFileOnMesh" class="vtkFeatureJSONReader"
+      label="Feature File On Mesh">
+      <Documentation short_help="Reads a feature file whose vertex ids refer to the input mesh."
+        long_help="Reads a JSON feature file, placing vertex ids on the input mesh's points.">
+        The same format and output as the Quad Meshing Feature File reader, with every point where
+        it belongs; a vertex id outside the mesh is an error naming the entry.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The mesh the file's vertex ids number.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+        animateable="0">
+        <FileListDomain name="files"/>
+        <Documentation>The feature file (.json).</Documentation>
+        <Hints>
+          <FileChooser extensions="json" file_description="Quad Meshing Feature Files"/>
+        </Hints>
+      </StringVectorProperty>
+      <Hints>
+        <ShowInMenu category="Quad Meshing"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="TQMHarmonicCellDecomposition" class="vtkHarmonicCellDecomposition"
+      label="Harmonic Cell Decomposition" base_proxygroup="tqm_base"
+      base_proxyname="TQMSurfaceFeaturesBase">
+      <Documentation short_help="Stage 1: one harmonic function per feature, cells by argmax."
+        long_help="Decomposes a triangle surface into one cell per feature by harmonic functions.">
+        For n features (sites, curve segments, boundary segments) solves n Laplace problems with
+        cotangent weights (h_i = 1 on feature i, 0 on the others) and labels every vertex by the
+        largest. Point data: FeatureLabel (the cell), HarmonicMax, FeatureVertex, and with Compute
+        Harmonic Fields every function (HarmonicFields). Cell data: LabelCount, JunctionId. Field
+        data: the cells' topology (CellIsDisk, CellEulerCharacteristic, ...) and TopologyProblems,
+        what keeps the decomposition from giving a base triangulation.
+      </Documentation>
+      <IntVectorProperty name="ComputeHarmonicFields" command="SetComputeHarmonicFields"
+        number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Also output every harmonic function as the n-component point array HarmonicFields, to
+          look at them one by one. Default off (memory: one value per vertex and feature).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="BlockSize" command="SetBlockSize" number_of_elements="1"
+        default_values="16" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="1024"/>
+        <Documentation>
+          Right-hand sides solved together; larger is faster and uses more memory. Default 16.
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Quad Meshing"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="TQMBaseTriangulation" class="vtkBaseTriangulation"
+      label="Base Triangulation" base_proxygroup="tqm_base"
+      base_proxyname="TQMSurfaceFeaturesBase">
+      <Documentation short_help="Stage 2: the base triangulation T and the map onto it."
+        long_help="Builds the base triangulation T of a surface with features, inserting sites until it is valid.">
+        T has a vertex per site and curve-segment end and a triangle where three cells meet; every
+        curve segment is an edge. Output 0 (Base Triangulation): T, with CurveId on its edges and
+        FeatureIndex, MeshVertexId, Inserted on its vertices. Output 1 (Patch Layout): the surface
+        cut into one patch per triangle of T, with BaseTriangle, InputTriangle, BaseCoordinates
+        (barycentric in the base triangle) and OriginalPointId.
+      </Documentation>
+      <IntVectorProperty name="AutoInsertSites" command="SetAutoInsertSites"
+        number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Insert sites until T is valid; off: fail with an error naming the offending cells.
+          Default on.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaxRounds" command="SetMaxRounds" number_of_elements="1"
+        default_values="40" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="1000"/>
+        <Documentation>Rounds of site insertion before giving up. Default 40.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaxRefinements" command="SetMaxRefinements"
+        number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="4"/>
+        <Documentation>
+          Where the features are denser than the mesh, split every triangle in four and start
+          again, at most this many times. Default 2.
+        </Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Base Triangulation" index="0"/>
+      <OutputPort name="Patch Layout" index="1"/>
+      <Hints>
+        <ShowInMenu category="Quad Meshing"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="TQMQuadTemplateArrangement" class="vtkQuadTemplateArrangement"
+      label="Quad Template Arrangement">
+      <Documentation short_help="Stage 3: pairs T's triangles by matching and lays quad templates."
+        long_help="Pairs the triangles of T by graph matching and maps regular and singular templates onto the surface.">
+        Matched pairs get the regular template (Resolution x Resolution quads), unmatched
+        triangles the singular one (three Resolution/2 grids). Cell data: BaseTriangle,
+        TemplateType (0 regular, 1 singular), TemplatePatch. Point data: FeatureCurve (-2 on a
+        boundary segment, -1 elsewhere), BaseVertex. Field data: PairCount, SingularCount,
+        ExtraordinaryVertexCount.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>T: output 0 (Base Triangulation) of the Base Triangulation filter.</Documentation>
+      </InputProperty>
+      <InputProperty name="PatchLayout" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>Output 1 (Patch Layout) of the same Base Triangulation filter.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="MatchingMode" command="SetMatchingMode" number_of_elements="1"
+        default_values="2">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Maximum Cardinality"/>
+          <Entry value="1" text="Maximum Weight"/>
+          <Entry value="2" text="Maximum Weight of Maximum Cardinality"/>
+        </EnumerationDomain>
+        <Documentation>
+          How triangles are paired: fewest singular templates (weights ignored), the heaviest
+          matching of any size (the paper's), or the heaviest of those with fewest singular
+          templates (default).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Resolution" command="SetResolution" number_of_elements="1"
+        default_values="4">
+        <IntRangeDomain name="range" min="1" max="64"/>
+        <Documentation>
+          Quad edges per edge of T; even where a triangle stays unpaired. Default 4.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Mu" command="SetMu" number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          Weight of orthogonality against planarity in the pairing weight. Default 0.5.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Lambda" command="SetLambda" number_of_elements="1"
+        default_values="10">
+        <DoubleRangeDomain name="range" min="0.001" max="1000"/>
+        <Documentation>Sharpness of the pairing weight. Default 10.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ConvexPairsOnly" command="SetConvexPairsOnly"
+        number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Never pair two triangles whose quad would have a corner wider than about 172 degrees
+          (the regular template folds there). Default on; off is the paper's pairing.
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Quad Meshing"/>
+        <RepresentationType view="RenderView" type="Surface With Edges"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="TQMQuadMeshSmoothing" class="vtkQuadMeshSmoothing"
+      label="Quad Mesh Smoothing">
+      <Documentation short_help="Stage 4: smooths the quads on the surface without folding them."
+        long_help="Moves quad points toward their neighbours' average and back onto the surface, curve points along their curves.">
+        Sites and curve ends stay; a move that would fold a quad is shortened or dropped. Output:
+        the quads with their points moved, every array kept, and field data SmoothingIterations
+        and RejectedMoves.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The quads of the Quad Template Arrangement filter.</Documentation>
+      </InputProperty>
+      <InputProperty name="Surface" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The input triangle surface, which the points stay on.</Documentation>
+      </InputProperty>
+      <InputProperty name="Features" port_index="2" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The features the quads were made for, whose curves points slide on.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="NumberOfIterations" command="SetNumberOfIterations"
+        number_of_elements="1" default_values="30">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>Most sweeps over the points. Default 30.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="RelaxationFactor" command="SetRelaxationFactor"
+        number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0.01" max="1"/>
+        <Documentation>Fraction of the way to the neighbours' average per sweep. Default 0.5.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ConvergenceTolerance" command="SetConvergenceTolerance"
+        number_of_elements="1" default_values="1e-6" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          Stop when no point moves farther than this fraction of the bounding-box diagonal.
+          Default 1e-6.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SnapTolerance" command="SetSnapTolerance"
+        number_of_elements="1" default_values="0.01" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          As for the other stages: how far feature points given by position may lie from the
+          surface, relative to its bounding-box diagonal. Default 0.01.
+        </Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Quad Meshing"/>
+        <RepresentationType view="RenderView" type="Surface With Edges"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="TQMQuadMeshQuality" class="vtkQuadMeshQuality" label="Quad Mesh Quality">
+      <Documentation short_help="Measures a quad mesh: scaled Jacobian, angles, valences, distances."
+        long_help="Per-quad scaled Jacobian and corner angles (vtkMeshQuality), point valences, and the project's statistics as field data.">
+        Cell data ScaledJacobian, MinAngle, MaxAngle; point data Valence; field data
+        MinScaledJacobian, MeanScaledJacobian, ScaledJacobianBelow03, ScaledJacobianBelow0,
+        Min/MaxCornerAngle, Mean/P95/MaxCornerDeviation (degrees from 90),
+        ExtraordinaryVertexCount, IrregularBoundaryVertexCount, ValenceHistogram, and with the
+        surface RelativeHausdorffDistance, with the features RelativeFeatureAlignmentError.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The quad mesh.</Documentation>
+      </InputProperty>
+      <InputProperty name="Surface" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>Optional: the input surface, for the two-sided Hausdorff distance.</Documentation>
+        <Hints>
+          <Optional/>
+        </Hints>
+      </InputProperty>
+      <InputProperty name="Features" port_index="2" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>Optional (with the surface): the features, for the alignment error.</Documentation>
+        <Hints>
+          <Optional/>
+        </Hints>
+      </InputProperty>
+      <Hints>
+        <ShowInMenu category="Quad Meshing"/>
+        <RepresentationType view="RenderView" type="Surface With Edges"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="TQMTemplateQuadRemesher" class="vtkTemplateQuadRemesher"
+      label="Template Quad Remesher" base_proxygroup="tqm_base"
+      base_proxyname="TQMSurfaceFeaturesBase">
+      <Documentation short_help="The whole method: a triangle surface and features in, quads out."
+        long_help="Runs the four stages with their parameters and outputs the smoothed all-quad mesh.">
+        Use the stage filters to look at intermediate results. Output: the quads with the arrays of
+        the Quad Template Arrangement filter, the smoothing's field data and Resolution (the one
+        used).
+      </Documentation>
+      <IntVectorProperty name="AutoInsertSites" command="SetAutoInsertSites"
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Stage 2: insert sites until T is valid. Default on.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaxRounds" command="SetMaxRounds" number_of_elements="1"
+        default_values="40" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="1000"/>
+        <Documentation>Stage 2: rounds of site insertion. Default 40.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaxRefinements" command="SetMaxRefinements"
+        number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="4"/>
+        <Documentation>Stage 2: 1-to-4 refinements allowed. Default 2.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Resolution" command="SetResolution" number_of_elements="1"
+        default_values="0">
+        <IntRangeDomain name="range" min="0" max="64"/>
+        <Documentation>
+          Stage 3: quad edges per edge of T; 0 (default) chooses it so that the output has about
+          half the input's vertices.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MatchingMode" command="SetMatchingMode" number_of_elements="1"
+        default_values="2">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Maximum Cardinality"/>
+          <Entry value="1" text="Maximum Weight"/>
+          <Entry value="2" text="Maximum Weight of Maximum Cardinality"/>
+        </EnumerationDomain>
+        <Documentation>Stage 3: how triangles are paired. Default the last.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Mu" command="SetMu" number_of_elements="1" default_values="0.5"
+        panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Stage 3: orthogonality against planarity. Default 0.5.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Lambda" command="SetLambda" number_of_elements="1"
+        default_values="10" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.001" max="1000"/>
+        <Documentation>Stage 3: sharpness of the pairing weight. Default 10.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ConvexPairsOnly" command="SetConvexPairsOnly"
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Stage 3: never pair into a (nearly) non-convex quad. Default on.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfIterations" command="SetNumberOfIterations"
+        number_of_elements="1" default_values="30">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>Stage 4: smoothing sweeps. Default 30.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="RelaxationFactor" command="SetRelaxationFactor"
+        number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="1"/>
+        <Documentation>Stage 4: fraction of the way per sweep. Default 0.5.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Quad Meshing"/>
+        <RepresentationType view="RenderView" type="Surface With Edges"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,22 @@
+# Python tests: the wrapped package (python3 and pvpython) and the ParaView plugin (pvpython).
+set(site "${CMAKE_BINARY_DIR}/${TQM_PYTHON_SITE}")
+set(data "${CMAKE_SOURCE_DIR}/Data")
+
+add_test(NAME Python.Package
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPythonPackage.py" "${data}")
+set_tests_properties(Python.Package PROPERTIES ENVIRONMENT "PYTHONPATH=${site}")
+
+if(TQM_USE_PARAVIEW)
+  find_program(TQM_PVPYTHON pvpython REQUIRED)
+  add_test(NAME Python.PackageInPvpython
+    COMMAND "${TQM_PVPYTHON}" --no-mpi "${CMAKE_CURRENT_SOURCE_DIR}/TestPythonPackage.py" "${data}")
+  set_tests_properties(Python.PackageInPvpython PROPERTIES ENVIRONMENT "PYTHONPATH=${site}")
+
+  set(plugin "$<TARGET_FILE:TemplateQuadMeshing>")
+  add_test(NAME Plugin.Pipeline
+    COMMAND "${TQM_PVPYTHON}" --no-mpi "${CMAKE_CURRENT_SOURCE_DIR}/TestPlugin.py"
+      "${plugin}" "${data}" "${TQM_SHARED_DATA_DIR}")
+  add_test(NAME Plugin.BaselineImage
+    COMMAND "${TQM_PVPYTHON}" --no-mpi "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginImage.py"
+      "${plugin}" "${data}" "${CMAKE_CURRENT_BINARY_DIR}/Scratch")
+endif()
