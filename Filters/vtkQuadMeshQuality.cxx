@@ -31,14 +31,15 @@ vtkSmartPointer<vtkDoubleArray> doubleValue(const char* name, double value)
   return a;
 }
 
-/// One vtkMeshQuality quad measure as a named cell array.
+/// One vtkMeshQuality quad measure, chosen by its SetQuadQualityMeasureTo...() (the enumeration
+/// differs between VTK 9.1 and 9.2), as a named cell array.
 vtkSmartPointer<vtkDataArray> quadMeasure(vtkPolyData* quads,
-  vtkMeshQuality::QualityMeasureTypes measure,
+  void (vtkMeshQuality::*chooseMeasure)(),
   const char* name)
 {
   vtkNew<vtkMeshQuality> quality;
   quality->SetInputData(quads);
-  quality->SetQuadQualityMeasure(measure);
+  (quality->*chooseMeasure)();
   quality->Update();
   vtkSmartPointer<vtkDataArray> values =
     vtkDataArray::SafeDownCast(quality->GetOutput()->GetCellData()->GetArray("Quality"));
@@ -120,11 +121,11 @@ int vtkQuadMeshQuality::RequestData(vtkInformation*,
 
   output->ShallowCopy(quads);
   vtkSmartPointer<vtkDataArray> jacobian =
-    quadMeasure(quads, vtkMeshQuality::QualityMeasureTypes::SCALED_JACOBIAN, "ScaledJacobian");
+    quadMeasure(quads, &vtkMeshQuality::SetQuadQualityMeasureToScaledJacobian, "ScaledJacobian");
   vtkSmartPointer<vtkDataArray> minAngle =
-    quadMeasure(quads, vtkMeshQuality::QualityMeasureTypes::MIN_ANGLE, "MinAngle");
+    quadMeasure(quads, &vtkMeshQuality::SetQuadQualityMeasureToMinAngle, "MinAngle");
   vtkSmartPointer<vtkDataArray> maxAngle =
-    quadMeasure(quads, vtkMeshQuality::QualityMeasureTypes::MAX_ANGLE, "MaxAngle");
+    quadMeasure(quads, &vtkMeshQuality::SetQuadQualityMeasureToMaxAngle, "MaxAngle");
   output->GetCellData()->AddArray(jacobian);
   output->GetCellData()->AddArray(minAngle);
   output->GetCellData()->AddArray(maxAngle);
