@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <numeric>
 #include <sstream>
+#include <tuple>
 
 namespace tqm
 {
@@ -31,6 +32,27 @@ Status SurfaceMesh::build(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, 
     {
       std::ostringstream msg;
       msg << "vertex " << v << " has a coordinate that is not a finite number";
+      return Status::Error(msg.str());
+    }
+  }
+  // Two vertices at one position tear the surface there (an unstitched seam, holes' rims that
+  // touch): the cells and patches would treat the two sides as far apart.
+  std::vector<int> byPosition(nv);
+  std::iota(byPosition.begin(), byPosition.end(), 0);
+  const auto position = [&V](int v) { return std::make_tuple(V(v, 0), V(v, 1), V(v, 2)); };
+  std::sort(byPosition.begin(),
+    byPosition.end(),
+    [&](int a, int b)
+    { return position(a) < position(b) || (position(a) == position(b) && a < b); });
+  for (int k = 0; k + 1 < nv; ++k)
+  {
+    const int a = byPosition[k], b = byPosition[k + 1];
+    if (position(a) == position(b))
+    {
+      std::ostringstream msg;
+      msg << "vertices " << a << " and " << b << " are at the same position (" << V(a, 0) << ", "
+          << V(a, 1) << ", " << V(a, 2)
+          << "): the surface is torn there; merge coincident points first (vtkCleanPolyData)";
       return Status::Error(msg.str());
     }
   }

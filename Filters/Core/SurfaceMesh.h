@@ -5,7 +5,7 @@
 // are F(f, 0..2); the edge of face f *at corner c* joins corners c and c+1 (mod 3).
 //
 // build() checks the invariants every stage relies on and fails with a message naming the element:
-//  - every coordinate is finite;
+//  - every coordinate is finite, and no two vertices share a position (a torn surface);
 //  - every index is a valid vertex and no face repeats a vertex (no topologically degenerate
 //    faces);
 //  - every edge has one or two faces (edge-manifold);

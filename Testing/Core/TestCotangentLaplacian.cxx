@@ -67,8 +67,9 @@ TEST(CotangentLaplacian, ClampingRemovesNegativeWeights)
 TEST(CotangentLaplacian, SkipsZeroAreaFacesButKeepsTheMeshConnected)
 {
   test::MeshData sliver = test::grid(2);
-  sliver.V.row(4) << 1.0, 0.0,
-    0.0; // the centre vertex moved onto vertex 1: two faces lose their area
+  // The centre vertex moved onto edge (0, 1): face (0, 1, 4) loses its area (a vertex moved onto
+  // another would be rejected as a tear).
+  sliver.V.row(4) << 0.5, 0.0, 0.0;
   const SurfaceMesh mesh = test::buildMesh(sliver);
   Eigen::SparseMatrix<double> L;
   CotangentLaplacianReport report;

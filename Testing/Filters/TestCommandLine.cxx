@@ -160,6 +160,26 @@ TEST(tqmesh, RejectsNonManifoldMeshes)
     "{\"sites\": [0, 1, 2, 3]}", "non-manifold edge (0, 1) is shared by 3 triangles", fin);
 }
 
+TEST(tqmesh, RejectsTheKnownBadSharedMeshes)
+{
+  // MANIFEST.md's known-bad meshes fail at once, naming what is wrong with them.
+  if (sharedFile("meshes/MANIFEST.md").empty())
+  {
+    GTEST_SKIP() << "../shared/data is not here";
+  }
+  const std::string sites = "{\"sites\": [0, 1000, 2000]}";
+  expectFailure(sites, "non-manifold edge", sharedFile("meshes/crank.off"));
+  expectFailure(sites, "are at the same position", sharedFile("meshes/elephant-with-holes.off"));
+}
+
+TEST(tqmesh, RejectsCoincidentVertices)
+{
+  // Two triangles sharing a corner position but not the vertex: a tear.
+  const std::string torn = writeFile(
+    "torn.off", "OFF\n6 2 0\n0 0 0\n1 0 0\n0 1 0\n1 0 0\n2 0 0\n1 1 0\n3 0 1 2\n3 3 4 5\n");
+  expectFailure("{\"sites\": [0, 4]}", "vertices 1 and 3 are at the same position (1, 0, 0)", torn);
+}
+
 TEST(tqmesh, ReportsUsageAndIOErrors)
 {
   CommandResult run = runTqmesh("--help");
