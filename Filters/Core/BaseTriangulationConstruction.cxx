@@ -10,6 +10,7 @@
 #include <functional>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <queue>
 #include <set>
 #include <sstream>
@@ -143,6 +144,42 @@ std::vector<int> sitesToInsert(const SurfaceMesh& mesh, const BaseTriangulationR
   return std::vector<int>(chosen.begin(), chosen.end());
 }
 
+/// The surface area of a face of the patch layout.
+double layoutFaceArea(const PatchLayout& layout, size_t f)
+{
+  const auto& c = layout.Faces[f];
+  return 0.5 *
+    (layout.Positions[c[1]] - layout.Positions[c[0]])
+      .cross(layout.Positions[c[2]] - layout.Positions[c[0]])
+      .norm();
+}
+
+/// The surface area of every patch.
+std::vector<double> patchAreas(const PatchLayout& layout, size_t patchCount)
+{
+  std::vector<double> area(patchCount, 0.0);
+  for (size_t f = 0; f < layout.Faces.size(); ++f)
+  {
+    area[layout.FacePatch[f]] += layoutFaceArea(layout, f);
+  }
+  return area;
+}
+
+/// The free vertices (not on a feature nor the boundary) among `candidates`.
+std::vector<int> freeVertices(const SurfaceMesh& mesh, const std::set<int>& candidates)
+{
+  const std::vector<char> onBoundary = boundaryVertices(mesh);
+  std::vector<int> chosen;
+  for (int v : candidates)
+  {
+    if (!onBoundary[v])
+    {
+      chosen.push_back(v);
+    }
+  }
+  return chosen;
+}
+
 /// Per patch whose map squeezes more than 15 % of its area more than 10 times (relative to the
 /// patch's mean), the free vertex farthest from all features on its most squeezed face.
 std::vector<int> compressedPatchSites(const SurfaceMesh& mesh,
@@ -150,14 +187,7 @@ std::vector<int> compressedPatchSites(const SurfaceMesh& mesh,
 {
   const PatchLayout& layout = result.Layout;
   const size_t nt = result.Triangulation.Triangles.size();
-  const auto area3 = [&](size_t f)
-  {
-    const auto& c = layout.Faces[f];
-    return 0.5 *
-      (layout.Positions[c[1]] - layout.Positions[c[0]])
-        .cross(layout.Positions[c[2]] - layout.Positions[c[0]])
-        .norm();
-  };
+  const auto area3 = [&](size_t f) { return layoutFaceArea(layout, f); };
   const auto areaUV = [&](size_t f)
   {
     const auto& c = layout.PatchFaces[f];
@@ -166,11 +196,7 @@ std::vector<int> compressedPatchSites(const SurfaceMesh& mesh,
     const Eigen::RowVector3d d = layout.PatchVertexCoordinates.row(c[2]);
     return 0.5 * std::abs((b(1) - a(1)) * (d(2) - a(2)) - (b(2) - a(2)) * (d(1) - a(1)));
   };
-  std::vector<double> patchArea(nt, 0.0);
-  for (size_t f = 0; f < layout.Faces.size(); ++f)
-  {
-    patchArea[layout.FacePatch[f]] += area3(f);
-  }
+  const std::vector<double> patchArea = patchAreas(layout, nt);
   std::vector<double> squeezed(nt, 0.0);
   std::vector<int> worstFace(nt, -1);
   std::vector<double> worstRatio(nt, 0.0);
@@ -212,16 +238,48 @@ std::vector<int> compressedPatchSites(const SurfaceMesh& mesh,
       sites.insert(best);
     }
   }
-  const std::vector<char> onBoundary = boundaryVertices(mesh);
-  std::vector<int> chosen;
-  for (int v : sites)
+  return freeVertices(mesh, sites);
+}
+
+/// Per patch larger than `ratio` times the median patch, the vertex of the patch farthest from all
+/// features: the templates put as many quads in every patch, so patches of very different sizes
+/// give quads of very different sizes, and the largest ones cut across the surface.
+std::vector<int> largePatchSites(const SurfaceMesh& mesh,
+  const BaseTriangulationResult& result,
+  double ratio)
+{
+  const PatchLayout& layout = result.Layout;
+  const std::vector<double> area = patchAreas(layout, result.Triangulation.Triangles.size());
+  if (!(ratio > 0.0) || area.empty())
   {
-    if (!onBoundary[v])
+    return {};
+  }
+  std::vector<double> sorted = area;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double limit = ratio * sorted[sorted.size() / 2];
+  const std::vector<double> distance = distanceFromFeatures(mesh, result.Features);
+  std::vector<int> farthest(area.size(), -1);
+  for (size_t f = 0; f < layout.Faces.size(); ++f)
+  {
+    const int t = layout.FacePatch[f];
+    for (int c = 0; c < 3 && area[t] > limit; ++c)
     {
-      chosen.push_back(v);
+      const int v = mesh.faces()(layout.FaceOrigin[f], c);
+      if (distance[v] > 0.0 && (farthest[t] < 0 || distance[v] > distance[farthest[t]]))
+      {
+        farthest[t] = v;
+      }
     }
   }
-  return chosen;
+  std::set<int> sites;
+  for (int v : farthest)
+  {
+    if (v >= 0)
+    {
+      sites.insert(v);
+    }
+  }
+  return freeVertices(mesh, sites);
 }
 
 std::string describeProblems(const std::vector<BaseTriangulationProblem>& problems)
@@ -260,6 +318,27 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
   FeatureInput current = input;
   result.InsertedSites.clear();
   IncrementalHarmonicDecomposition incremental;
+  // Sites inserted into a valid T only improve it; should they lead nowhere, the last valid T (as
+  // it was before them) is the result.
+  std::optional<BaseTriangulationResult> lastValid;
+  int improvements = 0;
+  constexpr int maxImprovements = 6;
+  const auto lastValidOr = [&](Outcome outcome)
+  {
+    if (!lastValid)
+    {
+      return outcome;
+    }
+    const BaseTriangulationResult spent = result;
+    result = *lastValid;
+    result.Rounds = spent.Rounds;
+    result.HarmonicSeconds = spent.HarmonicSeconds;
+    result.TriangulationSeconds = spent.TriangulationSeconds;
+    result.InsertionSeconds = spent.InsertionSeconds;
+    result.LayoutSeconds = spent.LayoutSeconds;
+    status = Status();
+    return Outcome::Valid;
+  };
   for (int round = 1; round <= std::max(1, options.MaxRounds); ++round)
   {
     ++result.Rounds;
@@ -294,14 +373,26 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
         return Outcome::Failed;
       }
       // A patch that squeezes much of its surface into a sliver of its base triangle would get
-      // almost no template points there: give it a site (while rounds remain).
-      const std::vector<int> sites = options.AutoInsertSites && round < options.MaxRounds
-        ? compressedPatchSites(mesh, result)
-        : std::vector<int>();
+      // almost no template points there, a patch much larger than most would get coarse quads:
+      // give them sites (while rounds remain).
+      std::vector<int> sites;
+      if (options.AutoInsertSites && round < options.MaxRounds && improvements < maxImprovements)
+      {
+        sites = compressedPatchSites(mesh, result);
+        for (int v : largePatchSites(mesh, result, options.MaxPatchAreaRatio))
+        {
+          if (std::find(sites.begin(), sites.end(), v) == sites.end())
+          {
+            sites.push_back(v);
+          }
+        }
+      }
       if (sites.empty())
       {
         return Outcome::Valid;
       }
+      lastValid = result;
+      ++improvements;
       current.Sites.insert(current.Sites.end(), sites.begin(), sites.end());
       result.InsertedSites.insert(result.InsertedSites.end(), sites.begin(), sites.end());
       result.InsertionSeconds += clock.lap();
@@ -320,7 +411,7 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
       status =
         Status::Error("no valid base triangulation, and no free vertex left to insert a site: " +
           describeProblems(result.Problems));
-      return Outcome::Stuck;
+      return lastValidOr(Outcome::Stuck);
     }
     current.Sites.insert(current.Sites.end(), sites.begin(), sites.end());
     result.InsertedSites.insert(result.InsertedSites.end(), sites.begin(), sites.end());
@@ -334,7 +425,7 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
   msg << "no valid base triangulation after " << options.MaxRounds << " rounds and "
       << result.InsertedSites.size() << " inserted sites: " << describeProblems(result.Problems);
   status = Status::Error(msg.str());
-  return Outcome::Stuck;
+  return lastValidOr(Outcome::Stuck);
 }
 } // namespace
 

@@ -35,6 +35,9 @@ struct BaseTriangulationOptions
   /// When insertion gets stuck (the features are too dense for the mesh), split every triangle in
   /// four and start again, at most this many times. Default: 2.
   int MaxRefinements = 2;
+  /// Once T is valid, patches larger than this many times the median patch get a site (and T is
+  /// built again), so that quads are of similar sizes. 0: off. Default: 4.
+  double MaxPatchAreaRatio = 4.0;
 };
 
 struct BaseTriangulationResult
