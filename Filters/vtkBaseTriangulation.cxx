@@ -146,6 +146,7 @@ int vtkBaseTriangulation::ExecuteStage(const tqm::SurfaceMesh& mesh,
   options.AutoInsertSites = this->AutoInsertSites;
   options.MaxRounds = this->MaxRounds;
   options.MaxRefinements = this->MaxRefinements;
+  options.MaxPatchAreaRatio = this->MaxPatchAreaRatio;
   options.Harmonic.Laplacian.ClampNegativeWeights = this->ClampNegativeWeights;
   tqm::BaseTriangulationResult result;
   const tqm::Status st = tqm::constructBaseTriangulation(mesh,
@@ -173,4 +174,5 @@ void vtkBaseTriangulation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AutoInsertSites: " << (this->AutoInsertSites ? "On" : "Off") << "\n";
   os << indent << "MaxRounds: " << this->MaxRounds << "\n";
   os << indent << "MaxRefinements: " << this->MaxRefinements << "\n";
+  os << indent << "MaxPatchAreaRatio: " << this->MaxPatchAreaRatio << "\n";
 }

@@ -77,6 +77,16 @@ public:
   vtkGetMacro(MaxRefinements, int);
   ///@}
 
+  ///@{
+  /**
+   * Once T is valid, patches larger than this many times the median patch get a site and T is
+   * built again (at most 6 times; should that lead nowhere the last valid T is kept), so that the
+   * templates give quads of similar sizes. 0 turns it off. Range [0, 100], default 4.
+   */
+  vtkSetClampMacro(MaxPatchAreaRatio, double, 0.0, 100.0);
+  vtkGetMacro(MaxPatchAreaRatio, double);
+  ///@}
+
   /// The patch layout (output port 1).
   vtkPolyData* GetPatchLayout();
 
@@ -92,6 +102,7 @@ protected:
   bool AutoInsertSites = true;
   int MaxRounds = 40;
   int MaxRefinements = 2;
+  double MaxPatchAreaRatio = 4.0;
 
 private:
   vtkBaseTriangulation(const vtkBaseTriangulation&) = delete;

@@ -69,6 +69,7 @@ int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
   base->SetAutoInsertSites(this->AutoInsertSites);
   base->SetMaxRounds(this->MaxRounds);
   base->SetMaxRefinements(this->MaxRefinements);
+  base->SetMaxPatchAreaRatio(this->MaxPatchAreaRatio);
   if (!run(base, 0.5))
   {
     return 0;
@@ -111,6 +112,7 @@ void vtkTemplateQuadRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AutoInsertSites: " << (this->AutoInsertSites ? "On" : "Off") << "\n";
   os << indent << "MaxRounds: " << this->MaxRounds << "\n";
   os << indent << "MaxRefinements: " << this->MaxRefinements << "\n";
+  os << indent << "MaxPatchAreaRatio: " << this->MaxPatchAreaRatio << "\n";
   os << indent << "Resolution: " << this->Resolution << (this->Resolution ? "" : " (automatic)")
      << "\n";
   os << indent << "MatchingMode: " << this->MatchingMode << "\n";

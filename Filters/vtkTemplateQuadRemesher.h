@@ -28,7 +28,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Stage 2 (see vtkBaseTriangulation). Defaults on, 40, 2.
+  /// Stage 2 (see vtkBaseTriangulation). Defaults on, 40, 2, 4.
   vtkSetMacro(AutoInsertSites, bool);
   vtkGetMacro(AutoInsertSites, bool);
   vtkBooleanMacro(AutoInsertSites, bool);
@@ -36,6 +36,8 @@ public:
   vtkGetMacro(MaxRounds, int);
   vtkSetClampMacro(MaxRefinements, int, 0, 4);
   vtkGetMacro(MaxRefinements, int);
+  vtkSetClampMacro(MaxPatchAreaRatio, double, 0.0, 100.0);
+  vtkGetMacro(MaxPatchAreaRatio, double);
   ///@}
 
   ///@{
@@ -77,6 +79,7 @@ protected:
   bool AutoInsertSites = true;
   int MaxRounds = 40;
   int MaxRefinements = 2;
+  double MaxPatchAreaRatio = 4.0;
   int Resolution = 0;
   int MatchingMode = 2;
   double Mu = 0.5;

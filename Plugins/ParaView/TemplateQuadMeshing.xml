@@ -225,6 +225,14 @@
           again, at most this many times. Default 2.
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="MaxPatchAreaRatio" command="SetMaxPatchAreaRatio"
+        number_of_elements="1" default_values="4" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>
+          Patches larger than this many times the median patch get a site, so that quads are of
+          similar sizes (at most 6 times; 0: off). Default 4.
+        </Documentation>
+      </DoubleVectorProperty>
       <OutputPort name="Base Triangulation" index="0"/>
       <OutputPort name="Patch Layout" index="1"/>
       <Hints>
@@ -452,6 +460,11 @@
         <IntRangeDomain name="range" min="0" max="4"/>
         <Documentation>Stage 2: 1-to-4 refinements allowed. Default 2.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="MaxPatchAreaRatio" command="SetMaxPatchAreaRatio"
+        number_of_elements="1" default_values="4" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Stage 2: patches larger than this times the median get a site. Default 4.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="Resolution" command="SetResolution" number_of_elements="1"
         default_values="0">
         <IntRangeDomain name="range" min="0" max="64"/>

@@ -28,7 +28,8 @@ tqm::Status construct(vtkPolyData* mesh,
   vtkPolyData* features,
   tqm::SurfaceMesh& surface,
   tqm::BaseTriangulationResult& result,
-  bool autoInsert = true)
+  bool autoInsert = true,
+  double maxPatchAreaRatio = tqm::BaseTriangulationOptions().MaxPatchAreaRatio)
 {
   tqm::FeatureInput input;
   tqm::Status st = tqm::surfaceMeshFromPolyData(mesh, surface);
@@ -39,6 +40,7 @@ tqm::Status construct(vtkPolyData* mesh,
   }
   tqm::BaseTriangulationOptions options;
   options.AutoInsertSites = autoInsert;
+  options.MaxPatchAreaRatio = maxPatchAreaRatio;
   return tqm::constructBaseTriangulation(surface, input, options, result);
 }
 
@@ -232,6 +234,50 @@ TEST(BaseTriangulation, SharedMeshesConverge)
               << result.Layout.Faces.size() << " faces in the patches, smallest relative area "
               << result.Layout.SmallestRelativeArea << "\n";
   }
+}
+
+/// The largest patch's area over the median patch's.
+double patchAreaSpread(const tqm::BaseTriangulationResult& result)
+{
+  const tqm::PatchLayout& layout = result.Layout;
+  std::vector<double> area(result.Triangulation.Triangles.size(), 0.0);
+  for (size_t f = 0; f < layout.Faces.size(); ++f)
+  {
+    const auto& c = layout.Faces[f];
+    area[layout.FacePatch[f]] +=
+      triangleArea(layout.Positions[c[0]], layout.Positions[c[1]], layout.Positions[c[2]]);
+  }
+  std::vector<double> sorted = area;
+  std::sort(sorted.begin(), sorted.end());
+  return sorted.back() / sorted[sorted.size() / 2];
+}
+
+TEST(BaseTriangulation, LargePatchesGetSites)
+{
+  // Patches more than MaxPatchAreaRatio times the median get a site: the spread of patch areas
+  // never grows, and shrinks where it was large.
+  if (sharedFile("meshes/MANIFEST.md").empty())
+  {
+    GTEST_SKIP() << "../shared/data is not here";
+  }
+  int improved = 0;
+  for (const auto& sharedCase : sharedFeatureCases())
+  {
+    vtkSmartPointer<vtkPolyData> mesh, features;
+    std::string error;
+    ASSERT_TRUE(readSharedCase(sharedCase, mesh, features, error)) << error;
+    tqm::SurfaceMesh surface;
+    tqm::BaseTriangulationResult plain, balanced;
+    ASSERT_TRUE(construct(mesh, features, surface, plain, true, 0.0).ok());
+    ASSERT_TRUE(construct(mesh, features, surface, balanced, true, 4.0).ok());
+    expectValid(surface, balanced, sharedCase.second);
+    const double before = patchAreaSpread(plain), after = patchAreaSpread(balanced);
+    std::cout << sharedCase.second << ": largest patch / median " << before << " -> " << after
+              << "\n";
+    EXPECT_LE(after, before * (1.0 + 1e-9)) << sharedCase.second;
+    improved += after < 0.75 * before;
+  }
+  EXPECT_GE(improved, 3);
 }
 
 TEST(vtkBaseTriangulation, OutputsTWithNamedArrays)
