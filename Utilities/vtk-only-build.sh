@@ -21,26 +21,35 @@ packages=(build-essential cmake libvtk9-dev libeigen3-dev libsuitesparse-dev lib
 # /proc inside the chroot: Java's post-installation script (libvtk9-dev pulls in a JDK), Mesa and
 # ctest read it.
 mounted=""
-mountProc() {
-  if [ -z "$mounted" ] && ! mountpoint -q "$root/proc"; then
-    $sudo mount -t proc proc "$root/proc" && mounted=yes
+mountProc() { # $1: the chroot
+  if ! mountpoint -q "$1/proc"; then
+    $sudo mount -t proc proc "$1/proc" && mounted="$1/proc"
   fi
 }
-trap '[ -z "$mounted" ] || $sudo umount "$root/proc"' EXIT
+unmountProc() {
+  if [ -n "$mounted" ]; then $sudo umount "$mounted"; mounted=""; fi
+}
+trap unmountProc EXIT
 
-if [ ! -e "$root/.tqm-ready" ]; then
+if [ ! -d "$root" ]; then
   if ! command -v debootstrap >/dev/null; then
     $sudo apt-get install -y -q debootstrap
   fi
-  echo "vtk-only: making a Debian 12 chroot in $root"
-  $sudo debootstrap --variant=minbase bookworm "$root" "$mirror" >/dev/null
-  mountProc
-  $sudo chroot "$root" apt-get install -y -q --no-install-recommends "${packages[@]}" >/dev/null
-  $sudo touch "$root/.tqm-ready"
+  # Made under another name and renamed when complete, so an interrupted run starts again cleanly.
+  partial="$root.partial"
+  unmountProc
+  if mountpoint -q "$partial/proc"; then $sudo umount "$partial/proc"; fi
+  $sudo rm -rf "$partial"
+  echo "vtk-only: making a Debian 12 chroot in $root (once)"
+  $sudo debootstrap --variant=minbase bookworm "$partial" "$mirror" >/dev/null
+  mountProc "$partial"
+  $sudo chroot "$partial" apt-get install -y -q --no-install-recommends "${packages[@]}" >/dev/null
+  unmountProc
+  $sudo mv "$partial" "$root"
 fi
-mountProc
+mountProc "$root"
 
-# Fresh copies of the committed sources and of the shared data.
+# Fresh copies of the tracked sources and of the shared data.
 $sudo rm -rf "$root/tqm"
 $sudo mkdir -p "$root/tqm/p"
 (cd "$top" && git ls-files -z | xargs -0 tar -cf - --) | $sudo tar -xf - -C "$root/tqm/p"
