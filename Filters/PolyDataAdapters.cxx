@@ -59,7 +59,14 @@ Status surfaceMeshFromPolyData(vtkPolyData* input, SurfaceMesh& mesh)
     }
     F.row(f) << static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]);
   }
-  return SurfaceMesh::build(V, F, mesh);
+  SurfaceMesh built;
+  Status st = SurfaceMesh::build(V, F, built); // checks the coordinates are finite first
+  st = st ? SurfaceMesh::checkDistinctPositions(V) : st;
+  if (st)
+  {
+    mesh = std::move(built);
+  }
+  return st;
 }
 
 namespace

@@ -18,25 +18,9 @@ struct FaceSide
 };
 } // namespace
 
-Status SurfaceMesh::build(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, SurfaceMesh& mesh)
+Status SurfaceMesh::checkDistinctPositions(const Eigen::MatrixX3d& V)
 {
   const int nv = static_cast<int>(V.rows());
-  const int nf = static_cast<int>(F.rows());
-  if (nf == 0)
-  {
-    return Status::Error("the mesh has no triangles");
-  }
-  for (int v = 0; v < nv; ++v)
-  {
-    if (!V.row(v).allFinite())
-    {
-      std::ostringstream msg;
-      msg << "vertex " << v << " has a coordinate that is not a finite number";
-      return Status::Error(msg.str());
-    }
-  }
-  // Two vertices at one position tear the surface there (an unstitched seam, holes' rims that
-  // touch): the cells and patches would treat the two sides as far apart.
   std::vector<int> byPosition(nv);
   std::iota(byPosition.begin(), byPosition.end(), 0);
   const auto position = [&V](int v) { return std::make_tuple(V(v, 0), V(v, 1), V(v, 2)); };
@@ -53,6 +37,26 @@ Status SurfaceMesh::build(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, 
       msg << "vertices " << a << " and " << b << " are at the same position (" << V(a, 0) << ", "
           << V(a, 1) << ", " << V(a, 2)
           << "): the surface is torn there; merge coincident points first (vtkCleanPolyData)";
+      return Status::Error(msg.str());
+    }
+  }
+  return Status();
+}
+
+Status SurfaceMesh::build(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, SurfaceMesh& mesh)
+{
+  const int nv = static_cast<int>(V.rows());
+  const int nf = static_cast<int>(F.rows());
+  if (nf == 0)
+  {
+    return Status::Error("the mesh has no triangles");
+  }
+  for (int v = 0; v < nv; ++v)
+  {
+    if (!V.row(v).allFinite())
+    {
+      std::ostringstream msg;
+      msg << "vertex " << v << " has a coordinate that is not a finite number";
       return Status::Error(msg.str());
     }
   }

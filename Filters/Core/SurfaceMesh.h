@@ -5,12 +5,14 @@
 // are F(f, 0..2); the edge of face f *at corner c* joins corners c and c+1 (mod 3).
 //
 // build() checks the invariants every stage relies on and fails with a message naming the element:
-//  - every coordinate is finite, and no two vertices share a position (a torn surface);
+//  - every coordinate is finite;
 //  - every index is a valid vertex and no face repeats a vertex (no topologically degenerate
 //    faces);
 //  - every edge has one or two faces (edge-manifold);
 //  - every vertex is used by a face (no unreferenced vertices).
-// Consistent orientation is measured, not required (orientedConsistently()).
+// Consistent orientation is measured, not required (orientedConsistently()). Input surfaces are
+// also checked with checkDistinctPositions() (meshes made inside, such as a triangulated quad mesh,
+// may have coincident points).
 #ifndef tqm_SurfaceMesh_h
 #define tqm_SurfaceMesh_h
 
@@ -32,6 +34,11 @@ public:
   /// @param[in] F  #F by 3 vertex indices per face
   /// @param[out] mesh  the mesh; unchanged when the status is an error
   static Status build(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, SurfaceMesh& mesh);
+
+  /// Fails, naming them, when two vertices are at one position: an input surface torn there (an
+  /// unstitched seam, holes' rims that touch), whose two sides the cells and patches would treat
+  /// as far apart. V must be finite (build() checks that).
+  static Status checkDistinctPositions(const Eigen::MatrixX3d& V);
 
   int vertexCount() const { return static_cast<int>(this->Positions.rows()); }
   int faceCount() const { return static_cast<int>(this->Faces.rows()); }

@@ -67,8 +67,7 @@ TEST(CotangentLaplacian, ClampingRemovesNegativeWeights)
 TEST(CotangentLaplacian, SkipsZeroAreaFacesButKeepsTheMeshConnected)
 {
   test::MeshData sliver = test::grid(2);
-  // The centre vertex moved onto edge (0, 1): face (0, 1, 4) loses its area (a vertex moved onto
-  // another would be rejected as a tear).
+  // The centre vertex moved onto edge (0, 1): face (0, 1, 4) loses its area.
   sliver.V.row(4) << 0.5, 0.0, 0.0;
   const SurfaceMesh mesh = test::buildMesh(sliver);
   Eigen::SparseMatrix<double> L;
