@@ -58,6 +58,20 @@ double ownWorstCorner(const std::vector<Eigen::Vector3d>& points, const std::arr
   return worst;
 }
 
+/// Whether a side of the quad has (next to) no length: two of its points made one, which no move
+/// may do, even to a quad already folded.
+bool hasCollapsedSide(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& q)
+{
+  double perimeter = 0.0, shortest = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < 4; ++c)
+  {
+    const double side = (points[q[(c + 1) % 4]] - points[q[c]]).norm();
+    perimeter += side;
+    shortest = std::min(shortest, side);
+  }
+  return !(shortest > 1e-9 * perimeter);
+}
+
 /// The quality of a quad: its own worst corner, or below -1 when its normal opposes the surface's
 /// normal n.
 double worstCorner(const std::vector<Eigen::Vector3d>& points,
@@ -182,7 +196,8 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
           const auto& q = quads[around[v][k]];
           const double worst = worstCorner(points, q, quadNormal(pointNormal, q));
           accepted = worst > 0.0 ||
-            (worst >= before[k] && (ownBefore[k] <= 0.0 || ownWorstCorner(points, q) > 0.0));
+            (worst >= before[k] && (ownBefore[k] <= 0.0 || ownWorstCorner(points, q) > 0.0) &&
+              !hasCollapsedSide(points, q));
         }
       }
       if (!accepted)
@@ -236,7 +251,8 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
       {
         continue;
       }
-      // The worst quad around v; a place that inverts a quad that was not is never better.
+      // The worst quad around v; a place that inverts a quad that was not, or collapses a side, is
+      // never better.
       std::vector<char> wasValid;
       for (int q : around[v])
       {
@@ -248,7 +264,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
         for (size_t k = 0; k < around[v].size(); ++k)
         {
           const auto& q = quads[around[v][k]];
-          if (wasValid[k] && !(ownWorstCorner(points, q) > 0.0))
+          if ((wasValid[k] && !(ownWorstCorner(points, q) > 0.0)) || hasCollapsedSide(points, q))
           {
             return -std::numeric_limits<double>::infinity();
           }

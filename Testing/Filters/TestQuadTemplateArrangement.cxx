@@ -4,6 +4,7 @@
 
 #include "FeatureSet.h"
 #include "PolyDataAdapters.h"
+#include "SurfaceMesh.h"
 #include "vtkBaseTriangulation.h"
 #include "vtkQuadMeshQuality.h"
 #include "vtkQuadMeshSmoothing.h"
@@ -432,4 +433,36 @@ TEST(vtkTemplateQuadRemesher, OneFilterFromTrianglesToSmoothedQuads)
   EXPECT_EQ(remesher->GetOutput()->GetNumberOfCells(), 0);
   EXPECT_NE(errors->Messages.find("meet along 2 separate interfaces"), std::string::npos)
     << errors->Messages;
+}
+
+TEST(vtkQuadMeshSmoothing, NeverMergesTwoPoints)
+{
+  // On camelhead a few sweeps used to slide a boundary point onto the base vertex ending its
+  // segment (a quad side of no length, which vtkMeshQuality does not count as inverted).
+  if (sharedFile("meshes/MANIFEST.md").empty())
+  {
+    GTEST_SKIP() << "../shared/data is not here";
+  }
+  vtkSmartPointer<vtkPolyData> mesh, features;
+  std::string error;
+  ASSERT_TRUE(readSharedCase({ "camelhead.off", "camelhead-sites12" }, mesh, features, error))
+    << error;
+  for (const int sweeps : { 3, 10 })
+  {
+    vtkNew<vtkTemplateQuadRemesher> remesher;
+    remesher->SetInputData(0, mesh);
+    remesher->SetFeaturesData(features);
+    remesher->SetNumberOfIterations(sweeps);
+    ASSERT_EQ(remesher->GetExecutive()->Update(), 1);
+    vtkPolyData* quads = remesher->GetOutput();
+    Eigen::MatrixX3d V(quads->GetNumberOfPoints(), 3);
+    for (vtkIdType i = 0; i < quads->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      quads->GetPoint(i, p);
+      V.row(i) << p[0], p[1], p[2];
+    }
+    const tqm::Status distinct = tqm::SurfaceMesh::checkDistinctPositions(V);
+    EXPECT_TRUE(distinct.ok()) << sweeps << " sweeps: " << distinct.message();
+  }
 }
