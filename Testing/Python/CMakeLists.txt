@@ -16,7 +16,17 @@ if(TQM_USE_PARAVIEW)
   add_test(NAME Plugin.Pipeline
     COMMAND "${TQM_PVPYTHON}" --no-mpi "${CMAKE_CURRENT_SOURCE_DIR}/TestPlugin.py"
       "${plugin}" "${data}" "${TQM_SHARED_DATA_DIR}")
+  # The image test renders on an X server of its own where xvfb-run is there: once, sharing the
+  # one ctest runs under with the other rendering tests, pvpython could not connect to it. The
+  # pvpython tests never run at the same time either.
+  find_program(TQM_XVFB_RUN xvfb-run)
+  set(own_display)
+  if(TQM_XVFB_RUN)
+    set(own_display "${TQM_XVFB_RUN}" -a)
+  endif()
   add_test(NAME Plugin.BaselineImage
-    COMMAND "${TQM_PVPYTHON}" --no-mpi "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginImage.py"
+    COMMAND ${own_display} "${TQM_PVPYTHON}" --no-mpi "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginImage.py"
       "${plugin}" "${data}" "${CMAKE_CURRENT_BINARY_DIR}/Scratch")
+  set_tests_properties(Python.PackageInPvpython Plugin.Pipeline Plugin.BaselineImage
+    PROPERTIES RESOURCE_LOCK pvpython)
 endif()
