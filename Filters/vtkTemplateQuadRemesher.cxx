@@ -35,6 +35,20 @@ void keepError(vtkObject*, unsigned long, void* clientData, void* callData)
     message->erase(message->find_last_not_of("\n") + 1);
   }
 }
+
+/// The part [Start, End] of the remesher's progress that one stage's progress fills.
+struct ProgressSpan
+{
+  vtkAlgorithm* Owner;
+  double Start, End;
+};
+
+void forwardProgress(vtkObject*, unsigned long, void* clientData, void* callData)
+{
+  const auto* span = static_cast<const ProgressSpan*>(clientData);
+  const double progress = *static_cast<const double*>(callData);
+  span->Owner->UpdateProgress(span->Start + progress * (span->End - span->Start));
+}
 } // namespace
 
 int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
@@ -49,9 +63,16 @@ int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
   vtkNew<vtkCallbackCommand> onError;
   onError->SetCallback(keepError);
   onError->SetClientData(&error);
+  ProgressSpan span{ this, 0.0, 0.0 };
+  vtkNew<vtkCallbackCommand> onProgress;
+  onProgress->SetCallback(forwardProgress);
+  onProgress->SetClientData(&span);
   const auto run = [&](vtkAlgorithm* stage, double done)
   {
+    span.Start = span.End;
+    span.End = done;
     stage->AddObserver(vtkCommand::ErrorEvent, onError);
+    stage->AddObserver(vtkCommand::ProgressEvent, onProgress);
     if (stage->GetExecutive()->Update() == 1 && error.empty())
     {
       this->UpdateProgress(done);

@@ -11,6 +11,7 @@
 #include "vtkQuadTemplateArrangement.h"
 #include "vtkTemplateQuadRemesher.h"
 
+#include <vtkCallbackCommand.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkExecutive.h>
@@ -24,6 +25,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -465,4 +467,26 @@ TEST(vtkQuadMeshSmoothing, NeverMergesTwoPoints)
     const tqm::Status distinct = tqm::SurfaceMesh::checkDistinctPositions(V);
     EXPECT_TRUE(distinct.ok()) << sweeps << " sweeps: " << distinct.message();
   }
+}
+
+TEST(vtkTemplateQuadRemesher, ReportsProgressWithinItsStages)
+{
+  // ParaView's progress bar: the stages' own progress, mapped into the remesher's, never going
+  // back.
+  auto mesh = readHexnut();
+  vtkNew<vtkTemplateQuadRemesher> remesher;
+  remesher->SetInputData(0, mesh);
+  remesher->SetFeaturesData(readHexnutFeatures(mesh));
+  std::vector<double> reported;
+  vtkNew<vtkCallbackCommand> onProgress;
+  onProgress->SetClientData(&reported);
+  onProgress->SetCallback([](vtkObject*, unsigned long, void* clientData, void* callData)
+    { static_cast<std::vector<double>*>(clientData)->push_back(*static_cast<double*>(callData)); });
+  remesher->AddObserver(vtkCommand::ProgressEvent, onProgress);
+  ASSERT_EQ(remesher->GetExecutive()->Update(), 1);
+  ASSERT_FALSE(reported.empty());
+  EXPECT_DOUBLE_EQ(reported.back(), 1.0);
+  EXPECT_TRUE(std::is_sorted(reported.begin(), reported.end()));
+  EXPECT_GT(std::set<double>(reported.begin(), reported.end()).size(), 10u)
+    << "the stages' progress should reach the remesher's, not only their ends";
 }
