@@ -81,7 +81,8 @@ public:
   /**
    * Once T is valid, patches larger than this many times the median patch get a site and T is
    * built again (at most 6 times; should that lead nowhere the last valid T is kept), so that the
-   * templates give quads of similar sizes. 0 turns it off. Range [0, 100], default 4.
+   * templates give quads of similar sizes. 0 turns it off. Range [0, 100], default 4. (Patches away
+   * from curves with a corner wider than 180 degrees, whose templates would fold, get a site too.)
    */
   vtkSetClampMacro(MaxPatchAreaRatio, double, 0.0, 100.0);
   vtkGetMacro(MaxPatchAreaRatio, double);

@@ -241,28 +241,18 @@ std::vector<int> compressedPatchSites(const SurfaceMesh& mesh,
   return freeVertices(mesh, sites);
 }
 
-/// Per patch larger than `ratio` times the median patch, the vertex of the patch farthest from all
-/// features: the templates put as many quads in every patch, so patches of very different sizes
-/// give quads of very different sizes, and the largest ones cut across the surface.
-std::vector<int> largePatchSites(const SurfaceMesh& mesh,
+/// Per marked patch, its free vertex farthest from all features (a site there splits the patch).
+std::vector<int> farthestInPatches(const SurfaceMesh& mesh,
   const BaseTriangulationResult& result,
-  double ratio)
+  const std::vector<char>& marked)
 {
   const PatchLayout& layout = result.Layout;
-  const std::vector<double> area = patchAreas(layout, result.Triangulation.Triangles.size());
-  if (!(ratio > 0.0) || area.empty())
-  {
-    return {};
-  }
-  std::vector<double> sorted = area;
-  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-  const double limit = ratio * sorted[sorted.size() / 2];
   const std::vector<double> distance = distanceFromFeatures(mesh, result.Features);
-  std::vector<int> farthest(area.size(), -1);
+  std::vector<int> farthest(marked.size(), -1);
   for (size_t f = 0; f < layout.Faces.size(); ++f)
   {
     const int t = layout.FacePatch[f];
-    for (int c = 0; c < 3 && area[t] > limit; ++c)
+    for (int c = 0; c < 3 && marked[t]; ++c)
     {
       const int v = mesh.faces()(layout.FaceOrigin[f], c);
       if (distance[v] > 0.0 && (farthest[t] < 0 || distance[v] > distance[farthest[t]]))
@@ -280,6 +270,66 @@ std::vector<int> largePatchSites(const SurfaceMesh& mesh,
     }
   }
   return freeVertices(mesh, sites);
+}
+
+/// The patches larger than `ratio` times the median patch: the templates put as many quads in
+/// every patch, so patches of very different sizes give quads of very different sizes, and the
+/// largest ones cut across the surface.
+std::vector<char> largePatches(const BaseTriangulationResult& result, double ratio)
+{
+  const std::vector<double> area = patchAreas(result.Layout, result.Triangulation.Triangles.size());
+  std::vector<char> large(area.size(), 0);
+  if (!(ratio > 0.0) || area.empty())
+  {
+    return large;
+  }
+  std::vector<double> sorted = area;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double limit = ratio * sorted[sorted.size() / 2];
+  for (size_t t = 0; t < area.size(); ++t)
+  {
+    large[t] = area[t] > limit;
+  }
+  return large;
+}
+
+/// The patches away from curves and boundaries with a corner wider than a straight angle on the
+/// surface: non-convex there, their template's corner quads fold.
+std::vector<char> wideCornerPatches(const BaseTriangulationResult& result)
+{
+  const PatchLayout& layout = result.Layout;
+  const BaseTriangulation& T = result.Triangulation;
+  std::vector<std::array<double, 3>> angle(T.Triangles.size(), { 0.0, 0.0, 0.0 });
+  for (size_t f = 0; f < layout.Faces.size(); ++f)
+  {
+    const int t = layout.FacePatch[f];
+    const auto& c = layout.Faces[f];
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int corner = 0; corner < 3; ++corner)
+      {
+        if (T.Vertices[T.Triangles[t][k]].MeshVertex == c[corner])
+        {
+          const Eigen::Vector3d& p = layout.Positions[c[corner]];
+          const Eigen::Vector3d e1 = layout.Positions[c[(corner + 1) % 3]] - p;
+          const Eigen::Vector3d e2 = layout.Positions[c[(corner + 2) % 3]] - p;
+          angle[t][k] += std::atan2(e1.cross(e2).norm(), e1.dot(e2));
+        }
+      }
+    }
+  }
+  std::vector<char> wide(T.Triangles.size(), 0);
+  for (size_t t = 0; t < wide.size(); ++t)
+  {
+    bool nearCurve = false;
+    for (int k = 0; k < 3; ++k)
+    {
+      const int e = T.findEdge(T.Triangles[t][k], T.Triangles[t][(k + 1) % 3]);
+      nearCurve = nearCurve || (e >= 0 && (T.EdgeFeature[e] >= 0 || T.EdgeOnBoundary[e]));
+    }
+    wide[t] = !nearCurve && *std::max_element(angle[t].begin(), angle[t].end()) > M_PI;
+  }
+  return wide;
 }
 
 std::string describeProblems(const std::vector<BaseTriangulationProblem>& problems)
@@ -379,7 +429,13 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
       if (options.AutoInsertSites && round < options.MaxRounds && improvements < maxImprovements)
       {
         sites = compressedPatchSites(mesh, result);
-        for (int v : largePatchSites(mesh, result, options.MaxPatchAreaRatio))
+        std::vector<char> marked = largePatches(result, options.MaxPatchAreaRatio);
+        const std::vector<char> wide = wideCornerPatches(result);
+        for (size_t t = 0; t < marked.size(); ++t)
+        {
+          marked[t] = marked[t] || wide[t];
+        }
+        for (int v : farthestInPatches(mesh, result, marked))
         {
           if (std::find(sites.begin(), sites.end(), v) == sites.end())
           {
