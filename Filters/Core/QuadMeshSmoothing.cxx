@@ -72,6 +72,15 @@ bool hasCollapsedSide(const std::vector<Eigen::Vector3d>& points, const std::arr
   return !(shortest > 1e-9 * perimeter);
 }
 
+/// Whether a move broke the quad: it inverted a quad that was not inverted, or collapsed a side.
+/// Stage 4 never does either.
+bool brokenBy(const std::vector<Eigen::Vector3d>& points,
+  const std::array<int, 4>& q,
+  bool wasValid)
+{
+  return (wasValid && !(ownWorstCorner(points, q) > 0.0)) || hasCollapsedSide(points, q);
+}
+
 /// The quality of a quad: its own worst corner, or below -1 when its normal opposes the surface's
 /// normal n.
 double worstCorner(const std::vector<Eigen::Vector3d>& points,
@@ -171,11 +180,12 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
       }
       average /= static_cast<double>(neighbors[v].size());
       // The corner quality of the quads around the point before the move.
-      std::vector<double> before, ownBefore;
+      std::vector<double> before;
+      std::vector<char> wasValid;
       for (int q : around[v])
       {
         before.push_back(worstCorner(points, quads[q], quadNormal(pointNormal, quads[q])));
-        ownBefore.push_back(ownWorstCorner(points, quads[q]));
+        wasValid.push_back(ownWorstCorner(points, quads[q]) > 0.0);
       }
       const Eigen::Vector3d old = points[v], oldNormal = pointNormal[v];
       double step = options.Relaxation;
@@ -195,9 +205,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
         {
           const auto& q = quads[around[v][k]];
           const double worst = worstCorner(points, q, quadNormal(pointNormal, q));
-          accepted = worst > 0.0 ||
-            (worst >= before[k] && (ownBefore[k] <= 0.0 || ownWorstCorner(points, q) > 0.0) &&
-              !hasCollapsedSide(points, q));
+          accepted = worst > 0.0 || (worst >= before[k] && !brokenBy(points, q, wasValid[k]));
         }
       }
       if (!accepted)
@@ -264,7 +272,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
         for (size_t k = 0; k < around[v].size(); ++k)
         {
           const auto& q = quads[around[v][k]];
-          if ((wasValid[k] && !(ownWorstCorner(points, q) > 0.0)) || hasCollapsedSide(points, q))
+          if (brokenBy(points, q, wasValid[k]))
           {
             return -std::numeric_limits<double>::infinity();
           }
