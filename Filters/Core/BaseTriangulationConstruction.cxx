@@ -181,13 +181,14 @@ std::vector<int> freeVertices(const SurfaceMesh& mesh, const std::set<int>& cand
 }
 
 /// Per patch whose map squeezes more than 15 % of its area more than 10 times (relative to the
-/// patch's mean), the free vertex farthest from all features on its most squeezed face.
+/// patch's mean), the free vertex farthest from all features (`distance`) on its most squeezed
+/// face.
 std::vector<int> compressedPatchSites(const SurfaceMesh& mesh,
-  const BaseTriangulationResult& result)
+  const BaseTriangulationResult& result,
+  const std::vector<double>& distance)
 {
   const PatchLayout& layout = result.Layout;
   const size_t nt = result.Triangulation.Triangles.size();
-  const auto area3 = [&](size_t f) { return layoutFaceArea(layout, f); };
   const auto areaUV = [&](size_t f)
   {
     const auto& c = layout.PatchFaces[f];
@@ -205,10 +206,11 @@ std::vector<int> compressedPatchSites(const SurfaceMesh& mesh,
   {
     const int t = layout.FacePatch[f];
     // The base triangle's area is 1/2 in barycentric coordinates.
-    const double ratio = (area3(f) / patchArea[t]) / std::max(areaUV(f) / 0.5, 1e-300);
+    const double area = layoutFaceArea(layout, f);
+    const double ratio = (area / patchArea[t]) / std::max(areaUV(f) / 0.5, 1e-300);
     if (ratio > limit)
     {
-      squeezed[t] += area3(f);
+      squeezed[t] += area;
     }
     if (ratio > worstRatio[t])
     {
@@ -216,7 +218,6 @@ std::vector<int> compressedPatchSites(const SurfaceMesh& mesh,
       worstFace[t] = static_cast<int>(f);
     }
   }
-  const std::vector<double> distance = distanceFromFeatures(mesh, result.Features);
   std::set<int> sites;
   for (size_t t = 0; t < nt; ++t)
   {
@@ -241,13 +242,14 @@ std::vector<int> compressedPatchSites(const SurfaceMesh& mesh,
   return freeVertices(mesh, sites);
 }
 
-/// Per marked patch, its free vertex farthest from all features (a site there splits the patch).
+/// Per marked patch, its free vertex farthest from all features (`distance`): a site there splits
+/// the patch.
 std::vector<int> farthestInPatches(const SurfaceMesh& mesh,
   const BaseTriangulationResult& result,
-  const std::vector<char>& marked)
+  const std::vector<char>& marked,
+  const std::vector<double>& distance)
 {
   const PatchLayout& layout = result.Layout;
-  const std::vector<double> distance = distanceFromFeatures(mesh, result.Features);
   std::vector<int> farthest(marked.size(), -1);
   for (size_t f = 0; f < layout.Faces.size(); ++f)
   {
@@ -423,19 +425,20 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
         return Outcome::Failed;
       }
       // A patch that squeezes much of its surface into a sliver of its base triangle would get
-      // almost no template points there, a patch much larger than most would get coarse quads:
-      // give them sites (while rounds remain).
+      // almost no template points there, a patch much larger than most would get coarse quads, a
+      // non-convex one folded quads: give them sites (while rounds remain).
       std::vector<int> sites;
       if (options.AutoInsertSites && round < options.MaxRounds && improvements < maxImprovements)
       {
-        sites = compressedPatchSites(mesh, result);
+        const std::vector<double> distance = distanceFromFeatures(mesh, result.Features);
+        sites = compressedPatchSites(mesh, result, distance);
         std::vector<char> marked = largePatches(result, options.MaxPatchAreaRatio);
         const std::vector<char> wide = wideCornerPatches(result);
         for (size_t t = 0; t < marked.size(); ++t)
         {
           marked[t] = marked[t] || wide[t];
         }
-        for (int v : farthestInPatches(mesh, result, marked))
+        for (int v : farthestInPatches(mesh, result, marked, distance))
         {
           if (std::find(sites.begin(), sites.end(), v) == sites.end())
           {
