@@ -164,6 +164,30 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
       points[v] = project(target, pointFace[v], pointNormal[v]);
     }
   };
+  // Where the averaging moves point v. A free point moves in its tangent plane only (the normal
+  // part of the Laplacian shrinks the mesh across thin parts), to the average of its neighbours
+  // laid into that plane at their true distances: plain projection shortens the neighbours on the
+  // more curved side, which slides the mesh off protrusions and shaves them.
+  const auto neighborAverage = [&](int v) -> Eigen::Vector3d
+  {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (int u : neighbors[v])
+    {
+      const Eigen::Vector3d edge = points[u] - points[v];
+      if (constraints[v].Kind != PointConstraint::Free)
+      {
+        sum += edge;
+        continue;
+      }
+      const Eigen::Vector3d tangential = edge - edge.dot(pointNormal[v]) * pointNormal[v];
+      const double length = tangential.norm();
+      if (length > 0.0)
+      {
+        sum += (edge.norm() / length) * tangential;
+      }
+    }
+    return points[v] + sum / static_cast<double>(neighbors[v].size());
+  };
   for (int iteration = 0; iteration < options.Iterations; ++iteration)
   {
     double largest = 0.0;
@@ -173,12 +197,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
       {
         continue;
       }
-      Eigen::Vector3d average = Eigen::Vector3d::Zero();
-      for (int u : neighbors[v])
-      {
-        average += points[u];
-      }
-      average /= static_cast<double>(neighbors[v].size());
+      const Eigen::Vector3d average = neighborAverage(v);
       // The corner quality of the quads around the point before the move.
       std::vector<double> before;
       std::vector<char> wasValid;
@@ -192,14 +211,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
       bool accepted = false;
       for (int attempt = 0; attempt < 5 && !accepted; ++attempt, step *= 0.5)
       {
-        // Free points move in the surface's tangent plane only: the normal part of the Laplacian
-        // shrinks the mesh across thin parts, and the projection would undo it anyway.
-        Eigen::Vector3d move = average - old;
-        if (constraints[v].Kind == PointConstraint::Free)
-        {
-          move -= move.dot(oldNormal) * oldNormal;
-        }
-        placePoint(v, old + step * move);
+        placePoint(v, old + step * (average - old));
         accepted = true;
         for (size_t k = 0; k < around[v].size() && accepted; ++k)
         {
