@@ -134,12 +134,19 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   options.Iterations = this->NumberOfIterations;
   options.Relaxation = this->RelaxationFactor;
   options.Tolerance = this->ConvergenceTolerance * mesh.boundingBoxDiagonal();
+  options.MaxSurfaceDistance = this->MaxSurfaceDistance * mesh.boundingBoxDiagonal();
+  std::vector<Eigen::Vector3d> samples(mesh.vertexCount());
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+  {
+    samples[v] = mesh.positions().row(v).transpose();
+  }
   tqm::QuadMeshSmoothingReport report;
   st = tqm::smoothQuadMesh(points,
     cells,
     constraints,
     paths,
     project,
+    samples,
     options,
     report,
     [this](double progress)
@@ -172,5 +179,6 @@ void vtkQuadMeshSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
   os << indent << "RelaxationFactor: " << this->RelaxationFactor << "\n";
   os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
+  os << indent << "MaxSurfaceDistance: " << this->MaxSurfaceDistance << "\n";
   os << indent << "SnapTolerance: " << this->SnapTolerance << "\n";
 }

@@ -12,8 +12,9 @@
  * average their neighbours along it and are projected onto its path; the user's sites and curve
  * ends stay (sites stage 2 inserted move freely). A move that would create a fold-over (a quad
  * turning against the surface, or a corner with non-positive scaled Jacobian) is shortened or
- * dropped. Iterations stop early once no point moves farther than ConvergenceTolerance times the
- * bounding-box diagonal.
+ * dropped, and so is one that would leave a vertex of the surface farther than MaxSurfaceDistance
+ * from the quads (the averaging would pull the mesh off tips). Iterations stop early once no point
+ * moves farther than ConvergenceTolerance times the bounding-box diagonal.
  *
  * Output: the quad mesh with its points moved, every array kept. Field data "SmoothingIterations"
  * and "RejectedMoves".
@@ -52,6 +53,14 @@ public:
   ///@}
 
   ///@{
+  /// No move may leave a vertex of the input surface farther from the quads than this fraction of
+  /// the bounding-box diagonal (or than it was before smoothing, if farther), so the mesh keeps
+  /// covering tips and ridges; 0 turns the limit off. Range [0, 1], default 0.01.
+  vtkSetClampMacro(MaxSurfaceDistance, double, 0.0, 1.0);
+  vtkGetMacro(MaxSurfaceDistance, double);
+  ///@}
+
+  ///@{
   /// As vtkHarmonicCellDecomposition's: how far feature points given by coordinates may lie from
   /// the surface, relative to its bounding-box diagonal. Range [0, 1], default 0.01.
   vtkSetClampMacro(SnapTolerance, double, 0.0, 1.0);
@@ -74,6 +83,7 @@ protected:
   int NumberOfIterations = 30;
   double RelaxationFactor = 0.5;
   double ConvergenceTolerance = 1e-6;
+  double MaxSurfaceDistance = 0.01;
   double SnapTolerance = 0.01;
 
 private:

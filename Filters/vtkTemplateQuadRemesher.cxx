@@ -118,6 +118,7 @@ int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
   smoothing->SetSnapTolerance(this->SnapTolerance);
   smoothing->SetNumberOfIterations(this->NumberOfIterations);
   smoothing->SetRelaxationFactor(this->RelaxationFactor);
+  smoothing->SetMaxSurfaceDistance(this->MaxSurfaceDistance);
   if (!run(smoothing, 1.0))
   {
     return 0;
@@ -142,4 +143,5 @@ void vtkTemplateQuadRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ConvexPairsOnly: " << (this->ConvexPairsOnly ? "On" : "Off") << "\n";
   os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
   os << indent << "RelaxationFactor: " << this->RelaxationFactor << "\n";
+  os << indent << "MaxSurfaceDistance: " << this->MaxSurfaceDistance << "\n";
 }

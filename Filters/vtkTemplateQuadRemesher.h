@@ -60,11 +60,13 @@ public:
   ///@}
 
   ///@{
-  /// Stage 4 (see vtkQuadMeshSmoothing). Defaults 30, 0.5.
+  /// Stage 4 (see vtkQuadMeshSmoothing). Defaults 30, 0.5, 0.01.
   vtkSetClampMacro(NumberOfIterations, int, 0, 1000);
   vtkGetMacro(NumberOfIterations, int);
   vtkSetClampMacro(RelaxationFactor, double, 0.01, 1.0);
   vtkGetMacro(RelaxationFactor, double);
+  vtkSetClampMacro(MaxSurfaceDistance, double, 0.0, 1.0);
+  vtkGetMacro(MaxSurfaceDistance, double);
   ///@}
 
 protected:
@@ -87,6 +89,7 @@ protected:
   bool ConvexPairsOnly = true;
   int NumberOfIterations = 30;
   double RelaxationFactor = 0.5;
+  double MaxSurfaceDistance = 0.01;
 
 private:
   vtkTemplateQuadRemesher(const vtkTemplateQuadRemesher&) = delete;

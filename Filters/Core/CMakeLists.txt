@@ -18,6 +18,7 @@ set(sources
   PositiveDefiniteSolver.cxx
   QuadMeshSmoothing.cxx
   QuadMeshStatistics.cxx
+  QuadSurfaceDistance.cxx
   QuadTemplates.cxx
   ShortestEdgePath.cxx
   SurfaceMesh.cxx

@@ -1,5 +1,6 @@
 #include "QuadMeshSmoothing.h"
 
+#include "QuadSurfaceDistance.h"
 #include "SurfaceProjector.h"
 
 #include <Eigen/Geometry>
@@ -97,6 +98,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
   const std::vector<PointConstraint>& constraints,
   const std::vector<std::vector<Eigen::Vector3d>>& polylines,
   const SurfaceProjection& project,
+  const std::vector<Eigen::Vector3d>& surfaceSamples,
   const QuadMeshSmoothingOptions& options,
   QuadMeshSmoothingReport& report,
   const ProgressCallback& progress)
@@ -188,8 +190,87 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
     }
     return points[v] + sum / static_cast<double>(neighbors[v].size());
   };
+  // Coverage: every surface sample belongs to its nearest quad, and no move may take it farther
+  // from the quads around the moved point than MaxSurfaceDistance (or than it was, if farther), so
+  // the averaging cannot pull the mesh off tips and ridges it cannot follow.
+  std::vector<int> sampleQuad;
+  std::vector<double> sampleDistance;
+  std::vector<std::vector<int>> quadSamples(quads.size());
+  if (options.MaxSurfaceDistance > 0.0)
+  {
+    nearestQuads(points, quads, surfaceSamples, sampleQuad, sampleDistance);
+  }
+  // Samples follow the quads: once a sweep, each not within MaxSurfaceDistance of its quad steps
+  // to the nearest quad sharing a point with it (points move little in a sweep).
+  const auto reassignSamples = [&]()
+  {
+    for (auto& list : quadSamples)
+    {
+      list.clear();
+    }
+    for (size_t s = 0; s < sampleQuad.size(); ++s)
+    {
+      const int current = sampleQuad[s];
+      if (current < 0)
+      {
+        continue;
+      }
+      double nearest = distanceToQuad(surfaceSamples[s], points, quads[current]);
+      for (int c = 0; c < 4 && nearest > options.MaxSurfaceDistance; ++c)
+      {
+        for (int q : around[quads[current][c]])
+        {
+          const double d = distanceToQuad(surfaceSamples[s], points, quads[q]);
+          if (d < nearest)
+          {
+            nearest = d;
+            sampleQuad[s] = q;
+          }
+        }
+      }
+      quadSamples[sampleQuad[s]].push_back(static_cast<int>(s));
+    }
+  };
+  // The distance from sample s to the quads around v.
+  const auto distanceAround = [&](int s, int v)
+  {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int q : around[v])
+    {
+      nearest = std::min(nearest, distanceToQuad(surfaceSamples[s], points, quads[q]));
+    }
+    return nearest;
+  };
+  // Whether moving v from `old` kept the samples of the quads around it covered.
+  const auto covered = [&](int v, const Eigen::Vector3d& old)
+  {
+    for (int q : around[v])
+    {
+      for (int s : quadSamples[q])
+      {
+        if (distanceToQuad(surfaceSamples[s], points, quads[q]) <= options.MaxSurfaceDistance)
+        {
+          continue; // the common case, one quad's test
+        }
+        const double after = distanceAround(s, v);
+        if (after > options.MaxSurfaceDistance)
+        {
+          const Eigen::Vector3d moved = points[v];
+          points[v] = old;
+          const double before = distanceAround(s, v);
+          points[v] = moved;
+          if (after > before)
+          {
+            return false;
+          }
+        }
+      }
+    }
+    return true;
+  };
   for (int iteration = 0; iteration < options.Iterations; ++iteration)
   {
+    reassignSamples();
     double largest = 0.0;
     for (int v = 0; v < n; ++v)
     {
@@ -219,6 +300,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
           const double worst = worstCorner(points, q, quadNormal(pointNormal, q));
           accepted = worst > 0.0 || (worst >= before[k] && !brokenBy(points, q, wasValid[k]));
         }
+        accepted = accepted && covered(v, old);
       }
       if (!accepted)
       {

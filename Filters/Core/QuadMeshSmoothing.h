@@ -10,7 +10,9 @@
 // A move that would turn a quad around the point against the surface's normal, or give it a corner
 // with non-positive scaled Jacobian (against the quad's own normal, as vtkMeshQuality measures it),
 // where it had none, or make an already bad quad worse, is halved up to four times and otherwise
-// dropped: no fold-overs are created.
+// dropped: no fold-overs are created. So is a move that leaves a surface sample (a vertex of the
+// input) farther than MaxSurfaceDistance from the quads around the point, and farther than before:
+// averaging alone slides the mesh off tips and thin ridges, shaving them.
 // Iterations stop early when the largest move falls below Tolerance. Then the points of quads
 // still folded or nearly so (worst scaled Jacobian below 0.05) try short moves in their tangent
 // plane (along their curve) and keep the best for their worst quad (UntangleSweeps sweeps).
@@ -36,6 +38,9 @@ struct QuadMeshSmoothingOptions
   double Tolerance = 1e-6; ///< stop when no point moves farther (absolute length)
   /// Then, sweeps of local moves for the points of folded or nearly folded quads.
   int UntangleSweeps = 10;
+  /// A move may not leave a surface sample farther than this (absolute length) from the quads
+  /// around the moved point, unless the sample started farther; 0 lets the mesh go anywhere.
+  double MaxSurfaceDistance = 0.0;
 };
 
 struct QuadMeshSmoothingReport
@@ -66,6 +71,7 @@ using SurfaceProjection =
 /// @param[in] constraints  per point
 /// @param[in] polylines  the curves points may slide on
 /// @param[in] project  the surface projection
+/// @param[in] surfaceSamples  points of the surface the quads must stay near (its vertices)
 /// @param[in] options  see QuadMeshSmoothingOptions
 /// @param[out] report  what was done
 /// @param[in] progress  called after every sweep; returning false stops with an error
@@ -74,6 +80,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
   const std::vector<PointConstraint>& constraints,
   const std::vector<std::vector<Eigen::Vector3d>>& polylines,
   const SurfaceProjection& project,
+  const std::vector<Eigen::Vector3d>& surfaceSamples,
   const QuadMeshSmoothingOptions& options,
   QuadMeshSmoothingReport& report,
   const ProgressCallback& progress = ProgressCallback());

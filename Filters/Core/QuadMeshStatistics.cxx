@@ -1,5 +1,6 @@
 #include "QuadMeshStatistics.h"
 
+#include "QuadSurfaceDistance.h"
 #include "SurfaceProjector.h"
 
 #include <Eigen/Geometry>
@@ -94,26 +95,17 @@ void quadMeshStatistics(const std::vector<Eigen::Vector3d>& points,
         std::max(hausdorff, (toSurface.closestPoint(points[v], face, normal) - points[v]).norm());
     }
   }
-  Eigen::MatrixX3d QV(points.size(), 3);
-  for (size_t v = 0; v < points.size(); ++v)
+  std::vector<Eigen::Vector3d> vertices(surface.vertexCount());
+  for (int v = 0; v < surface.vertexCount(); ++v)
   {
-    QV.row(v) = points[v].transpose();
+    vertices[v] = surface.positions().row(v).transpose();
   }
-  Eigen::MatrixX3i QF(2 * quads.size(), 3);
-  for (size_t q = 0; q < quads.size(); ++q)
+  std::vector<int> nearest;
+  std::vector<double> distance;
+  nearestQuads(points, quads, vertices, nearest, distance);
+  for (double d : distance)
   {
-    QF.row(2 * q) << quads[q][0], quads[q][1], quads[q][2];
-    QF.row(2 * q + 1) << quads[q][0], quads[q][2], quads[q][3];
-  }
-  SurfaceMesh quadSurface;
-  if (SurfaceMesh::build(QV, QF, quadSurface))
-  {
-    const SurfaceProjector toQuads(quadSurface);
-    for (int v = 0; v < surface.vertexCount(); ++v)
-    {
-      const Eigen::Vector3d p = surface.positions().row(v).transpose();
-      hausdorff = std::max(hausdorff, (toQuads.closestPoint(p, face, normal) - p).norm());
-    }
+    hausdorff = std::max(hausdorff, d);
   }
   statistics.HausdorffDistance = hausdorff;
 

@@ -363,6 +363,15 @@
         <DoubleRangeDomain name="range" min="0.01" max="1"/>
         <Documentation>Fraction of the way to the neighbours' average per sweep. Default 0.5.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaxSurfaceDistance" command="SetMaxSurfaceDistance"
+        number_of_elements="1" default_values="0.01">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          No move may leave a vertex of the input surface farther from the quads than this
+          fraction of the bounding-box diagonal (or than before smoothing, if farther), so the
+          mesh keeps covering tips and ridges. 0 turns the limit off. Default 0.01.
+        </Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="ConvergenceTolerance" command="SetConvergenceTolerance"
         number_of_elements="1" default_values="1e-6" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
@@ -506,6 +515,14 @@
         number_of_elements="1" default_values="0.5" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="1"/>
         <Documentation>Stage 4: fraction of the way per sweep. Default 0.5.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaxSurfaceDistance" command="SetMaxSurfaceDistance"
+        number_of_elements="1" default_values="0.01" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          Stage 4: how far (relative to the bounding-box diagonal) smoothing may leave the
+          surface's vertices from the quads. 0: no limit. Default 0.01.
+        </Documentation>
       </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="Quad Meshing"/>

@@ -264,7 +264,7 @@ TEST(QuadMeshSmoothing, KeepsTheSphereAndSquaresItsQuads)
   };
   QuadMeshSmoothingReport report;
   ASSERT_TRUE(smoothQuadMesh(
-    points, s.Quads.Quads, constraintsOf(s.Quads), {}, onSphere, QuadMeshSmoothingOptions(), report)
+    points, s.Quads.Quads, constraintsOf(s.Quads), {}, onSphere, {}, QuadMeshSmoothingOptions(), report)
                 .ok());
   QuadMesh smoothed = s.Quads;
   smoothed.Points = points;
@@ -326,7 +326,7 @@ TEST(QuadMeshSmoothing, CurvePointsSlideAlongTheCubeEdges)
   }
   QuadMeshSmoothingReport report;
   ASSERT_TRUE(smoothQuadMesh(
-    points, s.Quads.Quads, constraints, curves, onCube, QuadMeshSmoothingOptions(), report)
+    points, s.Quads.Quads, constraints, curves, onCube, {}, QuadMeshSmoothingOptions(), report)
                 .ok());
   for (size_t v = 0; v < points.size(); ++v)
   {

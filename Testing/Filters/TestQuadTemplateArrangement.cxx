@@ -215,6 +215,18 @@ void expectCurvesReproduced(vtkPolyData* q,
   EXPECT_EQ(onCurve[-2].size(), static_cast<size_t>((n - 1) * boundarySegments)) << name;
 }
 
+/// The shared camelhead and its twelve sites; false when ../shared/data is not here.
+bool readCamelhead(vtkSmartPointer<vtkPolyData>& mesh, vtkSmartPointer<vtkPolyData>& features)
+{
+  std::string error;
+  if (sharedFile("meshes/MANIFEST.md").empty())
+  {
+    return false;
+  }
+  const bool read = readSharedCase({ "camelhead.off", "camelhead-sites12" }, mesh, features, error);
+  EXPECT_TRUE(read) << error;
+  return read;
+}
 } // namespace
 
 TEST(vtkQuadTemplateArrangement, BundledModelGivesAClosedQuadMeshAlongItsCreases)
@@ -441,14 +453,11 @@ TEST(vtkQuadMeshSmoothing, NeverMergesTwoPoints)
 {
   // On camelhead a few sweeps used to slide a boundary point onto the base vertex ending its
   // segment (a quad side of no length, which vtkMeshQuality does not count as inverted).
-  if (sharedFile("meshes/MANIFEST.md").empty())
+  vtkSmartPointer<vtkPolyData> mesh, features;
+  if (!readCamelhead(mesh, features))
   {
     GTEST_SKIP() << "../shared/data is not here";
   }
-  vtkSmartPointer<vtkPolyData> mesh, features;
-  std::string error;
-  ASSERT_TRUE(readSharedCase({ "camelhead.off", "camelhead-sites12" }, mesh, features, error))
-    << error;
   for (const int sweeps : { 3, 10 })
   {
     vtkNew<vtkTemplateQuadRemesher> remesher;
@@ -467,6 +476,48 @@ TEST(vtkQuadMeshSmoothing, NeverMergesTwoPoints)
     const tqm::Status distinct = tqm::SurfaceMesh::checkDistinctPositions(V);
     EXPECT_TRUE(distinct.ok()) << sweeps << " sweeps: " << distinct.message();
   }
+}
+
+TEST(vtkQuadMeshSmoothing, KeepsCoveringTips)
+{
+  // Camelhead's ears are thin sheets with sharp tips: averaging alone pulls the quads off them (the
+  // surface ends several percent of the diagonal from the mesh); with the surface-distance limit
+  // smoothing leaves the mesh no farther from any input vertex than 1 % or than stage 3 left it.
+  vtkSmartPointer<vtkPolyData> mesh, features;
+  if (!readCamelhead(mesh, features))
+  {
+    GTEST_SKIP() << "../shared/data is not here";
+  }
+  const auto hausdorff = [&](vtkAlgorithmOutput* quads)
+  {
+    vtkNew<vtkQuadMeshQuality> quality;
+    quality->SetInputConnection(0, quads);
+    quality->SetSurfaceData(mesh);
+    EXPECT_EQ(quality->GetExecutive()->Update(), 1);
+    return quality->GetOutput()
+      ->GetFieldData()
+      ->GetArray("RelativeHausdorffDistance")
+      ->GetComponent(0, 0);
+  };
+  vtkNew<vtkTemplateQuadRemesher> unsmoothed;
+  unsmoothed->SetInputData(0, mesh);
+  unsmoothed->SetFeaturesData(features);
+  unsmoothed->SetNumberOfIterations(0);
+  const double before = hausdorff(unsmoothed->GetOutputPort());
+  std::map<double, double> after;
+  for (const double limit : { 0.0, 0.01 })
+  {
+    vtkNew<vtkQuadMeshSmoothing> smoothing;
+    smoothing->SetInputConnection(0, unsmoothed->GetOutputPort());
+    smoothing->SetSurfaceData(mesh);
+    smoothing->SetFeaturesData(features);
+    smoothing->SetMaxSurfaceDistance(limit);
+    after[limit] = hausdorff(smoothing->GetOutputPort());
+  }
+  std::cout << "Hausdorff: stage 3 " << 100.0 * before << " %, smoothed without a limit "
+            << 100.0 * after[0.0] << " %, with " << 100.0 * after[0.01] << " %\n";
+  EXPECT_GT(after[0.0], std::max(before, 0.01) + 0.01);
+  EXPECT_LE(after[0.01], std::max(before, 0.01) * 1.05);
 }
 
 TEST(vtkTemplateQuadRemesher, ReportsProgressWithinItsStages)

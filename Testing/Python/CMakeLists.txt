@@ -17,12 +17,13 @@ if(TQM_USE_PARAVIEW)
     COMMAND "${TQM_PVPYTHON}" --no-mpi "${CMAKE_CURRENT_SOURCE_DIR}/TestPlugin.py"
       "${plugin}" "${data}" "${TQM_SHARED_DATA_DIR}")
   # The image test renders on an X server of its own where xvfb-run is there: once, sharing the
-  # one ctest runs under with the other rendering tests, pvpython could not connect to it. The
-  # pvpython tests never run at the same time either.
+  # one ctest runs under with the other rendering tests, pvpython could not connect to it (and,
+  # rarely, to its own: own-display.sh tries such a start again). The pvpython tests never run at
+  # the same time either.
   find_program(TQM_XVFB_RUN xvfb-run)
   set(own_display)
   if(TQM_XVFB_RUN)
-    set(own_display "${TQM_XVFB_RUN}" -a)
+    set(own_display sh "${CMAKE_CURRENT_SOURCE_DIR}/own-display.sh")
   endif()
   add_test(NAME Plugin.BaselineImage
     COMMAND ${own_display} "${TQM_PVPYTHON}" --no-mpi "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginImage.py"

@@ -44,7 +44,7 @@ const char* const usage =
   "              [--resolution N] [--iterations N] [--matching default|weight|cardinality]\n"
   "              [--mu M] [--lambda L] [--nonconvex-pairs] [--patches PATCHES.vtp]\n"
   "              [--stats STATS.json] [--screenshot PNG] [--harmonic-fields]\n"
-  "              [--snap-tolerance T]\n"
+  "              [--snap-tolerance T] [--max-surface-distance D]\n"
   "\n"
   "  INPUT               triangle mesh: .obj .ply .stl .vtp .vtk .off, or any of them .gz\n"
   "  -f FEATURES         feature file: .json ({\"sites\": [...], \"curves\": [[...], ...]}) or "
@@ -55,6 +55,8 @@ const char* const usage =
   "                      (the all-quad mesh of templates on T) or smooth (that mesh smoothed\n"
   "                      on the surface, all four stages) [smooth]\n"
   "  --iterations N      smoothing sweeps, 0-1000 [30]\n"
+  "  --max-surface-distance D  no smoothing move leaves an input vertex farther than D from\n"
+  "                      the quads (relative to the bounding-box diagonal; 0: no limit) [0.01]\n"
   "  --resolution N      quad edges per edge of T, 1-64 (even where a triangle stays\n"
   "                      unpaired) [automatic: about half the input's vertices]\n"
   "  --matching M        default (heaviest among the pairings with fewest\n"
@@ -81,11 +83,12 @@ struct Options
   bool HarmonicFields = false;
   bool ConvexPairsOnly = true;
   double SnapTolerance = 0.01;
+  double MaxSurfaceDistance = 0.01;
 };
 
 bool parseArguments(int argc, char* argv[], Options& options, std::string& error)
 {
-  std::string tolerance, resolution, mu, lambda, iterations;
+  std::string tolerance, resolution, mu, lambda, iterations, distance;
   const std::map<std::string, std::string*> valued = { { "-f", &options.Features },
     { "--features", &options.Features },
     { "-o", &options.Output },
@@ -99,7 +102,8 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     { "--matching", &options.Matching },
     { "--mu", &mu },
     { "--lambda", &lambda },
-    { "--iterations", &iterations } };
+    { "--iterations", &iterations },
+    { "--max-surface-distance", &distance } };
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
@@ -166,7 +170,9 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     (!resolution.empty() && !number(resolution, "--resolution", 1, 64, n)) ||
     (!mu.empty() && !number(mu, "--mu", 0, 1, options.Mu)) ||
     (!lambda.empty() && !number(lambda, "--lambda", 0.001, 1000, options.Lambda)) ||
-    (!iterations.empty() && !number(iterations, "--iterations", 0, 1000, sweeps)))
+    (!iterations.empty() && !number(iterations, "--iterations", 0, 1000, sweeps)) ||
+    (!distance.empty() &&
+      !number(distance, "--max-surface-distance", 0, 1, options.MaxSurfaceDistance)))
   {
     return false;
   }
@@ -357,6 +363,7 @@ int main(int argc, char* argv[])
     smoothing->SetFeaturesData(features);
     smoothing->SetSnapTolerance(options.SnapTolerance);
     smoothing->SetNumberOfIterations(options.Iterations);
+    smoothing->SetMaxSurfaceDistance(options.MaxSurfaceDistance);
     progress->SetClientData(const_cast<char*>("smooth"));
     smoothing->AddObserver(vtkCommand::ProgressEvent, progress);
     if (!tqmesh::runAlgorithm(smoothing, error))

@@ -1,0 +1,61 @@
+#include "QuadSurfaceDistance.h"
+
+#include "SurfaceProjector.h"
+
+#include <algorithm>
+
+namespace tqm
+{
+
+Status quadMeshTriangles(const std::vector<Eigen::Vector3d>& points,
+  const std::vector<std::array<int, 4>>& quads,
+  SurfaceMesh& triangles)
+{
+  Eigen::MatrixX3d V(points.size(), 3);
+  for (size_t v = 0; v < points.size(); ++v)
+  {
+    V.row(v) = points[v].transpose();
+  }
+  Eigen::MatrixX3i F(2 * quads.size(), 3);
+  for (size_t q = 0; q < quads.size(); ++q)
+  {
+    F.row(2 * q) << quads[q][0], quads[q][1], quads[q][2];
+    F.row(2 * q + 1) << quads[q][0], quads[q][2], quads[q][3];
+  }
+  return SurfaceMesh::build(V, F, triangles);
+}
+
+double distanceToQuad(const Eigen::Vector3d& p,
+  const std::vector<Eigen::Vector3d>& points,
+  const std::array<int, 4>& quad)
+{
+  const Eigen::Vector3d& a = points[quad[0]];
+  const Eigen::Vector3d& c = points[quad[2]];
+  return std::min((closestPointOnTriangle(p, a, points[quad[1]], c) - p).norm(),
+    (closestPointOnTriangle(p, a, c, points[quad[3]]) - p).norm());
+}
+
+void nearestQuads(const std::vector<Eigen::Vector3d>& points,
+  const std::vector<std::array<int, 4>>& quads,
+  const std::vector<Eigen::Vector3d>& samples,
+  std::vector<int>& quad,
+  std::vector<double>& distance)
+{
+  quad.assign(samples.size(), -1);
+  distance.assign(samples.size(), 0.0);
+  SurfaceMesh triangles;
+  if (!quadMeshTriangles(points, quads, triangles))
+  {
+    return;
+  }
+  const SurfaceProjector projector(triangles);
+  Eigen::Vector3d normal;
+  for (size_t s = 0; s < samples.size(); ++s)
+  {
+    int face = -1;
+    distance[s] = (projector.closestPoint(samples[s], face, normal) - samples[s]).norm();
+    quad[s] = face / 2;
+  }
+}
+
+} // namespace tqm
