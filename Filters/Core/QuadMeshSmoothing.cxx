@@ -196,6 +196,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
   std::vector<int> sampleQuad;
   std::vector<double> sampleDistance;
   std::vector<std::vector<int>> quadSamples(quads.size());
+  std::vector<Eigen::Vector3d> pull(n, Eigen::Vector3d::Zero());
   if (options.MaxSurfaceDistance > 0.0)
   {
     nearestQuads(points, quads, surfaceSamples, sampleQuad, sampleDistance);
@@ -208,6 +209,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
     {
       list.clear();
     }
+    std::fill(pull.begin(), pull.end(), Eigen::Vector3d::Zero());
     for (size_t s = 0; s < sampleQuad.size(); ++s)
     {
       const int current = sampleQuad[s];
@@ -229,6 +231,15 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
         }
       }
       quadSamples[sampleQuad[s]].push_back(static_cast<int>(s));
+      if (nearest > options.MaxSurfaceDistance)
+      {
+        const Eigen::Vector3d gap =
+          surfaceSamples[s] - closestPointOnQuad(surfaceSamples[s], points, quads[sampleQuad[s]]);
+        for (int v : quads[sampleQuad[s]])
+        {
+          pull[v] = gap.norm() > pull[v].norm() ? gap : pull[v];
+        }
+      }
     }
   };
   // The distance from sample s to the quads around v.
@@ -278,7 +289,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
       {
         continue;
       }
-      const Eigen::Vector3d average = neighborAverage(v);
+      const Eigen::Vector3d average = neighborAverage(v) + pull[v];
       // The corner quality of the quads around the point before the move.
       std::vector<double> before;
       std::vector<char> wasValid;

@@ -25,14 +25,22 @@ Status quadMeshTriangles(const std::vector<Eigen::Vector3d>& points,
   return SurfaceMesh::build(V, F, triangles);
 }
 
-double distanceToQuad(const Eigen::Vector3d& p,
+Eigen::Vector3d closestPointOnQuad(const Eigen::Vector3d& p,
   const std::vector<Eigen::Vector3d>& points,
   const std::array<int, 4>& quad)
 {
   const Eigen::Vector3d& a = points[quad[0]];
   const Eigen::Vector3d& c = points[quad[2]];
-  return std::min((closestPointOnTriangle(p, a, points[quad[1]], c) - p).norm(),
-    (closestPointOnTriangle(p, a, c, points[quad[3]]) - p).norm());
+  const Eigen::Vector3d first = closestPointOnTriangle(p, a, points[quad[1]], c);
+  const Eigen::Vector3d second = closestPointOnTriangle(p, a, c, points[quad[3]]);
+  return (first - p).squaredNorm() <= (second - p).squaredNorm() ? first : second;
+}
+
+double distanceToQuad(const Eigen::Vector3d& p,
+  const std::vector<Eigen::Vector3d>& points,
+  const std::array<int, 4>& quad)
+{
+  return (closestPointOnQuad(p, points, quad) - p).norm();
 }
 
 void nearestQuads(const std::vector<Eigen::Vector3d>& points,

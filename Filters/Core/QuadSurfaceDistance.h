@@ -19,6 +19,11 @@ Status quadMeshTriangles(const std::vector<Eigen::Vector3d>& points,
   const std::vector<std::array<int, 4>>& quads,
   SurfaceMesh& triangles);
 
+/// The closest point to p of a quad.
+Eigen::Vector3d closestPointOnQuad(const Eigen::Vector3d& p,
+  const std::vector<Eigen::Vector3d>& points,
+  const std::array<int, 4>& quad);
+
 /// The distance from p to a quad.
 double distanceToQuad(const Eigen::Vector3d& p,
   const std::vector<Eigen::Vector3d>& points,
