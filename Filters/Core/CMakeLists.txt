@@ -4,6 +4,7 @@ set(sources
   BaseTriangulation.cxx
   BaseTriangulationConstruction.cxx
   BaseVertexLabeling.cxx
+  ChebyshevCenter.cxx
   CotangentLaplacian.cxx
   DecompositionTopology.cxx
   EditableTriangleMesh.cxx

@@ -1,5 +1,6 @@
 #include "QuadMeshSmoothing.h"
 
+#include "ChebyshevCenter.h"
 #include "QuadSurfaceDistance.h"
 #include "SurfaceProjector.h"
 
@@ -335,6 +336,51 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
     }
   }
 
+  // The place for free point v, in coordinates of its tangent plane about it, where the corners
+  // of its quads (those it is a side of) are as far from folding as they can be: each such corner
+  // is a triangle (v, a, b) whose signed area is linear in v's place, so positive on one side of
+  // the line ab. A box of twice the ring's size bounds the search.
+  const auto deepestPlace = [&](int v, Eigen::Vector2d& center)
+  {
+    const Eigen::Vector3d& n = pointNormal[v];
+    const Eigen::Vector3d t1 = n.unitOrthogonal(), t2 = n.cross(t1);
+    const auto flat = [&](int u)
+    {
+      const Eigen::Vector3d d = points[u] - points[v];
+      return Eigen::Vector2d(d.dot(t1), d.dot(t2));
+    };
+    std::vector<HalfPlane> halfPlanes;
+    double reach = 0.0;
+    const auto positiveSide = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b)
+    {
+      // Twice the area of (x, a, b) is cross(a, b) + x . (a_y - b_y, b_x - a_x).
+      const Eigen::Vector2d normal(a.y() - b.y(), b.x() - a.x());
+      const double length = normal.norm();
+      if (length > 0.0)
+      {
+        halfPlanes.push_back({ normal / length, (a.x() * b.y() - a.y() * b.x()) / length });
+      }
+      reach = std::max({ reach, a.norm(), b.norm() });
+    };
+    for (int q : around[v])
+    {
+      const auto& quad = quads[q];
+      const int c = static_cast<int>(std::find(quad.begin(), quad.end(), v) - quad.begin());
+      const Eigen::Vector2d next = flat(quad[(c + 1) % 4]), opposite = flat(quad[(c + 2) % 4]),
+                            previous = flat(quad[(c + 3) % 4]);
+      positiveSide(next, previous);     // the corner at v
+      positiveSide(next, opposite);     // the corner at the next point
+      positiveSide(opposite, previous); // the corner at the previous point
+    }
+    for (const Eigen::Vector2d& side : { Eigen::Vector2d(1, 0), Eigen::Vector2d(-1, 0),
+           Eigen::Vector2d(0, 1), Eigen::Vector2d(0, -1) })
+    {
+      halfPlanes.push_back({ -side, 2.0 * reach });
+    }
+    double depth;
+    return reach > 0.0 && chebyshevCenter(halfPlanes, center, depth);
+  };
+
   // Untangling: the points of quads still folded (or nearly) try short moves in their tangent
   // plane (along their curve, for curve points) and keep the one that most improves their worst
   // quad, so folds the averaging could not undo are worked out locally.
@@ -418,21 +464,37 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
           directions.push_back(std::cos(angle) * t1 + std::sin(angle) * t2);
         }
       }
+      // Candidates: the point deepest inside the half-planes of its quads' corners, laid into
+      // the tangent plane (on a flat region, every corner's sign there is linear in the point,
+      // so this undoes any fold the point alone can); then short moves in every direction.
+      std::vector<Eigen::Vector3d> candidates;
+      if (constraints[v].Kind == PointConstraint::Free)
+      {
+        Eigen::Vector2d center;
+        if (deepestPlace(v, center))
+        {
+          const Eigen::Vector3d t1 = oldNormal.unitOrthogonal(), t2 = oldNormal.cross(t1);
+          candidates.push_back(old + center.x() * t1 + center.y() * t2);
+        }
+      }
       for (const Eigen::Vector3d& direction : directions)
       {
         for (const double step : { 0.3, 0.1, 0.03 })
         {
-          pointFace[v] = oldFace;
-          placePoint(v, old + step * length * direction);
-          const Eigen::Vector3d target = points[v];
-          const double q = quality();
-          if (q > bestQuality)
-          {
-            bestQuality = q;
-            best = target;
-            bestNormal = pointNormal[v];
-            bestFace = pointFace[v];
-          }
+          candidates.push_back(old + step * length * direction);
+        }
+      }
+      for (const Eigen::Vector3d& candidate : candidates)
+      {
+        pointFace[v] = oldFace;
+        placePoint(v, candidate);
+        const double q = quality();
+        if (q > bestQuality && covered(v, old))
+        {
+          bestQuality = q;
+          best = points[v];
+          bestNormal = pointNormal[v];
+          bestFace = pointFace[v];
         }
       }
       points[v] = best;
