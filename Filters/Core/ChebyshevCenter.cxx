@@ -45,7 +45,8 @@ bool chebyshevCenter(const std::vector<HalfPlane>& halfPlanes,
         bool feasible = true;
         for (size_t l = 0; l < m && feasible; ++l)
         {
-          feasible = halfPlanes[l].Normal.dot(x) + halfPlanes[l].Offset >= t - 1e-12 * (1 + std::abs(t));
+          feasible =
+            halfPlanes[l].Normal.dot(x) + halfPlanes[l].Offset >= t - 1e-12 * (1 + std::abs(t));
         }
         if (feasible)
         {

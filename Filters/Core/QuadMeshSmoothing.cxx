@@ -372,13 +372,19 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
       positiveSide(next, opposite);     // the corner at the next point
       positiveSide(opposite, previous); // the corner at the previous point
     }
-    for (const Eigen::Vector2d& side : { Eigen::Vector2d(1, 0), Eigen::Vector2d(-1, 0),
-           Eigen::Vector2d(0, 1), Eigen::Vector2d(0, -1) })
+    for (const Eigen::Vector2d& side : { Eigen::Vector2d(1, 0),
+           Eigen::Vector2d(-1, 0),
+           Eigen::Vector2d(0, 1),
+           Eigen::Vector2d(0, -1) })
     {
       halfPlanes.push_back({ -side, 2.0 * reach });
     }
-    double depth;
-    return reach > 0.0 && chebyshevCenter(halfPlanes, center, depth);
+    double depth, now = std::numeric_limits<double>::infinity();
+    for (const HalfPlane& h : halfPlanes)
+    {
+      now = std::min(now, h.Offset); // at the point itself, the origin
+    }
+    return reach > 0.0 && chebyshevCenter(halfPlanes, center, depth) && depth > now;
   };
 
   // Untangling: the points of quads still folded (or nearly) try short moves in their tangent
@@ -464,37 +470,36 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
           directions.push_back(std::cos(angle) * t1 + std::sin(angle) * t2);
         }
       }
-      // Candidates: the point deepest inside the half-planes of its quads' corners, laid into
-      // the tangent plane (on a flat region, every corner's sign there is linear in the point,
-      // so this undoes any fold the point alone can); then short moves in every direction.
-      std::vector<Eigen::Vector3d> candidates;
-      if (constraints[v].Kind == PointConstraint::Free)
+      // First the place deepest inside the half-planes of its quads' corners, in the tangent plane
+      // (on a flat region each corner's sign is linear in the point, so this undoes any fold the
+      // point alone can): taken when it gets deeper than where the point is and its worst quad
+      // better.
+      Eigen::Vector2d center;
+      if (constraints[v].Kind == PointConstraint::Free && deepestPlace(v, center))
       {
-        Eigen::Vector2d center;
-        if (deepestPlace(v, center))
+        const Eigen::Vector3d t1 = oldNormal.unitOrthogonal(), t2 = oldNormal.cross(t1);
+        placePoint(v, old + center.x() * t1 + center.y() * t2);
+        if (quality() > bestQuality && covered(v, old))
         {
-          const Eigen::Vector3d t1 = oldNormal.unitOrthogonal(), t2 = oldNormal.cross(t1);
-          candidates.push_back(old + center.x() * t1 + center.y() * t2);
+          continue;
         }
+        pointFace[v] = oldFace;
       }
+      // Else the best of short moves in every direction.
       for (const Eigen::Vector3d& direction : directions)
       {
         for (const double step : { 0.3, 0.1, 0.03 })
         {
-          candidates.push_back(old + step * length * direction);
-        }
-      }
-      for (const Eigen::Vector3d& candidate : candidates)
-      {
-        pointFace[v] = oldFace;
-        placePoint(v, candidate);
-        const double q = quality();
-        if (q > bestQuality && covered(v, old))
-        {
-          bestQuality = q;
-          best = points[v];
-          bestNormal = pointNormal[v];
-          bestFace = pointFace[v];
+          pointFace[v] = oldFace;
+          placePoint(v, old + step * length * direction);
+          const double q = quality();
+          if (q > bestQuality && covered(v, old))
+          {
+            bestQuality = q;
+            best = points[v];
+            bestNormal = pointNormal[v];
+            bestFace = pointFace[v];
+          }
         }
       }
       points[v] = best;

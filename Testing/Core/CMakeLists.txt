@@ -1,6 +1,7 @@
 # Unit tests of the pure C++ algorithms: no VTK.
 add_executable(TestCore
   TestBaseTriangulation.cxx
+  TestChebyshevCenter.cxx
   TestCotangentLaplacian.cxx
   TestFeatureSet.cxx
   TestHarmonicCellDecomposition.cxx

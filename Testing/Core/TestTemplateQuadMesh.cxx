@@ -263,8 +263,14 @@ TEST(QuadMeshSmoothing, KeepsTheSphereAndSquaresItsQuads)
     return normal;
   };
   QuadMeshSmoothingReport report;
-  ASSERT_TRUE(smoothQuadMesh(
-    points, s.Quads.Quads, constraintsOf(s.Quads), {}, onSphere, {}, QuadMeshSmoothingOptions(), report)
+  ASSERT_TRUE(smoothQuadMesh(points,
+    s.Quads.Quads,
+    constraintsOf(s.Quads),
+    {},
+    onSphere,
+    {},
+    QuadMeshSmoothingOptions(),
+    report)
                 .ok());
   QuadMesh smoothed = s.Quads;
   smoothed.Points = points;
@@ -416,4 +422,69 @@ TEST(QuadMeshStatistics, AFlatGridIsPerfect)
   quadMeshStatistics(points, quads, surface, pointCurve, curves, s);
   EXPECT_NEAR(s.HausdorffDistance, 0.5, 1e-12);
   EXPECT_GT(s.MaxCornerDeviation, 10.0);
+}
+
+TEST(QuadMeshSmoothing, UntanglesAFoldedFlatGrid)
+{
+  // A 4 x 4 grid of unit quads in the plane z = 0, the border fixed, the nine inner points
+  // scrambled; untangling alone (no averaging sweeps) must unfold every quad: on a flat region a
+  // point can go where its quads' corners are all positive.
+  constexpr int side = 5;
+  std::vector<Eigen::Vector3d> points;
+  std::vector<PointConstraint> constraints;
+  for (int j = 0; j < side; ++j)
+  {
+    for (int i = 0; i < side; ++i)
+    {
+      points.emplace_back(i, j, 0.0);
+      PointConstraint c;
+      c.Kind = (i == 0 || j == 0 || i == side - 1 || j == side - 1) ? PointConstraint::Fixed
+                                                                    : PointConstraint::Free;
+      constraints.push_back(c);
+    }
+  }
+  std::vector<std::array<int, 4>> quads;
+  for (int j = 0; j + 1 < side; ++j)
+  {
+    for (int i = 0; i + 1 < side; ++i)
+    {
+      const int a = j * side + i;
+      quads.push_back({ a, a + 1, a + side + 1, a + side });
+    }
+  }
+  // Every inner point pushed a unit length along a direction of its own (a fixed pseudo-random
+  // sequence): four quads fold, and the directional search alone left two of them folded.
+  for (int v = 0; v < side * side; ++v)
+  {
+    if (constraints[v].Kind == PointConstraint::Free)
+    {
+      const double angle = 2.399963 * v; // the golden angle
+      points[v] += Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0);
+    }
+  }
+  const auto folded = [&]()
+  {
+    int count = 0;
+    for (const auto& q : quads)
+    {
+      bool positive = true;
+      for (int c = 0; c < 4; ++c)
+      {
+        positive = positive && cornerScaledJacobian(points, q, c, Eigen::Vector3d::UnitZ()) > 0.0;
+      }
+      count += !positive;
+    }
+    return count;
+  };
+  ASSERT_EQ(folded(), 4);
+  const SurfaceProjection onPlane = [](const Eigen::Vector3d& p, int&, Eigen::Vector3d& normal)
+  {
+    normal = Eigen::Vector3d::UnitZ();
+    return Eigen::Vector3d(p.x(), p.y(), 0.0);
+  };
+  QuadMeshSmoothingOptions options;
+  options.Iterations = 0;
+  QuadMeshSmoothingReport report;
+  ASSERT_TRUE(smoothQuadMesh(points, quads, constraints, {}, onPlane, {}, options, report).ok());
+  EXPECT_EQ(folded(), 0);
 }
