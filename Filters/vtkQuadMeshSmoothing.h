@@ -40,7 +40,8 @@ public:
   ///@}
 
   ///@{
-  /// Fraction of the way to the neighbours' average per sweep. Range [0.01, 1], default 0.5.
+  /// Fraction of the way to the neighbours' average per sweep. Range [0.01, 1], default 1: the
+  /// whole way converges twice as fast as half, and the fold checks shorten any move that needs it.
   vtkSetClampMacro(RelaxationFactor, double, 0.01, 1.0);
   vtkGetMacro(RelaxationFactor, double);
   ///@}
@@ -81,7 +82,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int NumberOfIterations = 30;
-  double RelaxationFactor = 0.5;
+  double RelaxationFactor = 1.0;
   double ConvergenceTolerance = 1e-6;
   double MaxSurfaceDistance = 0.01;
   double SnapTolerance = 0.01;

@@ -60,7 +60,7 @@ public:
   ///@}
 
   ///@{
-  /// Stage 4 (see vtkQuadMeshSmoothing). Defaults 30, 0.5, 0.01.
+  /// Stage 4 (see vtkQuadMeshSmoothing). Defaults 30, 1, 0.01.
   vtkSetClampMacro(NumberOfIterations, int, 0, 1000);
   vtkGetMacro(NumberOfIterations, int);
   vtkSetClampMacro(RelaxationFactor, double, 0.01, 1.0);
@@ -88,7 +88,7 @@ protected:
   double Lambda = 10.0;
   bool ConvexPairsOnly = true;
   int NumberOfIterations = 30;
-  double RelaxationFactor = 0.5;
+  double RelaxationFactor = 1.0;
   double MaxSurfaceDistance = 0.01;
 
 private:

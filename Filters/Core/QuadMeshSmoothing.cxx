@@ -280,6 +280,184 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
     }
     return true;
   };
+  // The place for free point v, in coordinates of its tangent plane about it, where the corners
+  // of its quads (those it is a side of) are as far from folding as they can be: each such corner
+  // is a triangle (v, a, b) whose signed area is linear in v's place, so positive on one side of
+  // the line ab. A box of twice the ring's size bounds the search.
+  const auto deepestPlace = [&](int v, Eigen::Vector2d& center)
+  {
+    const Eigen::Vector3d& n = pointNormal[v];
+    const Eigen::Vector3d t1 = n.unitOrthogonal(), t2 = n.cross(t1);
+    const auto flat = [&](int u)
+    {
+      const Eigen::Vector3d d = points[u] - points[v];
+      return Eigen::Vector2d(d.dot(t1), d.dot(t2));
+    };
+    std::vector<HalfPlane> halfPlanes;
+    double reach = 0.0;
+    const auto positiveSide = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b)
+    {
+      // Twice the area of (x, a, b) is cross(a, b) + x . (a_y - b_y, b_x - a_x).
+      const Eigen::Vector2d normal(a.y() - b.y(), b.x() - a.x());
+      const double length = normal.norm();
+      if (length > 0.0)
+      {
+        halfPlanes.push_back({ normal / length, (a.x() * b.y() - a.y() * b.x()) / length });
+      }
+      reach = std::max({ reach, a.norm(), b.norm() });
+    };
+    for (int q : around[v])
+    {
+      const auto& quad = quads[q];
+      const int c = static_cast<int>(std::find(quad.begin(), quad.end(), v) - quad.begin());
+      const Eigen::Vector2d next = flat(quad[(c + 1) % 4]), opposite = flat(quad[(c + 2) % 4]),
+                            previous = flat(quad[(c + 3) % 4]);
+      positiveSide(next, previous);     // the corner at v
+      positiveSide(next, opposite);     // the corner at the next point
+      positiveSide(opposite, previous); // the corner at the previous point
+    }
+    for (const Eigen::Vector2d& side : { Eigen::Vector2d(1, 0),
+           Eigen::Vector2d(-1, 0),
+           Eigen::Vector2d(0, 1),
+           Eigen::Vector2d(0, -1) })
+    {
+      halfPlanes.push_back({ -side, 2.0 * reach });
+    }
+    double depth, now = std::numeric_limits<double>::infinity();
+    for (const HalfPlane& h : halfPlanes)
+    {
+      now = std::min(now, h.Offset); // at the point itself, the origin
+    }
+    return reach > 0.0 && chebyshevCenter(halfPlanes, center, depth) && depth > now;
+  };
+
+  // Untangling: the points of quads still folded (or nearly) try short moves in their tangent
+  // plane (along their curve, for curve points) and keep the one that most improves their worst
+  // quad, so folds the averaging could not undo are worked out locally.
+  const auto untangle = [&]()
+  {
+    constexpr double wanted = 0.05;
+    for (int sweep = 0; sweep < options.UntangleSweeps; ++sweep)
+    {
+      std::vector<char> bad(n, 0);
+      bool any = false;
+      for (const auto& q : quads)
+      {
+        if (worstCorner(points, q, quadNormal(pointNormal, q)) < wanted)
+        {
+          for (int v : q)
+          {
+            bad[v] = constraints[v].Kind != PointConstraint::Fixed;
+            any = any || bad[v];
+          }
+        }
+      }
+      if (!any)
+      {
+        break;
+      }
+      for (int v = 0; v < n; ++v)
+      {
+        if (!bad[v] || neighbors[v].empty())
+        {
+          continue;
+        }
+        // The worst quad around v; a place that inverts a quad that was not, or collapses a side,
+        // is never better.
+        std::vector<char> wasValid;
+        for (int q : around[v])
+        {
+          wasValid.push_back(ownWorstCorner(points, quads[q]) > 0.0);
+        }
+        const auto quality = [&]()
+        {
+          double worst = 1.0;
+          for (size_t k = 0; k < around[v].size(); ++k)
+          {
+            const auto& q = quads[around[v][k]];
+            if (brokenBy(points, q, wasValid[k]))
+            {
+              return -std::numeric_limits<double>::infinity();
+            }
+            worst = std::min(worst, worstCorner(points, q, quadNormal(pointNormal, q)));
+          }
+          return worst;
+        };
+        double length = 0.0;
+        for (int u : neighbors[v])
+        {
+          length += (points[u] - points[v]).norm();
+        }
+        length /= static_cast<double>(neighbors[v].size());
+        const Eigen::Vector3d old = points[v], oldNormal = pointNormal[v];
+        const int oldFace = pointFace[v];
+        Eigen::Vector3d best = old, bestNormal = oldNormal;
+        int bestFace = oldFace;
+        double bestQuality = quality();
+        // Directions: eight in the tangent plane, or the two along the curve.
+        std::vector<Eigen::Vector3d> directions;
+        if (constraints[v].Kind >= 0)
+        {
+          // The curve's direction here: a nudge towards a neighbour on the curve, projected back.
+          const Eigen::Vector3d toward = (points[neighbors[v][0]] - old).normalized();
+          const Eigen::Vector3d along =
+            closestPointOnPolyline(polylines[constraints[v].Kind], old + 0.1 * length * toward) -
+            old;
+          if (along.norm() > 0.0)
+          {
+            directions = { along.normalized(), -along.normalized() };
+          }
+        }
+        else
+        {
+          const Eigen::Vector3d t1 = oldNormal.unitOrthogonal(), t2 = oldNormal.cross(t1);
+          for (int k = 0; k < 8; ++k)
+          {
+            const double angle = k * 3.14159265358979323846 / 4.0;
+            directions.push_back(std::cos(angle) * t1 + std::sin(angle) * t2);
+          }
+        }
+        // First the place deepest inside the half-planes of its quads' corners, in the tangent
+        // plane (on a flat region each corner's sign is linear in the point, so this undoes any
+        // fold the point alone can): taken when it gets deeper than where the point is and its
+        // worst quad better.
+        Eigen::Vector2d center;
+        if (constraints[v].Kind == PointConstraint::Free && deepestPlace(v, center))
+        {
+          const Eigen::Vector3d t1 = oldNormal.unitOrthogonal(), t2 = oldNormal.cross(t1);
+          placePoint(v, old + center.x() * t1 + center.y() * t2);
+          if (quality() > bestQuality && covered(v, old))
+          {
+            continue;
+          }
+          pointFace[v] = oldFace;
+        }
+        // Else the best of short moves in every direction.
+        for (const Eigen::Vector3d& direction : directions)
+        {
+          for (const double step : { 0.3, 0.1, 0.03 })
+          {
+            pointFace[v] = oldFace;
+            placePoint(v, old + step * length * direction);
+            const double q = quality();
+            if (q > bestQuality && covered(v, old))
+            {
+              bestQuality = q;
+              best = points[v];
+              bestNormal = pointNormal[v];
+              bestFace = pointFace[v];
+            }
+          }
+        }
+        points[v] = best;
+        pointNormal[v] = bestNormal;
+        pointFace[v] = bestFace;
+      }
+    }
+  };
+  // Folds first worked out, so the averaging starts from (and keeps) as many valid quads as it
+  // can; then again after it.
+  untangle();
   for (int iteration = 0; iteration < options.Iterations; ++iteration)
   {
     reassignSamples();
@@ -336,177 +514,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
     }
   }
 
-  // The place for free point v, in coordinates of its tangent plane about it, where the corners
-  // of its quads (those it is a side of) are as far from folding as they can be: each such corner
-  // is a triangle (v, a, b) whose signed area is linear in v's place, so positive on one side of
-  // the line ab. A box of twice the ring's size bounds the search.
-  const auto deepestPlace = [&](int v, Eigen::Vector2d& center)
-  {
-    const Eigen::Vector3d& n = pointNormal[v];
-    const Eigen::Vector3d t1 = n.unitOrthogonal(), t2 = n.cross(t1);
-    const auto flat = [&](int u)
-    {
-      const Eigen::Vector3d d = points[u] - points[v];
-      return Eigen::Vector2d(d.dot(t1), d.dot(t2));
-    };
-    std::vector<HalfPlane> halfPlanes;
-    double reach = 0.0;
-    const auto positiveSide = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b)
-    {
-      // Twice the area of (x, a, b) is cross(a, b) + x . (a_y - b_y, b_x - a_x).
-      const Eigen::Vector2d normal(a.y() - b.y(), b.x() - a.x());
-      const double length = normal.norm();
-      if (length > 0.0)
-      {
-        halfPlanes.push_back({ normal / length, (a.x() * b.y() - a.y() * b.x()) / length });
-      }
-      reach = std::max({ reach, a.norm(), b.norm() });
-    };
-    for (int q : around[v])
-    {
-      const auto& quad = quads[q];
-      const int c = static_cast<int>(std::find(quad.begin(), quad.end(), v) - quad.begin());
-      const Eigen::Vector2d next = flat(quad[(c + 1) % 4]), opposite = flat(quad[(c + 2) % 4]),
-                            previous = flat(quad[(c + 3) % 4]);
-      positiveSide(next, previous);     // the corner at v
-      positiveSide(next, opposite);     // the corner at the next point
-      positiveSide(opposite, previous); // the corner at the previous point
-    }
-    for (const Eigen::Vector2d& side : { Eigen::Vector2d(1, 0),
-           Eigen::Vector2d(-1, 0),
-           Eigen::Vector2d(0, 1),
-           Eigen::Vector2d(0, -1) })
-    {
-      halfPlanes.push_back({ -side, 2.0 * reach });
-    }
-    double depth, now = std::numeric_limits<double>::infinity();
-    for (const HalfPlane& h : halfPlanes)
-    {
-      now = std::min(now, h.Offset); // at the point itself, the origin
-    }
-    return reach > 0.0 && chebyshevCenter(halfPlanes, center, depth) && depth > now;
-  };
-
-  // Untangling: the points of quads still folded (or nearly) try short moves in their tangent
-  // plane (along their curve, for curve points) and keep the one that most improves their worst
-  // quad, so folds the averaging could not undo are worked out locally.
-  constexpr double wanted = 0.05;
-  for (int sweep = 0; sweep < options.UntangleSweeps; ++sweep)
-  {
-    std::vector<char> bad(n, 0);
-    bool any = false;
-    for (const auto& q : quads)
-    {
-      if (worstCorner(points, q, quadNormal(pointNormal, q)) < wanted)
-      {
-        for (int v : q)
-        {
-          bad[v] = constraints[v].Kind != PointConstraint::Fixed;
-          any = any || bad[v];
-        }
-      }
-    }
-    if (!any)
-    {
-      break;
-    }
-    for (int v = 0; v < n; ++v)
-    {
-      if (!bad[v] || neighbors[v].empty())
-      {
-        continue;
-      }
-      // The worst quad around v; a place that inverts a quad that was not, or collapses a side, is
-      // never better.
-      std::vector<char> wasValid;
-      for (int q : around[v])
-      {
-        wasValid.push_back(ownWorstCorner(points, quads[q]) > 0.0);
-      }
-      const auto quality = [&]()
-      {
-        double worst = 1.0;
-        for (size_t k = 0; k < around[v].size(); ++k)
-        {
-          const auto& q = quads[around[v][k]];
-          if (brokenBy(points, q, wasValid[k]))
-          {
-            return -std::numeric_limits<double>::infinity();
-          }
-          worst = std::min(worst, worstCorner(points, q, quadNormal(pointNormal, q)));
-        }
-        return worst;
-      };
-      double length = 0.0;
-      for (int u : neighbors[v])
-      {
-        length += (points[u] - points[v]).norm();
-      }
-      length /= static_cast<double>(neighbors[v].size());
-      const Eigen::Vector3d old = points[v], oldNormal = pointNormal[v];
-      const int oldFace = pointFace[v];
-      Eigen::Vector3d best = old, bestNormal = oldNormal;
-      int bestFace = oldFace;
-      double bestQuality = quality();
-      // Directions: eight in the tangent plane, or the two along the curve.
-      std::vector<Eigen::Vector3d> directions;
-      if (constraints[v].Kind >= 0)
-      {
-        // The curve's direction here: a nudge towards a neighbour on the curve, projected back.
-        const Eigen::Vector3d toward = (points[neighbors[v][0]] - old).normalized();
-        const Eigen::Vector3d along =
-          closestPointOnPolyline(polylines[constraints[v].Kind], old + 0.1 * length * toward) - old;
-        if (along.norm() > 0.0)
-        {
-          directions = { along.normalized(), -along.normalized() };
-        }
-      }
-      else
-      {
-        const Eigen::Vector3d t1 = oldNormal.unitOrthogonal(), t2 = oldNormal.cross(t1);
-        for (int k = 0; k < 8; ++k)
-        {
-          const double angle = k * 3.14159265358979323846 / 4.0;
-          directions.push_back(std::cos(angle) * t1 + std::sin(angle) * t2);
-        }
-      }
-      // First the place deepest inside the half-planes of its quads' corners, in the tangent plane
-      // (on a flat region each corner's sign is linear in the point, so this undoes any fold the
-      // point alone can): taken when it gets deeper than where the point is and its worst quad
-      // better.
-      Eigen::Vector2d center;
-      if (constraints[v].Kind == PointConstraint::Free && deepestPlace(v, center))
-      {
-        const Eigen::Vector3d t1 = oldNormal.unitOrthogonal(), t2 = oldNormal.cross(t1);
-        placePoint(v, old + center.x() * t1 + center.y() * t2);
-        if (quality() > bestQuality && covered(v, old))
-        {
-          continue;
-        }
-        pointFace[v] = oldFace;
-      }
-      // Else the best of short moves in every direction.
-      for (const Eigen::Vector3d& direction : directions)
-      {
-        for (const double step : { 0.3, 0.1, 0.03 })
-        {
-          pointFace[v] = oldFace;
-          placePoint(v, old + step * length * direction);
-          const double q = quality();
-          if (q > bestQuality && covered(v, old))
-          {
-            bestQuality = q;
-            best = points[v];
-            bestNormal = pointNormal[v];
-            bestFace = pointFace[v];
-          }
-        }
-      }
-      points[v] = best;
-      pointNormal[v] = bestNormal;
-      pointFace[v] = bestFace;
-    }
-  }
+  untangle();
   return Status();
 }
 

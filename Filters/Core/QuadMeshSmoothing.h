@@ -34,7 +34,7 @@ namespace tqm
 struct QuadMeshSmoothingOptions
 {
   int Iterations = 30;     ///< at most this many sweeps
-  double Relaxation = 0.5; ///< fraction of the way to the neighbours' average, in (0, 1]
+  double Relaxation = 1.0; ///< fraction of the way to the neighbours' average, in (0, 1]
   double Tolerance = 1e-6; ///< stop when no point moves farther (absolute length)
   /// Then, sweeps of local moves for the points of folded or nearly folded quads.
   int UntangleSweeps = 10;

@@ -359,9 +359,9 @@
         <Documentation>Most sweeps over the points. Default 30.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="RelaxationFactor" command="SetRelaxationFactor"
-        number_of_elements="1" default_values="0.5">
+        number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0.01" max="1"/>
-        <Documentation>Fraction of the way to the neighbours' average per sweep. Default 0.5.</Documentation>
+        <Documentation>Fraction of the way to the neighbours' average per sweep. Default 1.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaxSurfaceDistance" command="SetMaxSurfaceDistance"
         number_of_elements="1" default_values="0.01">
@@ -512,9 +512,9 @@
         <Documentation>Stage 4: smoothing sweeps. Default 30.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="RelaxationFactor" command="SetRelaxationFactor"
-        number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="1"/>
-        <Documentation>Stage 4: fraction of the way per sweep. Default 0.5.</Documentation>
+        <Documentation>Stage 4: fraction of the way per sweep. Default 1.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaxSurfaceDistance" command="SetMaxSurfaceDistance"
         number_of_elements="1" default_values="0.01" panel_visibility="advanced">

@@ -405,7 +405,7 @@ TEST(vtkQuadMeshSmoothing, SmoothsWithoutFoldingAndKeepsTheCurves)
   std::ostringstream os;
   smoothing->Print(os);
   for (const char* name :
-    { "NumberOfIterations: 30", "RelaxationFactor: 0.5", "SnapTolerance: 0.01" })
+    { "NumberOfIterations: 30", "RelaxationFactor: 1", "SnapTolerance: 0.01" })
   {
     EXPECT_NE(os.str().find(name), std::string::npos) << name;
   }
