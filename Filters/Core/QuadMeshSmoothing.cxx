@@ -234,8 +234,10 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
       quadSamples[sampleQuad[s]].push_back(static_cast<int>(s));
       if (nearest > options.MaxSurfaceDistance)
       {
-        const Eigen::Vector3d gap =
-          surfaceSamples[s] - closestPointOnQuad(surfaceSamples[s], points, quads[sampleQuad[s]]);
+        // The quad's points are pulled towards the sample by twice the gap (the largest gap,
+        // if several): the averaging, which drew them away, takes about half of it back.
+        const Eigen::Vector3d gap = 2.0 *
+          (surfaceSamples[s] - closestPointOnQuad(surfaceSamples[s], points, quads[sampleQuad[s]]));
         for (int v : quads[sampleQuad[s]])
         {
           pull[v] = gap.norm() > pull[v].norm() ? gap : pull[v];

@@ -12,10 +12,14 @@
 // where it had none, or make an already bad quad worse, is halved up to four times and otherwise
 // dropped: no fold-overs are created. So is a move that leaves a surface sample (a vertex of the
 // input) farther than MaxSurfaceDistance from the quads around the point, and farther than before:
-// averaging alone slides the mesh off tips and thin ridges, shaving them.
-// Iterations stop early when the largest move falls below Tolerance. Then the points of quads
-// still folded or nearly so (worst scaled Jacobian below 0.05) try short moves in their tangent
-// plane (along their curve) and keep the best for their worst quad (UntangleSweeps sweeps).
+// averaging alone slides the mesh off tips and thin ridges, shaving them; and the points of a quad
+// farther than that from its nearest samples are pulled towards them.
+// Free points average their neighbours laid into their tangent plane at their true distances.
+// Iterations stop early when the largest move falls below Tolerance. Before and after them, the
+// points of quads folded or nearly so (worst scaled Jacobian below 0.05) are untangled
+// (UntangleSweeps sweeps): a free point goes to the Chebyshev centre of the half-planes its quads'
+// corners need in its tangent plane when that betters its worst quad, else every point tries short
+// moves in its tangent plane (along its curve) and keeps the best for its worst quad.
 #ifndef tqm_QuadMeshSmoothing_h
 #define tqm_QuadMeshSmoothing_h
 
