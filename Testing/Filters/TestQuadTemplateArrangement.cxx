@@ -283,59 +283,57 @@ TEST(vtkQuadTemplateArrangement, NeedsBothOutputsOfStageTwo)
 
 TEST(vtkQuadTemplateArrangement, SharedMeshes)
 {
-  if (sharedFile("meshes/MANIFEST.md").empty())
+  const bool shared = forEachSharedCase(
+    [](const std::string& name,
+      vtkPolyData* mesh,
+      vtkPolyData* features,
+      const tqm::SurfaceMesh& surface)
+    {
+      auto q = templateQuadMesh(mesh, features, 4);
+      ASSERT_GT(q->GetNumberOfCells(), 0) << name;
+      // The default never leaves more triangles unpaired than the maximum cardinality matching.
+      auto byCount =
+        templateQuadMesh(mesh, features, 4, vtkQuadTemplateArrangement::MAXIMUM_CARDINALITY);
+      EXPECT_EQ(q->GetFieldData()->GetArray("SingularCount")->GetComponent(0, 0),
+        byCount->GetFieldData()->GetArray("SingularCount")->GetComponent(0, 0))
+        << name;
+      const QuadStats s = expectValidQuadMesh(
+        q, surface.eulerCharacteristic(), surface.boundaryLoops().empty(), name);
+      expectCurvesReproduced(q, mesh, features, 4, name);
+      // Stage 4 on it: curves kept, no corner folded that was not, corners squarer.
+      vtkNew<vtkQuadMeshSmoothing> smoothing;
+      smoothing->SetInputData(0, q);
+      smoothing->SetSurfaceData(mesh);
+      smoothing->SetFeaturesData(features);
+      ASSERT_EQ(smoothing->GetExecutive()->Update(), 1) << name;
+      const QuadStats smoothed = expectValidQuadMesh(smoothing->GetOutput(),
+        surface.eulerCharacteristic(),
+        surface.boundaryLoops().empty(),
+        name + ", smoothed");
+      expectCurvesReproduced(smoothing->GetOutput(), mesh, features, 4, name + ", smoothed");
+      EXPECT_LE(smoothed.FoldedCorners, s.FoldedCorners) << name;
+      EXPECT_LT(smoothed.MeanAngleDeviation, s.MeanAngleDeviation) << name;
+      // The quad mesh covers the surface: stage 2 gives squeezed patches sites, so no protrusion is
+      // left out (armadillo's were 15 % of the diagonal away before).
+      vtkNew<vtkQuadMeshQuality> quality;
+      quality->SetInputConnection(0, smoothing->GetOutputPort());
+      quality->SetSurfaceData(mesh);
+      quality->SetFeaturesData(features);
+      ASSERT_EQ(quality->GetExecutive()->Update(), 1) << name;
+      vtkFieldData* fd = quality->GetOutput()->GetFieldData();
+      const double hausdorff = fd->GetArray("RelativeHausdorffDistance")->GetComponent(0, 0);
+      EXPECT_LT(hausdorff, name == "armadillo-sites48" ? 0.06 : 0.2) << name; // resolution 4
+      EXPECT_LT(fd->GetArray("RelativeFeatureAlignmentError")->GetComponent(0, 0), 1e-6) << name;
+      std::cout << name << ": smoothed: mean corner deviation " << smoothed.MeanAngleDeviation
+                << " degrees, " << smoothed.FoldedCorners << " folded corners, Hausdorff "
+                << 100.0 * hausdorff << " % of the diagonal\n";
+      std::cout << name << ": " << q->GetNumberOfCells() << " quads, " << s.Extraordinary
+                << " extraordinary vertices, mean corner deviation " << s.MeanAngleDeviation
+                << " degrees, " << s.FoldedCorners << " folded corners\n";
+    });
+  if (!shared)
   {
     GTEST_SKIP() << "../shared/data is not here";
-  }
-  for (const auto& sharedCase : sharedFeatureCases())
-  {
-    const std::string& name = sharedCase.second;
-    vtkSmartPointer<vtkPolyData> mesh, features;
-    std::string error;
-    ASSERT_TRUE(readSharedCase(sharedCase, mesh, features, error)) << error;
-    tqm::SurfaceMesh surface;
-    ASSERT_TRUE(tqm::surfaceMeshFromPolyData(mesh, surface).ok());
-    auto q = templateQuadMesh(mesh, features, 4);
-    ASSERT_GT(q->GetNumberOfCells(), 0) << name;
-    // The default never leaves more triangles unpaired than the maximum cardinality matching.
-    auto byCount =
-      templateQuadMesh(mesh, features, 4, vtkQuadTemplateArrangement::MAXIMUM_CARDINALITY);
-    EXPECT_EQ(q->GetFieldData()->GetArray("SingularCount")->GetComponent(0, 0),
-      byCount->GetFieldData()->GetArray("SingularCount")->GetComponent(0, 0))
-      << name;
-    const QuadStats s =
-      expectValidQuadMesh(q, surface.eulerCharacteristic(), surface.boundaryLoops().empty(), name);
-    expectCurvesReproduced(q, mesh, features, 4, name);
-    // Stage 4 on it: curves kept, no corner folded that was not, corners squarer.
-    vtkNew<vtkQuadMeshSmoothing> smoothing;
-    smoothing->SetInputData(0, q);
-    smoothing->SetSurfaceData(mesh);
-    smoothing->SetFeaturesData(features);
-    ASSERT_EQ(smoothing->GetExecutive()->Update(), 1) << name;
-    const QuadStats smoothed = expectValidQuadMesh(smoothing->GetOutput(),
-      surface.eulerCharacteristic(),
-      surface.boundaryLoops().empty(),
-      name + ", smoothed");
-    expectCurvesReproduced(smoothing->GetOutput(), mesh, features, 4, name + ", smoothed");
-    EXPECT_LE(smoothed.FoldedCorners, s.FoldedCorners) << name;
-    EXPECT_LT(smoothed.MeanAngleDeviation, s.MeanAngleDeviation) << name;
-    // The quad mesh covers the surface: stage 2 gives squeezed patches sites, so no protrusion is
-    // left out (armadillo's were 15 % of the diagonal away before).
-    vtkNew<vtkQuadMeshQuality> quality;
-    quality->SetInputConnection(0, smoothing->GetOutputPort());
-    quality->SetSurfaceData(mesh);
-    quality->SetFeaturesData(features);
-    ASSERT_EQ(quality->GetExecutive()->Update(), 1) << name;
-    vtkFieldData* fd = quality->GetOutput()->GetFieldData();
-    const double hausdorff = fd->GetArray("RelativeHausdorffDistance")->GetComponent(0, 0);
-    EXPECT_LT(hausdorff, name == "armadillo-sites48" ? 0.06 : 0.2) << name; // resolution 4
-    EXPECT_LT(fd->GetArray("RelativeFeatureAlignmentError")->GetComponent(0, 0), 1e-6) << name;
-    std::cout << name << ": smoothed: mean corner deviation " << smoothed.MeanAngleDeviation
-              << " degrees, " << smoothed.FoldedCorners << " folded corners, Hausdorff "
-              << 100.0 * hausdorff << " % of the diagonal\n";
-    std::cout << name << ": " << q->GetNumberOfCells() << " quads, " << s.Extraordinary
-              << " extraordinary vertices, mean corner deviation " << s.MeanAngleDeviation
-              << " degrees, " << s.FoldedCorners << " folded corners\n";
   }
 }
 
@@ -527,43 +525,41 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
   // (but on fandisk: quads at concave corners of its curves, which one quad corner cannot fill),
   // and the surface within 1 % of the diagonal of the quads (but mech-holes-shark, 1.24 %, and
   // fandisk, 1.09 %: chords across creases that are not curves).
-  if (sharedFile("meshes/MANIFEST.md").empty())
+  const bool shared = forEachSharedCase(
+    [](const std::string& name,
+      vtkPolyData* mesh,
+      vtkPolyData* features,
+      const tqm::SurfaceMesh& surface)
+    {
+      vtkNew<vtkTemplateQuadRemesher> remesher;
+      remesher->SetInputData(0, mesh);
+      remesher->SetFeaturesData(features);
+      ASSERT_EQ(remesher->GetExecutive()->Update(), 1) << name;
+      vtkPolyData* q = remesher->GetOutput();
+      const int n = static_cast<int>(q->GetFieldData()->GetArray("Resolution")->GetComponent(0, 0));
+      const QuadStats s = expectValidQuadMesh(
+        q, surface.eulerCharacteristic(), surface.boundaryLoops().empty(), name);
+      expectCurvesReproduced(q, mesh, features, n, name);
+      vtkNew<vtkQuadMeshQuality> quality;
+      quality->SetInputData(0, q);
+      quality->SetSurfaceData(mesh);
+      quality->SetFeaturesData(features);
+      ASSERT_EQ(quality->GetExecutive()->Update(), 1) << name;
+      vtkFieldData* fd = quality->GetOutput()->GetFieldData();
+      const double inverted = fd->GetArray("ScaledJacobianBelow0")->GetComponent(0, 0);
+      const double hausdorff = fd->GetArray("RelativeHausdorffDistance")->GetComponent(0, 0);
+      EXPECT_LE(inverted, name == "fandisk-sharp40" ? 3 : 0) << name;
+      EXPECT_LE(hausdorff,
+        name == "mech-holes-shark-sharp40" ? 0.013 : (name == "fandisk-sharp40" ? 0.0115 : 0.01005))
+        << name;
+      EXPECT_LT(fd->GetArray("RelativeFeatureAlignmentError")->GetComponent(0, 0), 1e-6) << name;
+      std::cout << name << ": " << q->GetNumberOfCells() << " quads, mean corner deviation "
+                << s.MeanAngleDeviation << " degrees, " << inverted << " inverted, Hausdorff "
+                << 100.0 * hausdorff << " %\n";
+    });
+  if (!shared)
   {
     GTEST_SKIP() << "../shared/data is not here";
-  }
-  for (const auto& sharedCase : sharedFeatureCases())
-  {
-    const std::string& name = sharedCase.second;
-    vtkSmartPointer<vtkPolyData> mesh, features;
-    std::string error;
-    ASSERT_TRUE(readSharedCase(sharedCase, mesh, features, error)) << error;
-    tqm::SurfaceMesh surface;
-    ASSERT_TRUE(tqm::surfaceMeshFromPolyData(mesh, surface).ok());
-    vtkNew<vtkTemplateQuadRemesher> remesher;
-    remesher->SetInputData(0, mesh);
-    remesher->SetFeaturesData(features);
-    ASSERT_EQ(remesher->GetExecutive()->Update(), 1) << name;
-    vtkPolyData* q = remesher->GetOutput();
-    const int n = static_cast<int>(q->GetFieldData()->GetArray("Resolution")->GetComponent(0, 0));
-    const QuadStats s =
-      expectValidQuadMesh(q, surface.eulerCharacteristic(), surface.boundaryLoops().empty(), name);
-    expectCurvesReproduced(q, mesh, features, n, name);
-    vtkNew<vtkQuadMeshQuality> quality;
-    quality->SetInputData(0, q);
-    quality->SetSurfaceData(mesh);
-    quality->SetFeaturesData(features);
-    ASSERT_EQ(quality->GetExecutive()->Update(), 1) << name;
-    vtkFieldData* fd = quality->GetOutput()->GetFieldData();
-    const double inverted = fd->GetArray("ScaledJacobianBelow0")->GetComponent(0, 0);
-    const double hausdorff = fd->GetArray("RelativeHausdorffDistance")->GetComponent(0, 0);
-    EXPECT_LE(inverted, name == "fandisk-sharp40" ? 3 : 0) << name;
-    EXPECT_LE(hausdorff,
-      name == "mech-holes-shark-sharp40" ? 0.013 : (name == "fandisk-sharp40" ? 0.0115 : 0.01005))
-      << name;
-    EXPECT_LT(fd->GetArray("RelativeFeatureAlignmentError")->GetComponent(0, 0), 1e-6) << name;
-    std::cout << name << ": " << q->GetNumberOfCells() << " quads, mean corner deviation "
-              << s.MeanAngleDeviation << " degrees, " << inverted << " inverted, Hausdorff "
-              << 100.0 * hausdorff << " %\n";
   }
 }
 

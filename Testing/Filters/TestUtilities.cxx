@@ -1,6 +1,8 @@
 #include "TestUtilities.h"
 
 #include "MeshIO.h"
+#include "PolyDataAdapters.h"
+#include "SurfaceMesh.h"
 #include "vtkBaseTriangulation.h"
 #include "vtkFeatureJSONReader.h"
 #include "vtkQuadTemplateArrangement.h"
@@ -66,6 +68,36 @@ bool readSharedCase(const std::pair<std::string, std::string>& sharedCase,
     ? tqmesh::readFeatures(sharedFile("features/" + sharedCase.second + ".json"), mesh, error)
     : nullptr;
   return mesh && features;
+}
+
+bool forEachSharedCase(const std::function<void(const std::string& name,
+    vtkPolyData* mesh,
+    vtkPolyData* features,
+    const tqm::SurfaceMesh& surface)>& visit)
+{
+  if (sharedFile("meshes/MANIFEST.md").empty())
+  {
+    return false;
+  }
+  for (const auto& sharedCase : sharedFeatureCases())
+  {
+    vtkSmartPointer<vtkPolyData> mesh, features;
+    std::string error;
+    tqm::SurfaceMesh surface;
+    if (!readSharedCase(sharedCase, mesh, features, error))
+    {
+      ADD_FAILURE() << sharedCase.second << ": " << error;
+    }
+    else if (const tqm::Status st = tqm::surfaceMeshFromPolyData(mesh, surface); !st)
+    {
+      ADD_FAILURE() << sharedCase.second << ": " << st.message();
+    }
+    else
+    {
+      visit(sharedCase.second, mesh, features, surface);
+    }
+  }
+  return true;
 }
 
 vtkSmartPointer<vtkPolyData> readHexnut()

@@ -5,12 +5,17 @@
 #include <vtkCommand.h>
 #include <vtkSmartPointer.h>
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
 
 class vtkObject;
 class vtkPolyData;
+namespace tqm
+{
+class SurfaceMesh;
+}
 
 namespace tqm::test
 {
@@ -31,6 +36,14 @@ bool readSharedCase(const std::pair<std::string, std::string>& sharedCase,
   vtkSmartPointer<vtkPolyData>& mesh,
   vtkSmartPointer<vtkPolyData>& features,
   std::string& error);
+
+/// Calls `visit` with every shared case read (its name, mesh, features and the mesh as a
+/// tqm::SurfaceMesh), failing the test for a case that cannot be read; false, visiting nothing,
+/// when ../shared/data is not here.
+bool forEachSharedCase(const std::function<void(const std::string& name,
+    vtkPolyData* mesh,
+    vtkPolyData* features,
+    const tqm::SurfaceMesh& surface)>& visit);
 
 /// The bundled default model and its features (features resolved through vtkFeatureJSONReader).
 vtkSmartPointer<vtkPolyData> readHexnut();
