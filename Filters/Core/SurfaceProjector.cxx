@@ -92,6 +92,14 @@ SurfaceProjector::SurfaceProjector(const SurfaceMesh& mesh)
   {
     return;
   }
+  this->Corners.resize(mesh.faceCount());
+  for (int f = 0; f < mesh.faceCount(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      this->Corners[f][c] = V.row(F(f, c)).transpose();
+    }
+  }
   this->Origin = V.colwise().minCoeff().transpose();
   double edges = 0.0;
   for (int e = 0; e < mesh.edgeCount(); ++e)
@@ -167,7 +175,6 @@ Eigen::Vector3d SurfaceProjector::closestPointNear(const Eigen::Vector3d& p,
   {
     return this->closestPoint(p, face, normal);
   }
-  const Eigen::MatrixX3d& V = this->Mesh.positions();
   const Eigen::MatrixX3i& F = this->Mesh.faces();
   Eigen::Vector3d closest = p;
   for (int step = 0; step < 16; ++step)
@@ -180,8 +187,14 @@ Eigen::Vector3d SurfaceProjector::closestPointNear(const Eigen::Vector3d& p,
       for (int i = this->VertexFaceStart[v]; i < this->VertexFaceStart[v + 1]; ++i)
       {
         const int f = this->VertexFaces[i];
-        const Eigen::Vector3d q =
-          closestPointOnTriangle(p, V.row(F(f, 0)), V.row(F(f, 1)), V.row(F(f, 2)));
+        // A face at two or three of the corners was tested at the first.
+        if ((c > 0 && (F(f, 0) == F(face, 0) || F(f, 1) == F(face, 0) || F(f, 2) == F(face, 0))) ||
+          (c > 1 && (F(f, 0) == F(face, 1) || F(f, 1) == F(face, 1) || F(f, 2) == F(face, 1))))
+        {
+          continue;
+        }
+        const auto& corner = this->Corners[f];
+        const Eigen::Vector3d q = closestPointOnTriangle(p, corner[0], corner[1], corner[2]);
         const double d = (q - p).squaredNorm();
         if (d < best || (d == best && f < next))
         {
@@ -197,8 +210,8 @@ Eigen::Vector3d SurfaceProjector::closestPointNear(const Eigen::Vector3d& p,
     }
     face = next;
   }
-  const Eigen::Vector3d a = V.row(F(face, 0)), b = V.row(F(face, 1)), c = V.row(F(face, 2));
-  normal = (b - a).cross(c - a).normalized();
+  const auto& corner = this->Corners[face];
+  normal = (corner[1] - corner[0]).cross(corner[2] - corner[0]).normalized();
   return closest;
 }
 
@@ -206,15 +219,13 @@ Eigen::Vector3d SurfaceProjector::closestPoint(const Eigen::Vector3d& p,
   int& face,
   Eigen::Vector3d& normal) const
 {
-  const Eigen::MatrixX3d& V = this->Mesh.positions();
-  const Eigen::MatrixX3i& F = this->Mesh.faces();
   double best = std::numeric_limits<double>::infinity();
   Eigen::Vector3d closest = p;
   face = -1;
   const auto consider = [&](int f)
   {
-    const Eigen::Vector3d q =
-      closestPointOnTriangle(p, V.row(F(f, 0)), V.row(F(f, 1)), V.row(F(f, 2)));
+    const auto& corner = this->Corners[f];
+    const Eigen::Vector3d q = closestPointOnTriangle(p, corner[0], corner[1], corner[2]);
     const double d = (q - p).squaredNorm();
     if (d < best || (d == best && f < face))
     {
@@ -268,8 +279,8 @@ Eigen::Vector3d SurfaceProjector::closestPoint(const Eigen::Vector3d& p,
       consider(f);
     }
   }
-  const Eigen::Vector3d a = V.row(F(face, 0)), b = V.row(F(face, 1)), c = V.row(F(face, 2));
-  normal = (b - a).cross(c - a).normalized();
+  const auto& corner = this->Corners[face];
+  normal = (corner[1] - corner[0]).cross(corner[2] - corner[0]).normalized();
   return closest;
 }
 

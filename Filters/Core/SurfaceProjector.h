@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -44,6 +45,8 @@ private:
   std::vector<std::int64_t> CellKeys; ///< occupied cells, increasing
   std::vector<int> CellStart;         ///< CSR over CellKeys
   std::vector<int> CellFaces;
+  /// Every face's corner positions, side by side (the mesh's rows are strided in memory).
+  std::vector<std::array<Eigen::Vector3d, 3>> Corners;
   std::vector<int> VertexFaceStart; ///< CSR: the faces at every vertex
   std::vector<int> VertexFaces;
 };
