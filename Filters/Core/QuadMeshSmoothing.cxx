@@ -1,10 +1,12 @@
 #include "QuadMeshSmoothing.h"
 
 #include "ChebyshevCenter.h"
+#include "PositiveDefiniteSolver.h"
 #include "QuadSurfaceDistance.h"
 #include "SurfaceProjector.h"
 
 #include <Eigen/Geometry>
+#include <Eigen/SparseCore>
 
 #include <algorithm>
 #include <cmath>
@@ -459,10 +461,84 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
   };
   // Folds first worked out, so the averaging starts from (and keeps) as many valid quads as it
   // can; then again after it.
+  // The averaging's fixed point in one solve: the free points' moves in their tangent planes that
+  // minimize the sum over edges of squared lengths, curve and fixed points held. Sweeps of local
+  // averaging converge slowly on the long waves; a sweep toward these targets takes them at once.
+  std::vector<int> unknown(n, -1);
+  int unknowns = 0;
+  for (int v = 0; v < n; ++v)
+  {
+    if (constraints[v].Kind == PointConstraint::Free && !neighbors[v].empty())
+    {
+      unknown[v] = unknowns++;
+    }
+  }
+  const auto relaxedPlaces = [&](std::vector<Eigen::Vector3d>& target)
+  {
+    std::vector<Eigen::Matrix<double, 3, 2>> frame(n);
+    for (int v = 0; v < n; ++v)
+    {
+      if (unknown[v] >= 0)
+      {
+        frame[v].col(0) = pointNormal[v].unitOrthogonal();
+        frame[v].col(1) = pointNormal[v].cross(frame[v].col(0));
+      }
+    }
+    std::vector<Eigen::Triplet<double>> entries;
+    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(2 * unknowns, 1);
+    for (int u = 0; u < n; ++u)
+    {
+      if (unknown[u] < 0)
+      {
+        continue;
+      }
+      const int i = 2 * unknown[u];
+      // A small pull to the current place keeps the system definite where no held point is near.
+      double diagonal = 1e-9;
+      for (int v : neighbors[u])
+      {
+        diagonal += 1.0;
+        b.block<2, 1>(i, 0) -= frame[u].transpose() * (points[u] - points[v]);
+        if (unknown[v] >= 0)
+        {
+          const Eigen::Matrix2d coupling = -frame[u].transpose() * frame[v];
+          for (int r = 0; r < 2; ++r)
+          {
+            for (int c = 0; c < 2; ++c)
+            {
+              entries.emplace_back(i + r, 2 * unknown[v] + c, coupling(r, c));
+            }
+          }
+        }
+      }
+      entries.emplace_back(i, i, diagonal);
+      entries.emplace_back(i + 1, i + 1, diagonal);
+    }
+    Eigen::SparseMatrix<double> A(2 * unknowns, 2 * unknowns);
+    A.setFromTriplets(entries.begin(), entries.end());
+    PositiveDefiniteSolver solver;
+    Eigen::MatrixXd x;
+    if (!solver.factor(A) || !solver.solve(b, x))
+    {
+      return false;
+    }
+    target = points;
+    for (int v = 0; v < n; ++v)
+    {
+      if (unknown[v] >= 0)
+      {
+        target[v] += frame[v] * x.block<2, 1>(2 * unknown[v], 0);
+      }
+    }
+    return true;
+  };
+  std::vector<Eigen::Vector3d> relaxed;
   untangle();
   for (int iteration = 0; iteration < options.Iterations; ++iteration)
   {
     reassignSamples();
+    const bool global = unknowns > 0 && options.SolveInterval > 0 &&
+      iteration % options.SolveInterval == 0 && relaxedPlaces(relaxed);
     double largest = 0.0;
     for (int v = 0; v < n; ++v)
     {
@@ -470,7 +546,8 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
       {
         continue;
       }
-      const Eigen::Vector3d average = neighborAverage(v) + pull[v];
+      const Eigen::Vector3d average =
+        (global && unknown[v] >= 0 ? relaxed[v] : neighborAverage(v)) + pull[v];
       // The corner quality of the quads around the point before the move.
       std::vector<double> before;
       std::vector<char> wasValid;

@@ -14,7 +14,8 @@
 // input) farther than MaxSurfaceDistance from the quads around the point, and farther than before:
 // averaging alone slides the mesh off tips and thin ridges, shaving them; and the points of a quad
 // farther than that from its nearest samples are pulled towards them.
-// Free points average their neighbours laid into their tangent plane at their true distances.
+// Free points average their neighbours laid into their tangent plane at their true distances;
+// every SolveInterval sweeps they head for the averaging's fixed point, one sparse solve instead.
 // Iterations stop early when the largest move falls below Tolerance. Before and after them, the
 // points of quads folded or nearly so (worst scaled Jacobian below 0.05) are untangled
 // (UntangleSweeps sweeps): a free point goes to the Chebyshev centre of the half-planes its quads'
@@ -40,6 +41,10 @@ struct QuadMeshSmoothingOptions
   int Iterations = 30;     ///< at most this many sweeps
   double Relaxation = 1.0; ///< fraction of the way to the neighbours' average, in (0, 1]
   double Tolerance = 1e-6; ///< stop when no point moves farther (absolute length)
+  /// Every this many sweeps (from the first), one sweep moves the free points toward the
+  /// averaging's fixed point, solved at once in their tangent planes (the long waves local
+  /// averaging is slow to smooth out); 0: never.
+  int SolveInterval = 10;
   /// Then, sweeps of local moves for the points of folded or nearly folded quads.
   int UntangleSweeps = 10;
   /// A move may not leave a surface sample farther than this (absolute length) from the quads

@@ -488,3 +488,60 @@ TEST(QuadMeshSmoothing, UntanglesAFoldedFlatGrid)
   ASSERT_TRUE(smoothQuadMesh(points, quads, constraints, {}, onPlane, {}, options, report).ok());
   EXPECT_EQ(folded(), 0);
 }
+
+TEST(QuadMeshSmoothing, OneSolvedSweepReachesTheAveragingsFixedPoint)
+{
+  // A 12 x 12 grid of unit quads in the plane, the border held, the inner points shaken: local
+  // averaging needs many sweeps to straighten it, the solved sweep reaches the regular grid (the
+  // fixed point of averaging with that border) at once.
+  constexpr int side = 13;
+  std::vector<Eigen::Vector3d> grid, points;
+  std::vector<PointConstraint> constraints;
+  for (int j = 0; j < side; ++j)
+  {
+    for (int i = 0; i < side; ++i)
+    {
+      grid.emplace_back(i, j, 0.0);
+      PointConstraint c;
+      c.Kind = (i == 0 || j == 0 || i == side - 1 || j == side - 1) ? PointConstraint::Fixed
+                                                                    : PointConstraint::Free;
+      constraints.push_back(c);
+      const double angle = 2.399963 * static_cast<double>(grid.size());
+      points.push_back(grid.back() +
+        (c.Kind == PointConstraint::Free ? 0.2 : 0.0) *
+          Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0));
+    }
+  }
+  std::vector<std::array<int, 4>> quads;
+  for (int j = 0; j + 1 < side; ++j)
+  {
+    for (int i = 0; i + 1 < side; ++i)
+    {
+      const int a = j * side + i;
+      quads.push_back({ a, a + 1, a + side + 1, a + side });
+    }
+  }
+  const SurfaceProjection onPlane = [](const Eigen::Vector3d& p, int&, Eigen::Vector3d& normal)
+  {
+    normal = Eigen::Vector3d::UnitZ();
+    return Eigen::Vector3d(p.x(), p.y(), 0.0);
+  };
+  const auto error = [&](int solveInterval)
+  {
+    std::vector<Eigen::Vector3d> moved = points;
+    QuadMeshSmoothingOptions options;
+    options.Iterations = 1;
+    options.UntangleSweeps = 0;
+    options.SolveInterval = solveInterval;
+    QuadMeshSmoothingReport report;
+    EXPECT_TRUE(smoothQuadMesh(moved, quads, constraints, {}, onPlane, {}, options, report).ok());
+    double worst = 0.0;
+    for (size_t v = 0; v < grid.size(); ++v)
+    {
+      worst = std::max(worst, (moved[v] - grid[v]).norm());
+    }
+    return worst;
+  };
+  EXPECT_LT(error(1), 1e-9);
+  EXPECT_GT(error(0), 0.01); // one sweep of local averaging
+}
