@@ -424,48 +424,71 @@ TEST(QuadMeshStatistics, AFlatGridIsPerfect)
   EXPECT_GT(s.MaxCornerDeviation, 10.0);
 }
 
+namespace
+{
+/// A square grid of unit quads in the plane z = 0 with `side` points a side, its border held.
+struct FlatGrid
+{
+  std::vector<Eigen::Vector3d> Points;
+  std::vector<PointConstraint> Constraints;
+  std::vector<std::array<int, 4>> Quads;
+
+  explicit FlatGrid(int side)
+  {
+    for (int j = 0; j < side; ++j)
+    {
+      for (int i = 0; i < side; ++i)
+      {
+        this->Points.emplace_back(i, j, 0.0);
+        PointConstraint c;
+        c.Kind = (i == 0 || j == 0 || i == side - 1 || j == side - 1) ? PointConstraint::Fixed
+                                                                      : PointConstraint::Free;
+        this->Constraints.push_back(c);
+        if (i + 1 < side && j + 1 < side)
+        {
+          const int a = j * side + i;
+          this->Quads.push_back({ a, a + 1, a + side + 1, a + side });
+        }
+      }
+    }
+  }
+
+  /// The points, every inner one moved `amplitude` along a direction of its own (a fixed
+  /// pseudo-random sequence: golden-angle turns).
+  std::vector<Eigen::Vector3d> shaken(double amplitude) const
+  {
+    std::vector<Eigen::Vector3d> moved = this->Points;
+    for (size_t v = 0; v < moved.size(); ++v)
+    {
+      if (this->Constraints[v].Kind == PointConstraint::Free)
+      {
+        const double angle = 2.399963 * static_cast<double>(v);
+        moved[v] += amplitude * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0);
+      }
+    }
+    return moved;
+  }
+};
+
+Eigen::Vector3d ontoPlane(const Eigen::Vector3d& p, int&, Eigen::Vector3d& normal)
+{
+  normal = Eigen::Vector3d::UnitZ();
+  return Eigen::Vector3d(p.x(), p.y(), 0.0);
+}
+} // namespace
+
 TEST(QuadMeshSmoothing, UntanglesAFoldedFlatGrid)
 {
-  // A 4 x 4 grid of unit quads in the plane z = 0, the border fixed, the nine inner points
-  // scrambled; untangling alone (no averaging sweeps) must unfold every quad: on a flat region a
-  // point can go where its quads' corners are all positive.
-  constexpr int side = 5;
-  std::vector<Eigen::Vector3d> points;
-  std::vector<PointConstraint> constraints;
-  for (int j = 0; j < side; ++j)
-  {
-    for (int i = 0; i < side; ++i)
-    {
-      points.emplace_back(i, j, 0.0);
-      PointConstraint c;
-      c.Kind = (i == 0 || j == 0 || i == side - 1 || j == side - 1) ? PointConstraint::Fixed
-                                                                    : PointConstraint::Free;
-      constraints.push_back(c);
-    }
-  }
-  std::vector<std::array<int, 4>> quads;
-  for (int j = 0; j + 1 < side; ++j)
-  {
-    for (int i = 0; i + 1 < side; ++i)
-    {
-      const int a = j * side + i;
-      quads.push_back({ a, a + 1, a + side + 1, a + side });
-    }
-  }
-  // Every inner point pushed a unit length along a direction of its own (a fixed pseudo-random
-  // sequence): four quads fold, and the directional search alone left two of them folded.
-  for (int v = 0; v < side * side; ++v)
-  {
-    if (constraints[v].Kind == PointConstraint::Free)
-    {
-      const double angle = 2.399963 * v; // the golden angle
-      points[v] += Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0);
-    }
-  }
+  // A 4 x 4 grid of unit quads, the nine inner points pushed a unit length each: four quads fold
+  // (the directional search alone left two of them folded). Untangling alone (no averaging
+  // sweeps) must unfold every quad: on a flat region a point can go where its quads' corners are
+  // all positive.
+  const FlatGrid grid(5);
+  std::vector<Eigen::Vector3d> points = grid.shaken(1.0);
   const auto folded = [&]()
   {
     int count = 0;
-    for (const auto& q : quads)
+    for (const auto& q : grid.Quads)
     {
       bool positive = true;
       for (int c = 0; c < 4; ++c)
@@ -477,68 +500,34 @@ TEST(QuadMeshSmoothing, UntanglesAFoldedFlatGrid)
     return count;
   };
   ASSERT_EQ(folded(), 4);
-  const SurfaceProjection onPlane = [](const Eigen::Vector3d& p, int&, Eigen::Vector3d& normal)
-  {
-    normal = Eigen::Vector3d::UnitZ();
-    return Eigen::Vector3d(p.x(), p.y(), 0.0);
-  };
   QuadMeshSmoothingOptions options;
   options.Iterations = 0;
   QuadMeshSmoothingReport report;
-  ASSERT_TRUE(smoothQuadMesh(points, quads, constraints, {}, onPlane, {}, options, report).ok());
+  ASSERT_TRUE(
+    smoothQuadMesh(points, grid.Quads, grid.Constraints, {}, ontoPlane, {}, options, report).ok());
   EXPECT_EQ(folded(), 0);
 }
 
 TEST(QuadMeshSmoothing, OneSolvedSweepReachesTheAveragingsFixedPoint)
 {
-  // A 12 x 12 grid of unit quads in the plane, the border held, the inner points shaken: local
-  // averaging needs many sweeps to straighten it, the solved sweep reaches the regular grid (the
-  // fixed point of averaging with that border) at once.
-  constexpr int side = 13;
-  std::vector<Eigen::Vector3d> grid, points;
-  std::vector<PointConstraint> constraints;
-  for (int j = 0; j < side; ++j)
-  {
-    for (int i = 0; i < side; ++i)
-    {
-      grid.emplace_back(i, j, 0.0);
-      PointConstraint c;
-      c.Kind = (i == 0 || j == 0 || i == side - 1 || j == side - 1) ? PointConstraint::Fixed
-                                                                    : PointConstraint::Free;
-      constraints.push_back(c);
-      const double angle = 2.399963 * static_cast<double>(grid.size());
-      points.push_back(grid.back() +
-        (c.Kind == PointConstraint::Free ? 0.2 : 0.0) *
-          Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0));
-    }
-  }
-  std::vector<std::array<int, 4>> quads;
-  for (int j = 0; j + 1 < side; ++j)
-  {
-    for (int i = 0; i + 1 < side; ++i)
-    {
-      const int a = j * side + i;
-      quads.push_back({ a, a + 1, a + side + 1, a + side });
-    }
-  }
-  const SurfaceProjection onPlane = [](const Eigen::Vector3d& p, int&, Eigen::Vector3d& normal)
-  {
-    normal = Eigen::Vector3d::UnitZ();
-    return Eigen::Vector3d(p.x(), p.y(), 0.0);
-  };
+  // A 12 x 12 grid of unit quads, the inner points shaken: local averaging needs many sweeps to
+  // straighten it, the solved sweep reaches the regular grid (the fixed point of averaging with
+  // that border) at once.
+  const FlatGrid grid(13);
   const auto error = [&](int solveInterval)
   {
-    std::vector<Eigen::Vector3d> moved = points;
+    std::vector<Eigen::Vector3d> moved = grid.shaken(0.2);
     QuadMeshSmoothingOptions options;
     options.Iterations = 1;
     options.UntangleSweeps = 0;
     options.SolveInterval = solveInterval;
     QuadMeshSmoothingReport report;
-    EXPECT_TRUE(smoothQuadMesh(moved, quads, constraints, {}, onPlane, {}, options, report).ok());
+    EXPECT_TRUE(
+      smoothQuadMesh(moved, grid.Quads, grid.Constraints, {}, ontoPlane, {}, options, report).ok());
     double worst = 0.0;
-    for (size_t v = 0; v < grid.size(); ++v)
+    for (size_t v = 0; v < moved.size(); ++v)
     {
-      worst = std::max(worst, (moved[v] - grid[v]).norm());
+      worst = std::max(worst, (moved[v] - grid.Points[v]).norm());
     }
     return worst;
   };
