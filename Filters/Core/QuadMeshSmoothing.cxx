@@ -1,11 +1,11 @@
 #include "QuadMeshSmoothing.h"
 
 #include "ChebyshevCenter.h"
-#include "PositiveDefiniteSolver.h"
 #include "QuadSurfaceDistance.h"
 #include "SurfaceProjector.h"
 
 #include <Eigen/Geometry>
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
 
 #include <algorithm>
@@ -485,7 +485,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
       }
     }
     std::vector<Eigen::Triplet<double>> entries;
-    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(2 * unknowns, 1);
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(2 * unknowns);
     for (int u = 0; u < n; ++u)
     {
       if (unknown[u] < 0)
@@ -498,7 +498,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
       for (int v : neighbors[u])
       {
         diagonal += 1.0;
-        b.block<2, 1>(i, 0) -= frame[u].transpose() * (points[u] - points[v]);
+        b.segment<2>(i) -= frame[u].transpose() * (points[u] - points[v]);
         if (unknown[v] >= 0)
         {
           const Eigen::Matrix2d coupling = -frame[u].transpose() * frame[v];
@@ -516,9 +516,14 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
     }
     Eigen::SparseMatrix<double> A(2 * unknowns, 2 * unknowns);
     A.setFromTriplets(entries.begin(), entries.end());
-    PositiveDefiniteSolver solver;
-    Eigen::MatrixXd x;
-    if (!solver.factor(A) || !solver.solve(b, x))
+    // Conjugate gradients to a relative residual of 1e-3 (some 50 iterations at 32K unknowns, 450
+    // at 290K): the local sweeps finish the job, and a factorization took 3 s at 290K.
+    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
+    solver.setTolerance(1e-3);
+    solver.setMaxIterations(2000);
+    solver.compute(A);
+    const Eigen::VectorXd x = solver.solve(b);
+    if (solver.info() != Eigen::Success && solver.info() != Eigen::NoConvergence)
     {
       return false;
     }
@@ -527,7 +532,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
     {
       if (unknown[v] >= 0)
       {
-        target[v] += frame[v] * x.block<2, 1>(2 * unknown[v], 0);
+        target[v] += frame[v] * x.segment<2>(2 * unknown[v]);
       }
     }
     return true;

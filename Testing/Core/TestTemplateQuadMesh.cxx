@@ -511,8 +511,8 @@ TEST(QuadMeshSmoothing, UntanglesAFoldedFlatGrid)
 TEST(QuadMeshSmoothing, OneSolvedSweepReachesTheAveragingsFixedPoint)
 {
   // A 12 x 12 grid of unit quads, the inner points shaken: local averaging needs many sweeps to
-  // straighten it, the solved sweep reaches the regular grid (the fixed point of averaging with
-  // that border) at once.
+  // straighten it, the solved sweep gets next to the regular grid (the fixed point of averaging
+  // with that border) at once.
   const FlatGrid grid(13);
   const auto error = [&](int solveInterval)
   {
@@ -531,6 +531,10 @@ TEST(QuadMeshSmoothing, OneSolvedSweepReachesTheAveragingsFixedPoint)
     }
     return worst;
   };
-  EXPECT_LT(error(1), 1e-9);
-  EXPECT_GT(error(0), 0.01); // one sweep of local averaging
+  // The solve stops at a relative residual of 1e-3; the points were shaken by 0.2.
+  const double solved = error(1), local = error(0);
+  std::cout << "largest distance from the regular grid after one sweep: solved " << solved
+            << ", local " << local << "\n";
+  EXPECT_LT(solved, 0.01);
+  EXPECT_LT(solved, 0.1 * local);
 }
