@@ -13,8 +13,11 @@
  * ends stay (sites stage 2 inserted move freely). A move that would create a fold-over (a quad
  * turning against the surface, or a corner with non-positive scaled Jacobian) is shortened or
  * dropped, and so is one that would leave a vertex of the surface farther than MaxSurfaceDistance
- * from the quads (the averaging would pull the mesh off tips). Iterations stop early once no point
- * moves farther than ConvergenceTolerance times the bounding-box diagonal.
+ * from the quads (the averaging would pull the mesh off tips); the points of quads that far from a
+ * surface vertex are pulled towards it. Every tenth sweep heads for the averaging's fixed point,
+ * solved at once; before and after the sweeps the points of folded quads are untangled. Iterations
+ * stop early once no point moves farther than ConvergenceTolerance times the bounding-box diagonal.
+ * See tqm::smoothQuadMesh.
  *
  * Output: the quad mesh with its points moved, every array kept. Field data "SmoothingIterations"
  * and "RejectedMoves".

@@ -2,6 +2,8 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace tqm
@@ -13,6 +15,12 @@ bool chebyshevCenter(const std::vector<HalfPlane>& halfPlanes,
 {
   const size_t m = halfPlanes.size();
   depth = -std::numeric_limits<double>::infinity();
+  // Feasibility is judged relative to the constraints' size.
+  double scale = 1.0;
+  for (const HalfPlane& h : halfPlanes)
+  {
+    scale = std::max(scale, std::abs(h.Offset));
+  }
   bool found = false;
   for (size_t i = 0; i < m; ++i)
   {
@@ -46,7 +54,7 @@ bool chebyshevCenter(const std::vector<HalfPlane>& halfPlanes,
         for (size_t l = 0; l < m && feasible; ++l)
         {
           feasible =
-            halfPlanes[l].Normal.dot(x) + halfPlanes[l].Offset >= t - 1e-12 * (1 + std::abs(t));
+            halfPlanes[l].Normal.dot(x) + halfPlanes[l].Offset >= t - 1e-12 * (scale + std::abs(t));
         }
         if (feasible)
         {

@@ -6,7 +6,6 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/IterativeLinearSolvers>
-#include <Eigen/SparseCore>
 
 #include <algorithm>
 #include <cmath>
@@ -197,12 +196,15 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
   // from the quads around the moved point than MaxSurfaceDistance (or than it was, if farther), so
   // the averaging cannot pull the mesh off tips and ridges it cannot follow.
   std::vector<int> sampleQuad;
-  std::vector<double> sampleDistance;
   std::vector<std::vector<int>> quadSamples(quads.size());
   std::vector<Eigen::Vector3d> pull(n, Eigen::Vector3d::Zero());
   if (options.MaxSurfaceDistance > 0.0)
   {
-    nearestQuads(points, quads, surfaceSamples, sampleQuad, sampleDistance);
+    if (const Status st = nearestQuads(points, quads, surfaceSamples, sampleQuad); !st)
+    {
+      return Status::Error(
+        "the quads do not form a surface to measure distances to: " + st.message());
+    }
   }
   // Samples follow the quads: once a sweep, each not within MaxSurfaceDistance of its quad steps
   // to the nearest quad sharing a point with it (points move little in a sweep).
@@ -335,11 +337,19 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
     return reach > 0.0 && chebyshevCenter(halfPlanes, center, depth) && depth > now;
   };
 
-  // Untangling: the points of quads still folded (or nearly) try short moves in their tangent
-  // plane (along their curve, for curve points) and keep the one that most improves their worst
-  // quad, so folds the averaging could not undo are worked out locally.
+  // Progress: after every sweep, the averaging's and both untanglings'; false when cancelled.
+  const int sweeps = std::max(1, options.Iterations + 2 * options.UntangleSweeps);
+  int sweepsDone = 0;
+  const auto advance = [&]()
+  { return !progress || progress(std::min(1.0, static_cast<double>(++sweepsDone) / sweeps)); };
+
+  // Untangling: every point of a quad still folded (or nearly) goes to its deepest place (above)
+  // when that betters its worst quad, else tries short moves in its tangent plane (along its
+  // curve, for curve points) and keeps the one that most improves its worst quad; so folds are
+  // worked out locally. False when cancelled.
   const auto untangle = [&]()
   {
+    reassignSamples(); // coverage holds here too
     constexpr double wanted = 0.05;
     for (int sweep = 0; sweep < options.UntangleSweeps; ++sweep)
     {
@@ -398,6 +408,9 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
         Eigen::Vector3d best = old, bestNormal = oldNormal;
         int bestFace = oldFace;
         double bestQuality = quality();
+        // An inverted quad is worse than an uncovered vertex: coverage binds only points whose
+        // quads are all valid (nearly folded ones).
+        const bool keepCovered = bestQuality > 0.0;
         // Directions: eight in the tangent plane, or the two along the curve.
         std::vector<Eigen::Vector3d> directions;
         if (constraints[v].Kind >= 0)
@@ -430,7 +443,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
         {
           const Eigen::Vector3d t1 = oldNormal.unitOrthogonal(), t2 = oldNormal.cross(t1);
           placePoint(v, old + center.x() * t1 + center.y() * t2);
-          if (quality() > bestQuality && covered(v, old))
+          if (quality() > bestQuality && (!keepCovered || covered(v, old)))
           {
             continue;
           }
@@ -444,7 +457,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
             pointFace[v] = oldFace;
             placePoint(v, old + step * length * direction);
             const double q = quality();
-            if (q > bestQuality && covered(v, old))
+            if (q > bestQuality && (!keepCovered || covered(v, old)))
             {
               bestQuality = q;
               best = points[v];
@@ -457,10 +470,13 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
         pointNormal[v] = bestNormal;
         pointFace[v] = bestFace;
       }
+      if (!advance())
+      {
+        return false;
+      }
     }
+    return true;
   };
-  // Folds first worked out, so the averaging starts from (and keeps) as many valid quads as it
-  // can; then again after it.
   // The averaging's fixed point in one solve: the free points' moves in their tangent planes that
   // minimize the sum over edges of squared lengths, curve and fixed points held. Sweeps of local
   // averaging converge slowly on the long waves; a sweep toward these targets takes them at once.
@@ -538,7 +554,12 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
     return true;
   };
   std::vector<Eigen::Vector3d> relaxed;
-  untangle();
+  // Folds first worked out, so the averaging starts from (and keeps) as many valid quads as it
+  // can; then again after it.
+  if (!untangle())
+  {
+    return Status::Error("smoothing cancelled");
+  }
   for (int iteration = 0; iteration < options.Iterations; ++iteration)
   {
     reassignSamples();
@@ -562,10 +583,12 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
         wasValid.push_back(ownWorstCorner(points, quads[q]) > 0.0);
       }
       const Eigen::Vector3d old = points[v], oldNormal = pointNormal[v];
+      const int oldFace = pointFace[v];
       double step = options.Relaxation;
       bool accepted = false;
       for (int attempt = 0; attempt < 5 && !accepted; ++attempt, step *= 0.5)
       {
+        pointFace[v] = oldFace;
         placePoint(v, old + step * (average - old));
         accepted = true;
         for (size_t k = 0; k < around[v].size() && accepted; ++k)
@@ -580,6 +603,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
       {
         points[v] = old;
         pointNormal[v] = oldNormal;
+        pointFace[v] = oldFace;
         ++report.RejectedMoves;
         continue;
       }
@@ -587,8 +611,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
     }
     report.Iterations = iteration + 1;
     report.LastMove = largest;
-    const int sweeps = options.Iterations + options.UntangleSweeps;
-    if (progress && !progress(static_cast<double>(iteration + 1) / std::max(1, sweeps)))
+    if (!advance())
     {
       return Status::Error("smoothing cancelled");
     }
@@ -598,7 +621,10 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
     }
   }
 
-  untangle();
+  if (!untangle())
+  {
+    return Status::Error("smoothing cancelled");
+  }
   return Status();
 }
 

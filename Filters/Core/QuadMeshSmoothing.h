@@ -20,7 +20,8 @@
 // points of quads folded or nearly so (worst scaled Jacobian below 0.05) are untangled
 // (UntangleSweeps sweeps): a free point goes to the Chebyshev centre of the half-planes its quads'
 // corners need in its tangent plane when that betters its worst quad, else every point tries short
-// moves in its tangent plane (along its curve) and keeps the best for its worst quad.
+// moves in its tangent plane (along its curve) and keeps the best for its worst quad; coverage
+// binds these moves too, except for points with an inverted quad (a fold is worse).
 #ifndef tqm_QuadMeshSmoothing_h
 #define tqm_QuadMeshSmoothing_h
 
@@ -45,17 +46,19 @@ struct QuadMeshSmoothingOptions
   /// averaging's fixed point, solved at once in their tangent planes (the long waves local
   /// averaging is slow to smooth out); 0: never.
   int SolveInterval = 10;
-  /// Then, sweeps of local moves for the points of folded or nearly folded quads.
+  /// Sweeps of local moves for the points of folded or nearly folded quads, before the averaging
+  /// and again after it.
   int UntangleSweeps = 10;
   /// A move may not leave a surface sample farther than this (absolute length) from the quads
-  /// around the moved point, unless the sample started farther; 0 lets the mesh go anywhere.
+  /// around the moved point, nor farther than it was if it already is; 0 lets the mesh go
+  /// anywhere.
   double MaxSurfaceDistance = 0.0;
 };
 
 struct QuadMeshSmoothingReport
 {
   int Iterations = 0;    ///< sweeps done
-  int RejectedMoves = 0; ///< moves dropped to avoid a fold-over
+  int RejectedMoves = 0; ///< averaging moves dropped (a fold-over, or the surface uncovered)
   double LastMove = 0.0; ///< largest move of the last sweep
 };
 

@@ -102,7 +102,7 @@ void quadMeshStatistics(const std::vector<Eigen::Vector3d>& points,
   }
   std::vector<int> nearest;
   std::vector<double> distance;
-  nearestQuads(points, quads, vertices, nearest, distance);
+  nearestQuads(points, quads, vertices, nearest, &distance); // none if the quads are no surface
   for (double d : distance)
   {
     hausdorff = std::max(hausdorff, d);

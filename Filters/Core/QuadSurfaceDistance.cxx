@@ -2,8 +2,6 @@
 
 #include "SurfaceProjector.h"
 
-#include <algorithm>
-
 namespace tqm
 {
 
@@ -43,27 +41,35 @@ double distanceToQuad(const Eigen::Vector3d& p,
   return (closestPointOnQuad(p, points, quad) - p).norm();
 }
 
-void nearestQuads(const std::vector<Eigen::Vector3d>& points,
+Status nearestQuads(const std::vector<Eigen::Vector3d>& points,
   const std::vector<std::array<int, 4>>& quads,
   const std::vector<Eigen::Vector3d>& samples,
   std::vector<int>& quad,
-  std::vector<double>& distance)
+  std::vector<double>* distance)
 {
   quad.assign(samples.size(), -1);
-  distance.assign(samples.size(), 0.0);
-  SurfaceMesh triangles;
-  if (!quadMeshTriangles(points, quads, triangles))
+  if (distance)
   {
-    return;
+    distance->assign(samples.size(), 0.0);
+  }
+  SurfaceMesh triangles;
+  if (const Status st = quadMeshTriangles(points, quads, triangles); !st)
+  {
+    return st;
   }
   const SurfaceProjector projector(triangles);
   Eigen::Vector3d normal;
   for (size_t s = 0; s < samples.size(); ++s)
   {
     int face = -1;
-    distance[s] = (projector.closestPoint(samples[s], face, normal) - samples[s]).norm();
+    const Eigen::Vector3d closest = projector.closestPoint(samples[s], face, normal);
     quad[s] = face / 2;
+    if (distance)
+    {
+      (*distance)[s] = (closest - samples[s]).norm();
+    }
   }
+  return Status();
 }
 
 } // namespace tqm

@@ -29,13 +29,13 @@ double distanceToQuad(const Eigen::Vector3d& p,
   const std::vector<Eigen::Vector3d>& points,
   const std::array<int, 4>& quad);
 
-/// Every sample's nearest quad (-1 for all when the quads do not form a manifold surface), and
-/// the distance to it.
-void nearestQuads(const std::vector<Eigen::Vector3d>& points,
+/// Every sample's nearest quad, and (if asked for) the distance to it. Fails, leaving -1 for every
+/// sample, when the quads do not form a manifold surface.
+Status nearestQuads(const std::vector<Eigen::Vector3d>& points,
   const std::vector<std::array<int, 4>>& quads,
   const std::vector<Eigen::Vector3d>& samples,
   std::vector<int>& quad,
-  std::vector<double>& distance);
+  std::vector<double>* distance = nullptr);
 
 } // namespace tqm
 

@@ -319,9 +319,12 @@
       label="Quad Mesh Smoothing">
       <Documentation short_help="Stage 4: smooths the quads on the surface without folding them."
         long_help="Moves quad points toward their neighbours' average and back onto the surface, curve points along their curves.">
-        Sites and curve ends stay; a move that would fold a quad is shortened or dropped. Output:
-        the quads with their points moved, every array kept, and field data SmoothingIterations
-        and RejectedMoves.
+        Sites and curve ends stay; a move that would fold a quad, or leave the surface farther than
+        Max Surface Distance from the quads, is shortened or dropped, and quads that far from the
+        surface are pulled towards it. Every tenth sweep heads for the averaging's fixed point,
+        solved at once; folded quads are untangled before and after the sweeps. Output: the quads
+        with their points moved, every array kept, and field data SmoothingIterations and
+        RejectedMoves.
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

@@ -402,8 +402,10 @@ TEST(vtkQuadMeshSmoothing, SmoothsWithoutFoldingAndKeepsTheCurves)
   EXPECT_GT(smoothed->GetFieldData()->GetArray("SmoothingIterations")->GetComponent(0, 0), 0);
   std::ostringstream os;
   smoothing->Print(os);
-  for (const char* name :
-    { "NumberOfIterations: 30", "RelaxationFactor: 1", "SnapTolerance: 0.01" })
+  for (const char* name : { "NumberOfIterations: 30\n",
+         "RelaxationFactor: 1\n",
+         "MaxSurfaceDistance: 0.01\n",
+         "SnapTolerance: 0.01\n" })
   {
     EXPECT_NE(os.str().find(name), std::string::npos) << name;
   }
@@ -480,7 +482,8 @@ TEST(vtkQuadMeshSmoothing, KeepsCoveringTips)
 {
   // Camelhead's ears are thin sheets with sharp tips: averaging alone pulls the quads off them (the
   // surface ends several percent of the diagonal from the mesh); with the surface-distance limit
-  // smoothing leaves the mesh no farther from any input vertex than 1 % or than stage 3 left it.
+  // smoothing leaves the mesh no farther from any input vertex than 1 % or than stage 3 (untangled)
+  // left it.
   vtkSmartPointer<vtkPolyData> mesh, features;
   if (!readCamelhead(mesh, features))
   {
@@ -512,7 +515,7 @@ TEST(vtkQuadMeshSmoothing, KeepsCoveringTips)
     smoothing->SetMaxSurfaceDistance(limit);
     after[limit] = hausdorff(smoothing->GetOutputPort());
   }
-  std::cout << "Hausdorff: stage 3 " << 100.0 * before << " %, smoothed without a limit "
+  std::cout << "Hausdorff: stage 3 untangled " << 100.0 * before << " %, smoothed without a limit "
             << 100.0 * after[0.0] << " %, with " << 100.0 * after[0.01] << " %\n";
   EXPECT_GT(after[0.0], std::max(before, 0.01) + 0.01);
   EXPECT_LE(after[0.01], std::max(before, 0.01) * 1.05);
