@@ -2,6 +2,7 @@
 #include "BaseTriangulationConstruction.h"
 #include "QuadMeshSmoothing.h"
 #include "QuadMeshStatistics.h"
+#include "QuadSurfaceDistance.h"
 #include "SurfaceProjector.h"
 #include "TemplateQuadMesh.h"
 #include "TestMeshes.h"
@@ -18,6 +19,17 @@ using namespace tqm;
 
 namespace
 {
+/// The closest point of the cube [-1, 1]^3's surface to a point near it, with its face's normal.
+Eigen::Vector3d ontoCube(const Eigen::Vector3d& p, int&, Eigen::Vector3d& normal)
+{
+  int axis;
+  p.cwiseAbs().maxCoeff(&axis);
+  Eigen::Vector3d q = p.cwiseMax(-1.0).cwiseMin(1.0);
+  q(axis) = p(axis) > 0 ? 1.0 : -1.0;
+  normal = Eigen::Vector3d::Unit(axis) * q(axis);
+  return q;
+}
+
 struct Staged
 {
   BaseTriangulationResult Stage2;
@@ -308,15 +320,6 @@ TEST(QuadMeshSmoothing, CurvePointsSlideAlongTheCubeEdges)
     s.Stage2.Features.paths(s.Stage2.Mesh.positions());
   // Nudge the free points off the faces' grids, so there is something to smooth.
   std::vector<Eigen::Vector3d> points = s.Quads.Points;
-  const SurfaceProjection onCube = [](const Eigen::Vector3d& p, int&, Eigen::Vector3d& normal)
-  {
-    int axis;
-    p.cwiseAbs().maxCoeff(&axis);
-    Eigen::Vector3d q = p.cwiseMax(-1.0).cwiseMin(1.0);
-    q(axis) = p(axis) > 0 ? 1.0 : -1.0;
-    normal = Eigen::Vector3d::Unit(axis) * q(axis);
-    return q;
-  };
   const std::vector<PointConstraint> constraints = constraintsOf(s.Quads);
   for (size_t v = 0; v < points.size(); ++v)
   {
@@ -325,14 +328,14 @@ TEST(QuadMeshSmoothing, CurvePointsSlideAlongTheCubeEdges)
       Eigen::Vector3d normal;
       int face = -1;
       points[v] =
-        onCube(points[v] + 0.02 * Eigen::Vector3d(std::sin(3.0 * v), std::cos(5.0 * v), 0.0),
+        ontoCube(points[v] + 0.02 * Eigen::Vector3d(std::sin(3.0 * v), std::cos(5.0 * v), 0.0),
           face,
           normal);
     }
   }
   QuadMeshSmoothingReport report;
   ASSERT_TRUE(smoothQuadMesh(
-    points, s.Quads.Quads, constraints, curves, onCube, {}, QuadMeshSmoothingOptions(), report)
+    points, s.Quads.Quads, constraints, curves, ontoCube, {}, QuadMeshSmoothingOptions(), report)
                 .ok());
   for (size_t v = 0; v < points.size(); ++v)
   {
@@ -537,4 +540,49 @@ TEST(QuadMeshSmoothing, OneSolvedSweepReachesTheAveragingsFixedPoint)
             << ", local " << local << "\n";
   EXPECT_LT(solved, 0.01);
   EXPECT_LT(solved, 0.1 * local);
+}
+
+TEST(QuadMeshSmoothing, KeepsTheCubesCornersCovered)
+{
+  // A cube with a site at each face centre: every base triangle covers a corner, which the quads
+  // cut. Averaging rounds the cube towards a sphere, leaving its corners far from the quads; the
+  // surface-distance limit keeps every vertex of the cube within the limit, or within what stage 3
+  // left, of the quads, and the pull towards far vertices brings the quads nearer.
+  const test::MeshData box = test::cube(8);
+  Staged s;
+  ASSERT_NO_FATAL_FAILURE(quadMesh(test::buildMesh(box),
+    test::octahedralSites(box.V),
+    4,
+    MatchingMode::MaximumWeightOfMaximumCardinality,
+    s));
+  std::vector<Eigen::Vector3d> samples(box.V.rows());
+  for (Eigen::Index v = 0; v < box.V.rows(); ++v)
+  {
+    samples[v] = box.V.row(v).transpose();
+  }
+  const auto farthest = [&](const std::vector<Eigen::Vector3d>& points)
+  {
+    std::vector<int> quad;
+    std::vector<double> distance;
+    EXPECT_TRUE(nearestQuads(points, s.Quads.Quads, samples, quad, &distance).ok());
+    return *std::max_element(distance.begin(), distance.end());
+  };
+  const auto smoothed = [&](double limit)
+  {
+    std::vector<Eigen::Vector3d> points = s.Quads.Points;
+    QuadMeshSmoothingOptions options;
+    options.MaxSurfaceDistance = limit;
+    QuadMeshSmoothingReport report;
+    EXPECT_TRUE(smoothQuadMesh(
+      points, s.Quads.Quads, constraintsOf(s.Quads), {}, ontoCube, samples, options, report)
+                  .ok());
+    return farthest(points);
+  };
+  constexpr double limit = 0.05;
+  const double before = farthest(s.Quads.Points), free = smoothed(0.0), limited = smoothed(limit);
+  std::cout << "farthest cube vertex from the quads: stage 3 " << before << ", smoothed freely "
+            << free << ", with the limit " << limited << "\n";
+  EXPECT_LE(limited, std::max(before, limit) + 1e-9);
+  EXPECT_LT(limited, 0.5 * before); // the pull brings the quads nearer than stage 3 left them
+  EXPECT_GT(free, before);
 }
