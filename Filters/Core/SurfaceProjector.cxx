@@ -257,6 +257,14 @@ Eigen::Vector3d SurfaceProjector::closestPoint(const Eigen::Vector3d& p,
           {
             continue; // inside the shell: seen
           }
+          // A cell whose box is farther than the best so far holds nothing closer.
+          const Eigen::Vector3d low = this->Origin + this->CellSize * Eigen::Vector3d(x, y, z);
+          const Eigen::Vector3d gap =
+            (low - p).cwiseMax(p - low - Eigen::Vector3d::Constant(this->CellSize)).cwiseMax(0.0);
+          if (face >= 0 && gap.squaredNorm() > best)
+          {
+            continue;
+          }
           const auto it =
             std::lower_bound(this->CellKeys.begin(), this->CellKeys.end(), key(x, y, z));
           if (it == this->CellKeys.end() || *it != key(x, y, z))
