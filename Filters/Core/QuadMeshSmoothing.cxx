@@ -28,6 +28,16 @@ double cornerScaledJacobian(const std::vector<Eigen::Vector3d>& points,
 
 namespace
 {
+/// Unit tangents t1, t2 = n x t1 of the plane normal to unit n, as columns: the coordinates the
+/// tangent-plane computations work in.
+Eigen::Matrix<double, 3, 2> tangentFrame(const Eigen::Vector3d& n)
+{
+  Eigen::Matrix<double, 3, 2> frame;
+  frame.col(0) = n.unitOrthogonal();
+  frame.col(1) = n.cross(frame.col(0));
+  return frame;
+}
+
 /// The surface's normal over a quad: the mean of its points' surface normals.
 Eigen::Vector3d quadNormal(const std::vector<Eigen::Vector3d>& pointNormal,
   const std::array<int, 4>& q)
@@ -292,13 +302,9 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
   // the line ab. A box of twice the ring's size bounds the search.
   const auto deepestPlace = [&](int v, Eigen::Vector2d& center)
   {
-    const Eigen::Vector3d& n = pointNormal[v];
-    const Eigen::Vector3d t1 = n.unitOrthogonal(), t2 = n.cross(t1);
-    const auto flat = [&](int u)
-    {
-      const Eigen::Vector3d d = points[u] - points[v];
-      return Eigen::Vector2d(d.dot(t1), d.dot(t2));
-    };
+    const Eigen::Matrix<double, 3, 2> frame = tangentFrame(pointNormal[v]);
+    const auto flat = [&](int u) -> Eigen::Vector2d
+    { return frame.transpose() * (points[u] - points[v]); };
     std::vector<HalfPlane> halfPlanes;
     double reach = 0.0;
     const auto positiveSide = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b)
@@ -427,11 +433,11 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
         }
         else
         {
-          const Eigen::Vector3d t1 = oldNormal.unitOrthogonal(), t2 = oldNormal.cross(t1);
+          const Eigen::Matrix<double, 3, 2> frame = tangentFrame(oldNormal);
           for (int k = 0; k < 8; ++k)
           {
             const double angle = k * 3.14159265358979323846 / 4.0;
-            directions.push_back(std::cos(angle) * t1 + std::sin(angle) * t2);
+            directions.push_back(frame * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
           }
         }
         // First the place deepest inside the half-planes of its quads' corners, in the tangent
@@ -441,8 +447,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
         Eigen::Vector2d center;
         if (constraints[v].Kind == PointConstraint::Free && deepestPlace(v, center))
         {
-          const Eigen::Vector3d t1 = oldNormal.unitOrthogonal(), t2 = oldNormal.cross(t1);
-          placePoint(v, old + center.x() * t1 + center.y() * t2);
+          placePoint(v, old + tangentFrame(oldNormal) * center);
           if (quality() > bestQuality && (!keepCovered || covered(v, old)))
           {
             continue;
@@ -494,11 +499,8 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
     std::vector<Eigen::Matrix<double, 3, 2>> frame(n);
     for (int v = 0; v < n; ++v)
     {
-      if (unknown[v] >= 0)
-      {
-        frame[v].col(0) = pointNormal[v].unitOrthogonal();
-        frame[v].col(1) = pointNormal[v].cross(frame[v].col(0));
-      }
+      frame[v] =
+        unknown[v] >= 0 ? tangentFrame(pointNormal[v]) : Eigen::Matrix<double, 3, 2>::Zero();
     }
     std::vector<Eigen::Triplet<double>> entries;
     Eigen::VectorXd b = Eigen::VectorXd::Zero(2 * unknowns);
