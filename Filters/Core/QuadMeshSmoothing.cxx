@@ -103,6 +103,253 @@ double worstCorner(const std::vector<Eigen::Vector3d>& points,
   const double alignment = vectorArea(points, q).dot(n);
   return alignment > 0.0 ? ownWorstCorner(points, q) : -1.0 - std::abs(alignment);
 }
+/// The place for point v, in coordinates of its tangent plane (normal n) about it, where the
+/// corners of its quads (those it is a side of) are as far from folding as they can be: each such
+/// corner is a triangle (v, a, b) whose signed area is linear in v's place, so positive on one
+/// side of the line ab. A box of twice the ring's size bounds the search. False when that place is
+/// no deeper than where v is.
+bool deepestPlace(const std::vector<Eigen::Vector3d>& points,
+  const std::vector<std::array<int, 4>>& quads,
+  const std::vector<int>& around,
+  int v,
+  const Eigen::Vector3d& n,
+  Eigen::Vector2d& center)
+{
+  const Eigen::Matrix<double, 3, 2> frame = tangentFrame(n);
+  const auto flat = [&](int u) -> Eigen::Vector2d
+  { return frame.transpose() * (points[u] - points[v]); };
+  std::vector<HalfPlane> halfPlanes;
+  double reach = 0.0;
+  const auto positiveSide = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b)
+  {
+    // Twice the area of (x, a, b) is cross(a, b) + x . (a_y - b_y, b_x - a_x).
+    const Eigen::Vector2d normal(a.y() - b.y(), b.x() - a.x());
+    const double length = normal.norm();
+    if (length > 0.0)
+    {
+      halfPlanes.push_back({ normal / length, (a.x() * b.y() - a.y() * b.x()) / length });
+    }
+    reach = std::max({ reach, a.norm(), b.norm() });
+  };
+  for (int q : around)
+  {
+    const auto& quad = quads[q];
+    const int c = static_cast<int>(std::find(quad.begin(), quad.end(), v) - quad.begin());
+    const Eigen::Vector2d next = flat(quad[(c + 1) % 4]), opposite = flat(quad[(c + 2) % 4]),
+                          previous = flat(quad[(c + 3) % 4]);
+    positiveSide(next, previous);     // the corner at v
+    positiveSide(next, opposite);     // the corner at the next point
+    positiveSide(opposite, previous); // the corner at the previous point
+  }
+  for (const Eigen::Vector2d& side : { Eigen::Vector2d(1, 0),
+         Eigen::Vector2d(-1, 0),
+         Eigen::Vector2d(0, 1),
+         Eigen::Vector2d(0, -1) })
+  {
+    halfPlanes.push_back({ -side, 2.0 * reach });
+  }
+  double depth, now = std::numeric_limits<double>::infinity();
+  for (const HalfPlane& h : halfPlanes)
+  {
+    now = std::min(now, h.Offset); // at the point itself, the origin
+  }
+  return reach > 0.0 && chebyshevCenter(halfPlanes, center, depth) && depth > now;
+}
+
+/// The averaging's fixed point in one solve: the moves of the points with an unknown index (2 per
+/// point, in its tangent plane) that minimize the sum over edges of squared lengths, the others
+/// held. False when the solve fails.
+bool relaxedPlaces(const std::vector<Eigen::Vector3d>& points,
+  const std::vector<std::vector<int>>& neighbors,
+  const std::vector<Eigen::Vector3d>& pointNormal,
+  const std::vector<int>& unknown,
+  int unknowns,
+  std::vector<Eigen::Vector3d>& target)
+{
+  const int n = static_cast<int>(points.size());
+  std::vector<Eigen::Matrix<double, 3, 2>> frame(n);
+  for (int v = 0; v < n; ++v)
+  {
+    frame[v] = unknown[v] >= 0 ? tangentFrame(pointNormal[v]) : Eigen::Matrix<double, 3, 2>::Zero();
+  }
+  std::vector<Eigen::Triplet<double>> entries;
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(2 * unknowns);
+  for (int u = 0; u < n; ++u)
+  {
+    if (unknown[u] < 0)
+    {
+      continue;
+    }
+    const int i = 2 * unknown[u];
+    // A small pull to the current place keeps the system definite where no held point is near.
+    double diagonal = 1e-9;
+    for (int v : neighbors[u])
+    {
+      diagonal += 1.0;
+      b.segment<2>(i) -= frame[u].transpose() * (points[u] - points[v]);
+      if (unknown[v] >= 0)
+      {
+        const Eigen::Matrix2d coupling = -frame[u].transpose() * frame[v];
+        for (int r = 0; r < 2; ++r)
+        {
+          for (int c = 0; c < 2; ++c)
+          {
+            entries.emplace_back(i + r, 2 * unknown[v] + c, coupling(r, c));
+          }
+        }
+      }
+    }
+    entries.emplace_back(i, i, diagonal);
+    entries.emplace_back(i + 1, i + 1, diagonal);
+  }
+  Eigen::SparseMatrix<double> A(2 * unknowns, 2 * unknowns);
+  A.setFromTriplets(entries.begin(), entries.end());
+  // Conjugate gradients to a relative residual of 1e-3 (some 50 iterations at 32K unknowns, 450
+  // at 290K): the local sweeps finish the job, and a factorization took 3 s at 290K.
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
+  solver.setTolerance(1e-3);
+  solver.setMaxIterations(2000);
+  solver.compute(A);
+  const Eigen::VectorXd x = solver.solve(b);
+  if (solver.info() != Eigen::Success && solver.info() != Eigen::NoConvergence)
+  {
+    return false;
+  }
+  target = points;
+  for (int v = 0; v < n; ++v)
+  {
+    if (unknown[v] >= 0)
+    {
+      target[v] += frame[v] * x.segment<2>(2 * unknown[v]);
+    }
+  }
+  return true;
+}
+
+/// Stage 4's coverage of the surface: every surface sample belongs to its nearest quad, and no
+/// move may take it farther from the quads around the moved point than the limit (or than it was,
+/// if farther), so the averaging cannot pull the mesh off tips and ridges it cannot follow; the
+/// points of a quad farther than the limit from one of its samples are pulled towards it.
+class SurfaceCoverage
+{
+public:
+  SurfaceCoverage(const std::vector<std::array<int, 4>>& quads,
+    const std::vector<std::vector<int>>& around,
+    const std::vector<Eigen::Vector3d>& samples,
+    double limit)
+    : Quads(quads)
+    , Around(around)
+    , Samples(samples)
+    , Limit(limit)
+    , QuadSamples(quads.size())
+    , Pull(around.size(), Eigen::Vector3d::Zero())
+  {
+  }
+
+  /// Every sample to its nearest quad; fails when the quads are no surface.
+  Status assign(const std::vector<Eigen::Vector3d>& points)
+  {
+    return nearestQuads(points, this->Quads, this->Samples, this->SampleQuad);
+  }
+
+  /// Samples follow the quads: once a sweep, each not within the limit of its quad steps to the
+  /// nearest quad sharing a point with it (points move little in a sweep); the pulls are renewed.
+  void follow(const std::vector<Eigen::Vector3d>& points)
+  {
+    for (auto& list : this->QuadSamples)
+    {
+      list.clear();
+    }
+    std::fill(this->Pull.begin(), this->Pull.end(), Eigen::Vector3d::Zero());
+    for (size_t s = 0; s < this->SampleQuad.size(); ++s)
+    {
+      const int current = this->SampleQuad[s];
+      if (current < 0)
+      {
+        continue;
+      }
+      double nearest = distanceToQuad(this->Samples[s], points, this->Quads[current]);
+      for (int c = 0; c < 4 && nearest > this->Limit; ++c)
+      {
+        for (int q : this->Around[this->Quads[current][c]])
+        {
+          const double d = distanceToQuad(this->Samples[s], points, this->Quads[q]);
+          if (d < nearest)
+          {
+            nearest = d;
+            this->SampleQuad[s] = q;
+          }
+        }
+      }
+      const auto& quad = this->Quads[this->SampleQuad[s]];
+      this->QuadSamples[this->SampleQuad[s]].push_back(static_cast<int>(s));
+      if (nearest > this->Limit)
+      {
+        // The quad's points are pulled towards the sample by twice the gap (the largest gap,
+        // if several): the averaging, which drew them away, takes about half of it back.
+        const Eigen::Vector3d gap =
+          2.0 * (this->Samples[s] - closestPointOnQuad(this->Samples[s], points, quad));
+        for (int v : quad)
+        {
+          this->Pull[v] = gap.norm() > this->Pull[v].norm() ? gap : this->Pull[v];
+        }
+      }
+    }
+  }
+
+  /// Whether moving v from `old` to its place in `points` kept the samples of the quads around it
+  /// covered. (v is put back at `old` for a moment to compare.)
+  bool kept(std::vector<Eigen::Vector3d>& points, int v, const Eigen::Vector3d& old) const
+  {
+    for (int q : this->Around[v])
+    {
+      for (int s : this->QuadSamples[q])
+      {
+        if (distanceToQuad(this->Samples[s], points, this->Quads[q]) <= this->Limit)
+        {
+          continue; // the common case, one quad's test
+        }
+        const double after = this->distanceAround(points, s, v);
+        if (after > this->Limit)
+        {
+          const Eigen::Vector3d moved = points[v];
+          points[v] = old;
+          const double before = this->distanceAround(points, s, v);
+          points[v] = moved;
+          if (after > before)
+          {
+            return false;
+          }
+        }
+      }
+    }
+    return true;
+  }
+
+  /// Where point v is pulled, relative to where it is.
+  const Eigen::Vector3d& pull(int v) const { return this->Pull[v]; }
+
+private:
+  /// The distance from sample s to the quads around v.
+  double distanceAround(const std::vector<Eigen::Vector3d>& points, int s, int v) const
+  {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int q : this->Around[v])
+    {
+      nearest = std::min(nearest, distanceToQuad(this->Samples[s], points, this->Quads[q]));
+    }
+    return nearest;
+  }
+
+  const std::vector<std::array<int, 4>>& Quads;
+  const std::vector<std::vector<int>>& Around; ///< the quads at every point
+  const std::vector<Eigen::Vector3d>& Samples;
+  const double Limit;
+  std::vector<int> SampleQuad;               ///< per sample, -1 when coverage is off
+  std::vector<std::vector<int>> QuadSamples; ///< per quad
+  std::vector<Eigen::Vector3d> Pull;         ///< per point
+};
+
 } // namespace
 
 Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
@@ -202,147 +449,16 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
     }
     return points[v] + sum / static_cast<double>(neighbors[v].size());
   };
-  // Coverage: every surface sample belongs to its nearest quad, and no move may take it farther
-  // from the quads around the moved point than MaxSurfaceDistance (or than it was, if farther), so
-  // the averaging cannot pull the mesh off tips and ridges it cannot follow.
-  std::vector<int> sampleQuad;
-  std::vector<std::vector<int>> quadSamples(quads.size());
-  std::vector<Eigen::Vector3d> pull(n, Eigen::Vector3d::Zero());
+  // Coverage (see SurfaceCoverage); off when MaxSurfaceDistance is 0.
+  SurfaceCoverage coverage(quads, around, surfaceSamples, options.MaxSurfaceDistance);
   if (options.MaxSurfaceDistance > 0.0)
   {
-    if (const Status st = nearestQuads(points, quads, surfaceSamples, sampleQuad); !st)
+    if (const Status st = coverage.assign(points); !st)
     {
       return Status::Error(
         "the quads do not form a surface to measure distances to: " + st.message());
     }
   }
-  // Samples follow the quads: once a sweep, each not within MaxSurfaceDistance of its quad steps
-  // to the nearest quad sharing a point with it (points move little in a sweep).
-  const auto reassignSamples = [&]()
-  {
-    for (auto& list : quadSamples)
-    {
-      list.clear();
-    }
-    std::fill(pull.begin(), pull.end(), Eigen::Vector3d::Zero());
-    for (size_t s = 0; s < sampleQuad.size(); ++s)
-    {
-      const int current = sampleQuad[s];
-      if (current < 0)
-      {
-        continue;
-      }
-      double nearest = distanceToQuad(surfaceSamples[s], points, quads[current]);
-      for (int c = 0; c < 4 && nearest > options.MaxSurfaceDistance; ++c)
-      {
-        for (int q : around[quads[current][c]])
-        {
-          const double d = distanceToQuad(surfaceSamples[s], points, quads[q]);
-          if (d < nearest)
-          {
-            nearest = d;
-            sampleQuad[s] = q;
-          }
-        }
-      }
-      quadSamples[sampleQuad[s]].push_back(static_cast<int>(s));
-      if (nearest > options.MaxSurfaceDistance)
-      {
-        // The quad's points are pulled towards the sample by twice the gap (the largest gap,
-        // if several): the averaging, which drew them away, takes about half of it back.
-        const Eigen::Vector3d gap = 2.0 *
-          (surfaceSamples[s] - closestPointOnQuad(surfaceSamples[s], points, quads[sampleQuad[s]]));
-        for (int v : quads[sampleQuad[s]])
-        {
-          pull[v] = gap.norm() > pull[v].norm() ? gap : pull[v];
-        }
-      }
-    }
-  };
-  // The distance from sample s to the quads around v.
-  const auto distanceAround = [&](int s, int v)
-  {
-    double nearest = std::numeric_limits<double>::infinity();
-    for (int q : around[v])
-    {
-      nearest = std::min(nearest, distanceToQuad(surfaceSamples[s], points, quads[q]));
-    }
-    return nearest;
-  };
-  // Whether moving v from `old` kept the samples of the quads around it covered.
-  const auto covered = [&](int v, const Eigen::Vector3d& old)
-  {
-    for (int q : around[v])
-    {
-      for (int s : quadSamples[q])
-      {
-        if (distanceToQuad(surfaceSamples[s], points, quads[q]) <= options.MaxSurfaceDistance)
-        {
-          continue; // the common case, one quad's test
-        }
-        const double after = distanceAround(s, v);
-        if (after > options.MaxSurfaceDistance)
-        {
-          const Eigen::Vector3d moved = points[v];
-          points[v] = old;
-          const double before = distanceAround(s, v);
-          points[v] = moved;
-          if (after > before)
-          {
-            return false;
-          }
-        }
-      }
-    }
-    return true;
-  };
-  // The place for free point v, in coordinates of its tangent plane about it, where the corners
-  // of its quads (those it is a side of) are as far from folding as they can be: each such corner
-  // is a triangle (v, a, b) whose signed area is linear in v's place, so positive on one side of
-  // the line ab. A box of twice the ring's size bounds the search.
-  const auto deepestPlace = [&](int v, Eigen::Vector2d& center)
-  {
-    const Eigen::Matrix<double, 3, 2> frame = tangentFrame(pointNormal[v]);
-    const auto flat = [&](int u) -> Eigen::Vector2d
-    { return frame.transpose() * (points[u] - points[v]); };
-    std::vector<HalfPlane> halfPlanes;
-    double reach = 0.0;
-    const auto positiveSide = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b)
-    {
-      // Twice the area of (x, a, b) is cross(a, b) + x . (a_y - b_y, b_x - a_x).
-      const Eigen::Vector2d normal(a.y() - b.y(), b.x() - a.x());
-      const double length = normal.norm();
-      if (length > 0.0)
-      {
-        halfPlanes.push_back({ normal / length, (a.x() * b.y() - a.y() * b.x()) / length });
-      }
-      reach = std::max({ reach, a.norm(), b.norm() });
-    };
-    for (int q : around[v])
-    {
-      const auto& quad = quads[q];
-      const int c = static_cast<int>(std::find(quad.begin(), quad.end(), v) - quad.begin());
-      const Eigen::Vector2d next = flat(quad[(c + 1) % 4]), opposite = flat(quad[(c + 2) % 4]),
-                            previous = flat(quad[(c + 3) % 4]);
-      positiveSide(next, previous);     // the corner at v
-      positiveSide(next, opposite);     // the corner at the next point
-      positiveSide(opposite, previous); // the corner at the previous point
-    }
-    for (const Eigen::Vector2d& side : { Eigen::Vector2d(1, 0),
-           Eigen::Vector2d(-1, 0),
-           Eigen::Vector2d(0, 1),
-           Eigen::Vector2d(0, -1) })
-    {
-      halfPlanes.push_back({ -side, 2.0 * reach });
-    }
-    double depth, now = std::numeric_limits<double>::infinity();
-    for (const HalfPlane& h : halfPlanes)
-    {
-      now = std::min(now, h.Offset); // at the point itself, the origin
-    }
-    return reach > 0.0 && chebyshevCenter(halfPlanes, center, depth) && depth > now;
-  };
-
   // Progress: after every sweep, the averaging's and both untanglings'; false when cancelled.
   const int sweeps = std::max(1, options.Iterations + 2 * options.UntangleSweeps);
   int sweepsDone = 0;
@@ -355,7 +471,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
   // worked out locally. False when cancelled.
   const auto untangle = [&]()
   {
-    reassignSamples(); // coverage holds here too
+    coverage.follow(points); // coverage holds here too
     constexpr double wanted = 0.05;
     for (int sweep = 0; sweep < options.UntangleSweeps; ++sweep)
     {
@@ -445,10 +561,11 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
         // fold the point alone can): taken when it gets deeper than where the point is and its
         // worst quad better.
         Eigen::Vector2d center;
-        if (constraints[v].Kind == PointConstraint::Free && deepestPlace(v, center))
+        if (constraints[v].Kind == PointConstraint::Free &&
+          deepestPlace(points, quads, around[v], v, pointNormal[v], center))
         {
           placePoint(v, old + tangentFrame(oldNormal) * center);
-          if (quality() > bestQuality && (!keepCovered || covered(v, old)))
+          if (quality() > bestQuality && (!keepCovered || coverage.kept(points, v, old)))
           {
             continue;
           }
@@ -462,7 +579,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
             pointFace[v] = oldFace;
             placePoint(v, old + step * length * direction);
             const double q = quality();
-            if (q > bestQuality && (!keepCovered || covered(v, old)))
+            if (q > bestQuality && (!keepCovered || coverage.kept(points, v, old)))
             {
               bestQuality = q;
               best = points[v];
@@ -482,9 +599,9 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
     }
     return true;
   };
-  // The averaging's fixed point in one solve: the free points' moves in their tangent planes that
-  // minimize the sum over edges of squared lengths, curve and fixed points held. Sweeps of local
-  // averaging converge slowly on the long waves; a sweep toward these targets takes them at once.
+  // The free points are the unknowns of the solved sweeps (relaxedPlaces), curve and fixed points
+  // held: local averaging converges slowly on the long waves, a sweep toward the solution takes
+  // them at once.
   std::vector<int> unknown(n, -1);
   int unknowns = 0;
   for (int v = 0; v < n; ++v)
@@ -494,67 +611,6 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
       unknown[v] = unknowns++;
     }
   }
-  const auto relaxedPlaces = [&](std::vector<Eigen::Vector3d>& target)
-  {
-    std::vector<Eigen::Matrix<double, 3, 2>> frame(n);
-    for (int v = 0; v < n; ++v)
-    {
-      frame[v] =
-        unknown[v] >= 0 ? tangentFrame(pointNormal[v]) : Eigen::Matrix<double, 3, 2>::Zero();
-    }
-    std::vector<Eigen::Triplet<double>> entries;
-    Eigen::VectorXd b = Eigen::VectorXd::Zero(2 * unknowns);
-    for (int u = 0; u < n; ++u)
-    {
-      if (unknown[u] < 0)
-      {
-        continue;
-      }
-      const int i = 2 * unknown[u];
-      // A small pull to the current place keeps the system definite where no held point is near.
-      double diagonal = 1e-9;
-      for (int v : neighbors[u])
-      {
-        diagonal += 1.0;
-        b.segment<2>(i) -= frame[u].transpose() * (points[u] - points[v]);
-        if (unknown[v] >= 0)
-        {
-          const Eigen::Matrix2d coupling = -frame[u].transpose() * frame[v];
-          for (int r = 0; r < 2; ++r)
-          {
-            for (int c = 0; c < 2; ++c)
-            {
-              entries.emplace_back(i + r, 2 * unknown[v] + c, coupling(r, c));
-            }
-          }
-        }
-      }
-      entries.emplace_back(i, i, diagonal);
-      entries.emplace_back(i + 1, i + 1, diagonal);
-    }
-    Eigen::SparseMatrix<double> A(2 * unknowns, 2 * unknowns);
-    A.setFromTriplets(entries.begin(), entries.end());
-    // Conjugate gradients to a relative residual of 1e-3 (some 50 iterations at 32K unknowns, 450
-    // at 290K): the local sweeps finish the job, and a factorization took 3 s at 290K.
-    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
-    solver.setTolerance(1e-3);
-    solver.setMaxIterations(2000);
-    solver.compute(A);
-    const Eigen::VectorXd x = solver.solve(b);
-    if (solver.info() != Eigen::Success && solver.info() != Eigen::NoConvergence)
-    {
-      return false;
-    }
-    target = points;
-    for (int v = 0; v < n; ++v)
-    {
-      if (unknown[v] >= 0)
-      {
-        target[v] += frame[v] * x.segment<2>(2 * unknown[v]);
-      }
-    }
-    return true;
-  };
   std::vector<Eigen::Vector3d> relaxed;
   // Folds first worked out, so the averaging starts from (and keeps) as many valid quads as it
   // can; then again after it.
@@ -564,9 +620,10 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
   }
   for (int iteration = 0; iteration < options.Iterations; ++iteration)
   {
-    reassignSamples();
+    coverage.follow(points);
     const bool global = unknowns > 0 && options.SolveInterval > 0 &&
-      iteration % options.SolveInterval == 0 && relaxedPlaces(relaxed);
+      iteration % options.SolveInterval == 0 &&
+      relaxedPlaces(points, neighbors, pointNormal, unknown, unknowns, relaxed);
     double largest = 0.0;
     for (int v = 0; v < n; ++v)
     {
@@ -575,7 +632,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
         continue;
       }
       const Eigen::Vector3d average =
-        (global && unknown[v] >= 0 ? relaxed[v] : neighborAverage(v)) + pull[v];
+        (global && unknown[v] >= 0 ? relaxed[v] : neighborAverage(v)) + coverage.pull(v);
       // The corner quality of the quads around the point before the move.
       std::vector<double> before;
       std::vector<char> wasValid;
@@ -599,7 +656,7 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
           const double worst = worstCorner(points, q, quadNormal(pointNormal, q));
           accepted = worst > 0.0 || (worst >= before[k] && !brokenBy(points, q, wasValid[k]));
         }
-        accepted = accepted && covered(v, old);
+        accepted = accepted && coverage.kept(points, v, old);
       }
       if (!accepted)
       {
