@@ -135,6 +135,8 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   options.Relaxation = this->RelaxationFactor;
   options.Tolerance = this->ConvergenceTolerance * mesh.boundingBoxDiagonal();
   options.MaxSurfaceDistance = this->MaxSurfaceDistance * mesh.boundingBoxDiagonal();
+  options.SolveInterval = this->SolveInterval;
+  options.UntangleSweeps = this->UntangleSweeps;
   std::vector<Eigen::Vector3d> samples(mesh.vertexCount());
   for (int v = 0; v < mesh.vertexCount(); ++v)
   {
@@ -180,5 +182,7 @@ void vtkQuadMeshSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RelaxationFactor: " << this->RelaxationFactor << "\n";
   os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
   os << indent << "MaxSurfaceDistance: " << this->MaxSurfaceDistance << "\n";
+  os << indent << "SolveInterval: " << this->SolveInterval << "\n";
+  os << indent << "UntangleSweeps: " << this->UntangleSweeps << "\n";
   os << indent << "SnapTolerance: " << this->SnapTolerance << "\n";
 }

@@ -65,6 +65,20 @@ public:
   ///@}
 
   ///@{
+  /// Every this many sweeps (from the first), one sweep heads for the averaging's fixed point,
+  /// solved at once in the free points' tangent planes; 0 never. Range [0, 1000], default 10.
+  vtkSetClampMacro(SolveInterval, int, 0, 1000);
+  vtkGetMacro(SolveInterval, int);
+  ///@}
+
+  ///@{
+  /// Sweeps of untangling for the points of folded or nearly folded quads, before the averaging
+  /// and again after it. Range [0, 100], default 10.
+  vtkSetClampMacro(UntangleSweeps, int, 0, 100);
+  vtkGetMacro(UntangleSweeps, int);
+  ///@}
+
+  ///@{
   /// As vtkHarmonicCellDecomposition's: how far feature points given by coordinates may lie from
   /// the surface, relative to its bounding-box diagonal. Range [0, 1], default 0.01.
   vtkSetClampMacro(SnapTolerance, double, 0.0, 1.0);
@@ -88,6 +102,8 @@ protected:
   double RelaxationFactor = 1.0;
   double ConvergenceTolerance = 1e-6;
   double MaxSurfaceDistance = 0.01;
+  int SolveInterval = 10;
+  int UntangleSweeps = 10;
   double SnapTolerance = 0.01;
 
 private:

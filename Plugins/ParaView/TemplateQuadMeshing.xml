@@ -375,6 +375,23 @@
           mesh keeps covering tips and ridges. 0 turns the limit off. Default 0.01.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="SolveInterval" command="SetSolveInterval"
+        number_of_elements="1" default_values="10" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>
+          Every this many sweeps (from the first), one sweep heads for the averaging's fixed point,
+          solved at once in the free points' tangent planes (local sweeps are slow on long waves).
+          0: never. Default 10.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="UntangleSweeps" command="SetUntangleSweeps"
+        number_of_elements="1" default_values="10" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="100"/>
+        <Documentation>
+          Sweeps of untangling for the points of folded or nearly folded quads, before the
+          averaging and again after it. Default 10.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="ConvergenceTolerance" command="SetConvergenceTolerance"
         number_of_elements="1" default_values="1e-6" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>

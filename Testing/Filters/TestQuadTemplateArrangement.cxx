@@ -405,6 +405,8 @@ TEST(vtkQuadMeshSmoothing, SmoothsWithoutFoldingAndKeepsTheCurves)
   for (const char* name : { "NumberOfIterations: 30\n",
          "RelaxationFactor: 1\n",
          "MaxSurfaceDistance: 0.01\n",
+         "SolveInterval: 10\n",
+         "UntangleSweeps: 10\n",
          "SnapTolerance: 0.01\n" })
   {
     EXPECT_NE(os.str().find(name), std::string::npos) << name;
