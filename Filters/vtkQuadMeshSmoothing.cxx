@@ -137,11 +137,7 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   options.MaxSurfaceDistance = this->MaxSurfaceDistance * mesh.boundingBoxDiagonal();
   options.SolveInterval = this->SolveInterval;
   options.UntangleSweeps = this->UntangleSweeps;
-  std::vector<Eigen::Vector3d> samples(mesh.vertexCount());
-  for (int v = 0; v < mesh.vertexCount(); ++v)
-  {
-    samples[v] = mesh.positions().row(v).transpose();
-  }
+  const std::vector<Eigen::Vector3d> samples = mesh.vertexPositions();
   tqm::QuadMeshSmoothingReport report;
   st = tqm::smoothQuadMesh(points,
     cells,

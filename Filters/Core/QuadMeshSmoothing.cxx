@@ -103,17 +103,17 @@ double worstCorner(const std::vector<Eigen::Vector3d>& points,
   const double alignment = vectorArea(points, q).dot(n);
   return alignment > 0.0 ? ownWorstCorner(points, q) : -1.0 - std::abs(alignment);
 }
-/// The place for point v, in coordinates of its tangent plane (normal n) about it, where the
-/// corners of its quads (those it is a side of) are as far from folding as they can be: each such
-/// corner is a triangle (v, a, b) whose signed area is linear in v's place, so positive on one
-/// side of the line ab. A box of twice the ring's size bounds the search. False when that place is
-/// no deeper than where v is.
+/// The move of point v, in its tangent plane (normal n), to where the corners of its quads (those
+/// it is a side of) are as far from folding as they can be: each such corner is a triangle
+/// (v, a, b) whose signed area is linear in v's place, so positive on one side of the line ab. A
+/// box of twice the ring's size bounds the search. False when that place is no deeper than where v
+/// is.
 bool deepestPlace(const std::vector<Eigen::Vector3d>& points,
   const std::vector<std::array<int, 4>>& quads,
   const std::vector<int>& around,
   int v,
   const Eigen::Vector3d& n,
-  Eigen::Vector2d& center)
+  Eigen::Vector3d& move)
 {
   const Eigen::Matrix<double, 3, 2> frame = tangentFrame(n);
   const auto flat = [&](int u) -> Eigen::Vector2d
@@ -153,7 +153,13 @@ bool deepestPlace(const std::vector<Eigen::Vector3d>& points,
   {
     now = std::min(now, h.Offset); // at the point itself, the origin
   }
-  return reach > 0.0 && chebyshevCenter(halfPlanes, center, depth) && depth > now;
+  Eigen::Vector2d center;
+  if (!(reach > 0.0 && chebyshevCenter(halfPlanes, center, depth) && depth > now))
+  {
+    return false;
+  }
+  move = frame * center;
+  return true;
 }
 
 /// The averaging's fixed point in one solve: the moves of the points with an unknown index (2 per
@@ -560,11 +566,11 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
         // plane (on a flat region each corner's sign is linear in the point, so this undoes any
         // fold the point alone can): taken when it gets deeper than where the point is and its
         // worst quad better.
-        Eigen::Vector2d center;
+        Eigen::Vector3d move;
         if (constraints[v].Kind == PointConstraint::Free &&
-          deepestPlace(points, quads, around[v], v, pointNormal[v], center))
+          deepestPlace(points, quads, around[v], v, pointNormal[v], move))
         {
-          placePoint(v, old + tangentFrame(oldNormal) * center);
+          placePoint(v, old + move);
           if (quality() > bestQuality && (!keepCovered || coverage.kept(points, v, old)))
           {
             continue;

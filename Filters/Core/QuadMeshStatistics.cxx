@@ -95,14 +95,13 @@ void quadMeshStatistics(const std::vector<Eigen::Vector3d>& points,
         std::max(hausdorff, (toSurface.closestPoint(points[v], face, normal) - points[v]).norm());
     }
   }
-  std::vector<Eigen::Vector3d> vertices(surface.vertexCount());
-  for (int v = 0; v < surface.vertexCount(); ++v)
-  {
-    vertices[v] = surface.positions().row(v).transpose();
-  }
   std::vector<int> nearest;
   std::vector<double> distance;
-  nearestQuads(points, quads, vertices, nearest, &distance); // none if the quads are no surface
+  nearestQuads(points,
+    quads,
+    surface.vertexPositions(),
+    nearest,
+    &distance); // none if the quads are no surface
   for (double d : distance)
   {
     hausdorff = std::max(hausdorff, d);

@@ -18,6 +18,16 @@ struct FaceSide
 };
 } // namespace
 
+std::vector<Eigen::Vector3d> SurfaceMesh::vertexPositions() const
+{
+  std::vector<Eigen::Vector3d> list(this->vertexCount());
+  for (int v = 0; v < this->vertexCount(); ++v)
+  {
+    list[v] = this->Positions.row(v).transpose();
+  }
+  return list;
+}
+
 Status SurfaceMesh::checkDistinctPositions(const Eigen::MatrixX3d& V)
 {
   const int nv = static_cast<int>(V.rows());

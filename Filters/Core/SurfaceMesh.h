@@ -45,6 +45,8 @@ public:
   int edgeCount() const { return static_cast<int>(this->Edges.size()); }
 
   const Eigen::MatrixX3d& positions() const { return this->Positions; }
+  /// The positions as a list of points (for the code that works on point lists).
+  std::vector<Eigen::Vector3d> vertexPositions() const;
   const Eigen::MatrixX3i& faces() const { return this->Faces; }
 
   /// The two vertices of edge e, smaller index first.
