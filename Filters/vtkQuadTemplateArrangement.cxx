@@ -182,8 +182,10 @@ int vtkQuadTemplateArrangement::RequestData(vtkInformation*,
   options.Lambda = this->Lambda;
   options.ConvexPairsOnly = this->ConvexPairsOnly;
   tqm::TemplateArrangement arrangement;
-  st = st ? tqm::arrangeTemplates(domain.Vertices, domain.Triangles, aligned, options, arrangement)
-          : st;
+  st = st
+    ? tqm::arrangeTemplates(
+        domain.Vertices, domain.Triangles, domain.cornerAngles(), aligned, options, arrangement)
+    : st;
   this->UpdateProgress(0.3);
   tqm::QuadMesh quads;
   st = st ? tqm::buildTemplateQuadMesh(domain, arrangement, this->Resolution, quads) : st;

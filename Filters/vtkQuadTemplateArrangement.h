@@ -74,8 +74,9 @@ public:
 
   ///@{
   /// Never pair two triangles of T whose quad would have a corner wider than about 172 degrees
-  /// (the regular template folds there; they get singular templates instead). Default on; off is
-  /// the paper's pairing.
+  /// (the regular template folds there; they get singular templates instead), measured on the
+  /// surface where curves fix both of the quad's sides at the corner (a concave corner between
+  /// two curves), on T's straight triangles elsewhere. Default on; off is the paper's pairing.
   vtkSetMacro(ConvexPairsOnly, bool);
   vtkGetMacro(ConvexPairsOnly, bool);
   vtkBooleanMacro(ConvexPairsOnly, bool);

@@ -1,5 +1,7 @@
 #include "BaseDomain.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 
@@ -208,6 +210,28 @@ Eigen::Vector3d BaseDomain::insidePoint(int t, const Eigen::Vector3d& w) const
   const auto& c = this->PatchFaces[best];
   return bestWeights(0) * this->PatchPoints[c[0]] + bestWeights(1) * this->PatchPoints[c[1]] +
     bestWeights(2) * this->PatchPoints[c[2]];
+}
+
+std::vector<std::array<double, 3>> BaseDomain::cornerAngles() const
+{
+  std::vector<std::array<double, 3>> angles(this->Triangles.size(), { 0.0, 0.0, 0.0 });
+  for (size_t f = 0; f < this->PatchFaces.size(); ++f)
+  {
+    const auto& c = this->PatchFaces[f];
+    for (int j = 0; j < 3; ++j)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        if (this->PatchCoordinates[c[j]](k) > 1.0 - 1e-9)
+        {
+          const Eigen::Vector3d u = this->PatchPoints[c[(j + 1) % 3]] - this->PatchPoints[c[j]];
+          const Eigen::Vector3d v = this->PatchPoints[c[(j + 2) % 3]] - this->PatchPoints[c[j]];
+          angles[this->PatchFaceTriangle[f]][k] += std::atan2(u.cross(v).norm(), u.dot(v));
+        }
+      }
+    }
+  }
+  return angles;
 }
 
 Status baseDomainFromLayout(const SurfaceMesh& mesh,

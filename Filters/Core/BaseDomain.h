@@ -45,6 +45,10 @@ public:
   Eigen::Vector3d edgePoint(int e, double s) const;
   /// The point of triangle t with barycentric coordinates w.
   Eigen::Vector3d insidePoint(int t, const Eigen::Vector3d& w) const;
+  /// Per triangle of T, its patch's angles at its three corners (in its corner order), as the
+  /// surface has them: the sums of the patch faces' angles there. Unlike the straight triangle's,
+  /// a corner of more than 180 degrees shows.
+  std::vector<std::array<double, 3>> cornerAngles() const;
 
 private:
   struct PatchIndex

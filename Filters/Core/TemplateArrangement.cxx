@@ -63,6 +63,7 @@ double pairingWeight(const Eigen::Vector3d& a,
 
 Status arrangeTemplates(const std::vector<Eigen::Vector3d>& positions,
   const std::vector<std::array<int, 3>>& triangles,
+  const std::vector<std::array<double, 3>>& cornerAngles,
   const std::vector<std::array<int, 2>>& alignmentEdges,
   const TemplateArrangementOptions& options,
   TemplateArrangement& arrangement)
@@ -71,6 +72,10 @@ Status arrangeTemplates(const std::vector<Eigen::Vector3d>& positions,
   if (!(options.Lambda > 0.0) || !(options.Mu >= 0.0 && options.Mu <= 1.0))
   {
     return Status::Error("Lambda must be positive and Mu in [0, 1]");
+  }
+  if (cornerAngles.size() != triangles.size())
+  {
+    return Status::Error("corner angles are needed for every triangle of T");
   }
   std::set<std::pair<int, int>> aligned;
   for (const auto& e : alignmentEdges)
@@ -110,13 +115,22 @@ Status arrangeTemplates(const std::vector<Eigen::Vector3d>& positions,
       }
       const int u = other->second;
       const auto& ut = triangles[u];
-      const int d = ut[0] != a && ut[0] != b ? ut[0] : (ut[1] != a && ut[1] != b ? ut[1] : ut[2]);
-      const Eigen::Vector3d &pa = positions[a], &pb = positions[b],
-                            &pc = positions[triangles[t][(c + 2) % 3]], &pd = positions[d];
+      const int dc = ut[0] != a && ut[0] != b ? 0 : (ut[1] != a && ut[1] != b ? 1 : 2);
+      const int cv = triangles[t][(c + 2) % 3], d = ut[dc];
+      const Eigen::Vector3d &pa = positions[a], &pb = positions[b], &pc = positions[cv],
+                            &pd = positions[d];
+      // The pair's corner at a sums t's corner c and u's corner at a (u = (b, a, d): b follows d).
+      // Where both of the quad's sides there follow curves, they fix that angle, and the
+      // surface's (the patches') counts: a concave corner between two curves shows only there.
+      // Elsewhere smoothing moves the sides, and T's straight triangles judge better.
+      const auto curvesAt = [&](int x)
+      { return aligned.count(std::minmax(x, cv)) && aligned.count(std::minmax(x, d)); };
+      const double atA = curvesAt(a) ? cornerAngles[t][c] + cornerAngles[u][(dc + 2) % 3]
+                                     : angle(pa, pb, pc) + angle(pa, pd, pb);
+      const double atB = curvesAt(b) ? cornerAngles[t][(c + 1) % 3] + cornerAngles[u][(dc + 1) % 3]
+                                     : angle(pb, pc, pa) + angle(pb, pa, pd);
       constexpr double widestCorner = 3.0; // radians, about 172 degrees
-      if (options.ConvexPairsOnly &&
-        (angle(pa, pb, pc) + angle(pa, pd, pb) > widestCorner ||
-          angle(pb, pc, pa) + angle(pb, pa, pd) > widestCorner))
+      if (options.ConvexPairsOnly && (atA > widestCorner || atB > widestCorner))
       {
         continue;
       }

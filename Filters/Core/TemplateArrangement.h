@@ -6,9 +6,12 @@
 // quads must follow) nor ends at a vertex of only three triangles (pairing across it would leave a
 // valence-2 point there, a flat corner; on the shared meshes this removes about 40 % of the folded
 // quads), and, with ConvexPairsOnly, not shared by two triangles whose quad would have a corner
-// of more than 172 degrees (measured on T's straight triangles): the template's grid folds at such
-// a corner. A matching on it pairs triangles: a pair gets the regular template (a quad
-// whose diagonal is the shared edge), an unmatched triangle the singular one. The weight of a pair
+// of more than 172 degrees: the template's grid folds at such a corner. The angle is T's straight
+// triangles' (smoothing moves the quad's sides), except where both of the quad's sides at the
+// corner follow curves: they fix the angle, and it is measured on the surface, in the patches (a
+// concave corner between two curves shows only there). A matching on it pairs triangles: a pair
+// gets the regular template (a quad whose diagonal is the shared edge), an unmatched triangle the
+// singular one. The weight of a pair
 // (paper Eq. 3-5) rewards a quad with right angles (o: the mean sine of its four corner angles)
 // that is flat (p: (1 + n_a . n_b) / 2): w = exp(-Lambda (1 - (Mu o + (1 - Mu) p))).
 #ifndef tqm_TemplateArrangement_h
@@ -62,11 +65,13 @@ double pairingWeight(const Eigen::Vector3d& a,
 /// Pairs the triangles of T.
 /// @param[in] positions  base vertex positions
 /// @param[in] triangles  T's triangles, consistently oriented
+/// @param[in] cornerAngles  per triangle, its angles at its corners on the surface (radians)
 /// @param[in] alignmentEdges  edges of T that must stay template edges (curves, boundary)
 /// @param[in] options  see TemplateArrangementOptions
 /// @param[out] arrangement  the pairing
 Status arrangeTemplates(const std::vector<Eigen::Vector3d>& positions,
   const std::vector<std::array<int, 3>>& triangles,
+  const std::vector<std::array<double, 3>>& cornerAngles,
   const std::vector<std::array<int, 2>>& alignmentEdges,
   const TemplateArrangementOptions& options,
   TemplateArrangement& arrangement);

@@ -306,7 +306,9 @@
         <BooleanDomain name="bool"/>
         <Documentation>
           Never pair two triangles whose quad would have a corner wider than about 172 degrees
-          (the regular template folds there). Default on; off is the paper's pairing.
+          (the regular template folds there), measured on the surface where curves fix both of
+          the quad's sides at the corner (a concave corner between two curves), on the base
+          triangulation's straight triangles elsewhere. Default on; off is the paper's pairing.
         </Documentation>
       </IntVectorProperty>
       <Hints>

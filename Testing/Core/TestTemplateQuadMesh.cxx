@@ -57,8 +57,9 @@ void quadMesh(const SurfaceMesh& mesh,
   }
   TemplateArrangementOptions options;
   options.Mode = mode;
-  ASSERT_TRUE(
-    arrangeTemplates(s.Domain.Vertices, s.Domain.Triangles, aligned, options, s.Arrangement).ok());
+  ASSERT_TRUE(arrangeTemplates(
+    s.Domain.Vertices, s.Domain.Triangles, s.Domain.cornerAngles(), aligned, options, s.Arrangement)
+                .ok());
   const Status st = buildTemplateQuadMesh(s.Domain, s.Arrangement, n, s.Quads);
   ASSERT_TRUE(st.ok()) << st.message();
 }
@@ -157,6 +158,97 @@ TEST(TemplateQuadMesh, OctahedralSitesGiveAClosedQuadSphere)
   {
     EXPECT_NEAR(p.norm(), 1.0, 0.01);
   }
+}
+
+TEST(BaseDomain, PatchCornersAddUpToTheSurfacesAngleAtEveryBaseVertex)
+{
+  // The patches tile the surface around a base vertex, so their corner angles there add up to the
+  // mesh's total angle at that vertex (less than 2 pi on the sphere), and a patch's three add up to
+  // more than pi (the sphere is positively curved).
+  const test::MeshData sphere = test::icosphere(4);
+  const SurfaceMesh mesh = test::buildMesh(sphere);
+  Staged s;
+  ASSERT_NO_FATAL_FAILURE(quadMesh(
+    mesh, test::octahedralSites(sphere.V), 2, MatchingMode::MaximumWeightOfMaximumCardinality, s));
+  const Eigen::MatrixX3d& X = s.Stage2.Mesh.positions();
+  const Eigen::MatrixX3i& F = s.Stage2.Mesh.faces();
+  std::vector<double> total(X.rows(), 0.0);
+  for (int f = 0; f < F.rows(); ++f)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      const Eigen::Vector3d u = X.row(F(f, (j + 1) % 3)) - X.row(F(f, j));
+      const Eigen::Vector3d v = X.row(F(f, (j + 2) % 3)) - X.row(F(f, j));
+      total[F(f, j)] += std::atan2(u.cross(v).norm(), u.dot(v));
+    }
+  }
+  const std::vector<std::array<double, 3>> angles = s.Domain.cornerAngles();
+  ASSERT_EQ(angles.size(), s.Domain.Triangles.size());
+  std::vector<double> around(s.Domain.Vertices.size(), 0.0);
+  for (size_t t = 0; t < angles.size(); ++t)
+  {
+    EXPECT_GT(angles[t][0] + angles[t][1] + angles[t][2], M_PI + 0.1) << "triangle " << t;
+    for (int k = 0; k < 3; ++k)
+    {
+      around[s.Domain.Triangles[t][k]] += angles[t][k];
+    }
+  }
+  for (size_t b = 0; b < around.size(); ++b)
+  {
+    const int v = s.Stage2.Triangulation.Vertices[b].MeshVertex;
+    EXPECT_NEAR(around[b], total[v], 1e-9) << "base vertex " << b;
+    EXPECT_LT(around[b], 2.0 * M_PI);
+  }
+}
+
+TEST(TemplateArrangement, AConcaveCornerBetweenCurvesIsNotPaired)
+{
+  // The octahedron (every vertex of degree 4): triangles t = (a, b, c) and u = (b, a, d) share
+  // (a, b). Their straight corners at a add up to 120 degrees. Give their patches 100 degrees
+  // each there: with curves along (a, c) and (a, d), which fix the quad's corner, the pair would
+  // have a 200-degree corner and is left out; without the curves the straight angle judges.
+  const std::vector<Eigen::Vector3d> x{ Eigen::Vector3d::UnitX(),
+    Eigen::Vector3d::UnitY(),
+    Eigen::Vector3d::UnitZ(),
+    -Eigen::Vector3d::UnitX(),
+    -Eigen::Vector3d::UnitY(),
+    -Eigen::Vector3d::UnitZ() };
+  const std::vector<std::array<int, 3>> triangles{ { 0, 1, 2 },
+    { 1, 3, 2 },
+    { 3, 4, 2 },
+    { 4, 0, 2 },
+    { 1, 0, 5 },
+    { 3, 1, 5 },
+    { 4, 3, 5 },
+    { 0, 4, 5 } };
+  const int a = 0, c = 2, d = 5; // t = triangle 0 (a, b = 1, c), u = triangle 4 (b, a, d)
+  const std::array<double, 3> straight{ M_PI / 3, M_PI / 3, M_PI / 3 };
+  std::vector<std::array<double, 3>> angles(triangles.size(), straight);
+  angles[0][0] = angles[4][1] = 100.0 * M_PI / 180.0; // both corners at a
+  const auto paired = [&](const std::vector<std::array<int, 2>>& curves)
+  {
+    TemplateArrangement arrangement;
+    EXPECT_TRUE(
+      arrangeTemplates(x, triangles, angles, curves, TemplateArrangementOptions(), arrangement)
+        .ok());
+    for (const auto& e : arrangement.DualEdges)
+    {
+      if (e == std::array<int, 2>{ 0, 4 })
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  EXPECT_FALSE(paired({ { a, c }, { a, d } }));
+  EXPECT_TRUE(paired({}));
+  EXPECT_TRUE(paired({ { a, c } })); // one curve: smoothing still moves the other side
+  angles[0][0] = angles[4][1] = straight[0];
+  EXPECT_TRUE(paired({ { a, c }, { a, d } }));
+  const int b = 1; // the wide corner at b instead: curves at a do not fix it, curves at b do
+  angles[0][1] = angles[4][0] = 100.0 * M_PI / 180.0;
+  EXPECT_TRUE(paired({ { a, c }, { a, d } }));
+  EXPECT_FALSE(paired({ { b, c }, { b, d } }));
 }
 
 TEST(TemplateQuadMesh, CubeEdgesAreChainsOfQuadEdges)

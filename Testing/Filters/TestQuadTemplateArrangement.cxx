@@ -527,9 +527,9 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
 {
   // The acceptance, case by case, at the automatic resolution: all-quad, manifold, closed
   // where the input is, the input's Euler characteristic, every curve reproduced, no inverted quad
-  // (but on fandisk: quads at concave corners of its curves, which one quad corner cannot fill),
-  // and the surface within 1 % of the diagonal of the quads (but mech-holes-shark, 1.24 %, and
-  // fandisk, 1.17 %: the quads cut across sharp edges and thin fins that are not curves).
+  // (fandisk's concave corners between curves among them), and the surface within 1 % of the
+  // diagonal of the quads (but mech-holes-shark, 1.24 %, and fandisk, 1.17 %: the quads cut across
+  // sharp edges and thin fins that are not curves).
   const bool shared = forEachSharedCase(
     [](const std::string& name,
       vtkPolyData* mesh,
@@ -553,7 +553,7 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
       vtkFieldData* fd = quality->GetOutput()->GetFieldData();
       const double inverted = fd->GetArray("ScaledJacobianBelow0")->GetComponent(0, 0);
       const double hausdorff = fd->GetArray("RelativeHausdorffDistance")->GetComponent(0, 0);
-      EXPECT_LE(inverted, name == "fandisk-sharp40" ? 3 : 0) << name;
+      EXPECT_EQ(inverted, 0) << name;
       EXPECT_LE(hausdorff,
         name == "mech-holes-shark-sharp40" ? 0.013 : (name == "fandisk-sharp40" ? 0.0125 : 0.01005))
         << name;

@@ -58,6 +58,7 @@ void Arrangement(benchmark::State& state)
   {
     tqm::arrangeTemplates(s.Domain.Vertices,
       s.Domain.Triangles,
+      s.Domain.cornerAngles(),
       s.Aligned,
       tqm::TemplateArrangementOptions(),
       arrangement);
@@ -76,6 +77,7 @@ void QuadMesh(benchmark::State& state)
   tqm::TemplateArrangement arrangement;
   tqm::arrangeTemplates(s.Domain.Vertices,
     s.Domain.Triangles,
+    s.Domain.cornerAngles(),
     s.Aligned,
     tqm::TemplateArrangementOptions(),
     arrangement);
