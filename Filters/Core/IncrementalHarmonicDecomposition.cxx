@@ -18,9 +18,7 @@ Status IncrementalHarmonicDecomposition::initialize(const SurfaceMesh& mesh,
   this->Solver = std::make_unique<HarmonicSolver>(options.Backend);
   this->First = features;
   this->Sites.clear();
-  this->Z.resize(0, 0);
-  return harmonicCellDecomposition(
-    mesh, features, options, *this->Solver, &this->FirstFields, result);
+  return harmonicCellDecomposition(mesh, features, options, *this->Solver, &this->Fields, result);
 }
 
 Status IncrementalHarmonicDecomposition::update(const FeatureSet& features,
@@ -54,74 +52,67 @@ Status IncrementalHarmonicDecomposition::update(const FeatureSet& features,
     return Status::Error("the features are not the first ones with sites added");
   }
 
-  // New columns of Z, one solve per new site; Z keeps spare columns, so growing it rarely copies.
+  // The functions for the sites known so far are in Fields; each new round of sites S2 corrects
+  // them. With z_s = A^-1 e_s (a solve), y_s = z_s - sum over known sites j of z_s(j) h_j is
+  // harmonic off the features and the known sites, zero on both, and has its source at s. With Y
+  // those columns and C = Y_{S2,S2} (a Schur complement: positive definite), every function h
+  // becomes h - Y C^-1 h_{S2}, and the function of new site s is Y C^-1 e_s: a product of #free x
+  // |S2| x #functions, so all rounds together cost what one product with every site would.
   const int known = static_cast<int>(this->Sites.size());
   if (m > known)
   {
     const std::vector<int> added(sites.begin() + known, sites.end());
-    Eigen::MatrixXd X;
-    if (Status st = this->Solver->solveUnitSources(added, X); !st)
+    const int a = m - known;
+    Eigen::MatrixXd Y;
+    if (Status st = this->Solver->solveUnitSources(added, Y); !st)
     {
       return st;
     }
-    if (this->Z.cols() < m)
+    const auto rowsAt = [&](const auto& M, const std::vector<int>& at, int first, int count)
     {
-      Eigen::MatrixXd grown(X.rows(), std::max<Eigen::Index>(2 * this->Z.cols(), m + 8));
-      grown.leftCols(known) = this->Z.leftCols(known);
-      this->Z.swap(grown);
+      Eigen::MatrixXd R(at.size(), count);
+      for (size_t r = 0; r < at.size(); ++r)
+      {
+        R.row(r) = M.row(this->Solver->freeIndex(at[r])).segment(first, count);
+      }
+      return R;
+    };
+    if (known > 0)
+    {
+      const std::vector<int> knownSites(sites.begin(), sites.begin() + known);
+      Y.noalias() -= this->Fields.middleCols(k0, known) * rowsAt(Y, knownSites, 0, a);
     }
-    this->Z.middleCols(known, m - known) = X;
+    const Eigen::LDLT<Eigen::MatrixXd> C(rowsAt(Y, added, 0, a));
+    if (C.info() != Eigen::Success || !C.isPositive())
+    {
+      return Status::Error("the added sites make a singular system");
+    }
+    const int functions = k0 + known;
+    if (this->Fields.cols() < functions + a)
+    {
+      Eigen::MatrixXd grown(this->Fields.rows(), std::max(2 * functions, functions + a + 8));
+      grown.leftCols(functions) = this->Fields.leftCols(functions);
+      this->Fields.swap(grown);
+    }
+    const Eigen::MatrixXd atAdded = C.solve(rowsAt(this->Fields, added, 0, functions));
+    this->Fields.leftCols(functions).noalias() -= Y * atAdded;
+    this->Fields.middleCols(functions, a) = Y * C.solve(Eigen::MatrixXd::Identity(a, a));
     this->Sites = sites;
   }
-  const auto Z = this->Z.leftCols(m);
-  Eigen::MatrixXd ZSS(m, m);
-  for (int r = 0; r < m; ++r)
-  {
-    ZSS.row(r) = Z.row(this->Solver->freeIndex(sites[r]));
-  }
-  const Eigen::LDLT<Eigen::MatrixXd> inverse(ZSS);
-  if (inverse.info() != Eigen::Success || !inverse.isPositive())
-  {
-    return Status::Error("the added sites make a singular system");
-  }
 
-  // The corrected functions, a block of columns at a time (bounded memory), reduced on the fly in
-  // feature order for the tie rule: first sites, added sites, the rest.
+  // Reduced in feature order for the tie rule: first sites, added sites, the rest.
   const std::vector<int>& freeVertices = this->Solver->freeVertices();
   HarmonicArgmax argmax(static_cast<int>(features.VertexFeature.size()));
-  Eigen::MatrixXd firstAtSites(m, k0);
-  for (int r = 0; r < m; ++r)
+  const auto reduce = [&](int first, int count, int feature)
   {
-    firstAtSites.row(r) = this->FirstFields.row(this->Solver->freeIndex(sites[r]));
-  }
-  const Eigen::MatrixXd oldWeights = inverse.solve(firstAtSites); // m by k0
-  const Eigen::MatrixXd addedWeights = inverse.solve(Eigen::MatrixXd::Identity(m, m));
-  constexpr int block = 16;
-  const auto reduce = [&](int first, int count, int feature, bool added)
-  {
-    for (int j = first; j < first + count; j += block)
+    for (int k = 0; k < count; ++k)
     {
-      const int c = std::min(block, first + count - j);
-      auto H = this->Block.leftCols(c);
-      if (added)
-      {
-        H.noalias() = Z * addedWeights.middleCols(j, c);
-      }
-      else
-      {
-        H = this->FirstFields.middleCols(j, c);
-        H.noalias() -= Z * oldWeights.middleCols(j, c);
-      }
-      for (int k = 0; k < c; ++k)
-      {
-        argmax.add(feature + (j - first) + k, H.col(k).data(), freeVertices);
-      }
+      argmax.add(feature + k, this->Fields.col(first + k).data(), freeVertices);
     }
   };
-  this->Block.resize(this->FirstFields.rows(), block);
-  reduce(0, s0, 0, false);
-  reduce(0, m, s0, true);
-  reduce(s0, k0 - s0, s0 + m, false);
+  reduce(0, s0, 0);
+  reduce(k0, m, s0);
+  reduce(s0, k0 - s0, s0 + m);
   result = HarmonicCellDecompositionResult();
   argmax.finish(features, result.Label, result.Max);
   result.Backend = this->Solver->backend();

@@ -1,18 +1,14 @@
 // IncrementalHarmonicDecomposition: the harmonic cell decomposition again after sites are added,
 // without a new factorization.
 //
-// Adding sites only adds Dirichlet vertices S to the problem the first decomposition factored. With
-// A = L_FF of the first problem and Z = A^-1 E_S (one solve per added site, kept from round to
-// round), the functions of the larger problem are exact corrections of the first ones:
-//  - an old feature's function h becomes h - Z Z_SS^-1 h_S (zero on S, harmonic elsewhere),
-//  - the function of added site s is Z Z_SS^-1 e_s (one at s, zero on the other sites),
-// where Z_SS is the small positive definite block of Z at S. A round then costs one solve per new
-// site and a dense product of #free x |S| x #features, instead of a factorization and a solve per
-// feature. The labels are those harmonicCellDecomposition gives for the larger feature set (the
-// same tie rule, HarmonicArgmax), up to rounding.
+// Adding sites only adds Dirichlet vertices to the problem the first decomposition factored, so
+// the functions of the larger problem are exact corrections of the ones before: a round of new
+// sites S costs one solve per site and a dense product of #free x |S| x #functions (see update),
+// instead of a factorization and a solve per feature. The labels are those
+// harmonicCellDecomposition gives for the larger feature set (the same tie rule, HarmonicArgmax),
+// up to rounding.
 //
-// Memory: the first functions at the free vertices (#V x #features doubles), Z (#V x |S|) and a
-// block of 16 functions.
+// Memory: every function at the free vertices (#V x (#features + #added sites) doubles).
 #ifndef tqm_IncrementalHarmonicDecomposition_h
 #define tqm_IncrementalHarmonicDecomposition_h
 
@@ -43,10 +39,11 @@ public:
 private:
   std::unique_ptr<HarmonicSolver> Solver;
   FeatureSet First;
-  Eigen::MatrixXd FirstFields; ///< #free by #first features
-  std::vector<int> Sites;      ///< added sites with a column in Z, in order
-  Eigen::MatrixXd Z;           ///< #free by at least Sites.size() (spare columns unused)
-  Eigen::MatrixXd Block;       ///< workspace: a block of corrected functions
+  std::vector<int> Sites; ///< the added sites the functions are for, in order
+  /// #free by at least #first features + Sites.size() (spare columns unused): the functions of
+  /// the first features, then of the added sites, for the first features and Sites as Dirichlet
+  /// vertices.
+  Eigen::MatrixXd Fields;
 };
 
 } // namespace tqm
