@@ -61,7 +61,7 @@ public:
 
   ///@{
   /// Weight of orthogonality against planarity in the pairing weight (paper Eq. 3). Range [0, 1],
-  /// default 0.5.
+  /// default 0.8 (the paper's 0.5 gave less square corners on the shared meshes).
   vtkSetClampMacro(Mu, double, 0.0, 1.0);
   vtkGetMacro(Mu, double);
   ///@}
@@ -95,7 +95,7 @@ protected:
 
   int MatchingMode = MAXIMUM_WEIGHT_OF_MAXIMUM_CARDINALITY;
   int Resolution = 4;
-  double Mu = 0.5;
+  double Mu = 0.8;
   double Lambda = 10.0;
   bool ConvexPairsOnly = true;
 

@@ -44,7 +44,7 @@ public:
   /**
    * Stage 3 (see vtkQuadTemplateArrangement). Resolution 0 (the default) chooses it so that the
    * output has about half the input's vertices; MatchingMode default
-   * MAXIMUM_WEIGHT_OF_MAXIMUM_CARDINALITY; Mu 0.5; Lambda 10; ConvexPairsOnly on.
+   * MAXIMUM_WEIGHT_OF_MAXIMUM_CARDINALITY; Mu 0.8; Lambda 10; ConvexPairsOnly on.
    */
   vtkSetClampMacro(Resolution, int, 0, 64);
   vtkGetMacro(Resolution, int);
@@ -84,7 +84,7 @@ protected:
   double MaxPatchAreaRatio = 4.0;
   int Resolution = 0;
   int MatchingMode = 2;
-  double Mu = 0.5;
+  double Mu = 0.8;
   double Lambda = 10.0;
   bool ConvexPairsOnly = true;
   int NumberOfIterations = 30;

@@ -39,7 +39,9 @@ enum class MatchingMode
 struct TemplateArrangementOptions
 {
   MatchingMode Mode = MatchingMode::MaximumWeightOfMaximumCardinality;
-  double Mu = 0.5;             ///< orthogonality against planarity, in [0, 1]
+  /// Orthogonality against planarity, in [0, 1]. The paper's 0.5 gave corners 0-2 degrees less
+  /// square on the shared cases, with as many or more extraordinary vertices.
+  double Mu = 0.8;
   double Lambda = 10.0;        ///< sharpness of the weight, > 0
   bool ConvexPairsOnly = true; ///< never pair two triangles into a (nearly) non-convex quad
 };

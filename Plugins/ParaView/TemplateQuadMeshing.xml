@@ -290,10 +290,11 @@
           Quad edges per edge of T; even where a triangle stays unpaired. Default 4.
         </Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="Mu" command="SetMu" number_of_elements="1" default_values="0.5">
+      <DoubleVectorProperty name="Mu" command="SetMu" number_of_elements="1" default_values="0.8">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>
-          Weight of orthogonality against planarity in the pairing weight. Default 0.5.
+          Weight of orthogonality against planarity in the pairing weight. Default 0.8 (the
+          paper's 0.5 gave less square corners).
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Lambda" command="SetLambda" number_of_elements="1"
@@ -513,10 +514,10 @@
         </EnumerationDomain>
         <Documentation>Stage 3: how triangles are paired. Default the last.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="Mu" command="SetMu" number_of_elements="1" default_values="0.5"
+      <DoubleVectorProperty name="Mu" command="SetMu" number_of_elements="1" default_values="0.8"
         panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
-        <Documentation>Stage 3: orthogonality against planarity. Default 0.5.</Documentation>
+        <Documentation>Stage 3: orthogonality against planarity. Default 0.8.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="Lambda" command="SetLambda" number_of_elements="1"
         default_values="10" panel_visibility="advanced">

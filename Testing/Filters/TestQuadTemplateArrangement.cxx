@@ -263,7 +263,7 @@ TEST(vtkQuadTemplateArrangement, SingularTemplatesNeedAnEvenResolution)
   std::ostringstream os;
   quads->Print(os);
   for (const char* name :
-    { "MatchingMode: MaximumWeightOfMaximumCardinality", "Resolution: 3", "Mu: 0.5", "Lambda: 10" })
+    { "MatchingMode: MaximumWeightOfMaximumCardinality", "Resolution: 3", "Mu: 0.8", "Lambda: 10" })
   {
     EXPECT_NE(os.str().find(name), std::string::npos) << name;
   }

@@ -61,7 +61,7 @@ const char* const usage =
   "                      unpaired) [automatic: about half the input's vertices]\n"
   "  --matching M        default (heaviest among the pairings with fewest\n"
   "                      unpaired triangles), weight (heaviest, the paper's) or cardinality\n"
-  "  --mu M, --lambda L  pairing weight: orthogonality against planarity [0.5], sharpness [10]\n"
+  "  --mu M, --lambda L  pairing weight: orthogonality against planarity [0.8], sharpness [10]\n"
   "  --nonconvex-pairs   also pair triangles whose quad has a corner over ~172 degrees (the\n"
   "                      paper's pairing; their templates fold there)\n"
   "  --patches FILE      after stage 2: also write the patch layout (the surface cut into\n"
@@ -79,7 +79,7 @@ struct Options
   std::string Matching = "default";
   int Resolution = 0; // automatic
   int Iterations = 30;
-  double Mu = 0.5, Lambda = 10.0;
+  double Mu = 0.8, Lambda = 10.0;
   bool HarmonicFields = false;
   bool ConvexPairsOnly = true;
   double SnapTolerance = 0.01;
