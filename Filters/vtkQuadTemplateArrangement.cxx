@@ -2,6 +2,7 @@
 // tqm::buildTemplateQuadMesh.
 #include "vtkQuadTemplateArrangement.h"
 
+#include "AdaptiveResolution.h"
 #include "PolyDataAdapters.h"
 #include "TemplateQuadMesh.h"
 
@@ -188,7 +189,15 @@ int vtkQuadTemplateArrangement::RequestData(vtkInformation*,
     : st;
   this->UpdateProgress(0.3);
   tqm::QuadMesh quads;
-  st = st ? tqm::buildTemplateQuadMesh(domain, arrangement, this->Resolution, quads) : st;
+  std::vector<int> segments;
+  if (st && this->AdaptiveResolution)
+  {
+    st = tqm::adaptiveResolution(domain, arrangement, this->Resolution, segments);
+  }
+  st = !st ? st
+           : (this->AdaptiveResolution
+                 ? tqm::buildTemplateQuadMesh(domain, arrangement, segments, quads)
+                 : tqm::buildTemplateQuadMesh(domain, arrangement, this->Resolution, quads));
   if (!st)
   {
     vtkErrorMacro(<< st.message());
@@ -208,6 +217,7 @@ void vtkQuadTemplateArrangement::PrintSelf(ostream& os, vtkIndent indent)
   };
   os << indent << "MatchingMode: " << modes[this->MatchingMode] << "\n";
   os << indent << "Resolution: " << this->Resolution << "\n";
+  os << indent << "AdaptiveResolution: " << (this->AdaptiveResolution ? "On" : "Off") << "\n";
   os << indent << "Mu: " << this->Mu << "\n";
   os << indent << "Lambda: " << this->Lambda << "\n";
   os << indent << "ConvexPairsOnly: " << (this->ConvexPairsOnly ? "On" : "Off") << "\n";

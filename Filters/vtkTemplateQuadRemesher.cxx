@@ -107,6 +107,7 @@ int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
   quads->SetMu(this->Mu);
   quads->SetLambda(this->Lambda);
   quads->SetConvexPairsOnly(this->ConvexPairsOnly);
+  quads->SetAdaptiveResolution(this->AdaptiveResolution);
   if (!run(quads, 0.6))
   {
     return 0;
@@ -141,6 +142,7 @@ void vtkTemplateQuadRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Mu: " << this->Mu << "\n";
   os << indent << "Lambda: " << this->Lambda << "\n";
   os << indent << "ConvexPairsOnly: " << (this->ConvexPairsOnly ? "On" : "Off") << "\n";
+  os << indent << "AdaptiveResolution: " << (this->AdaptiveResolution ? "On" : "Off") << "\n";
   os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
   os << indent << "RelaxationFactor: " << this->RelaxationFactor << "\n";
   os << indent << "MaxSurfaceDistance: " << this->MaxSurfaceDistance << "\n";

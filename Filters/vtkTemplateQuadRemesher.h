@@ -44,7 +44,8 @@ public:
   /**
    * Stage 3 (see vtkQuadTemplateArrangement). Resolution 0 (the default) chooses it so that the
    * output has about half the input's vertices; MatchingMode default
-   * MAXIMUM_WEIGHT_OF_MAXIMUM_CARDINALITY; Mu 0.8; Lambda 10; ConvexPairsOnly on.
+   * MAXIMUM_WEIGHT_OF_MAXIMUM_CARDINALITY; Mu 0.8; Lambda 10; ConvexPairsOnly on;
+   * AdaptiveResolution off.
    */
   vtkSetClampMacro(Resolution, int, 0, 64);
   vtkGetMacro(Resolution, int);
@@ -57,6 +58,9 @@ public:
   vtkSetMacro(ConvexPairsOnly, bool);
   vtkGetMacro(ConvexPairsOnly, bool);
   vtkBooleanMacro(ConvexPairsOnly, bool);
+  vtkSetMacro(AdaptiveResolution, bool);
+  vtkGetMacro(AdaptiveResolution, bool);
+  vtkBooleanMacro(AdaptiveResolution, bool);
   ///@}
 
   ///@{
@@ -87,6 +91,7 @@ protected:
   double Mu = 0.8;
   double Lambda = 10.0;
   bool ConvexPairsOnly = true;
+  bool AdaptiveResolution = false;
   int NumberOfIterations = 30;
   double RelaxationFactor = 1.0;
   double MaxSurfaceDistance = 0.01;

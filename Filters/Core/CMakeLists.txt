@@ -1,5 +1,6 @@
 # The algorithms in plain C++ (Eigen, CHOLMOD, Boost.Graph, std): no VTK includes, testable without a pipeline.
 set(sources
+  AdaptiveResolution.cxx
   BaseDomain.cxx
   BaseTriangulation.cxx
   BaseTriangulationConstruction.cxx

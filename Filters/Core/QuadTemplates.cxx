@@ -16,17 +16,17 @@ namespace
 class TemplateBuilder
 {
 public:
-  TemplateBuilder(const std::vector<std::array<int, 3>>& triangles, int n)
+  TemplateBuilder(const std::vector<std::array<int, 3>>& triangles, const EdgeSegments& segments)
     : Triangles(triangles)
-    , N(n)
+    , Segments(segments)
   {
   }
 
   /// The point with weights w of the corners of triangle t.
   int point(int t, const Eigen::Vector3d& w)
   {
-    // Distinct grid points differ in weight by at least 1 / (6 n^2); copies of one point by
-    // rounding only: quantized weights merge the copies and nothing else.
+    // Distinct grid points differ in weight by far more than 2^-30 (at most 64 segments an edge);
+    // copies of one point by rounding only: quantized weights merge the copies and nothing else.
     const double q = 1 << 30;
     const std::array<long long, 3> key{
       std::llround(w(0) * q), std::llround(w(1) * q), std::llround(w(2) * q)
@@ -61,34 +61,39 @@ public:
     {
       p.Kind = TemplatePoint::Where::BaseEdge;
       p.Edge = { nonZero[0].first, nonZero[1].first };
-      p.Step = static_cast<int>(std::llround(nonZero[1].second / q * this->N)); // Edge[1]'s weight
+      const int n = this->Segments(p.Edge[0], p.Edge[1]);
+      p.Step = static_cast<int>(std::llround(nonZero[1].second / q * n)); // Edge[1]'s weight
     }
     this->Result.Points.push_back(p);
     return it->second;
   }
 
-  /// An m x m grid of quads over the unit square, whose point (u, v) lies in triangle
+  /// A grid of mu x mv quads over the unit square, whose point (u, v) lies in triangle
   /// triangleAt(u, v) with weights weightsAt(t, u, v).
   template<typename Weights>
-  void grid(int m, const Weights& weightsAt, const std::function<int(double, double)>& triangleAt)
+  void grid(int mu,
+    int mv,
+    const Weights& weightsAt,
+    const std::function<int(double, double)>& triangleAt)
   {
-    std::vector<int> ids((m + 1) * (m + 1));
-    for (int j = 0; j <= m; ++j)
+    const int row = mu + 1;
+    std::vector<int> ids(row * (mv + 1));
+    for (int j = 0; j <= mv; ++j)
     {
-      for (int i = 0; i <= m; ++i)
+      for (int i = 0; i <= mu; ++i)
       {
-        const double u = static_cast<double>(i) / m, v = static_cast<double>(j) / m;
+        const double u = static_cast<double>(i) / mu, v = static_cast<double>(j) / mv;
         const int t = triangleAt(u, v);
-        ids[i + (m + 1) * j] = this->point(t, weightsAt(t, u, v));
+        ids[i + row * j] = this->point(t, weightsAt(t, u, v));
       }
     }
-    for (int j = 0; j < m; ++j)
+    for (int j = 0; j < mv; ++j)
     {
-      for (int i = 0; i < m; ++i)
+      for (int i = 0; i < mu; ++i)
       {
-        const int k = i + (m + 1) * j;
-        this->Result.Quads.push_back({ ids[k], ids[k + 1], ids[k + m + 2], ids[k + m + 1] });
-        this->Result.QuadTriangle.push_back(triangleAt((i + 0.5) / m, (j + 0.5) / m));
+        const int k = i + row * j;
+        this->Result.Quads.push_back({ ids[k], ids[k + 1], ids[k + row + 1], ids[k + row] });
+        this->Result.QuadTriangle.push_back(triangleAt((i + 0.5) / mu, (j + 0.5) / mv));
       }
     }
   }
@@ -97,7 +102,7 @@ public:
 
 private:
   const std::vector<std::array<int, 3>>& Triangles;
-  const int N;
+  const EdgeSegments& Segments;
   std::map<std::vector<std::pair<int, long long>>, int> Index;
 };
 
@@ -120,15 +125,10 @@ Eigen::Vector3d inCornerOrder(const std::array<int, 3>& corners,
 }
 } // namespace
 
-QuadTemplate regularTemplate(const std::vector<std::array<int, 3>>& triangles,
-  int first,
-  int second,
-  int n)
+std::array<int, 4> pairQuad(const std::vector<std::array<int, 3>>& triangles, int first, int second)
 {
-  // first = (a, b, c) with (a, b) the shared edge in its direction; second has (b, a, d).
   const auto& f = triangles[first];
   const auto& s = triangles[second];
-  int a = -1, b = -1, c = -1, d = -1;
   for (int k = 0; k < 3; ++k)
   {
     const int x = f[k], y = f[(k + 1) % 3];
@@ -136,14 +136,23 @@ QuadTemplate regularTemplate(const std::vector<std::array<int, 3>>& triangles,
     {
       if (s[l] == y && s[(l + 1) % 3] == x)
       {
-        a = x;
-        b = y;
-        c = f[(k + 2) % 3];
-        d = s[(l + 2) % 3];
+        return { x, s[(l + 2) % 3], y, f[(k + 2) % 3] };
       }
     }
   }
-  TemplateBuilder builder(triangles, n);
+  return { -1, -1, -1, -1 };
+}
+
+QuadTemplate regularTemplate(const std::vector<std::array<int, 3>>& triangles,
+  int first,
+  int second,
+  const EdgeSegments& segments)
+{
+  const auto& f = triangles[first];
+  const auto& s = triangles[second];
+  const std::array<int, 4> quad = pairQuad(triangles, first, second);
+  const int a = quad[0], d = quad[1], b = quad[2], c = quad[3];
+  TemplateBuilder builder(triangles, segments);
   builder.Result.Type = TemplateType::Regular;
   builder.Result.Triangles = { first, second };
   // The square a (0, 0), d (1, 0), b (1, 1), c (0, 1): below its diagonal a-b lies (a, d, b).
@@ -153,7 +162,7 @@ QuadTemplate regularTemplate(const std::vector<std::array<int, 3>>& triangles,
     return t == second ? inCornerOrder(s, { { a, 1.0 - u }, { d, u - v }, { b, v } })
                        : inCornerOrder(f, { { a, 1.0 - v }, { b, u }, { c, v - u } });
   };
-  builder.grid(n, weightsAt, triangleAt);
+  builder.grid(segments(a, d), segments(a, c), weightsAt, triangleAt);
   return builder.Result;
 }
 
@@ -164,23 +173,48 @@ int automaticTemplateResolution(int surfaceVertexCount, int baseTriangleCount)
   return std::clamp(2 * static_cast<int>(std::lround(n / 2.0)), 2, 64);
 }
 
-QuadTemplate singularTemplate(const std::vector<std::array<int, 3>>& triangles, int t, int n)
+bool singularTemplateFits(int sab, int sbc, int sca)
 {
-  TemplateBuilder builder(triangles, n);
+  return (sab + sbc + sca) % 2 == 0 && sab < sbc + sca && sbc < sca + sab && sca < sab + sbc;
+}
+
+QuadTemplate singularTemplate(const std::vector<std::array<int, 3>>& triangles,
+  int t,
+  const EdgeSegments& segments)
+{
+  TemplateBuilder builder(triangles, segments);
   builder.Result.Type = TemplateType::Singular;
   builder.Result.Triangles = { t };
-  const Eigen::Vector3d centre = Eigen::Vector3d::Constant(1.0 / 3.0);
+  const auto& c = triangles[t];
+  // side[k]: the segments from corner k to corner k + 1. The grid at corner k has along[k] of
+  // them towards corner k + 1 and along[k + 1] towards corner k - 1 (so side k is along[k] from
+  // corner k and along[k + 2] from corner k + 1).
+  std::array<int, 3> side{}, along{};
   for (int k = 0; k < 3; ++k)
   {
-    // The quad at corner k: corner, midpoint towards the next, centre, midpoint from the previous.
+    side[k] = segments(c[k], c[(k + 1) % 3]);
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    along[k] = (side[k] + side[(k + 1) % 3] - side[(k + 2) % 3]) / 2;
+  }
+  // The point on side k, along[k] segments from corner k; the centre, the mean of the three.
+  std::array<Eigen::Vector3d, 3> onSide;
+  for (int k = 0; k < 3; ++k)
+  {
+    const double s = static_cast<double>(along[k]) / side[k];
+    onSide[k] = (1.0 - s) * Eigen::Vector3d::Unit(k) + s * Eigen::Vector3d::Unit((k + 1) % 3);
+  }
+  const Eigen::Vector3d centre = (onSide[0] + onSide[1] + onSide[2]) / 3.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    // The grid at corner k: corner, point towards the next, centre, point from the previous.
     const Eigen::Vector3d p00 = Eigen::Vector3d::Unit(k);
-    const Eigen::Vector3d p10 =
-      0.5 * (Eigen::Vector3d::Unit(k) + Eigen::Vector3d::Unit((k + 1) % 3));
-    const Eigen::Vector3d p01 =
-      0.5 * (Eigen::Vector3d::Unit(k) + Eigen::Vector3d::Unit((k + 2) % 3));
+    const Eigen::Vector3d& p10 = onSide[k];
+    const Eigen::Vector3d& p01 = onSide[(k + 2) % 3];
     const auto weightsAt = [&](int, double u, double v) -> Eigen::Vector3d
     { return (1 - u) * (1 - v) * p00 + u * (1 - v) * p10 + u * v * centre + (1 - u) * v * p01; };
-    builder.grid(n / 2, weightsAt, [t](double, double) { return t; });
+    builder.grid(along[k], along[(k + 1) % 3], weightsAt, [t](double, double) { return t; });
   }
   return builder.Result;
 }

@@ -1,5 +1,6 @@
 #include "TemplateQuadMesh.h"
 
+#include <algorithm>
 #include <map>
 #include <tuple>
 
@@ -29,19 +30,55 @@ Status buildTemplateQuadMesh(const BaseDomain& domain,
       }
     }
   }
+  return buildTemplateQuadMesh(domain, arrangement, std::vector<int>(domain.Edges.size(), n), mesh);
+}
+
+Status buildTemplateQuadMesh(const BaseDomain& domain,
+  const TemplateArrangement& arrangement,
+  const std::vector<int>& segments,
+  QuadMesh& mesh)
+{
+  mesh = QuadMesh();
+  if (segments.size() != domain.Edges.size() ||
+    std::any_of(segments.begin(), segments.end(), [](int s) { return s < 1; }))
+  {
+    return Status::Error("every edge of T needs at least one segment");
+  }
+  const EdgeSegments segmentsOf = [&](int a, int b)
+  {
+    const int e = domain.findEdge(a, b);
+    return e < 0 ? 0 : segments[e];
+  };
+  const int nt = static_cast<int>(domain.Triangles.size());
   std::vector<QuadTemplate> templates;
   for (int t = 0; t < nt; ++t)
   {
-    if (arrangement.Partner[t] > t)
+    const int u = arrangement.Partner[t];
+    if (u > t)
     {
-      templates.push_back(regularTemplate(domain.Triangles, t, arrangement.Partner[t], n));
+      const std::array<int, 4> q = pairQuad(domain.Triangles, t, u); // (a, d, b, c)
+      const int n1 = segmentsOf(q[0], q[1]), n2 = segmentsOf(q[0], q[3]);
+      if (n1 != segmentsOf(q[3], q[2]) || n2 != segmentsOf(q[1], q[2]) ||
+        segmentsOf(q[0], q[2]) % n1 != 0 || segmentsOf(q[0], q[2]) % n2 != 0)
+      {
+        return Status::Error("triangles " + std::to_string(t) + " and " + std::to_string(u) +
+          " of T are paired, but their quad's opposite sides have different segments");
+      }
+      templates.push_back(regularTemplate(domain.Triangles, t, u, segmentsOf));
     }
   }
   for (int t = 0; t < nt; ++t)
   {
+    const auto& c = domain.Triangles[t];
     if (arrangement.Partner[t] < 0)
     {
-      templates.push_back(singularTemplate(domain.Triangles, t, n));
+      if (!singularTemplateFits(
+            segmentsOf(c[0], c[1]), segmentsOf(c[1], c[2]), segmentsOf(c[2], c[0])))
+      {
+        return Status::Error("triangle " + std::to_string(t) +
+          " of T is unpaired and its sides' segments do not fit the singular template");
+      }
+      templates.push_back(singularTemplate(domain.Triangles, t, segmentsOf));
     }
   }
 
@@ -84,7 +121,7 @@ Status buildTemplateQuadMesh(const BaseDomain& domain,
         {
           return Status::Error("a template point lies on no edge of T");
         }
-        x = domain.edgePoint(e, static_cast<double>(p.Step) / n);
+        x = domain.edgePoint(e, static_cast<double>(p.Step) / segments[e]);
         curve = domain.EdgeCurve[e] >= -2 ? domain.EdgeCurve[e] : -1;
       }
       else

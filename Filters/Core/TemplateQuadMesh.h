@@ -25,7 +25,8 @@ struct QuadMesh
   std::vector<int> PointBaseVertex; ///< per point: the base vertex it is, or -1
 };
 
-/// Lays the templates and places their points.
+/// Lays the templates with n segments on every edge of T (the paper's uniform resolution) and
+/// places their points.
 /// @param[in] domain  T and its patches, prepared
 /// @param[in] arrangement  the pairing of T's triangles
 /// @param[in] n  segments per edge of T (>= 1; even when a triangle is unpaired)
@@ -33,6 +34,14 @@ struct QuadMesh
 Status buildTemplateQuadMesh(const BaseDomain& domain,
   const TemplateArrangement& arrangement,
   int n,
+  QuadMesh& mesh);
+
+/// The same with segments[e] segments on edge e of T: at least 1, equal on opposite sides of
+/// every pair's quad, a common multiple of those two on its diagonal, and fitting every unpaired
+/// triangle (singularTemplateFits); fails naming the pair or triangle otherwise.
+Status buildTemplateQuadMesh(const BaseDomain& domain,
+  const TemplateArrangement& arrangement,
+  const std::vector<int>& segments,
   QuadMesh& mesh);
 
 } // namespace tqm

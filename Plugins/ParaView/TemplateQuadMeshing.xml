@@ -312,6 +312,17 @@
           triangulation's straight triangles elsewhere. Default on; off is the paper's pairing.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="AdaptiveResolution" command="SetAdaptiveResolution"
+        number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Give every edge of the base triangulation quad edges by its length (Resolution times
+          the square root of its length over the mean; equal on the opposite sides of paired
+          quads, even around unpaired triangles) instead of Resolution on every edge (the
+          paper's). Squarer quads where the base triangles are uneven, but some folds the
+          smoothing cannot undo on fandisk-like models. Default off.
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Quad Meshing"/>
         <RepresentationType view="RenderView" type="Surface With Edges"/>
@@ -528,6 +539,14 @@
         number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Stage 3: never pair into a (nearly) non-convex quad. Default on.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AdaptiveResolution" command="SetAdaptiveResolution"
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Stage 3: quad edges by the base edges' lengths instead of Resolution on every edge.
+          Default off.
+        </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfIterations" command="SetNumberOfIterations"
         number_of_elements="1" default_values="30">

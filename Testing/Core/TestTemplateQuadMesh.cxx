@@ -1,4 +1,5 @@
 // Stage 3 on code-made surfaces: templates, the conforming quad mesh and its placement.
+#include "AdaptiveResolution.h"
 #include "BaseTriangulationConstruction.h"
 #include "QuadMeshSmoothing.h"
 #include "QuadMeshStatistics.h"
@@ -249,6 +250,125 @@ TEST(TemplateArrangement, AConcaveCornerBetweenCurvesIsNotPaired)
   angles[0][1] = angles[4][0] = 100.0 * M_PI / 180.0;
   EXPECT_TRUE(paired({ { a, c }, { a, d } }));
   EXPECT_FALSE(paired({ { b, c }, { b, d } }));
+}
+
+TEST(QuadTemplates, SingularTemplateSplitsUnequalSides)
+{
+  // Sides of 6, 4 and 4 segments: grids of 3 x 1, 1 x 3 and 3 x 3 at the corners (u = 3, v = 1,
+  // w = 3), every step of every side exactly once, a disk, every quad oriented like the triangle.
+  EXPECT_TRUE(singularTemplateFits(6, 4, 4));
+  EXPECT_FALSE(singularTemplateFits(8, 4, 4)); // not shorter than the other two
+  EXPECT_FALSE(singularTemplateFits(5, 4, 4)); // odd
+  const std::vector<std::array<int, 3>> triangles{ { 0, 1, 2 } };
+  const std::map<std::pair<int, int>, int> side{
+    { { 0, 1 }, 6 }, { { 1, 2 }, 4 }, { { 0, 2 }, 4 }
+  };
+  const EdgeSegments segments = [&](int a, int b) { return side.at(std::minmax(a, b)); };
+  const QuadTemplate q = singularTemplate(triangles, 0, segments);
+  EXPECT_EQ(q.Quads.size(), 15u);
+  std::map<std::pair<int, int>, std::set<int>> steps;
+  for (const TemplatePoint& p : q.Points)
+  {
+    if (p.Kind == TemplatePoint::Where::BaseEdge)
+    {
+      EXPECT_TRUE(steps[std::make_pair(p.Edge[0], p.Edge[1])].insert(p.Step).second);
+    }
+  }
+  for (const auto& [edge, count] : side)
+  {
+    EXPECT_EQ(steps[edge].size(), static_cast<size_t>(count - 1));
+    EXPECT_EQ(*steps[edge].begin(), 1);
+    EXPECT_EQ(*steps[edge].rbegin(), count - 1);
+  }
+  std::set<std::pair<int, int>> edges;
+  for (const auto& quad : q.Quads)
+  {
+    double area = 0.0; // in the plane of the weights of corners 1 and 2
+    for (int c = 0; c < 4; ++c)
+    {
+      const Eigen::Vector3d& a = q.Points[quad[c]].Barycentric;
+      const Eigen::Vector3d& b = q.Points[quad[(c + 1) % 4]].Barycentric;
+      area += a(1) * b(2) - a(2) * b(1);
+      edges.insert(std::minmax(quad[c], quad[(c + 1) % 4]));
+    }
+    EXPECT_GT(area, 0.0);
+  }
+  EXPECT_EQ(static_cast<int>(q.Points.size() - edges.size() + q.Quads.size()), 1);
+}
+
+TEST(QuadTemplates, RegularTemplateIsAGridOfItsTwoCounts)
+{
+  // Triangles (0, 1, 2) and (1, 0, 3) make the quad (0, 3, 1, 2): 3 segments on (0, 3) and (2, 1),
+  // 5 on (0, 2) and (3, 1), 15 (a common multiple) on the diagonal (0, 1).
+  const std::vector<std::array<int, 3>> triangles{ { 0, 1, 2 }, { 1, 0, 3 } };
+  EXPECT_EQ(pairQuad(triangles, 0, 1), (std::array<int, 4>{ 0, 3, 1, 2 }));
+  const std::map<std::pair<int, int>, int> side{
+    { { 0, 3 }, 3 }, { { 1, 2 }, 3 }, { { 0, 2 }, 5 }, { { 1, 3 }, 5 }, { { 0, 1 }, 15 }
+  };
+  const QuadTemplate q =
+    regularTemplate(triangles, 0, 1, [&](int a, int b) { return side.at(std::minmax(a, b)); });
+  EXPECT_EQ(q.Quads.size(), 15u);
+  std::map<std::pair<int, int>, int> points;
+  for (const TemplatePoint& p : q.Points)
+  {
+    if (p.Kind == TemplatePoint::Where::BaseEdge)
+    {
+      ++points[{ p.Edge[0], p.Edge[1] }];
+    }
+  }
+  EXPECT_EQ(points[std::make_pair(0, 3)], 2);
+  EXPECT_EQ(points[std::make_pair(1, 2)], 2);
+  EXPECT_EQ(points[std::make_pair(0, 2)], 4);
+  EXPECT_EQ(points[std::make_pair(1, 3)], 4);
+  EXPECT_EQ(points[std::make_pair(0, 1)], 0); // a 3 x 5 grid's diagonal meets no inner point
+}
+
+TEST(AdaptiveResolution, CountsFitTheTemplates)
+{
+  // Octahedral sites and three more near one of them: T's triangles are uneven there. The counts
+  // must give a valid closed quad mesh. (Here every triangle is paired and the chains of opposite
+  // sides join all edges into one class: one count, like the paper's; the hex nut's creases get
+  // different ones, test
+  // vtkQuadTemplateArrangement.AdaptiveResolutionFollowsTheEdgesAndTheCreases.)
+  const test::MeshData sphere = test::icosphere(4);
+  const SurfaceMesh mesh = test::buildMesh(sphere);
+  FeatureInput input = test::octahedralSites(sphere.V);
+  for (const Eigen::RowVector3d& p : { Eigen::RowVector3d(0.3, 0.2, 0.93),
+         Eigen::RowVector3d(-0.25, 0.3, 0.92),
+         Eigen::RowVector3d(0.1, -0.35, 0.93) })
+  {
+    input.Sites.push_back(test::nearestVertex(sphere.V, p.normalized()));
+  }
+  Staged s;
+  ASSERT_NO_FATAL_FAILURE(
+    quadMesh(mesh, input, 2, MatchingMode::MaximumWeightOfMaximumCardinality, s));
+  std::vector<int> segments;
+  ASSERT_TRUE(adaptiveResolution(s.Domain, s.Arrangement, 6, segments).ok());
+  ASSERT_EQ(segments.size(), s.Domain.Edges.size());
+  const Status st = buildTemplateQuadMesh(s.Domain, s.Arrangement, segments, s.Quads);
+  ASSERT_TRUE(st.ok()) << st.message();
+  expectValidClosedQuadMesh(s, 2);
+  // A pair's diagonal takes a common multiple of its quad's two counts.
+  std::set<int> diagonals;
+  for (int t = 0; t < static_cast<int>(s.Domain.Triangles.size()); ++t)
+  {
+    const int u = s.Arrangement.Partner[t];
+    if (u > t)
+    {
+      const std::array<int, 4> q = pairQuad(s.Domain.Triangles, t, u); // (a, d, b, c)
+      const int diagonal = segments[s.Domain.findEdge(q[0], q[2])];
+      EXPECT_EQ(diagonal % segments[s.Domain.findEdge(q[0], q[1])], 0);
+      EXPECT_EQ(diagonal % segments[s.Domain.findEdge(q[0], q[3])], 0);
+      diagonals.insert(s.Domain.findEdge(q[0], q[2]));
+    }
+  }
+  // Counts that break a template are refused, naming the pair or triangle.
+  std::vector<int> broken = segments;
+  broken[*diagonals.begin()] += 1;
+  Staged t = s;
+  const Status refused = buildTemplateQuadMesh(t.Domain, t.Arrangement, broken, t.Quads);
+  EXPECT_FALSE(refused.ok());
+  EXPECT_NE(refused.message().find(" of T "), std::string::npos) << refused.message();
 }
 
 TEST(TemplateQuadMesh, CubeEdgesAreChainsOfQuadEdges)

@@ -115,8 +115,8 @@ QuadStats expectValidQuadMesh(vtkPolyData* q, int euler, bool closed, const std:
   return stats;
 }
 
-/// Every curve segment is a chain of `n` quad edges from one end to the other, its points on the
-/// curve's path (within 1e-9 of the bounding-box diagonal).
+/// Every curve segment is a chain of `n` quad edges (any number for n = 0) from one end to the
+/// other, its points on the curve's path (within 1e-9 of the bounding-box diagonal).
 void expectCurvesReproduced(vtkPolyData* q,
   vtkPolyData* mesh,
   vtkPolyData* features,
@@ -161,7 +161,10 @@ void expectCurvesReproduced(vtkPolyData* q,
     {
       continue; // boundary segments: counted below
     }
-    ASSERT_EQ(onCurve[i].size(), static_cast<size_t>(n - 1)) << name << ": " << set.describe(i);
+    if (n > 0)
+    {
+      ASSERT_EQ(onCurve[i].size(), static_cast<size_t>(n - 1)) << name << ": " << set.describe(i);
+    }
     const auto distanceToPath = [&](const Eigen::Vector3d& p)
     {
       double best = 1e300;
@@ -186,7 +189,7 @@ void expectCurvesReproduced(vtkPolyData* q,
       }
     }
     ASSERT_GE(at, 0) << name << ": no quad point at the start of " << set.describe(i);
-    for (int step = 0; step < n - 1; ++step)
+    for (size_t step = 0; step < onCurve[i].size(); ++step)
     {
       vtkIdType next = -1;
       for (vtkIdType v : rest)
@@ -212,7 +215,10 @@ void expectCurvesReproduced(vtkPolyData* q,
     EXPECT_TRUE(reachesEnd) << name << ": " << set.describe(i) << " does not end at its end";
   }
   // The boundary: n quad edges per boundary segment, their inner points marked -2.
-  EXPECT_EQ(onCurve[-2].size(), static_cast<size_t>((n - 1) * boundarySegments)) << name;
+  if (n > 0)
+  {
+    EXPECT_EQ(onCurve[-2].size(), static_cast<size_t>((n - 1) * boundarySegments)) << name;
+  }
 }
 
 /// The shared camelhead and its twelve sites; false when ../shared/data is not here.
@@ -244,6 +250,54 @@ TEST(vtkQuadTemplateArrangement, BundledModelGivesAClosedQuadMeshAlongItsCreases
   EXPECT_NE(q->GetPointData()->GetArray("BaseVertex"), nullptr);
 }
 
+TEST(vtkQuadTemplateArrangement, AdaptiveResolutionFollowsTheEdgesAndTheCreases)
+{
+  // Segments by edge length: still a closed, conforming quad mesh along every crease, even from an
+  // odd Resolution (the counts around unpaired triangles are made even), with a different count
+  // on some crease than on another.
+  auto mesh = readHexnut();
+  auto features = readHexnutFeatures(mesh);
+  for (const int n : { 4, 5 })
+  {
+    auto q = templateQuadMesh(mesh, features, n, -1, true, true);
+    ASSERT_GT(q->GetNumberOfCells(), 0) << n;
+    expectValidQuadMesh(q, 0, true, "hexnut, adaptive");
+    expectCurvesReproduced(q, mesh, features, 0, "hexnut, adaptive");
+    std::map<int, int> pointsOnCurve;
+    vtkDataArray* curve = q->GetPointData()->GetArray("FeatureCurve");
+    for (vtkIdType v = 0; v < q->GetNumberOfPoints(); ++v)
+    {
+      ++pointsOnCurve[static_cast<int>(curve->GetComponent(v, 0))];
+    }
+    pointsOnCurve.erase(-1);
+    const auto [fewest, most] = std::minmax_element(pointsOnCurve.begin(),
+      pointsOnCurve.end(),
+      [](const auto& x, const auto& y) { return x.second < y.second; });
+    EXPECT_LT(fewest->second, most->second) << n;
+  }
+}
+
+TEST(vtkTemplateQuadRemesher, AdaptiveResolutionGivesSquarerQuadsOnTheBundledModel)
+{
+  // The hex nut's T has long creases and short ones: one count for all of them stretches quads,
+  // counts by length make them squarer (12.1 against 13.7 degrees), and nothing folds.
+  auto mesh = readHexnut();
+  auto features = readHexnutFeatures(mesh);
+  std::map<bool, QuadStats> stats;
+  for (const bool adaptive : { false, true })
+  {
+    vtkNew<vtkTemplateQuadRemesher> remesher;
+    remesher->SetInputData(0, mesh);
+    remesher->SetFeaturesData(features);
+    remesher->SetAdaptiveResolution(adaptive);
+    ASSERT_EQ(remesher->GetExecutive()->Update(), 1);
+    stats[adaptive] = expectValidQuadMesh(remesher->GetOutput(), 0, true, "hexnut");
+    expectCurvesReproduced(remesher->GetOutput(), mesh, features, 0, "hexnut");
+    EXPECT_EQ(stats[adaptive].FoldedCorners, 0) << adaptive;
+  }
+  EXPECT_LT(stats[true].MeanAngleDeviation, stats[false].MeanAngleDeviation - 1.0);
+}
+
 TEST(vtkQuadTemplateArrangement, SingularTemplatesNeedAnEvenResolution)
 {
   auto mesh = readHexnut();
@@ -262,8 +316,11 @@ TEST(vtkQuadTemplateArrangement, SingularTemplatesNeedAnEvenResolution)
     << errors->Messages;
   std::ostringstream os;
   quads->Print(os);
-  for (const char* name :
-    { "MatchingMode: MaximumWeightOfMaximumCardinality", "Resolution: 3", "Mu: 0.8", "Lambda: 10" })
+  for (const char* name : { "MatchingMode: MaximumWeightOfMaximumCardinality",
+         "Resolution: 3",
+         "AdaptiveResolution: Off",
+         "Mu: 0.8",
+         "Lambda: 10" })
   {
     EXPECT_NE(os.str().find(name), std::string::npos) << name;
   }

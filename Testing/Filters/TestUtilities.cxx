@@ -135,7 +135,8 @@ vtkSmartPointer<vtkPolyData> templateQuadMesh(vtkPolyData* mesh,
   vtkPolyData* features,
   int resolution,
   int mode,
-  bool convexPairsOnly)
+  bool convexPairsOnly,
+  bool adaptiveResolution)
 {
   vtkNew<vtkBaseTriangulation> base;
   base->SetInputData(0, mesh);
@@ -145,6 +146,7 @@ vtkSmartPointer<vtkPolyData> templateQuadMesh(vtkPolyData* mesh,
   quads->SetPatchLayoutConnection(base->GetOutputPort(1));
   quads->SetResolution(resolution);
   quads->SetConvexPairsOnly(convexPairsOnly);
+  quads->SetAdaptiveResolution(adaptiveResolution);
   if (mode >= 0)
   {
     quads->SetMatchingMode(mode);

@@ -54,7 +54,8 @@ vtkSmartPointer<vtkPolyData> templateQuadMesh(vtkPolyData* mesh,
   vtkPolyData* features,
   int resolution = 4,
   int mode = -1,
-  bool convexPairsOnly = true);
+  bool convexPairsOnly = true,
+  bool adaptiveResolution = false);
 
 /// Records the error messages an object raises (instead of printing them).
 class ErrorCatcher : public vtkCommand

@@ -41,7 +41,8 @@ namespace
 
 const char* const usage =
   "usage: tqmesh INPUT -f FEATURES -o OUTPUT [--stage harmonic|base|quads|smooth]\n"
-  "              [--resolution N] [--iterations N] [--matching default|weight|cardinality]\n"
+  "              [--resolution N] [--adaptive-resolution] [--iterations N]\n"
+  "              [--matching default|weight|cardinality]\n"
   "              [--mu M] [--lambda L] [--nonconvex-pairs] [--patches PATCHES.vtp]\n"
   "              [--stats STATS.json] [--screenshot PNG] [--harmonic-fields]\n"
   "              [--snap-tolerance T] [--max-surface-distance D]\n"
@@ -59,6 +60,9 @@ const char* const usage =
   "                      the quads (relative to the bounding-box diagonal; 0: no limit) [0.01]\n"
   "  --resolution N      quad edges per edge of T, 1-64 (even where a triangle stays\n"
   "                      unpaired) [automatic: about half the input's vertices]\n"
+  "  --adaptive-resolution  quad edges by T's edge lengths (the resolution on an edge of\n"
+  "                      mean length): squarer quads where T's triangles are uneven, but\n"
+  "                      some folds left on fandisk and mech-holes-shark\n"
   "  --matching M        default (heaviest among the pairings with fewest\n"
   "                      unpaired triangles), weight (heaviest, the paper's) or cardinality\n"
   "  --mu M, --lambda L  pairing weight: orthogonality against planarity [0.8], sharpness [10]\n"
@@ -82,6 +86,7 @@ struct Options
   double Mu = 0.8, Lambda = 10.0;
   bool HarmonicFields = false;
   bool ConvexPairsOnly = true;
+  bool AdaptiveResolution = false;
   double SnapTolerance = 0.01;
   double MaxSurfaceDistance = 0.01;
 };
@@ -124,6 +129,10 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     else if (arg == "--nonconvex-pairs")
     {
       options.ConvexPairsOnly = false;
+    }
+    else if (arg == "--adaptive-resolution")
+    {
+      options.AdaptiveResolution = true;
     }
     else if (!arg.empty() && arg[0] == '-')
     {
@@ -344,6 +353,7 @@ int main(int argc, char* argv[])
     quads->SetMu(options.Mu);
     quads->SetLambda(options.Lambda);
     quads->SetConvexPairsOnly(options.ConvexPairsOnly);
+    quads->SetAdaptiveResolution(options.AdaptiveResolution);
     progress->SetClientData(const_cast<char*>("quads"));
     quads->AddObserver(vtkCommand::ProgressEvent, progress);
     if (!tqmesh::runAlgorithm(quads, error))
