@@ -189,15 +189,21 @@ int vtkQuadTemplateArrangement::RequestData(vtkInformation*,
     : st;
   this->UpdateProgress(0.3);
   tqm::QuadMesh quads;
-  std::vector<int> segments;
   if (st && this->AdaptiveResolution)
   {
-    st = tqm::adaptiveResolution(domain, arrangement, this->Resolution, segments);
+    std::vector<int> segments;
+    st = tqm::adaptiveResolution(domain.Triangles,
+      domain.Edges,
+      domain.edgeLengths(),
+      arrangement.Partner,
+      this->Resolution,
+      segments);
+    st = st ? tqm::buildTemplateQuadMesh(domain, arrangement, segments, quads) : st;
   }
-  st = !st ? st
-           : (this->AdaptiveResolution
-                 ? tqm::buildTemplateQuadMesh(domain, arrangement, segments, quads)
-                 : tqm::buildTemplateQuadMesh(domain, arrangement, this->Resolution, quads));
+  else if (st)
+  {
+    st = tqm::buildTemplateQuadMesh(domain, arrangement, this->Resolution, quads);
+  }
   if (!st)
   {
     vtkErrorMacro(<< st.message());

@@ -10,7 +10,8 @@
  * The restricted dual graph of T (its triangles, joined across every edge that is neither a feature
  * curve nor a boundary segment) is matched; a matched pair gets the regular template, a quad grid
  * of Resolution x Resolution whose diagonal is their shared edge, an unmatched triangle the
- * singular one, three Resolution/2 x Resolution/2 grids meeting at its centre. Points on T's
+ * singular one, three Resolution/2 x Resolution/2 grids meeting at its centre (with
+ * AdaptiveResolution, counts by the edges' lengths instead). Points on T's
  * vertices and edges are shared by the templates on both sides, and placed on the surface through
  * the patches (on an edge: along its path by arc length, so points of a curve edge lie on the
  * curve).
@@ -90,8 +91,9 @@ public:
   ///@{
   /// Never pair two triangles of T whose quad would have a corner wider than about 172 degrees
   /// (the regular template folds there; they get singular templates instead), measured on the
-  /// surface where curves fix both of the quad's sides at the corner (a concave corner between
-  /// two curves), on T's straight triangles elsewhere. Default on; off is the paper's pairing.
+  /// surface where curves or the boundary fix both of the quad's sides at the corner (a concave
+  /// corner between two curves), on T's straight triangles elsewhere. Default on; off is the
+  /// paper's pairing.
   vtkSetMacro(ConvexPairsOnly, bool);
   vtkGetMacro(ConvexPairsOnly, bool);
   vtkBooleanMacro(ConvexPairsOnly, bool);

@@ -4,23 +4,75 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
+#include <string>
 
 namespace tqm
 {
 
-Status adaptiveResolution(const BaseDomain& domain,
-  const TemplateArrangement& arrangement,
+Status adaptiveResolution(const std::vector<std::array<int, 3>>& triangles,
+  const std::vector<std::array<int, 2>>& edges,
+  const std::vector<double>& edgeLength,
+  const std::vector<int>& partner,
   int meanSegments,
   std::vector<int>& segments)
 {
   segments.clear();
+  const int ne = static_cast<int>(edges.size());
+  const int nt = static_cast<int>(triangles.size());
   if (meanSegments < 1)
   {
     return Status::Error("the resolution must be at least 1");
   }
-  const int ne = static_cast<int>(domain.Edges.size());
-  const int nt = static_cast<int>(domain.Triangles.size());
+  if (static_cast<int>(edgeLength.size()) != ne || static_cast<int>(partner.size()) != nt)
+  {
+    return Status::Error("edge lengths and partners are needed for every edge and triangle of T");
+  }
+  std::map<std::pair<int, int>, int> edgeIndex;
+  for (int e = 0; e < ne; ++e)
+  {
+    edgeIndex[std::minmax(edges[e][0], edges[e][1])] = e;
+  }
+  const auto edgeOf = [&](int a, int b)
+  {
+    const auto it = edgeIndex.find(std::minmax(a, b));
+    return it == edgeIndex.end() ? -1 : it->second;
+  };
+  // Per triangle, its sides; per pair (first triangle), its quad's sides a-d, a-c, d-b, c-b and
+  // its diagonal a-b.
+  std::vector<std::array<int, 3>> sides(nt);
+  std::map<int, std::array<int, 5>> pairs;
+  for (int t = 0; t < nt; ++t)
+  {
+    const auto& c = triangles[t];
+    for (int k = 0; k < 3; ++k)
+    {
+      sides[t][k] = edgeOf(c[k], c[(k + 1) % 3]);
+      if (sides[t][k] < 0)
+      {
+        return Status::Error("side " + std::to_string(k) + " of triangle " + std::to_string(t) +
+          " of T is no edge of T");
+      }
+    }
+    const int u = partner[t];
+    if (u > t && u < nt)
+    {
+      const std::array<int, 4> q = pairQuad(triangles, t, u); // (a, d, b, c)
+      if (q[0] < 0 || partner[u] != t)
+      {
+        return Status::Error("triangles " + std::to_string(t) + " and " + std::to_string(u) +
+          " of T are paired but share no edge");
+      }
+      pairs[t] = { edgeOf(q[0], q[1]),
+        edgeOf(q[0], q[3]),
+        edgeOf(q[1], q[2]),
+        edgeOf(q[3], q[2]),
+        edgeOf(q[0], q[2]) };
+    }
+  }
+
+  // Classes: edges joined by the opposite sides of pairs' quads.
   std::vector<int> parent(ne);
   std::iota(parent.begin(), parent.end(), 0);
   const auto root = [&](int e)
@@ -32,48 +84,41 @@ Status adaptiveResolution(const BaseDomain& domain,
     return e;
   };
   const auto join = [&](int e, int f)
-  { parent[std::max(root(e), root(f))] = std::min(root(e), root(f)); };
-  std::vector<char> diagonal(ne, 0);
-  for (int t = 0; t < nt; ++t)
   {
-    const int u = arrangement.Partner[t];
-    if (u > t)
-    {
-      const std::array<int, 4> q = pairQuad(domain.Triangles, t, u); // (a, d, b, c)
-      join(domain.findEdge(q[0], q[1]), domain.findEdge(q[3], q[2]));
-      join(domain.findEdge(q[0], q[3]), domain.findEdge(q[1], q[2]));
-      diagonal[domain.findEdge(q[0], q[2])] = 1;
-    }
+    const int re = root(e), rf = root(f);
+    parent[std::max(re, rf)] = std::min(re, rf);
+  };
+  std::vector<char> diagonal(ne, 0);
+  for (const auto& [t, q] : pairs)
+  {
+    join(q[0], q[3]); // a-d and c-b
+    join(q[1], q[2]); // a-c and d-b
+    diagonal[q[4]] = 1;
   }
   double total = 0.0;
-  int sides = 0;
+  int counted = 0;
   std::vector<double> classLength(ne, 0.0);
   std::vector<int> classSize(ne, 0);
   for (int e = 0; e < ne; ++e)
   {
     if (!diagonal[e])
     {
-      total += domain.edgeLength(e);
-      ++sides;
-      classLength[root(e)] += domain.edgeLength(e);
+      total += edgeLength[e];
+      ++counted;
+      classLength[root(e)] += edgeLength[e];
       ++classSize[root(e)];
     }
   }
-  const double mean = sides > 0 ? total / sides : 0.0;
+  const double mean = counted > 0 ? total / counted : 0.0;
   // Classes on the side of an unpaired triangle need even counts; the others any.
   std::vector<char> even(ne, 0);
   for (int t = 0; t < nt; ++t)
   {
-    if (arrangement.Partner[t] < 0)
+    for (int k = 0; k < 3 && partner[t] < 0; ++k)
     {
-      const auto& c = domain.Triangles[t];
-      for (int k = 0; k < 3; ++k)
-      {
-        even[root(domain.findEdge(c[k], c[(k + 1) % 3]))] = 1;
-      }
+      even[root(sides[t][k])] = 1;
     }
   }
-  // A class's count: meanSegments times the square root of its mean length over the mean.
   std::vector<int> count(ne, 2); // per class root
   for (int e = 0; e < ne; ++e)
   {
@@ -89,17 +134,12 @@ Status adaptiveResolution(const BaseDomain& domain,
     raised = false;
     for (int t = 0; t < nt; ++t)
     {
-      if (arrangement.Partner[t] >= 0)
+      if (partner[t] >= 0)
       {
         continue;
       }
-      const auto& c = domain.Triangles[t];
-      std::array<int, 3> side;
-      for (int k = 0; k < 3; ++k)
-      {
-        side[k] = root(domain.findEdge(c[k], c[(k + 1) % 3]));
-      }
-      // Sides by count, shortest first (ties by class, so the order is fixed).
+      std::array<int, 3> side{ root(sides[t][0]), root(sides[t][1]), root(sides[t][2]) };
+      // Shortest first (ties by class, so the order is fixed).
       std::sort(side.begin(),
         side.end(),
         [&](int x, int y) { return count[x] != count[y] ? count[x] < count[y] : x < y; });
@@ -119,15 +159,9 @@ Status adaptiveResolution(const BaseDomain& domain,
   {
     segments[e] = count[root(e)];
   }
-  for (int t = 0; t < nt; ++t)
+  for (const auto& [t, q] : pairs)
   {
-    const int u = arrangement.Partner[t];
-    if (u > t)
-    {
-      const std::array<int, 4> q = pairQuad(domain.Triangles, t, u);
-      segments[domain.findEdge(q[0], q[2])] =
-        std::lcm(segments[domain.findEdge(q[0], q[1])], segments[domain.findEdge(q[0], q[3])]);
-    }
+    segments[q[4]] = std::lcm(segments[q[0]], segments[q[1]]);
   }
   return Status();
 }

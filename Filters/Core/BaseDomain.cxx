@@ -212,6 +212,16 @@ Eigen::Vector3d BaseDomain::insidePoint(int t, const Eigen::Vector3d& w) const
     bestWeights(2) * this->PatchPoints[c[2]];
 }
 
+std::vector<double> BaseDomain::edgeLengths() const
+{
+  std::vector<double> lengths;
+  for (const std::vector<double>& along : this->PathLength)
+  {
+    lengths.push_back(along.back());
+  }
+  return lengths;
+}
+
 std::vector<std::array<double, 3>> BaseDomain::cornerAngles() const
 {
   std::vector<std::array<double, 3>> angles(this->Triangles.size(), { 0.0, 0.0, 0.0 });

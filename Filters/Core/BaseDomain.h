@@ -41,8 +41,8 @@ public:
 
   /// The edge joining base vertices a and b, or -1.
   int findEdge(int a, int b) const;
-  /// The length of edge e's path on the surface.
-  double edgeLength(int e) const { return this->PathLength[e].back(); }
+  /// Per edge, the length of its path on the surface.
+  std::vector<double> edgeLengths() const;
   /// The point at fraction s of edge (Edges[e][0] -> Edges[e][1]) along its path.
   Eigen::Vector3d edgePoint(int e, double s) const;
   /// The point of triangle t with barycentric coordinates w.

@@ -36,8 +36,8 @@ struct BaseTriangulationOptions
   /// four and start again, at most this many times. Default: 2.
   int MaxRefinements = 2;
   /// Once T is valid, patches larger than this many times the median patch get a site (and T is
-  /// built again), so that quads are of similar sizes. 0: off. Default: 4. (Patches away from curves
-  /// with a corner wider than 180 degrees, whose templates would fold, always get one.)
+  /// built again), so that quads are of similar sizes. 0: off. Default: 4. (Patches away from
+  /// curves with a corner wider than 180 degrees, whose templates would fold, always get one.)
   double MaxPatchAreaRatio = 4.0;
 };
 

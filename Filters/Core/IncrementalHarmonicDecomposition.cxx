@@ -18,6 +18,7 @@ Status IncrementalHarmonicDecomposition::initialize(const SurfaceMesh& mesh,
   this->Solver = std::make_unique<HarmonicSolver>(options.Backend);
   this->First = features;
   this->Sites.clear();
+  this->SiteFields.resize(0, 0);
   return harmonicCellDecomposition(mesh, features, options, *this->Solver, &this->Fields, result);
 }
 
@@ -68,51 +69,54 @@ Status IncrementalHarmonicDecomposition::update(const FeatureSet& features,
     {
       return st;
     }
-    const auto rowsAt = [&](const auto& M, const std::vector<int>& at, int first, int count)
+    const auto rowsAt = [&](const auto& M, const std::vector<int>& at)
     {
-      Eigen::MatrixXd R(at.size(), count);
+      Eigen::MatrixXd R(at.size(), M.cols());
       for (size_t r = 0; r < at.size(); ++r)
       {
-        R.row(r) = M.row(this->Solver->freeIndex(at[r])).segment(first, count);
+        R.row(r) = M.row(this->Solver->freeIndex(at[r]));
       }
       return R;
     };
+    const auto knownFields = this->SiteFields.leftCols(known);
     if (known > 0)
     {
       const std::vector<int> knownSites(sites.begin(), sites.begin() + known);
-      Y.noalias() -= this->Fields.middleCols(k0, known) * rowsAt(Y, knownSites, 0, a);
+      Y.noalias() -= knownFields * rowsAt(Y, knownSites);
     }
-    const Eigen::LDLT<Eigen::MatrixXd> C(rowsAt(Y, added, 0, a));
+    const Eigen::LDLT<Eigen::MatrixXd> C(rowsAt(Y, added));
     if (C.info() != Eigen::Success || !C.isPositive())
     {
       return Status::Error("the added sites make a singular system");
     }
-    const int functions = k0 + known;
-    if (this->Fields.cols() < functions + a)
+    const Eigen::MatrixXd firstAtAdded = C.solve(rowsAt(this->Fields, added));
+    const Eigen::MatrixXd knownAtAdded = C.solve(rowsAt(knownFields, added));
+    this->Fields.noalias() -= Y * firstAtAdded;
+    if (this->SiteFields.cols() < m)
     {
-      Eigen::MatrixXd grown(this->Fields.rows(), std::max(2 * functions, functions + a + 8));
-      grown.leftCols(functions) = this->Fields.leftCols(functions);
-      this->Fields.swap(grown);
+      // Spare columns, so that growing rarely copies.
+      Eigen::MatrixXd grown(this->Fields.rows(), std::max(2 * known, m + 8));
+      grown.leftCols(known) = this->SiteFields.leftCols(known);
+      this->SiteFields.swap(grown);
     }
-    const Eigen::MatrixXd atAdded = C.solve(rowsAt(this->Fields, added, 0, functions));
-    this->Fields.leftCols(functions).noalias() -= Y * atAdded;
-    this->Fields.middleCols(functions, a) = Y * C.solve(Eigen::MatrixXd::Identity(a, a));
+    this->SiteFields.leftCols(known).noalias() -= Y * knownAtAdded;
+    this->SiteFields.middleCols(known, a) = Y * C.solve(Eigen::MatrixXd::Identity(a, a));
     this->Sites = sites;
   }
 
   // Reduced in feature order for the tie rule: first sites, added sites, the rest.
   const std::vector<int>& freeVertices = this->Solver->freeVertices();
   HarmonicArgmax argmax(static_cast<int>(features.VertexFeature.size()));
-  const auto reduce = [&](int first, int count, int feature)
+  const auto reduce = [&](const Eigen::MatrixXd& fields, int first, int count, int feature)
   {
     for (int k = 0; k < count; ++k)
     {
-      argmax.add(feature + k, this->Fields.col(first + k).data(), freeVertices);
+      argmax.add(feature + k, fields.col(first + k).data(), freeVertices);
     }
   };
-  reduce(0, s0, 0);
-  reduce(k0, m, s0);
-  reduce(s0, k0 - s0, s0 + m);
+  reduce(this->Fields, 0, s0, 0);
+  reduce(this->SiteFields, 0, m, s0);
+  reduce(this->Fields, s0, k0 - s0, s0 + m);
   result = HarmonicCellDecompositionResult();
   argmax.finish(features, result.Label, result.Max);
   result.Backend = this->Solver->backend();

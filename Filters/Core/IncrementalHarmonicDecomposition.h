@@ -8,7 +8,8 @@
 // harmonicCellDecomposition gives for the larger feature set (the same tie rule, HarmonicArgmax),
 // up to rounding.
 //
-// Memory: every function at the free vertices (#V x (#features + #added sites) doubles).
+// Memory: every function at the free vertices: #free x (#first features + up to twice #added
+// sites) doubles.
 #ifndef tqm_IncrementalHarmonicDecomposition_h
 #define tqm_IncrementalHarmonicDecomposition_h
 
@@ -40,10 +41,10 @@ private:
   std::unique_ptr<HarmonicSolver> Solver;
   FeatureSet First;
   std::vector<int> Sites; ///< the added sites the functions are for, in order
-  /// #free by at least #first features + Sites.size() (spare columns unused): the functions of
-  /// the first features, then of the added sites, for the first features and Sites as Dirichlet
+  /// The functions of the first features, and of the added sites (#free by at least
+  /// Sites.size(); spare columns unused), with the first features and Sites as Dirichlet
   /// vertices.
-  Eigen::MatrixXd Fields;
+  Eigen::MatrixXd Fields, SiteFields;
 };
 
 } // namespace tqm

@@ -25,8 +25,9 @@ public:
   /// The point with weights w of the corners of triangle t.
   int point(int t, const Eigen::Vector3d& w)
   {
-    // Distinct grid points differ in weight by far more than 2^-30 (at most 64 segments an edge);
-    // copies of one point by rounding only: quantized weights merge the copies and nothing else.
+    // Distinct grid points differ in weight by at least about 1 / (6 s^2) for s segments an edge,
+    // far more than 2^-30 for any s below 10^4; copies of one point by rounding only: quantized
+    // weights merge the copies and nothing else.
     const double q = 1 << 30;
     const std::array<long long, 3> key{
       std::llround(w(0) * q), std::llround(w(1) * q), std::llround(w(2) * q)

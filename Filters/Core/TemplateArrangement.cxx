@@ -120,8 +120,9 @@ Status arrangeTemplates(const std::vector<Eigen::Vector3d>& positions,
       const Eigen::Vector3d &pa = positions[a], &pb = positions[b], &pc = positions[cv],
                             &pd = positions[d];
       // The pair's corner at a sums t's corner c and u's corner at a (u = (b, a, d): b follows d).
-      // Where both of the quad's sides there follow curves, they fix that angle, and the
-      // surface's (the patches') counts: a concave corner between two curves shows only there.
+      // Where both of the quad's sides there are alignment edges (curves, boundary), they fix that
+      // angle, and the surface's (the patches') counts: a concave corner between two curves shows
+      // only there.
       // Elsewhere smoothing moves the sides, and T's straight triangles judge better.
       const auto curvesAt = [&](int x)
       { return aligned.count(std::minmax(x, cv)) && aligned.count(std::minmax(x, d)); };

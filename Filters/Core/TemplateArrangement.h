@@ -8,12 +8,12 @@
 // quads), and, with ConvexPairsOnly, not shared by two triangles whose quad would have a corner
 // of more than 172 degrees: the template's grid folds at such a corner. The angle is T's straight
 // triangles' (smoothing moves the quad's sides), except where both of the quad's sides at the
-// corner follow curves: they fix the angle, and it is measured on the surface, in the patches (a
-// concave corner between two curves shows only there). A matching on it pairs triangles: a pair
-// gets the regular template (a quad whose diagonal is the shared edge), an unmatched triangle the
-// singular one. The weight of a pair
-// (paper Eq. 3-5) rewards a quad with right angles (o: the mean sine of its four corner angles)
-// that is flat (p: (1 + n_a . n_b) / 2): w = exp(-Lambda (1 - (Mu o + (1 - Mu) p))).
+// corner follow curves or the boundary: they fix the angle, and it is measured on the surface, in
+// the patches (a concave corner between two curves shows only there). A matching on it pairs
+// triangles: a pair gets the regular template (a quad whose diagonal is the shared edge), an
+// unmatched triangle the singular one. The weight of a pair (paper Eq. 3-5) rewards a quad with
+// right angles (o: the mean sine of its four corner angles) that is flat (p: (1 + n_a . n_b) / 2):
+// w = exp(-Lambda (1 - (Mu o + (1 - Mu) p))).
 #ifndef tqm_TemplateArrangement_h
 #define tqm_TemplateArrangement_h
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <string>
 #include <tuple>
 
 namespace tqm
@@ -57,12 +58,21 @@ Status buildTemplateQuadMesh(const BaseDomain& domain,
     if (u > t)
     {
       const std::array<int, 4> q = pairQuad(domain.Triangles, t, u); // (a, d, b, c)
-      const int n1 = segmentsOf(q[0], q[1]), n2 = segmentsOf(q[0], q[3]);
-      if (n1 != segmentsOf(q[3], q[2]) || n2 != segmentsOf(q[1], q[2]) ||
-        segmentsOf(q[0], q[2]) % n1 != 0 || segmentsOf(q[0], q[2]) % n2 != 0)
+      const std::string pair =
+        "triangles " + std::to_string(t) + " and " + std::to_string(u) + " of T are paired";
+      if (q[0] < 0 || segmentsOf(q[0], q[2]) == 0)
       {
-        return Status::Error("triangles " + std::to_string(t) + " and " + std::to_string(u) +
-          " of T are paired, but their quad's opposite sides have different segments");
+        return Status::Error(pair + " but share no edge of T");
+      }
+      const int n1 = segmentsOf(q[0], q[1]), n2 = segmentsOf(q[0], q[3]);
+      if (n1 != segmentsOf(q[3], q[2]) || n2 != segmentsOf(q[1], q[2]) || n1 == 0 || n2 == 0)
+      {
+        return Status::Error(pair + ", but their quad's opposite sides have different segments");
+      }
+      if (segmentsOf(q[0], q[2]) % n1 != 0 || segmentsOf(q[0], q[2]) % n2 != 0)
+      {
+        return Status::Error(pair + ", but the segments of their shared edge are no multiple of " +
+          std::to_string(n1) + " and " + std::to_string(n2));
       }
       templates.push_back(regularTemplate(domain.Triangles, t, u, segmentsOf));
     }

@@ -245,7 +245,8 @@
       <Documentation short_help="Stage 3: pairs T's triangles by matching and lays quad templates."
         long_help="Pairs the triangles of T by graph matching and maps regular and singular templates onto the surface.">
         Matched pairs get the regular template (Resolution x Resolution quads), unmatched
-        triangles the singular one (three Resolution/2 grids). Cell data: BaseTriangle,
+        triangles the singular one (three Resolution/2 grids); with AdaptiveResolution the
+        counts follow the edges' lengths (rectangular grids). Cell data: BaseTriangle,
         TemplateType (0 regular, 1 singular), TemplatePatch. Point data: FeatureCurve (-2 on a
         boundary segment, -1 elsewhere), BaseVertex. Field data: PairCount, SingularCount,
         ExtraordinaryVertexCount.
@@ -287,7 +288,8 @@
         default_values="4">
         <IntRangeDomain name="range" min="1" max="64"/>
         <Documentation>
-          Quad edges per edge of T; even where a triangle stays unpaired. Default 4.
+          Quad edges per edge of T; even where a triangle stays unpaired (with
+          AdaptiveResolution: on an edge of mean length, any value). Default 4.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Mu" command="SetMu" number_of_elements="1" default_values="0.8">
@@ -307,8 +309,8 @@
         <BooleanDomain name="bool"/>
         <Documentation>
           Never pair two triangles whose quad would have a corner wider than about 172 degrees
-          (the regular template folds there), measured on the surface where curves fix both of
-          the quad's sides at the corner (a concave corner between two curves), on the base
+          (the regular template folds there), measured on the surface where curves or the
+          boundary fix both of the quad's sides at the corner (a concave corner between two curves), on the base
           triangulation's straight triangles elsewhere. Default on; off is the paper's pairing.
         </Documentation>
       </IntVectorProperty>

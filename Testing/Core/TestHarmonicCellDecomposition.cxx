@@ -182,6 +182,48 @@ TEST(HarmonicSolver, SolvesALinearProblemOnAGridExactly)
   }
 }
 
+TEST(IncrementalHarmonicDecomposition, TwelveRoundsOfOneSiteStayExactAndAFailedUpdateChangesNothing)
+{
+  // Stage 2 adds sites over many rounds, each correcting the last round's functions: rounding
+  // must not build up. Every round is compared with a fresh decomposition; a refused update
+  // leaves the object as it was, so the next good update still matches.
+  const SurfaceMesh mesh = test::buildMesh(test::icosphere(3));
+  FeatureInput input = test::octahedralSites(mesh.positions());
+  IncrementalHarmonicDecomposition incremental;
+  HarmonicCellDecompositionResult first;
+  ASSERT_TRUE(
+    incremental.initialize(mesh, resolve(mesh, input), HarmonicCellDecompositionOptions(), first)
+      .ok());
+  std::vector<int> added;
+  for (int round = 0; round < 12; ++round)
+  {
+    const double angle = 0.5 + round * 2.4; // a golden-angle spiral, away from the first sites
+    const Eigen::RowVector3d p(
+      std::cos(angle) * 0.6, std::sin(angle) * 0.6, (round % 2 ? 0.5 : -0.5) + 0.02 * round);
+    const int site = test::nearestVertex(mesh.positions(), p.normalized());
+    if (round == 6)
+    {
+      // Features with the new site but a site list without it: refused.
+      FeatureInput ahead = input;
+      ahead.Sites.push_back(site);
+      HarmonicCellDecompositionResult refused;
+      EXPECT_FALSE(incremental.update(resolve(mesh, ahead), added, refused).ok());
+    }
+    added.push_back(site);
+    input.Sites.push_back(site);
+    const FeatureSet features = resolve(mesh, input);
+    HarmonicCellDecompositionResult updated;
+    const Status st = incremental.update(features, added, updated);
+    ASSERT_TRUE(st.ok()) << "round " << round << ": " << st.message();
+    const HarmonicCellDecompositionResult fresh = decompose(mesh, features);
+    EXPECT_EQ(updated.Label, fresh.Label) << "round " << round;
+    for (int v = 0; v < mesh.vertexCount(); ++v)
+    {
+      ASSERT_NEAR(updated.Max[v], fresh.Max[v], 1e-9) << "round " << round << ", vertex " << v;
+    }
+  }
+}
+
 TEST(IncrementalHarmonicDecomposition, AddedSitesGiveTheFreshDecomposition)
 {
   // A curve (so that feature indices shift when sites are added) and the octahedral sites; then

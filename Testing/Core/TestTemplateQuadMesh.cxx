@@ -15,6 +15,7 @@
 #include <map>
 #include <random>
 #include <set>
+#include <tuple>
 
 using namespace tqm;
 
@@ -323,13 +324,49 @@ TEST(QuadTemplates, RegularTemplateIsAGridOfItsTwoCounts)
   EXPECT_EQ(points[std::make_pair(0, 1)], 0); // a 3 x 5 grid's diagonal meets no inner point
 }
 
-TEST(AdaptiveResolution, CountsFitTheTemplates)
+TEST(AdaptiveResolution, RaisesAnUnpairedTriangleUntilItFits)
 {
-  // Octahedral sites and three more near one of them: T's triangles are uneven there. The counts
-  // must give a valid closed quad mesh. (Here every triangle is paired and the chains of opposite
-  // sides join all edges into one class: one count, like the paper's; the hex nut's creases get
-  // different ones, test
-  // vtkQuadTemplateArrangement.AdaptiveResolutionFollowsTheEdgesAndTheCreases.)
+  // Sides 6, 1 and 1 long (mean 8/3) at mean count 4: 6, 2 and 2 (even, around an unpaired
+  // triangle), which do not fit (2 + 2 <= 6); the shortest side is raised until they do: 6, 4, 4.
+  const std::vector<std::array<int, 3>> triangles{ { 0, 1, 2 } };
+  const std::vector<std::array<int, 2>> edges{ { 0, 1 }, { 1, 2 }, { 0, 2 } };
+  std::vector<int> segments;
+  ASSERT_TRUE(adaptiveResolution(triangles, edges, { 6.0, 1.0, 1.0 }, { -1 }, 4, segments).ok());
+  EXPECT_EQ(segments, (std::vector<int>{ 6, 4, 4 }));
+  EXPECT_TRUE(singularTemplateFits(segments[0], segments[1], segments[2]));
+}
+
+TEST(AdaptiveResolution, PairsShareCountsAcrossTheirQuadAndTheDiagonalTakesAMultiple)
+{
+  // The pair (0, 1, 2) + (1, 0, 3) is the quad (0, 3, 1, 2): sides (0, 3) and (2, 1) 1 long,
+  // (0, 2) and (3, 1) 2 and 2.5 (mean 6.5 / 4 = 1.625). At mean count 4: 4 sqrt(1 / 1.625) = 3.1
+  // -> 3 and 4 sqrt(2.25 / 1.625) = 4.7 -> 5 (odd: no unpaired triangle), the diagonal lcm = 15.
+  const std::vector<std::array<int, 3>> triangles{ { 0, 1, 2 }, { 1, 0, 3 } };
+  const std::vector<std::array<int, 2>> edges{ { 0, 3 }, { 1, 2 }, { 0, 2 }, { 1, 3 }, { 0, 1 } };
+  std::vector<int> segments;
+  ASSERT_TRUE(
+    adaptiveResolution(triangles, edges, { 1.0, 1.0, 2.0, 2.5, 2.0 }, { 1, 0 }, 4, segments).ok());
+  EXPECT_EQ(segments, (std::vector<int>{ 3, 3, 5, 5, 15 }));
+  // Inconsistent input is refused, naming what is wrong.
+  Status st =
+    adaptiveResolution(triangles, { { 0, 3 }, { 1, 2 } }, { 1.0, 1.0 }, { 1, 0 }, 4, segments);
+  EXPECT_NE(st.message().find("triangle 0 of T is no edge"), std::string::npos) << st.message();
+  EXPECT_TRUE(segments.empty());
+  const std::vector<std::array<int, 3>> apart{ { 0, 1, 2 }, { 3, 4, 5 } };
+  const std::vector<std::array<int, 2>> apartEdges{
+    { 0, 1 }, { 1, 2 }, { 0, 2 }, { 3, 4 }, { 4, 5 }, { 3, 5 }
+  };
+  st = adaptiveResolution(apart, apartEdges, std::vector<double>(6, 1.0), { 1, 0 }, 4, segments);
+  EXPECT_NE(st.message().find("share no edge"), std::string::npos) << st.message();
+}
+
+TEST(AdaptiveResolution, CountsFitTheTemplatesOnAStagedSphere)
+{
+  // Octahedral sites and three more near one of them: the counts give a valid closed quad mesh.
+  // (Every triangle is paired here and the chains of opposite sides join all edges into one
+  // class, so one count; the hex nut's creases get different ones, test
+  // vtkQuadTemplateArrangement.AdaptiveResolutionFollowsTheEdgesAndTheCreases.) Counts that break
+  // a template are refused, naming the pair.
   const test::MeshData sphere = test::icosphere(4);
   const SurfaceMesh mesh = test::buildMesh(sphere);
   FeatureInput input = test::octahedralSites(sphere.V);
@@ -343,32 +380,31 @@ TEST(AdaptiveResolution, CountsFitTheTemplates)
   ASSERT_NO_FATAL_FAILURE(
     quadMesh(mesh, input, 2, MatchingMode::MaximumWeightOfMaximumCardinality, s));
   std::vector<int> segments;
-  ASSERT_TRUE(adaptiveResolution(s.Domain, s.Arrangement, 6, segments).ok());
+  ASSERT_TRUE(adaptiveResolution(
+    s.Domain.Triangles, s.Domain.Edges, s.Domain.edgeLengths(), s.Arrangement.Partner, 6, segments)
+                .ok());
   ASSERT_EQ(segments.size(), s.Domain.Edges.size());
   const Status st = buildTemplateQuadMesh(s.Domain, s.Arrangement, segments, s.Quads);
   ASSERT_TRUE(st.ok()) << st.message();
   expectValidClosedQuadMesh(s, 2);
-  // A pair's diagonal takes a common multiple of its quad's two counts.
-  std::set<int> diagonals;
-  for (int t = 0; t < static_cast<int>(s.Domain.Triangles.size()); ++t)
+  int first = 0;
+  while (s.Arrangement.Partner[first] < first)
   {
-    const int u = s.Arrangement.Partner[t];
-    if (u > t)
-    {
-      const std::array<int, 4> q = pairQuad(s.Domain.Triangles, t, u); // (a, d, b, c)
-      const int diagonal = segments[s.Domain.findEdge(q[0], q[2])];
-      EXPECT_EQ(diagonal % segments[s.Domain.findEdge(q[0], q[1])], 0);
-      EXPECT_EQ(diagonal % segments[s.Domain.findEdge(q[0], q[3])], 0);
-      diagonals.insert(s.Domain.findEdge(q[0], q[2]));
-    }
+    ++first;
   }
-  // Counts that break a template are refused, naming the pair or triangle.
-  std::vector<int> broken = segments;
-  broken[*diagonals.begin()] += 1;
-  Staged t = s;
-  const Status refused = buildTemplateQuadMesh(t.Domain, t.Arrangement, broken, t.Quads);
-  EXPECT_FALSE(refused.ok());
-  EXPECT_NE(refused.message().find(" of T "), std::string::npos) << refused.message();
+  const std::array<int, 4> q = pairQuad(s.Domain.Triangles, first, s.Arrangement.Partner[first]);
+  for (const auto& [a, b, what] : { std::make_tuple(q[0], q[2], "no multiple"),
+         std::make_tuple(q[0], q[1], "opposite sides have different segments") })
+  {
+    std::vector<int> broken = segments;
+    broken[s.Domain.findEdge(a, b)] += 1;
+    Staged t = s;
+    const Status refused = buildTemplateQuadMesh(t.Domain, t.Arrangement, broken, t.Quads);
+    EXPECT_NE(refused.message().find(what), std::string::npos) << refused.message();
+    EXPECT_NE(
+      refused.message().find("triangles " + std::to_string(first) + " and "), std::string::npos)
+      << refused.message();
+  }
 }
 
 TEST(TemplateQuadMesh, CubeEdgesAreChainsOfQuadEdges)

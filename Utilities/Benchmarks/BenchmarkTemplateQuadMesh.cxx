@@ -54,11 +54,12 @@ void Arrangement(benchmark::State& state)
     return;
   }
   tqm::TemplateArrangement arrangement;
+  const std::vector<std::array<double, 3>> cornerAngles = s.Domain.cornerAngles();
   for (auto _ : state)
   {
     tqm::arrangeTemplates(s.Domain.Vertices,
       s.Domain.Triangles,
-      s.Domain.cornerAngles(),
+      cornerAngles,
       s.Aligned,
       tqm::TemplateArrangementOptions(),
       arrangement);
