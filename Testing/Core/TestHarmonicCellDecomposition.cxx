@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
+#include <string>
 
 using namespace tqm;
 
@@ -29,6 +31,31 @@ HarmonicCellDecompositionResult decompose(const SurfaceMesh& mesh,
   const Status st = harmonicCellDecomposition(mesh, features, options, result);
   EXPECT_TRUE(st.ok()) << st.message();
   return result;
+}
+
+/// Updates `incremental` to `input` (its first features with `added` sites) and checks the labels
+/// and maxima against decomposing `input` afresh; returns the labels.
+std::vector<int> expectUpdateIsFresh(IncrementalHarmonicDecomposition& incremental,
+  const SurfaceMesh& mesh,
+  const FeatureInput& input,
+  const std::vector<int>& added,
+  const std::string& what)
+{
+  const FeatureSet features = resolve(mesh, input);
+  HarmonicCellDecompositionResult updated;
+  const Status st = incremental.update(features, added, updated);
+  EXPECT_TRUE(st.ok()) << what << ": " << st.message();
+  const HarmonicCellDecompositionResult fresh = decompose(mesh, features);
+  EXPECT_EQ(updated.Label, fresh.Label) << what;
+  for (int v = 0; v < mesh.vertexCount() && st.ok(); ++v)
+  {
+    EXPECT_NEAR(updated.Max[v], fresh.Max[v], 1e-9) << what << ", vertex " << v;
+    if (std::abs(updated.Max[v] - fresh.Max[v]) > 1e-9)
+    {
+      break; // one vertex tells
+    }
+  }
+  return updated.Label;
 }
 } // namespace
 
@@ -211,16 +238,7 @@ TEST(IncrementalHarmonicDecomposition, TwelveRoundsOfOneSiteStayExactAndAFailedU
     }
     added.push_back(site);
     input.Sites.push_back(site);
-    const FeatureSet features = resolve(mesh, input);
-    HarmonicCellDecompositionResult updated;
-    const Status st = incremental.update(features, added, updated);
-    ASSERT_TRUE(st.ok()) << "round " << round << ": " << st.message();
-    const HarmonicCellDecompositionResult fresh = decompose(mesh, features);
-    EXPECT_EQ(updated.Label, fresh.Label) << "round " << round;
-    for (int v = 0; v < mesh.vertexCount(); ++v)
-    {
-      ASSERT_NEAR(updated.Max[v], fresh.Max[v], 1e-9) << "round " << round << ", vertex " << v;
-    }
+    expectUpdateIsFresh(incremental, mesh, input, added, "round " + std::to_string(round));
   }
 }
 
@@ -248,17 +266,8 @@ TEST(IncrementalHarmonicDecomposition, AddedSitesGiveTheFreshDecomposition)
       added.push_back(test::nearestVertex(mesh.positions(), p));
       input.Sites.push_back(added.back());
     }
-    const FeatureSet features = resolve(mesh, input);
-    HarmonicCellDecompositionResult updated;
-    const Status st = incremental.update(features, added, updated);
-    ASSERT_TRUE(st.ok()) << st.message();
-    const HarmonicCellDecompositionResult fresh = decompose(mesh, features);
-    EXPECT_EQ(updated.Label, fresh.Label);
-    EXPECT_NE(updated.Label, first.Label); // the added sites have cells of their own
-    for (int v = 0; v < mesh.vertexCount(); ++v)
-    {
-      ASSERT_NEAR(updated.Max[v], fresh.Max[v], 1e-9) << "vertex " << v;
-    }
+    // The added sites have cells of their own.
+    EXPECT_NE(expectUpdateIsFresh(incremental, mesh, input, added, "update"), first.Label);
   }
   // Features that are not the first ones plus sites are refused.
   FeatureInput other = input;
