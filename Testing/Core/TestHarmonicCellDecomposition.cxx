@@ -209,43 +209,12 @@ TEST(HarmonicSolver, SolvesALinearProblemOnAGridExactly)
   }
 }
 
-TEST(IncrementalHarmonicDecomposition, TwelveRoundsOfOneSiteStayExactAndAFailedUpdateChangesNothing)
-{
-  // Stage 2 adds sites over many rounds, each correcting the last round's functions: rounding
-  // must not build up. Every round is compared with a fresh decomposition; a refused update
-  // leaves the object as it was, so the next good update still matches.
-  const SurfaceMesh mesh = test::buildMesh(test::icosphere(3));
-  FeatureInput input = test::octahedralSites(mesh.positions());
-  IncrementalHarmonicDecomposition incremental;
-  HarmonicCellDecompositionResult first;
-  ASSERT_TRUE(
-    incremental.initialize(mesh, resolve(mesh, input), HarmonicCellDecompositionOptions(), first)
-      .ok());
-  std::vector<int> added;
-  for (int round = 0; round < 12; ++round)
-  {
-    const double angle = 0.5 + round * 2.4; // a golden-angle spiral, away from the first sites
-    const Eigen::RowVector3d p(
-      std::cos(angle) * 0.6, std::sin(angle) * 0.6, (round % 2 ? 0.5 : -0.5) + 0.02 * round);
-    const int site = test::nearestVertex(mesh.positions(), p.normalized());
-    if (round == 6)
-    {
-      // Features with the new site but a site list without it: refused.
-      FeatureInput ahead = input;
-      ahead.Sites.push_back(site);
-      HarmonicCellDecompositionResult refused;
-      EXPECT_FALSE(incremental.update(resolve(mesh, ahead), added, refused).ok());
-    }
-    added.push_back(site);
-    input.Sites.push_back(site);
-    expectUpdateIsFresh(incremental, mesh, input, added, "round " + std::to_string(round));
-  }
-}
-
-TEST(IncrementalHarmonicDecomposition, AddedSitesGiveTheFreshDecomposition)
+TEST(IncrementalHarmonicDecomposition, AddedSitesGiveTheFreshDecompositionRoundAfterRound)
 {
   // A curve (so that feature indices shift when sites are added) and the octahedral sites; then
-  // sites added in two rounds. Each update must equal decomposing the larger set afresh.
+  // two rounds of several sites and ten of one, as stage 2 adds them, each correcting the last
+  // round's functions: every update must equal decomposing the larger set afresh (rounding must
+  // not build up), and a refused update leaves the object as it was.
   const SurfaceMesh mesh = test::buildMesh(test::icosphere(3));
   FeatureInput input = test::octahedralSites(mesh.positions());
   input.Curves.push_back({ test::nearestVertex(mesh.positions(), Eigen::RowVector3d(0.6, 0.6, 0.5)),
@@ -255,19 +224,37 @@ TEST(IncrementalHarmonicDecomposition, AddedSitesGiveTheFreshDecomposition)
   ASSERT_TRUE(
     incremental.initialize(mesh, resolve(mesh, input), HarmonicCellDecompositionOptions(), first)
       .ok());
-  std::vector<int> added;
-  for (const std::vector<Eigen::RowVector3d>& round :
-    { std::vector<Eigen::RowVector3d>{ { -0.6, 0.6, 0.5 }, { 0.6, -0.6, -0.5 } },
-      std::vector<Eigen::RowVector3d>{
-        { -0.5, -0.6, 0.6 }, { 0.2, 0.9, 0.3 }, { -0.7, 0.1, -0.7 } } })
+  std::vector<std::vector<Eigen::RowVector3d>> rounds{
+    { { -0.6, 0.6, 0.5 }, { 0.6, -0.6, -0.5 } },
+    { { -0.5, -0.6, 0.6 }, { 0.2, 0.9, 0.3 }, { -0.7, 0.1, -0.7 } },
+  };
+  for (int k = 0; k < 10; ++k)
   {
-    for (const auto& p : round)
+    const double angle = 0.9 + k * 2.4; // a golden-angle spiral, off the other sites
+    rounds.push_back(
+      { { std::cos(angle) * 0.6, std::sin(angle) * 0.6, (k % 2 ? 0.5 : -0.5) + 0.02 * k } });
+  }
+  std::vector<int> added;
+  for (size_t r = 0; r < rounds.size(); ++r)
+  {
+    FeatureInput next = input;
+    std::vector<int> sites = added;
+    for (const auto& p : rounds[r])
     {
-      added.push_back(test::nearestVertex(mesh.positions(), p));
-      input.Sites.push_back(added.back());
+      sites.push_back(test::nearestVertex(mesh.positions(), p.normalized()));
+      next.Sites.push_back(sites.back());
     }
+    if (r == 6)
+    {
+      // Features with the new sites but a site list without them: refused.
+      HarmonicCellDecompositionResult refused;
+      EXPECT_FALSE(incremental.update(resolve(mesh, next), added, refused).ok());
+    }
+    input = next;
+    added = sites;
     // The added sites have cells of their own.
-    EXPECT_NE(expectUpdateIsFresh(incremental, mesh, input, added, "update"), first.Label);
+    EXPECT_NE(expectUpdateIsFresh(incremental, mesh, input, added, "round " + std::to_string(r)),
+      first.Label);
   }
   // Features that are not the first ones plus sites are refused.
   FeatureInput other = input;
