@@ -356,6 +356,395 @@ private:
   std::vector<Eigen::Vector3d> Pull;         ///< per point
 };
 
+/// One run of smoothQuadMesh: the points, what they may do, and one method per step.
+class QuadMeshSmoother
+{
+public:
+  QuadMeshSmoother(std::vector<Eigen::Vector3d>& points,
+    const std::vector<std::array<int, 4>>& quads,
+    const std::vector<PointConstraint>& constraints,
+    const std::vector<std::vector<Eigen::Vector3d>>& polylines,
+    const SurfaceProjection& project,
+    const std::vector<Eigen::Vector3d>& surfaceSamples,
+    const QuadMeshSmoothingOptions& options,
+    const ProgressCallback& progress)
+    : Points(points)
+    , Quads(quads)
+    , Constraints(constraints)
+    , Polylines(polylines)
+    , Project(project)
+    , Options(options)
+    , Progress(progress)
+    , N(static_cast<int>(points.size()))
+    , Neighbors(points.size())
+    , Around(points.size())
+    , PointNormal(points.size())
+    , PointFace(points.size(), -1)
+    , Coverage(quads, this->Around, surfaceSamples, options.MaxSurfaceDistance)
+    , Unknown(points.size(), -1)
+  {
+    this->findNeighbors();
+    for (int v = 0; v < this->N; ++v)
+    {
+      project(points[v], this->PointFace[v], this->PointNormal[v]);
+    }
+    // The free points are the unknowns of the solved sweeps (relaxedPlaces), curve and fixed
+    // points held: local averaging converges slowly on the long waves, a sweep toward the
+    // solution takes them at once.
+    for (int v = 0; v < this->N; ++v)
+    {
+      if (constraints[v].Kind == PointConstraint::Free && !this->Neighbors[v].empty())
+      {
+        this->Unknown[v] = this->Unknowns++;
+      }
+    }
+  }
+
+  Status run(QuadMeshSmoothingReport& report)
+  {
+    if (this->Options.MaxSurfaceDistance > 0.0)
+    {
+      if (const Status st = this->Coverage.assign(this->Points); !st)
+      {
+        return Status::Error(
+          "the quads do not form a surface to measure distances to: " + st.message());
+      }
+    }
+    // Folds first worked out, so the averaging starts from (and keeps) as many valid quads as it
+    // can; then again after it.
+    if (!this->untangle() || !this->average(report) || !this->untangle())
+    {
+      return Status::Error("smoothing cancelled");
+    }
+    return Status();
+  }
+
+private:
+  /// Neighbours along quad edges; a point on a curve keeps only those on the same curve or fixed.
+  void findNeighbors()
+  {
+    for (size_t q = 0; q < this->Quads.size(); ++q)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        const int a = this->Quads[q][c], b = this->Quads[q][(c + 1) % 4];
+        this->Neighbors[a].push_back(b);
+        this->Neighbors[b].push_back(a);
+        this->Around[a].push_back(static_cast<int>(q));
+      }
+    }
+    for (int v = 0; v < this->N; ++v)
+    {
+      auto& list = this->Neighbors[v];
+      std::sort(list.begin(), list.end());
+      list.erase(std::unique(list.begin(), list.end()), list.end());
+      const int kind = this->Constraints[v].Kind;
+      if (kind >= 0)
+      {
+        list.erase(std::remove_if(list.begin(),
+                     list.end(),
+                     [&](int u)
+                     {
+                       return this->Constraints[u].Kind != kind &&
+                         this->Constraints[u].Kind != PointConstraint::Fixed;
+                     }),
+          list.end());
+      }
+    }
+  }
+
+  /// Puts point v at the place of `target` it may take: on its curve, or on the surface.
+  void placePoint(int v, const Eigen::Vector3d& target)
+  {
+    const int kind = this->Constraints[v].Kind;
+    if (kind >= 0)
+    {
+      this->Points[v] = closestPointOnPolyline(this->Polylines[kind], target);
+      this->Project(this->Points[v], this->PointFace[v], this->PointNormal[v]);
+    }
+    else
+    {
+      this->Points[v] = this->Project(target, this->PointFace[v], this->PointNormal[v]);
+    }
+  }
+
+  /// Where the averaging moves point v. A free point moves in its tangent plane only (the normal
+  /// part of the Laplacian shrinks the mesh across thin parts), to the average of its neighbours
+  /// laid into that plane at their true distances: plain projection shortens the neighbours on
+  /// the more curved side, which slides the mesh off protrusions and shaves them.
+  Eigen::Vector3d neighborAverage(int v) const
+  {
+    const Eigen::Vector3d& n = this->PointNormal[v];
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (int u : this->Neighbors[v])
+    {
+      const Eigen::Vector3d edge = this->Points[u] - this->Points[v];
+      if (this->Constraints[v].Kind != PointConstraint::Free)
+      {
+        sum += edge;
+        continue;
+      }
+      const Eigen::Vector3d tangential = edge - edge.dot(n) * n;
+      const double length = tangential.norm();
+      if (length > 0.0)
+      {
+        sum += (edge.norm() / length) * tangential;
+      }
+    }
+    return this->Points[v] + sum / static_cast<double>(this->Neighbors[v].size());
+  }
+
+  /// The worst corner of the quads around v against the surface's normal there.
+  double worstAround(int v, int k) const
+  {
+    const auto& q = this->Quads[this->Around[v][k]];
+    return worstCorner(this->Points, q, quadNormal(this->PointNormal, q));
+  }
+
+  /// Progress after every sweep, the averaging's and both untanglings'; false when cancelled.
+  bool advance()
+  {
+    const int sweeps = std::max(1, this->Options.Iterations + 2 * this->Options.UntangleSweeps);
+    return !this->Progress ||
+      this->Progress(std::min(1.0, static_cast<double>(++this->SweepsDone) / sweeps));
+  }
+
+  /// Untangling: every point of a quad still folded (or nearly) goes to its deepest place
+  /// (deepestPlace) when that betters its worst quad, else tries short moves in its tangent plane
+  /// (along its curve, for curve points) and keeps the one that most improves its worst quad; so
+  /// folds are worked out locally. False when cancelled.
+  bool untangle()
+  {
+    this->Coverage.follow(this->Points); // coverage holds here too
+    constexpr double wanted = 0.05;
+    for (int sweep = 0; sweep < this->Options.UntangleSweeps; ++sweep)
+    {
+      std::vector<char> bad(this->N, 0);
+      bool any = false;
+      for (const auto& q : this->Quads)
+      {
+        if (worstCorner(this->Points, q, quadNormal(this->PointNormal, q)) < wanted)
+        {
+          for (int v : q)
+          {
+            bad[v] = this->Constraints[v].Kind != PointConstraint::Fixed;
+            any = any || bad[v];
+          }
+        }
+      }
+      if (!any)
+      {
+        break;
+      }
+      for (int v = 0; v < this->N; ++v)
+      {
+        if (bad[v] && !this->Neighbors[v].empty())
+        {
+          this->untanglePoint(v);
+        }
+      }
+      if (!this->advance())
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  void untanglePoint(int v)
+  {
+    // The worst quad around v; a place that inverts a quad that was not, or collapses a side, is
+    // never better.
+    std::vector<char> wasValid;
+    for (int q : this->Around[v])
+    {
+      wasValid.push_back(ownWorstCorner(this->Points, this->Quads[q]) > 0.0);
+    }
+    const auto quality = [&]()
+    {
+      double worst = 1.0;
+      for (size_t k = 0; k < this->Around[v].size(); ++k)
+      {
+        if (brokenBy(this->Points, this->Quads[this->Around[v][k]], wasValid[k]))
+        {
+          return -std::numeric_limits<double>::infinity();
+        }
+        worst = std::min(worst, this->worstAround(v, static_cast<int>(k)));
+      }
+      return worst;
+    };
+    double length = 0.0;
+    for (int u : this->Neighbors[v])
+    {
+      length += (this->Points[u] - this->Points[v]).norm();
+    }
+    length /= static_cast<double>(this->Neighbors[v].size());
+    const Eigen::Vector3d old = this->Points[v], oldNormal = this->PointNormal[v];
+    const int oldFace = this->PointFace[v];
+    Eigen::Vector3d best = old, bestNormal = oldNormal;
+    int bestFace = oldFace;
+    double bestQuality = quality();
+    // An inverted quad is worse than an uncovered vertex: coverage binds only points whose quads
+    // are all valid (nearly folded ones).
+    const bool keepCovered = bestQuality > 0.0;
+    const int kind = this->Constraints[v].Kind;
+    // Directions: eight in the tangent plane, or the two along the curve.
+    std::vector<Eigen::Vector3d> directions;
+    if (kind >= 0)
+    {
+      // The curve's direction here: a nudge towards a neighbour on the curve, projected back.
+      const Eigen::Vector3d toward = (this->Points[this->Neighbors[v][0]] - old).normalized();
+      const Eigen::Vector3d along =
+        closestPointOnPolyline(this->Polylines[kind], old + 0.1 * length * toward) - old;
+      if (along.norm() > 0.0)
+      {
+        directions = { along.normalized(), -along.normalized() };
+      }
+    }
+    else
+    {
+      const Eigen::Matrix<double, 3, 2> frame = tangentFrame(oldNormal);
+      for (int k = 0; k < 8; ++k)
+      {
+        const double angle = k * 3.14159265358979323846 / 4.0;
+        directions.push_back(frame * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+      }
+    }
+    // First the place deepest inside the half-planes of its quads' corners, in the tangent plane
+    // (on a flat region each corner's sign is linear in the point, so this undoes any fold the
+    // point alone can): taken when it gets deeper than where the point is and its worst quad
+    // better.
+    Eigen::Vector3d move;
+    if (kind == PointConstraint::Free &&
+      deepestPlace(this->Points, this->Quads, this->Around[v], v, this->PointNormal[v], move))
+    {
+      this->placePoint(v, old + move);
+      if (quality() > bestQuality && (!keepCovered || this->Coverage.kept(this->Points, v, old)))
+      {
+        return;
+      }
+      this->PointFace[v] = oldFace;
+    }
+    // Else the best of short moves in every direction.
+    for (const Eigen::Vector3d& direction : directions)
+    {
+      for (const double step : { 0.3, 0.1, 0.03 })
+      {
+        this->PointFace[v] = oldFace;
+        this->placePoint(v, old + step * length * direction);
+        const double q = quality();
+        if (q > bestQuality && (!keepCovered || this->Coverage.kept(this->Points, v, old)))
+        {
+          bestQuality = q;
+          best = this->Points[v];
+          bestNormal = this->PointNormal[v];
+          bestFace = this->PointFace[v];
+        }
+      }
+    }
+    this->Points[v] = best;
+    this->PointNormal[v] = bestNormal;
+    this->PointFace[v] = bestFace;
+  }
+
+  /// The averaging sweeps, every SolveInterval-th toward the solved fixed point; false when
+  /// cancelled.
+  bool average(QuadMeshSmoothingReport& report)
+  {
+    std::vector<Eigen::Vector3d> relaxed;
+    for (int iteration = 0; iteration < this->Options.Iterations; ++iteration)
+    {
+      this->Coverage.follow(this->Points);
+      const bool global = this->Unknowns > 0 && this->Options.SolveInterval > 0 &&
+        iteration % this->Options.SolveInterval == 0 &&
+        relaxedPlaces(
+          this->Points, this->Neighbors, this->PointNormal, this->Unknown, this->Unknowns, relaxed);
+      double largest = 0.0;
+      for (int v = 0; v < this->N; ++v)
+      {
+        if (this->Constraints[v].Kind == PointConstraint::Fixed || this->Neighbors[v].empty())
+        {
+          continue;
+        }
+        const Eigen::Vector3d target =
+          (global && this->Unknown[v] >= 0 ? relaxed[v] : this->neighborAverage(v)) +
+          this->Coverage.pull(v);
+        const double moved = this->moveToward(v, target);
+        report.RejectedMoves += moved < 0.0;
+        largest = std::max(largest, moved);
+      }
+      report.Iterations = iteration + 1;
+      report.LastMove = largest;
+      if (!this->advance())
+      {
+        return false;
+      }
+      if (largest < this->Options.Tolerance)
+      {
+        break;
+      }
+    }
+    return true;
+  }
+
+  /// Moves point v toward `target` (Relaxation of the way, else half of that, up to four times)
+  /// unless that folds a quad around it or uncovers the surface; the length moved, or -1 when it
+  /// stays.
+  double moveToward(int v, const Eigen::Vector3d& target)
+  {
+    // The corner quality of the quads around the point before the move.
+    std::vector<double> before;
+    std::vector<char> wasValid;
+    for (size_t k = 0; k < this->Around[v].size(); ++k)
+    {
+      before.push_back(this->worstAround(v, static_cast<int>(k)));
+      wasValid.push_back(ownWorstCorner(this->Points, this->Quads[this->Around[v][k]]) > 0.0);
+    }
+    const Eigen::Vector3d old = this->Points[v], oldNormal = this->PointNormal[v];
+    const int oldFace = this->PointFace[v];
+    double step = this->Options.Relaxation;
+    for (int attempt = 0; attempt < 5; ++attempt, step *= 0.5)
+    {
+      this->PointFace[v] = oldFace;
+      this->placePoint(v, old + step * (target - old));
+      bool accepted = true;
+      for (size_t k = 0; k < this->Around[v].size() && accepted; ++k)
+      {
+        const double worst = this->worstAround(v, static_cast<int>(k));
+        accepted = worst > 0.0 ||
+          (worst >= before[k] &&
+            !brokenBy(this->Points, this->Quads[this->Around[v][k]], wasValid[k]));
+      }
+      if (accepted && this->Coverage.kept(this->Points, v, old))
+      {
+        return (this->Points[v] - old).norm();
+      }
+    }
+    this->Points[v] = old;
+    this->PointNormal[v] = oldNormal;
+    this->PointFace[v] = oldFace;
+    return -1.0;
+  }
+
+  std::vector<Eigen::Vector3d>& Points;
+  const std::vector<std::array<int, 4>>& Quads;
+  const std::vector<PointConstraint>& Constraints;
+  const std::vector<std::vector<Eigen::Vector3d>>& Polylines;
+  const SurfaceProjection& Project;
+  const QuadMeshSmoothingOptions& Options;
+  const ProgressCallback& Progress;
+  const int N;
+  std::vector<std::vector<int>> Neighbors, Around; ///< per point: its neighbours, its quads
+  /// The surface normal at every point, for judging fold-overs against the surface (a quad's own
+  /// normal flips with the quad), and the face it was projected onto.
+  std::vector<Eigen::Vector3d> PointNormal;
+  std::vector<int> PointFace;
+  SurfaceCoverage Coverage; ///< off when MaxSurfaceDistance is 0
+  std::vector<int> Unknown; ///< per point: its index in the solved sweeps, or -1
+  int Unknowns = 0;
+  int SweepsDone = 0;
+};
+
 } // namespace
 
 Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
@@ -381,316 +770,9 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
       return Status::Error("a point names a curve that has no polyline");
     }
   }
-  // Neighbours along quad edges; a point on a curve keeps only those on the same curve or fixed.
-  std::vector<std::vector<int>> neighbors(n), around(n);
-  for (size_t q = 0; q < quads.size(); ++q)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      const int a = quads[q][c], b = quads[q][(c + 1) % 4];
-      neighbors[a].push_back(b);
-      neighbors[b].push_back(a);
-      around[a].push_back(static_cast<int>(q));
-    }
-  }
-  for (int v = 0; v < n; ++v)
-  {
-    auto& list = neighbors[v];
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-    if (constraints[v].Kind >= 0)
-    {
-      list.erase(std::remove_if(list.begin(),
-                   list.end(),
-                   [&](int u)
-                   {
-                     return constraints[u].Kind != constraints[v].Kind &&
-                       constraints[u].Kind != PointConstraint::Fixed;
-                   }),
-        list.end());
-    }
-  }
-  // The surface normal at every point, for judging fold-overs against the surface (a quad's own
-  // normal flips with the quad).
-  std::vector<Eigen::Vector3d> pointNormal(n);
-  std::vector<int> pointFace(n, -1);
-  for (int v = 0; v < n; ++v)
-  {
-    project(points[v], pointFace[v], pointNormal[v]);
-  }
-  // Puts point v at the place of `target` it may take: on its curve, or on the surface.
-  const auto placePoint = [&](int v, const Eigen::Vector3d& target)
-  {
-    if (constraints[v].Kind >= 0)
-    {
-      points[v] = closestPointOnPolyline(polylines[constraints[v].Kind], target);
-      project(points[v], pointFace[v], pointNormal[v]);
-    }
-    else
-    {
-      points[v] = project(target, pointFace[v], pointNormal[v]);
-    }
-  };
-  // Where the averaging moves point v. A free point moves in its tangent plane only (the normal
-  // part of the Laplacian shrinks the mesh across thin parts), to the average of its neighbours
-  // laid into that plane at their true distances: plain projection shortens the neighbours on the
-  // more curved side, which slides the mesh off protrusions and shaves them.
-  const auto neighborAverage = [&](int v) -> Eigen::Vector3d
-  {
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    for (int u : neighbors[v])
-    {
-      const Eigen::Vector3d edge = points[u] - points[v];
-      if (constraints[v].Kind != PointConstraint::Free)
-      {
-        sum += edge;
-        continue;
-      }
-      const Eigen::Vector3d tangential = edge - edge.dot(pointNormal[v]) * pointNormal[v];
-      const double length = tangential.norm();
-      if (length > 0.0)
-      {
-        sum += (edge.norm() / length) * tangential;
-      }
-    }
-    return points[v] + sum / static_cast<double>(neighbors[v].size());
-  };
-  // Coverage (see SurfaceCoverage); off when MaxSurfaceDistance is 0.
-  SurfaceCoverage coverage(quads, around, surfaceSamples, options.MaxSurfaceDistance);
-  if (options.MaxSurfaceDistance > 0.0)
-  {
-    if (const Status st = coverage.assign(points); !st)
-    {
-      return Status::Error(
-        "the quads do not form a surface to measure distances to: " + st.message());
-    }
-  }
-  // Progress: after every sweep, the averaging's and both untanglings'; false when cancelled.
-  const int sweeps = std::max(1, options.Iterations + 2 * options.UntangleSweeps);
-  int sweepsDone = 0;
-  const auto advance = [&]()
-  { return !progress || progress(std::min(1.0, static_cast<double>(++sweepsDone) / sweeps)); };
-
-  // Untangling: every point of a quad still folded (or nearly) goes to its deepest place (above)
-  // when that betters its worst quad, else tries short moves in its tangent plane (along its
-  // curve, for curve points) and keeps the one that most improves its worst quad; so folds are
-  // worked out locally. False when cancelled.
-  const auto untangle = [&]()
-  {
-    coverage.follow(points); // coverage holds here too
-    constexpr double wanted = 0.05;
-    for (int sweep = 0; sweep < options.UntangleSweeps; ++sweep)
-    {
-      std::vector<char> bad(n, 0);
-      bool any = false;
-      for (const auto& q : quads)
-      {
-        if (worstCorner(points, q, quadNormal(pointNormal, q)) < wanted)
-        {
-          for (int v : q)
-          {
-            bad[v] = constraints[v].Kind != PointConstraint::Fixed;
-            any = any || bad[v];
-          }
-        }
-      }
-      if (!any)
-      {
-        break;
-      }
-      for (int v = 0; v < n; ++v)
-      {
-        if (!bad[v] || neighbors[v].empty())
-        {
-          continue;
-        }
-        // The worst quad around v; a place that inverts a quad that was not, or collapses a side,
-        // is never better.
-        std::vector<char> wasValid;
-        for (int q : around[v])
-        {
-          wasValid.push_back(ownWorstCorner(points, quads[q]) > 0.0);
-        }
-        const auto quality = [&]()
-        {
-          double worst = 1.0;
-          for (size_t k = 0; k < around[v].size(); ++k)
-          {
-            const auto& q = quads[around[v][k]];
-            if (brokenBy(points, q, wasValid[k]))
-            {
-              return -std::numeric_limits<double>::infinity();
-            }
-            worst = std::min(worst, worstCorner(points, q, quadNormal(pointNormal, q)));
-          }
-          return worst;
-        };
-        double length = 0.0;
-        for (int u : neighbors[v])
-        {
-          length += (points[u] - points[v]).norm();
-        }
-        length /= static_cast<double>(neighbors[v].size());
-        const Eigen::Vector3d old = points[v], oldNormal = pointNormal[v];
-        const int oldFace = pointFace[v];
-        Eigen::Vector3d best = old, bestNormal = oldNormal;
-        int bestFace = oldFace;
-        double bestQuality = quality();
-        // An inverted quad is worse than an uncovered vertex: coverage binds only points whose
-        // quads are all valid (nearly folded ones).
-        const bool keepCovered = bestQuality > 0.0;
-        // Directions: eight in the tangent plane, or the two along the curve.
-        std::vector<Eigen::Vector3d> directions;
-        if (constraints[v].Kind >= 0)
-        {
-          // The curve's direction here: a nudge towards a neighbour on the curve, projected back.
-          const Eigen::Vector3d toward = (points[neighbors[v][0]] - old).normalized();
-          const Eigen::Vector3d along =
-            closestPointOnPolyline(polylines[constraints[v].Kind], old + 0.1 * length * toward) -
-            old;
-          if (along.norm() > 0.0)
-          {
-            directions = { along.normalized(), -along.normalized() };
-          }
-        }
-        else
-        {
-          const Eigen::Matrix<double, 3, 2> frame = tangentFrame(oldNormal);
-          for (int k = 0; k < 8; ++k)
-          {
-            const double angle = k * 3.14159265358979323846 / 4.0;
-            directions.push_back(frame * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
-          }
-        }
-        // First the place deepest inside the half-planes of its quads' corners, in the tangent
-        // plane (on a flat region each corner's sign is linear in the point, so this undoes any
-        // fold the point alone can): taken when it gets deeper than where the point is and its
-        // worst quad better.
-        Eigen::Vector3d move;
-        if (constraints[v].Kind == PointConstraint::Free &&
-          deepestPlace(points, quads, around[v], v, pointNormal[v], move))
-        {
-          placePoint(v, old + move);
-          if (quality() > bestQuality && (!keepCovered || coverage.kept(points, v, old)))
-          {
-            continue;
-          }
-          pointFace[v] = oldFace;
-        }
-        // Else the best of short moves in every direction.
-        for (const Eigen::Vector3d& direction : directions)
-        {
-          for (const double step : { 0.3, 0.1, 0.03 })
-          {
-            pointFace[v] = oldFace;
-            placePoint(v, old + step * length * direction);
-            const double q = quality();
-            if (q > bestQuality && (!keepCovered || coverage.kept(points, v, old)))
-            {
-              bestQuality = q;
-              best = points[v];
-              bestNormal = pointNormal[v];
-              bestFace = pointFace[v];
-            }
-          }
-        }
-        points[v] = best;
-        pointNormal[v] = bestNormal;
-        pointFace[v] = bestFace;
-      }
-      if (!advance())
-      {
-        return false;
-      }
-    }
-    return true;
-  };
-  // The free points are the unknowns of the solved sweeps (relaxedPlaces), curve and fixed points
-  // held: local averaging converges slowly on the long waves, a sweep toward the solution takes
-  // them at once.
-  std::vector<int> unknown(n, -1);
-  int unknowns = 0;
-  for (int v = 0; v < n; ++v)
-  {
-    if (constraints[v].Kind == PointConstraint::Free && !neighbors[v].empty())
-    {
-      unknown[v] = unknowns++;
-    }
-  }
-  std::vector<Eigen::Vector3d> relaxed;
-  // Folds first worked out, so the averaging starts from (and keeps) as many valid quads as it
-  // can; then again after it.
-  if (!untangle())
-  {
-    return Status::Error("smoothing cancelled");
-  }
-  for (int iteration = 0; iteration < options.Iterations; ++iteration)
-  {
-    coverage.follow(points);
-    const bool global = unknowns > 0 && options.SolveInterval > 0 &&
-      iteration % options.SolveInterval == 0 &&
-      relaxedPlaces(points, neighbors, pointNormal, unknown, unknowns, relaxed);
-    double largest = 0.0;
-    for (int v = 0; v < n; ++v)
-    {
-      if (constraints[v].Kind == PointConstraint::Fixed || neighbors[v].empty())
-      {
-        continue;
-      }
-      const Eigen::Vector3d average =
-        (global && unknown[v] >= 0 ? relaxed[v] : neighborAverage(v)) + coverage.pull(v);
-      // The corner quality of the quads around the point before the move.
-      std::vector<double> before;
-      std::vector<char> wasValid;
-      for (int q : around[v])
-      {
-        before.push_back(worstCorner(points, quads[q], quadNormal(pointNormal, quads[q])));
-        wasValid.push_back(ownWorstCorner(points, quads[q]) > 0.0);
-      }
-      const Eigen::Vector3d old = points[v], oldNormal = pointNormal[v];
-      const int oldFace = pointFace[v];
-      double step = options.Relaxation;
-      bool accepted = false;
-      for (int attempt = 0; attempt < 5 && !accepted; ++attempt, step *= 0.5)
-      {
-        pointFace[v] = oldFace;
-        placePoint(v, old + step * (average - old));
-        accepted = true;
-        for (size_t k = 0; k < around[v].size() && accepted; ++k)
-        {
-          const auto& q = quads[around[v][k]];
-          const double worst = worstCorner(points, q, quadNormal(pointNormal, q));
-          accepted = worst > 0.0 || (worst >= before[k] && !brokenBy(points, q, wasValid[k]));
-        }
-        accepted = accepted && coverage.kept(points, v, old);
-      }
-      if (!accepted)
-      {
-        points[v] = old;
-        pointNormal[v] = oldNormal;
-        pointFace[v] = oldFace;
-        ++report.RejectedMoves;
-        continue;
-      }
-      largest = std::max(largest, (points[v] - old).norm());
-    }
-    report.Iterations = iteration + 1;
-    report.LastMove = largest;
-    if (!advance())
-    {
-      return Status::Error("smoothing cancelled");
-    }
-    if (largest < options.Tolerance)
-    {
-      break;
-    }
-  }
-
-  if (!untangle())
-  {
-    return Status::Error("smoothing cancelled");
-  }
-  return Status();
+  QuadMeshSmoother smoother(
+    points, quads, constraints, polylines, project, surfaceSamples, options, progress);
+  return smoother.run(report);
 }
 
 } // namespace tqm
