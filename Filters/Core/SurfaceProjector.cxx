@@ -167,6 +167,35 @@ SurfaceProjector::SurfaceProjector(const SurfaceMesh& mesh)
   }
 }
 
+namespace
+{
+/// Whether p's closest point q on triangle `corner` lies inside it, farther from its edges than
+/// four times |p - q|. The faces around then hold no nearer point: they leave the triangle at its
+/// edges, and only one folded back over it (a dihedral angle of a few tens of degrees) could come
+/// within |p - q| of p.
+bool insideFarFromEdges(const Eigen::Vector3d& p,
+  const Eigen::Vector3d& q,
+  const std::array<Eigen::Vector3d, 3>& corner)
+{
+  const Eigen::Vector3d n = (corner[1] - corner[0]).cross(corner[2] - corner[0]);
+  const double twiceArea = n.norm();
+  // (And a sliver of the triangle's size more: a point on the surface, at distance 0, must not be
+  // so near an edge that rounding ties it with the face across.)
+  const double reach = 4.0 * (p - q).norm() + 1e-9 * std::sqrt(twiceArea);
+  for (int k = 0; k < 3; ++k)
+  {
+    const Eigen::Vector3d edge = corner[(k + 2) % 3] - corner[(k + 1) % 3];
+    // The distance from q to the line of the edge, signed positive inside.
+    const double inside = (edge.cross(q - corner[(k + 1) % 3])).dot(n) / twiceArea / edge.norm();
+    if (!(inside > reach))
+    {
+      return false;
+    }
+  }
+  return twiceArea > 0.0;
+}
+} // namespace
+
 Eigen::Vector3d SurfaceProjector::closestPointNear(const Eigen::Vector3d& p,
   int& face,
   Eigen::Vector3d& normal) const
@@ -176,7 +205,13 @@ Eigen::Vector3d SurfaceProjector::closestPointNear(const Eigen::Vector3d& p,
     return this->closestPoint(p, face, normal);
   }
   const Eigen::MatrixX3i& F = this->Mesh.faces();
-  Eigen::Vector3d closest = p;
+  const auto& own = this->Corners[face];
+  Eigen::Vector3d closest = closestPointOnTriangle(p, own[0], own[1], own[2]);
+  if (insideFarFromEdges(p, closest, own))
+  {
+    normal = (own[1] - own[0]).cross(own[2] - own[0]).normalized();
+    return closest; // the walk would stay: no face around comes that near (the common case)
+  }
   for (int step = 0; step < 16; ++step)
   {
     double best = std::numeric_limits<double>::infinity();

@@ -31,7 +31,9 @@ public:
 
   /// The closest point among the faces around `face` (those sharing a corner with it), walking to
   /// the best of them until it stays: the nearest point on the sheet of surface the point was on,
-  /// found in a few dozen triangle tests. Without a face (-1) it is closestPoint().
+  /// found in one triangle test when the point is above the inside of `face`, far from its edges
+  /// against its height (the common case in smoothing), else in a few dozen. Without a face (-1)
+  /// it is closestPoint().
   Eigen::Vector3d closestPointNear(const Eigen::Vector3d& p,
     int& face,
     Eigen::Vector3d& normal) const;

@@ -632,6 +632,44 @@ TEST(SurfaceProjector, AgreesWithBruteForce)
   }
 }
 
+TEST(SurfaceProjector, ClosestPointNearFindsTheNearestPointFromAFaceNearby)
+{
+  // Points moved a little off the surface (as smoothing moves them), projected from the face the
+  // unmoved point was on: the nearest point of the whole surface, on a sphere and on a cube (whose
+  // edges send points to the face across). Most take the one-face test, the others the walk.
+  for (const test::MeshData& shape : { test::icosphere(3), test::cube(5) })
+  {
+    const SurfaceMesh mesh = test::buildMesh(shape);
+    const SurfaceProjector projector(mesh);
+    const auto& F = mesh.faces();
+    std::mt19937 random(5);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    for (int trial = 0; trial < 2000; ++trial)
+    {
+      int face;
+      Eigen::Vector3d normal;
+      const Eigen::Vector3d on = projector.closestPoint(
+        Eigen::Vector3d(unit(random), unit(random), unit(random)).normalized() * 1.5, face, normal);
+      const Eigen::Vector3d p =
+        on + 0.1 * Eigen::Vector3d(unit(random), unit(random), unit(random)) * (trial % 3 + 1) / 3;
+      double best = 1e300;
+      for (int f = 0; f < mesh.faceCount(); ++f)
+      {
+        best = std::min(best,
+          (closestPointOnTriangle(p,
+             mesh.positions().row(F(f, 0)),
+             mesh.positions().row(F(f, 1)),
+             mesh.positions().row(F(f, 2))) -
+            p)
+            .norm());
+      }
+      const Eigen::Vector3d q = projector.closestPointNear(p, face, normal);
+      ASSERT_NEAR((q - p).norm(), best, 1e-12) << "trial " << trial << ": " << p.transpose();
+      EXPECT_NEAR(normal.norm(), 1.0, 1e-12);
+    }
+  }
+}
+
 TEST(QuadMeshStatistics, AFlatGridIsPerfect)
 {
   // The 4 x 4 grid's squares as quads, measured against the grid's own triangles.
