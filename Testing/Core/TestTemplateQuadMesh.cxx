@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
@@ -64,6 +65,20 @@ void quadMesh(const SurfaceMesh& mesh,
                 .ok());
   const Status st = buildTemplateQuadMesh(s.Domain, s.Arrangement, n, s.Quads);
   ASSERT_TRUE(st.ok()) << st.message();
+}
+
+/// The distance from p to the surface, by testing every face.
+double distanceByEveryFace(const SurfaceMesh& mesh, const Eigen::Vector3d& p)
+{
+  const auto& F = mesh.faces();
+  const auto& X = mesh.positions();
+  double best = std::numeric_limits<double>::infinity();
+  for (int f = 0; f < mesh.faceCount(); ++f)
+  {
+    best = std::min(
+      best, (closestPointOnTriangle(p, X.row(F(f, 0)), X.row(F(f, 1)), X.row(F(f, 2))) - p).norm());
+  }
+  return best;
 }
 
 /// Closed, edge-manifold, consistently oriented, no repeated point, the given Euler
@@ -611,18 +626,7 @@ TEST(SurfaceProjector, AgreesWithBruteForce)
   for (int trial = 0; trial < 500; ++trial)
   {
     const Eigen::Vector3d p(coordinate(random), coordinate(random), coordinate(random));
-    double best = 1e300;
-    for (int f = 0; f < mesh.faceCount(); ++f)
-    {
-      const auto& F = mesh.faces();
-      best = std::min(best,
-        (closestPointOnTriangle(p,
-           mesh.positions().row(F(f, 0)),
-           mesh.positions().row(F(f, 1)),
-           mesh.positions().row(F(f, 2))) -
-          p)
-          .norm());
-    }
+    const double best = distanceByEveryFace(mesh, p);
     int face;
     Eigen::Vector3d normal;
     const Eigen::Vector3d q = projector.closestPoint(p, face, normal);
@@ -641,7 +645,6 @@ TEST(SurfaceProjector, ClosestPointNearFindsTheNearestPointFromAFaceNearby)
   {
     const SurfaceMesh mesh = test::buildMesh(shape);
     const SurfaceProjector projector(mesh);
-    const auto& F = mesh.faces();
     std::mt19937 random(5);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
     for (int trial = 0; trial < 2000; ++trial)
@@ -652,17 +655,7 @@ TEST(SurfaceProjector, ClosestPointNearFindsTheNearestPointFromAFaceNearby)
         Eigen::Vector3d(unit(random), unit(random), unit(random)).normalized() * 1.5, face, normal);
       const Eigen::Vector3d p =
         on + 0.1 * Eigen::Vector3d(unit(random), unit(random), unit(random)) * (trial % 3 + 1) / 3;
-      double best = 1e300;
-      for (int f = 0; f < mesh.faceCount(); ++f)
-      {
-        best = std::min(best,
-          (closestPointOnTriangle(p,
-             mesh.positions().row(F(f, 0)),
-             mesh.positions().row(F(f, 1)),
-             mesh.positions().row(F(f, 2))) -
-            p)
-            .norm());
-      }
+      const double best = distanceByEveryFace(mesh, p);
       const Eigen::Vector3d q = projector.closestPointNear(p, face, normal);
       ASSERT_NEAR((q - p).norm(), best, 1e-12) << "trial " << trial << ": " << p.transpose();
       EXPECT_NEAR(normal.norm(), 1.0, 1e-12);
