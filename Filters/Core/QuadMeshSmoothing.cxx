@@ -248,6 +248,7 @@ public:
     , Samples(samples)
     , Limit(limit)
     , QuadSamples(quads.size())
+    , QuadSlack(quads.size(), 0.0)
     , Pull(around.size(), Eigen::Vector3d::Zero())
   {
   }
@@ -266,7 +267,9 @@ public:
     {
       list.clear();
     }
+    std::fill(this->QuadSlack.begin(), this->QuadSlack.end(), 0.0);
     std::fill(this->Pull.begin(), this->Pull.end(), Eigen::Vector3d::Zero());
+    this->SampleDistance.assign(this->SampleQuad.size(), 0.0);
     for (size_t s = 0; s < this->SampleQuad.size(); ++s)
     {
       const int current = this->SampleQuad[s];
@@ -289,6 +292,7 @@ public:
       }
       const auto& quad = this->Quads[this->SampleQuad[s]];
       this->QuadSamples[this->SampleQuad[s]].push_back(static_cast<int>(s));
+      this->SampleDistance[s] = nearest;
       if (nearest > this->Limit)
       {
         // The quad's points are pulled towards the sample by twice the gap (the largest gap,
@@ -307,11 +311,16 @@ public:
   /// covered. (v is put back at `old` for a moment to compare.)
   bool kept(std::vector<Eigen::Vector3d>& points, int v, const Eigen::Vector3d& old) const
   {
+    const double step = (points[v] - old).norm();
     for (int q : this->Around[v])
     {
       for (int s : this->QuadSamples[q])
       {
-        if (distanceToQuad(this->Samples[s], points, this->Quads[q]) <= this->Limit)
+        // No point of the quad moved farther than its slack and this step since the sample's
+        // distance was measured, nor did the distance: well within the limit, no test needed.
+        const double bound = this->SampleDistance[s] + this->QuadSlack[q] + step;
+        if (bound <= this->Limit * (1.0 - 1e-9) ||
+          distanceToQuad(this->Samples[s], points, this->Quads[q]) <= this->Limit)
         {
           continue; // the common case, one quad's test
         }
@@ -335,6 +344,15 @@ public:
   /// Where point v is pulled, relative to where it is.
   const Eigen::Vector3d& pull(int v) const { return this->Pull[v]; }
 
+  /// Point v moved this far (since the last follow()): the quads around it may have too.
+  void moved(int v, double distance)
+  {
+    for (int q : this->Around[v])
+    {
+      this->QuadSlack[q] += distance;
+    }
+  }
+
 private:
   /// The distance from sample s to the quads around v.
   double distanceAround(const std::vector<Eigen::Vector3d>& points, int s, int v) const
@@ -353,7 +371,10 @@ private:
   const double Limit;
   std::vector<int> SampleQuad;               ///< per sample, -1 when coverage is off
   std::vector<std::vector<int>> QuadSamples; ///< per quad
-  std::vector<Eigen::Vector3d> Pull;         ///< per point
+  /// Per sample, its distance to its quad at the last follow(); per quad, how far its points have
+  /// moved since, together (a bound on how much the distances can have grown).
+  std::vector<double> SampleDistance, QuadSlack;
+  std::vector<Eigen::Vector3d> Pull; ///< per point
 };
 
 /// One run of smoothQuadMesh: the points, what they may do, and one method per step.
@@ -621,6 +642,7 @@ private:
       this->placePoint(v, old + move);
       if (quality() > bestQuality && (!keepCovered || this->Coverage.kept(this->Points, v, old)))
       {
+        this->Coverage.moved(v, (this->Points[v] - old).norm());
         return;
       }
       this->PointFace[v] = oldFace;
@@ -645,6 +667,7 @@ private:
     this->Points[v] = best;
     this->PointNormal[v] = bestNormal;
     this->PointFace[v] = bestFace;
+    this->Coverage.moved(v, (best - old).norm());
   }
 
   /// The averaging sweeps, every SolveInterval-th toward the solved fixed point; false when
@@ -717,7 +740,9 @@ private:
       }
       if (accepted && this->Coverage.kept(this->Points, v, old))
       {
-        return (this->Points[v] - old).norm();
+        const double distance = (this->Points[v] - old).norm();
+        this->Coverage.moved(v, distance);
+        return distance;
       }
     }
     this->Points[v] = old;
