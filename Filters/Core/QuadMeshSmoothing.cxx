@@ -402,6 +402,8 @@ public:
     , PointNormal(points.size())
     , PointFace(points.size(), -1)
     , Coverage(quads, this->Around, surfaceSamples, options.MaxSurfaceDistance)
+    , QuadWorst(quads.size(), 0.0)
+    , QuadMeasured(quads.size(), Measured::Stale)
     , Unknown(points.size(), -1)
   {
     this->findNeighbors();
@@ -520,6 +522,27 @@ private:
   {
     const auto& q = this->Quads[this->Around[v][k]];
     return worstCorner(this->Points, q, quadNormal(this->PointNormal, q));
+  }
+
+  /// Makes QuadWorst[q] and QuadMeasured[q] current (they stay so until a point of q moves).
+  void measure(int q)
+  {
+    if (this->QuadMeasured[q] == Measured::Stale)
+    {
+      const auto& quad = this->Quads[q];
+      this->QuadWorst[q] = worstCorner(this->Points, quad, quadNormal(this->PointNormal, quad));
+      this->QuadMeasured[q] =
+        ownWorstCorner(this->Points, quad) > 0.0 ? Measured::Valid : Measured::Invalid;
+    }
+  }
+
+  /// Point v moved other than by moveToward: its quads' measures are stale.
+  void forget(int v)
+  {
+    for (int q : this->Around[v])
+    {
+      this->QuadMeasured[q] = Measured::Stale;
+    }
   }
 
   /// Progress after every sweep, the averaging's and both untanglings'; false when cancelled.
@@ -643,6 +666,7 @@ private:
       if (quality() > bestQuality && (!keepCovered || this->Coverage.kept(this->Points, v, old)))
       {
         this->Coverage.moved(v, (this->Points[v] - old).norm());
+        this->forget(v);
         return;
       }
       this->PointFace[v] = oldFace;
@@ -668,6 +692,7 @@ private:
     this->PointNormal[v] = bestNormal;
     this->PointFace[v] = bestFace;
     this->Coverage.moved(v, (best - old).norm());
+    this->forget(v);
   }
 
   /// The averaging sweeps, every SolveInterval-th toward the solved fixed point; false when
@@ -715,13 +740,16 @@ private:
   /// stays.
   double moveToward(int v, const Eigen::Vector3d& target)
   {
+    const std::vector<int>& around = this->Around[v];
+    const int m = static_cast<int>(around.size());
     // The corner quality of the quads around the point before the move.
-    std::vector<double> before;
-    std::vector<char> wasValid;
-    for (size_t k = 0; k < this->Around[v].size(); ++k)
+    std::vector<double> before(m), after(m);
+    std::vector<char> wasValid(m);
+    for (int k = 0; k < m; ++k)
     {
-      before.push_back(this->worstAround(v, static_cast<int>(k)));
-      wasValid.push_back(ownWorstCorner(this->Points, this->Quads[this->Around[v][k]]) > 0.0);
+      this->measure(around[k]);
+      before[k] = this->QuadWorst[around[k]];
+      wasValid[k] = this->QuadMeasured[around[k]] == Measured::Valid;
     }
     const Eigen::Vector3d old = this->Points[v], oldNormal = this->PointNormal[v];
     const int oldFace = this->PointFace[v];
@@ -731,17 +759,23 @@ private:
       this->PointFace[v] = oldFace;
       this->placePoint(v, old + step * (target - old));
       bool accepted = true;
-      for (size_t k = 0; k < this->Around[v].size() && accepted; ++k)
+      for (int k = 0; k < m && accepted; ++k)
       {
-        const double worst = this->worstAround(v, static_cast<int>(k));
-        accepted = worst > 0.0 ||
-          (worst >= before[k] &&
-            !brokenBy(this->Points, this->Quads[this->Around[v][k]], wasValid[k]));
+        after[k] = this->worstAround(v, k);
+        accepted = after[k] > 0.0 ||
+          (after[k] >= before[k] && !brokenBy(this->Points, this->Quads[around[k]], wasValid[k]));
       }
       if (accepted && this->Coverage.kept(this->Points, v, old))
       {
         const double distance = (this->Points[v] - old).norm();
         this->Coverage.moved(v, distance);
+        for (int k = 0; k < m; ++k)
+        {
+          this->QuadWorst[around[k]] = after[k]; // measured where the quads now are
+          this->QuadMeasured[around[k]] = ownWorstCorner(this->Points, this->Quads[around[k]]) > 0.0
+            ? Measured::Valid
+            : Measured::Invalid;
+        }
         return distance;
       }
     }
@@ -765,6 +799,16 @@ private:
   std::vector<Eigen::Vector3d> PointNormal;
   std::vector<int> PointFace;
   SurfaceCoverage Coverage; ///< off when MaxSurfaceDistance is 0
+  /// Per quad, its worst corner against the surface (worstCorner) and whether it is valid
+  /// (ownWorstCorner > 0), as measured where its points are, unless stale.
+  enum class Measured : signed char
+  {
+    Stale,
+    Valid,
+    Invalid,
+  };
+  std::vector<double> QuadWorst;
+  std::vector<Measured> QuadMeasured;
   std::vector<int> Unknown; ///< per point: its index in the solved sweeps, or -1
   int Unknowns = 0;
   int SweepsDone = 0;
