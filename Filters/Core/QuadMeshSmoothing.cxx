@@ -316,8 +316,9 @@ public:
     {
       for (int s : this->QuadSamples[q])
       {
-        // No point of the quad moved farther than its slack and this step since the sample's
-        // distance was measured, nor did the distance: well within the limit, no test needed.
+        // A distance to a quad grows no faster than the quad's points move: the sample's, as
+        // measured at the sweep's start, plus their movement since and this step, still within
+        // the limit (less a rounding margin) needs no test.
         const double bound = this->SampleDistance[s] + this->QuadSlack[q] + step;
         if (bound <= this->Limit * (1.0 - 1e-9) ||
           distanceToQuad(this->Samples[s], points, this->Quads[q]) <= this->Limit)
@@ -517,7 +518,7 @@ private:
     return this->Points[v] + sum / static_cast<double>(this->Neighbors[v].size());
   }
 
-  /// The worst corner of the quads around v against the surface's normal there.
+  /// The worst corner of v's k-th quad, against the surface's normal over it.
   double worstAround(int v, int k) const
   {
     const auto& q = this->Quads[this->Around[v][k]];
