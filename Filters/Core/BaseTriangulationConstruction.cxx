@@ -34,48 +34,77 @@ std::vector<char> boundaryVertices(const SurfaceMesh& mesh)
   return onBoundary;
 }
 
-/// Edge-path distance from the nearest feature vertex, for every vertex.
-std::vector<double> distanceFromFeatures(const SurfaceMesh& mesh, const FeatureSet& features)
+/// Edge-path distance from the nearest feature vertex, for every vertex, kept from round to round
+/// on one mesh. Rounds only add sites, and a new source only lowers distances, so a round runs
+/// Dijkstra from its new feature vertices alone: the same values as from all of them (sums and
+/// minima of doubles are monotone). Should a source be gone, it starts again.
+class FeatureDistance
 {
-  const Eigen::MatrixX3d& V = mesh.positions();
-  std::vector<double> distance(mesh.vertexCount(), std::numeric_limits<double>::infinity());
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  for (int v = 0; v < mesh.vertexCount(); ++v)
+public:
+  explicit FeatureDistance(const SurfaceMesh& mesh)
+    : Mesh(mesh)
   {
-    if (features.VertexFeature[v] >= 0)
-    {
-      distance[v] = 0.0;
-      queue.emplace(0.0, v);
-    }
   }
-  while (!queue.empty())
+
+  const std::vector<double>& of(const FeatureSet& features)
   {
-    const auto [d, v] = queue.top();
-    queue.pop();
-    if (d > distance[v])
+    const int n = this->Mesh.vertexCount();
+    bool dropped = this->Distance.empty();
+    for (int v = 0; v < n && !dropped; ++v)
     {
-      continue;
+      dropped = this->Source[v] && features.VertexFeature[v] < 0;
     }
-    for (const int* n = mesh.neighborsBegin(v); n != mesh.neighborsEnd(v); ++n)
+    if (dropped)
     {
-      const double nd = d + (V.row(*n) - V.row(v)).norm();
-      if (nd < distance[*n])
+      this->Distance.assign(n, std::numeric_limits<double>::infinity());
+      this->Source.assign(n, 0);
+    }
+    using Entry = std::pair<double, int>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+    for (int v = 0; v < n; ++v)
+    {
+      if (features.VertexFeature[v] >= 0 && !this->Source[v])
       {
-        distance[*n] = nd;
-        queue.emplace(nd, *n);
+        this->Source[v] = 1;
+        this->Distance[v] = 0.0;
+        queue.emplace(0.0, v);
       }
     }
+    const Eigen::MatrixX3d& V = this->Mesh.positions();
+    while (!queue.empty())
+    {
+      const auto [d, v] = queue.top();
+      queue.pop();
+      if (d > this->Distance[v])
+      {
+        continue;
+      }
+      for (const int* u = this->Mesh.neighborsBegin(v); u != this->Mesh.neighborsEnd(v); ++u)
+      {
+        const double du = d + (V.row(*u) - V.row(v)).norm();
+        if (du < this->Distance[*u])
+        {
+          this->Distance[*u] = du;
+          queue.emplace(du, *u);
+        }
+      }
+    }
+    return this->Distance;
   }
-  return distance;
-}
+
+private:
+  const SurfaceMesh& Mesh;
+  std::vector<double> Distance;
+  std::vector<char> Source;
+};
 
 /// One new site per problem: the free vertex farthest from all features among the vertices of the
 /// faces concerned (where two cells meet a second time), else of the cells concerned; a problem
-/// naming neither takes the farthest vertex of the whole surface.
-std::vector<int> sitesToInsert(const SurfaceMesh& mesh, const BaseTriangulationResult& result)
+/// naming neither takes the farthest vertex of the whole surface (`distance`: from the features).
+std::vector<int> sitesToInsert(const SurfaceMesh& mesh,
+  const BaseTriangulationResult& result,
+  const std::vector<double>& distance)
 {
-  const std::vector<double> distance = distanceFromFeatures(mesh, result.Features);
   const std::vector<char> onBoundary = boundaryVertices(mesh);
   std::set<int> chosen;
   // Derived problems (edges, fans, Euler characteristic) follow from the cells' own; insert for
@@ -370,6 +399,7 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
   FeatureInput current = input;
   result.InsertedSites.clear();
   IncrementalHarmonicDecomposition incremental;
+  FeatureDistance fromFeatures(mesh);
   // Sites inserted into a valid T only improve it; should they lead nowhere, the last valid T (as
   // it was before them) is the result.
   std::optional<BaseTriangulationResult> lastValid;
@@ -430,7 +460,7 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
       std::vector<int> sites;
       if (options.AutoInsertSites && round < options.MaxRounds && improvements < maxImprovements)
       {
-        const std::vector<double> distance = distanceFromFeatures(mesh, result.Features);
+        const std::vector<double>& distance = fromFeatures.of(result.Features);
         sites = compressedPatchSites(mesh, result, distance);
         std::vector<char> marked = largePatches(result, options.MaxPatchAreaRatio);
         const std::vector<char> wide = wideCornerPatches(result);
@@ -463,7 +493,7 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
         describeProblems(result.Problems));
       return Outcome::Failed;
     }
-    const std::vector<int> sites = sitesToInsert(mesh, result);
+    const std::vector<int> sites = sitesToInsert(mesh, result, fromFeatures.of(result.Features));
     result.InsertionSeconds += clock.lap();
     if (sites.empty())
     {
