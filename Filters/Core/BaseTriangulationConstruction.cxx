@@ -46,6 +46,7 @@ public:
   {
   }
 
+  /// The distances for `features`, which are features of this object's mesh.
   const std::vector<double>& of(const FeatureSet& features)
   {
     const int n = this->Mesh.vertexCount();
@@ -399,7 +400,7 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
   FeatureInput current = input;
   result.InsertedSites.clear();
   IncrementalHarmonicDecomposition incremental;
-  FeatureDistance fromFeatures(mesh);
+  FeatureDistance fromFeatures(mesh); // mesh is result.Mesh: used only while result holds it
   // Sites inserted into a valid T only improve it; should they lead nowhere, the last valid T (as
   // it was before them) is the result.
   std::optional<BaseTriangulationResult> lastValid;

@@ -251,6 +251,14 @@ public:
     , QuadSlack(quads.size(), 0.0)
     , Pull(around.size(), Eigen::Vector3d::Zero())
   {
+    // Computed distances err by a few units in the last place of the coordinates (more for
+    // slivers): the bound must clear the limit by more than that.
+    double largest = 0.0;
+    for (const Eigen::Vector3d& x : samples)
+    {
+      largest = std::max(largest, x.cwiseAbs().maxCoeff());
+    }
+    this->Rounding = 1e-9 * limit + 1e-12 * largest;
   }
 
   /// Every sample to its nearest quad; fails when the quads are no surface.
@@ -320,7 +328,7 @@ public:
         // measured at the sweep's start, plus their movement since and this step, still within
         // the limit (less a rounding margin) needs no test.
         const double bound = this->SampleDistance[s] + this->QuadSlack[q] + step;
-        if (bound <= this->Limit * (1.0 - 1e-9) ||
+        if (bound <= this->Limit - this->Rounding ||
           distanceToQuad(this->Samples[s], points, this->Quads[q]) <= this->Limit)
         {
           continue; // the common case, one quad's test
@@ -375,6 +383,7 @@ private:
   /// Per sample, its distance to its quad at the last follow(); per quad, how far its points have
   /// moved since, together (a bound on how much the distances can have grown).
   std::vector<double> SampleDistance, QuadSlack;
+  double Rounding = 0.0;             ///< how much clear of the limit a bound must be
   std::vector<Eigen::Vector3d> Pull; ///< per point
 };
 

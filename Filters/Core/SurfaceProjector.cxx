@@ -76,6 +76,75 @@ Eigen::Vector3d closestPointOnPolyline(const std::vector<Eigen::Vector3d>& line,
   return best;
 }
 
+namespace
+{
+/// Whether p's closest point q on triangle `corner` lies inside it, farther from its edges than
+/// |p - q| (and a sliver of the triangle's size more, against rounding). Then, if no face around
+/// the triangle reaches over it (Unshadowed), none holds a point as near: a point x has
+/// |x - p| >= |x' - q| for x' its foot on the triangle's plane, and x' lies outside the triangle.
+bool insideFarFromEdges(const Eigen::Vector3d& p,
+  const Eigen::Vector3d& q,
+  const std::array<Eigen::Vector3d, 3>& corner)
+{
+  const Eigen::Vector3d n = (corner[1] - corner[0]).cross(corner[2] - corner[0]);
+  const double twiceArea = n.norm();
+  const double reach = (p - q).norm() + 1e-8 * std::sqrt(twiceArea);
+  for (int k = 0; k < 3; ++k)
+  {
+    const Eigen::Vector3d edge = corner[(k + 2) % 3] - corner[(k + 1) % 3];
+    // The distance from q to the line of the edge, signed positive inside.
+    const double inside = (edge.cross(q - corner[(k + 1) % 3])).dot(n) / twiceArea / edge.norm();
+    if (!(inside > reach))
+    {
+      return false;
+    }
+  }
+  return twiceArea > 0.0;
+}
+
+/// Whether triangle g, seen along f's normal, covers part of f's inside (more than `slack` deep):
+/// a separating axis among the six edges' normals in f's plane says not.
+bool reachesOver(const std::array<Eigen::Vector3d, 3>& f,
+  const std::array<Eigen::Vector3d, 3>& g,
+  double slack)
+{
+  const Eigen::Vector3d n = (f[1] - f[0]).cross(f[2] - f[0]).normalized();
+  const auto flat = [&](const Eigen::Vector3d& x) -> Eigen::Vector3d
+  { return x - f[0] - (x - f[0]).dot(n) * n; };
+  std::array<Eigen::Vector3d, 3> a, b;
+  for (int k = 0; k < 3; ++k)
+  {
+    a[k] = flat(f[k]);
+    b[k] = flat(g[k]);
+  }
+  for (const auto* t : { &a, &b })
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const Eigen::Vector3d axis = n.cross((*t)[(k + 1) % 3] - (*t)[k]);
+      if (!(axis.norm() > 0.0))
+      {
+        continue;
+      }
+      double loA = 1e300, hiA = -1e300, loB = 1e300, hiB = -1e300;
+      for (int c = 0; c < 3; ++c)
+      {
+        loA = std::min(loA, axis.dot(a[c]));
+        hiA = std::max(hiA, axis.dot(a[c]));
+        loB = std::min(loB, axis.dot(b[c]));
+        hiB = std::max(hiB, axis.dot(b[c]));
+      }
+      const double margin = slack * axis.norm();
+      if (hiA <= loB + margin || hiB <= loA + margin)
+      {
+        return false; // apart, or touching along an edge or at a corner
+      }
+    }
+  }
+  return true;
+}
+} // namespace
+
 std::int64_t SurfaceProjector::key(int x, int y, int z)
 {
   // 21 bits per axis, offset so that negative indices (points outside the box) are keys too.
@@ -165,36 +234,34 @@ SurfaceProjector::SurfaceProjector(const SurfaceMesh& mesh)
       this->VertexFaces[fill[F(f, c)]++] = f;
     }
   }
+  this->Unshadowed.assign(mesh.faceCount(), -1); // measured when first asked (unshadowed())
 }
 
-namespace
+bool SurfaceProjector::unshadowed(int f) const
 {
-/// Whether p's closest point q on triangle `corner` lies inside it, farther from its edges than
-/// four times |p - q|. The faces around then hold no nearer point: they leave the triangle at its
-/// edges, and only one folded back over it (a dihedral angle of a few tens of degrees) could come
-/// within |p - q| of p.
-bool insideFarFromEdges(const Eigen::Vector3d& p,
-  const Eigen::Vector3d& q,
-  const std::array<Eigen::Vector3d, 3>& corner)
-{
-  const Eigen::Vector3d n = (corner[1] - corner[0]).cross(corner[2] - corner[0]);
-  const double twiceArea = n.norm();
-  // (And a sliver of the triangle's size more: a point on the surface, at distance 0, must not be
-  // so near an edge that rounding ties it with the face across.)
-  const double reach = 4.0 * (p - q).norm() + 1e-9 * std::sqrt(twiceArea);
-  for (int k = 0; k < 3; ++k)
+  if (this->Unshadowed[f] < 0)
   {
-    const Eigen::Vector3d edge = corner[(k + 2) % 3] - corner[(k + 1) % 3];
-    // The distance from q to the line of the edge, signed positive inside.
-    const double inside = (edge.cross(q - corner[(k + 1) % 3])).dot(n) / twiceArea / edge.norm();
-    if (!(inside > reach))
+    const Eigen::MatrixX3i& F = this->Mesh.faces();
+    const auto& corner = this->Corners[f];
+    const double slack =
+      1e-9 * std::sqrt((corner[1] - corner[0]).cross(corner[2] - corner[0]).norm());
+    this->Unshadowed[f] = 1;
+    for (int c = 0; c < 3 && this->Unshadowed[f]; ++c)
     {
-      return false;
+      const int v = F(f, c);
+      for (int i = this->VertexFaceStart[v]; i < this->VertexFaceStart[v + 1]; ++i)
+      {
+        const int g = this->VertexFaces[i];
+        if (g != f && reachesOver(corner, this->Corners[g], slack))
+        {
+          this->Unshadowed[f] = 0;
+          break;
+        }
+      }
     }
   }
-  return twiceArea > 0.0;
+  return this->Unshadowed[f] > 0;
 }
-} // namespace
 
 Eigen::Vector3d SurfaceProjector::closestPointNear(const Eigen::Vector3d& p,
   int& face,
@@ -207,7 +274,7 @@ Eigen::Vector3d SurfaceProjector::closestPointNear(const Eigen::Vector3d& p,
   const Eigen::MatrixX3i& F = this->Mesh.faces();
   const auto& own = this->Corners[face];
   Eigen::Vector3d closest = closestPointOnTriangle(p, own[0], own[1], own[2]);
-  if (insideFarFromEdges(p, closest, own))
+  if (insideFarFromEdges(p, closest, own) && this->unshadowed(face))
   {
     normal = (own[1] - own[0]).cross(own[2] - own[0]).normalized();
     return closest; // the walk would stay: no face around comes that near (the common case)

@@ -31,9 +31,10 @@ public:
 
   /// The closest point among the faces around `face` (those sharing a corner with it), walking to
   /// the best of them until it stays: the nearest point on the sheet of surface the point was on,
-  /// found in one triangle test when the point is above the inside of `face`, far from its edges
-  /// against its height (the common case in smoothing), else in a few dozen. Without a face (-1)
-  /// it is closestPoint().
+  /// found in one triangle test when the point is above the inside of `face`, farther from its
+  /// edges than its height, and no face at the corners of `face` reaches over it (the common case
+  /// in smoothing; the walk gives the same then), else in a few dozen. Without a face (-1) it is
+  /// closestPoint(). Not for several threads at once (it notes which faces are unshadowed).
   Eigen::Vector3d closestPointNear(const Eigen::Vector3d& p,
     int& face,
     Eigen::Vector3d& normal) const;
@@ -51,6 +52,10 @@ private:
   std::vector<std::array<Eigen::Vector3d, 3>> Corners;
   std::vector<int> VertexFaceStart; ///< CSR: the faces at every vertex
   std::vector<int> VertexFaces;
+  /// Whether no face at the corners of face f reaches over it (seen along its normal); see
+  /// closestPointNear. Measured when first asked, so not for several threads at once.
+  bool unshadowed(int f) const;
+  mutable std::vector<signed char> Unshadowed; ///< per face: 1, 0, or -1 not measured yet
 };
 
 /// The closest point to p of triangle (a, b, c).

@@ -663,6 +663,27 @@ TEST(SurfaceProjector, ClosestPointNearFindsTheNearestPointFromAFaceNearby)
   }
 }
 
+TEST(SurfaceProjector, ClosestPointNearLeavesAFaceThatAFoldReachesOver)
+{
+  // Two triangles folded nearly shut (8.5 degrees) along their shared edge: a point above the
+  // first's inside, far from its edges against its height, is nearer the second, which reaches
+  // over the first; the one-face answer must not be taken there.
+  test::MeshData fold;
+  fold.V.resize(4, 3);
+  fold.V << 0, 0, 0, 0, 1, 0, 1, 0.5, 0, 1, 0.5, 0.15;
+  fold.F.resize(2, 3);
+  fold.F << 0, 1, 2, 1, 0, 3;
+  const SurfaceMesh mesh = test::buildMesh(fold);
+  const SurfaceProjector projector(mesh);
+  const Eigen::Vector3d p(0.4, 0.5, 0.05);
+  int face = 0;
+  Eigen::Vector3d normal;
+  const Eigen::Vector3d q = projector.closestPointNear(p, face, normal);
+  EXPECT_EQ(face, 1);
+  EXPECT_NEAR((q - p).norm(), distanceByEveryFace(mesh, p), 1e-12);
+  EXPECT_LT((q - p).norm(), 0.02);
+}
+
 TEST(QuadMeshStatistics, AFlatGridIsPerfect)
 {
   // The 4 x 4 grid's squares as quads, measured against the grid's own triangles.
