@@ -575,11 +575,12 @@ private:
     {
       std::vector<char> bad(this->N, 0);
       bool any = false;
-      for (const auto& q : this->Quads)
+      for (int q = 0; q < static_cast<int>(this->Quads.size()); ++q)
       {
-        if (worstCorner(this->Points, q, quadNormal(this->PointNormal, q)) < wanted)
+        this->measure(q); // kept from the quad's last move when it has not moved since
+        if (this->QuadWorst[q] < wanted)
         {
-          for (int v : q)
+          for (int v : this->Quads[q])
           {
             bad[v] = this->Constraints[v].Kind != PointConstraint::Fixed;
             any = any || bad[v];
