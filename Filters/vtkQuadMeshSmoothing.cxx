@@ -135,6 +135,7 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   options.Relaxation = this->RelaxationFactor;
   options.Tolerance = this->ConvergenceTolerance * mesh.boundingBoxDiagonal();
   options.MaxSurfaceDistance = this->MaxSurfaceDistance * mesh.boundingBoxDiagonal();
+  options.RectangleWeight = this->RectangleWeight;
   options.SolveInterval = this->SolveInterval;
   options.UntangleSweeps = this->UntangleSweeps;
   const std::vector<Eigen::Vector3d> samples = mesh.vertexPositions();
@@ -178,6 +179,7 @@ void vtkQuadMeshSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RelaxationFactor: " << this->RelaxationFactor << "\n";
   os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
   os << indent << "MaxSurfaceDistance: " << this->MaxSurfaceDistance << "\n";
+  os << indent << "RectangleWeight: " << this->RectangleWeight << "\n";
   os << indent << "SolveInterval: " << this->SolveInterval << "\n";
   os << indent << "UntangleSweeps: " << this->UntangleSweeps << "\n";
   os << indent << "SnapTolerance: " << this->SnapTolerance << "\n";

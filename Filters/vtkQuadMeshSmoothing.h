@@ -65,8 +65,17 @@ public:
   ///@}
 
   ///@{
+  /// How much each free point heads for its places in its quads' nearest rectangles (square
+  /// corners, any side ratio) rather than for its neighbours' average (even edges). Range [0, 1],
+  /// default 0.8: on the shared meshes the mean corner deviation is 1.5-3 degrees lower than with
+  /// 0 (the plain averaging); 1 leaves the edges uneven and some folds inherited from stage 3.
+  vtkSetClampMacro(RectangleWeight, double, 0.0, 1.0);
+  vtkGetMacro(RectangleWeight, double);
+  ///@}
+
+  ///@{
   /// Every this many sweeps (from the first), one sweep heads for the averaging's fixed point,
-  /// solved at once in the free points' tangent planes; 0 never. Range [0, 1000], default 10.
+  /// solved at once in the free points' tangent planes; 0 never. Range [0, 1000], default 5.
   vtkSetClampMacro(SolveInterval, int, 0, 1000);
   vtkGetMacro(SolveInterval, int);
   ///@}
@@ -102,7 +111,8 @@ protected:
   double RelaxationFactor = 1.0;
   double ConvergenceTolerance = 1e-6;
   double MaxSurfaceDistance = 0.01;
-  int SolveInterval = 10;
+  double RectangleWeight = 0.8;
+  int SolveInterval = 5;
   int UntangleSweeps = 10;
   double SnapTolerance = 0.01;
 

@@ -119,6 +119,7 @@ int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
   smoothing->SetSnapTolerance(this->SnapTolerance);
   smoothing->SetNumberOfIterations(this->NumberOfIterations);
   smoothing->SetRelaxationFactor(this->RelaxationFactor);
+  smoothing->SetRectangleWeight(this->RectangleWeight);
   smoothing->SetMaxSurfaceDistance(this->MaxSurfaceDistance);
   if (!run(smoothing, 1.0))
   {
@@ -145,5 +146,6 @@ void vtkTemplateQuadRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AdaptiveResolution: " << (this->AdaptiveResolution ? "On" : "Off") << "\n";
   os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
   os << indent << "RelaxationFactor: " << this->RelaxationFactor << "\n";
+  os << indent << "RectangleWeight: " << this->RectangleWeight << "\n";
   os << indent << "MaxSurfaceDistance: " << this->MaxSurfaceDistance << "\n";
 }

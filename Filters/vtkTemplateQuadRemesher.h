@@ -64,11 +64,13 @@ public:
   ///@}
 
   ///@{
-  /// Stage 4 (see vtkQuadMeshSmoothing). Defaults 30, 1, 0.01.
+  /// Stage 4 (see vtkQuadMeshSmoothing). Defaults 30, 1, 0.8, 0.01.
   vtkSetClampMacro(NumberOfIterations, int, 0, 1000);
   vtkGetMacro(NumberOfIterations, int);
   vtkSetClampMacro(RelaxationFactor, double, 0.01, 1.0);
   vtkGetMacro(RelaxationFactor, double);
+  vtkSetClampMacro(RectangleWeight, double, 0.0, 1.0);
+  vtkGetMacro(RectangleWeight, double);
   vtkSetClampMacro(MaxSurfaceDistance, double, 0.0, 1.0);
   vtkGetMacro(MaxSurfaceDistance, double);
   ///@}
@@ -94,6 +96,7 @@ protected:
   bool AdaptiveResolution = false;
   int NumberOfIterations = 30;
   double RelaxationFactor = 1.0;
+  double RectangleWeight = 0.8;
   double MaxSurfaceDistance = 0.01;
 
 private:

@@ -16,6 +16,7 @@ set(sources
   LinearSubdivision.cxx
   MaximumWeightMatching.cxx
   MeanValueParametrization.cxx
+  NearestRectangle.cxx
   PatchLayout.cxx
   PositiveDefiniteSolver.cxx
   QuadMeshSmoothing.cxx

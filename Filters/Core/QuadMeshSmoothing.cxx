@@ -1,6 +1,7 @@
 #include "QuadMeshSmoothing.h"
 
 #include "ChebyshevCenter.h"
+#include "NearestRectangle.h"
 #include "QuadSurfaceDistance.h"
 #include "SurfaceProjector.h"
 
@@ -162,11 +163,23 @@ bool deepestPlace(const std::vector<Eigen::Vector3d>& points,
   return true;
 }
 
+/// Per quad, the shape of its nearest rectangle: its corners less their centroid, and whether the
+/// quad has one (a folded quad's fit would only hold the fold).
+struct RectangleShapes
+{
+  std::vector<std::array<Eigen::Vector3d, 4>> Offsets;
+  std::vector<char> Fitted;
+};
+
 /// The averaging's fixed point in one solve: the moves of the points with an unknown index (2 per
-/// point, in its tangent plane) that minimize the sum over edges of squared lengths, the others
-/// held. False when the solve fails.
+/// point, in its tangent plane) that minimize (1 - w) times the sum over edges of squared lengths
+/// plus w times the sum over the fitted quads of the squared distances of their corners from their
+/// rectangle shapes put at the quad's centroid, the others held. False when the solve fails.
 bool relaxedPlaces(const std::vector<Eigen::Vector3d>& points,
   const std::vector<std::vector<int>>& neighbors,
+  const std::vector<std::array<int, 4>>& quads,
+  const RectangleShapes& rectangles,
+  double w,
   const std::vector<Eigen::Vector3d>& pointNormal,
   const std::vector<int>& unknown,
   int unknowns,
@@ -180,6 +193,18 @@ bool relaxedPlaces(const std::vector<Eigen::Vector3d>& points,
   }
   std::vector<Eigen::Triplet<double>> entries;
   Eigen::VectorXd b = Eigen::VectorXd::Zero(2 * unknowns);
+  // Adds weight * F_u^T F_v to the block of unknowns u, v (both unknown).
+  const auto couple = [&](int u, int v, double weight)
+  {
+    const Eigen::Matrix2d block = weight * frame[u].transpose() * frame[v];
+    for (int r = 0; r < 2; ++r)
+    {
+      for (int c = 0; c < 2; ++c)
+      {
+        entries.emplace_back(2 * unknown[u] + r, 2 * unknown[v] + c, block(r, c));
+      }
+    }
+  };
   for (int u = 0; u < n; ++u)
   {
     if (unknown[u] < 0)
@@ -191,22 +216,43 @@ bool relaxedPlaces(const std::vector<Eigen::Vector3d>& points,
     double diagonal = 1e-9;
     for (int v : neighbors[u])
     {
-      diagonal += 1.0;
-      b.segment<2>(i) -= frame[u].transpose() * (points[u] - points[v]);
+      diagonal += 1.0 - w;
+      b.segment<2>(i) -= (1.0 - w) * frame[u].transpose() * (points[u] - points[v]);
       if (unknown[v] >= 0)
       {
-        const Eigen::Matrix2d coupling = -frame[u].transpose() * frame[v];
-        for (int r = 0; r < 2; ++r)
-        {
-          for (int c = 0; c < 2; ++c)
-          {
-            entries.emplace_back(i + r, 2 * unknown[v] + c, coupling(r, c));
-          }
-        }
+        couple(u, v, -(1.0 - w));
       }
     }
     entries.emplace_back(i, i, diagonal);
     entries.emplace_back(i + 1, i + 1, diagonal);
+  }
+  // A quad's rectangle term: its corners minus their centroid against the rectangle's corners
+  // minus theirs; as the centring is a projection, its normal matrix is I - 1/4.
+  for (size_t q = 0; w > 0.0 && q < quads.size(); ++q)
+  {
+    if (!rectangles.Fitted[q])
+    {
+      continue;
+    }
+    const Eigen::Vector3d centroid =
+      (points[quads[q][0]] + points[quads[q][1]] + points[quads[q][2]] + points[quads[q][3]]) / 4.0;
+    for (int c = 0; c < 4; ++c)
+    {
+      const int u = quads[q][c];
+      if (unknown[u] < 0)
+      {
+        continue;
+      }
+      b.segment<2>(2 * unknown[u]) -=
+        w * frame[u].transpose() * (points[u] - centroid - rectangles.Offsets[q][c]);
+      for (int d = 0; d < 4; ++d)
+      {
+        if (unknown[quads[q][d]] >= 0)
+        {
+          couple(u, quads[q][d], w * ((c == d ? 1.0 : 0.0) - 0.25));
+        }
+      }
+    }
   }
   Eigen::SparseMatrix<double> A(2 * unknowns, 2 * unknowns);
   A.setFromTriplets(entries.begin(), entries.end());
@@ -527,6 +573,69 @@ private:
     return this->Points[v] + sum / static_cast<double>(this->Neighbors[v].size());
   }
 
+  /// Every valid quad's nearest rectangle (nearestRectangle, in the plane normal to the quad's own
+  /// normal: the surface's normals at a curve's points may be another face's), as a shape to put at
+  /// the quad's centroid: fitted once a sweep, and followed by the quad's centroid within it.
+  void fitRectangles()
+  {
+    const int m = static_cast<int>(this->Quads.size());
+    this->Rectangles.Offsets.resize(m);
+    this->Rectangles.Fitted.assign(m, 0);
+    for (int q = 0; q < m; ++q)
+    {
+      this->measure(q);
+      if (this->QuadMeasured[q] != Measured::Valid)
+      {
+        continue;
+      }
+      const auto& quad = this->Quads[q];
+      const std::array<Eigen::Vector3d, 4> rectangle = nearestRectangle({ this->Points[quad[0]],
+                                                                          this->Points[quad[1]],
+                                                                          this->Points[quad[2]],
+                                                                          this->Points[quad[3]] },
+        vectorArea(this->Points, quad).normalized());
+      const Eigen::Vector3d centroid = this->centroid(q);
+      for (int c = 0; c < 4; ++c)
+      {
+        this->Rectangles.Offsets[q][c] = rectangle[c] - centroid;
+      }
+      this->Rectangles.Fitted[q] = 1;
+    }
+  }
+
+  Eigen::Vector3d centroid(int q) const
+  {
+    const auto& quad = this->Quads[q];
+    return (this->Points[quad[0]] + this->Points[quad[1]] + this->Points[quad[2]] +
+             this->Points[quad[3]]) /
+      4.0;
+  }
+
+  /// Where the averaging moves point v: a free point (1 - RectangleWeight) of the way to its
+  /// neighbours' average, the rest to the mean of its places in its fitted quads' rectangles.
+  Eigen::Vector3d averagingTarget(int v) const
+  {
+    const double w = this->Options.RectangleWeight;
+    if (this->Constraints[v].Kind != PointConstraint::Free || !(w > 0.0))
+    {
+      return this->neighborAverage(v);
+    }
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int fitted = 0;
+    for (int q : this->Around[v])
+    {
+      if (this->Rectangles.Fitted[q])
+      {
+        const auto& quad = this->Quads[q];
+        sum += this->centroid(q) +
+          this->Rectangles.Offsets[q][std::find(quad.begin(), quad.end(), v) - quad.begin()];
+        ++fitted;
+      }
+    }
+    return fitted == 0 ? this->neighborAverage(v)
+                       : Eigen::Vector3d((1.0 - w) * this->neighborAverage(v) + (w / fitted) * sum);
+  }
+
   /// The worst corner of v's k-th quad, against the surface's normal over it.
   double worstAround(int v, int k) const
   {
@@ -714,10 +823,21 @@ private:
     for (int iteration = 0; iteration < this->Options.Iterations; ++iteration)
     {
       this->Coverage.follow(this->Points);
+      if (this->Options.RectangleWeight > 0.0)
+      {
+        this->fitRectangles();
+      }
       const bool global = this->Unknowns > 0 && this->Options.SolveInterval > 0 &&
         iteration % this->Options.SolveInterval == 0 &&
-        relaxedPlaces(
-          this->Points, this->Neighbors, this->PointNormal, this->Unknown, this->Unknowns, relaxed);
+        relaxedPlaces(this->Points,
+          this->Neighbors,
+          this->Quads,
+          this->Rectangles,
+          this->Options.RectangleWeight,
+          this->PointNormal,
+          this->Unknown,
+          this->Unknowns,
+          relaxed);
       double largest = 0.0;
       for (int v = 0; v < this->N; ++v)
       {
@@ -726,7 +846,7 @@ private:
           continue;
         }
         const Eigen::Vector3d target =
-          (global && this->Unknown[v] >= 0 ? relaxed[v] : this->neighborAverage(v)) +
+          (global && this->Unknown[v] >= 0 ? relaxed[v] : this->averagingTarget(v)) +
           this->Coverage.pull(v);
         const double moved = this->moveToward(v, target);
         report.RejectedMoves += moved < 0.0;
@@ -809,7 +929,8 @@ private:
   /// normal flips with the quad), and the face it was projected onto.
   std::vector<Eigen::Vector3d> PointNormal;
   std::vector<int> PointFace;
-  SurfaceCoverage Coverage; ///< off when MaxSurfaceDistance is 0
+  SurfaceCoverage Coverage;   ///< off when MaxSurfaceDistance is 0
+  RectangleShapes Rectangles; ///< fitted at the start of every averaging sweep
   /// Per quad, its worst corner against the surface (worstCorner) and whether it is valid
   /// (ownWorstCorner > 0), as measured where its points are, unless stale.
   enum class Measured : signed char

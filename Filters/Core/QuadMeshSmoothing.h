@@ -1,8 +1,12 @@
 // QuadMeshSmoothing: stage 4, vertex optimization of the template quad mesh on the input surface
 // (paper section 6), with guarantees the paper lacks.
 //
-// Every iteration moves each point a fraction (Relaxation) of the way to the average of its
-// neighbours, then back onto where it must stay:
+// Every iteration moves each point a fraction (Relaxation) of the way to its target, then back
+// onto where it must stay. A free point's target blends the average of its neighbours (which
+// evens the edges) with the mean of its places in its quads' nearest rectangles, fitted at the
+// start of the sweep and carried along with each quad's centroid (RectangleWeight): plain
+// averaging keeps the shear the templates inherit from T's uneven triangles, a rectangle has
+// square corners whatever its side ratio. Folded quads get no rectangle. Points are put back:
 //  - free points onto the surface (the caller's closest-point projection);
 //  - points inside a feature curve (or a boundary segment) average only their neighbours along the
 //    curve, and are projected onto the curve's polyline, so they slide along it;
@@ -15,7 +19,8 @@
 // averaging alone slides the mesh off tips and thin ridges, shaving them; and the points of a quad
 // farther than that from its nearest samples are pulled towards them.
 // Free points average their neighbours laid into their tangent plane at their true distances;
-// every SolveInterval sweeps they head for the averaging's fixed point, one sparse solve instead.
+// every SolveInterval sweeps they head for the averaging's fixed point (edges and rectangles), one
+// sparse solve instead.
 // Iterations stop early when the largest move falls below Tolerance. Before and after them, the
 // points of quads folded or nearly so (worst scaled Jacobian below 0.05) are untangled
 // (UntangleSweeps sweeps): a free point goes to the Chebyshev centre of the half-planes its quads'
@@ -45,7 +50,11 @@ struct QuadMeshSmoothingOptions
   /// Every this many sweeps (from the first), one sweep moves the free points toward the
   /// averaging's fixed point, solved at once in their tangent planes (the long waves local
   /// averaging is slow to smooth out); 0: never.
-  int SolveInterval = 10;
+  int SolveInterval = 5;
+  /// How much each quad is pulled toward its nearest rectangle (which squares its corners
+  /// whatever its side ratio) against the pull of the plain averaging toward equal edges, in
+  /// [0, 1]; both in the local sweeps and in the solved ones.
+  double RectangleWeight = 0.8;
   /// Sweeps of local moves for the points of folded or nearly folded quads, before the averaging
   /// and again after it.
   int UntangleSweeps = 10;

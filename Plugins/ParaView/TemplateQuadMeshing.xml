@@ -391,13 +391,23 @@
           mesh keeps covering tips and ridges. 0 turns the limit off. Default 0.01.
         </Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="RectangleWeight" command="SetRectangleWeight"
+        number_of_elements="1" default_values="0.8">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          How much each free point heads for its places in its quads' nearest rectangles (square
+          corners, any side ratio) rather than for its neighbours' average (even edges). 0 is the
+          plain averaging; 1 leaves edges uneven and some folds inherited from stage 3. Default
+          0.8.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="SolveInterval" command="SetSolveInterval"
-        number_of_elements="1" default_values="10" panel_visibility="advanced">
+        number_of_elements="1" default_values="5" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>
           Every this many sweeps (from the first), one sweep heads for the averaging's fixed point,
           solved at once in the free points' tangent planes (local sweeps are slow on long waves).
-          0: never. Default 10.
+          0: never. Default 5.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="UntangleSweeps" command="SetUntangleSweeps"
@@ -559,6 +569,14 @@
         number_of_elements="1" default_values="1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="1"/>
         <Documentation>Stage 4: fraction of the way per sweep. Default 1.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RectangleWeight" command="SetRectangleWeight"
+        number_of_elements="1" default_values="0.8" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          Stage 4: pull of the quads' nearest rectangles (square corners) against that of the
+          neighbours' average (even edges). Default 0.8.
+        </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaxSurfaceDistance" command="SetMaxSurfaceDistance"
         number_of_elements="1" default_values="0.01" panel_visibility="advanced">

@@ -1,6 +1,7 @@
 // Stage 3 on code-made surfaces: templates, the conforming quad mesh and its placement.
 #include "AdaptiveResolution.h"
 #include "BaseTriangulationConstruction.h"
+#include "NearestRectangle.h"
 #include "QuadMeshSmoothing.h"
 #include "QuadMeshStatistics.h"
 #include "QuadSurfaceDistance.h"
@@ -815,7 +816,8 @@ TEST(QuadMeshSmoothing, OneSolvedSweepReachesTheAveragingsFixedPoint)
 {
   // A 12 x 12 grid of unit quads, the inner points shaken: local averaging needs many sweeps to
   // straighten it, the solved sweep gets next to the regular grid (the fixed point of averaging
-  // with that border) at once.
+  // with that border) at once. Plain averaging only: the rectangles fitted to the shaken quads
+  // are the ones the solve heads for, not the grid's squares.
   const FlatGrid grid(13);
   const auto error = [&](int solveInterval)
   {
@@ -824,6 +826,7 @@ TEST(QuadMeshSmoothing, OneSolvedSweepReachesTheAveragingsFixedPoint)
     options.Iterations = 1;
     options.UntangleSweeps = 0;
     options.SolveInterval = solveInterval;
+    options.RectangleWeight = 0.0;
     QuadMeshSmoothingReport report;
     EXPECT_TRUE(
       smoothQuadMesh(moved, grid.Quads, grid.Constraints, {}, ontoPlane, {}, options, report).ok());
@@ -840,6 +843,112 @@ TEST(QuadMeshSmoothing, OneSolvedSweepReachesTheAveragingsFixedPoint)
             << ", local " << local << "\n";
   EXPECT_LT(solved, 0.01);
   EXPECT_LT(solved, 0.1 * local);
+}
+
+TEST(NearestRectangle, KeepsARectangleAndSquaresAParallelogram)
+{
+  // A 3 x 1 rectangle turned 30 degrees in a tilted plane is its own nearest rectangle.
+  const Eigen::Vector3d n = Eigen::Vector3d(1.0, 2.0, 2.0).normalized();
+  const Eigen::Vector3d t1 = n.unitOrthogonal(), t2 = n.cross(t1);
+  const double turn = 30.0 * 3.14159265358979323846 / 180.0;
+  const Eigen::Vector3d u = std::cos(turn) * t1 + std::sin(turn) * t2, v = n.cross(u);
+  const Eigen::Vector3d origin(0.5, -1.0, 2.0);
+  const std::array<Eigen::Vector3d, 4> rectangle = {
+    origin, origin + 3.0 * u, origin + 3.0 * u + v, origin + v
+  };
+  const std::array<Eigen::Vector3d, 4> same = nearestRectangle(rectangle, n);
+  for (int c = 0; c < 4; ++c)
+  {
+    EXPECT_LT((same[c] - rectangle[c]).norm(), 1e-12) << "corner " << c;
+  }
+  // A parallelogram sheared by 0.5 (corners of 63 and 117 degrees): the fit has right corners,
+  // the same centroid, and no rectangle near it (turned, or with other sides) is closer.
+  const std::array<Eigen::Vector3d, 4> sheared = {
+    origin, origin + 2.0 * u, origin + 2.5 * u + v, origin + 0.5 * u + v
+  };
+  const std::array<Eigen::Vector3d, 4> fit = nearestRectangle(sheared, n);
+  const auto residual = [&](const std::array<Eigen::Vector3d, 4>& r)
+  {
+    double sum = 0.0;
+    for (int c = 0; c < 4; ++c)
+    {
+      sum += (r[c] - sheared[c]).squaredNorm();
+    }
+    return sum;
+  };
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero(), fitCentroid = Eigen::Vector3d::Zero();
+  for (int c = 0; c < 4; ++c)
+  {
+    const Eigen::Vector3d a = fit[(c + 1) % 4] - fit[c], b = fit[(c + 3) % 4] - fit[c];
+    EXPECT_LT(std::abs(a.normalized().dot(b.normalized())), 1e-12) << "corner " << c;
+    EXPECT_GT(a.cross(b).dot(n), 0.0) << "corner " << c << " turns the other way";
+    centroid += sheared[c] / 4.0;
+    fitCentroid += fit[c] / 4.0;
+  }
+  EXPECT_LT((centroid - fitCentroid).norm(), 1e-12);
+  const Eigen::Vector3d side1 = (fit[1] - fit[0]) / 2.0, side2 = (fit[3] - fit[0]) / 2.0;
+  for (const double delta : { -0.01, 0.01 })
+  {
+    // Turned by delta radians about n, and each half-side lengthened by delta.
+    const Eigen::Vector3d turned1 = std::cos(delta) * side1 + std::sin(delta) * n.cross(side1);
+    const Eigen::Vector3d turned2 = std::cos(delta) * side2 + std::sin(delta) * n.cross(side2);
+    const Eigen::Vector3d longer1 = side1 * (1.0 + delta / side1.norm());
+    const Eigen::Vector3d longer2 = side2 * (1.0 + delta / side2.norm());
+    const auto around = [&](const Eigen::Vector3d& s1, const Eigen::Vector3d& s2)
+    {
+      return std::array<Eigen::Vector3d, 4>{
+        centroid - s1 - s2, centroid + s1 - s2, centroid + s1 + s2, centroid - s1 + s2
+      };
+    };
+    EXPECT_GT(residual(around(turned1, turned2)), residual(fit));
+    EXPECT_GT(residual(around(longer1, side2)), residual(fit));
+    EXPECT_GT(residual(around(side1, longer2)), residual(fit));
+  }
+}
+
+TEST(QuadMeshSmoothing, RectanglesKeepTheCornersSquareWhereAveragingEvensTheEdges)
+{
+  // A 10 x 10 flat grid of rectangles whose columns crowd to the left (x = 10 t^2), its border
+  // fixed: plain averaging evens the inner columns out and bends them (slanted corners where they
+  // meet the crowded rows at the border), the pull toward each quad's nearest rectangle keeps
+  // them straight. All start from the grid shaken.
+  const int side = 11;
+  FlatGrid grid(side);
+  for (size_t v = 0; v < grid.Points.size(); ++v)
+  {
+    const double t = grid.Points[v].x() / (side - 1);
+    grid.Points[v].x() = (side - 1) * t * t;
+  }
+  const auto deviation = [&](double weight)
+  {
+    std::vector<Eigen::Vector3d> points = grid.shaken(0.1);
+    QuadMeshSmoothingOptions options;
+    options.Iterations = 200;
+    options.RectangleWeight = weight;
+    QuadMeshSmoothingReport report;
+    EXPECT_TRUE(
+      smoothQuadMesh(points, grid.Quads, grid.Constraints, {}, ontoPlane, {}, options, report)
+        .ok());
+    double sum = 0.0;
+    for (const auto& q : grid.Quads)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        const double sine = cornerScaledJacobian(points, q, c, Eigen::Vector3d::UnitZ());
+        EXPECT_GT(sine, 0.0);
+        sum += 90.0 - std::asin(std::min(1.0, sine)) * 180.0 / 3.14159265358979323846;
+      }
+    }
+    return sum / (4.0 * grid.Quads.size());
+  };
+  const double averaged = deviation(0.0), squared = deviation(0.8), rectangles = deviation(1.0);
+  std::cout << "mean corner deviation: averaging " << averaged << ", weight 0.8 " << squared
+            << ", rectangles only " << rectangles << " degrees\n";
+  EXPECT_GT(averaged, 5.0);
+  EXPECT_LT(squared, 0.7 * averaged);
+  // The grid itself is the fixed point of the rectangles alone (the only one: straight lines
+  // between the border's points).
+  EXPECT_LT(rectangles, 0.5);
 }
 
 TEST(QuadMeshSmoothing, KeepsTheCubesCornersCovered)

@@ -277,10 +277,12 @@ TEST(vtkQuadTemplateArrangement, AdaptiveResolutionFollowsTheEdgesAndTheCreases)
   }
 }
 
-TEST(vtkTemplateQuadRemesher, AdaptiveResolutionGivesSquarerQuadsOnTheBundledModel)
+TEST(vtkTemplateQuadRemesher, AdaptiveResolutionRemeshesTheBundledModelWithoutFolds)
 {
-  // The hex nut's T has long creases and short ones: one count for all of them stretches quads,
-  // counts by length make them squarer (12.1 against 13.7 degrees), and nothing folds.
+  // The hex nut's T has long creases and short ones: counts by length give every crease its own
+  // number of quad edges, and nothing folds. (Before stage 4 pulled quads toward rectangles they
+  // were also squarer, 12.1 against 13.7 degrees; now the rectangles take the uniform counts'
+  // stretch out better, 8.1 against 8.9 degrees, so only "not much worse" is asked.)
   auto mesh = readHexnut();
   auto features = readHexnutFeatures(mesh);
   std::map<bool, QuadStats> stats;
@@ -295,7 +297,7 @@ TEST(vtkTemplateQuadRemesher, AdaptiveResolutionGivesSquarerQuadsOnTheBundledMod
     expectCurvesReproduced(remesher->GetOutput(), mesh, features, 0, "hexnut");
     EXPECT_EQ(stats[adaptive].FoldedCorners, 0) << adaptive;
   }
-  EXPECT_LT(stats[true].MeanAngleDeviation, stats[false].MeanAngleDeviation - 1.0);
+  EXPECT_LT(stats[true].MeanAngleDeviation, stats[false].MeanAngleDeviation + 1.5);
 }
 
 TEST(vtkQuadTemplateArrangement, SingularTemplatesNeedAnEvenResolution)
@@ -462,7 +464,8 @@ TEST(vtkQuadMeshSmoothing, SmoothsWithoutFoldingAndKeepsTheCurves)
   for (const char* name : { "NumberOfIterations: 30\n",
          "RelaxationFactor: 1\n",
          "MaxSurfaceDistance: 0.01\n",
-         "SolveInterval: 10\n",
+         "RectangleWeight: 0.8\n",
+         "SolveInterval: 5\n",
          "UntangleSweeps: 10\n",
          "SnapTolerance: 0.01\n" })
   {
@@ -585,8 +588,10 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
   // The acceptance, case by case, at the automatic resolution: all-quad, manifold, closed
   // where the input is, the input's Euler characteristic, every curve reproduced, no inverted quad
   // (fandisk's concave corners between curves among them), and the surface within 1 % of the
-  // diagonal of the quads (but mech-holes-shark, 1.24 %, and fandisk, 1.17 %: the quads cut across
-  // sharp edges and thin fins that are not curves).
+  // diagonal of the quads (but mech-holes-shark, 1.24 %: a spike of its boundary between two quad
+  // points). The mean corner deviation stays below what it was before the rectangle pull (9.0-14.6
+  // degrees on the smooth models, 21.5 and 26.3 on mech-holes-shark and fandisk; now 6.7-11.0 and
+  // 15.4, 20.3).
   const bool shared = forEachSharedCase(
     [](const std::string& name,
       vtkPolyData* mesh,
@@ -611,9 +616,9 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
       const double inverted = fd->GetArray("ScaledJacobianBelow0")->GetComponent(0, 0);
       const double hausdorff = fd->GetArray("RelativeHausdorffDistance")->GetComponent(0, 0);
       EXPECT_EQ(inverted, 0) << name;
-      EXPECT_LE(hausdorff,
-        name == "mech-holes-shark-sharp40" ? 0.013 : (name == "fandisk-sharp40" ? 0.0125 : 0.01005))
-        << name;
+      EXPECT_LE(hausdorff, name == "mech-holes-shark-sharp40" ? 0.013 : 0.01005) << name;
+      const bool cad = name == "mech-holes-shark-sharp40" || name == "fandisk-sharp40";
+      EXPECT_LT(s.MeanAngleDeviation, cad ? 21.5 : 12.0) << name;
       EXPECT_LT(fd->GetArray("RelativeFeatureAlignmentError")->GetComponent(0, 0), 1e-6) << name;
       std::cout << name << ": " << q->GetNumberOfCells() << " quads, mean corner deviation "
                 << s.MeanAngleDeviation << " degrees, " << inverted << " inverted, Hausdorff "

@@ -45,7 +45,7 @@ const char* const usage =
   "              [--matching default|weight|cardinality]\n"
   "              [--mu M] [--lambda L] [--nonconvex-pairs] [--patches PATCHES.vtp]\n"
   "              [--stats STATS.json] [--screenshot PNG] [--harmonic-fields]\n"
-  "              [--snap-tolerance T] [--max-surface-distance D]\n"
+  "              [--snap-tolerance T] [--max-surface-distance D] [--rectangle-weight W]\n"
   "\n"
   "  INPUT               triangle mesh: .obj .ply .stl .vtp .vtk .off, or any of them .gz\n"
   "  -f FEATURES         feature file: .json ({\"sites\": [...], \"curves\": [[...], ...]}) or "
@@ -58,12 +58,14 @@ const char* const usage =
   "  --iterations N      smoothing sweeps, 0-1000 [30]\n"
   "  --max-surface-distance D  no smoothing move leaves an input vertex farther than D from\n"
   "                      the quads (relative to the bounding-box diagonal; 0: no limit) [0.01]\n"
+  "  --rectangle-weight W  smoothing toward each quad's nearest rectangle (square corners)\n"
+  "                      rather than toward even edges, 0-1 [0.8]\n"
   "  --resolution N      quad edges per edge of T, 1-64 (even where a triangle stays\n"
   "                      unpaired, unless adaptive) [automatic: about half the input's\n"
   "                      vertices]\n"
   "  --adaptive-resolution  quad edges by T's edge lengths (the resolution on an edge of\n"
-  "                      mean length): squarer quads where T's triangles are uneven, but\n"
-  "                      some folds left on fandisk and mech-holes-shark\n"
+  "                      mean length): squarer quads on CAD models with long and short\n"
+  "                      creases (mech-holes-shark), but some folds left on fandisk\n"
   "  --matching M        default (heaviest among the pairings with fewest\n"
   "                      unpaired triangles), weight (heaviest, the paper's) or cardinality\n"
   "  --mu M, --lambda L  pairing weight: orthogonality against planarity [0.8], sharpness [10]\n"
@@ -90,11 +92,12 @@ struct Options
   bool AdaptiveResolution = false;
   double SnapTolerance = 0.01;
   double MaxSurfaceDistance = 0.01;
+  double RectangleWeight = 0.8;
 };
 
 bool parseArguments(int argc, char* argv[], Options& options, std::string& error)
 {
-  std::string tolerance, resolution, mu, lambda, iterations, distance;
+  std::string tolerance, resolution, mu, lambda, iterations, distance, rectangle;
   const std::map<std::string, std::string*> valued = { { "-f", &options.Features },
     { "--features", &options.Features },
     { "-o", &options.Output },
@@ -109,7 +112,8 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     { "--mu", &mu },
     { "--lambda", &lambda },
     { "--iterations", &iterations },
-    { "--max-surface-distance", &distance } };
+    { "--max-surface-distance", &distance },
+    { "--rectangle-weight", &rectangle } };
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
@@ -182,7 +186,8 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     (!lambda.empty() && !number(lambda, "--lambda", 0.001, 1000, options.Lambda)) ||
     (!iterations.empty() && !number(iterations, "--iterations", 0, 1000, sweeps)) ||
     (!distance.empty() &&
-      !number(distance, "--max-surface-distance", 0, 1, options.MaxSurfaceDistance)))
+      !number(distance, "--max-surface-distance", 0, 1, options.MaxSurfaceDistance)) ||
+    (!rectangle.empty() && !number(rectangle, "--rectangle-weight", 0, 1, options.RectangleWeight)))
   {
     return false;
   }
@@ -375,6 +380,7 @@ int main(int argc, char* argv[])
     smoothing->SetSnapTolerance(options.SnapTolerance);
     smoothing->SetNumberOfIterations(options.Iterations);
     smoothing->SetMaxSurfaceDistance(options.MaxSurfaceDistance);
+    smoothing->SetRectangleWeight(options.RectangleWeight);
     progress->SetClientData(const_cast<char*>("smooth"));
     smoothing->AddObserver(vtkCommand::ProgressEvent, progress);
     if (!tqmesh::runAlgorithm(smoothing, error))
