@@ -75,7 +75,7 @@ public:
 
   ///@{
   /// Every this many sweeps (from the first), one sweep heads for the averaging's fixed point,
-  /// solved at once in the free points' tangent planes; 0 never. Range [0, 1000], default 5.
+  /// solved at once in the free points' tangent planes; 0 never. Range [0, 1000], default 2.
   vtkSetClampMacro(SolveInterval, int, 0, 1000);
   vtkGetMacro(SolveInterval, int);
   ///@}
@@ -112,7 +112,7 @@ protected:
   double ConvergenceTolerance = 1e-6;
   double MaxSurfaceDistance = 0.01;
   double RectangleWeight = 0.8;
-  int SolveInterval = 5;
+  int SolveInterval = 2;
   int UntangleSweeps = 10;
   double SnapTolerance = 0.01;
 

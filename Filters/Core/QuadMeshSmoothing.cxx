@@ -171,112 +171,231 @@ struct RectangleShapes
   std::vector<char> Fitted;
 };
 
-/// The averaging's fixed point in one solve: the moves of the points with an unknown index (2 per
-/// point, in its tangent plane) that minimize (1 - w) times the sum over edges of squared lengths
-/// plus w times the sum over the fitted quads of the squared distances of their corners from their
-/// rectangle shapes put at the quad's centroid, the others held. False when the solve fails.
-bool relaxedPlaces(const std::vector<Eigen::Vector3d>& points,
-  const std::vector<std::vector<int>>& neighbors,
-  const std::vector<std::array<int, 4>>& quads,
-  const RectangleShapes& rectangles,
-  double w,
-  const std::vector<Eigen::Vector3d>& pointNormal,
-  const std::vector<int>& unknown,
-  int unknowns,
-  std::vector<Eigen::Vector3d>& target)
+/// The solved sweeps' system: the moves of the free points (2 unknowns each, in their tangent
+/// planes) that minimize (1 - w) times the sum over edges of squared lengths plus w times the sum
+/// over the fitted quads of the squared distances of their corners from their rectangle shapes put
+/// at the quad's centroid, the other points held. The matrix's scalar weights between two points
+/// never change but for which quads are fitted, only the tangent frames do: so its pattern, and
+/// where every edge's and every quad's weights go in it, are found once.
+class TangentPlaneSystem
 {
-  const int n = static_cast<int>(points.size());
-  std::vector<Eigen::Matrix<double, 3, 2>> frame(n);
-  for (int v = 0; v < n; ++v)
+public:
+  TangentPlaneSystem(const std::vector<std::vector<int>>& neighbors,
+    const std::vector<std::array<int, 4>>& quads,
+    const std::vector<int>& unknown,
+    int unknowns)
+    : Neighbors(neighbors)
+    , Quads(quads)
+    , Unknown(unknown)
+    , Unknowns(unknowns)
+    , EdgeSlot(neighbors.size())
+    , QuadSlot(quads.size())
   {
-    frame[v] = unknown[v] >= 0 ? tangentFrame(pointNormal[v]) : Eigen::Matrix<double, 3, 2>::Zero();
-  }
-  std::vector<Eigen::Triplet<double>> entries;
-  Eigen::VectorXd b = Eigen::VectorXd::Zero(2 * unknowns);
-  // Adds weight * F_u^T F_v to the block of unknowns u, v (both unknown).
-  const auto couple = [&](int u, int v, double weight)
-  {
-    const Eigen::Matrix2d block = weight * frame[u].transpose() * frame[v];
-    for (int r = 0; r < 2; ++r)
+    // Per unknown, the unknowns it is coupled with (itself, its neighbours, its quads' other
+    // corners), sorted: the rows of its two columns, two per partner.
+    std::vector<std::vector<int>> partners(unknowns);
+    for (size_t v = 0; v < neighbors.size(); ++v)
     {
-      for (int c = 0; c < 2; ++c)
-      {
-        entries.emplace_back(2 * unknown[u] + r, 2 * unknown[v] + c, block(r, c));
-      }
-    }
-  };
-  for (int u = 0; u < n; ++u)
-  {
-    if (unknown[u] < 0)
-    {
-      continue;
-    }
-    const int i = 2 * unknown[u];
-    // A small pull to the current place keeps the system definite where no held point is near.
-    double diagonal = 1e-9;
-    for (int v : neighbors[u])
-    {
-      diagonal += 1.0 - w;
-      b.segment<2>(i) -= (1.0 - w) * frame[u].transpose() * (points[u] - points[v]);
       if (unknown[v] >= 0)
       {
-        couple(u, v, -(1.0 - w));
-      }
-    }
-    entries.emplace_back(i, i, diagonal);
-    entries.emplace_back(i + 1, i + 1, diagonal);
-  }
-  // A quad's rectangle term: its corners minus their centroid against the rectangle's corners
-  // minus theirs; as the centring is a projection, its normal matrix is I - 1/4.
-  for (size_t q = 0; w > 0.0 && q < quads.size(); ++q)
-  {
-    if (!rectangles.Fitted[q])
-    {
-      continue;
-    }
-    const Eigen::Vector3d centroid =
-      (points[quads[q][0]] + points[quads[q][1]] + points[quads[q][2]] + points[quads[q][3]]) / 4.0;
-    for (int c = 0; c < 4; ++c)
-    {
-      const int u = quads[q][c];
-      if (unknown[u] < 0)
-      {
-        continue;
-      }
-      b.segment<2>(2 * unknown[u]) -=
-        w * frame[u].transpose() * (points[u] - centroid - rectangles.Offsets[q][c]);
-      for (int d = 0; d < 4; ++d)
-      {
-        if (unknown[quads[q][d]] >= 0)
+        partners[unknown[v]].push_back(unknown[v]);
+        for (int u : neighbors[v])
         {
-          couple(u, quads[q][d], w * ((c == d ? 1.0 : 0.0) - 0.25));
+          if (unknown[u] >= 0)
+          {
+            partners[unknown[v]].push_back(unknown[u]);
+          }
         }
       }
     }
-  }
-  Eigen::SparseMatrix<double> A(2 * unknowns, 2 * unknowns);
-  A.setFromTriplets(entries.begin(), entries.end());
-  // Conjugate gradients to a relative residual of 1e-3 (some 50 iterations at 32K unknowns, 450
-  // at 290K): the local sweeps finish the job, and a factorization took 3 s at 290K.
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
-  solver.setTolerance(1e-3);
-  solver.setMaxIterations(2000);
-  solver.compute(A);
-  const Eigen::VectorXd x = solver.solve(b);
-  if (solver.info() != Eigen::Success && solver.info() != Eigen::NoConvergence)
-  {
-    return false;
-  }
-  target = points;
-  for (int v = 0; v < n; ++v)
-  {
-    if (unknown[v] >= 0)
+    for (const auto& quad : quads)
     {
-      target[v] += frame[v] * x.segment<2>(2 * unknown[v]);
+      for (int a : quad)
+      {
+        for (int b : quad)
+        {
+          if (unknown[a] >= 0 && unknown[b] >= 0)
+          {
+            partners[unknown[a]].push_back(unknown[b]);
+          }
+        }
+      }
     }
+    this->SlotStart.assign(unknowns + 1, 0);
+    for (int j = 0; j < unknowns; ++j)
+    {
+      auto& list = partners[j];
+      std::sort(list.begin(), list.end());
+      list.erase(std::unique(list.begin(), list.end()), list.end());
+      this->SlotStart[j + 1] = this->SlotStart[j] + static_cast<int>(list.size());
+      this->Partner.insert(this->Partner.end(), list.begin(), list.end());
+    }
+    for (size_t v = 0; v < neighbors.size(); ++v)
+    {
+      for (int u : neighbors[v])
+      {
+        this->EdgeSlot[v].push_back(
+          unknown[v] >= 0 && unknown[u] >= 0 ? this->slotOf(unknown[v], unknown[u]) : -1);
+      }
+    }
+    for (size_t q = 0; q < quads.size(); ++q)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        for (int d = 0; d < 4; ++d)
+        {
+          const int a = unknown[quads[q][c]], b = unknown[quads[q][d]];
+          this->QuadSlot[q][4 * c + d] = a >= 0 && b >= 0 ? this->slotOf(a, b) : -1;
+        }
+      }
+    }
+    // Column 2j + c holds rows 2i and 2i + 1 for every partner i of j, in order.
+    this->Matrix.resize(2 * unknowns, 2 * unknowns);
+    Eigen::VectorXi sizes(2 * unknowns);
+    for (int j = 0; j < unknowns; ++j)
+    {
+      sizes[2 * j] = sizes[2 * j + 1] = 2 * (this->SlotStart[j + 1] - this->SlotStart[j]);
+    }
+    this->Matrix.reserve(sizes);
+    for (int j = 0; j < unknowns; ++j)
+    {
+      for (int c = 0; c < 2; ++c)
+      {
+        for (int k = this->SlotStart[j]; k < this->SlotStart[j + 1]; ++k)
+        {
+          this->Matrix.insert(2 * this->Partner[k], 2 * j + c) = 0.0;
+          this->Matrix.insert(2 * this->Partner[k] + 1, 2 * j + c) = 0.0;
+        }
+      }
+    }
+    this->Matrix.makeCompressed();
   }
-  return true;
-}
+
+  /// Where the minimum puts every point (the held ones where they are). False when the solve
+  /// fails.
+  bool solve(const std::vector<Eigen::Vector3d>& points,
+    const std::vector<Eigen::Vector3d>& pointNormal,
+    const RectangleShapes& rectangles,
+    double w,
+    std::vector<Eigen::Vector3d>& target)
+  {
+    const int n = static_cast<int>(points.size());
+    std::vector<Eigen::Matrix<double, 3, 2>> frame(this->Unknowns);
+    for (int v = 0; v < n; ++v)
+    {
+      if (this->Unknown[v] >= 0)
+      {
+        frame[this->Unknown[v]] = tangentFrame(pointNormal[v]);
+      }
+    }
+    // The scalar weights and the right-hand side: the edges'...
+    std::vector<double> weight(this->Partner.size(), 0.0);
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(2 * this->Unknowns);
+    for (int v = 0; v < n; ++v)
+    {
+      const int i = this->Unknown[v];
+      if (i < 0)
+      {
+        continue;
+      }
+      // A small pull to the current place keeps the system definite where no held point is near.
+      double diagonal = 1e-9;
+      for (size_t k = 0; k < this->Neighbors[v].size(); ++k)
+      {
+        const int u = this->Neighbors[v][k];
+        diagonal += 1.0 - w;
+        b.segment<2>(2 * i) -= (1.0 - w) * frame[i].transpose() * (points[v] - points[u]);
+        if (this->EdgeSlot[v][k] >= 0)
+        {
+          weight[this->EdgeSlot[v][k]] -= 1.0 - w;
+        }
+      }
+      weight[this->slotOf(i, i)] += diagonal;
+    }
+    // ... and the fitted quads': their corners less their centroid against the rectangle's
+    // corners less theirs; the centring is a projection, so the normal matrix is I - 1/4.
+    for (size_t q = 0; w > 0.0 && q < this->Quads.size(); ++q)
+    {
+      if (!rectangles.Fitted[q])
+      {
+        continue;
+      }
+      const auto& quad = this->Quads[q];
+      const Eigen::Vector3d centroid =
+        (points[quad[0]] + points[quad[1]] + points[quad[2]] + points[quad[3]]) / 4.0;
+      for (int c = 0; c < 4; ++c)
+      {
+        const int i = this->Unknown[quad[c]];
+        if (i < 0)
+        {
+          continue;
+        }
+        b.segment<2>(2 * i) -=
+          w * frame[i].transpose() * (points[quad[c]] - centroid - rectangles.Offsets[q][c]);
+        for (int d = 0; d < 4; ++d)
+        {
+          if (this->QuadSlot[q][4 * c + d] >= 0)
+          {
+            weight[this->QuadSlot[q][4 * c + d]] += w * ((c == d ? 1.0 : 0.0) - 0.25);
+          }
+        }
+      }
+    }
+    // The blocks: weight times F_i^T F_j, column 2j + c, rows 2i + r.
+    double* values = this->Matrix.valuePtr();
+    const int* outer = this->Matrix.outerIndexPtr();
+    for (int j = 0; j < this->Unknowns; ++j)
+    {
+      for (int k = this->SlotStart[j]; k < this->SlotStart[j + 1]; ++k)
+      {
+        const Eigen::Matrix2d block = weight[k] * frame[this->Partner[k]].transpose() * frame[j];
+        const int row = 2 * (k - this->SlotStart[j]);
+        for (int c = 0; c < 2; ++c)
+        {
+          values[outer[2 * j + c] + row] = block(0, c);
+          values[outer[2 * j + c] + row + 1] = block(1, c);
+        }
+      }
+    }
+    // Conjugate gradients to a relative residual of 1e-3 (some 50 iterations at 32K unknowns,
+    // 450 at 290K): the local sweeps finish the job, and a factorization took 3 s at 290K.
+    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
+    solver.setTolerance(1e-3);
+    solver.setMaxIterations(2000);
+    solver.compute(this->Matrix);
+    const Eigen::VectorXd x = solver.solve(b);
+    if (solver.info() != Eigen::Success && solver.info() != Eigen::NoConvergence)
+    {
+      return false;
+    }
+    target = points;
+    for (int v = 0; v < n; ++v)
+    {
+      if (this->Unknown[v] >= 0)
+      {
+        target[v] += frame[this->Unknown[v]] * x.segment<2>(2 * this->Unknown[v]);
+      }
+    }
+    return true;
+  }
+
+private:
+  int slotOf(int a, int b) const
+  {
+    const auto begin = this->Partner.begin() + this->SlotStart[a];
+    const auto end = this->Partner.begin() + this->SlotStart[a + 1];
+    return static_cast<int>(std::lower_bound(begin, end, b) - this->Partner.begin());
+  }
+
+  const std::vector<std::vector<int>>& Neighbors;
+  const std::vector<std::array<int, 4>>& Quads;
+  const std::vector<int>& Unknown;
+  const int Unknowns;
+  std::vector<int> SlotStart, Partner;       ///< per unknown, its partners' unknowns (its slots)
+  std::vector<std::vector<int>> EdgeSlot;    ///< per point, per neighbour: the edge's slot, or -1
+  std::vector<std::array<int, 16>> QuadSlot; ///< per quad, per corner pair: its slot, or -1
+  Eigen::SparseMatrix<double> Matrix;
+};
 
 /// Stage 4's coverage of the surface: every surface sample belongs to its nearest quad, and no
 /// move may take it farther from the quads around the moved point than the limit (or than it was,
@@ -467,7 +586,7 @@ public:
     {
       project(points[v], this->PointFace[v], this->PointNormal[v]);
     }
-    // The free points are the unknowns of the solved sweeps (relaxedPlaces), curve and fixed
+    // The free points are the unknowns of the solved sweeps (TangentPlaneSystem), curve and fixed
     // points held: local averaging converges slowly on the long waves, a sweep toward the
     // solution takes them at once.
     for (int v = 0; v < this->N; ++v)
@@ -820,6 +939,7 @@ private:
   bool average(QuadMeshSmoothingReport& report)
   {
     std::vector<Eigen::Vector3d> relaxed;
+    TangentPlaneSystem system(this->Neighbors, this->Quads, this->Unknown, this->Unknowns);
     for (int iteration = 0; iteration < this->Options.Iterations; ++iteration)
     {
       this->Coverage.follow(this->Points);
@@ -829,14 +949,10 @@ private:
       }
       const bool global = this->Unknowns > 0 && this->Options.SolveInterval > 0 &&
         iteration % this->Options.SolveInterval == 0 &&
-        relaxedPlaces(this->Points,
-          this->Neighbors,
-          this->Quads,
+        system.solve(this->Points,
+          this->PointNormal,
           this->Rectangles,
           this->Options.RectangleWeight,
-          this->PointNormal,
-          this->Unknown,
-          this->Unknowns,
           relaxed);
       double largest = 0.0;
       for (int v = 0; v < this->N; ++v)
@@ -845,9 +961,12 @@ private:
         {
           continue;
         }
+        // A point pulled toward an uncovered sample takes the local target: against the solved
+        // one, which moves all its neighbours too, the pull does not win (mech-holes-shark kept
+        // a sample at 1.31 % of the diagonal, rather than within 1 %, solving every 2 sweeps).
+        const bool solved = global && this->Unknown[v] >= 0 && this->Coverage.pull(v).isZero();
         const Eigen::Vector3d target =
-          (global && this->Unknown[v] >= 0 ? relaxed[v] : this->averagingTarget(v)) +
-          this->Coverage.pull(v);
+          (solved ? relaxed[v] : this->averagingTarget(v)) + this->Coverage.pull(v);
         const double moved = this->moveToward(v, target);
         report.RejectedMoves += moved < 0.0;
         largest = std::max(largest, moved);

@@ -20,7 +20,7 @@
 // farther than that from its nearest samples are pulled towards them.
 // Free points average their neighbours laid into their tangent plane at their true distances;
 // every SolveInterval sweeps they head for the averaging's fixed point (edges and rectangles), one
-// sparse solve instead.
+// sparse solve instead (but those pulled toward an uncovered sample).
 // Iterations stop early when the largest move falls below Tolerance. Before and after them, the
 // points of quads folded or nearly so (worst scaled Jacobian below 0.05) are untangled
 // (UntangleSweeps sweeps): a free point goes to the Chebyshev centre of the half-planes its quads'
@@ -50,7 +50,7 @@ struct QuadMeshSmoothingOptions
   /// Every this many sweeps (from the first), one sweep moves the free points toward the
   /// averaging's fixed point, solved at once in their tangent planes (the long waves local
   /// averaging is slow to smooth out); 0: never.
-  int SolveInterval = 5;
+  int SolveInterval = 2;
   /// How much each quad is pulled toward its nearest rectangle (which squares its corners
   /// whatever its side ratio) against the pull of the plain averaging toward equal edges, in
   /// [0, 1]; both in the local sweeps and in the solved ones.

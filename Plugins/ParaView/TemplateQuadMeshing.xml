@@ -402,12 +402,12 @@
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="SolveInterval" command="SetSolveInterval"
-        number_of_elements="1" default_values="5" panel_visibility="advanced">
+        number_of_elements="1" default_values="2" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>
           Every this many sweeps (from the first), one sweep heads for the averaging's fixed point,
           solved at once in the free points' tangent planes (local sweeps are slow on long waves).
-          0: never. Default 5.
+          0: never. Default 2.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="UntangleSweeps" command="SetUntangleSweeps"

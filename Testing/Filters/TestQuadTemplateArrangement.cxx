@@ -281,8 +281,8 @@ TEST(vtkTemplateQuadRemesher, AdaptiveResolutionRemeshesTheBundledModelWithoutFo
 {
   // The hex nut's T has long creases and short ones: counts by length give every crease its own
   // number of quad edges, and nothing folds. (Before stage 4 pulled quads toward rectangles they
-  // were also squarer, 12.1 against 13.7 degrees; now the rectangles take the uniform counts'
-  // stretch out better, 8.1 against 8.9 degrees, so only "not much worse" is asked.)
+  // were clearly squarer, 12.1 against 13.7 degrees; the rectangles now take out most of the
+  // uniform counts' stretch, 8.6 against 9.0 degrees, so only "not worse by much" is asked.)
   auto mesh = readHexnut();
   auto features = readHexnutFeatures(mesh);
   std::map<bool, QuadStats> stats;
@@ -297,6 +297,8 @@ TEST(vtkTemplateQuadRemesher, AdaptiveResolutionRemeshesTheBundledModelWithoutFo
     expectCurvesReproduced(remesher->GetOutput(), mesh, features, 0, "hexnut");
     EXPECT_EQ(stats[adaptive].FoldedCorners, 0) << adaptive;
   }
+  std::cout << "hexnut mean corner deviation: uniform " << stats[false].MeanAngleDeviation
+            << ", adaptive " << stats[true].MeanAngleDeviation << " degrees\n";
   EXPECT_LT(stats[true].MeanAngleDeviation, stats[false].MeanAngleDeviation + 1.5);
 }
 
@@ -465,7 +467,7 @@ TEST(vtkQuadMeshSmoothing, SmoothsWithoutFoldingAndKeepsTheCurves)
          "RelaxationFactor: 1\n",
          "MaxSurfaceDistance: 0.01\n",
          "RectangleWeight: 0.8\n",
-         "SolveInterval: 5\n",
+         "SolveInterval: 2\n",
          "UntangleSweeps: 10\n",
          "SnapTolerance: 0.01\n" })
   {
@@ -590,8 +592,8 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
   // (fandisk's concave corners between curves among them), and the surface within 1 % of the
   // diagonal of the quads (but mech-holes-shark, 1.24 %: a spike of its boundary between two quad
   // points). The mean corner deviation stays below what it was before the rectangle pull (9.0-14.6
-  // degrees on the smooth models, 21.5 and 26.3 on mech-holes-shark and fandisk; now 6.7-11.0 and
-  // 15.4, 20.3).
+  // degrees on the smooth models, 21.5 and 26.3 on mech-holes-shark and fandisk; now 6.0-10.8 and
+  // 15.4, 20.4).
   const bool shared = forEachSharedCase(
     [](const std::string& name,
       vtkPolyData* mesh,
@@ -618,7 +620,7 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
       EXPECT_EQ(inverted, 0) << name;
       EXPECT_LE(hausdorff, name == "mech-holes-shark-sharp40" ? 0.013 : 0.01005) << name;
       const bool cad = name == "mech-holes-shark-sharp40" || name == "fandisk-sharp40";
-      EXPECT_LT(s.MeanAngleDeviation, cad ? 21.5 : 12.0) << name;
+      EXPECT_LT(s.MeanAngleDeviation, cad ? 21.0 : 11.5) << name;
       EXPECT_LT(fd->GetArray("RelativeFeatureAlignmentError")->GetComponent(0, 0), 1e-6) << name;
       std::cout << name << ": " << q->GetNumberOfCells() << " quads, mean corner deviation "
                 << s.MeanAngleDeviation << " degrees, " << inverted << " inverted, Hausdorff "
