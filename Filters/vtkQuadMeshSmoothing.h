@@ -7,17 +7,19 @@
  * "BaseVertex"). Input 1: the input triangle surface. Input 2: the features (as for
  * vtkHarmonicCellDecomposition).
  *
- * Every iteration moves each point RelaxationFactor of the way to the average of its neighbours and
- * back onto the surface (the closest point); points inside a feature curve or a boundary segment
+ * Every iteration moves each point RelaxationFactor of the way to its target and back onto the
+ * surface (the closest point). A free point's target lies between the average of its neighbours
+ * (even edges) and its places in its quads' nearest rectangles (square corners), RectangleWeight
+ * of the way; points inside a feature curve or a boundary segment
  * average their neighbours along it and are projected onto its path; the user's sites and curve
  * ends stay (sites stage 2 inserted move freely). A move that would create a fold-over (a quad
  * turning against the surface, or a corner with non-positive scaled Jacobian) is shortened or
  * dropped, and so is one that would leave a vertex of the surface farther than MaxSurfaceDistance
  * from the quads (the averaging would pull the mesh off tips); the points of quads that far from a
- * surface vertex are pulled towards it. Every tenth sweep heads for the averaging's fixed point,
- * solved at once; before and after the sweeps the points of folded quads are untangled. Iterations
- * stop early once no point moves farther than ConvergenceTolerance times the bounding-box diagonal.
- * See tqm::smoothQuadMesh.
+ * surface vertex are pulled towards it. Every SolveInterval-th sweep heads for the averaging's
+ * fixed point, solved at once; before and after the sweeps the points of folded quads are
+ * untangled. Iterations stop early once no point moves farther than ConvergenceTolerance times the
+ * bounding-box diagonal. See tqm::smoothQuadMesh.
  *
  * Output: the quad mesh with its points moved, every array kept. Field data "SmoothingIterations"
  * and "RejectedMoves".
@@ -43,7 +45,7 @@ public:
   ///@}
 
   ///@{
-  /// Fraction of the way to the neighbours' average per sweep. Range [0.01, 1], default 1: the
+  /// Fraction of the way to the target per sweep. Range [0.01, 1], default 1: the
   /// whole way converges twice as fast as half, and the fold checks shorten any move that needs it.
   vtkSetClampMacro(RelaxationFactor, double, 0.01, 1.0);
   vtkGetMacro(RelaxationFactor, double);
@@ -67,8 +69,8 @@ public:
   ///@{
   /// How much each free point heads for its places in its quads' nearest rectangles (square
   /// corners, any side ratio) rather than for its neighbours' average (even edges). Range [0, 1],
-  /// default 0.8: on the shared meshes the mean corner deviation is 1.5-3 degrees lower than with
-  /// 0 (the plain averaging); 1 leaves the edges uneven and some folds inherited from stage 3.
+  /// default 0.8: on the shared meshes the mean corner deviation is 2.2-6.1 degrees lower than
+  /// with 0 (the plain averaging); 1 leaves the edges uneven and some folds inherited from stage 3.
   vtkSetClampMacro(RectangleWeight, double, 0.0, 1.0);
   vtkGetMacro(RectangleWeight, double);
   ///@}

@@ -1,5 +1,7 @@
 #include "BaseDomain.h"
 
+#include "CornerAngle.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -234,9 +236,9 @@ std::vector<std::array<double, 3>> BaseDomain::cornerAngles() const
       {
         if (this->PatchCoordinates[c[j]](k) > 1.0 - 1e-9)
         {
-          const Eigen::Vector3d u = this->PatchPoints[c[(j + 1) % 3]] - this->PatchPoints[c[j]];
-          const Eigen::Vector3d v = this->PatchPoints[c[(j + 2) % 3]] - this->PatchPoints[c[j]];
-          angles[this->PatchFaceTriangle[f]][k] += std::atan2(u.cross(v).norm(), u.dot(v));
+          angles[this->PatchFaceTriangle[f]][k] += cornerAngle(this->PatchPoints[c[j]],
+            this->PatchPoints[c[(j + 1) % 3]],
+            this->PatchPoints[c[(j + 2) % 3]]);
         }
       }
     }

@@ -1,5 +1,6 @@
 #include "BaseTriangulationConstruction.h"
 
+#include "CornerAngle.h"
 #include "IncrementalHarmonicDecomposition.h"
 #include "LinearSubdivision.h"
 #include "Stopwatch.h"
@@ -342,10 +343,9 @@ std::vector<char> wideCornerPatches(const BaseTriangulationResult& result)
       {
         if (T.Vertices[T.Triangles[t][k]].MeshVertex == c[corner])
         {
-          const Eigen::Vector3d& p = layout.Positions[c[corner]];
-          const Eigen::Vector3d e1 = layout.Positions[c[(corner + 1) % 3]] - p;
-          const Eigen::Vector3d e2 = layout.Positions[c[(corner + 2) % 3]] - p;
-          angle[t][k] += std::atan2(e1.cross(e2).norm(), e1.dot(e2));
+          angle[t][k] += cornerAngle(layout.Positions[c[corner]],
+            layout.Positions[c[(corner + 1) % 3]],
+            layout.Positions[c[(corner + 2) % 3]]);
         }
       }
     }

@@ -26,6 +26,7 @@ set(sources
   ShortestEdgePath.cxx
   SurfaceMesh.cxx
   SurfaceProjector.cxx
+  TangentPlaneSystem.cxx
   TemplateArrangement.cxx
   TemplateQuadMesh.cxx)
 

@@ -1,5 +1,7 @@
 #include "NearestRectangle.h"
 
+#include "TangentFrame.h"
+
 #include <Eigen/Geometry>
 
 #include <cmath>
@@ -11,9 +13,7 @@ std::array<Eigen::Vector3d, 4> nearestRectangle(const std::array<Eigen::Vector3d
   const Eigen::Vector3d& n)
 {
   const Eigen::Vector3d center = (corners[0] + corners[1] + corners[2] + corners[3]) / 4.0;
-  Eigen::Matrix<double, 3, 2> frame;
-  frame.col(0) = n.unitOrthogonal();
-  frame.col(1) = n.cross(frame.col(0));
+  const Eigen::Matrix<double, 3, 2> frame = tangentFrame(n);
   const Eigen::Vector2d eu =
     frame.transpose() * (corners[1] + corners[2] - corners[0] - corners[3]) / 4.0;
   const Eigen::Vector2d ev =

@@ -4,13 +4,15 @@
 #include "NearestRectangle.h"
 #include "QuadSurfaceDistance.h"
 #include "SurfaceProjector.h"
+#include "TangentFrame.h"
+#include "TangentPlaneSystem.h"
 
 #include <Eigen/Geometry>
-#include <Eigen/IterativeLinearSolvers>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace tqm
 {
@@ -29,16 +31,6 @@ double cornerScaledJacobian(const std::vector<Eigen::Vector3d>& points,
 
 namespace
 {
-/// Unit tangents t1, t2 = n x t1 of the plane normal to unit n, as columns: the coordinates the
-/// tangent-plane computations work in.
-Eigen::Matrix<double, 3, 2> tangentFrame(const Eigen::Vector3d& n)
-{
-  Eigen::Matrix<double, 3, 2> frame;
-  frame.col(0) = n.unitOrthogonal();
-  frame.col(1) = n.cross(frame.col(0));
-  return frame;
-}
-
 /// The surface's normal over a quad: the mean of its points' surface normals.
 Eigen::Vector3d quadNormal(const std::vector<Eigen::Vector3d>& pointNormal,
   const std::array<int, 4>& q)
@@ -162,240 +154,6 @@ bool deepestPlace(const std::vector<Eigen::Vector3d>& points,
   move = frame * center;
   return true;
 }
-
-/// Per quad, the shape of its nearest rectangle: its corners less their centroid, and whether the
-/// quad has one (a folded quad's fit would only hold the fold).
-struct RectangleShapes
-{
-  std::vector<std::array<Eigen::Vector3d, 4>> Offsets;
-  std::vector<char> Fitted;
-};
-
-/// The solved sweeps' system: the moves of the free points (2 unknowns each, in their tangent
-/// planes) that minimize (1 - w) times the sum over edges of squared lengths plus w times the sum
-/// over the fitted quads of the squared distances of their corners from their rectangle shapes put
-/// at the quad's centroid, the other points held. The matrix's scalar weights between two points
-/// never change but for which quads are fitted, only the tangent frames do: so its pattern, and
-/// where every edge's and every quad's weights go in it, are found once.
-class TangentPlaneSystem
-{
-public:
-  TangentPlaneSystem(const std::vector<std::vector<int>>& neighbors,
-    const std::vector<std::array<int, 4>>& quads,
-    const std::vector<int>& unknown,
-    int unknowns)
-    : Neighbors(neighbors)
-    , Quads(quads)
-    , Unknown(unknown)
-    , Unknowns(unknowns)
-    , EdgeSlot(neighbors.size())
-    , QuadSlot(quads.size())
-  {
-    // Per unknown, the unknowns it is coupled with (itself, its neighbours, its quads' other
-    // corners), sorted: the rows of its two columns, two per partner.
-    std::vector<std::vector<int>> partners(unknowns);
-    for (size_t v = 0; v < neighbors.size(); ++v)
-    {
-      if (unknown[v] >= 0)
-      {
-        partners[unknown[v]].push_back(unknown[v]);
-        for (int u : neighbors[v])
-        {
-          if (unknown[u] >= 0)
-          {
-            partners[unknown[v]].push_back(unknown[u]);
-          }
-        }
-      }
-    }
-    for (const auto& quad : quads)
-    {
-      for (int a : quad)
-      {
-        for (int b : quad)
-        {
-          if (unknown[a] >= 0 && unknown[b] >= 0)
-          {
-            partners[unknown[a]].push_back(unknown[b]);
-          }
-        }
-      }
-    }
-    this->SlotStart.assign(unknowns + 1, 0);
-    for (int j = 0; j < unknowns; ++j)
-    {
-      auto& list = partners[j];
-      std::sort(list.begin(), list.end());
-      list.erase(std::unique(list.begin(), list.end()), list.end());
-      this->SlotStart[j + 1] = this->SlotStart[j] + static_cast<int>(list.size());
-      this->Partner.insert(this->Partner.end(), list.begin(), list.end());
-    }
-    for (size_t v = 0; v < neighbors.size(); ++v)
-    {
-      for (int u : neighbors[v])
-      {
-        this->EdgeSlot[v].push_back(
-          unknown[v] >= 0 && unknown[u] >= 0 ? this->slotOf(unknown[v], unknown[u]) : -1);
-      }
-    }
-    for (size_t q = 0; q < quads.size(); ++q)
-    {
-      for (int c = 0; c < 4; ++c)
-      {
-        for (int d = 0; d < 4; ++d)
-        {
-          const int a = unknown[quads[q][c]], b = unknown[quads[q][d]];
-          this->QuadSlot[q][4 * c + d] = a >= 0 && b >= 0 ? this->slotOf(a, b) : -1;
-        }
-      }
-    }
-    // Column 2j + c holds rows 2i and 2i + 1 for every partner i of j, in order.
-    this->Matrix.resize(2 * unknowns, 2 * unknowns);
-    Eigen::VectorXi sizes(2 * unknowns);
-    for (int j = 0; j < unknowns; ++j)
-    {
-      sizes[2 * j] = sizes[2 * j + 1] = 2 * (this->SlotStart[j + 1] - this->SlotStart[j]);
-    }
-    this->Matrix.reserve(sizes);
-    for (int j = 0; j < unknowns; ++j)
-    {
-      for (int c = 0; c < 2; ++c)
-      {
-        for (int k = this->SlotStart[j]; k < this->SlotStart[j + 1]; ++k)
-        {
-          this->Matrix.insert(2 * this->Partner[k], 2 * j + c) = 0.0;
-          this->Matrix.insert(2 * this->Partner[k] + 1, 2 * j + c) = 0.0;
-        }
-      }
-    }
-    this->Matrix.makeCompressed();
-  }
-
-  /// Where the minimum puts every point (the held ones where they are). False when the solve
-  /// fails.
-  bool solve(const std::vector<Eigen::Vector3d>& points,
-    const std::vector<Eigen::Vector3d>& pointNormal,
-    const RectangleShapes& rectangles,
-    double w,
-    std::vector<Eigen::Vector3d>& target)
-  {
-    const int n = static_cast<int>(points.size());
-    std::vector<Eigen::Matrix<double, 3, 2>> frame(this->Unknowns);
-    for (int v = 0; v < n; ++v)
-    {
-      if (this->Unknown[v] >= 0)
-      {
-        frame[this->Unknown[v]] = tangentFrame(pointNormal[v]);
-      }
-    }
-    // The scalar weights and the right-hand side: the edges'...
-    std::vector<double> weight(this->Partner.size(), 0.0);
-    Eigen::VectorXd b = Eigen::VectorXd::Zero(2 * this->Unknowns);
-    for (int v = 0; v < n; ++v)
-    {
-      const int i = this->Unknown[v];
-      if (i < 0)
-      {
-        continue;
-      }
-      // A small pull to the current place keeps the system definite where no held point is near.
-      double diagonal = 1e-9;
-      for (size_t k = 0; k < this->Neighbors[v].size(); ++k)
-      {
-        const int u = this->Neighbors[v][k];
-        diagonal += 1.0 - w;
-        b.segment<2>(2 * i) -= (1.0 - w) * frame[i].transpose() * (points[v] - points[u]);
-        if (this->EdgeSlot[v][k] >= 0)
-        {
-          weight[this->EdgeSlot[v][k]] -= 1.0 - w;
-        }
-      }
-      weight[this->slotOf(i, i)] += diagonal;
-    }
-    // ... and the fitted quads': their corners less their centroid against the rectangle's
-    // corners less theirs; the centring is a projection, so the normal matrix is I - 1/4.
-    for (size_t q = 0; w > 0.0 && q < this->Quads.size(); ++q)
-    {
-      if (!rectangles.Fitted[q])
-      {
-        continue;
-      }
-      const auto& quad = this->Quads[q];
-      const Eigen::Vector3d centroid =
-        (points[quad[0]] + points[quad[1]] + points[quad[2]] + points[quad[3]]) / 4.0;
-      for (int c = 0; c < 4; ++c)
-      {
-        const int i = this->Unknown[quad[c]];
-        if (i < 0)
-        {
-          continue;
-        }
-        b.segment<2>(2 * i) -=
-          w * frame[i].transpose() * (points[quad[c]] - centroid - rectangles.Offsets[q][c]);
-        for (int d = 0; d < 4; ++d)
-        {
-          if (this->QuadSlot[q][4 * c + d] >= 0)
-          {
-            weight[this->QuadSlot[q][4 * c + d]] += w * ((c == d ? 1.0 : 0.0) - 0.25);
-          }
-        }
-      }
-    }
-    // The blocks: weight times F_i^T F_j, column 2j + c, rows 2i + r.
-    double* values = this->Matrix.valuePtr();
-    const int* outer = this->Matrix.outerIndexPtr();
-    for (int j = 0; j < this->Unknowns; ++j)
-    {
-      for (int k = this->SlotStart[j]; k < this->SlotStart[j + 1]; ++k)
-      {
-        const Eigen::Matrix2d block = weight[k] * frame[this->Partner[k]].transpose() * frame[j];
-        const int row = 2 * (k - this->SlotStart[j]);
-        for (int c = 0; c < 2; ++c)
-        {
-          values[outer[2 * j + c] + row] = block(0, c);
-          values[outer[2 * j + c] + row + 1] = block(1, c);
-        }
-      }
-    }
-    // Conjugate gradients to a relative residual of 1e-3 (some 50 iterations at 32K unknowns,
-    // 450 at 290K): the local sweeps finish the job, and a factorization took 3 s at 290K.
-    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
-    solver.setTolerance(1e-3);
-    solver.setMaxIterations(2000);
-    solver.compute(this->Matrix);
-    const Eigen::VectorXd x = solver.solve(b);
-    if (solver.info() != Eigen::Success && solver.info() != Eigen::NoConvergence)
-    {
-      return false;
-    }
-    target = points;
-    for (int v = 0; v < n; ++v)
-    {
-      if (this->Unknown[v] >= 0)
-      {
-        target[v] += frame[this->Unknown[v]] * x.segment<2>(2 * this->Unknown[v]);
-      }
-    }
-    return true;
-  }
-
-private:
-  int slotOf(int a, int b) const
-  {
-    const auto begin = this->Partner.begin() + this->SlotStart[a];
-    const auto end = this->Partner.begin() + this->SlotStart[a + 1];
-    return static_cast<int>(std::lower_bound(begin, end, b) - this->Partner.begin());
-  }
-
-  const std::vector<std::vector<int>>& Neighbors;
-  const std::vector<std::array<int, 4>>& Quads;
-  const std::vector<int>& Unknown;
-  const int Unknowns;
-  std::vector<int> SlotStart, Partner;       ///< per unknown, its partners' unknowns (its slots)
-  std::vector<std::vector<int>> EdgeSlot;    ///< per point, per neighbour: the edge's slot, or -1
-  std::vector<std::array<int, 16>> QuadSlot; ///< per quad, per corner pair: its slot, or -1
-  Eigen::SparseMatrix<double> Matrix;
-};
 
 /// Stage 4's coverage of the surface: every surface sample belongs to its nearest quad, and no
 /// move may take it farther from the quads around the moved point than the limit (or than it was,
@@ -694,7 +452,8 @@ private:
 
   /// Every valid quad's nearest rectangle (nearestRectangle, in the plane normal to the quad's own
   /// normal: the surface's normals at a curve's points may be another face's), as a shape to put at
-  /// the quad's centroid: fitted once a sweep, and followed by the quad's centroid within it.
+  /// the quad's centroid: fitted once a sweep, and followed by the quad's centroid within it. A
+  /// quad folded, or turned against the surface, gets none: its fit would hold the fold.
   void fitRectangles()
   {
     const int m = static_cast<int>(this->Quads.size());
@@ -703,7 +462,7 @@ private:
     for (int q = 0; q < m; ++q)
     {
       this->measure(q);
-      if (this->QuadMeasured[q] != Measured::Valid)
+      if (this->QuadMeasured[q] != Measured::Valid || !(this->QuadWorst[q] > 0.0))
       {
         continue;
       }
@@ -722,16 +481,11 @@ private:
     }
   }
 
-  Eigen::Vector3d centroid(int q) const
-  {
-    const auto& quad = this->Quads[q];
-    return (this->Points[quad[0]] + this->Points[quad[1]] + this->Points[quad[2]] +
-             this->Points[quad[3]]) /
-      4.0;
-  }
+  Eigen::Vector3d centroid(int q) const { return quadCentroid(this->Points, this->Quads[q]); }
 
-  /// Where the averaging moves point v: a free point (1 - RectangleWeight) of the way to its
-  /// neighbours' average, the rest to the mean of its places in its fitted quads' rectangles.
+  /// Where the averaging moves point v: a free point between its neighbours' average and the mean
+  /// of its places in its fitted quads' rectangles (RectangleWeight of the way where all its quads
+  /// are fitted).
   Eigen::Vector3d averagingTarget(int v) const
   {
     const double w = this->Options.RectangleWeight;
@@ -751,8 +505,14 @@ private:
         ++fitted;
       }
     }
-    return fitted == 0 ? this->neighborAverage(v)
-                       : Eigen::Vector3d((1.0 - w) * this->neighborAverage(v) + (w / fitted) * sum);
+    if (fitted == 0)
+    {
+      return this->neighborAverage(v);
+    }
+    // Weighted as in the solved sweeps' energy (TangentPlaneSystem): each edge 1 - w, each fitted
+    // quad w; so both head for the same place.
+    const double edges = (1.0 - w) * static_cast<double>(this->Neighbors[v].size());
+    return (edges * this->neighborAverage(v) + w * sum) / (edges + w * fitted);
   }
 
   /// The worst corner of v's k-th quad, against the surface's normal over it.
@@ -939,7 +699,7 @@ private:
   bool average(QuadMeshSmoothingReport& report)
   {
     std::vector<Eigen::Vector3d> relaxed;
-    TangentPlaneSystem system(this->Neighbors, this->Quads, this->Unknown, this->Unknowns);
+    std::optional<TangentPlaneSystem> system; // set up at the first solved sweep
     for (int iteration = 0; iteration < this->Options.Iterations; ++iteration)
     {
       this->Coverage.follow(this->Points);
@@ -947,9 +707,14 @@ private:
       {
         this->fitRectangles();
       }
-      const bool global = this->Unknowns > 0 && this->Options.SolveInterval > 0 &&
-        iteration % this->Options.SolveInterval == 0 &&
-        system.solve(this->Points,
+      bool global = this->Unknowns > 0 && this->Options.SolveInterval > 0 &&
+        iteration % this->Options.SolveInterval == 0;
+      if (global && !system)
+      {
+        system.emplace(this->Neighbors, this->Quads, this->Unknown, this->Unknowns);
+      }
+      global = global &&
+        system->solve(this->Points,
           this->PointNormal,
           this->Rectangles,
           this->Options.RectangleWeight,
@@ -1082,6 +847,10 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
   if (static_cast<int>(constraints.size()) != n)
   {
     return Status::Error("one constraint per point is needed");
+  }
+  if (!(options.RectangleWeight >= 0.0 && options.RectangleWeight <= 1.0))
+  {
+    return Status::Error("the rectangle weight must be in [0, 1]");
   }
   for (const PointConstraint& c : constraints)
   {

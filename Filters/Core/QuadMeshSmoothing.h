@@ -45,7 +45,7 @@ namespace tqm
 struct QuadMeshSmoothingOptions
 {
   int Iterations = 30;     ///< at most this many sweeps
-  double Relaxation = 1.0; ///< fraction of the way to the neighbours' average, in (0, 1]
+  double Relaxation = 1.0; ///< fraction of the way to the target, in (0, 1]
   double Tolerance = 1e-6; ///< stop when no point moves farther (absolute length)
   /// Every this many sweeps (from the first), one sweep moves the free points toward the
   /// averaging's fixed point, solved at once in their tangent planes (the long waves local

@@ -1,5 +1,6 @@
 #include "QuadMeshStatistics.h"
 
+#include "CornerAngle.h"
 #include "QuadSurfaceDistance.h"
 #include "SurfaceProjector.h"
 
@@ -31,9 +32,8 @@ void quadMeshStatistics(const std::vector<Eigen::Vector3d>& points,
   {
     for (int c = 0; c < 4; ++c)
     {
-      const Eigen::Vector3d e1 = points[q[(c + 1) % 4]] - points[q[c]];
-      const Eigen::Vector3d e2 = points[q[(c + 3) % 4]] - points[q[c]];
-      const double angle = std::atan2(e1.cross(e2).norm(), e1.dot(e2)) * degrees;
+      const double angle =
+        cornerAngle(points[q[c]], points[q[(c + 1) % 4]], points[q[(c + 3) % 4]]) * degrees;
       deviation.push_back(std::abs(90.0 - angle));
       ++edgeUses[std::minmax(q[c], q[(c + 1) % 4])];
     }

@@ -1,5 +1,6 @@
 #include "TemplateArrangement.h"
 
+#include "CornerAngle.h"
 #include "MaximumWeightMatching.h"
 
 #include <Eigen/Geometry>
@@ -15,13 +16,6 @@ namespace tqm
 
 namespace
 {
-/// The angle at p between the directions to q and r.
-double angle(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& r)
-{
-  const Eigen::Vector3d u = q - p, v = r - p;
-  return std::atan2(u.cross(v).norm(), u.dot(v));
-}
-
 std::vector<int> cardinalityMatching(int n, const std::vector<std::array<int, 2>>& edges)
 {
   using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS>;
@@ -51,9 +45,9 @@ double pairingWeight(const Eigen::Vector3d& a,
   const TemplateArrangementOptions& options)
 {
   // The quad (a, d, b, c): corners c and d are single triangle corners, a and b the sums of two.
-  const double o =
-    (std::sin(angle(c, a, b)) + std::sin(angle(d, b, a)) +
-      std::sin(angle(a, b, c) + angle(a, d, b)) + std::sin(angle(b, c, a) + angle(b, a, d))) /
+  const double o = (std::sin(cornerAngle(c, a, b)) + std::sin(cornerAngle(d, b, a)) +
+                     std::sin(cornerAngle(a, b, c) + cornerAngle(a, d, b)) +
+                     std::sin(cornerAngle(b, c, a) + cornerAngle(b, a, d))) /
     4.0;
   const Eigen::Vector3d na = (b - a).cross(c - a).normalized();
   const Eigen::Vector3d nb = (a - b).cross(d - b).normalized();
@@ -127,9 +121,9 @@ Status arrangeTemplates(const std::vector<Eigen::Vector3d>& positions,
       const auto curvesAt = [&](int x)
       { return aligned.count(std::minmax(x, cv)) && aligned.count(std::minmax(x, d)); };
       const double atA = curvesAt(a) ? cornerAngles[t][c] + cornerAngles[u][(dc + 2) % 3]
-                                     : angle(pa, pb, pc) + angle(pa, pd, pb);
+                                     : cornerAngle(pa, pb, pc) + cornerAngle(pa, pd, pb);
       const double atB = curvesAt(b) ? cornerAngles[t][(c + 1) % 3] + cornerAngles[u][(dc + 1) % 3]
-                                     : angle(pb, pc, pa) + angle(pb, pa, pd);
+                                     : cornerAngle(pb, pc, pa) + cornerAngle(pb, pa, pd);
       constexpr double widestCorner = 3.0; // radians, about 172 degrees
       if (options.ConvexPairsOnly && (atA > widestCorner || atB > widestCorner))
       {

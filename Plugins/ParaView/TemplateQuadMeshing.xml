@@ -334,11 +334,11 @@
     <SourceProxy name="TQMQuadMeshSmoothing" class="vtkQuadMeshSmoothing"
       label="Quad Mesh Smoothing">
       <Documentation short_help="Stage 4: smooths the quads on the surface without folding them."
-        long_help="Moves quad points toward their neighbours' average and back onto the surface, curve points along their curves.">
+        long_help="Moves quad points toward their neighbours' average and their quads' nearest rectangles, and back onto the surface, curve points along their curves.">
         Sites and curve ends stay; a move that would fold a quad, or leave the surface farther than
         Max Surface Distance from the quads, is shortened or dropped, and quads that far from the
-        surface are pulled towards it. Every tenth sweep heads for the averaging's fixed point,
-        solved at once; folded quads are untangled before and after the sweeps. Output: the quads
+        surface are pulled towards it. Every Solve Interval sweeps one heads for the averaging's
+        fixed point, solved at once; folded quads are untangled before and after the sweeps. Output: the quads
         with their points moved, every array kept, and field data SmoothingIterations and
         RejectedMoves.
       </Documentation>
@@ -380,7 +380,7 @@
       <DoubleVectorProperty name="RelaxationFactor" command="SetRelaxationFactor"
         number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0.01" max="1"/>
-        <Documentation>Fraction of the way to the neighbours' average per sweep. Default 1.</Documentation>
+        <Documentation>Fraction of the way to the target per sweep. Default 1.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaxSurfaceDistance" command="SetMaxSurfaceDistance"
         number_of_elements="1" default_values="0.01">

@@ -6,6 +6,7 @@
 #include "QuadMeshStatistics.h"
 #include "QuadSurfaceDistance.h"
 #include "SurfaceProjector.h"
+#include "TangentPlaneSystem.h"
 #include "TemplateQuadMesh.h"
 #include "TestMeshes.h"
 
@@ -904,6 +905,188 @@ TEST(NearestRectangle, KeepsARectangleAndSquaresAParallelogram)
     EXPECT_GT(residual(around(longer1, side2)), residual(fit));
     EXPECT_GT(residual(around(side1, longer2)), residual(fit));
   }
+}
+
+TEST(NearestRectangle, NoRectangleInItsPlaneIsNearerToARandomQuad)
+{
+  // Random non-planar quads against a scan of every rectangle orientation in the plane normal to
+  // the quad's own normal (for a given orientation the best half-sides are the corners'
+  // projections, a linear least-squares problem).
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> jitter(-0.4, 0.4);
+  const std::array<Eigen::Vector2d, 4> u = {
+    Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, -1), Eigen::Vector2d(1, 1), Eigen::Vector2d(-1, 1)
+  };
+  for (int trial = 0; trial < 100; ++trial)
+  {
+    std::array<Eigen::Vector3d, 4> quad;
+    for (int c = 0; c < 4; ++c)
+    {
+      quad[c] = Eigen::Vector3d(
+        (1.0 + jitter(random)) * u[c].x(), 0.5 * u[c].y() + jitter(random), jitter(random));
+    }
+    const Eigen::Vector3d n = (quad[2] - quad[0]).cross(quad[3] - quad[1]).normalized();
+    const Eigen::Vector3d center = (quad[0] + quad[1] + quad[2] + quad[3]) / 4.0;
+    const auto residual = [&](const std::array<Eigen::Vector3d, 4>& r)
+    {
+      double sum = 0.0;
+      for (int c = 0; c < 4; ++c)
+      {
+        sum += (r[c] - quad[c]).squaredNorm();
+      }
+      return sum;
+    };
+    const std::array<Eigen::Vector3d, 4> fit = nearestRectangle(quad, n);
+    const Eigen::Vector3d t1 = n.unitOrthogonal(), t2 = n.cross(t1);
+    double best = std::numeric_limits<double>::infinity();
+    for (int step = 0; step < 3600; ++step)
+    {
+      const double theta = step * 3.14159265358979323846 / 3600.0;
+      const Eigen::Vector3d r = std::cos(theta) * t1 + std::sin(theta) * t2, s = n.cross(r);
+      double a = 0.0, b = 0.0;
+      for (int c = 0; c < 4; ++c)
+      {
+        a += u[c].x() * (quad[c] - center).dot(r) / 4.0;
+        b += u[c].y() * (quad[c] - center).dot(s) / 4.0;
+      }
+      std::array<Eigen::Vector3d, 4> rectangle;
+      for (int c = 0; c < 4; ++c)
+      {
+        rectangle[c] = center + u[c].x() * a * r + u[c].y() * b * s;
+      }
+      best = std::min(best, residual(rectangle));
+    }
+    EXPECT_LE(residual(fit), best + 1e-12) << "trial " << trial;
+    EXPECT_GE(residual(fit), best - 1e-4) << "trial " << trial; // the scan's step is 0.05 degrees
+    EXPECT_GT((fit[1] - fit[0]).cross(fit[3] - fit[0]).dot(n), 0.0) << "trial " << trial;
+  }
+}
+
+TEST(TangentPlaneSystem, ReachesTheMinimumOfItsEnergyOnASphere)
+{
+  // A 7 x 7 grid of quads on a sphere of radius 3 (a band of latitudes and longitudes), its points
+  // shaken along the surface, the border held: the solve must put every inner point in its tangent
+  // plane where the energy (edges weighted 1 - w, the fitted quads' distances from their rectangle
+  // shapes weighted w) has no slope along that plane. On a sphere the points' tangent frames are
+  // turned against each other, so a wrong (say transposed) block of the matrix shows; one quad is
+  // left unfitted.
+  const int side = 8;
+  std::vector<Eigen::Vector3d> points, normals;
+  std::vector<int> unknown;
+  int unknowns = 0;
+  for (int j = 0; j < side; ++j)
+  {
+    for (int i = 0; i < side; ++i)
+    {
+      const int v = j * side + i;
+      const double theta = 0.25 * i + 0.05 * std::sin(1.7 * v);
+      const double phi = 0.5 + 0.2 * j + 0.04 * std::cos(2.3 * v);
+      normals.emplace_back(
+        std::cos(theta) * std::sin(phi), std::sin(theta) * std::sin(phi), std::cos(phi));
+      points.push_back(3.0 * normals.back());
+      const bool border = i == 0 || j == 0 || i == side - 1 || j == side - 1;
+      unknown.push_back(border ? -1 : unknowns++);
+    }
+  }
+  std::vector<std::array<int, 4>> quads;
+  std::vector<std::vector<int>> neighbors(points.size());
+  for (int j = 0; j < side; ++j)
+  {
+    for (int i = 0; i < side; ++i)
+    {
+      const int v = j * side + i;
+      if (i + 1 < side)
+      {
+        neighbors[v].push_back(v + 1);
+        neighbors[v + 1].push_back(v);
+      }
+      if (j + 1 < side)
+      {
+        neighbors[v].push_back(v + side);
+        neighbors[v + side].push_back(v);
+      }
+      if (i + 1 < side && j + 1 < side)
+      {
+        quads.push_back({ v, v + 1, v + side + 1, v + side });
+      }
+    }
+  }
+  RectangleShapes rectangles;
+  for (const auto& q : quads)
+  {
+    const std::array<Eigen::Vector3d, 4> corners = {
+      points[q[0]], points[q[1]], points[q[2]], points[q[3]]
+    };
+    const auto fit = nearestRectangle(
+      corners, (corners[2] - corners[0]).cross(corners[3] - corners[1]).normalized());
+    const Eigen::Vector3d centroid = quadCentroid(points, q);
+    rectangles.Offsets.push_back(
+      { fit[0] - centroid, fit[1] - centroid, fit[2] - centroid, fit[3] - centroid });
+    rectangles.Fitted.push_back(1);
+  }
+  rectangles.Fitted[17] = 0;
+  const double w = 0.7;
+  const auto energy = [&](const std::vector<Eigen::Vector3d>& p)
+  {
+    double e = 0.0;
+    for (size_t v = 0; v < p.size(); ++v)
+    {
+      for (int u : neighbors[v])
+      {
+        e += 0.5 * (1.0 - w) * (p[v] - p[u]).squaredNorm(); // each edge seen from both ends
+      }
+    }
+    for (size_t q = 0; q < quads.size(); ++q)
+    {
+      for (int c = 0; rectangles.Fitted[q] && c < 4; ++c)
+      {
+        e +=
+          w * (p[quads[q][c]] - quadCentroid(p, quads[q]) - rectangles.Offsets[q][c]).squaredNorm();
+      }
+    }
+    return e;
+  };
+  // The largest slope of the energy along the inner points' tangent planes.
+  const auto steepest = [&](std::vector<Eigen::Vector3d> p)
+  {
+    double largest = 0.0;
+    const double h = 1e-4;
+    for (size_t v = 0; v < p.size(); ++v)
+    {
+      if (unknown[v] < 0)
+      {
+        continue;
+      }
+      // Two tangents of the sphere at v, whatever the solve's frames.
+      const Eigen::Vector3d east =
+        Eigen::Vector3d(-normals[v].y(), normals[v].x(), 0.0).normalized();
+      for (const Eigen::Vector3d& t : { east, Eigen::Vector3d(normals[v].cross(east)) })
+      {
+        const Eigen::Vector3d at = p[v];
+        p[v] = at + h * t;
+        const double forward = energy(p);
+        p[v] = at - h * t;
+        const double backward = energy(p);
+        p[v] = at;
+        largest = std::max(largest, std::abs(forward - backward) / (2.0 * h));
+      }
+    }
+    return largest;
+  };
+  TangentPlaneSystem system(neighbors, quads, unknown, unknowns);
+  std::vector<Eigen::Vector3d> target;
+  ASSERT_TRUE(system.solve(points, normals, rectangles, w, target));
+  for (size_t v = 0; v < points.size(); ++v)
+  {
+    EXPECT_LT(std::abs((target[v] - points[v]).dot(normals[v])), 1e-12) << "off its plane: " << v;
+    if (unknown[v] < 0)
+    {
+      EXPECT_EQ(target[v], points[v]) << "held point " << v << " moved";
+    }
+  }
+  const double before = steepest(points), after = steepest(target);
+  std::cout << "steepest slope of the energy: before " << before << ", after " << after << "\n";
+  EXPECT_LT(after, 1e-2 * before);
 }
 
 TEST(QuadMeshSmoothing, RectanglesKeepTheCornersSquareWhereAveragingEvensTheEdges)

@@ -317,7 +317,8 @@ TEST(tqmesh, WritesTheQuadMesh)
   ASSERT_TRUE(mesh) << error;
   EXPECT_EQ(mesh->GetNumberOfPolys(), q["quads"].asInt());
   EXPECT_EQ(mesh->GetNumberOfPoints(), q["vertices"].asInt());
-  for (const char* bad : { "--resolution 0", "--resolution 2.5", "--matching best", "--mu 2" })
+  for (const char* bad :
+    { "--resolution 0", "--resolution 2.5", "--matching best", "--mu 2", "--rectangle-weight 1.5" })
   {
     const CommandResult wrong =
       runTqmesh(dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json") +

@@ -282,7 +282,7 @@ TEST(vtkTemplateQuadRemesher, AdaptiveResolutionRemeshesTheBundledModelWithoutFo
   // The hex nut's T has long creases and short ones: counts by length give every crease its own
   // number of quad edges, and nothing folds. (Before stage 4 pulled quads toward rectangles they
   // were clearly squarer, 12.1 against 13.7 degrees; the rectangles now take out most of the
-  // uniform counts' stretch, 8.6 against 9.0 degrees, so only "not worse by much" is asked.)
+  // uniform counts' stretch, 8.6 against 9.0 degrees.)
   auto mesh = readHexnut();
   auto features = readHexnutFeatures(mesh);
   std::map<bool, QuadStats> stats;
@@ -299,7 +299,7 @@ TEST(vtkTemplateQuadRemesher, AdaptiveResolutionRemeshesTheBundledModelWithoutFo
   }
   std::cout << "hexnut mean corner deviation: uniform " << stats[false].MeanAngleDeviation
             << ", adaptive " << stats[true].MeanAngleDeviation << " degrees\n";
-  EXPECT_LT(stats[true].MeanAngleDeviation, stats[false].MeanAngleDeviation + 1.5);
+  EXPECT_LT(stats[true].MeanAngleDeviation, stats[false].MeanAngleDeviation);
 }
 
 TEST(vtkQuadTemplateArrangement, SingularTemplatesNeedAnEvenResolution)
@@ -503,6 +503,16 @@ TEST(vtkTemplateQuadRemesher, OneFilterFromTrianglesToSmoothedQuads)
     quality->GetOutput()->GetFieldData()->GetArray("MinScaledJacobian")->GetComponent(0, 0), 0.0);
   std::cout << "hexnut remeshed at resolution " << n << ": " << q->GetNumberOfCells() << " quads, "
             << s.MeanAngleDeviation << " degrees, " << s.FoldedCorners << " folded corners\n";
+  std::ostringstream os;
+  remesher->Print(os);
+  EXPECT_NE(os.str().find("RectangleWeight: 0.8\n"), std::string::npos) << os.str();
+  // The rectangle weight reaches stage 4: plain averaging leaves the corners less square (13.7
+  // degrees against 9.0).
+  remesher->SetRectangleWeight(0.0);
+  ASSERT_EQ(remesher->GetExecutive()->Update(), 1);
+  const QuadStats plain = expectValidQuadMesh(remesher->GetOutput(), 0, true, "hexnut averaged");
+  EXPECT_GT(plain.MeanAngleDeviation, s.MeanAngleDeviation + 2.0);
+  remesher->SetRectangleWeight(0.8);
   // A stage's error is the remesher's, with an empty output.
   remesher->AutoInsertSitesOff();
   vtkNew<ErrorCatcher> errors;
@@ -592,8 +602,8 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
   // (fandisk's concave corners between curves among them), and the surface within 1 % of the
   // diagonal of the quads (but mech-holes-shark, 1.24 %: a spike of its boundary between two quad
   // points). The mean corner deviation stays below what it was before the rectangle pull (9.0-14.6
-  // degrees on the smooth models, 21.5 and 26.3 on mech-holes-shark and fandisk; now 6.0-10.8 and
-  // 15.4, 20.4).
+  // degrees on the smooth models, 21.5 and 26.3 on mech-holes-shark and fandisk; now 6.0-10.9 and
+  // 15.4, 20.6).
   const bool shared = forEachSharedCase(
     [](const std::string& name,
       vtkPolyData* mesh,
@@ -619,8 +629,9 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
       const double hausdorff = fd->GetArray("RelativeHausdorffDistance")->GetComponent(0, 0);
       EXPECT_EQ(inverted, 0) << name;
       EXPECT_LE(hausdorff, name == "mech-holes-shark-sharp40" ? 0.013 : 0.01005) << name;
-      const bool cad = name == "mech-holes-shark-sharp40" || name == "fandisk-sharp40";
-      EXPECT_LT(s.MeanAngleDeviation, cad ? 21.0 : 11.5) << name;
+      const double deviationLimit =
+        name == "fandisk-sharp40" ? 21.0 : (name == "mech-holes-shark-sharp40" ? 16.0 : 11.5);
+      EXPECT_LT(s.MeanAngleDeviation, deviationLimit) << name;
       EXPECT_LT(fd->GetArray("RelativeFeatureAlignmentError")->GetComponent(0, 0), 1e-6) << name;
       std::cout << name << ": " << q->GetNumberOfCells() << " quads, mean corner deviation "
                 << s.MeanAngleDeviation << " degrees, " << inverted << " inverted, Hausdorff "

@@ -1,0 +1,220 @@
+#include "TangentPlaneSystem.h"
+
+#include "TangentFrame.h"
+
+#include <Eigen/IterativeLinearSolvers>
+
+#include <algorithm>
+
+namespace tqm
+{
+
+TangentPlaneSystem::TangentPlaneSystem(const std::vector<std::vector<int>>& neighbors,
+  const std::vector<std::array<int, 4>>& quads,
+  const std::vector<int>& unknown,
+  int unknowns)
+  : Neighbors(neighbors)
+  , Quads(quads)
+  , Unknown(unknown)
+  , Unknowns(unknowns)
+  , EdgeSlot(neighbors.size())
+  , QuadSlot(quads.size())
+{
+  // Per unknown, the unknowns it is coupled with (itself, its neighbours, its quads' other
+  // corners), sorted: the rows of its two columns, two per partner.
+  std::vector<std::vector<int>> partners(unknowns);
+  for (size_t v = 0; v < neighbors.size(); ++v)
+  {
+    if (unknown[v] >= 0)
+    {
+      partners[unknown[v]].push_back(unknown[v]);
+      for (int u : neighbors[v])
+      {
+        if (unknown[u] >= 0)
+        {
+          partners[unknown[v]].push_back(unknown[u]);
+        }
+      }
+    }
+  }
+  for (const auto& quad : quads)
+  {
+    for (int a : quad)
+    {
+      for (int b : quad)
+      {
+        if (unknown[a] >= 0 && unknown[b] >= 0)
+        {
+          partners[unknown[a]].push_back(unknown[b]);
+        }
+      }
+    }
+  }
+  this->SlotStart.assign(unknowns + 1, 0);
+  for (int j = 0; j < unknowns; ++j)
+  {
+    auto& list = partners[j];
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    this->SlotStart[j + 1] = this->SlotStart[j] + static_cast<int>(list.size());
+    this->Partner.insert(this->Partner.end(), list.begin(), list.end());
+  }
+  this->DiagonalSlot.resize(unknowns);
+  for (int j = 0; j < unknowns; ++j)
+  {
+    this->DiagonalSlot[j] = this->slotOf(j, j);
+  }
+  for (size_t v = 0; v < neighbors.size(); ++v)
+  {
+    for (int u : neighbors[v])
+    {
+      this->EdgeSlot[v].push_back(
+        unknown[v] >= 0 && unknown[u] >= 0 ? this->slotOf(unknown[v], unknown[u]) : -1);
+    }
+  }
+  for (size_t q = 0; q < quads.size(); ++q)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      for (int d = 0; d < 4; ++d)
+      {
+        const int a = unknown[quads[q][c]], b = unknown[quads[q][d]];
+        this->QuadSlot[q][4 * c + d] = a >= 0 && b >= 0 ? this->slotOf(a, b) : -1;
+      }
+    }
+  }
+  // Column 2j + c holds rows 2i and 2i + 1 for every partner i of j, in order.
+  this->Matrix.resize(2 * unknowns, 2 * unknowns);
+  Eigen::VectorXi sizes(2 * unknowns);
+  for (int j = 0; j < unknowns; ++j)
+  {
+    sizes[2 * j] = sizes[2 * j + 1] = 2 * (this->SlotStart[j + 1] - this->SlotStart[j]);
+  }
+  this->Matrix.reserve(sizes);
+  for (int j = 0; j < unknowns; ++j)
+  {
+    for (int c = 0; c < 2; ++c)
+    {
+      for (int k = this->SlotStart[j]; k < this->SlotStart[j + 1]; ++k)
+      {
+        this->Matrix.insert(2 * this->Partner[k], 2 * j + c) = 0.0;
+        this->Matrix.insert(2 * this->Partner[k] + 1, 2 * j + c) = 0.0;
+      }
+    }
+  }
+  this->Matrix.makeCompressed();
+}
+
+bool TangentPlaneSystem::solve(const std::vector<Eigen::Vector3d>& points,
+  const std::vector<Eigen::Vector3d>& pointNormal,
+  const RectangleShapes& rectangles,
+  double w,
+  std::vector<Eigen::Vector3d>& target)
+{
+  const int n = static_cast<int>(points.size());
+  std::vector<Eigen::Matrix<double, 3, 2>> frame(this->Unknowns);
+  for (int v = 0; v < n; ++v)
+  {
+    if (this->Unknown[v] >= 0)
+    {
+      frame[this->Unknown[v]] = tangentFrame(pointNormal[v]);
+    }
+  }
+  // The scalar weights and the right-hand side: the edges'...
+  std::vector<double> weight(this->Partner.size(), 0.0);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(2 * this->Unknowns);
+  for (int v = 0; v < n; ++v)
+  {
+    const int i = this->Unknown[v];
+    if (i < 0)
+    {
+      continue;
+    }
+    // A small pull to the current place keeps the system definite where no held point is near.
+    double diagonal = 1e-9;
+    for (size_t k = 0; k < this->Neighbors[v].size(); ++k)
+    {
+      const int u = this->Neighbors[v][k];
+      diagonal += 1.0 - w;
+      b.segment<2>(2 * i) -= (1.0 - w) * frame[i].transpose() * (points[v] - points[u]);
+      if (this->EdgeSlot[v][k] >= 0)
+      {
+        weight[this->EdgeSlot[v][k]] -= 1.0 - w;
+      }
+    }
+    weight[this->DiagonalSlot[i]] += diagonal;
+  }
+  // ... and the fitted quads': their corners less their centroid against the rectangle's
+  // corners less theirs; the centring is a projection, so the normal matrix is I - 1/4.
+  for (size_t q = 0; w > 0.0 && q < this->Quads.size(); ++q)
+  {
+    if (!rectangles.Fitted[q])
+    {
+      continue;
+    }
+    const auto& quad = this->Quads[q];
+    const Eigen::Vector3d centroid = quadCentroid(points, quad);
+    for (int c = 0; c < 4; ++c)
+    {
+      const int i = this->Unknown[quad[c]];
+      if (i < 0)
+      {
+        continue;
+      }
+      b.segment<2>(2 * i) -=
+        w * frame[i].transpose() * (points[quad[c]] - centroid - rectangles.Offsets[q][c]);
+      for (int d = 0; d < 4; ++d)
+      {
+        if (this->QuadSlot[q][4 * c + d] >= 0)
+        {
+          weight[this->QuadSlot[q][4 * c + d]] += w * ((c == d ? 1.0 : 0.0) - 0.25);
+        }
+      }
+    }
+  }
+  // The blocks: weight times F_i^T F_j, column 2j + c, rows 2i + r.
+  double* values = this->Matrix.valuePtr();
+  const int* outer = this->Matrix.outerIndexPtr();
+  for (int j = 0; j < this->Unknowns; ++j)
+  {
+    for (int k = this->SlotStart[j]; k < this->SlotStart[j + 1]; ++k)
+    {
+      const Eigen::Matrix2d block = weight[k] * frame[this->Partner[k]].transpose() * frame[j];
+      const int row = 2 * (k - this->SlotStart[j]);
+      for (int c = 0; c < 2; ++c)
+      {
+        values[outer[2 * j + c] + row] = block(0, c);
+        values[outer[2 * j + c] + row + 1] = block(1, c);
+      }
+    }
+  }
+  // Conjugate gradients to a relative residual of 1e-3 (some 50 iterations at 32K unknowns,
+  // 450 at 290K): the local sweeps finish the job, and a factorization took 3 s at 290K.
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
+  solver.setTolerance(1e-3);
+  solver.setMaxIterations(2000);
+  solver.compute(this->Matrix);
+  const Eigen::VectorXd x = solver.solve(b);
+  if (solver.info() != Eigen::Success && solver.info() != Eigen::NoConvergence)
+  {
+    return false;
+  }
+  target = points;
+  for (int v = 0; v < n; ++v)
+  {
+    if (this->Unknown[v] >= 0)
+    {
+      target[v] += frame[this->Unknown[v]] * x.segment<2>(2 * this->Unknown[v]);
+    }
+  }
+  return true;
+}
+
+int TangentPlaneSystem::slotOf(int a, int b) const
+{
+  const auto begin = this->Partner.begin() + this->SlotStart[a];
+  const auto end = this->Partner.begin() + this->SlotStart[a + 1];
+  return static_cast<int>(std::lower_bound(begin, end, b) - this->Partner.begin());
+}
+
+} // namespace tqm

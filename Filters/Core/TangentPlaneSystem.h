@@ -1,0 +1,74 @@
+// TangentPlaneSystem: the linear system of stage 4's solved sweeps. The free points move in their
+// tangent planes (two unknowns each) to the minimum of
+//   (1 - w) * sum over edges of |p_u - p_v|^2
+//   + w * sum over the fitted quads of sum over corners |p_c - centroid - offset_c|^2,
+// the other points held: the first term evens the edges, the second pulls every quad toward a
+// rectangle shape fitted to it (NearestRectangle) and carried with its centroid. The scalar weight
+// between two points never changes (but for which quads are fitted); only the tangent frames do.
+// So the matrix's pattern, and where every edge's and every quad's weights go in it, are found
+// once, and each solve fills in values (conjugate gradients, to a relative residual of 1e-3).
+#ifndef tqm_TangentPlaneSystem_h
+#define tqm_TangentPlaneSystem_h
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include <array>
+#include <vector>
+
+namespace tqm
+{
+
+/// The mean of a quad's corners.
+inline Eigen::Vector3d quadCentroid(const std::vector<Eigen::Vector3d>& points,
+  const std::array<int, 4>& quad)
+{
+  return (points[quad[0]] + points[quad[1]] + points[quad[2]] + points[quad[3]]) / 4.0;
+}
+
+/// Per quad, the shape it is pulled toward: its corners less their centroid, and whether it has
+/// one.
+struct RectangleShapes
+{
+  std::vector<std::array<Eigen::Vector3d, 4>> Offsets;
+  std::vector<char> Fitted;
+};
+
+class TangentPlaneSystem
+{
+public:
+  /// @param neighbors  per point, the points it shares an edge with (symmetric between unknowns)
+  /// @param quads  the quads
+  /// @param unknown  per point, its index among the moving points, or -1 when held
+  /// @param unknowns  how many points move
+  TangentPlaneSystem(const std::vector<std::vector<int>>& neighbors,
+    const std::vector<std::array<int, 4>>& quads,
+    const std::vector<int>& unknown,
+    int unknowns);
+
+  /// Where the minimum puts every point (the held ones where they are), each moving point in the
+  /// plane through it normal to its unit `pointNormal`, for edge weight 1 - w and quad weight w,
+  /// w in [0, 1]. False when the solve fails.
+  bool solve(const std::vector<Eigen::Vector3d>& points,
+    const std::vector<Eigen::Vector3d>& pointNormal,
+    const RectangleShapes& rectangles,
+    double w,
+    std::vector<Eigen::Vector3d>& target);
+
+private:
+  int slotOf(int a, int b) const;
+
+  const std::vector<std::vector<int>>& Neighbors;
+  const std::vector<std::array<int, 4>>& Quads;
+  const std::vector<int>& Unknown;
+  const int Unknowns;
+  std::vector<int> SlotStart, Partner;       ///< per unknown, its partners' unknowns (its slots)
+  std::vector<int> DiagonalSlot;             ///< per unknown, its own slot
+  std::vector<std::vector<int>> EdgeSlot;    ///< per point, per neighbour: the edge's slot, or -1
+  std::vector<std::array<int, 16>> QuadSlot; ///< per quad, per corner pair: its slot, or -1
+  Eigen::SparseMatrix<double> Matrix;
+};
+
+} // namespace tqm
+
+#endif
