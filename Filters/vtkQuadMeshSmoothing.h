@@ -69,7 +69,7 @@ public:
   ///@{
   /// How much each free point heads for its places in its quads' nearest rectangles (square
   /// corners, any side ratio) rather than for its neighbours' average (even edges). Range [0, 1],
-  /// default 0.8: on the shared meshes the mean corner deviation is 2.2-6.1 degrees lower than
+  /// default 0.8: on the shared meshes the mean corner deviation is 2.2-6.4 degrees lower than
   /// with 0 (the plain averaging); 1 leaves the edges uneven and some folds inherited from stage 3.
   vtkSetClampMacro(RectangleWeight, double, 0.0, 1.0);
   vtkGetMacro(RectangleWeight, double);

@@ -718,6 +718,7 @@ private:
           this->PointNormal,
           this->Rectangles,
           this->Options.RectangleWeight,
+          this->Options.SolveTolerance,
           relaxed);
       double largest = 0.0;
       for (int v = 0; v < this->N; ++v)
@@ -757,15 +758,14 @@ private:
   {
     const std::vector<int>& around = this->Around[v];
     const int m = static_cast<int>(around.size());
-    // The corner quality of the quads around the point before the move.
-    std::vector<double> before(m), after(m);
-    std::vector<char> wasValid(m);
+    // The corner quality of the quads around the point before the move (kept in QuadWorst and
+    // QuadMeasured until a move is accepted), and after it.
     for (int k = 0; k < m; ++k)
     {
       this->measure(around[k]);
-      before[k] = this->QuadWorst[around[k]];
-      wasValid[k] = this->QuadMeasured[around[k]] == Measured::Valid;
     }
+    std::vector<double>& after = this->WorstAfterMove;
+    after.resize(m);
     const Eigen::Vector3d old = this->Points[v], oldNormal = this->PointNormal[v];
     const int oldFace = this->PointFace[v];
     double step = this->Options.Relaxation;
@@ -777,8 +777,10 @@ private:
       for (int k = 0; k < m && accepted; ++k)
       {
         after[k] = this->worstAround(v, k);
+        const int q = around[k];
         accepted = after[k] > 0.0 ||
-          (after[k] >= before[k] && !brokenBy(this->Points, this->Quads[around[k]], wasValid[k]));
+          (after[k] >= this->QuadWorst[q] &&
+            !brokenBy(this->Points, this->Quads[q], this->QuadMeasured[q] == Measured::Valid));
       }
       if (accepted && this->Coverage.kept(this->Points, v, old))
       {
@@ -825,7 +827,8 @@ private:
   };
   std::vector<double> QuadWorst;
   std::vector<Measured> QuadMeasured;
-  std::vector<int> Unknown; ///< per point: its index in the solved sweeps, or -1
+  std::vector<double> WorstAfterMove; ///< moveToward's, per quad around the point
+  std::vector<int> Unknown;           ///< per point: its index in the solved sweeps, or -1
   int Unknowns = 0;
   int SweepsDone = 0;
 };
@@ -851,6 +854,10 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
   if (!(options.RectangleWeight >= 0.0 && options.RectangleWeight <= 1.0))
   {
     return Status::Error("the rectangle weight must be in [0, 1]");
+  }
+  if (!(options.SolveTolerance > 0.0 && options.SolveTolerance < 1.0))
+  {
+    return Status::Error("the solve tolerance must be in (0, 1)");
   }
   for (const PointConstraint& c : constraints)
   {

@@ -51,6 +51,11 @@ struct QuadMeshSmoothingOptions
   /// averaging's fixed point, solved at once in their tangent planes (the long waves local
   /// averaging is slow to smooth out); 0: never.
   int SolveInterval = 2;
+  /// The solved sweeps stop their conjugate gradients at this relative residual: the local sweeps
+  /// finish the job, and the next solve comes soon. 1e-3 took twice the iterations for the same
+  /// quality (fertility Loop-subdivided 3 times, 140K quads: stage 4 20.6 -> 15.6 s at 1e-2); a
+  /// factorization took 3 s at 290K unknowns.
+  double SolveTolerance = 1e-2;
   /// How much each quad is pulled toward its nearest rectangle (which squares its corners
   /// whatever its side ratio) against the pull of the plain averaging toward equal edges, in
   /// [0, 1]; both in the local sweeps and in the solved ones.

@@ -109,6 +109,7 @@ bool TangentPlaneSystem::solve(const std::vector<Eigen::Vector3d>& points,
   const std::vector<Eigen::Vector3d>& pointNormal,
   const RectangleShapes& rectangles,
   double w,
+  double tolerance,
   std::vector<Eigen::Vector3d>& target)
 {
   const int n = static_cast<int>(points.size());
@@ -188,10 +189,8 @@ bool TangentPlaneSystem::solve(const std::vector<Eigen::Vector3d>& points,
       }
     }
   }
-  // Conjugate gradients to a relative residual of 1e-3 (some 50 iterations at 32K unknowns,
-  // 450 at 290K): the local sweeps finish the job, and a factorization took 3 s at 290K.
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
-  solver.setTolerance(1e-3);
+  solver.setTolerance(tolerance);
   solver.setMaxIterations(2000);
   solver.compute(this->Matrix);
   const Eigen::VectorXd x = solver.solve(b);

@@ -6,7 +6,7 @@
 // rectangle shape fitted to it (NearestRectangle) and carried with its centroid. The scalar weight
 // between two points never changes (but for which quads are fitted); only the tangent frames do.
 // So the matrix's pattern, and where every edge's and every quad's weights go in it, are found
-// once, and each solve fills in values (conjugate gradients, to a relative residual of 1e-3).
+// once, and each solve fills in values (conjugate gradients).
 #ifndef tqm_TangentPlaneSystem_h
 #define tqm_TangentPlaneSystem_h
 
@@ -48,11 +48,12 @@ public:
 
   /// Where the minimum puts every point (the held ones where they are), each moving point in the
   /// plane through it normal to its unit `pointNormal`, for edge weight 1 - w and quad weight w,
-  /// w in [0, 1]. False when the solve fails.
+  /// w in [0, 1], to a relative residual of `tolerance`. False when the solve fails.
   bool solve(const std::vector<Eigen::Vector3d>& points,
     const std::vector<Eigen::Vector3d>& pointNormal,
     const RectangleShapes& rectangles,
     double w,
+    double tolerance,
     std::vector<Eigen::Vector3d>& target);
 
 private:

@@ -828,6 +828,7 @@ TEST(QuadMeshSmoothing, OneSolvedSweepReachesTheAveragingsFixedPoint)
     options.UntangleSweeps = 0;
     options.SolveInterval = solveInterval;
     options.RectangleWeight = 0.0;
+    options.SolveTolerance = 1e-3;
     QuadMeshSmoothingReport report;
     EXPECT_TRUE(
       smoothQuadMesh(moved, grid.Quads, grid.Constraints, {}, ontoPlane, {}, options, report).ok());
@@ -1075,7 +1076,7 @@ TEST(TangentPlaneSystem, ReachesTheMinimumOfItsEnergyOnASphere)
   };
   TangentPlaneSystem system(neighbors, quads, unknown, unknowns);
   std::vector<Eigen::Vector3d> target;
-  ASSERT_TRUE(system.solve(points, normals, rectangles, w, target));
+  ASSERT_TRUE(system.solve(points, normals, rectangles, w, 1e-8, target));
   for (size_t v = 0; v < points.size(); ++v)
   {
     EXPECT_LT(std::abs((target[v] - points[v]).dot(normals[v])), 1e-12) << "off its plane: " << v;
@@ -1086,7 +1087,7 @@ TEST(TangentPlaneSystem, ReachesTheMinimumOfItsEnergyOnASphere)
   }
   const double before = steepest(points), after = steepest(target);
   std::cout << "steepest slope of the energy: before " << before << ", after " << after << "\n";
-  EXPECT_LT(after, 1e-2 * before);
+  EXPECT_LT(after, 1e-6 * before);
 }
 
 TEST(QuadMeshSmoothing, RectanglesKeepTheCornersSquareWhereAveragingEvensTheEdges)

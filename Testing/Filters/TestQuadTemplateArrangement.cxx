@@ -602,8 +602,8 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
   // (fandisk's concave corners between curves among them), and the surface within 1 % of the
   // diagonal of the quads (but mech-holes-shark, 1.24 %: a spike of its boundary between two quad
   // points). The mean corner deviation stays below what it was before the rectangle pull (9.0-14.6
-  // degrees on the smooth models, 21.5 and 26.3 on mech-holes-shark and fandisk; now 6.0-10.9 and
-  // 15.4, 20.6).
+  // degrees on the smooth models, 21.5 and 26.3 on mech-holes-shark and fandisk; now 6.1-10.7 and
+  // 15.1, 20.2).
   const bool shared = forEachSharedCase(
     [](const std::string& name,
       vtkPolyData* mesh,
