@@ -2,6 +2,8 @@
 #include "vtkBaseTriangulation.h"
 
 #include "BaseTriangulationConstruction.h"
+#include "DecompositionFieldData.h"
+#include "DecompositionTopology.h"
 #include "PolyDataAdapters.h"
 #include "SurfaceMesh.h"
 
@@ -165,6 +167,22 @@ int vtkBaseTriangulation::ExecuteStage(const tqm::SurfaceMesh& mesh,
   }
   fillOutput(result, output);
   fillPatchOutput(result.Layout, this->GetPatchLayout());
+  // The user's own decomposition, before any site was inserted, for reports (tqmesh's) that would
+  // otherwise run stage 1 again.
+  tqm::DecompositionTopology first;
+  tqm::decompositionTopology(mesh, result.First.Label, result.First.Features.size(), first);
+  tqm::addDecompositionFieldData(output->GetFieldData(), first, result.First.Features, "Initial");
+  vtkNew<vtkDoubleArray> seconds;
+  seconds->SetName("InitialHarmonicSeconds");
+  seconds->SetNumberOfComponents(3);
+  seconds->SetComponentName(0, "Laplacian");
+  seconds->SetComponentName(1, "Factorization");
+  seconds->SetComponentName(2, "Solves");
+  const double timings[3] = {
+    result.First.LaplacianSeconds, result.First.FactorSeconds, result.First.SolveSeconds
+  };
+  seconds->InsertNextTypedTuple(timings);
+  output->GetFieldData()->AddArray(seconds);
   return 1;
 }
 

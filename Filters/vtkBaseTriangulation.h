@@ -24,7 +24,11 @@
  * on triangles. Point data "FeatureIndex" (int: the site, or the first curve segment
  * ending there; -1 for inserted sites), "MeshVertexId" (vtkIdType: the surface vertex), "Inserted"
  * (int: 1 for sites the filter added). Field data "InsertedSiteCount", "Rounds" (stage-1 runs),
- * "Refinements" (1-to-4 splits of the mesh) and "EulerCharacteristic".
+ * "Refinements" (1-to-4 splits of the mesh) and "EulerCharacteristic"; and the report of the
+ * user's own decomposition (the first round's, before any site was inserted) under
+ * vtkHarmonicCellDecomposition's field-data names preceded by "Initial" ("InitialFeatureCount",
+ * "InitialClosedBallProperty", "InitialTopologyProblems", ...), with "InitialHarmonicSeconds"
+ * (Laplacian, factorization, solves).
  *
  * Output 1, the patch layout (the map from the surface onto T): the surface, refined where the
  * paths between base vertices cross its triangles, cut into one disk per triangle of T (a patch),

@@ -3,6 +3,7 @@
 // named arrays.
 #include "vtkHarmonicCellDecomposition.h"
 
+#include "DecompositionFieldData.h"
 #include "DecompositionTopology.h"
 #include "HarmonicCellDecomposition.h"
 #include "FeatureSet.h"
@@ -19,9 +20,6 @@
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
-#include <vtkStringArray.h>
-
-#include <sstream>
 
 vtkStandardNewMacro(vtkHarmonicCellDecomposition);
 
@@ -62,122 +60,13 @@ void attachPointData(vtkPolyData* output,
   }
 }
 
-/// One sentence per obstacle to taking the dual as a base triangulation.
-std::vector<std::string> describeProblems(const tqm::DecompositionTopology& topology,
-  const tqm::FeatureSet& features)
-{
-  std::vector<std::string> problems;
-  for (size_t c = 0; c < topology.Cells.size(); ++c)
-  {
-    const tqm::CellTopology& cell = topology.Cells[c];
-    std::ostringstream s;
-    s << "cell " << c << " (" << features.describe(static_cast<int>(c)) << ") ";
-    if (cell.VertexCount == 0)
-    {
-      s << "is empty: the segment is a single edge between the ends of other features";
-      problems.push_back(s.str());
-    }
-    else if (!cell.isDisk())
-    {
-      s << "is not a disk: " << cell.ComponentCount << " component(s), Euler characteristic "
-        << cell.EulerCharacteristic;
-      problems.push_back(s.str());
-    }
-  }
-  for (size_t j = 0; j < topology.Junctions.size(); ++j)
-  {
-    const tqm::Junction& junction = topology.Junctions[j];
-    if (junction.Labels.size() != 3)
-    {
-      std::ostringstream s;
-      s << "junction " << j << " (" << junction.Faces.size() << " triangles, first "
-        << junction.Faces[0] << ") touches " << junction.Labels.size() << " cells:";
-      for (int label : junction.Labels)
-      {
-        s << ' ' << label;
-      }
-      problems.push_back(s.str());
-    }
-  }
-  for (const tqm::Interface& i : topology.Interfaces)
-  {
-    if (i.PieceCount > 1)
-    {
-      std::ostringstream s;
-      s << "cells " << i.CellA << " and " << i.CellB << " meet along " << i.PieceCount
-        << " separate interfaces";
-      problems.push_back(s.str());
-    }
-  }
-  return problems;
-}
-
 void attachTopology(vtkPolyData* output,
   const tqm::DecompositionTopology& topology,
   const tqm::FeatureSet& features)
 {
   output->GetCellData()->AddArray(tqm::intArray("LabelCount", topology.FaceLabelCount));
   output->GetCellData()->AddArray(tqm::intArray("JunctionId", topology.FaceJunction));
-
-  vtkFieldData* fd = output->GetFieldData();
-  fd->AddArray(tqm::intValue("FeatureCount", features.size()));
-  vtkNew<vtkStringArray> names;
-  names->SetName("FeatureNames");
-  for (int i = 0; i < features.size(); ++i)
-  {
-    names->InsertNextValue(features.describe(i));
-  }
-  fd->AddArray(names);
-  vtkNew<vtkStringArray> notes;
-  notes->SetName("FeatureNotes");
-  for (const std::string& note : features.Notes)
-  {
-    notes->InsertNextValue(note);
-  }
-  fd->AddArray(notes);
-
-  std::vector<int> vertexCount, componentCount, euler, disk, junctionCells;
-  for (const tqm::CellTopology& cell : topology.Cells)
-  {
-    vertexCount.push_back(cell.VertexCount);
-    componentCount.push_back(cell.ComponentCount);
-    euler.push_back(cell.EulerCharacteristic);
-    disk.push_back(cell.isDisk() ? 1 : 0);
-  }
-  for (const tqm::Junction& junction : topology.Junctions)
-  {
-    junctionCells.push_back(static_cast<int>(junction.Labels.size()));
-  }
-  fd->AddArray(tqm::intArray("CellVertexCount", vertexCount));
-  fd->AddArray(tqm::intArray("CellComponentCount", componentCount));
-  fd->AddArray(tqm::intArray("CellEulerCharacteristic", euler));
-  fd->AddArray(tqm::intArray("CellIsDisk", disk));
-  fd->AddArray(tqm::intArray("JunctionCellCount", junctionCells));
-
-  vtkNew<vtkIntArray> repeated;
-  repeated->SetName("RepeatedInterfaces");
-  repeated->SetNumberOfComponents(2);
-  for (const tqm::Interface& i : topology.Interfaces)
-  {
-    if (i.PieceCount > 1)
-    {
-      const int pair[2] = { i.CellA, i.CellB };
-      repeated->InsertNextTypedTuple(pair);
-    }
-  }
-  fd->AddArray(repeated);
-  fd->AddArray(tqm::intValue("NonDiskCellCount", topology.nonDiskCellCount()));
-  fd->AddArray(tqm::intValue("NonTriangularJunctionCount", topology.nonTriangularJunctionCount()));
-  fd->AddArray(tqm::intValue("RepeatedInterfaceCount", topology.repeatedInterfaceCount()));
-  fd->AddArray(tqm::intValue("ClosedBallProperty", topology.closedBallProperty() ? 1 : 0));
-
-  vtkNew<vtkStringArray> problems;
-  problems->SetName("TopologyProblems");
-  for (const std::string& p : describeProblems(topology, features))
-  {
-    problems->InsertNextValue(p);
-  }
-  fd->AddArray(problems);
+  tqm::addDecompositionFieldData(output->GetFieldData(), topology, features);
 }
 
 } // namespace

@@ -442,6 +442,14 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
       return Outcome::Failed;
     }
     result.HarmonicSeconds += clock.lap();
+    if (result.Refinements == 0 && round == 1)
+    {
+      result.First.Features = result.Features;
+      result.First.Label = result.Harmonic.Label;
+      result.First.LaplacianSeconds = result.Harmonic.LaplacianSeconds;
+      result.First.FactorSeconds = result.Harmonic.FactorSeconds;
+      result.First.SolveSeconds = result.Harmonic.SolveSeconds;
+    }
     baseVertexLabeling(mesh, result.Features, result.Harmonic.Label, result.Labeling);
     extractBaseTriangulation(
       mesh, result.Features, result.Labeling, result.Triangulation, result.Problems);

@@ -41,6 +41,16 @@ struct BaseTriangulationOptions
   double MaxPatchAreaRatio = 4.0;
 };
 
+/// Stage 1 of the first round, on the input mesh with the user's features only: what a report of
+/// the user's decomposition needs (the topology follows from the labels), without running stage 1
+/// again.
+struct FirstDecomposition
+{
+  FeatureSet Features;
+  std::vector<int> Label;
+  double LaplacianSeconds = 0.0, FactorSeconds = 0.0, SolveSeconds = 0.0;
+};
+
 struct BaseTriangulationResult
 {
   /// The surface T was read from: the input, or its linear subdivision (Refinements times), whose
@@ -55,6 +65,7 @@ struct BaseTriangulationResult
   std::vector<int> InsertedSites; ///< mesh vertices of the sites added, in order
   int Rounds = 0;                 ///< stage-1 runs, over all refinements
   std::vector<BaseTriangulationProblem> Problems; ///< of the last round (empty on success)
+  FirstDecomposition First;
   /// Wall-clock seconds, over all rounds: features and stage 1; vertex splits, T and its checks;
   /// choosing sites; the patch layout.
   double HarmonicSeconds = 0.0, TriangulationSeconds = 0.0, InsertionSeconds = 0.0,

@@ -5,6 +5,7 @@
 #include "BaseTriangulationConstruction.h"
 #include "PolyDataAdapters.h"
 #include "vtkBaseTriangulation.h"
+#include "vtkHarmonicCellDecomposition.h"
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -19,6 +20,7 @@
 
 #include <algorithm>
 #include <map>
+#include <string>
 
 using namespace tqm::test;
 
@@ -347,6 +349,38 @@ TEST(vtkBaseTriangulation, OutputsTWithNamedArrays)
     EXPECT_EQ(p[0], q[0]);
     EXPECT_EQ(p[2], q[2]);
   }
+  // The user's own decomposition, reported under "Initial..." names, is stage 1's, though sites
+  // were inserted since.
+  vtkNew<vtkHarmonicCellDecomposition> stage1;
+  stage1->SetInputData(0, mesh);
+  stage1->SetInputData(1, readHexnutFeatures(mesh));
+  ASSERT_EQ(stage1->GetExecutive()->Update(), 1);
+  vtkFieldData* own = stage1->GetOutput()->GetFieldData();
+  vtkFieldData* initial = T->GetFieldData();
+  for (const std::string name : { "FeatureCount",
+         "CellVertexCount",
+         "CellComponentCount",
+         "CellEulerCharacteristic",
+         "CellIsDisk",
+         "JunctionCellCount",
+         "RepeatedInterfaces",
+         "ClosedBallProperty" })
+  {
+    vtkDataArray* expected = own->GetArray(name.c_str());
+    vtkDataArray* reported = initial->GetArray(("Initial" + name).c_str());
+    ASSERT_NE(reported, nullptr) << name;
+    ASSERT_EQ(reported->GetNumberOfTuples(), expected->GetNumberOfTuples()) << name;
+    for (vtkIdType i = 0; i < expected->GetNumberOfTuples(); ++i)
+    {
+      for (int c = 0; c < expected->GetNumberOfComponents(); ++c)
+      {
+        EXPECT_EQ(reported->GetComponent(i, c), expected->GetComponent(i, c)) << name << " " << i;
+      }
+    }
+  }
+  EXPECT_EQ(initial->GetArray("InitialFeatureCount")->GetComponent(0, 0), 27);
+  ASSERT_NE(initial->GetArray("InitialHarmonicSeconds"), nullptr);
+  EXPECT_GT(initial->GetArray("InitialHarmonicSeconds")->GetComponent(0, 2), 0.0);
 }
 
 TEST(vtkBaseTriangulation, ReportsWhyWithoutInsertion)

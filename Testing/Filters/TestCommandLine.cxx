@@ -317,8 +317,12 @@ TEST(tqmesh, WritesTheQuadMesh)
   ASSERT_TRUE(mesh) << error;
   EXPECT_EQ(mesh->GetNumberOfPolys(), q["quads"].asInt());
   EXPECT_EQ(mesh->GetNumberOfPoints(), q["vertices"].asInt());
-  for (const char* bad :
-    { "--resolution 0", "--resolution 2.5", "--matching best", "--mu 2", "--rectangle-weight 1.5" })
+  for (const char* bad : { "--resolution 0",
+         "--resolution 2.5",
+         "--matching best",
+         "--mu 2",
+         "--rectangle-weight 1.5",
+         "--harmonic-fields" })
   {
     const CommandResult wrong =
       runTqmesh(dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json") +
@@ -351,6 +355,14 @@ TEST(tqmesh, RunsTheWholePipelineByDefault)
   EXPECT_LT(q["relativeHausdorffDistance"].asDouble(), 0.01);
   EXPECT_LT(q["relativeFeatureAlignmentError"].asDouble(), 1e-6);
   EXPECT_TRUE(report["seconds"].isMember("smooth"));
+  // The user's decomposition is reported as with --stage harmonic, from stage 2's first round
+  // (stage 1 does not run on its own).
+  EXPECT_EQ(report["features"]["count"].asInt(), 27);
+  EXPECT_TRUE(report["decomposition"]["closedBallProperty"].asBool());
+  EXPECT_EQ(report["decomposition"]["cells"].size(), 27u);
+  EXPECT_GT(report["harmonicSeconds"]["solves"].asDouble(), 0.0);
+  EXPECT_FALSE(report["seconds"].isMember("harmonic"));
+  EXPECT_NE(run.Out.find("dual is a triangulation"), std::string::npos) << run.Out;
   std::string error;
   auto mesh = tqmesh::readMesh(output, error);
   ASSERT_TRUE(mesh) << error;

@@ -72,11 +72,13 @@ void Statistics::setInput(vtkPolyData* mesh, vtkPolyData* features)
   given["curves"] = static_cast<Json::Int64>(features->GetNumberOfLines());
 }
 
-void Statistics::setDecomposition(vtkPolyData* decomposition)
+void Statistics::setDecomposition(vtkPolyData* decomposition, const std::string& prefix)
 {
   vtkFieldData* fd = decomposition->GetFieldData();
-  this->Root["features"]["count"] = intValue(fd, "FeatureCount");
-  if (auto* names = vtkStringArray::SafeDownCast(fd->GetAbstractArray("FeatureNames")))
+  const auto named = [&prefix](const char* name) { return prefix + name; };
+  this->Root["features"]["count"] = intValue(fd, named("FeatureCount").c_str());
+  if (auto* names =
+        vtkStringArray::SafeDownCast(fd->GetAbstractArray(named("FeatureNames").c_str())))
   {
     Json::Value& list = this->Root["features"]["names"];
     for (vtkIdType i = 0; i < names->GetNumberOfValues(); ++i)
@@ -84,7 +86,8 @@ void Statistics::setDecomposition(vtkPolyData* decomposition)
       list.append(names->GetValue(i));
     }
   }
-  if (auto* notes = vtkStringArray::SafeDownCast(fd->GetAbstractArray("FeatureNotes")))
+  if (auto* notes =
+        vtkStringArray::SafeDownCast(fd->GetAbstractArray(named("FeatureNotes").c_str())))
   {
     Json::Value& list = this->Root["features"]["notes"] = Json::Value(Json::arrayValue);
     for (vtkIdType i = 0; i < notes->GetNumberOfValues(); ++i)
@@ -94,13 +97,14 @@ void Statistics::setDecomposition(vtkPolyData* decomposition)
   }
 
   Json::Value& topology = this->Root["decomposition"];
-  topology["closedBallProperty"] = intValue(fd, "ClosedBallProperty") == 1;
-  topology["junctions"] = static_cast<Json::Int64>(
-    fd->GetArray("JunctionCellCount") ? fd->GetArray("JunctionCellCount")->GetNumberOfTuples() : 0);
-  topology["nonDiskCells"] = indicesNotEqual(fd, "CellIsDisk", 1);
-  topology["nonTriangularJunctions"] = indicesNotEqual(fd, "JunctionCellCount", 3);
+  topology["closedBallProperty"] = intValue(fd, named("ClosedBallProperty").c_str()) == 1;
+  topology["junctions"] = static_cast<Json::Int64>(fd->GetArray(named("JunctionCellCount").c_str())
+      ? fd->GetArray(named("JunctionCellCount").c_str())->GetNumberOfTuples()
+      : 0);
+  topology["nonDiskCells"] = indicesNotEqual(fd, named("CellIsDisk").c_str(), 1);
+  topology["nonTriangularJunctions"] = indicesNotEqual(fd, named("JunctionCellCount").c_str(), 3);
   Json::Value& repeated = topology["repeatedInterfaces"] = Json::Value(Json::arrayValue);
-  if (vtkDataArray* pairs = fd->GetArray("RepeatedInterfaces"))
+  if (vtkDataArray* pairs = fd->GetArray(named("RepeatedInterfaces").c_str()))
   {
     for (vtkIdType i = 0; i < pairs->GetNumberOfTuples(); ++i)
     {
@@ -111,9 +115,9 @@ void Statistics::setDecomposition(vtkPolyData* decomposition)
     }
   }
   Json::Value& cells = topology["cells"] = Json::Value(Json::arrayValue);
-  vtkDataArray* vertices = fd->GetArray("CellVertexCount");
-  vtkDataArray* components = fd->GetArray("CellComponentCount");
-  vtkDataArray* euler = fd->GetArray("CellEulerCharacteristic");
+  vtkDataArray* vertices = fd->GetArray(named("CellVertexCount").c_str());
+  vtkDataArray* components = fd->GetArray(named("CellComponentCount").c_str());
+  vtkDataArray* euler = fd->GetArray(named("CellEulerCharacteristic").c_str());
   for (vtkIdType c = 0; vertices && components && euler && c < vertices->GetNumberOfTuples(); ++c)
   {
     Json::Value cell;
@@ -123,7 +127,8 @@ void Statistics::setDecomposition(vtkPolyData* decomposition)
     cells.append(cell);
   }
   Json::Value& problems = topology["problems"] = Json::Value(Json::arrayValue);
-  if (auto* text = vtkStringArray::SafeDownCast(fd->GetAbstractArray("TopologyProblems")))
+  if (auto* text =
+        vtkStringArray::SafeDownCast(fd->GetAbstractArray(named("TopologyProblems").c_str())))
   {
     for (vtkIdType i = 0; i < text->GetNumberOfValues(); ++i)
     {

@@ -19,8 +19,9 @@ public:
   /// Input size: vertices, triangles, Euler characteristic; feature sites and curves as given.
   void setInput(vtkPolyData* mesh, vtkPolyData* features);
   /// Stage 1: feature count and the topology report from the field data of
-  /// vtkHarmonicCellDecomposition.
-  void setDecomposition(vtkPolyData* decomposition);
+  /// vtkHarmonicCellDecomposition, or of vtkBaseTriangulation with the prefix "Initial" (its
+  /// report of the user's decomposition).
+  void setDecomposition(vtkPolyData* decomposition, const std::string& prefix = std::string());
   /// Stage 1's solver timings.
   void setHarmonicTimings(double laplacian, double factorization, double solves);
   /// Stage 2: counts of T, its Euler characteristic, the inserted sites and rounds, and the size

@@ -21,6 +21,8 @@
 
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
@@ -76,7 +78,8 @@ const char* const usage =
   "  --stats FILE        write sizes, decomposition topology and stage times as JSON\n"
   "  --screenshot PNG    render the result offscreen (needs an X display, e.g. xvfb-run): the\n"
   "                      cells, the patches (--stage base) or the quads by template\n"
-  "  --harmonic-fields   also output every harmonic function (array HarmonicFields)\n"
+  "  --harmonic-fields   with --stage harmonic: also output every harmonic function (array\n"
+  "                      HarmonicFields)\n"
   "  --snap-tolerance T  max distance of feature points from the mesh, relative to the\n"
   "                      bounding-box diagonal [0.01]\n";
 
@@ -210,6 +213,11 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     error = "--patches needs a stage after harmonic";
     return false;
   }
+  if (options.HarmonicFields && options.Stage != "harmonic")
+  {
+    error = "--harmonic-fields needs --stage harmonic (later stages output other meshes)";
+    return false;
+  }
   return true;
 }
 
@@ -306,30 +314,35 @@ int main(int argc, char* argv[])
   stats.setInput(mesh, features);
   stats.addStageTime("read", clock.lap());
 
-  vtkNew<vtkHarmonicCellDecomposition> harmonic;
-  harmonic->SetInputData(0, mesh);
-  harmonic->SetInputData(1, features);
-  harmonic->SetSnapTolerance(options.SnapTolerance);
-  harmonic->SetComputeHarmonicFields(options.HarmonicFields);
   vtkNew<vtkCallbackCommand> progress;
   progress->SetCallback(showProgress);
-  progress->SetClientData(const_cast<char*>("harmonic"));
-  harmonic->AddObserver(vtkCommand::ProgressEvent, progress);
-  if (!tqmesh::runAlgorithm(harmonic, error))
-  {
-    return fail(error);
-  }
-  vtkPolyData* result = harmonic->GetOutput();
-  stats.setDecomposition(result);
-  stats.setHarmonicTimings(harmonic->GetLaplacianSeconds(),
-    harmonic->GetFactorizationSeconds(),
-    harmonic->GetSolveSeconds());
-  stats.addStageTime("harmonic", clock.lap());
-
+  vtkPolyData* result = nullptr;
+  vtkNew<vtkHarmonicCellDecomposition> harmonic;
   vtkNew<vtkBaseTriangulation> base;
-  if (options.Stage != "harmonic")
+  if (options.Stage == "harmonic")
   {
-    base->SetInputConnection(0, harmonic->GetOutputPort());
+    harmonic->SetInputData(0, mesh);
+    harmonic->SetInputData(1, features);
+    harmonic->SetSnapTolerance(options.SnapTolerance);
+    harmonic->SetComputeHarmonicFields(options.HarmonicFields);
+    progress->SetClientData(const_cast<char*>("harmonic"));
+    harmonic->AddObserver(vtkCommand::ProgressEvent, progress);
+    if (!tqmesh::runAlgorithm(harmonic, error))
+    {
+      return fail(error);
+    }
+    result = harmonic->GetOutput();
+    stats.setDecomposition(result);
+    stats.setHarmonicTimings(harmonic->GetLaplacianSeconds(),
+      harmonic->GetFactorizationSeconds(),
+      harmonic->GetSolveSeconds());
+    stats.addStageTime("harmonic", clock.lap());
+  }
+  else
+  {
+    // Stage 2 runs stage 1 itself, and reports the user's first decomposition ("Initial..."):
+    // no need to run it here too.
+    base->SetInputData(0, mesh);
     base->SetInputData(1, features);
     base->SetSnapTolerance(options.SnapTolerance);
     progress->SetClientData(const_cast<char*>("base"));
@@ -339,6 +352,12 @@ int main(int argc, char* argv[])
       return fail(error);
     }
     result = base->GetOutput();
+    stats.setDecomposition(result, "Initial");
+    if (vtkDataArray* seconds = result->GetFieldData()->GetArray("InitialHarmonicSeconds"))
+    {
+      stats.setHarmonicTimings(
+        seconds->GetComponent(0, 0), seconds->GetComponent(0, 1), seconds->GetComponent(0, 2));
+    }
     stats.setBaseTriangulation(result, base->GetPatchLayout());
     stats.addStageTime("base", clock.lap());
   }
