@@ -316,6 +316,13 @@ int main(int argc, char* argv[])
 
   vtkNew<vtkCallbackCommand> progress;
   progress->SetCallback(showProgress);
+  // Runs a stage with the progress bar under its name; false with `error` set when it fails.
+  const auto runStage = [&](vtkAlgorithm* stage, const char* name)
+  {
+    progress->SetClientData(const_cast<char*>(name));
+    stage->AddObserver(vtkCommand::ProgressEvent, progress);
+    return tqmesh::runAlgorithm(stage, error);
+  };
   vtkPolyData* result = nullptr;
   vtkNew<vtkHarmonicCellDecomposition> harmonic;
   vtkNew<vtkBaseTriangulation> base;
@@ -325,9 +332,7 @@ int main(int argc, char* argv[])
     harmonic->SetInputData(1, features);
     harmonic->SetSnapTolerance(options.SnapTolerance);
     harmonic->SetComputeHarmonicFields(options.HarmonicFields);
-    progress->SetClientData(const_cast<char*>("harmonic"));
-    harmonic->AddObserver(vtkCommand::ProgressEvent, progress);
-    if (!tqmesh::runAlgorithm(harmonic, error))
+    if (!runStage(harmonic, "harmonic"))
     {
       return fail(error);
     }
@@ -345,9 +350,7 @@ int main(int argc, char* argv[])
     base->SetInputData(0, mesh);
     base->SetInputData(1, features);
     base->SetSnapTolerance(options.SnapTolerance);
-    progress->SetClientData(const_cast<char*>("base"));
-    base->AddObserver(vtkCommand::ProgressEvent, progress);
-    if (!tqmesh::runAlgorithm(base, error))
+    if (!runStage(base, "base"))
     {
       return fail(error);
     }
@@ -379,9 +382,7 @@ int main(int argc, char* argv[])
     quads->SetLambda(options.Lambda);
     quads->SetConvexPairsOnly(options.ConvexPairsOnly);
     quads->SetAdaptiveResolution(options.AdaptiveResolution);
-    progress->SetClientData(const_cast<char*>("quads"));
-    quads->AddObserver(vtkCommand::ProgressEvent, progress);
-    if (!tqmesh::runAlgorithm(quads, error))
+    if (!runStage(quads, "quads"))
     {
       return fail(error);
     }
@@ -400,9 +401,7 @@ int main(int argc, char* argv[])
     smoothing->SetNumberOfIterations(options.Iterations);
     smoothing->SetMaxSurfaceDistance(options.MaxSurfaceDistance);
     smoothing->SetRectangleWeight(options.RectangleWeight);
-    progress->SetClientData(const_cast<char*>("smooth"));
-    smoothing->AddObserver(vtkCommand::ProgressEvent, progress);
-    if (!tqmesh::runAlgorithm(smoothing, error))
+    if (!runStage(smoothing, "smooth"))
     {
       return fail(error);
     }
