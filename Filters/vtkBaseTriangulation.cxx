@@ -169,20 +169,21 @@ int vtkBaseTriangulation::ExecuteStage(const tqm::SurfaceMesh& mesh,
   fillPatchOutput(result.Layout, this->GetPatchLayout());
   // The user's own decomposition, before any site was inserted, for reports (tqmesh's) that would
   // otherwise run stage 1 again.
-  tqm::DecompositionTopology first;
-  tqm::decompositionTopology(mesh, result.First.Label, result.First.Features.size(), first);
-  tqm::addDecompositionFieldData(output->GetFieldData(), first, result.First.Features, "Initial");
-  vtkNew<vtkDoubleArray> seconds;
-  seconds->SetName("InitialHarmonicSeconds");
-  seconds->SetNumberOfComponents(3);
-  seconds->SetComponentName(0, "Laplacian");
-  seconds->SetComponentName(1, "Factorization");
-  seconds->SetComponentName(2, "Solves");
-  const double timings[3] = {
-    result.First.LaplacianSeconds, result.First.FactorSeconds, result.First.SolveSeconds
-  };
-  seconds->InsertNextTypedTuple(timings);
-  output->GetFieldData()->AddArray(seconds);
+  if (static_cast<int>(result.First.Label.size()) == mesh.vertexCount())
+  {
+    tqm::DecompositionTopology first;
+    tqm::decompositionTopology(mesh, result.First.Label, result.First.Features.size(), first);
+    tqm::addDecompositionFieldData(output->GetFieldData(), first, result.First.Features, "Initial");
+  }
+  if (!result.First.DegenerateFaces.empty())
+  {
+    vtkWarningMacro(<< result.First.DegenerateFaces.size()
+                    << " zero-area triangles (first: triangle " << result.First.DegenerateFaces[0]
+                    << ") were left out of the Laplacian");
+  }
+  this->InitialLaplacianSeconds = result.First.LaplacianSeconds;
+  this->InitialFactorizationSeconds = result.First.FactorSeconds;
+  this->InitialSolveSeconds = result.First.SolveSeconds;
   return 1;
 }
 

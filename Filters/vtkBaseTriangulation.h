@@ -27,8 +27,8 @@
  * "Refinements" (1-to-4 splits of the mesh) and "EulerCharacteristic"; and the report of the
  * user's own decomposition (the first round's, before any site was inserted) under
  * vtkHarmonicCellDecomposition's field-data names preceded by "Initial" ("InitialFeatureCount",
- * "InitialClosedBallProperty", "InitialTopologyProblems", ...), with "InitialHarmonicSeconds"
- * (Laplacian, factorization, solves).
+ * "InitialClosedBallProperty", "InitialTopologyProblems", ...). Timings are not part of the output
+ * (the same input gives the same output): GetInitial...Seconds() report that first stage 1's.
  *
  * Output 1, the patch layout (the map from the surface onto T): the surface, refined where the
  * paths between base vertices cross its triangles, cut into one disk per triangle of T (a patch),
@@ -95,6 +95,14 @@ public:
   /// The patch layout (output port 1).
   vtkPolyData* GetPatchLayout();
 
+  ///@{
+  /// Wall-clock seconds of the last run's first stage 1 (the user's features alone): the cotangent
+  /// Laplacian, its factorization, the solves.
+  vtkGetMacro(InitialLaplacianSeconds, double);
+  vtkGetMacro(InitialFactorizationSeconds, double);
+  vtkGetMacro(InitialSolveSeconds, double);
+  ///@}
+
 protected:
   vtkBaseTriangulation();
   ~vtkBaseTriangulation() override = default;
@@ -108,6 +116,9 @@ protected:
   int MaxRounds = 40;
   int MaxRefinements = 2;
   double MaxPatchAreaRatio = 4.0;
+  double InitialLaplacianSeconds = 0.0;
+  double InitialFactorizationSeconds = 0.0;
+  double InitialSolveSeconds = 0.0;
 
 private:
   vtkBaseTriangulation(const vtkBaseTriangulation&) = delete;

@@ -427,6 +427,10 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
     ++result.Rounds;
     Stopwatch clock;
     status = buildFeatureSet(mesh, current, result.Features);
+    if (!status && round == 1)
+    {
+      status = Status::Error("invalid features: " + status.message()); // the user's
+    }
     if (status)
     {
       // Later rounds correct the first round's functions for the inserted sites; should that not
@@ -449,6 +453,7 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
       result.First.LaplacianSeconds = result.Harmonic.LaplacianSeconds;
       result.First.FactorSeconds = result.Harmonic.FactorSeconds;
       result.First.SolveSeconds = result.Harmonic.SolveSeconds;
+      result.First.DegenerateFaces = result.Harmonic.DegenerateFaces;
     }
     baseVertexLabeling(mesh, result.Features, result.Harmonic.Label, result.Labeling);
     extractBaseTriangulation(

@@ -48,6 +48,7 @@ struct FirstDecomposition
 {
   FeatureSet Features;
   std::vector<int> Label;
+  std::vector<int> DegenerateFaces; ///< left out of the Laplacian (zero area)
   double LaplacianSeconds = 0.0, FactorSeconds = 0.0, SolveSeconds = 0.0;
 };
 

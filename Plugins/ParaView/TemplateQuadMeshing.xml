@@ -200,7 +200,10 @@
         long_help="Builds the base triangulation T of a surface with features, inserting sites until it is valid.">
         T has a vertex per site and curve-segment end and a triangle where three cells meet; every
         curve segment is an edge. Output 0 (Base Triangulation): T, with CurveId on its edges and
-        FeatureIndex, MeshVertexId, Inserted on its vertices. Output 1 (Patch Layout): the surface
+        FeatureIndex, MeshVertexId, Inserted on its vertices, and field data on how it was reached
+        (InsertedSiteCount, Rounds, Refinements) and stage 1's report of the user's own features
+        before any site was inserted (InitialClosedBallProperty, InitialTopologyProblems, ...:
+        Harmonic Cell Decomposition's names preceded by Initial). Output 1 (Patch Layout): the surface
         cut into one patch per triangle of T, with BaseTriangle, InputTriangle, BaseCoordinates
         (barycentric in the base triangle) and OriginalPointId.
       </Documentation>

@@ -379,8 +379,7 @@ TEST(vtkBaseTriangulation, OutputsTWithNamedArrays)
     }
   }
   EXPECT_EQ(initial->GetArray("InitialFeatureCount")->GetComponent(0, 0), 27);
-  ASSERT_NE(initial->GetArray("InitialHarmonicSeconds"), nullptr);
-  EXPECT_GT(initial->GetArray("InitialHarmonicSeconds")->GetComponent(0, 2), 0.0);
+  EXPECT_GT(filter->GetInitialSolveSeconds(), 0.0);
 }
 
 TEST(vtkBaseTriangulation, ReportsWhyWithoutInsertion)

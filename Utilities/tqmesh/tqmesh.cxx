@@ -21,8 +21,6 @@
 
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
-#include <vtkDataArray.h>
-#include <vtkFieldData.h>
 #include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
@@ -356,11 +354,9 @@ int main(int argc, char* argv[])
     }
     result = base->GetOutput();
     stats.setDecomposition(result, "Initial");
-    if (vtkDataArray* seconds = result->GetFieldData()->GetArray("InitialHarmonicSeconds"))
-    {
-      stats.setHarmonicTimings(
-        seconds->GetComponent(0, 0), seconds->GetComponent(0, 1), seconds->GetComponent(0, 2));
-    }
+    stats.setHarmonicTimings(base->GetInitialLaplacianSeconds(),
+      base->GetInitialFactorizationSeconds(),
+      base->GetInitialSolveSeconds());
     stats.setBaseTriangulation(result, base->GetPatchLayout());
     stats.addStageTime("base", clock.lap());
   }
