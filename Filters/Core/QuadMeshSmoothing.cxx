@@ -485,11 +485,19 @@ private:
 
   /// Where the averaging moves point v: a free point between its neighbours' average and the mean
   /// of its places in its fitted quads' rectangles (RectangleWeight of the way where all its quads
-  /// are fitted).
+  /// are fitted). So does a curve point (placePoint puts it back on its curve), but only when all
+  /// its quads are fitted and none is poor (worst corner's scaled Jacobian 0.3 or less): moving it
+  /// along the curve moves the quads on both sides, and a sliver's rectangle would drag it into the
+  /// sliver fans along fandisk's curves, where folds inherited from stage 3 then stay.
   Eigen::Vector3d averagingTarget(int v) const
   {
     const double w = this->Options.RectangleWeight;
-    if (this->Constraints[v].Kind != PointConstraint::Free || !(w > 0.0))
+    const int kind = this->Constraints[v].Kind;
+    constexpr double poor = 0.3;
+    const auto wellShaped = [&](int q)
+    { return this->Rectangles.Fitted[q] && this->QuadWorst[q] > poor; };
+    if (kind == PointConstraint::Fixed || !(w > 0.0) ||
+      (kind >= 0 && !std::all_of(this->Around[v].begin(), this->Around[v].end(), wellShaped)))
     {
       return this->neighborAverage(v);
     }

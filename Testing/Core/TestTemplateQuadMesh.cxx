@@ -1135,6 +1135,59 @@ TEST(QuadMeshSmoothing, RectanglesKeepTheCornersSquareWhereAveragingEvensTheEdge
   EXPECT_LT(rectangles, 0.5);
 }
 
+TEST(QuadMeshSmoothing, CurvePointsSlideUnderTheColumnsOfRectangles)
+{
+  // A 10 x 10 flat grid whose columns crowd to the left (x = 10 (0.7 t + 0.3 t^2)) but whose bottom
+  // row, a curve along y = 0, starts evenly spaced, the rest of the border held: with the
+  // rectangle pull the curve points slide under the held top row's columns; plain averaging along
+  // the curve keeps them even (and bends the columns).
+  const int side = 11;
+  FlatGrid grid(side);
+  const auto crowded = [&](int i)
+  {
+    const double t = static_cast<double>(i) / (side - 1);
+    return (side - 1) * (0.7 * t + 0.3 * t * t);
+  };
+  for (int j = 0; j < side; ++j)
+  {
+    for (int i = 0; i < side; ++i)
+    {
+      grid.Points[j * side + i].x() = j == 0 ? i : crowded(i);
+      if (j == 0 && i > 0 && i < side - 1)
+      {
+        grid.Constraints[i].Kind = 0; // on the curve
+      }
+    }
+  }
+  const std::vector<std::vector<Eigen::Vector3d>> curves = { { Eigen::Vector3d(0, 0, 0),
+    Eigen::Vector3d(side - 1, 0, 0) } };
+  const auto offColumns = [&](double weight)
+  {
+    std::vector<Eigen::Vector3d> points = grid.Points;
+    QuadMeshSmoothingOptions options;
+    options.RectangleWeight = weight;
+    options.Iterations = 300;
+    QuadMeshSmoothingReport report;
+    EXPECT_TRUE(
+      smoothQuadMesh(points, grid.Quads, grid.Constraints, curves, ontoPlane, {}, options, report)
+        .ok());
+    double largest = 0.0;
+    for (int i = 1; i < side - 1; ++i)
+    {
+      EXPECT_EQ(points[i].y(), 0.0) << "curve point " << i << " left its curve";
+      largest = std::max(largest, std::abs(points[i].x() - crowded(i))); // the top row's, held
+    }
+    return largest;
+  };
+  const double averaged = offColumns(0.0), rectangles = offColumns(0.8), only = offColumns(1.0);
+  std::cout << "curve points off the columns above them: averaging " << averaged
+            << ", with rectangles " << rectangles << ", rectangles only " << only << "\n";
+  EXPECT_GT(averaged, 0.5);
+  // The default weight compromises with even edges; the rectangles alone line the points up.
+  EXPECT_LT(rectangles, 0.8 * averaged);
+  EXPECT_LT(only, 0.1);
+}
+
 TEST(QuadMeshSmoothing, KeepsTheCubesCornersCovered)
 {
   // A cube with a site at each face centre: every base triangle covers a corner, which the quads

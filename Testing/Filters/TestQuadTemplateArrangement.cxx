@@ -282,7 +282,7 @@ TEST(vtkTemplateQuadRemesher, AdaptiveResolutionRemeshesTheBundledModelWithoutFo
   // The hex nut's T has long creases and short ones: counts by length give every crease its own
   // number of quad edges, and nothing folds. (Before stage 4 pulled quads toward rectangles they
   // were clearly squarer, 12.1 against 13.7 degrees; the rectangles now take out most of the
-  // uniform counts' stretch, 8.6 against 9.0 degrees.)
+  // uniform counts' stretch, 7.8 against 8.7 degrees.)
   auto mesh = readHexnut();
   auto features = readHexnutFeatures(mesh);
   std::map<bool, QuadStats> stats;
@@ -507,7 +507,7 @@ TEST(vtkTemplateQuadRemesher, OneFilterFromTrianglesToSmoothedQuads)
   remesher->Print(os);
   EXPECT_NE(os.str().find("RectangleWeight: 0.8\n"), std::string::npos) << os.str();
   // The rectangle weight reaches stage 4: plain averaging leaves the corners less square (13.7
-  // degrees against 9.0).
+  // degrees against 8.7).
   remesher->SetRectangleWeight(0.0);
   ASSERT_EQ(remesher->GetExecutive()->Update(), 1);
   const QuadStats plain = expectValidQuadMesh(remesher->GetOutput(), 0, true, "hexnut averaged");
@@ -602,8 +602,8 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
   // (fandisk's concave corners between curves among them), and the surface within 1 % of the
   // diagonal of the quads (but mech-holes-shark, 1.24 %: a spike of its boundary between two quad
   // points). The mean corner deviation stays below what it was before the rectangle pull (9.0-14.6
-  // degrees on the smooth models, 21.5 and 26.3 on mech-holes-shark and fandisk; now 6.1-10.7 and
-  // 15.1, 20.2).
+  // degrees on the smooth models, 21.5 and 26.3 on mech-holes-shark and fandisk; now 6.0-10.4 and
+  // 14.9, 19.9).
   const bool shared = forEachSharedCase(
     [](const std::string& name,
       vtkPolyData* mesh,
