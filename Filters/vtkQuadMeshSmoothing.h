@@ -10,8 +10,9 @@
  * Every iteration moves each point RelaxationFactor of the way to its target and back onto the
  * surface (the closest point). A free point's target lies between the average of its neighbours
  * (even edges) and its places in its quads' nearest rectangles (square corners), RectangleWeight
- * of the way; points inside a feature curve or a boundary segment
- * average their neighbours along it and are projected onto its path; the user's sites and curve
+ * of the way; points inside a feature curve or a boundary segment average their neighbours along
+ * it (and, where their quads are well shaped, head for their rectangles' places too) and are
+ * projected onto its path; the user's sites and curve
  * ends stay (sites stage 2 inserted move freely). A move that would create a fold-over (a quad
  * turning against the surface, or a corner with non-positive scaled Jacobian) is shortened or
  * dropped, and so is one that would leave a vertex of the surface farther than MaxSurfaceDistance
@@ -67,9 +68,9 @@ public:
   ///@}
 
   ///@{
-  /// How much each free point heads for its places in its quads' nearest rectangles (square
+  /// How much each point heads for its places in its quads' nearest rectangles (square
   /// corners, any side ratio) rather than for its neighbours' average (even edges). Range [0, 1],
-  /// default 0.8: on the shared meshes the mean corner deviation is 2.2-6.4 degrees lower than
+  /// default 0.8: on the shared meshes the mean corner deviation is 2.2-6.6 degrees lower than
   /// with 0 (the plain averaging); 1 leaves the edges uneven and some folds inherited from stage 3.
   vtkSetClampMacro(RectangleWeight, double, 0.0, 1.0);
   vtkGetMacro(RectangleWeight, double);

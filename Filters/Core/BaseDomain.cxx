@@ -2,8 +2,6 @@
 
 #include "CornerAngle.h"
 
-#include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
 

@@ -518,7 +518,8 @@ private:
       return this->neighborAverage(v);
     }
     // Weighted as in the solved sweeps' energy (TangentPlaneSystem): each edge 1 - w, each fitted
-    // quad w; so both head for the same place.
+    // quad w; so a free point heads for the same place in both. (A curve point's edges are those
+    // along its curve only, so its quads weigh more: 0.89 at w = 0.8 inside a curve.)
     const double edges = (1.0 - w) * static_cast<double>(this->Neighbors[v].size());
     return (edges * this->neighborAverage(v) + w * sum) / (edges + w * fitted);
   }

@@ -8,8 +8,10 @@
 // averaging keeps the shear the templates inherit from T's uneven triangles, a rectangle has
 // square corners whatever its side ratio. Folded quads get no rectangle. Points are put back:
 //  - free points onto the surface (the caller's closest-point projection);
-//  - points inside a feature curve (or a boundary segment) average only their neighbours along the
-//    curve, and are projected onto the curve's polyline, so they slide along it;
+//  - points inside a feature curve (or a boundary segment) blend the average of their neighbours
+//    along the curve with their rectangles' places when all their quads are fitted and none is
+//    poor (else the average alone), and are projected onto the curve's polyline, so they slide
+//    along it;
 //  - fixed points (base vertices: sites and curve ends) do not move.
 // A move that would turn a quad around the point against the surface's normal, or give it a corner
 // with non-positive scaled Jacobian (against the quad's own normal, as vtkMeshQuality measures it),

@@ -4,8 +4,6 @@
 #include "QuadSurfaceDistance.h"
 #include "SurfaceProjector.h"
 
-#include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
 

@@ -398,7 +398,7 @@
         number_of_elements="1" default_values="0.8">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>
-          How much each free point heads for its places in its quads' nearest rectangles (square
+          How much each point heads for its places in its quads' nearest rectangles (square
           corners, any side ratio) rather than for its neighbours' average (even edges). 0 is the
           plain averaging; 1 leaves edges uneven and some folds inherited from stage 3. Default
           0.8.

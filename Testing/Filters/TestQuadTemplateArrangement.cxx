@@ -601,9 +601,9 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
   // where the input is, the input's Euler characteristic, every curve reproduced, no inverted quad
   // (fandisk's concave corners between curves among them), and the surface within 1 % of the
   // diagonal of the quads (but mech-holes-shark, 1.24 %: a spike of its boundary between two quad
-  // points). The mean corner deviation stays below what it was before the rectangle pull (9.0-14.6
-  // degrees on the smooth models, 21.5 and 26.3 on mech-holes-shark and fandisk; now 6.0-10.4 and
-  // 14.9, 19.9).
+  // points). The mean corner deviation stays within half a degree of today's (before stage 4's
+  // rectangle pull it was 9.0-14.6 degrees on the organic models and rocker-arm, 21.5 and 26.3 on
+  // mech-holes-shark and fandisk).
   const bool shared = forEachSharedCase(
     [](const std::string& name,
       vtkPolyData* mesh,
@@ -629,9 +629,17 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
       const double hausdorff = fd->GetArray("RelativeHausdorffDistance")->GetComponent(0, 0);
       EXPECT_EQ(inverted, 0) << name;
       EXPECT_LE(hausdorff, name == "mech-holes-shark-sharp40" ? 0.013 : 0.01005) << name;
-      const double deviationLimit =
-        name == "fandisk-sharp40" ? 21.0 : (name == "mech-holes-shark-sharp40" ? 16.0 : 11.5);
-      EXPECT_LT(s.MeanAngleDeviation, deviationLimit) << name;
+      const std::map<std::string, double> today = { { "armadillo-sites48", 8.5 },
+        { "bunny-sites16", 6.6 },
+        { "camelhead-sites12", 6.0 },
+        { "eight-sites16", 6.1 },
+        { "fandisk-sharp40", 19.9 },
+        { "fertility-sites24", 8.8 },
+        { "mech-holes-shark-sharp40", 14.9 },
+        { "rocker-arm-sharp40", 10.4 },
+        { "rocker-arm-sites24", 8.6 } };
+      ASSERT_TRUE(today.count(name)) << name << ": a new case needs its deviation here";
+      EXPECT_LT(s.MeanAngleDeviation, today.at(name) + 0.5) << name;
       EXPECT_LT(fd->GetArray("RelativeFeatureAlignmentError")->GetComponent(0, 0), 1e-6) << name;
       std::cout << name << ": " << q->GetNumberOfCells() << " quads, mean corner deviation "
                 << s.MeanAngleDeviation << " degrees, " << inverted << " inverted, Hausdorff "
