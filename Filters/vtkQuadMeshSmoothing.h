@@ -70,7 +70,7 @@ public:
   ///@{
   /// How much each point heads for its places in its quads' nearest rectangles (square
   /// corners, any side ratio) rather than for its neighbours' average (even edges). Range [0, 1],
-  /// default 0.8: on the shared meshes the mean corner deviation is 2.2-6.6 degrees lower than
+  /// default 0.85: on the shared meshes the mean corner deviation is 2.5-7.1 degrees lower than
   /// with 0 (the plain averaging); 1 leaves the edges uneven and some folds inherited from stage 3.
   vtkSetClampMacro(RectangleWeight, double, 0.0, 1.0);
   vtkGetMacro(RectangleWeight, double);
@@ -114,7 +114,7 @@ protected:
   double RelaxationFactor = 1.0;
   double ConvergenceTolerance = 1e-6;
   double MaxSurfaceDistance = 0.01;
-  double RectangleWeight = 0.8;
+  double RectangleWeight = 0.85;
   int SolveInterval = 2;
   int UntangleSweeps = 10;
   double SnapTolerance = 0.01;

@@ -484,44 +484,40 @@ private:
   Eigen::Vector3d centroid(int q) const { return quadCentroid(this->Points, this->Quads[q]); }
 
   /// Where the averaging moves point v: a free point between its neighbours' average and the mean
-  /// of its places in its fitted quads' rectangles (RectangleWeight of the way where all its quads
-  /// are fitted). So does a curve point (placePoint puts it back on its curve), but only when all
-  /// its quads are fitted and none is poor (worst corner's scaled Jacobian 0.3 or less): moving it
-  /// along the curve moves the quads on both sides, and a sliver's rectangle would drag it into the
-  /// sliver fans along fandisk's curves, where folds inherited from stage 3 then stay.
+  /// of its places in its quads' rectangles (RectangleWeight of the way). So does a curve point
+  /// (placePoint puts it back on its curve), but only when none of its quads is poor (worst
+  /// corner's scaled Jacobian 0.3 or less): moving it along the curve moves the quads on both
+  /// sides, and a sliver's rectangle would drag it into the sliver fans along fandisk's curves. A
+  /// point of a folded quad (which has no rectangle) takes the plain average: the rectangles of the
+  /// quads around a fold pulled its points into places where untangling could not undo it
+  /// (fandisk kept one of stage 3's folds at weight 0.85 and 0.9).
   Eigen::Vector3d averagingTarget(int v) const
   {
     const double w = this->Options.RectangleWeight;
     const int kind = this->Constraints[v].Kind;
     constexpr double poor = 0.3;
-    const auto wellShaped = [&](int q)
-    { return this->Rectangles.Fitted[q] && this->QuadWorst[q] > poor; };
+    const auto fitted = [&](int q) { return this->Rectangles.Fitted[q] != 0; };
+    const auto wellShaped = [&](int q) { return fitted(q) && this->QuadWorst[q] > poor; };
+    const auto& around = this->Around[v];
     if (kind == PointConstraint::Fixed || !(w > 0.0) ||
-      (kind >= 0 && !std::all_of(this->Around[v].begin(), this->Around[v].end(), wellShaped)))
+      !std::all_of(around.begin(), around.end(), fitted) ||
+      (kind >= 0 && !std::all_of(around.begin(), around.end(), wellShaped)))
     {
       return this->neighborAverage(v);
     }
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    int fitted = 0;
-    for (int q : this->Around[v])
+    for (int q : around)
     {
-      if (this->Rectangles.Fitted[q])
-      {
-        const auto& quad = this->Quads[q];
-        sum += this->centroid(q) +
-          this->Rectangles.Offsets[q][std::find(quad.begin(), quad.end(), v) - quad.begin()];
-        ++fitted;
-      }
+      const auto& quad = this->Quads[q];
+      sum += this->centroid(q) +
+        this->Rectangles.Offsets[q][std::find(quad.begin(), quad.end(), v) - quad.begin()];
     }
-    if (fitted == 0)
-    {
-      return this->neighborAverage(v);
-    }
-    // Weighted as in the solved sweeps' energy (TangentPlaneSystem): each edge 1 - w, each fitted
-    // quad w; so a free point heads for the same place in both. (A curve point's edges are those
-    // along its curve only, so its quads weigh more: 0.89 at w = 0.8 inside a curve.)
+    // Weighted as in the solved sweeps' energy (TangentPlaneSystem): each edge 1 - w, each quad w;
+    // so a free point heads for the same place in both. (A curve point's edges are those along its
+    // curve only, so its quads weigh more: 0.92 at w = 0.85 inside a curve.)
     const double edges = (1.0 - w) * static_cast<double>(this->Neighbors[v].size());
-    return (edges * this->neighborAverage(v) + w * sum) / (edges + w * fitted);
+    const double quads = w * static_cast<double>(around.size());
+    return (edges * this->neighborAverage(v) + w * sum) / (edges + quads);
   }
 
   /// The worst corner of v's k-th quad, against the surface's normal over it.

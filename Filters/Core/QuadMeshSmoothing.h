@@ -11,7 +11,7 @@
 //  - points inside a feature curve (or a boundary segment) blend the average of their neighbours
 //    along the curve with their rectangles' places when all their quads are fitted and none is
 //    poor (else the average alone), and are projected onto the curve's polyline, so they slide
-//    along it;
+//    along it (a point of a folded quad, free or not, takes the average alone);
 //  - fixed points (base vertices: sites and curve ends) do not move.
 // A move that would turn a quad around the point against the surface's normal, or give it a corner
 // with non-positive scaled Jacobian (against the quad's own normal, as vtkMeshQuality measures it),
@@ -61,7 +61,7 @@ struct QuadMeshSmoothingOptions
   /// How much each quad is pulled toward its nearest rectangle (which squares its corners
   /// whatever its side ratio) against the pull of the plain averaging toward equal edges, in
   /// [0, 1]; both in the local sweeps and in the solved ones.
-  double RectangleWeight = 0.8;
+  double RectangleWeight = 0.85;
   /// Sweeps of local moves for the points of folded or nearly folded quads, before the averaging
   /// and again after it.
   int UntangleSweeps = 10;

@@ -282,7 +282,7 @@ TEST(vtkTemplateQuadRemesher, AdaptiveResolutionRemeshesTheBundledModelWithoutFo
   // The hex nut's T has long creases and short ones: counts by length give every crease its own
   // number of quad edges, and nothing folds. (Before stage 4 pulled quads toward rectangles they
   // were clearly squarer, 12.1 against 13.7 degrees; the rectangles now take out most of the
-  // uniform counts' stretch, 7.8 against 8.7 degrees.)
+  // uniform counts' stretch, 7.4 against 7.8 degrees.)
   auto mesh = readHexnut();
   auto features = readHexnutFeatures(mesh);
   std::map<bool, QuadStats> stats;
@@ -466,7 +466,7 @@ TEST(vtkQuadMeshSmoothing, SmoothsWithoutFoldingAndKeepsTheCurves)
   for (const char* name : { "NumberOfIterations: 30\n",
          "RelaxationFactor: 1\n",
          "MaxSurfaceDistance: 0.01\n",
-         "RectangleWeight: 0.8\n",
+         "RectangleWeight: 0.85\n",
          "SolveInterval: 2\n",
          "UntangleSweeps: 10\n",
          "SnapTolerance: 0.01\n" })
@@ -505,14 +505,14 @@ TEST(vtkTemplateQuadRemesher, OneFilterFromTrianglesToSmoothedQuads)
             << s.MeanAngleDeviation << " degrees, " << s.FoldedCorners << " folded corners\n";
   std::ostringstream os;
   remesher->Print(os);
-  EXPECT_NE(os.str().find("RectangleWeight: 0.8\n"), std::string::npos) << os.str();
+  EXPECT_NE(os.str().find("RectangleWeight: 0.85\n"), std::string::npos) << os.str();
   // The rectangle weight reaches stage 4: plain averaging leaves the corners less square (13.7
-  // degrees against 8.7).
+  // degrees against 7.8).
   remesher->SetRectangleWeight(0.0);
   ASSERT_EQ(remesher->GetExecutive()->Update(), 1);
   const QuadStats plain = expectValidQuadMesh(remesher->GetOutput(), 0, true, "hexnut averaged");
   EXPECT_GT(plain.MeanAngleDeviation, s.MeanAngleDeviation + 2.0);
-  remesher->SetRectangleWeight(0.8);
+  remesher->SetRectangleWeight(0.85);
   // A stage's error is the remesher's, with an empty output.
   remesher->AutoInsertSitesOff();
   vtkNew<ErrorCatcher> errors;
@@ -629,15 +629,15 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
       const double hausdorff = fd->GetArray("RelativeHausdorffDistance")->GetComponent(0, 0);
       EXPECT_EQ(inverted, 0) << name;
       EXPECT_LE(hausdorff, name == "mech-holes-shark-sharp40" ? 0.013 : 0.01005) << name;
-      const std::map<std::string, double> today = { { "armadillo-sites48", 8.5 },
-        { "bunny-sites16", 6.6 },
-        { "camelhead-sites12", 6.0 },
-        { "eight-sites16", 6.1 },
-        { "fandisk-sharp40", 19.9 },
-        { "fertility-sites24", 8.8 },
-        { "mech-holes-shark-sharp40", 14.9 },
-        { "rocker-arm-sharp40", 10.4 },
-        { "rocker-arm-sites24", 8.6 } };
+      const std::map<std::string, double> today = { { "armadillo-sites48", 8.1 },
+        { "bunny-sites16", 6.4 },
+        { "camelhead-sites12", 5.6 },
+        { "eight-sites16", 5.6 },
+        { "fandisk-sharp40", 19.4 },
+        { "fertility-sites24", 8.5 },
+        { "mech-holes-shark-sharp40", 14.4 },
+        { "rocker-arm-sharp40", 9.9 },
+        { "rocker-arm-sites24", 8.0 } };
       ASSERT_TRUE(today.count(name)) << name << ": a new case needs its deviation here";
       EXPECT_LT(s.MeanAngleDeviation, today.at(name) + 0.5) << name;
       EXPECT_LT(fd->GetArray("RelativeFeatureAlignmentError")->GetComponent(0, 0), 1e-6) << name;
