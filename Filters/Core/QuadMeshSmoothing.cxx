@@ -462,7 +462,7 @@ private:
     for (int q = 0; q < m; ++q)
     {
       this->measure(q);
-      if (this->QuadMeasured[q] != Measured::Valid || !(this->QuadWorst[q] > 0.0))
+      if (!(this->QuadWorst[q] > 0.0)) // positive only when valid and along the surface
       {
         continue;
       }
@@ -497,7 +497,7 @@ private:
     const int kind = this->Constraints[v].Kind;
     constexpr double poor = 0.3;
     const auto fitted = [&](int q) { return this->Rectangles.Fitted[q] != 0; };
-    const auto wellShaped = [&](int q) { return fitted(q) && this->QuadWorst[q] > poor; };
+    const auto wellShaped = [&](int q) { return this->QuadWorst[q] > poor; };
     const auto& around = this->Around[v];
     if (kind == PointConstraint::Fixed || !(w > 0.0) ||
       !std::all_of(around.begin(), around.end(), fitted) ||

@@ -847,6 +847,21 @@ TEST(QuadMeshSmoothing, OneSolvedSweepReachesTheAveragingsFixedPoint)
   EXPECT_LT(solved, 0.1 * local);
 }
 
+namespace
+{
+/// The sum of the squared distances between the corresponding corners of two quads.
+double squaredDistance(const std::array<Eigen::Vector3d, 4>& a,
+  const std::array<Eigen::Vector3d, 4>& b)
+{
+  double sum = 0.0;
+  for (int c = 0; c < 4; ++c)
+  {
+    sum += (a[c] - b[c]).squaredNorm();
+  }
+  return sum;
+}
+} // namespace
+
 TEST(NearestRectangle, KeepsARectangleAndSquaresAParallelogram)
 {
   // A 3 x 1 rectangle turned 30 degrees in a tilted plane is its own nearest rectangle.
@@ -870,14 +885,7 @@ TEST(NearestRectangle, KeepsARectangleAndSquaresAParallelogram)
   };
   const std::array<Eigen::Vector3d, 4> fit = nearestRectangle(sheared, n);
   const auto residual = [&](const std::array<Eigen::Vector3d, 4>& r)
-  {
-    double sum = 0.0;
-    for (int c = 0; c < 4; ++c)
-    {
-      sum += (r[c] - sheared[c]).squaredNorm();
-    }
-    return sum;
-  };
+  { return squaredDistance(r, sheared); };
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero(), fitCentroid = Eigen::Vector3d::Zero();
   for (int c = 0; c < 4; ++c)
   {
@@ -929,14 +937,7 @@ TEST(NearestRectangle, NoRectangleInItsPlaneIsNearerToARandomQuad)
     const Eigen::Vector3d n = (quad[2] - quad[0]).cross(quad[3] - quad[1]).normalized();
     const Eigen::Vector3d center = (quad[0] + quad[1] + quad[2] + quad[3]) / 4.0;
     const auto residual = [&](const std::array<Eigen::Vector3d, 4>& r)
-    {
-      double sum = 0.0;
-      for (int c = 0; c < 4; ++c)
-      {
-        sum += (r[c] - quad[c]).squaredNorm();
-      }
-      return sum;
-    };
+    { return squaredDistance(r, quad); };
     const std::array<Eigen::Vector3d, 4> fit = nearestRectangle(quad, n);
     const Eigen::Vector3d t1 = n.unitOrthogonal(), t2 = n.cross(t1);
     double best = std::numeric_limits<double>::infinity();
