@@ -158,16 +158,20 @@ bool deepestPlace(const std::vector<Eigen::Vector3d>& points,
 /// Stage 4's coverage of the surface: every surface sample belongs to its nearest quad, and no
 /// move may take it farther from the quads around the moved point than the limit (or than it was,
 /// if farther), so the averaging cannot pull the mesh off tips and ridges it cannot follow; the
-/// points of a quad farther than the limit from one of its samples are pulled towards it.
+/// points of a quad farther than the limit from one of its samples are pulled towards it (by twice
+/// the gap; a point on a curve by the whole way to the sample, which its curve's projection turns
+/// into a slide along the curve).
 class SurfaceCoverage
 {
 public:
   SurfaceCoverage(const std::vector<std::array<int, 4>>& quads,
     const std::vector<std::vector<int>>& around,
     const std::vector<Eigen::Vector3d>& samples,
+    const std::vector<PointConstraint>& constraints,
     double limit)
     : Quads(quads)
     , Around(around)
+    , Constraints(constraints)
     , Samples(samples)
     , Limit(limit)
     , QuadSamples(quads.size())
@@ -232,7 +236,11 @@ public:
           2.0 * (this->Samples[s] - closestPointOnQuad(this->Samples[s], points, quad));
         for (int v : quad)
         {
-          this->Pull[v] = gap.norm() > this->Pull[v].norm() ? gap : this->Pull[v];
+          // A curve point slides to where its curve passes closest to the sample: twice the gap
+          // would be across the curve, not along it.
+          const Eigen::Vector3d pull =
+            this->Constraints[v].Kind >= 0 ? Eigen::Vector3d(this->Samples[s] - points[v]) : gap;
+          this->Pull[v] = pull.norm() > this->Pull[v].norm() ? pull : this->Pull[v];
         }
       }
     }
@@ -299,6 +307,7 @@ private:
 
   const std::vector<std::array<int, 4>>& Quads;
   const std::vector<std::vector<int>>& Around; ///< the quads at every point
+  const std::vector<PointConstraint>& Constraints;
   const std::vector<Eigen::Vector3d>& Samples;
   const double Limit;
   std::vector<int> SampleQuad;               ///< per sample, -1 when coverage is off
@@ -334,7 +343,7 @@ public:
     , Around(points.size())
     , PointNormal(points.size())
     , PointFace(points.size(), -1)
-    , Coverage(quads, this->Around, surfaceSamples, options.MaxSurfaceDistance)
+    , Coverage(quads, this->Around, surfaceSamples, constraints, options.MaxSurfaceDistance)
     , QuadWorst(quads.size(), 0.0)
     , QuadMeasured(quads.size(), Measured::Stale)
     , Unknown(points.size(), -1)
@@ -734,10 +743,17 @@ private:
         }
         // A point pulled toward an uncovered sample takes the local target: against the solved
         // one, which moves all its neighbours too, the pull does not win (mech-holes-shark kept
-        // a sample at 1.31 % of the diagonal, rather than within 1 %, solving every 2 sweeps).
-        const bool solved = global && this->Unknown[v] >= 0 && this->Coverage.pull(v).isZero();
-        const Eigen::Vector3d target =
-          (solved ? relaxed[v] : this->averagingTarget(v)) + this->Coverage.pull(v);
+        // a sample at 1.31 % of the diagonal, rather than within 1 %, solving every 2 sweeps). A
+        // curve point so pulled heads for the sample alone: the average of its neighbours along
+        // the curve draws it back (mech-holes-shark's boundary spike stayed at 1.14 %).
+        const Eigen::Vector3d& pull = this->Coverage.pull(v);
+        const bool solved = global && this->Unknown[v] >= 0 && pull.isZero();
+        Eigen::Vector3d target = this->Points[v];
+        if (this->Constraints[v].Kind < 0 || pull.isZero())
+        {
+          target = solved ? relaxed[v] : this->averagingTarget(v);
+        }
+        target += pull;
         const double moved = this->moveToward(v, target);
         report.RejectedMoves += moved < 0.0;
         largest = std::max(largest, moved);

@@ -19,7 +19,8 @@
 // dropped: no fold-overs are created. So is a move that leaves a surface sample (a vertex of the
 // input) farther than MaxSurfaceDistance from the quads around the point, and farther than before:
 // averaging alone slides the mesh off tips and thin ridges, shaving them; and the points of a quad
-// farther than that from its nearest samples are pulled towards them.
+// farther than that from its nearest samples are pulled towards them (a curve point straight to
+// where its curve passes closest, leaving its average aside).
 // Free points average their neighbours laid into their tangent plane at their true distances;
 // every SolveInterval sweeps they head for the averaging's fixed point (edges and rectangles), one
 // sparse solve instead (but those pulled toward an uncovered sample).

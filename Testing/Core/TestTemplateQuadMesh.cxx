@@ -1189,6 +1189,50 @@ TEST(QuadMeshSmoothing, CurvePointsSlideUnderTheColumnsOfRectangles)
   EXPECT_LT(only, 0.1);
 }
 
+TEST(QuadMeshSmoothing, CurvePointsSlideOntoATipOfTheirCurve)
+{
+  // An 8 x 8 flat grid whose bottom row lies on a curve with a spike, (0, 0) -> (1, -1.5) ->
+  // (8, 0), the rest of the border held: the spike's tip, between the held corner and the first
+  // curve point, is 0.71 from the quads. The pull toward it slides that curve point along the
+  // curve until the tip is within the limit (pulled across the curve, as a free point is, it
+  // stayed 0.13 away, held back by the averaging along the curve; so did mech-holes-shark's
+  // boundary spike, 1.24 % of the diagonal from the quads).
+  const int side = 9;
+  FlatGrid grid(side);
+  const Eigen::Vector3d tip(1.0, -1.5, 0.0);
+  const std::vector<std::vector<Eigen::Vector3d>> curves = {
+    { Eigen::Vector3d(0, 0, 0), tip, Eigen::Vector3d(side - 1, 0, 0) }
+  };
+  for (int i = 1; i < side - 1; ++i)
+  {
+    grid.Points[i] = closestPointOnPolyline(curves[0], grid.Points[i]);
+    grid.Constraints[i].Kind = 0;
+  }
+  const auto tipDistance = [&](const std::vector<Eigen::Vector3d>& points)
+  {
+    std::vector<int> quad;
+    std::vector<double> distance;
+    EXPECT_TRUE(nearestQuads(points, grid.Quads, { tip }, quad, &distance).ok());
+    return distance[0];
+  };
+  std::vector<Eigen::Vector3d> points = grid.Points;
+  QuadMeshSmoothingOptions options;
+  options.MaxSurfaceDistance = 0.1;
+  QuadMeshSmoothingReport report;
+  ASSERT_TRUE(smoothQuadMesh(
+    points, grid.Quads, grid.Constraints, curves, ontoPlane, { tip }, options, report)
+                .ok());
+  const double before = tipDistance(grid.Points), after = tipDistance(points);
+  std::cout << "the tip from the quads: " << before << " before smoothing, " << after << " after\n";
+  EXPECT_GT(before, 0.7);
+  EXPECT_LE(after, options.MaxSurfaceDistance);
+  for (int i = 1; i < side - 1; ++i)
+  {
+    EXPECT_LT((closestPointOnPolyline(curves[0], points[i]) - points[i]).norm(), 1e-12)
+      << "curve point " << i << " left its curve";
+  }
+}
+
 TEST(QuadMeshSmoothing, KeepsTheCubesCornersCovered)
 {
   // A cube with a site at each face centre: every base triangle covers a corner, which the quads

@@ -600,10 +600,9 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
   // The acceptance, case by case, at the automatic resolution: all-quad, manifold, closed
   // where the input is, the input's Euler characteristic, every curve reproduced, no inverted quad
   // (fandisk's concave corners between curves among them), and the surface within 1 % of the
-  // diagonal of the quads (but mech-holes-shark, 1.24 %: a spike of its boundary between two quad
-  // points). The mean corner deviation stays within half a degree of today's (before stage 4's
-  // rectangle pull it was 9.0-14.6 degrees on the organic models and rocker-arm, 21.5 and 26.3 on
-  // mech-holes-shark and fandisk).
+  // diagonal of the quads (mech-holes-shark's boundary spike among them). The mean corner deviation
+  // stays within half a degree of today's (before stage 4's rectangle pull it was 9.0-14.6 degrees
+  // on the organic models and rocker-arm, 21.5 and 26.3 on mech-holes-shark and fandisk).
   const bool shared = forEachSharedCase(
     [](const std::string& name,
       vtkPolyData* mesh,
@@ -628,14 +627,14 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
       const double inverted = fd->GetArray("ScaledJacobianBelow0")->GetComponent(0, 0);
       const double hausdorff = fd->GetArray("RelativeHausdorffDistance")->GetComponent(0, 0);
       EXPECT_EQ(inverted, 0) << name;
-      EXPECT_LE(hausdorff, name == "mech-holes-shark-sharp40" ? 0.013 : 0.01005) << name;
+      EXPECT_LE(hausdorff, 0.01005) << name;
       const std::map<std::string, double> today = { { "armadillo-sites48", 8.1 },
         { "bunny-sites16", 6.4 },
         { "camelhead-sites12", 5.6 },
         { "eight-sites16", 5.6 },
         { "fandisk-sharp40", 19.4 },
         { "fertility-sites24", 8.5 },
-        { "mech-holes-shark-sharp40", 14.4 },
+        { "mech-holes-shark-sharp40", 14.5 },
         { "rocker-arm-sharp40", 9.9 },
         { "rocker-arm-sites24", 8.0 } };
       ASSERT_TRUE(today.count(name)) << name << ": a new case needs its deviation here";
