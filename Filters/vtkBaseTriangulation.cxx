@@ -139,6 +139,10 @@ int vtkBaseTriangulation::ExecuteStage(const tqm::SurfaceMesh& mesh,
   vtkPolyData*,
   vtkPolyData* output)
 {
+  this->InitialLaplacianSeconds = this->InitialFactorizationSeconds = this->InitialSolveSeconds =
+    0.0;
+  this->HarmonicSeconds = this->TriangulationSeconds = this->InsertionSeconds = 0.0;
+  this->LayoutSeconds = 0.0; // a failed run reports none
   if (!mesh.orientedConsistently())
   {
     vtkErrorMacro(<< "the input mesh is not consistently oriented (use vtkPolyDataNormals)");
@@ -184,6 +188,10 @@ int vtkBaseTriangulation::ExecuteStage(const tqm::SurfaceMesh& mesh,
   this->InitialLaplacianSeconds = result.First.LaplacianSeconds;
   this->InitialFactorizationSeconds = result.First.FactorSeconds;
   this->InitialSolveSeconds = result.First.SolveSeconds;
+  this->HarmonicSeconds = result.HarmonicSeconds;
+  this->TriangulationSeconds = result.TriangulationSeconds;
+  this->InsertionSeconds = result.InsertionSeconds;
+  this->LayoutSeconds = result.LayoutSeconds;
   return 1;
 }
 

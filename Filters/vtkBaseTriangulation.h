@@ -103,6 +103,16 @@ public:
   vtkGetMacro(InitialSolveSeconds, double);
   ///@}
 
+  ///@{
+  /// Wall-clock seconds of the last run's phases, summed over its rounds: the harmonic functions
+  /// (stage 1 and its incremental updates), labelling and extracting T, choosing the sites to
+  /// insert, and the patch layouts (built for every valid T, which an improvement may follow).
+  vtkGetMacro(HarmonicSeconds, double);
+  vtkGetMacro(TriangulationSeconds, double);
+  vtkGetMacro(InsertionSeconds, double);
+  vtkGetMacro(LayoutSeconds, double);
+  ///@}
+
 protected:
   vtkBaseTriangulation();
   ~vtkBaseTriangulation() override = default;
@@ -119,6 +129,10 @@ protected:
   double InitialLaplacianSeconds = 0.0;
   double InitialFactorizationSeconds = 0.0;
   double InitialSolveSeconds = 0.0;
+  double HarmonicSeconds = 0.0;
+  double TriangulationSeconds = 0.0;
+  double InsertionSeconds = 0.0;
+  double LayoutSeconds = 0.0;
 
 private:
   vtkBaseTriangulation(const vtkBaseTriangulation&) = delete;

@@ -362,6 +362,17 @@ TEST(tqmesh, RunsTheWholePipelineByDefault)
   EXPECT_EQ(report["decomposition"]["cells"].size(), 27u);
   EXPECT_GT(report["harmonicSeconds"]["solves"].asDouble(), 0.0);
   EXPECT_FALSE(report["seconds"].isMember("harmonic"));
+  // Stage 2's phases add up to no more than the stage (each is timed inside it).
+  double phases = 0.0;
+  for (const char* phase : { "harmonic", "triangulation", "insertion", "layout" })
+  {
+    ASSERT_TRUE(report["baseSeconds"].isMember(phase)) << phase;
+    EXPECT_GE(report["baseSeconds"][phase].asDouble(), 0.0) << phase;
+    phases += report["baseSeconds"][phase].asDouble();
+  }
+  EXPECT_GT(report["baseSeconds"]["harmonic"].asDouble(), 0.0);
+  EXPECT_GT(report["baseSeconds"]["layout"].asDouble(), 0.0);
+  EXPECT_LE(phases, report["seconds"]["base"].asDouble());
   EXPECT_NE(run.Out.find("dual is a triangulation"), std::string::npos) << run.Out;
   std::string error;
   auto mesh = tqmesh::readMesh(output, error);

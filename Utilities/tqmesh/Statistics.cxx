@@ -145,6 +145,18 @@ void Statistics::setHarmonicTimings(double laplacian, double factorization, doub
   detail["solves"] = solves;
 }
 
+void Statistics::setBaseTimings(double harmonic,
+  double triangulation,
+  double insertion,
+  double layout)
+{
+  Json::Value& detail = this->Root["baseSeconds"];
+  detail["harmonic"] = harmonic;
+  detail["triangulation"] = triangulation;
+  detail["insertion"] = insertion;
+  detail["layout"] = layout;
+}
+
 void Statistics::setBaseTriangulation(vtkPolyData* triangulation, vtkPolyData* patches)
 {
   vtkFieldData* fd = triangulation->GetFieldData();

@@ -24,6 +24,8 @@ public:
   void setDecomposition(vtkPolyData* decomposition, const std::string& prefix = std::string());
   /// Stage 1's solver timings.
   void setHarmonicTimings(double laplacian, double factorization, double solves);
+  /// Stage 2's phases ("baseSeconds"), summed over its rounds.
+  void setBaseTimings(double harmonic, double triangulation, double insertion, double layout);
   /// Stage 2: counts of T, its Euler characteristic, the inserted sites and rounds, and the size
   /// of the patch layout (vtkBaseTriangulation's two outputs).
   void setBaseTriangulation(vtkPolyData* triangulation, vtkPolyData* patches);

@@ -357,6 +357,10 @@ int main(int argc, char* argv[])
     stats.setHarmonicTimings(base->GetInitialLaplacianSeconds(),
       base->GetInitialFactorizationSeconds(),
       base->GetInitialSolveSeconds());
+    stats.setBaseTimings(base->GetHarmonicSeconds(),
+      base->GetTriangulationSeconds(),
+      base->GetInsertionSeconds(),
+      base->GetLayoutSeconds());
     stats.setBaseTriangulation(result, base->GetPatchLayout());
     stats.addStageTime("base", clock.lap());
   }
