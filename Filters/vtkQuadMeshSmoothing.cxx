@@ -133,7 +133,7 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   tqm::QuadMeshSmoothingOptions options;
   options.Iterations = this->NumberOfIterations;
   options.Relaxation = this->RelaxationFactor;
-  options.Tolerance = this->ConvergenceTolerance * mesh.boundingBoxDiagonal();
+  options.Tolerance = this->ConvergenceTolerance;
   options.MaxSurfaceDistance = this->MaxSurfaceDistance * mesh.boundingBoxDiagonal();
   options.RectangleWeight = this->RectangleWeight;
   options.SolveInterval = this->SolveInterval;

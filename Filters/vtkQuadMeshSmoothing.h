@@ -19,8 +19,8 @@
  * from the quads (the averaging would pull the mesh off tips); the points of quads that far from a
  * surface vertex are pulled towards it. Every SolveInterval-th sweep heads for the averaging's
  * fixed point, solved at once; before and after the sweeps the points of folded quads are
- * untangled. Iterations stop early once no point moves farther than ConvergenceTolerance times the
- * bounding-box diagonal. See tqm::smoothQuadMesh.
+ * untangled. Iterations stop early once the points' mean move over a cycle of SolveInterval sweeps
+ * falls below ConvergenceTolerance times the mean edge length. See tqm::smoothQuadMesh.
  *
  * Output: the quad mesh with its points moved, every array kept. Field data "SmoothingIterations"
  * and "RejectedMoves".
@@ -40,7 +40,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Most sweeps over the points. Range [0, 1000], default 30.
+  /// Most sweeps over the points. Range [0, 1000], default 60.
   vtkSetClampMacro(NumberOfIterations, int, 0, 1000);
   vtkGetMacro(NumberOfIterations, int);
   ///@}
@@ -53,8 +53,9 @@ public:
   ///@}
 
   ///@{
-  /// Stop when no point moves farther than this fraction of the bounding-box diagonal. Range
-  /// [0, 1], default 1e-6.
+  /// Stop when the points' mean move over a cycle of SolveInterval sweeps falls below this
+  /// fraction of the mean edge length. Range [0, 1], default 0.0075 (see
+  /// tqm::QuadMeshSmoothingOptions::Tolerance).
   vtkSetClampMacro(ConvergenceTolerance, double, 0.0, 1.0);
   vtkGetMacro(ConvergenceTolerance, double);
   ///@}
@@ -110,9 +111,9 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int NumberOfIterations = 30;
+  int NumberOfIterations = 60;
   double RelaxationFactor = 1.0;
-  double ConvergenceTolerance = 1e-6;
+  double ConvergenceTolerance = 0.0075;
   double MaxSurfaceDistance = 0.01;
   double RectangleWeight = 0.85;
   int SolveInterval = 2;

@@ -64,7 +64,7 @@ public:
   ///@}
 
   ///@{
-  /// Stage 4 (see vtkQuadMeshSmoothing). Defaults 30, 1, 0.85, 0.01.
+  /// Stage 4 (see vtkQuadMeshSmoothing). Defaults 60, 1, 0.85, 0.01.
   vtkSetClampMacro(NumberOfIterations, int, 0, 1000);
   vtkGetMacro(NumberOfIterations, int);
   vtkSetClampMacro(RelaxationFactor, double, 0.01, 1.0);
@@ -94,7 +94,7 @@ protected:
   double Lambda = 10.0;
   bool ConvexPairsOnly = true;
   bool AdaptiveResolution = false;
-  int NumberOfIterations = 30;
+  int NumberOfIterations = 60;
   double RelaxationFactor = 1.0;
   double RectangleWeight = 0.85;
   double MaxSurfaceDistance = 0.01;

@@ -714,6 +714,8 @@ private:
   {
     std::vector<Eigen::Vector3d> relaxed;
     std::optional<TangentPlaneSystem> system; // set up at the first solved sweep
+    double cycleMoved = 0.0;                  // the moves' lengths since the last solved sweep
+    long cycleMoves = 0;                      // and how many points could move
     for (int iteration = 0; iteration < this->Options.Iterations; ++iteration)
     {
       this->Coverage.follow(this->Points);
@@ -741,6 +743,7 @@ private:
         {
           continue;
         }
+        ++cycleMoves;
         // A point pulled toward an uncovered sample takes the local target: against the solved
         // one, which moves all its neighbours too, the pull does not win (mech-holes-shark kept
         // a sample at 1.31 % of the diagonal, rather than within 1 %, solving every 2 sweeps). A
@@ -757,6 +760,7 @@ private:
         const double moved = this->moveToward(v, target);
         report.RejectedMoves += moved < 0.0;
         largest = std::max(largest, moved);
+        cycleMoved += std::max(0.0, moved);
       }
       report.Iterations = iteration + 1;
       report.LastMove = largest;
@@ -764,12 +768,34 @@ private:
       {
         return false;
       }
-      if (largest < this->Options.Tolerance)
+      // Converged when the points' mean move over a cycle (a solved sweep and the local ones up to
+      // the next) is below Tolerance of the mean edge. (The largest move is no test: a few points
+      // at the surface-distance limit, pulled and pushed back, move half an edge every sweep.)
+      if ((iteration + 1) % std::max(1, this->Options.SolveInterval) == 0)
       {
-        break;
+        report.MeanMove = cycleMoves > 0 ? cycleMoved / (cycleMoves * this->meanEdgeLength()) : 0.0;
+        if (report.MeanMove < this->Options.Tolerance)
+        {
+          break;
+        }
+        cycleMoved = 0.0;
+        cycleMoves = 0;
       }
     }
     return true;
+  }
+
+  double meanEdgeLength() const
+  {
+    double sum = 0.0;
+    for (const auto& q : this->Quads)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        sum += (this->Points[q[(c + 1) % 4]] - this->Points[q[c]]).norm();
+      }
+    }
+    return this->Quads.empty() ? 1.0 : sum / (4.0 * static_cast<double>(this->Quads.size()));
   }
 
   /// Moves point v toward `target` (Relaxation of the way, else half of that, up to four times)

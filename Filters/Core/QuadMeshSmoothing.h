@@ -24,7 +24,8 @@
 // Free points average their neighbours laid into their tangent plane at their true distances;
 // every SolveInterval sweeps they head for the averaging's fixed point (edges and rectangles), one
 // sparse solve instead (but those pulled toward an uncovered sample).
-// Iterations stop early when the largest move falls below Tolerance. Before and after them, the
+// Iterations stop early when the points' mean move over a cycle of SolveInterval sweeps falls
+// below Tolerance of the mean edge length. Before and after them, the
 // points of quads folded or nearly so (worst scaled Jacobian below 0.05) are untangled
 // (UntangleSweeps sweeps): a free point goes to the Chebyshev centre of the half-planes its quads'
 // corners need in its tangent plane when that betters its worst quad, else every point tries short
@@ -47,9 +48,15 @@ namespace tqm
 
 struct QuadMeshSmoothingOptions
 {
-  int Iterations = 30;     ///< at most this many sweeps
+  int Iterations = 60;     ///< at most this many sweeps
   double Relaxation = 1.0; ///< fraction of the way to the target, in (0, 1]
-  double Tolerance = 1e-6; ///< stop when no point moves farther (absolute length)
+  /// Stop when the points' mean move over a cycle (a solved sweep and the local ones up to the
+  /// next) falls below this fraction of the mean edge length. The rectangles' fits and the solves
+  /// converge slowly (like as-rigid-as-possible's local and global steps): on the shared cases
+  /// 30 sweeps left 0.1-0.6 degrees of mean corner deviation that 60 take (armadillo 8.1 -> 7.5,
+  /// rocker-arm-sites 8.0 -> 7.6; fertility Loop-subdivided 3 times 9.4 -> 7.7); at 0.0075 the
+  /// smaller ones stop after 30-46 sweeps, 100 sweeps gain 0.1 more.
+  double Tolerance = 0.0075;
   /// Every this many sweeps (from the first), one sweep moves the free points toward the
   /// averaging's fixed point, solved at once in their tangent planes (the long waves local
   /// averaging is slow to smooth out); 0: never.
@@ -77,6 +84,7 @@ struct QuadMeshSmoothingReport
   int Iterations = 0;    ///< sweeps done
   int RejectedMoves = 0; ///< averaging moves dropped (a fold-over, or the surface uncovered)
   double LastMove = 0.0; ///< largest move of the last sweep
+  double MeanMove = 0.0; ///< the last cycle's mean move, relative to the mean edge length
 };
 
 /// How a point may move.

@@ -376,9 +376,12 @@
         <Documentation>The features the quads were made for, whose curves points slide on.</Documentation>
       </InputProperty>
       <IntVectorProperty name="NumberOfIterations" command="SetNumberOfIterations"
-        number_of_elements="1" default_values="30">
+        number_of_elements="1" default_values="60">
         <IntRangeDomain name="range" min="0" max="1000"/>
-        <Documentation>Most sweeps over the points. Default 30.</Documentation>
+        <Documentation>
+          Most sweeps over the points (fewer once they converge, see ConvergenceTolerance).
+          Default 60.
+        </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="RelaxationFactor" command="SetRelaxationFactor"
         number_of_elements="1" default_values="1">
@@ -422,11 +425,12 @@
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="ConvergenceTolerance" command="SetConvergenceTolerance"
-        number_of_elements="1" default_values="1e-6" panel_visibility="advanced">
+        number_of_elements="1" default_values="0.0075" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>
-          Stop when no point moves farther than this fraction of the bounding-box diagonal.
-          Default 1e-6.
+          Stop when the points' mean move over a cycle of SolveInterval sweeps (the solved one and
+          the local ones after it) falls below this fraction of the mean edge length. Default
+          0.0075.
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="SnapTolerance" command="SetSnapTolerance"
@@ -564,9 +568,12 @@
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfIterations" command="SetNumberOfIterations"
-        number_of_elements="1" default_values="30">
+        number_of_elements="1" default_values="60">
         <IntRangeDomain name="range" min="0" max="1000"/>
-        <Documentation>Stage 4: smoothing sweeps. Default 30.</Documentation>
+        <Documentation>
+          Stage 4: most smoothing sweeps (fewer once the points' mean move per cycle falls below
+          0.0075 of the mean edge). Default 60.
+        </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="RelaxationFactor" command="SetRelaxationFactor"
         number_of_elements="1" default_values="1" panel_visibility="advanced">

@@ -1136,6 +1136,33 @@ TEST(QuadMeshSmoothing, RectanglesKeepTheCornersSquareWhereAveragingEvensTheEdge
   EXPECT_LT(rectangles, 0.5);
 }
 
+TEST(QuadMeshSmoothing, StopsOnceTheMeanMoveIsBelowTheTolerance)
+{
+  // A shaken flat grid settles: with a tolerance the sweeps stop at the end of the first cycle
+  // (a solved sweep and the local one after it) whose mean move is below it, well before the
+  // limit; without one they go on to the limit.
+  const FlatGrid grid(11);
+  const auto smoothed = [&](double tolerance)
+  {
+    std::vector<Eigen::Vector3d> points = grid.shaken(0.3);
+    QuadMeshSmoothingOptions options;
+    options.Iterations = 200;
+    options.Tolerance = tolerance;
+    QuadMeshSmoothingReport report;
+    EXPECT_TRUE(
+      smoothQuadMesh(points, grid.Quads, grid.Constraints, {}, ontoPlane, {}, options, report)
+        .ok());
+    return report;
+  };
+  const QuadMeshSmoothingReport converged = smoothed(1e-3), all = smoothed(0.0);
+  std::cout << "sweeps: " << converged.Iterations << " to a mean move of " << converged.MeanMove
+            << " edges, " << all.Iterations << " without a tolerance\n";
+  EXPECT_LT(converged.Iterations, 100);
+  EXPECT_EQ(converged.Iterations % QuadMeshSmoothingOptions().SolveInterval, 0);
+  EXPECT_LT(converged.MeanMove, 1e-3);
+  EXPECT_EQ(all.Iterations, 200);
+}
+
 TEST(QuadMeshSmoothing, CurvePointsSlideUnderTheColumnsOfRectangles)
 {
   // A 10 x 10 flat grid whose columns crowd to the left (x = 10 (0.7 t + 0.3 t^2)) but whose bottom
@@ -1168,6 +1195,7 @@ TEST(QuadMeshSmoothing, CurvePointsSlideUnderTheColumnsOfRectangles)
     QuadMeshSmoothingOptions options;
     options.RectangleWeight = weight;
     options.Iterations = 300;
+    options.Tolerance = 0.0; // all the way: the rectangles alone line up slowly
     QuadMeshSmoothingReport report;
     EXPECT_TRUE(
       smoothQuadMesh(points, grid.Quads, grid.Constraints, curves, ontoPlane, {}, options, report)

@@ -463,7 +463,7 @@ TEST(vtkQuadMeshSmoothing, SmoothsWithoutFoldingAndKeepsTheCurves)
   EXPECT_GT(smoothed->GetFieldData()->GetArray("SmoothingIterations")->GetComponent(0, 0), 0);
   std::ostringstream os;
   smoothing->Print(os);
-  for (const char* name : { "NumberOfIterations: 30\n",
+  for (const char* name : { "NumberOfIterations: 60\n",
          "RelaxationFactor: 1\n",
          "MaxSurfaceDistance: 0.01\n",
          "RectangleWeight: 0.85\n",
@@ -628,15 +628,15 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
       const double hausdorff = fd->GetArray("RelativeHausdorffDistance")->GetComponent(0, 0);
       EXPECT_EQ(inverted, 0) << name;
       EXPECT_LE(hausdorff, 0.01005) << name;
-      const std::map<std::string, double> today = { { "armadillo-sites48", 8.1 },
-        { "bunny-sites16", 6.4 },
-        { "camelhead-sites12", 5.6 },
-        { "eight-sites16", 5.6 },
-        { "fandisk-sharp40", 19.4 },
+      const std::map<std::string, double> today = { { "armadillo-sites48", 7.5 },
+        { "bunny-sites16", 6.3 },
+        { "camelhead-sites12", 5.3 },
+        { "eight-sites16", 5.5 },
+        { "fandisk-sharp40", 19.2 },
         { "fertility-sites24", 8.5 },
         { "mech-holes-shark-sharp40", 14.5 },
-        { "rocker-arm-sharp40", 9.9 },
-        { "rocker-arm-sites24", 8.0 } };
+        { "rocker-arm-sharp40", 9.8 },
+        { "rocker-arm-sites24", 7.6 } };
       ASSERT_TRUE(today.count(name)) << name << ": a new case needs its deviation here";
       EXPECT_LT(s.MeanAngleDeviation, today.at(name) + 0.5) << name;
       EXPECT_LT(fd->GetArray("RelativeFeatureAlignmentError")->GetComponent(0, 0), 1e-6) << name;

@@ -97,7 +97,7 @@ class Plugin(unittest.TestCase):
 
     def test_composite_filter(self):
         remesher = TemplateQuadRemesher(Input=self.mesh, Features=self.features)  # noqa: F821
-        self.assertEqual(remesher.NumberOfIterations, 30)
+        self.assertEqual(remesher.NumberOfIterations, 60)
         result = fetch(remesher)
         self.assert_all_quads_closed_genus_one(result)
         self.assertIn("Resolution", arrays(result))

@@ -55,7 +55,7 @@ const char* const usage =
   "                      base triangulation T; .obj .ply .stl .off get its triangles) or quads\n"
   "                      (the all-quad mesh of templates on T) or smooth (that mesh smoothed\n"
   "                      on the surface, all four stages) [smooth]\n"
-  "  --iterations N      smoothing sweeps, 0-1000 [30]\n"
+  "  --iterations N      most smoothing sweeps (fewer once converged), 0-1000 [60]\n"
   "  --max-surface-distance D  no smoothing move leaves an input vertex farther than D from\n"
   "                      the quads (relative to the bounding-box diagonal; 0: no limit) [0.01]\n"
   "  --rectangle-weight W  smoothing toward each quad's nearest rectangle (square corners)\n"
@@ -86,7 +86,7 @@ struct Options
   std::string Input, Features, Output, Stage = "smooth", Stats, Screenshot, Patches;
   std::string Matching = "default";
   int Resolution = 0; // automatic
-  int Iterations = 30;
+  int Iterations = 60;
   double Mu = 0.8, Lambda = 10.0;
   bool HarmonicFields = false;
   bool ConvexPairsOnly = true;
