@@ -731,6 +731,12 @@ TEST(QuadMeshStatistics, AFlatGridIsPerfect)
 
 namespace
 {
+Eigen::Vector3d ontoPlane(const Eigen::Vector3d& p, int&, Eigen::Vector3d& normal)
+{
+  normal = Eigen::Vector3d::UnitZ();
+  return Eigen::Vector3d(p.x(), p.y(), 0.0);
+}
+
 /// A square grid of unit quads in the plane z = 0 with `side` points a side, its border held.
 struct FlatGrid
 {
@@ -758,6 +764,19 @@ struct FlatGrid
     }
   }
 
+  /// Smooths `points` (the grid's, moved) on the plane; expects success.
+  QuadMeshSmoothingReport smooth(std::vector<Eigen::Vector3d>& points,
+    const QuadMeshSmoothingOptions& options,
+    const std::vector<std::vector<Eigen::Vector3d>>& curves = {},
+    const std::vector<Eigen::Vector3d>& samples = {}) const
+  {
+    QuadMeshSmoothingReport report;
+    EXPECT_TRUE(smoothQuadMesh(
+      points, this->Quads, this->Constraints, curves, ontoPlane, samples, options, report)
+                  .ok());
+    return report;
+  }
+
   /// The points, every inner one moved `amplitude` along a direction of its own (a fixed
   /// pseudo-random sequence: golden-angle turns).
   std::vector<Eigen::Vector3d> shaken(double amplitude) const
@@ -775,11 +794,6 @@ struct FlatGrid
   }
 };
 
-Eigen::Vector3d ontoPlane(const Eigen::Vector3d& p, int&, Eigen::Vector3d& normal)
-{
-  normal = Eigen::Vector3d::UnitZ();
-  return Eigen::Vector3d(p.x(), p.y(), 0.0);
-}
 } // namespace
 
 TEST(QuadMeshSmoothing, UntanglesAFoldedFlatGrid)
@@ -807,9 +821,7 @@ TEST(QuadMeshSmoothing, UntanglesAFoldedFlatGrid)
   ASSERT_EQ(folded(), 4);
   QuadMeshSmoothingOptions options;
   options.Iterations = 0;
-  QuadMeshSmoothingReport report;
-  ASSERT_TRUE(
-    smoothQuadMesh(points, grid.Quads, grid.Constraints, {}, ontoPlane, {}, options, report).ok());
+  grid.smooth(points, options);
   EXPECT_EQ(folded(), 0);
 }
 
@@ -829,9 +841,7 @@ TEST(QuadMeshSmoothing, OneSolvedSweepReachesTheAveragingsFixedPoint)
     options.SolveInterval = solveInterval;
     options.RectangleWeight = 0.0;
     options.SolveTolerance = 1e-3;
-    QuadMeshSmoothingReport report;
-    EXPECT_TRUE(
-      smoothQuadMesh(moved, grid.Quads, grid.Constraints, {}, ontoPlane, {}, options, report).ok());
+    grid.smooth(moved, options);
     double worst = 0.0;
     for (size_t v = 0; v < moved.size(); ++v)
     {
@@ -1110,10 +1120,7 @@ TEST(QuadMeshSmoothing, RectanglesKeepTheCornersSquareWhereAveragingEvensTheEdge
     QuadMeshSmoothingOptions options;
     options.Iterations = 200;
     options.RectangleWeight = weight;
-    QuadMeshSmoothingReport report;
-    EXPECT_TRUE(
-      smoothQuadMesh(points, grid.Quads, grid.Constraints, {}, ontoPlane, {}, options, report)
-        .ok());
+    grid.smooth(points, options);
     double sum = 0.0;
     for (const auto& q : grid.Quads)
     {
@@ -1148,11 +1155,7 @@ TEST(QuadMeshSmoothing, StopsOnceTheMeanMoveIsBelowTheTolerance)
     QuadMeshSmoothingOptions options;
     options.Iterations = 200;
     options.Tolerance = tolerance;
-    QuadMeshSmoothingReport report;
-    EXPECT_TRUE(
-      smoothQuadMesh(points, grid.Quads, grid.Constraints, {}, ontoPlane, {}, options, report)
-        .ok());
-    return report;
+    return grid.smooth(points, options);
   };
   const QuadMeshSmoothingReport converged = smoothed(1e-3), all = smoothed(0.0);
   std::cout << "sweeps: " << converged.Iterations << " to a mean move of " << converged.MeanMove
@@ -1196,10 +1199,7 @@ TEST(QuadMeshSmoothing, CurvePointsSlideUnderTheColumnsOfRectangles)
     options.RectangleWeight = weight;
     options.Iterations = 300;
     options.Tolerance = 0.0; // all the way: the rectangles alone line up slowly
-    QuadMeshSmoothingReport report;
-    EXPECT_TRUE(
-      smoothQuadMesh(points, grid.Quads, grid.Constraints, curves, ontoPlane, {}, options, report)
-        .ok());
+    grid.smooth(points, options, curves);
     double largest = 0.0;
     for (int i = 1; i < side - 1; ++i)
     {
@@ -1246,10 +1246,7 @@ TEST(QuadMeshSmoothing, CurvePointsSlideOntoATipOfTheirCurve)
   std::vector<Eigen::Vector3d> points = grid.Points;
   QuadMeshSmoothingOptions options;
   options.MaxSurfaceDistance = 0.1;
-  QuadMeshSmoothingReport report;
-  ASSERT_TRUE(smoothQuadMesh(
-    points, grid.Quads, grid.Constraints, curves, ontoPlane, { tip }, options, report)
-                .ok());
+  grid.smooth(points, options, curves, { tip });
   const double before = tipDistance(grid.Points), after = tipDistance(points);
   std::cout << "the tip from the quads: " << before << " before smoothing, " << after << " after\n";
   EXPECT_GT(before, 0.7);
