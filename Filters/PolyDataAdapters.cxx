@@ -213,6 +213,14 @@ vtkSmartPointer<vtkIntArray> intValue(const char* name, int value)
   return intArray(name, std::vector<int>{ value });
 }
 
+vtkSmartPointer<vtkDoubleArray> doubleValue(const char* name, double value)
+{
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->InsertNextValue(value);
+  return a;
+}
+
 Status meshAndFeaturesFromPolyData(vtkPolyData* surface,
   vtkPolyData* features,
   double tolerance,

@@ -6,6 +6,7 @@
 #include "FeatureSet.h"
 #include "SurfaceMesh.h"
 
+#include <vtkDoubleArray.h>
 #include <vtkIntArray.h>
 #include <vtkSmartPointer.h>
 
@@ -41,6 +42,9 @@ vtkSmartPointer<vtkIntArray> intArray(const char* name, const std::vector<int>& 
 
 /// A named one-value int array, for field data.
 vtkSmartPointer<vtkIntArray> intValue(const char* name, int value);
+
+/// A named one-value double array, for field data.
+vtkSmartPointer<vtkDoubleArray> doubleValue(const char* name, double value);
 
 /// Both inputs of a meshing filter: the surface (surfaceMeshFromPolyData) and the user's features
 /// (featureInputFromPolyData). Messages about the features start with "invalid features: ".

@@ -23,14 +23,6 @@ vtkStandardNewMacro(vtkQuadMeshQuality);
 
 namespace
 {
-vtkSmartPointer<vtkDoubleArray> doubleValue(const char* name, double value)
-{
-  auto a = vtkSmartPointer<vtkDoubleArray>::New();
-  a->SetName(name);
-  a->InsertNextValue(value);
-  return a;
-}
-
 /// One vtkMeshQuality quad measure, chosen by its SetQuadQualityMeasureTo...() (the enumeration
 /// differs between VTK 9.1 and 9.2), as a named cell array.
 vtkSmartPointer<vtkDataArray> quadMeasure(vtkPolyData* quads,
@@ -145,15 +137,15 @@ int vtkQuadMeshQuality::RequestData(vtkInformation*,
   }
   vtkFieldData* fd = output->GetFieldData();
   const double count = std::max<vtkIdType>(1, jacobian->GetNumberOfTuples());
-  fd->AddArray(doubleValue("MinScaledJacobian", jMin));
-  fd->AddArray(doubleValue("MeanScaledJacobian", jSum / count));
+  fd->AddArray(tqm::doubleValue("MinScaledJacobian", jMin));
+  fd->AddArray(tqm::doubleValue("MeanScaledJacobian", jSum / count));
   fd->AddArray(tqm::intValue("ScaledJacobianBelow03", below03));
   fd->AddArray(tqm::intValue("ScaledJacobianBelow0", below0));
-  fd->AddArray(doubleValue("MinCornerAngle", aMin));
-  fd->AddArray(doubleValue("MaxCornerAngle", aMax));
-  fd->AddArray(doubleValue("MeanCornerDeviation", s.MeanCornerDeviation));
-  fd->AddArray(doubleValue("P95CornerDeviation", s.P95CornerDeviation));
-  fd->AddArray(doubleValue("MaxCornerDeviation", s.MaxCornerDeviation));
+  fd->AddArray(tqm::doubleValue("MinCornerAngle", aMin));
+  fd->AddArray(tqm::doubleValue("MaxCornerAngle", aMax));
+  fd->AddArray(tqm::doubleValue("MeanCornerDeviation", s.MeanCornerDeviation));
+  fd->AddArray(tqm::doubleValue("P95CornerDeviation", s.P95CornerDeviation));
+  fd->AddArray(tqm::doubleValue("MaxCornerDeviation", s.MaxCornerDeviation));
   fd->AddArray(tqm::intValue("ExtraordinaryVertexCount", s.ExtraordinaryVertices));
   fd->AddArray(tqm::intValue("IrregularBoundaryVertexCount", s.IrregularBoundaryVertices));
   vtkNew<vtkIntArray> histogram;
@@ -168,8 +160,9 @@ int vtkQuadMeshQuality::RequestData(vtkInformation*,
   if (measuredAgainstSurface)
   {
     const double diagonal = mesh.boundingBoxDiagonal();
-    fd->AddArray(doubleValue("RelativeHausdorffDistance", s.HausdorffDistance / diagonal));
-    fd->AddArray(doubleValue("RelativeFeatureAlignmentError", s.FeatureAlignmentError / diagonal));
+    fd->AddArray(tqm::doubleValue("RelativeHausdorffDistance", s.HausdorffDistance / diagonal));
+    fd->AddArray(
+      tqm::doubleValue("RelativeFeatureAlignmentError", s.FeatureAlignmentError / diagonal));
   }
   return 1;
 }

@@ -169,6 +169,7 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   output->SetPoints(moved);
   output->GetFieldData()->AddArray(tqm::intValue("SmoothingIterations", report.Iterations));
   output->GetFieldData()->AddArray(tqm::intValue("RejectedMoves", report.RejectedMoves));
+  output->GetFieldData()->AddArray(tqm::doubleValue("SmoothingMeanMove", report.MeanMove));
   return 1;
 }
 

@@ -19,11 +19,13 @@
  * from the quads (the averaging would pull the mesh off tips); the points of quads that far from a
  * surface vertex are pulled towards it. Every SolveInterval-th sweep heads for the averaging's
  * fixed point, solved at once; before and after the sweeps the points of folded quads are
- * untangled. Iterations stop early once the points' mean move over a cycle of SolveInterval sweeps
- * falls below ConvergenceTolerance times the mean edge length. See tqm::smoothQuadMesh.
+ * untangled. Iterations stop early once the points' mean move per sweep over a cycle of
+ * SolveInterval sweeps falls below ConvergenceTolerance times the mean edge length. See
+ * tqm::smoothQuadMesh.
  *
  * Output: the quad mesh with its points moved, every array kept. Field data "SmoothingIterations"
- * and "RejectedMoves".
+ * (the sweeps done: NumberOfIterations, or fewer when converged), "SmoothingMeanMove" (the last
+ * cycle's mean move per sweep, relative to the mean edge) and "RejectedMoves".
  * @sa vtkQuadTemplateArrangement
  */
 #ifndef vtkQuadMeshSmoothing_h
@@ -53,8 +55,8 @@ public:
   ///@}
 
   ///@{
-  /// Stop when the points' mean move over a cycle of SolveInterval sweeps falls below this
-  /// fraction of the mean edge length. Range [0, 1], default 0.0075 (see
+  /// Stop when the points' mean move per sweep over a cycle of SolveInterval sweeps falls below
+  /// this fraction of the mean edge length. Range [0, 1], default 0.0075 (see
   /// tqm::QuadMeshSmoothingOptions::Tolerance).
   vtkSetClampMacro(ConvergenceTolerance, double, 0.0, 1.0);
   vtkGetMacro(ConvergenceTolerance, double);

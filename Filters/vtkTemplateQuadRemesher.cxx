@@ -118,6 +118,7 @@ int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
   smoothing->SetFeaturesData(features);
   smoothing->SetSnapTolerance(this->SnapTolerance);
   smoothing->SetNumberOfIterations(this->NumberOfIterations);
+  smoothing->SetConvergenceTolerance(this->ConvergenceTolerance);
   smoothing->SetRelaxationFactor(this->RelaxationFactor);
   smoothing->SetRectangleWeight(this->RectangleWeight);
   smoothing->SetMaxSurfaceDistance(this->MaxSurfaceDistance);
@@ -145,6 +146,7 @@ void vtkTemplateQuadRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ConvexPairsOnly: " << (this->ConvexPairsOnly ? "On" : "Off") << "\n";
   os << indent << "AdaptiveResolution: " << (this->AdaptiveResolution ? "On" : "Off") << "\n";
   os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
+  os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
   os << indent << "RelaxationFactor: " << this->RelaxationFactor << "\n";
   os << indent << "RectangleWeight: " << this->RectangleWeight << "\n";
   os << indent << "MaxSurfaceDistance: " << this->MaxSurfaceDistance << "\n";

@@ -64,9 +64,11 @@ public:
   ///@}
 
   ///@{
-  /// Stage 4 (see vtkQuadMeshSmoothing). Defaults 60, 1, 0.85, 0.01.
+  /// Stage 4 (see vtkQuadMeshSmoothing). Defaults 60, 0.0075, 1, 0.85, 0.01.
   vtkSetClampMacro(NumberOfIterations, int, 0, 1000);
   vtkGetMacro(NumberOfIterations, int);
+  vtkSetClampMacro(ConvergenceTolerance, double, 0.0, 1.0);
+  vtkGetMacro(ConvergenceTolerance, double);
   vtkSetClampMacro(RelaxationFactor, double, 0.01, 1.0);
   vtkGetMacro(RelaxationFactor, double);
   vtkSetClampMacro(RectangleWeight, double, 0.0, 1.0);
@@ -95,6 +97,7 @@ protected:
   bool ConvexPairsOnly = true;
   bool AdaptiveResolution = false;
   int NumberOfIterations = 60;
+  double ConvergenceTolerance = 0.0075;
   double RelaxationFactor = 1.0;
   double RectangleWeight = 0.85;
   double MaxSurfaceDistance = 0.01;

@@ -177,6 +177,7 @@ public:
     , QuadSamples(quads.size())
     , QuadSlack(quads.size(), 0.0)
     , Pull(around.size(), Eigen::Vector3d::Zero())
+    , PullGap(around.size(), 0.0)
   {
     // Computed distances err by a few units in the last place of the coordinates (more for
     // slivers): the bound must clear the limit by more than that.
@@ -204,6 +205,7 @@ public:
     }
     std::fill(this->QuadSlack.begin(), this->QuadSlack.end(), 0.0);
     std::fill(this->Pull.begin(), this->Pull.end(), Eigen::Vector3d::Zero());
+    std::fill(this->PullGap.begin(), this->PullGap.end(), 0.0);
     this->SampleDistance.assign(this->SampleQuad.size(), 0.0);
     for (size_t s = 0; s < this->SampleQuad.size(); ++s)
     {
@@ -230,17 +232,22 @@ public:
       this->SampleDistance[s] = nearest;
       if (nearest > this->Limit)
       {
-        // The quad's points are pulled towards the sample by twice the gap (the largest gap,
-        // if several): the averaging, which drew them away, takes about half of it back.
+        // The quad's points are pulled towards the sample by twice the gap (toward the sample
+        // with the largest gap, if several): the averaging, which drew them away, takes about
+        // half of it back.
         const Eigen::Vector3d gap =
           2.0 * (this->Samples[s] - closestPointOnQuad(this->Samples[s], points, quad));
         for (int v : quad)
         {
+          if (gap.norm() <= this->PullGap[v])
+          {
+            continue;
+          }
           // A curve point slides to where its curve passes closest to the sample: twice the gap
           // would be across the curve, not along it.
-          const Eigen::Vector3d pull =
+          this->PullGap[v] = gap.norm();
+          this->Pull[v] =
             this->Constraints[v].Kind >= 0 ? Eigen::Vector3d(this->Samples[s] - points[v]) : gap;
-          this->Pull[v] = pull.norm() > this->Pull[v].norm() ? pull : this->Pull[v];
         }
       }
     }
@@ -317,6 +324,7 @@ private:
   std::vector<double> SampleDistance, QuadSlack;
   double Rounding = 0.0;             ///< how much clear of the limit a bound must be
   std::vector<Eigen::Vector3d> Pull; ///< per point
+  std::vector<double> PullGap;       ///< per point, twice the gap its pull is for
 };
 
 /// One run of smoothQuadMesh: the points, what they may do, and one method per step.
@@ -768,13 +776,15 @@ private:
       {
         return false;
       }
-      // Converged when the points' mean move over a cycle (a solved sweep and the local ones up to
-      // the next) is below Tolerance of the mean edge. (The largest move is no test: a few points
-      // at the surface-distance limit, pulled and pushed back, move half an edge every sweep.)
-      if ((iteration + 1) % std::max(1, this->Options.SolveInterval) == 0)
+      // Converged when the points' mean move per sweep over a cycle (a solved sweep and the local
+      // ones up to the next) is below Tolerance of the mean edge. (The largest move is no test: a
+      // few points at the surface-distance limit, pulled and pushed back, move half an edge every
+      // sweep.) The last sweeps report theirs even when they end no cycle.
+      const bool cycleEnds = (iteration + 1) % std::max(1, this->Options.SolveInterval) == 0;
+      if (cycleEnds || iteration + 1 == this->Options.Iterations)
       {
         report.MeanMove = cycleMoves > 0 ? cycleMoved / (cycleMoves * this->meanEdgeLength()) : 0.0;
-        if (report.MeanMove < this->Options.Tolerance)
+        if (cycleEnds && report.MeanMove < this->Options.Tolerance)
         {
           break;
         }

@@ -50,12 +50,14 @@ struct QuadMeshSmoothingOptions
 {
   int Iterations = 60;     ///< at most this many sweeps
   double Relaxation = 1.0; ///< fraction of the way to the target, in (0, 1]
-  /// Stop when the points' mean move over a cycle (a solved sweep and the local ones up to the
-  /// next) falls below this fraction of the mean edge length. The rectangles' fits and the solves
+  /// Stop when the points' mean move per sweep over a cycle (a solved sweep and the local ones up
+  /// to the next; every sweep when SolveInterval is 0) falls below this fraction of the mean edge
+  /// length. The rectangles' fits and the solves
   /// converge slowly (like as-rigid-as-possible's local and global steps): on the shared cases
   /// 30 sweeps left 0.1-0.6 degrees of mean corner deviation that 60 take (armadillo 8.1 -> 7.5,
-  /// rocker-arm-sites 8.0 -> 7.6; fertility Loop-subdivided 3 times 9.4 -> 7.7); at 0.0075 the
-  /// smaller ones stop after 30-46 sweeps, 100 sweeps gain 0.1 more.
+  /// rocker-arm-sites 8.0 -> 7.6; fertility Loop-subdivided 3 times 9.4 -> 7.7); at 0.0075
+  /// armadillo and camelhead use all 60, the other shared cases stop after 30-56, and 100 sweeps
+  /// gain 0.1 more.
   double Tolerance = 0.0075;
   /// Every this many sweeps (from the first), one sweep moves the free points toward the
   /// averaging's fixed point, solved at once in their tangent planes (the long waves local
@@ -84,7 +86,8 @@ struct QuadMeshSmoothingReport
   int Iterations = 0;    ///< sweeps done
   int RejectedMoves = 0; ///< averaging moves dropped (a fold-over, or the surface uncovered)
   double LastMove = 0.0; ///< largest move of the last sweep
-  double MeanMove = 0.0; ///< the last cycle's mean move, relative to the mean edge length
+  /// The last cycle's mean move per sweep, relative to the mean edge length (0 with no sweep).
+  double MeanMove = 0.0;
 };
 
 /// How a point may move.

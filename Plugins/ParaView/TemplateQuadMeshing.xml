@@ -342,8 +342,9 @@
         Max Surface Distance from the quads, is shortened or dropped, and quads that far from the
         surface are pulled towards it. Every Solve Interval sweeps one heads for the averaging's
         fixed point, solved at once; folded quads are untangled before and after the sweeps. Output: the quads
-        with their points moved, every array kept, and field data SmoothingIterations and
-        RejectedMoves.
+        with their points moved, every array kept, and field data SmoothingIterations (fewer than
+        Number Of Iterations when converged), SmoothingMeanMove (the last cycle's mean move per
+        sweep, relative to the mean edge) and RejectedMoves.
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -428,9 +429,9 @@
         number_of_elements="1" default_values="0.0075" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>
-          Stop when the points' mean move over a cycle of SolveInterval sweeps (the solved one and
-          the local ones after it) falls below this fraction of the mean edge length. Default
-          0.0075.
+          Stop when the points' mean move per sweep over a cycle of Solve Interval sweeps (the
+          solved one and the local ones after it) falls below this fraction of the mean edge
+          length. Default 0.0075.
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="SnapTolerance" command="SetSnapTolerance"
@@ -571,10 +572,19 @@
         number_of_elements="1" default_values="60">
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>
-          Stage 4: most smoothing sweeps (fewer once the points' mean move per cycle falls below
-          0.0075 of the mean edge). Default 60.
+          Stage 4: most smoothing sweeps (fewer once converged, see Convergence Tolerance).
+          Default 60.
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="ConvergenceTolerance" command="SetConvergenceTolerance"
+        number_of_elements="1" default_values="0.0075" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          Stage 4: stop when the points' mean move per sweep over a cycle of sweeps (a solved one
+          and the local one after it) falls below this fraction of the mean edge length; 0 runs
+          every sweep. Default 0.0075.
+        </Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="RelaxationFactor" command="SetRelaxationFactor"
         number_of_elements="1" default_values="1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="1"/>

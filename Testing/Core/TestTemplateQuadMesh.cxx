@@ -1147,22 +1147,30 @@ TEST(QuadMeshSmoothing, StopsOnceTheMeanMoveIsBelowTheTolerance)
 {
   // A shaken flat grid settles: with a tolerance the sweeps stop at the end of the first cycle
   // (a solved sweep and the local one after it) whose mean move is below it, well before the
-  // limit; without one they go on to the limit.
+  // limit and near where all sweeps take the points; without one they go on to the limit.
   const FlatGrid grid(11);
-  const auto smoothed = [&](double tolerance)
+  const auto smoothed = [&](double tolerance, std::vector<Eigen::Vector3d>& points)
   {
-    std::vector<Eigen::Vector3d> points = grid.shaken(0.3);
+    points = grid.shaken(0.3);
     QuadMeshSmoothingOptions options;
     options.Iterations = 200;
     options.Tolerance = tolerance;
     return grid.smooth(points, options);
   };
-  const QuadMeshSmoothingReport converged = smoothed(1e-3), all = smoothed(0.0);
+  std::vector<Eigen::Vector3d> early, late;
+  const QuadMeshSmoothingReport converged = smoothed(1e-3, early), all = smoothed(0.0, late);
+  double apart = 0.0;
+  for (size_t v = 0; v < early.size(); ++v)
+  {
+    apart = std::max(apart, (early[v] - late[v]).norm());
+  }
   std::cout << "sweeps: " << converged.Iterations << " to a mean move of " << converged.MeanMove
-            << " edges, " << all.Iterations << " without a tolerance\n";
+            << " edges, " << apart << " from where " << all.Iterations << " take the points\n";
+  EXPECT_GT(converged.Iterations, 2);
   EXPECT_LT(converged.Iterations, 100);
   EXPECT_EQ(converged.Iterations % QuadMeshSmoothingOptions().SolveInterval, 0);
   EXPECT_LT(converged.MeanMove, 1e-3);
+  EXPECT_LT(apart, 0.02);
   EXPECT_EQ(all.Iterations, 200);
 }
 

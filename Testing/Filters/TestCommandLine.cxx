@@ -6,6 +6,7 @@
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -322,6 +323,7 @@ TEST(tqmesh, WritesTheQuadMesh)
          "--matching best",
          "--mu 2",
          "--rectangle-weight 1.5",
+         "--convergence 2",
          "--harmonic-fields" })
   {
     const CommandResult wrong =
@@ -330,6 +332,26 @@ TEST(tqmesh, WritesTheQuadMesh)
     EXPECT_EQ(wrong.ExitCode, 2) << bad;
     EXPECT_EQ(std::count(wrong.Err.begin(), wrong.Err.end(), '\n'), 1) << wrong.Err;
   }
+}
+
+TEST(tqmesh, StopsSmoothingOnceConverged)
+{
+  // --convergence reaches stage 4: with 0 every sweep runs, with a whole edge the first cycle (a
+  // solved sweep and a local one) is enough.
+  const auto sweeps = [](const std::string& convergence)
+  {
+    const std::string output = scratchFile("converged.vtp");
+    const CommandResult run =
+      runTqmesh(dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json") +
+        " -o " + output + " --iterations 8 --convergence " + convergence);
+    EXPECT_EQ(run.ExitCode, 0) << run.Err;
+    std::string error;
+    auto mesh = tqmesh::readMesh(output, error);
+    EXPECT_TRUE(mesh) << error;
+    return mesh ? mesh->GetFieldData()->GetArray("SmoothingIterations")->GetComponent(0, 0) : -1.0;
+  };
+  EXPECT_EQ(sweeps("0"), 8);
+  EXPECT_EQ(sweeps("1"), 2);
 }
 
 TEST(tqmesh, RunsTheWholePipelineByDefault)

@@ -464,6 +464,7 @@ TEST(vtkQuadMeshSmoothing, SmoothsWithoutFoldingAndKeepsTheCurves)
   std::ostringstream os;
   smoothing->Print(os);
   for (const char* name : { "NumberOfIterations: 60\n",
+         "ConvergenceTolerance: 0.0075\n",
          "RelaxationFactor: 1\n",
          "MaxSurfaceDistance: 0.01\n",
          "RectangleWeight: 0.85\n",
@@ -632,9 +633,9 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
         { "bunny-sites16", 6.3 },
         { "camelhead-sites12", 5.3 },
         { "eight-sites16", 5.5 },
-        { "fandisk-sharp40", 19.2 },
+        { "fandisk-sharp40", 18.9 },
         { "fertility-sites24", 8.5 },
-        { "mech-holes-shark-sharp40", 14.5 },
+        { "mech-holes-shark-sharp40", 14.3 },
         { "rocker-arm-sharp40", 9.8 },
         { "rocker-arm-sites24", 7.6 } };
       ASSERT_TRUE(today.count(name)) << name << ": a new case needs its deviation here";

@@ -26,6 +26,7 @@ class PythonPackage(unittest.TestCase):
         remesher.SetInputConnection(0, mesh.GetOutputPort())
         remesher.SetFeaturesConnection(features.GetOutputPort())
         remesher.SetNumberOfIterations(10)
+        remesher.SetConvergenceTolerance(0)  # all 10 sweeps
         remesher.Update()
         quads = remesher.GetOutput()
         self.assertGreater(quads.GetNumberOfCells(), 0)

@@ -41,7 +41,7 @@ namespace
 
 const char* const usage =
   "usage: tqmesh INPUT -f FEATURES -o OUTPUT [--stage harmonic|base|quads|smooth]\n"
-  "              [--resolution N] [--adaptive-resolution] [--iterations N]\n"
+  "              [--resolution N] [--adaptive-resolution] [--iterations N] [--convergence C]\n"
   "              [--matching default|weight|cardinality]\n"
   "              [--mu M] [--lambda L] [--nonconvex-pairs] [--patches PATCHES.vtp]\n"
   "              [--stats STATS.json] [--screenshot PNG] [--harmonic-fields]\n"
@@ -56,6 +56,9 @@ const char* const usage =
   "                      (the all-quad mesh of templates on T) or smooth (that mesh smoothed\n"
   "                      on the surface, all four stages) [smooth]\n"
   "  --iterations N      most smoothing sweeps (fewer once converged), 0-1000 [60]\n"
+  "  --convergence C     smoothing has converged when the points move less than C of the\n"
+  "                      mean edge per sweep (on average over a solved and a local sweep);\n"
+  "                      0: every sweep runs [0.0075]\n"
   "  --max-surface-distance D  no smoothing move leaves an input vertex farther than D from\n"
   "                      the quads (relative to the bounding-box diagonal; 0: no limit) [0.01]\n"
   "  --rectangle-weight W  smoothing toward each quad's nearest rectangle (square corners)\n"
@@ -87,6 +90,7 @@ struct Options
   std::string Matching = "default";
   int Resolution = 0; // automatic
   int Iterations = 60;
+  double Convergence = 0.0075;
   double Mu = 0.8, Lambda = 10.0;
   bool HarmonicFields = false;
   bool ConvexPairsOnly = true;
@@ -98,7 +102,7 @@ struct Options
 
 bool parseArguments(int argc, char* argv[], Options& options, std::string& error)
 {
-  std::string tolerance, resolution, mu, lambda, iterations, distance, rectangle;
+  std::string tolerance, resolution, mu, lambda, iterations, convergence, distance, rectangle;
   const std::map<std::string, std::string*> valued = { { "-f", &options.Features },
     { "--features", &options.Features },
     { "-o", &options.Output },
@@ -113,6 +117,7 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     { "--mu", &mu },
     { "--lambda", &lambda },
     { "--iterations", &iterations },
+    { "--convergence", &convergence },
     { "--max-surface-distance", &distance },
     { "--rectangle-weight", &rectangle } };
   for (int i = 1; i < argc; ++i)
@@ -186,6 +191,7 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     (!mu.empty() && !number(mu, "--mu", 0, 1, options.Mu)) ||
     (!lambda.empty() && !number(lambda, "--lambda", 0.001, 1000, options.Lambda)) ||
     (!iterations.empty() && !number(iterations, "--iterations", 0, 1000, sweeps)) ||
+    (!convergence.empty() && !number(convergence, "--convergence", 0, 1, options.Convergence)) ||
     (!distance.empty() &&
       !number(distance, "--max-surface-distance", 0, 1, options.MaxSurfaceDistance)) ||
     (!rectangle.empty() && !number(rectangle, "--rectangle-weight", 0, 1, options.RectangleWeight)))
@@ -399,6 +405,7 @@ int main(int argc, char* argv[])
     smoothing->SetFeaturesData(features);
     smoothing->SetSnapTolerance(options.SnapTolerance);
     smoothing->SetNumberOfIterations(options.Iterations);
+    smoothing->SetConvergenceTolerance(options.Convergence);
     smoothing->SetMaxSurfaceDistance(options.MaxSurfaceDistance);
     smoothing->SetRectangleWeight(options.RectangleWeight);
     if (!runStage(smoothing, "smooth"))
