@@ -1,5 +1,6 @@
 // The whole pipeline (vtkTemplateQuadRemesher: stages 1-4) on shared meshes with 80 farthest-point
-// sites, at the automatic resolution:
+// sites, at the automatic resolution (about half the input's vertices in quads), and armadillo also
+// at resolution 6, the goal's ~5K quads:
 //
 //   build/Utilities/Benchmarks/BenchmarkTemplateQuadRemesher --benchmark_repetitions=3
 //
@@ -18,7 +19,7 @@ namespace
 {
 using namespace tqm::benchmarks;
 
-void Remesh(benchmark::State& state, const char* name, int subdivisions)
+void Remesh(benchmark::State& state, const char* name, int subdivisions, int resolution)
 {
   vtkPolyData* mesh = sharedMesh(name, subdivisions);
   if (!mesh)
@@ -30,6 +31,7 @@ void Remesh(benchmark::State& state, const char* name, int subdivisions)
   vtkNew<vtkTemplateQuadRemesher> remesher;
   remesher->SetInputData(0, mesh);
   remesher->SetFeaturesData(sites);
+  remesher->SetResolution(resolution); // 0: automatic
   for (auto _ : state)
   {
     remesher->Modified();
@@ -44,8 +46,11 @@ void Remesh(benchmark::State& state, const char* name, int subdivisions)
 }
 } // namespace
 
-BENCHMARK_CAPTURE(Remesh, armadillo_26K_80sites, "armadillo.off", 0)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Remesh, fertility_loop3_288K_80sites, "fertility.off", 3)
+BENCHMARK_CAPTURE(Remesh, armadillo_26K_80sites, "armadillo.off", 0, 0)
+  ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Remesh, armadillo_26K_80sites_resolution6, "armadillo.off", 0, 6)
+  ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Remesh, fertility_loop3_288K_80sites, "fertility.off", 3, 0)
   ->Unit(benchmark::kMillisecond)
   ->Iterations(1);
 
