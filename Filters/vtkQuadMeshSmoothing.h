@@ -73,8 +73,9 @@ public:
   ///@{
   /// How much each point heads for its places in its quads' nearest rectangles (square
   /// corners, any side ratio) rather than for its neighbours' average (even edges). Range [0, 1],
-  /// default 0.85: on the shared meshes the mean corner deviation is 2.5-7.1 degrees lower than
-  /// with 0 (the plain averaging); 1 leaves the edges uneven and some folds inherited from stage 3.
+  /// default 0.95: on the shared meshes the mean corner deviation is 3.3-8.6 degrees lower than
+  /// with 0 (the plain averaging), and 0.3-1.8 lower than with 0.85 (see
+  /// tqm::QuadMeshSmoothingOptions::RectangleWeight); 1 leaves the edges uneven.
   vtkSetClampMacro(RectangleWeight, double, 0.0, 1.0);
   vtkGetMacro(RectangleWeight, double);
   ///@}
@@ -117,7 +118,7 @@ protected:
   double RelaxationFactor = 1.0;
   double ConvergenceTolerance = 0.0075;
   double MaxSurfaceDistance = 0.01;
-  double RectangleWeight = 0.85;
+  double RectangleWeight = 0.95;
   int SolveInterval = 2;
   int UntangleSweeps = 10;
   double SnapTolerance = 0.01;

@@ -64,7 +64,7 @@ public:
   ///@}
 
   ///@{
-  /// Stage 4 (see vtkQuadMeshSmoothing). Defaults 60, 0.0075, 1, 0.85, 0.01.
+  /// Stage 4 (see vtkQuadMeshSmoothing). Defaults 60, 0.0075, 1, 0.95, 0.01.
   vtkSetClampMacro(NumberOfIterations, int, 0, 1000);
   vtkGetMacro(NumberOfIterations, int);
   vtkSetClampMacro(ConvergenceTolerance, double, 0.0, 1.0);
@@ -99,7 +99,7 @@ protected:
   int NumberOfIterations = 60;
   double ConvergenceTolerance = 0.0075;
   double RelaxationFactor = 1.0;
-  double RectangleWeight = 0.85;
+  double RectangleWeight = 0.95;
   double MaxSurfaceDistance = 0.01;
 
 private:

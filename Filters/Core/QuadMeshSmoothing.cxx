@@ -507,7 +507,7 @@ private:
   /// sides, and a sliver's rectangle would drag it into the sliver fans along fandisk's curves. A
   /// point of a folded quad (which has no rectangle) takes the plain average: the rectangles of the
   /// quads around a fold pulled its points into places where untangling could not undo it
-  /// (fandisk kept one of stage 3's folds at weight 0.85 and 0.9).
+  /// (fandisk kept one of stage 3's folds at weight 0.85 and 0.9, before this rule).
   Eigen::Vector3d averagingTarget(int v) const
   {
     const double w = this->Options.RectangleWeight;
@@ -531,7 +531,7 @@ private:
     }
     // Weighted as in the solved sweeps' energy (TangentPlaneSystem): each edge 1 - w, each quad w;
     // so a free point heads for the same place in both. (A curve point's edges are those along its
-    // curve only, so its quads weigh more: 0.92 at w = 0.85 inside a curve.)
+    // curve only, so its quads weigh more: 0.97 at w = 0.95 inside a curve.)
     const double edges = (1.0 - w) * static_cast<double>(this->Neighbors[v].size());
     const double quads = w * static_cast<double>(around.size());
     return (edges * this->neighborAverage(v) + w * sum) / (edges + quads);

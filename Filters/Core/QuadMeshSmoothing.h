@@ -55,9 +55,9 @@ struct QuadMeshSmoothingOptions
   /// length. The rectangles' fits and the solves
   /// converge slowly (like as-rigid-as-possible's local and global steps): on the shared cases
   /// 30 sweeps left 0.1-0.6 degrees of mean corner deviation that 60 take (armadillo 8.1 -> 7.5,
-  /// rocker-arm-sites 8.0 -> 7.6; fertility Loop-subdivided 3 times 9.4 -> 7.7); at 0.0075
-  /// armadillo and camelhead use all 60, the other shared cases stop after 30-56, and 100 sweeps
-  /// gain 0.1 more.
+  /// rocker-arm-sites 8.0 -> 7.6; fertility Loop-subdivided 3 times 9.4 -> 7.7; at rectangle
+  /// weight 0.85); at 0.0075 and weight 0.95 camelhead, fandisk and mech-holes-shark use all 60,
+  /// the other shared cases stop after 38-56.
   double Tolerance = 0.0075;
   /// Every this many sweeps (from the first), one sweep moves the free points toward the
   /// averaging's fixed point, solved at once in their tangent planes (the long waves local
@@ -70,8 +70,12 @@ struct QuadMeshSmoothingOptions
   double SolveTolerance = 1e-2;
   /// How much each quad is pulled toward its nearest rectangle (which squares its corners
   /// whatever its side ratio) against the pull of the plain averaging toward equal edges, in
-  /// [0, 1]; both in the local sweeps and in the solved ones.
-  double RectangleWeight = 0.85;
+  /// [0, 1]; both in the local sweeps and in the solved ones. With the sweeps run to convergence,
+  /// 0.95 against 0.85: armadillo 7.5 -> 6.3 degrees, camelhead 5.3 -> 4.3, eight 5.5 -> 4.2,
+  /// fertility 8.5 -> 7.9, rocker-arm 9.8 -> 8.5 and 7.6 -> 6.1, the hex nut 7.8 -> 6.1, fandisk
+  /// 18.9 -> 19.2. 1 leaves the edges uneven (fandisk 22.5, mech-holes-shark 17.0); 0.90-0.94
+  /// keep one of stage 3's folds on fandisk (a sliver over an unmarked crease), 0.95-0.97 none.
+  double RectangleWeight = 0.95;
   /// Sweeps of local moves for the points of folded or nearly folded quads, before the averaging
   /// and again after it.
   int UntangleSweeps = 10;

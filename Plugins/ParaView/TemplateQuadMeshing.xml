@@ -399,13 +399,12 @@
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RectangleWeight" command="SetRectangleWeight"
-        number_of_elements="1" default_values="0.85">
+        number_of_elements="1" default_values="0.95">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>
           How much each point heads for its places in its quads' nearest rectangles (square
           corners, any side ratio) rather than for its neighbours' average (even edges). 0 is the
-          plain averaging; 1 leaves edges uneven and some folds inherited from stage 3. Default
-          0.85.
+          plain averaging; 1 leaves edges uneven. Default 0.95.
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="SolveInterval" command="SetSolveInterval"
@@ -591,11 +590,11 @@
         <Documentation>Stage 4: fraction of the way per sweep. Default 1.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RectangleWeight" command="SetRectangleWeight"
-        number_of_elements="1" default_values="0.85" panel_visibility="advanced">
+        number_of_elements="1" default_values="0.95" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>
           Stage 4: pull of the quads' nearest rectangles (square corners) against that of the
-          neighbours' average (even edges). Default 0.85.
+          neighbours' average (even edges). Default 0.95.
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaxSurfaceDistance" command="SetMaxSurfaceDistance"

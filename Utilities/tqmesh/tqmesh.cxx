@@ -62,7 +62,7 @@ const char* const usage =
   "  --max-surface-distance D  no smoothing move leaves an input vertex farther than D from\n"
   "                      the quads (relative to the bounding-box diagonal; 0: no limit) [0.01]\n"
   "  --rectangle-weight W  smoothing toward each quad's nearest rectangle (square corners)\n"
-  "                      rather than toward even edges, 0-1 [0.85]\n"
+  "                      rather than toward even edges, 0-1 [0.95]\n"
   "  --resolution N      quad edges per edge of T, 1-64 (even where a triangle stays\n"
   "                      unpaired, unless adaptive) [automatic: about half the input's\n"
   "                      vertices]\n"
@@ -97,7 +97,7 @@ struct Options
   bool AdaptiveResolution = false;
   double SnapTolerance = 0.01;
   double MaxSurfaceDistance = 0.01;
-  double RectangleWeight = 0.85;
+  double RectangleWeight = 0.95;
 };
 
 bool parseArguments(int argc, char* argv[], Options& options, std::string& error)
