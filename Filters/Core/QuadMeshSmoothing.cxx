@@ -56,10 +56,11 @@ double ownWorstCorner(const std::vector<Eigen::Vector3d>& points, const std::arr
   {
     return 0.0;
   }
+  const Eigen::Vector3d n = own.normalized();
   double worst = 1.0;
   for (int c = 0; c < 4; ++c)
   {
-    worst = std::min(worst, cornerScaledJacobian(points, q, c, own.normalized()));
+    worst = std::min(worst, cornerScaledJacobian(points, q, c, n));
   }
   return worst;
 }
@@ -845,8 +846,10 @@ private:
         this->Coverage.moved(v, distance);
         for (int k = 0; k < m; ++k)
         {
-          this->QuadWorst[around[k]] = after[k]; // measured where the quads now are
-          this->QuadMeasured[around[k]] = ownWorstCorner(this->Points, this->Quads[around[k]]) > 0.0
+          // Measured where the quads now are; a positive worst corner is the quad's own, so valid.
+          this->QuadWorst[around[k]] = after[k];
+          this->QuadMeasured[around[k]] =
+            after[k] > 0.0 || ownWorstCorner(this->Points, this->Quads[around[k]]) > 0.0
             ? Measured::Valid
             : Measured::Invalid;
         }
