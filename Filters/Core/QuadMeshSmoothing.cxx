@@ -47,11 +47,12 @@ Eigen::Vector3d vectorArea(const std::vector<Eigen::Vector3d>& points, const std
   return (points[q[2]] - points[q[0]]).cross(points[q[3]] - points[q[1]]);
 }
 
-/// A quad's worst corner scaled Jacobian against its own normal, as vtkMeshQuality measures it:
-/// not positive means the quad is inverted.
-double ownWorstCorner(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& q)
+/// A quad's worst corner scaled Jacobian against its own normal (along `own`, its vector area),
+/// as vtkMeshQuality measures it: not positive means the quad is inverted.
+double ownWorstCorner(const std::vector<Eigen::Vector3d>& points,
+  const std::array<int, 4>& q,
+  const Eigen::Vector3d& own)
 {
-  const Eigen::Vector3d own = vectorArea(points, q);
   if (!(own.norm() > 0.0))
   {
     return 0.0;
@@ -63,6 +64,11 @@ double ownWorstCorner(const std::vector<Eigen::Vector3d>& points, const std::arr
     worst = std::min(worst, cornerScaledJacobian(points, q, c, n));
   }
   return worst;
+}
+
+double ownWorstCorner(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& q)
+{
+  return ownWorstCorner(points, q, vectorArea(points, q));
 }
 
 /// Whether a side of the quad has (next to) no length: two of its points made one, which no move
@@ -94,8 +100,9 @@ double worstCorner(const std::vector<Eigen::Vector3d>& points,
   const std::array<int, 4>& q,
   const Eigen::Vector3d& n)
 {
-  const double alignment = vectorArea(points, q).dot(n);
-  return alignment > 0.0 ? ownWorstCorner(points, q) : -1.0 - std::abs(alignment);
+  const Eigen::Vector3d own = vectorArea(points, q);
+  const double alignment = own.dot(n);
+  return alignment > 0.0 ? ownWorstCorner(points, q, own) : -1.0 - std::abs(alignment);
 }
 /// The move of point v, in its tangent plane (normal n), to where the corners of its quads (those
 /// it is a side of) are as far from folding as they can be: each such corner is a triangle
@@ -552,8 +559,9 @@ private:
     {
       const auto& quad = this->Quads[q];
       this->QuadWorst[q] = worstCorner(this->Points, quad, quadNormal(this->PointNormal, quad));
-      this->QuadMeasured[q] =
-        ownWorstCorner(this->Points, quad) > 0.0 ? Measured::Valid : Measured::Invalid;
+      this->QuadMeasured[q] = this->QuadWorst[q] > 0.0 || ownWorstCorner(this->Points, quad) > 0.0
+        ? Measured::Valid
+        : Measured::Invalid;
     }
   }
 
