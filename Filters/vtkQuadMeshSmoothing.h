@@ -73,9 +73,10 @@ public:
   ///@{
   /// How much each point heads for its places in its quads' nearest rectangles (square
   /// corners, any side ratio) rather than for its neighbours' average (even edges). Range [0, 1],
-  /// default 0.95: on the shared meshes the mean corner deviation is 3.3-8.6 degrees lower than
-  /// with 0 (the plain averaging), and 0.3-1.8 lower than with 0.85 (see
-  /// tqm::QuadMeshSmoothingOptions::RectangleWeight); 1 leaves the edges uneven.
+  /// default 0.95: on the shared meshes the mean corner deviation is 3.1-7.1 degrees lower than
+  /// with 0 (the plain averaging), and 0.5-1.5 lower than with 0.85 but on fandisk (0.3 higher)
+  /// and mech-holes-shark (equal; see tqm::QuadMeshSmoothingOptions::RectangleWeight); 1 leaves
+  /// the edges uneven.
   vtkSetClampMacro(RectangleWeight, double, 0.0, 1.0);
   vtkGetMacro(RectangleWeight, double);
   ///@}
