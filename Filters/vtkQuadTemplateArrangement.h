@@ -67,9 +67,9 @@ public:
   /// Give every edge of T quad edges by its length (Resolution times the square root of its
   /// length over the mean; equal on the opposite sides of every paired quad, even around unpaired
   /// triangles; see tqm::adaptiveResolution) instead of Resolution on every edge (the paper's).
-  /// Squarer quads where T's triangles are uneven (mech-holes-shark: mean corner deviation 21.5 ->
-  /// 17.2 degrees, Hausdorff 1.24 -> 1.00 %), but on fandisk and mech-holes-shark some quads the
-  /// smoothing cannot untangle, and on smooth models no gain. Default off.
+  /// Squarer quads where T's triangles are uneven (mech-holes-shark after smoothing: mean corner
+  /// deviation 14.3 -> 11.2 degrees), but on fandisk some quads the smoothing cannot untangle, on
+  /// the hex nut less square ones (6.1 -> 7.2), and on smooth models no gain. Default off.
   vtkSetMacro(AdaptiveResolution, bool);
   vtkGetMacro(AdaptiveResolution, bool);
   vtkBooleanMacro(AdaptiveResolution, bool);

@@ -68,7 +68,7 @@ const char* const usage =
   "                      vertices]\n"
   "  --adaptive-resolution  quad edges by T's edge lengths (the resolution on an edge of\n"
   "                      mean length): squarer quads on CAD models with long and short\n"
-  "                      creases (mech-holes-shark), but folds left on fandisk and mech-holes\n"
+  "                      creases (mech-holes-shark), but folds left on fandisk\n"
   "  --matching M        default (heaviest among the pairings with fewest\n"
   "                      unpaired triangles), weight (heaviest, the paper's) or cardinality\n"
   "  --mu M, --lambda L  pairing weight: orthogonality against planarity [0.8], sharpness [10]\n"
