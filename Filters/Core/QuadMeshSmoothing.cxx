@@ -558,11 +558,18 @@ private:
     if (this->QuadMeasured[q] == Measured::Stale)
     {
       const auto& quad = this->Quads[q];
-      this->QuadWorst[q] = worstCorner(this->Points, quad, quadNormal(this->PointNormal, quad));
-      this->QuadMeasured[q] = this->QuadWorst[q] > 0.0 || ownWorstCorner(this->Points, quad) > 0.0
-        ? Measured::Valid
-        : Measured::Invalid;
+      this->record(q, worstCorner(this->Points, quad, quadNormal(this->PointNormal, quad)));
     }
+  }
+
+  /// Keeps quad q's worst corner, measured where it is now, and its validity: a positive worst
+  /// corner is the quad's own, so only a non-positive one needs the own corners measured.
+  void record(int q, double worst)
+  {
+    this->QuadWorst[q] = worst;
+    this->QuadMeasured[q] = worst > 0.0 || ownWorstCorner(this->Points, this->Quads[q]) > 0.0
+      ? Measured::Valid
+      : Measured::Invalid;
   }
 
   /// Point v moved other than by moveToward: its quads' measures are stale.
@@ -854,12 +861,7 @@ private:
         this->Coverage.moved(v, distance);
         for (int k = 0; k < m; ++k)
         {
-          // Measured where the quads now are; a positive worst corner is the quad's own, so valid.
-          this->QuadWorst[around[k]] = after[k];
-          this->QuadMeasured[around[k]] =
-            after[k] > 0.0 || ownWorstCorner(this->Points, this->Quads[around[k]]) > 0.0
-            ? Measured::Valid
-            : Measured::Invalid;
+          this->record(around[k], after[k]);
         }
         return distance;
       }

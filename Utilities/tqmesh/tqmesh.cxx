@@ -327,14 +327,19 @@ int main(int argc, char* argv[])
     stage->AddObserver(vtkCommand::ProgressEvent, progress);
     return tqmesh::runAlgorithm(stage, error);
   };
+  // Stages 1 and 2 read the surface and the features themselves.
+  const auto feed = [&](vtkSurfaceFeaturesAlgorithm* stage)
+  {
+    stage->SetInputData(0, mesh);
+    stage->SetInputData(1, features);
+    stage->SetSnapTolerance(options.SnapTolerance);
+  };
   vtkPolyData* result = nullptr;
   vtkNew<vtkHarmonicCellDecomposition> harmonic;
   vtkNew<vtkBaseTriangulation> base;
   if (options.Stage == "harmonic")
   {
-    harmonic->SetInputData(0, mesh);
-    harmonic->SetInputData(1, features);
-    harmonic->SetSnapTolerance(options.SnapTolerance);
+    feed(harmonic);
     harmonic->SetComputeHarmonicFields(options.HarmonicFields);
     if (!runStage(harmonic, "harmonic"))
     {
@@ -351,9 +356,7 @@ int main(int argc, char* argv[])
   {
     // Stage 2 runs stage 1 itself, and reports the user's first decomposition ("Initial..."):
     // no need to run it here too.
-    base->SetInputData(0, mesh);
-    base->SetInputData(1, features);
-    base->SetSnapTolerance(options.SnapTolerance);
+    feed(base);
     if (!runStage(base, "base"))
     {
       return fail(error);
