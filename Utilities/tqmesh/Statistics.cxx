@@ -98,9 +98,8 @@ void Statistics::setDecomposition(vtkPolyData* decomposition, const std::string&
 
   Json::Value& topology = this->Root["decomposition"];
   topology["closedBallProperty"] = intValue(fd, named("ClosedBallProperty").c_str()) == 1;
-  topology["junctions"] = static_cast<Json::Int64>(fd->GetArray(named("JunctionCellCount").c_str())
-      ? fd->GetArray(named("JunctionCellCount").c_str())->GetNumberOfTuples()
-      : 0);
+  vtkDataArray* junctions = fd->GetArray(named("JunctionCellCount").c_str());
+  topology["junctions"] = static_cast<Json::Int64>(junctions ? junctions->GetNumberOfTuples() : 0);
   topology["nonDiskCells"] = indicesNotEqual(fd, named("CellIsDisk").c_str(), 1);
   topology["nonTriangularJunctions"] = indicesNotEqual(fd, named("JunctionCellCount").c_str(), 3);
   Json::Value& repeated = topology["repeatedInterfaces"] = Json::Value(Json::arrayValue);
