@@ -393,7 +393,8 @@ public:
     }
     // Folds first worked out, so the averaging starts from (and keeps) as many valid quads as it
     // can; then again after it.
-    if (!this->untangle() || !this->average(report) || !this->untangle())
+    if (!this->untangle(Phase::FirstUntangling) || !this->average(report) ||
+      !this->untangle(Phase::LastUntangling))
     {
       return Status::Error("smoothing cancelled");
     }
@@ -434,13 +435,18 @@ private:
     }
   }
 
-  /// Puts point v at the place of `target` it may take: on its curve, or on the surface.
-  void placePoint(int v, const Eigen::Vector3d& target)
+  /// Puts point v, moving from `from`, at the place of `target` it may take: on its curve, or on
+  /// the surface. On its curve: the nearest place within four times the move along the curve (the
+  /// foot of the target is at most twice the move away in space, and a curve turning by less than
+  /// 120 degrees is at most twice as long as its chord), so no point jumps to another stretch of a
+  /// curve that loops or turns back.
+  void placePoint(int v, const Eigen::Vector3d& from, const Eigen::Vector3d& target)
   {
     const int kind = this->Constraints[v].Kind;
     if (kind >= 0)
     {
-      this->Points[v] = closestPointOnPolyline(this->Polylines[kind], target);
+      this->Points[v] = closestPointOnPolylineNear(
+        this->Polylines[kind], from, target, 4.0 * (target - from).norm());
       this->Project(this->Points[v], this->PointFace[v], this->PointNormal[v]);
     }
     else
@@ -581,19 +587,30 @@ private:
     }
   }
 
-  /// Progress after every sweep, the averaging's and both untanglings'; false when cancelled.
-  bool advance()
+  /// The parts of the run, in order, for progress: the untanglings move only the points of poor
+  /// quads, so their sweeps are quick; the averaging's take almost all of the time.
+  enum class Phase
   {
-    const int sweeps = std::max(1, this->Options.Iterations + 2 * this->Options.UntangleSweeps);
-    return !this->Progress ||
-      this->Progress(std::min(1.0, static_cast<double>(++this->SweepsDone) / sweeps));
+    FirstUntangling,
+    Averaging,
+    LastUntangling,
+  };
+
+  /// Progress: `done` of phase `phase`, the untanglings 5 % each, the averaging 90 %. A phase
+  /// that ends before its last sweep (converged, or nothing left to untangle) reports done = 1, so
+  /// the bar goes on from the next phase's start. False when cancelled.
+  bool advance(Phase phase, double done)
+  {
+    constexpr double start[] = { 0.0, 0.05, 0.95 }, length[] = { 0.05, 0.9, 0.05 };
+    const int k = static_cast<int>(phase);
+    return !this->Progress || this->Progress(start[k] + length[k] * std::min(1.0, done));
   }
 
   /// Untangling: every point of a quad still folded (or nearly) goes to its deepest place
   /// (deepestPlace) when that betters its worst quad, else tries short moves in its tangent plane
   /// (along its curve, for curve points) and keeps the one that most improves its worst quad; so
   /// folds are worked out locally. False when cancelled.
-  bool untangle()
+  bool untangle(Phase phase)
   {
     this->Coverage.follow(this->Points); // coverage holds here too
     constexpr double wanted = 0.05;
@@ -624,12 +641,12 @@ private:
           this->untanglePoint(v);
         }
       }
-      if (!this->advance())
+      if (!this->advance(phase, static_cast<double>(sweep + 1) / this->Options.UntangleSweeps))
       {
         return false;
       }
     }
-    return true;
+    return this->advance(phase, 1.0);
   }
 
   void untanglePoint(int v)
@@ -676,7 +693,9 @@ private:
       // The curve's direction here: a nudge towards a neighbour on the curve, projected back.
       const Eigen::Vector3d toward = (this->Points[this->Neighbors[v][0]] - old).normalized();
       const Eigen::Vector3d along =
-        closestPointOnPolyline(this->Polylines[kind], old + 0.1 * length * toward) - old;
+        closestPointOnPolylineNear(
+          this->Polylines[kind], old, old + 0.1 * length * toward, 0.2 * length) -
+        old;
       if (along.norm() > 0.0)
       {
         directions = { along.normalized(), -along.normalized() };
@@ -699,7 +718,7 @@ private:
     if (kind == PointConstraint::Free &&
       deepestPlace(this->Points, this->Quads, this->Around[v], v, this->PointNormal[v], move))
     {
-      this->placePoint(v, old + move);
+      this->placePoint(v, old, old + move);
       if (quality() > bestQuality && (!keepCovered || this->Coverage.kept(this->Points, v, old)))
       {
         this->Coverage.moved(v, (this->Points[v] - old).norm());
@@ -714,7 +733,7 @@ private:
       for (const double step : { 0.3, 0.1, 0.03 })
       {
         this->PointFace[v] = oldFace;
-        this->placePoint(v, old + step * length * direction);
+        this->placePoint(v, old, old + step * length * direction);
         const double q = quality();
         if (q > bestQuality && (!keepCovered || this->Coverage.kept(this->Points, v, old)))
         {
@@ -788,7 +807,8 @@ private:
       }
       report.Iterations = iteration + 1;
       report.LastMove = largest;
-      if (!this->advance())
+      if (!this->advance(
+            Phase::Averaging, static_cast<double>(iteration + 1) / this->Options.Iterations))
       {
         return false;
       }
@@ -808,7 +828,7 @@ private:
         cycleMoves = 0;
       }
     }
-    return true;
+    return this->advance(Phase::Averaging, 1.0);
   }
 
   double meanEdgeLength() const
@@ -845,7 +865,7 @@ private:
     for (int attempt = 0; attempt < 5; ++attempt, step *= 0.5)
     {
       this->PointFace[v] = oldFace;
-      this->placePoint(v, old + step * (target - old));
+      this->placePoint(v, old, old + step * (target - old));
       bool accepted = true;
       for (int k = 0; k < m && accepted; ++k)
       {
@@ -900,7 +920,6 @@ private:
   std::vector<double> WorstAfterMove; ///< moveToward's, per quad around the point
   std::vector<int> Unknown;           ///< per point: its index in the solved sweeps, or -1
   int Unknowns = 0;
-  int SweepsDone = 0;
 };
 
 } // namespace

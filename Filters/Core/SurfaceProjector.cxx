@@ -56,21 +56,87 @@ Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p,
   return a + ab * (vb / denominator) + ac * (vc / denominator);
 }
 
+namespace
+{
+/// The closest point to p of segment k of a polyline, as its parameter along the segment, within
+/// [lo, hi].
+double segmentParameter(const std::vector<Eigen::Vector3d>& line,
+  size_t k,
+  const Eigen::Vector3d& p,
+  double lo = 0.0,
+  double hi = 1.0)
+{
+  const Eigen::Vector3d d = line[k + 1] - line[k];
+  const double len2 = d.squaredNorm();
+  return std::clamp(len2 > 0.0 ? (p - line[k]).dot(d) / len2 : 0.0, lo, hi);
+}
+} // namespace
+
 Eigen::Vector3d closestPointOnPolyline(const std::vector<Eigen::Vector3d>& line,
   const Eigen::Vector3d& p)
 {
-  Eigen::Vector3d best = line.front();
-  double bestDistance = (p - best).squaredNorm();
-  for (size_t k = 0; k + 1 < line.size(); ++k)
+  return closestPointOnPolylineNear(line, line.front(), p, std::numeric_limits<double>::infinity());
+}
+
+Eigen::Vector3d closestPointOnPolylineNear(const std::vector<Eigen::Vector3d>& line,
+  const Eigen::Vector3d& from,
+  const Eigen::Vector3d& p,
+  double reach)
+{
+  if (line.size() < 2)
   {
-    const Eigen::Vector3d d = line[k + 1] - line[k];
-    const double len2 = d.squaredNorm();
-    const double s = len2 > 0.0 ? std::clamp((p - line[k]).dot(d) / len2, 0.0, 1.0) : 0.0;
-    const Eigen::Vector3d q = line[k] + s * d;
-    if ((p - q).squaredNorm() < bestDistance)
+    return line.front();
+  }
+  // Arc length at every point; where `from` is, unless every segment is within reach.
+  std::vector<double> arc(line.size(), 0.0);
+  for (size_t k = 1; k < line.size(); ++k)
+  {
+    arc[k] = arc[k - 1] + (line[k] - line[k - 1]).norm();
+  }
+  const double total = arc.back();
+  const bool closed = line.size() > 2 && line.front() == line.back();
+  if (closed && 2.0 * reach >= total)
+  {
+    reach = std::numeric_limits<double>::infinity(); // the window holds the whole loop
+  }
+  double at = 0.0;
+  if (reach < total)
+  {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k + 1 < line.size(); ++k)
     {
-      bestDistance = (p - q).squaredNorm();
-      best = q;
+      const double s = segmentParameter(line, k, from);
+      const double d = (from - (line[k] + s * (line[k + 1] - line[k]))).squaredNorm();
+      if (d < nearest)
+      {
+        nearest = d;
+        at = arc[k] + s * (arc[k + 1] - arc[k]);
+      }
+    }
+  }
+  // The window [at - reach, at + reach] of arc length, repeated a turn either way when closed.
+  Eigen::Vector3d best = from;
+  double bestDistance = std::numeric_limits<double>::infinity();
+  const bool wraps = closed && reach < total;
+  for (int turn = wraps ? -1 : 0; turn <= (wraps ? 1 : 0); ++turn)
+  {
+    const double first = at - reach + turn * total, last = at + reach + turn * total;
+    for (size_t k = 0; k + 1 < line.size(); ++k)
+    {
+      const double length = arc[k + 1] - arc[k];
+      if (arc[k + 1] < first || arc[k] > last)
+      {
+        continue;
+      }
+      const double lo = length > 0.0 ? std::max(0.0, (first - arc[k]) / length) : 0.0;
+      const double hi = length > 0.0 ? std::min(1.0, (last - arc[k]) / length) : 1.0;
+      const double s = segmentParameter(line, k, p, lo, hi);
+      const Eigen::Vector3d q = line[k] + s * (line[k + 1] - line[k]);
+      if ((p - q).squaredNorm() < bestDistance)
+      {
+        bestDistance = (p - q).squaredNorm();
+        best = q;
+      }
     }
   }
   return best;

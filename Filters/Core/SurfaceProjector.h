@@ -68,6 +68,15 @@ Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p,
 Eigen::Vector3d closestPointOnPolyline(const std::vector<Eigen::Vector3d>& line,
   const Eigen::Vector3d& p);
 
+/// The closest point to p of the stretch of a polyline within arc length `reach` of `from` (a
+/// point on it), both ways, around a closed polyline (last point equal to the first): a point
+/// sliding along a curve toward p stays on its stretch, rather than jumping to another that
+/// happens to pass closer (a curve looping around a hole, or turning back on itself).
+Eigen::Vector3d closestPointOnPolylineNear(const std::vector<Eigen::Vector3d>& line,
+  const Eigen::Vector3d& from,
+  const Eigen::Vector3d& p,
+  double reach);
+
 } // namespace tqm
 
 #endif

@@ -686,6 +686,51 @@ TEST(SurfaceProjector, ClosestPointNearLeavesAFaceThatAFoldReachesOver)
   EXPECT_LT((q - p).norm(), 0.02);
 }
 
+TEST(Polyline, ClosestPointNearStaysOnItsStretchOfAHairpin)
+{
+  // A hairpin: out along y = 0, back along y = 0.1. From (0.5, 0) toward (0.5, 0.08), nearer the
+  // return leg, a slide of 0.08 stays on the outward leg (the return leg is 1 away along it); with
+  // the whole line in reach it jumps across.
+  const std::vector<Eigen::Vector3d> hairpin{
+    { 0, 0, 0 }, { 1, 0, 0 }, { 1, 0.1, 0 }, { 0, 0.1, 0 }
+  };
+  const Eigen::Vector3d from(0.5, 0, 0), target(0.5, 0.08, 0);
+  const double reach = 4.0 * (target - from).norm();
+  EXPECT_LT((closestPointOnPolylineNear(hairpin, from, target, reach) - from).norm(), 1e-15);
+  EXPECT_LT((closestPointOnPolyline(hairpin, target) - Eigen::Vector3d(0.5, 0.1, 0)).norm(), 1e-15);
+  // Near the bend the window reaches round it: from (0.95, 0) the return leg is 0.15 away.
+  const Eigen::Vector3d nearBend(0.95, 0, 0), aboveIt(0.95, 0.09, 0);
+  EXPECT_LT(
+    (closestPointOnPolylineNear(hairpin, nearBend, aboveIt, 0.4) - Eigen::Vector3d(0.95, 0.1, 0))
+      .norm(),
+    1e-15);
+  // A window that ends inside a segment stops there: the target's foot (0.9, 0) is 0.4 away.
+  EXPECT_LT((closestPointOnPolylineNear(hairpin, from, Eigen::Vector3d(0.9, -0.1, 0), 0.25) -
+              Eigen::Vector3d(0.75, 0, 0))
+              .norm(),
+    1e-15);
+}
+
+TEST(Polyline, ClosestPointNearWrapsRoundAClosedLoop)
+{
+  // The unit square as a closed loop (last point the first). From (0.1, 0), just after the
+  // seam, the window reaches back over it onto the last side, x = 0.
+  const std::vector<Eigen::Vector3d> square{
+    { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0, 0, 0 }
+  };
+  const Eigen::Vector3d q = closestPointOnPolylineNear(
+    square, Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d(-0.1, 0.2, 0), 0.5);
+  EXPECT_LT((q - Eigen::Vector3d(0, 0.2, 0)).norm(), 1e-15);
+  // Not as far as the far side, x = 1, though the target is nearest it.
+  const Eigen::Vector3d r = closestPointOnPolylineNear(
+    square, Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d(0.9, 0.5, 0), 0.5);
+  EXPECT_LT((r - Eigen::Vector3d(0.6, 0, 0)).norm(), 1e-15);
+  EXPECT_LT(
+    (closestPointOnPolyline(square, Eigen::Vector3d(0.9, 0.5, 0)) - Eigen::Vector3d(1, 0.5, 0))
+      .norm(),
+    1e-15);
+}
+
 TEST(QuadMeshStatistics, AFlatGridIsPerfect)
 {
   // The 4 x 4 grid's squares as quads, measured against the grid's own triangles.
@@ -768,11 +813,12 @@ struct FlatGrid
   QuadMeshSmoothingReport smooth(std::vector<Eigen::Vector3d>& points,
     const QuadMeshSmoothingOptions& options,
     const std::vector<std::vector<Eigen::Vector3d>>& curves = {},
-    const std::vector<Eigen::Vector3d>& samples = {}) const
+    const std::vector<Eigen::Vector3d>& samples = {},
+    const ProgressCallback& progress = {}) const
   {
     QuadMeshSmoothingReport report;
     EXPECT_TRUE(smoothQuadMesh(
-      points, this->Quads, this->Constraints, curves, ontoPlane, samples, options, report)
+      points, this->Quads, this->Constraints, curves, ontoPlane, samples, options, report, progress)
                   .ok());
     return report;
   }
@@ -1172,6 +1218,38 @@ TEST(QuadMeshSmoothing, StopsOnceTheMeanMoveIsBelowTheTolerance)
   EXPECT_LT(converged.MeanMove, 1e-3);
   EXPECT_LT(apart, 0.02);
   EXPECT_EQ(all.Iterations, 200);
+}
+
+TEST(QuadMeshSmoothing, ProgressGoesOnFromWherePhasesEnd)
+{
+  // The shaken grid converges long before 200 sweeps: the progress never goes back, ends at 1,
+  // and reports the ends of the first untangling (5 %) and of the averaging (95 %) however early
+  // they stop, the averaging's sweeps (each 0.9 / 200) in between.
+  const FlatGrid grid(11);
+  std::vector<Eigen::Vector3d> points = grid.shaken(0.3);
+  QuadMeshSmoothingOptions options;
+  options.Iterations = 200;
+  options.Tolerance = 1e-3;
+  std::vector<double> reported;
+  const QuadMeshSmoothingReport report = grid.smooth(points,
+    options,
+    {},
+    {},
+    [&](double done)
+    {
+      reported.push_back(done);
+      return true;
+    });
+  ASSERT_LT(report.Iterations, 100);
+  EXPECT_TRUE(std::is_sorted(reported.begin(), reported.end()));
+  const auto averaging = std::find(reported.begin(), reported.end(), 0.05) + 1;
+  ASSERT_LT(averaging + report.Iterations, reported.end());
+  for (int sweep = 0; sweep < report.Iterations; ++sweep)
+  {
+    EXPECT_DOUBLE_EQ(averaging[sweep], 0.05 + 0.9 * (sweep + 1) / 200.0);
+  }
+  EXPECT_DOUBLE_EQ(averaging[report.Iterations], 0.95);
+  EXPECT_DOUBLE_EQ(reported.back(), 1.0);
 }
 
 TEST(QuadMeshSmoothing, CurvePointsSlideUnderTheColumnsOfRectangles)
