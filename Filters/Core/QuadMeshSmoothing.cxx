@@ -690,7 +690,8 @@ private:
     std::vector<Eigen::Vector3d> directions;
     if (kind >= 0)
     {
-      // The curve's direction here: a nudge towards a neighbour on the curve, projected back.
+      // The curve's direction here: a nudge towards a neighbour on the curve, projected back onto
+      // the curve within twice the nudge (its own stretch, as placePoint keeps it).
       const Eigen::Vector3d toward = (this->Points[this->Neighbors[v][0]] - old).normalized();
       const Eigen::Vector3d along =
         closestPointOnPolylineNear(
