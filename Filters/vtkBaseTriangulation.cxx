@@ -27,7 +27,7 @@ vtkStandardNewMacro(vtkBaseTriangulation);
 
 namespace
 {
-/// T as polydata: points, edges as lines (with CurveId), triangles.
+/// T as polydata: points, edges as lines (with CurveId), triangles (with Flipped).
 void fillOutput(const tqm::BaseTriangulationResult& result, vtkPolyData* output)
 {
   const tqm::BaseTriangulation& T = result.Triangulation;
@@ -57,6 +57,7 @@ void fillOutput(const tqm::BaseTriangulationResult& result, vtkPolyData* output)
   vtkNew<vtkCellArray> lines, polys;
   const vtkIdType ne = static_cast<vtkIdType>(T.Edges.size());
   std::vector<int> curveId(ne + T.Triangles.size(), -1); // -1 on the triangles
+  std::vector<int> flipped(ne + T.Triangles.size(), 0);  // 0 on the lines
   for (vtkIdType e = 0; e < ne; ++e)
   {
     const vtkIdType ids[2] = { T.Edges[e][0], T.Edges[e][1] };
@@ -68,6 +69,7 @@ void fillOutput(const tqm::BaseTriangulationResult& result, vtkPolyData* output)
   {
     const vtkIdType ids[3] = { T.Triangles[t][0], T.Triangles[t][1], T.Triangles[t][2] };
     polys->InsertNextCell(3, ids);
+    flipped[ne + t] = T.TriangleFace[t] < 0; // made by an edge flip, not read off the cells
   }
   output->SetPoints(points);
   output->SetLines(lines);
@@ -76,10 +78,12 @@ void fillOutput(const tqm::BaseTriangulationResult& result, vtkPolyData* output)
   output->GetPointData()->AddArray(meshVertex);
   output->GetPointData()->AddArray(tqm::intArray("Inserted", insertedFlag));
   output->GetCellData()->AddArray(tqm::intArray("CurveId", curveId));
+  output->GetCellData()->AddArray(tqm::intArray("Flipped", flipped));
   output->GetFieldData()->AddArray(
     tqm::intValue("InsertedSiteCount", static_cast<int>(result.InsertedSites.size())));
   output->GetFieldData()->AddArray(tqm::intValue("Rounds", result.Rounds));
   output->GetFieldData()->AddArray(tqm::intValue("Refinements", result.Refinements));
+  output->GetFieldData()->AddArray(tqm::intValue("FlipCount", result.Layout.Flips));
   output->GetFieldData()->AddArray(tqm::intValue("EulerCharacteristic", T.eulerCharacteristic()));
 }
 /// The patch layout as polydata: one patch vertex per surface vertex and patch.
@@ -143,6 +147,7 @@ int vtkBaseTriangulation::ExecuteStage(const tqm::SurfaceMesh& mesh,
     0.0;
   this->HarmonicSeconds = this->TriangulationSeconds = this->InsertionSeconds = 0.0;
   this->LayoutSeconds = 0.0; // a failed run reports none
+  this->Flips = 0;
   if (!mesh.orientedConsistently())
   {
     vtkErrorMacro(<< "the input mesh is not consistently oriented (use vtkPolyDataNormals)");
@@ -153,6 +158,7 @@ int vtkBaseTriangulation::ExecuteStage(const tqm::SurfaceMesh& mesh,
   options.MaxRounds = this->MaxRounds;
   options.MaxRefinements = this->MaxRefinements;
   options.MaxPatchAreaRatio = this->MaxPatchAreaRatio;
+  options.FlipAngle = this->FlipAngle;
   options.Harmonic.Laplacian.ClampNegativeWeights = this->ClampNegativeWeights;
   tqm::BaseTriangulationResult result;
   const tqm::Status st = tqm::constructBaseTriangulation(mesh,
@@ -168,6 +174,10 @@ int vtkBaseTriangulation::ExecuteStage(const tqm::SurfaceMesh& mesh,
   {
     vtkErrorMacro(<< st.message());
     return 0;
+  }
+  if (!result.FlipFailure.empty())
+  {
+    vtkWarningMacro(<< "T is left without edge flips: " << result.FlipFailure);
   }
   fillOutput(result, output);
   fillPatchOutput(result.Layout, this->GetPatchLayout());
@@ -192,6 +202,7 @@ int vtkBaseTriangulation::ExecuteStage(const tqm::SurfaceMesh& mesh,
   this->TriangulationSeconds = result.TriangulationSeconds;
   this->InsertionSeconds = result.InsertionSeconds;
   this->LayoutSeconds = result.LayoutSeconds;
+  this->Flips = result.Layout.Flips;
   return 1;
 }
 
@@ -202,4 +213,6 @@ void vtkBaseTriangulation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxRounds: " << this->MaxRounds << "\n";
   os << indent << "MaxRefinements: " << this->MaxRefinements << "\n";
   os << indent << "MaxPatchAreaRatio: " << this->MaxPatchAreaRatio << "\n";
+  os << indent << "FlipAngle: " << this->FlipAngle << "\n";
+  os << indent << "Flips: " << this->Flips << "\n";
 }

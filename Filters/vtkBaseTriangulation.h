@@ -12,7 +12,8 @@
  * characteristic, consistently oriented with it, in which every curve segment is one edge. Where
  * the decomposition does not give that, the filter inserts sites (farthest-point insertion in the
  * offending cells) and decomposes again, until it does (AutoInsertSites) or fails with an error
- * naming the offending cells.
+ * naming the offending cells. Last, edges of T across from patch corners wider than FlipAngle are
+ * flipped where that clearly narrows them (the slivers along straight creases).
  *
  * Input 0: the triangle mesh (consistently oriented), for example the output of stage 1.
  * Input 1: the features, as for vtkHarmonicCellDecomposition.
@@ -21,11 +22,12 @@
  * for its faces (in VTK's order: all lines, then all triangles). Cell data "CurveId" (int): on an
  * edge, the feature index of the curve segment it reproduces (numbered as in stage 1's
  * FeatureNames: inserted sites do not shift it), -1 for a free edge, -2 for a boundary segment; -1
- * on triangles. Point data "FeatureIndex" (int: the site, or the first curve segment
+ * on triangles. "Flipped" (int): 1 on a triangle an edge flip made, 0 on other triangles and
+ * on lines. Point data "FeatureIndex" (int: the site, or the first curve segment
  * ending there; -1 for inserted sites), "MeshVertexId" (vtkIdType: the surface vertex), "Inserted"
  * (int: 1 for sites the filter added). Field data "InsertedSiteCount", "Rounds" (stage-1 runs),
- * "Refinements" (1-to-4 splits of the mesh) and "EulerCharacteristic"; and the report of the
- * user's own decomposition (the first round's, before any site was inserted) under
+ * "Refinements" (1-to-4 splits of the mesh), "FlipCount" and "EulerCharacteristic"; and the report
+ * of the user's own decomposition (the first round's, before any site was inserted) under
  * vtkHarmonicCellDecomposition's field-data names preceded by "Initial" ("InitialFeatureCount",
  * "InitialClosedBallProperty", "InitialTopologyProblems", ...). Timings are not part of the output
  * (the same input gives the same output): GetInitial...Seconds() report that first stage 1's.
@@ -92,6 +94,21 @@ public:
   vtkGetMacro(MaxPatchAreaRatio, double);
   ///@}
 
+  ///@{
+  /**
+   * Once the sites are in, a patch corner wider than this many degrees is split by flipping the
+   * edge of T across from it into one from the corner, where that clearly narrows it (the corners
+   * the flip merges stay below 130 degrees and 30 narrower): the slivers T gets where base vertices
+   * lie along one straight crease. T is then no longer quite the dual of the cells. 360 turns it
+   * off. Range [90, 360], default 150.
+   */
+  vtkSetClampMacro(FlipAngle, double, 90.0, 360.0);
+  vtkGetMacro(FlipAngle, double);
+  ///@}
+
+  /// The number of edges of T the last run flipped (see FlipAngle).
+  vtkGetMacro(Flips, int);
+
   /// The patch layout (output port 1).
   vtkPolyData* GetPatchLayout();
 
@@ -126,6 +143,8 @@ protected:
   int MaxRounds = 40;
   int MaxRefinements = 2;
   double MaxPatchAreaRatio = 4.0;
+  double FlipAngle = 150.0;
+  int Flips = 0;
   double InitialLaplacianSeconds = 0.0;
   double InitialFactorizationSeconds = 0.0;
   double InitialSolveSeconds = 0.0;

@@ -91,6 +91,7 @@ int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
   base->SetMaxRounds(this->MaxRounds);
   base->SetMaxRefinements(this->MaxRefinements);
   base->SetMaxPatchAreaRatio(this->MaxPatchAreaRatio);
+  base->SetFlipAngle(this->FlipAngle);
   if (!run(base, 0.5))
   {
     return 0;
@@ -138,6 +139,7 @@ void vtkTemplateQuadRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxRounds: " << this->MaxRounds << "\n";
   os << indent << "MaxRefinements: " << this->MaxRefinements << "\n";
   os << indent << "MaxPatchAreaRatio: " << this->MaxPatchAreaRatio << "\n";
+  os << indent << "FlipAngle: " << this->FlipAngle << "\n";
   os << indent << "Resolution: " << this->Resolution << (this->Resolution ? "" : " (automatic)")
      << "\n";
   os << indent << "MatchingMode: " << this->MatchingMode << "\n";

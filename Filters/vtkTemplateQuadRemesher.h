@@ -28,7 +28,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Stage 2 (see vtkBaseTriangulation). Defaults on, 40, 2, 4.
+  /// Stage 2 (see vtkBaseTriangulation). Defaults on, 40, 2, 4, 150.
   vtkSetMacro(AutoInsertSites, bool);
   vtkGetMacro(AutoInsertSites, bool);
   vtkBooleanMacro(AutoInsertSites, bool);
@@ -38,6 +38,8 @@ public:
   vtkGetMacro(MaxRefinements, int);
   vtkSetClampMacro(MaxPatchAreaRatio, double, 0.0, 100.0);
   vtkGetMacro(MaxPatchAreaRatio, double);
+  vtkSetClampMacro(FlipAngle, double, 90.0, 360.0);
+  vtkGetMacro(FlipAngle, double);
   ///@}
 
   ///@{
@@ -90,6 +92,7 @@ protected:
   int MaxRounds = 40;
   int MaxRefinements = 2;
   double MaxPatchAreaRatio = 4.0;
+  double FlipAngle = 150.0;
   int Resolution = 0;
   int MatchingMode = 2;
   double Mu = 0.8;

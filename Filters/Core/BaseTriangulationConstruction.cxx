@@ -1,9 +1,9 @@
 #include "BaseTriangulationConstruction.h"
 
-#include "CornerAngle.h"
 #include "IncrementalHarmonicDecomposition.h"
 #include "LinearSubdivision.h"
 #include "Stopwatch.h"
+#include "WideCornerFlips.h"
 
 #include <Eigen/Geometry>
 
@@ -330,26 +330,9 @@ std::vector<char> largePatches(const BaseTriangulationResult& result, double rat
 /// surface: non-convex there, their template's corner quads fold.
 std::vector<char> wideCornerPatches(const BaseTriangulationResult& result)
 {
-  const PatchLayout& layout = result.Layout;
   const BaseTriangulation& T = result.Triangulation;
-  std::vector<std::array<double, 3>> angle(T.Triangles.size(), { 0.0, 0.0, 0.0 });
-  for (size_t f = 0; f < layout.Faces.size(); ++f)
-  {
-    const int t = layout.FacePatch[f];
-    const auto& c = layout.Faces[f];
-    for (int k = 0; k < 3; ++k)
-    {
-      for (int corner = 0; corner < 3; ++corner)
-      {
-        if (T.Vertices[T.Triangles[t][k]].MeshVertex == c[corner])
-        {
-          angle[t][k] += cornerAngle(layout.Positions[c[corner]],
-            layout.Positions[c[(corner + 1) % 3]],
-            layout.Positions[c[(corner + 2) % 3]]);
-        }
-      }
-    }
-  }
+  const std::vector<std::array<double, 3>> angle =
+    patchCornerAngles(result.Layout.Positions, result.Layout.Faces, result.Layout.FacePatch, T);
   std::vector<char> wide(T.Triangles.size(), 0);
   for (size_t t = 0; t < wide.size(); ++t)
   {
@@ -362,6 +345,37 @@ std::vector<char> wideCornerPatches(const BaseTriangulationResult& result)
     wide[t] = !nearCurve && *std::max_element(angle[t].begin(), angle[t].end()) > M_PI;
   }
   return wide;
+}
+
+/// The last step, once sites are in: the layout again, with T's edges flipped where patches have
+/// wide corners (only then: sites split wide patches on smooth surfaces better than flips, so
+/// site insertion looks at the dual of the cells). Nothing to flip, nothing to do. Should the
+/// flips fail, the valid T and layout without them stay, and FlipFailure says why.
+void flipWideCornersOfResult(BaseTriangulationResult& result,
+  const BaseTriangulationOptions& options)
+{
+  const double wideAngle = options.FlipAngle * M_PI / 180.0;
+  const PatchLayout& layout = result.Layout;
+  if (options.FlipAngle >= 360.0 ||
+    !hasWideCornerFlip(result.Triangulation,
+      patchCornerAngles(layout.Positions, layout.Faces, layout.FacePatch, result.Triangulation),
+      wideAngle))
+  {
+    return;
+  }
+  Stopwatch clock;
+  BaseTriangulation T = result.Triangulation;
+  PatchLayout flipped;
+  const Status status =
+    buildPatchLayout(result.Mesh, result.Features, result.Labeling, T, flipped, wideAngle);
+  result.LayoutSeconds += clock.lap();
+  if (!status)
+  {
+    result.FlipFailure = status.message();
+    return;
+  }
+  result.Triangulation = std::move(T);
+  result.Layout = std::move(flipped);
 }
 
 std::string describeProblems(const std::vector<BaseTriangulationProblem>& problems)
@@ -547,6 +561,7 @@ Status constructBaseTriangulation(const SurfaceMesh& mesh,
       insertSitesUntilValid(result.Mesh, input, options, result, status, progress);
     if (outcome == Outcome::Valid)
     {
+      flipWideCornersOfResult(result, options);
       return status;
     }
     if (outcome == Outcome::Failed || result.Refinements >= options.MaxRefinements)

@@ -14,7 +14,9 @@
 // AutoInsertSites off it fails at once, naming the problems. Once T is valid, the surface is cut
 // into its patches and mapped onto it (PatchLayout); a patch whose map squeezes more than 15 % of
 // its area more than 10 times (stage 3's points, spread evenly over the base triangle, would miss
-// it: a protrusion) gets a site too, and the rounds go on.
+// it: a protrusion) gets a site too, and the rounds go on. Last, edges of T across from patch
+// corners wider than FlipAngle are flipped where that clearly narrows them (WideCornerFlips), and
+// the layout is built again.
 #ifndef tqm_BaseTriangulationConstruction_h
 #define tqm_BaseTriangulationConstruction_h
 
@@ -39,6 +41,10 @@ struct BaseTriangulationOptions
   /// built again), so that quads are of similar sizes. 0: off. Default: 4. (Patches away from
   /// curves with a corner wider than 180 degrees, whose templates would fold, always get one.)
   double MaxPatchAreaRatio = 4.0;
+  /// Patch corners wider than this many degrees are split by flipping the edge of T across from
+  /// them, where that lowers the widest corner (slivers along straight creases); 360: never.
+  /// Default: 150.
+  double FlipAngle = 150.0;
 };
 
 /// Stage 1 of the first round, on the input mesh with the user's features only: what a report of
@@ -66,6 +72,9 @@ struct BaseTriangulationResult
   std::vector<int> InsertedSites; ///< mesh vertices of the sites added, in order
   int Rounds = 0;                 ///< stage-1 runs, over all refinements
   std::vector<BaseTriangulationProblem> Problems; ///< of the last round (empty on success)
+  /// Why flipping T's edges (FlipAngle) failed, T and the layout staying without flips; empty
+  /// when it did not.
+  std::string FlipFailure;
   FirstDecomposition First;
   /// Wall-clock seconds, over all rounds: features and stage 1; vertex splits, T and its checks;
   /// choosing sites; the patch layout.

@@ -28,7 +28,8 @@ set(sources
   SurfaceProjector.cxx
   TangentPlaneSystem.cxx
   TemplateArrangement.cxx
-  TemplateQuadMesh.cxx)
+  TemplateQuadMesh.cxx
+  WideCornerFlips.cxx)
 
 add_library(TemplateQuadMeshingCore STATIC ${sources})
 target_include_directories(TemplateQuadMeshingCore PUBLIC

@@ -7,6 +7,14 @@
 namespace tqm
 {
 
+namespace
+{
+double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
+{
+  return a.x() * b.y() - a.y() * b.x();
+}
+} // namespace
+
 int EditableTriangleMesh::addVertex(const Eigen::Vector3d& position)
 {
   this->Positions.push_back(position);
@@ -79,6 +87,110 @@ int EditableTriangleMesh::splitEdge(int q, int r, double t)
     this->VertexFaces[w].push_back(f);
   }
   return w;
+}
+
+Status EditableTriangleMesh::traceChord(int sector,
+  int from,
+  int to,
+  std::vector<char>& protectedVertex,
+  std::vector<int>& path)
+{
+  const auto faceOf = [this, sector](int v)
+  {
+    for (int f : this->vertexFaces(v))
+    {
+      if (this->Sector[f] == sector)
+      {
+        return f;
+      }
+    }
+    return -1;
+  };
+  const int targetFace = faceOf(to);
+  if (targetFace < 0)
+  {
+    return Status::Error("the chord's end is not in the sector");
+  }
+  const Eigen::Vector2d target = this->uv(targetFace, to);
+  path.push_back(from);
+  const int limit = 4 * this->faceCount() + 16;
+  for (int p = from, step = 0; p != to; ++step)
+  {
+    if (step > limit)
+    {
+      return Status::Error("the chord does not reach its end");
+    }
+    int best = -1;
+    double bestScore = -1e300;
+    bool adjacent = false;
+    for (int f : this->vertexFaces(p))
+    {
+      if (this->Sector[f] != sector)
+      {
+        continue;
+      }
+      const int c = this->corner(f, p);
+      const int q = this->Faces[f][(c + 1) % 3], r = this->Faces[f][(c + 2) % 3];
+      if (q == to || r == to)
+      {
+        adjacent = true;
+        break;
+      }
+      const Eigen::Vector2d d = target - this->UV[f][c];
+      const Eigen::Vector2d e1 = this->UV[f][(c + 1) % 3] - this->UV[f][c];
+      const Eigen::Vector2d e2 = this->UV[f][(c + 2) % 3] - this->UV[f][c];
+      const double score =
+        std::min(cross2(e1, d) / (e1.norm() + 1e-300), cross2(d, e2) / (e2.norm() + 1e-300));
+      if (score > bestScore)
+      {
+        bestScore = score;
+        best = f;
+      }
+    }
+    if (adjacent)
+    {
+      path.push_back(to);
+      break;
+    }
+    if (best < 0)
+    {
+      return Status::Error("the chord reached a vertex outside its sector");
+    }
+    const int c = this->corner(best, p);
+    const int q = this->Faces[best][(c + 1) % 3], r = this->Faces[best][(c + 2) % 3];
+    const Eigen::Vector2d P = this->UV[best][c], Q = this->UV[best][(c + 1) % 3];
+    const Eigen::Vector2d R = this->UV[best][(c + 2) % 3], d = target - P;
+    const double denominator = cross2(R - Q, d);
+    double t = std::abs(denominator) > 1e-300 ? cross2(P - Q, d) / denominator : 0.5;
+    t = std::clamp(t, 0.0, 1.0);
+    const int g = this->across(best, q, r);
+    constexpr double snap = 1e-6;
+    if (t < snap && !protectedVertex[q])
+    {
+      p = q;
+    }
+    else if (t > 1.0 - snap && !protectedVertex[r])
+    {
+      p = r;
+    }
+    else if (g < 0 || this->Sector[g] != sector)
+    {
+      return Status::Error("the chord leaves its sector between vertices " + std::to_string(q) +
+        " and " + std::to_string(r));
+    }
+    else
+    {
+      p = this->splitEdge(q, r, std::clamp(t, 1e-9, 1.0 - 1e-9));
+      protectedVertex.push_back(0);
+    }
+    protectedVertex[p] = 1;
+    path.push_back(p);
+  }
+  for (int v : path)
+  {
+    protectedVertex[v] = 1;
+  }
+  return Status();
 }
 
 std::vector<std::vector<int>> EditableTriangleMesh::components(const std::vector<int>& faces,

@@ -72,6 +72,16 @@ public:
   /// returns the new vertex. New faces copy the region, sector, origin of the face they split.
   int splitEdge(int q, int r, double t);
 
+  /// Traces the straight chord from vertex `from` to vertex `to` in the plane positions (UV) of
+  /// the faces of sector `sector`, splitting the edges it crosses, and appends the vertices it
+  /// passes to `path`. It snaps to an existing vertex only where that vertex is not protected
+  /// (`protectedVertex`, grown with the mesh; the path's vertices become protected).
+  Status traceChord(int sector,
+    int from,
+    int to,
+    std::vector<char>& protectedVertex,
+    std::vector<int>& path);
+
   /// The connected pieces of a set of faces, joined across edges the separator does not cut.
   std::vector<std::vector<int>> components(const std::vector<int>& faces,
     const std::function<bool(int, int)>& separated) const;

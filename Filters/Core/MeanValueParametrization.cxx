@@ -119,4 +119,22 @@ Status meanValueParametrization(const std::vector<Eigen::Vector3d>& V,
   return Status();
 }
 
+Eigen::MatrixX2d circleByArcLength(const std::vector<Eigen::Vector3d>& V,
+  const std::vector<int>& loop)
+{
+  const int n = static_cast<int>(loop.size());
+  std::vector<double> along(n + 1, 0.0);
+  for (int k = 0; k < n; ++k)
+  {
+    along[k + 1] = along[k] + (V[loop[(k + 1) % n]] - V[loop[k]]).norm();
+  }
+  Eigen::MatrixX2d uv(n, 2);
+  for (int k = 0; k < n; ++k)
+  {
+    const double angle = 2.0 * M_PI * along[k] / along[n];
+    uv.row(k) << std::cos(angle), std::sin(angle);
+  }
+  return uv;
+}
+
 } // namespace tqm

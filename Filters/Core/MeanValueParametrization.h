@@ -42,6 +42,14 @@ Status meanValueParametrization(const std::vector<Eigen::Vector3d>& V,
   Eigen::MatrixX2d& UV,
   EdgeWeights weights = EdgeWeights::MeanValue);
 
+/// A boundary for a disk that is not a polygon: its loop on the unit circle, spaced by arc length,
+/// the first vertex at angle 0.
+/// @param[in] V  positions
+/// @param[in] loop  the boundary loop (indices into V)
+/// @return #loop by 2 positions in the plane
+Eigen::MatrixX2d circleByArcLength(const std::vector<Eigen::Vector3d>& V,
+  const std::vector<int>& loop);
+
 } // namespace tqm
 
 #endif

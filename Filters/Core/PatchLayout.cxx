@@ -2,6 +2,7 @@
 
 #include "EditableTriangleMesh.h"
 #include "MeanValueParametrization.h"
+#include "WideCornerFlips.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,8 +13,6 @@ namespace tqm
 
 namespace
 {
-constexpr double Pi = 3.14159265358979323846;
-
 double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
 {
   return a.x() * b.y() - a.y() * b.x();
@@ -150,131 +149,35 @@ Status interfaceGate(const EditableTriangleMesh& refined,
   return Status();
 }
 
-/// Step 3: traces the straight chord from vertex `from` to vertex `to` in the plane positions of
-/// sector `sector`, splitting the edges it crosses; appends the vertices it passes to path. It
-/// snaps to an existing vertex only where that vertex is free (not protected).
-Status traceChord(EditableTriangleMesh& refined,
-  int sector,
-  int from,
-  int to,
-  std::vector<char>& protectedVertex,
-  std::vector<int>& path)
+/// The edges of the paths, and per vertex the paths through it (in increasing order); fails where
+/// a path passes a vertex twice.
+Status pathIncidence(const std::vector<std::vector<int>>& edgePaths,
+  int vertexCount,
+  EdgeSet& pathEdges,
+  std::vector<std::vector<int>>& vertexPaths)
 {
-  const auto faceOf = [&](int v)
+  vertexPaths.assign(vertexCount, {});
+  for (size_t e = 0; e < edgePaths.size(); ++e)
   {
-    for (int f : refined.vertexFaces(v))
+    const auto& path = edgePaths[e];
+    for (size_t k = 0; k < path.size(); ++k)
     {
-      if (refined.Sector[f] == sector)
+      vertexPaths[path[k]].push_back(static_cast<int>(e));
+      if (k > 0)
       {
-        return f;
+        pathEdges.insert(path[k - 1], path[k]);
       }
     }
-    return -1;
-  };
-  const int targetFace = faceOf(to);
-  if (targetFace < 0)
-  {
-    return Status::Error("the gate is not in the sector");
   }
-  const Eigen::Vector2d target = refined.uv(targetFace, to);
-  path.push_back(from);
-  const int limit = 4 * refined.faceCount() + 16;
-  for (int p = from, step = 0; p != to; ++step)
+  for (auto& paths : vertexPaths)
   {
-    if (step > limit)
+    std::sort(paths.begin(), paths.end());
+    if (paths.size() > 1 && std::adjacent_find(paths.begin(), paths.end()) != paths.end())
     {
-      return Status::Error("the chord does not reach its gate");
+      return Status::Error("a path passes a vertex twice");
     }
-    int best = -1;
-    double bestScore = -1e300;
-    bool adjacent = false;
-    for (int f : refined.vertexFaces(p))
-    {
-      if (refined.Sector[f] != sector)
-      {
-        continue;
-      }
-      const int c = refined.corner(f, p);
-      const int q = refined.Faces[f][(c + 1) % 3], r = refined.Faces[f][(c + 2) % 3];
-      if (q == to || r == to)
-      {
-        adjacent = true;
-        break;
-      }
-      const Eigen::Vector2d d = target - refined.UV[f][c];
-      const Eigen::Vector2d e1 = refined.UV[f][(c + 1) % 3] - refined.UV[f][c];
-      const Eigen::Vector2d e2 = refined.UV[f][(c + 2) % 3] - refined.UV[f][c];
-      const double score =
-        std::min(cross2(e1, d) / (e1.norm() + 1e-300), cross2(d, e2) / (e2.norm() + 1e-300));
-      if (score > bestScore)
-      {
-        bestScore = score;
-        best = f;
-      }
-    }
-    if (adjacent)
-    {
-      path.push_back(to);
-      break;
-    }
-    if (best < 0)
-    {
-      return Status::Error("the chord reached a vertex outside its sector");
-    }
-    const int c = refined.corner(best, p);
-    const int q = refined.Faces[best][(c + 1) % 3], r = refined.Faces[best][(c + 2) % 3];
-    const Eigen::Vector2d P = refined.UV[best][c], Q = refined.UV[best][(c + 1) % 3];
-    const Eigen::Vector2d R = refined.UV[best][(c + 2) % 3], d = target - P;
-    const double denominator = cross2(R - Q, d);
-    double t = std::abs(denominator) > 1e-300 ? cross2(P - Q, d) / denominator : 0.5;
-    t = std::clamp(t, 0.0, 1.0);
-    const int g = refined.across(best, q, r);
-    constexpr double snap = 1e-6;
-    if (t < snap && !protectedVertex[q])
-    {
-      p = q;
-    }
-    else if (t > 1.0 - snap && !protectedVertex[r])
-    {
-      p = r;
-    }
-    else if (g < 0 || refined.Sector[g] != sector)
-    {
-      return Status::Error("the chord leaves its sector between vertices " + std::to_string(q) +
-        " and " + std::to_string(r));
-    }
-    else
-    {
-      p = refined.splitEdge(q, r, std::clamp(t, 1e-9, 1.0 - 1e-9));
-      protectedVertex.push_back(0);
-    }
-    protectedVertex[p] = 1;
-    path.push_back(p);
-  }
-  for (int v : path)
-  {
-    protectedVertex[v] = 1;
   }
   return Status();
-}
-
-/// Places a disk's boundary loop on the unit circle by arc length, starting at `first`.
-Eigen::MatrixX2d circleByArcLength(const std::vector<Eigen::Vector3d>& P,
-  const std::vector<int>& loop)
-{
-  const int n = static_cast<int>(loop.size());
-  std::vector<double> along(n + 1, 0.0);
-  for (int k = 0; k < n; ++k)
-  {
-    along[k + 1] = along[k] + (P[loop[(k + 1) % n]] - P[loop[k]]).norm();
-  }
-  Eigen::MatrixX2d uv(n, 2);
-  for (int k = 0; k < n; ++k)
-  {
-    const double angle = 2.0 * Pi * along[k] / along[n];
-    uv.row(k) << std::cos(angle), std::sin(angle);
-  }
-  return uv;
 }
 
 std::string edgeName(const BaseTriangulation& T, int e)
@@ -287,8 +190,9 @@ std::string edgeName(const BaseTriangulation& T, int e)
 Status buildPatchLayout(const SurfaceMesh& mesh,
   const FeatureSet& features,
   const BaseVertexLabeling& labeling,
-  const BaseTriangulation& T,
-  PatchLayout& layout)
+  BaseTriangulation& T,
+  PatchLayout& layout,
+  double flipAngle)
 {
   layout = PatchLayout();
   const std::vector<int>& label = labeling.Label;
@@ -470,7 +374,7 @@ Status buildPatchLayout(const SurfaceMesh& mesh,
           continue;
         }
         const int side = T.Edges[e][0] == b ? 0 : 1;
-        st = traceChord(refined, sectorCount, center, gate[e], protectedVertex, spoke[e][side]);
+        st = refined.traceChord(sectorCount, center, gate[e], protectedVertex, spoke[e][side]);
         if (!st)
         {
           return Status::Error(
@@ -483,8 +387,6 @@ Status buildPatchLayout(const SurfaceMesh& mesh,
 
   // 4. Paths, patches and their parametrization.
   layout.EdgePaths.resize(ne);
-  EdgeSet pathEdges;
-  std::vector<std::vector<int>> vertexPaths(refined.vertexCount());
   for (int e = 0; e < ne; ++e)
   {
     if (spoke[e][0].empty() || spoke[e][1].empty())
@@ -494,22 +396,13 @@ Status buildPatchLayout(const SurfaceMesh& mesh,
     auto& path = layout.EdgePaths[e];
     path = spoke[e][0];
     path.insert(path.end(), spoke[e][1].rbegin() + 1, spoke[e][1].rend());
-    for (size_t k = 0; k < path.size(); ++k)
-    {
-      vertexPaths[path[k]].push_back(e);
-      if (k > 0)
-      {
-        pathEdges.insert(path[k - 1], path[k]);
-      }
-    }
   }
-  for (auto& paths : vertexPaths)
+  EdgeSet pathEdges;
+  std::vector<std::vector<int>> vertexPaths;
+  if (Status st = pathIncidence(layout.EdgePaths, refined.vertexCount(), pathEdges, vertexPaths);
+      !st)
   {
-    std::sort(paths.begin(), paths.end());
-    if (paths.size() > 1 && std::adjacent_find(paths.begin(), paths.end()) != paths.end())
-    {
-      return Status::Error("a path passes a vertex twice");
-    }
+    return st;
   }
   std::map<int, int> centroidTriangle; // centroid vertex -> triangle of T
   for (size_t t = 0; t < T.Triangles.size(); ++t)
@@ -558,6 +451,24 @@ Status buildPatchLayout(const SurfaceMesh& mesh,
     }
   }
   refined.Region = facePatch; // from here on a face's region is its patch
+
+  // Slivers of T along straight creases: flip their free edges.
+  if (std::isfinite(flipAngle))
+  {
+    if (Status st = flipWideCorners(refined, T, layout.EdgePaths, flipAngle, layout.Flips); !st)
+    {
+      return st;
+    }
+  }
+  if (layout.Flips > 0)
+  {
+    pathEdges = EdgeSet();
+    if (Status st = pathIncidence(layout.EdgePaths, refined.vertexCount(), pathEdges, vertexPaths);
+        !st)
+    {
+      return st;
+    }
+  }
 
   // An interior edge joining two vertices of one side would be flattened onto that side: split it.
   const auto sameSide = [&](int a, int b)

@@ -17,7 +17,9 @@
 // 4. The paths cut the surface into one disk per triangle of T, the one around the point where its
 //    three cells meet; each is parametrized onto its base triangle by mean value coordinates, the
 //    three paths placed by arc length on its sides (interior edges joining two vertices of one
-//    side are split first, so the map is one-to-one).
+//    side are split first, so the map is one-to-one). Before that, T's edges across from patch
+//    corners wider than a given angle are flipped where that helps (WideCornerFlips): T is then no
+//    longer quite the dual of the cells.
 // Every step checks what the next relies on and fails with a message naming the cell, edge or
 // triangle of T concerned.
 #ifndef tqm_PatchLayout_h
@@ -29,6 +31,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <limits>
 #include <vector>
 
 namespace tqm
@@ -56,19 +59,25 @@ struct PatchLayout
   int InvertedFaceCount = 0;
   /// Smallest image area relative to the base triangle's.
   double SmallestRelativeArea = 0.0;
+  /// Edges of T flipped to split wide patch corners.
+  int Flips = 0;
 };
 
 /// Builds the patch layout of a valid base triangulation.
 /// @param[in] mesh  the surface T was read from
 /// @param[in] features  its features
 /// @param[in] labeling  the base-vertex labelling
-/// @param[in] T  the base triangulation (valid: extractBaseTriangulation found no problem)
+/// @param[in,out] T  the base triangulation (valid: extractBaseTriangulation found no problem);
+///   its flipped edges and triangles change
 /// @param[out] layout  the refined surface, paths, patches and their parametrization
+/// @param[in] flipAngle  patch corners wider than this (radians) are split by flips where they
+///   can (WideCornerFlips); infinity: no flips, T stays the dual of the cells
 Status buildPatchLayout(const SurfaceMesh& mesh,
   const FeatureSet& features,
   const BaseVertexLabeling& labeling,
-  const BaseTriangulation& T,
-  PatchLayout& layout);
+  BaseTriangulation& T,
+  PatchLayout& layout,
+  double flipAngle = std::numeric_limits<double>::infinity());
 
 } // namespace tqm
 

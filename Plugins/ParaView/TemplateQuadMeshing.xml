@@ -199,9 +199,10 @@
       <Documentation short_help="Stage 2: the base triangulation T and the map onto it."
         long_help="Builds the base triangulation T of a surface with features, inserting sites until it is valid.">
         T has a vertex per site and curve-segment end and a triangle where three cells meet; every
-        curve segment is an edge. Output 0 (Base Triangulation): T, with CurveId on its edges and
-        FeatureIndex, MeshVertexId, Inserted on its vertices, and field data on how it was reached
-        (InsertedSiteCount, Rounds, Refinements) and stage 1's report of the user's own features
+        curve segment is an edge; edges across from wide patch corners are flipped where that helps
+        (FlipAngle). Output 0 (Base Triangulation): T, with CurveId on its edges, Flipped on its
+        triangles and FeatureIndex, MeshVertexId, Inserted on its vertices, and field data on how it
+        was reached (InsertedSiteCount, Rounds, Refinements, FlipCount) and stage 1's report of the user's own features
         before any site was inserted (InitialClosedBallProperty, InitialTopologyProblems, ...:
         Harmonic Cell Decomposition's names preceded by Initial). Output 1 (Patch Layout): the surface
         cut into one patch per triangle of T, with BaseTriangle, InputTriangle, BaseCoordinates
@@ -234,6 +235,16 @@
         <Documentation>
           Patches larger than this many times the median patch get a site, so that quads are of
           similar sizes (at most 6 times; 0: off). Default 4.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FlipAngle" command="SetFlipAngle"
+        number_of_elements="1" default_values="150" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="90" max="360"/>
+        <Documentation>
+          Once the sites are in, a patch corner wider than this many degrees is split by flipping
+          the edge of T across from it, where that clearly narrows it (the corners the flip merges
+          stay below 130 degrees and 30 narrower): the slivers along straight creases. 360: off.
+          Default 150.
         </Documentation>
       </DoubleVectorProperty>
       <OutputPort name="Base Triangulation" index="0"/>
@@ -526,6 +537,11 @@
         number_of_elements="1" default_values="4" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>Stage 2: patches larger than this times the median get a site. Default 4.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FlipAngle" command="SetFlipAngle"
+        number_of_elements="1" default_values="150" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="90" max="360"/>
+        <Documentation>Stage 2: patch corners wider than this many degrees are split by edge flips of T where that helps; 360: off. Default 150.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Resolution" command="SetResolution" number_of_elements="1"
         default_values="0">

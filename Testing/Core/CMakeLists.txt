@@ -10,7 +10,8 @@ add_executable(TestCore
   TestMeanValueParametrization.cxx
   TestMeshes.cxx
   TestSurfaceMesh.cxx
-  TestTemplateQuadMesh.cxx)
+  TestTemplateQuadMesh.cxx
+  TestWideCornerFlips.cxx)
 target_link_libraries(TestCore PRIVATE TemplateQuadMeshingCore GTest::gtest GTest::gtest_main)
 target_compile_options(TestCore PRIVATE ${TQM_WARNING_FLAGS})
 gtest_discover_tests(TestCore DISCOVERY_TIMEOUT 60)

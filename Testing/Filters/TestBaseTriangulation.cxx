@@ -5,6 +5,7 @@
 #include "BaseTriangulationConstruction.h"
 #include "PolyDataAdapters.h"
 #include "vtkBaseTriangulation.h"
+#include "WideCornerFlips.h"
 #include "vtkHarmonicCellDecomposition.h"
 
 #include <vtkCellData.h>
@@ -31,7 +32,8 @@ tqm::Status construct(vtkPolyData* mesh,
   tqm::SurfaceMesh& surface,
   tqm::BaseTriangulationResult& result,
   bool autoInsert = true,
-  double maxPatchAreaRatio = tqm::BaseTriangulationOptions().MaxPatchAreaRatio)
+  double maxPatchAreaRatio = tqm::BaseTriangulationOptions().MaxPatchAreaRatio,
+  double flipAngle = tqm::BaseTriangulationOptions().FlipAngle)
 {
   tqm::FeatureInput input;
   tqm::Status st = tqm::surfaceMeshFromPolyData(mesh, surface);
@@ -43,6 +45,7 @@ tqm::Status construct(vtkPolyData* mesh,
   tqm::BaseTriangulationOptions options;
   options.AutoInsertSites = autoInsert;
   options.MaxPatchAreaRatio = maxPatchAreaRatio;
+  options.FlipAngle = flipAngle;
   return tqm::constructBaseTriangulation(surface, input, options, result);
 }
 
@@ -280,6 +283,72 @@ TEST(BaseTriangulation, LargePatchesGetSites)
     improved += after < 0.75 * before;
   }
   EXPECT_GE(improved, 3);
+}
+
+/// How far the patch corners of T go beyond `limit` degrees, summed, and their number.
+std::pair<double, int> wideCorners(const tqm::BaseTriangulationResult& result, double limit)
+{
+  const tqm::PatchLayout& layout = result.Layout;
+  std::pair<double, int> excess{ 0.0, 0 };
+  for (const auto& corners :
+    tqm::patchCornerAngles(layout.Positions, layout.Faces, layout.FacePatch, result.Triangulation))
+  {
+    for (double angle : corners)
+    {
+      const double degrees = angle * 180.0 / M_PI;
+      excess.first += std::max(0.0, degrees - limit);
+      excess.second += degrees > limit;
+    }
+  }
+  return excess;
+}
+
+TEST(BaseTriangulation, FlipsNarrowWideCornersAlongCreases)
+{
+  // The CAD models' slivers along straight creases: flips leave a valid T (every curve segment
+  // still an edge, the layout one-to-one) with the same vertices and fewer, narrower wide corners.
+  if (sharedFile("meshes/MANIFEST.md").empty())
+  {
+    GTEST_SKIP() << "../shared/data is not here";
+  }
+  int flipped = 0;
+  for (const auto& sharedCase : sharedFeatureCases())
+  {
+    const std::string& name = sharedCase.second;
+    if (name.find("sharp") == std::string::npos)
+    {
+      continue;
+    }
+    vtkSmartPointer<vtkPolyData> mesh, features;
+    std::string error;
+    ASSERT_TRUE(readSharedCase(sharedCase, mesh, features, error)) << error;
+    tqm::SurfaceMesh surface;
+    tqm::BaseTriangulationResult dual, flips;
+    ASSERT_TRUE(construct(mesh, features, surface, dual, true, 4.0, 360.0).ok()) << name;
+    ASSERT_TRUE(construct(mesh, features, surface, flips, true, 4.0, 150.0).ok()) << name;
+    expectValid(surface, flips, name);
+    EXPECT_EQ(dual.Layout.Flips, 0) << name;
+    EXPECT_EQ(flips.InsertedSites, dual.InsertedSites) << name;
+    EXPECT_EQ(flips.Triangulation.Edges.size(), dual.Triangulation.Edges.size()) << name;
+    const auto before = wideCorners(dual, 150.0), after = wideCorners(flips, 150.0);
+    std::cout << name << ": " << flips.Layout.Flips << " flips; corners over 150 degrees "
+              << before.second << " -> " << after.second << ", by " << before.first << " -> "
+              << after.first << " degrees in all\n";
+    int made = 0;
+    for (int t : flips.Triangulation.TriangleFace)
+    {
+      made += t < 0;
+    }
+    EXPECT_LE(made, 2 * flips.Layout.Flips) << name;
+    EXPECT_GE(made, flips.Layout.Flips > 0 ? 2 : 0) << name;
+    EXPECT_LE(after.second, before.second) << name;
+    if (flips.Layout.Flips > 0)
+    {
+      EXPECT_LT(after.first, before.first) << name;
+    }
+    flipped += flips.Layout.Flips > 0;
+  }
+  EXPECT_GE(flipped, 2); // fandisk and mech-holes-shark at least
 }
 
 TEST(vtkBaseTriangulation, OutputsTWithNamedArrays)

@@ -57,8 +57,12 @@ void PatchLayout(benchmark::State& state, const char* name, int subdivisions)
   tqm::PatchLayout layout;
   for (auto _ : state)
   {
-    if (!tqm::buildPatchLayout(
-          result.Mesh, result.Features, result.Labeling, result.Triangulation, layout))
+    // The result's T may have flipped edges: start from the dual of the cells.
+    tqm::BaseTriangulation T;
+    std::vector<tqm::BaseTriangulationProblem> problems;
+    tqm::extractBaseTriangulation(result.Mesh, result.Features, result.Labeling, T, problems);
+    if (!problems.empty() ||
+      !tqm::buildPatchLayout(result.Mesh, result.Features, result.Labeling, T, layout))
     {
       state.SkipWithError("no patch layout");
       return;

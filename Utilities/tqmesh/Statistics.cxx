@@ -167,6 +167,7 @@ void Statistics::setBaseTriangulation(vtkPolyData* triangulation, vtkPolyData* p
   base["insertedSites"] = intValue(fd, "InsertedSiteCount");
   base["rounds"] = intValue(fd, "Rounds");
   base["refinements"] = intValue(fd, "Refinements");
+  base["flips"] = intValue(fd, "FlipCount");
   base["patchTriangles"] = static_cast<Json::Int64>(patches->GetNumberOfPolys());
   base["invertedPatchTriangles"] = intValue(patches->GetFieldData(), "InvertedTriangleCount");
 }
@@ -261,6 +262,10 @@ std::string Statistics::summary() const
         << b["edges"].asInt64() << " edges, " << b["triangles"].asInt64()
         << " triangles, Euler characteristic " << b["eulerCharacteristic"].asInt() << "; "
         << b["insertedSites"].asInt() << " sites inserted in " << b["rounds"].asInt() << " rounds";
+    if (b["flips"].asInt() > 0)
+    {
+      out << ", " << b["flips"].asInt() << " edges flipped";
+    }
     if (b["refinements"].asInt() > 0)
     {
       out << ", on the mesh split 1-to-4 " << b["refinements"].asInt() << " time(s)";

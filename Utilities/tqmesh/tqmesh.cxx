@@ -46,6 +46,7 @@ const char* const usage =
   "              [--mu M] [--lambda L] [--nonconvex-pairs] [--patches PATCHES.vtp]\n"
   "              [--stats STATS.json] [--screenshot PNG] [--harmonic-fields]\n"
   "              [--snap-tolerance T] [--max-surface-distance D] [--rectangle-weight W]\n"
+  "              [--flip-angle A]\n"
   "\n"
   "  INPUT               triangle mesh: .obj .ply .stl .vtp .vtk .off, or any of them .gz\n"
   "  -f FEATURES         feature file: .json ({\"sites\": [...], \"curves\": [[...], ...]}) or "
@@ -74,6 +75,9 @@ const char* const usage =
   "  --mu M, --lambda L  pairing weight: orthogonality against planarity [0.8], sharpness [10]\n"
   "  --nonconvex-pairs   also pair triangles whose quad has a corner over ~172 degrees (the\n"
   "                      paper's pairing; their templates fold there)\n"
+  "  --flip-angle A      split patch corners wider than A degrees by flipping the edge of T\n"
+  "                      across from them, where that clearly narrows them (slivers along\n"
+  "                      straight creases), 90-360 (360: never) [150]\n"
   "  --patches FILE      after stage 2: also write the patch layout (the surface cut into\n"
   "                      one patch per triangle of T, with BaseTriangle and BaseCoordinates)\n"
   "  --stats FILE        write sizes, decomposition topology and stage times as JSON\n"
@@ -98,11 +102,12 @@ struct Options
   double SnapTolerance = 0.01;
   double MaxSurfaceDistance = 0.01;
   double RectangleWeight = 0.95;
+  double FlipAngle = 150.0;
 };
 
 bool parseArguments(int argc, char* argv[], Options& options, std::string& error)
 {
-  std::string tolerance, resolution, mu, lambda, iterations, convergence, distance, rectangle;
+  std::string tolerance, resolution, mu, lambda, iterations, convergence, distance, rectangle, flip;
   const std::map<std::string, std::string*> valued = { { "-f", &options.Features },
     { "--features", &options.Features },
     { "-o", &options.Output },
@@ -119,7 +124,8 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     { "--iterations", &iterations },
     { "--convergence", &convergence },
     { "--max-surface-distance", &distance },
-    { "--rectangle-weight", &rectangle } };
+    { "--rectangle-weight", &rectangle },
+    { "--flip-angle", &flip } };
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
@@ -194,7 +200,9 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     (!convergence.empty() && !number(convergence, "--convergence", 0, 1, options.Convergence)) ||
     (!distance.empty() &&
       !number(distance, "--max-surface-distance", 0, 1, options.MaxSurfaceDistance)) ||
-    (!rectangle.empty() && !number(rectangle, "--rectangle-weight", 0, 1, options.RectangleWeight)))
+    (!rectangle.empty() &&
+      !number(rectangle, "--rectangle-weight", 0, 1, options.RectangleWeight)) ||
+    (!flip.empty() && !number(flip, "--flip-angle", 90, 360, options.FlipAngle)))
   {
     return false;
   }
@@ -357,6 +365,7 @@ int main(int argc, char* argv[])
     // Stage 2 runs stage 1 itself, and reports the user's first decomposition ("Initial..."):
     // no need to run it here too.
     feed(base);
+    base->SetFlipAngle(options.FlipAngle);
     if (!runStage(base, "base"))
     {
       return fail(error);
