@@ -7,7 +7,7 @@
 // its vertices; two cells meet along arcs through edge midpoints; three meet only at the centroids
 // of the faces whose corners carry three labels. So T has one triangle per such face, oriented like
 // it, and no junction of four or more cells can occur. PatchLayout cuts the surface along this
-// partition.
+// partition (and may then flip edges of T, which is from then on not quite the dual).
 //
 // extractBaseTriangulation() also checks that T is what the later stages need, and otherwise says
 // why, naming the cells (base vertices) concerned, so that sites can be inserted there:
@@ -39,7 +39,8 @@ struct BaseTriangulation
   std::vector<int> EdgeFeature;
   /// Per edge: 1 when it is a boundary segment (one triangle).
   std::vector<char> EdgeOnBoundary;
-  /// Per triangle: the surface face whose three corners carry its three base vertices as labels.
+  /// Per triangle: the surface face whose three corners carry its three base vertices as labels;
+  /// -1 for a triangle an edge flip made (WideCornerFlips).
   std::vector<int> TriangleFace;
 
   int eulerCharacteristic() const

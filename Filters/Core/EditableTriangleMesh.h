@@ -1,7 +1,8 @@
 // EditableTriangleMesh: a triangle mesh that can be cut along edges and refined by edge splits,
 // for building the patch layout.
 //
-// Faces carry what the layout needs: the cell (Region) and piece of it (Sector) they lie in, the
+// Faces carry what the layout needs: the cell or patch (Region) and the piece of it mapped onto a
+// plane (Sector) they lie in, the
 // input face they come from (Origin) and a plane position per corner (UV; a vertex on a cut has
 // different positions on either side). Faces of a region are *joined* across an edge when both
 // contain it and the caller's separator does not cut it; localDisk() turns a set of faces into a

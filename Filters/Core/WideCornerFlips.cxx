@@ -262,7 +262,7 @@ Status cutAlongChord(EditableTriangleMesh& surface,
   return Status();
 }
 
-/// Puts T's edges back in increasing order after edge `e` changed ends, carrying what goes with
+/// Puts T's edges back in increasing order after a flip changed one's ends, carrying what goes with
 /// them along.
 void sortEdges(BaseTriangulation& T,
   std::vector<std::vector<int>>& edgePaths,

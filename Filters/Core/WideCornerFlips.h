@@ -52,7 +52,8 @@ bool hasWideCornerFlip(const BaseTriangulation& T,
 
 /// Flips the free edges of T opposite patch corners wider than `wideAngle`, where that helps.
 /// @param[in,out] surface  the surface cut into patches (Region: the triangle of T per face);
-///   the new paths split its edges
+///   the new paths split its edges, and the flipped patches' faces get a new Sector and UV (their
+///   disk's map onto the circle)
 /// @param[in,out] T  the base triangulation; a flipped triangle's TriangleFace becomes -1
 /// @param[in,out] edgePaths  per edge of T, its path of surface vertices from T.Edges[e][0] to
 ///   T.Edges[e][1]

@@ -4,8 +4,8 @@
 
 #include "BaseTriangulationConstruction.h"
 #include "PolyDataAdapters.h"
-#include "vtkBaseTriangulation.h"
 #include "WideCornerFlips.h"
+#include "vtkBaseTriangulation.h"
 #include "vtkHarmonicCellDecomposition.h"
 
 #include <vtkCellData.h>
@@ -327,6 +327,7 @@ TEST(BaseTriangulation, FlipsNarrowWideCornersAlongCreases)
     ASSERT_TRUE(construct(mesh, features, surface, dual, true, 4.0, 360.0).ok()) << name;
     ASSERT_TRUE(construct(mesh, features, surface, flips, true, 4.0, 150.0).ok()) << name;
     expectValid(surface, flips, name);
+    EXPECT_TRUE(flips.FlipFailure.empty()) << name << ": " << flips.FlipFailure;
     EXPECT_EQ(dual.Layout.Flips, 0) << name;
     EXPECT_EQ(flips.InsertedSites, dual.InsertedSites) << name;
     EXPECT_EQ(flips.Triangulation.Edges.size(), dual.Triangulation.Edges.size()) << name;
@@ -449,6 +450,62 @@ TEST(vtkBaseTriangulation, OutputsTWithNamedArrays)
   }
   EXPECT_EQ(initial->GetArray("InitialFeatureCount")->GetComponent(0, 0), 27);
   EXPECT_GT(filter->GetInitialSolveSeconds(), 0.0);
+}
+
+TEST(vtkBaseTriangulation, FlipsEdgesAndMarksTheirTriangles)
+{
+  // The hex nut has no corner over 150 degrees to flip; over 120 it has two (its quads are worse
+  // for them: the default is 150). T stays closed, oriented and of genus 1, with every crease.
+  auto mesh = readHexnut();
+  for (const double angle : { 150.0, 120.0 })
+  {
+    vtkNew<vtkBaseTriangulation> filter;
+    filter->SetInputData(0, mesh);
+    filter->SetFeaturesData(readHexnutFeatures(mesh));
+    filter->SetFlipAngle(angle);
+    ASSERT_EQ(filter->GetExecutive()->Update(), 1);
+    const int expected = angle < 150.0 ? 2 : 0;
+    EXPECT_EQ(filter->GetFlips(), expected) << angle;
+    vtkPolyData* T = filter->GetOutput();
+    EXPECT_EQ(T->GetFieldData()->GetArray("FlipCount")->GetComponent(0, 0), expected) << angle;
+    vtkDataArray* flipped = T->GetCellData()->GetArray("Flipped");
+    vtkDataArray* curve = T->GetCellData()->GetArray("CurveId");
+    ASSERT_NE(flipped, nullptr);
+    int marked = 0, curveEdges = 0;
+    for (vtkIdType c = 0; c < T->GetNumberOfCells(); ++c)
+    {
+      marked += flipped->GetComponent(c, 0) != 0;
+      EXPECT_TRUE(T->GetCellType(c) == VTK_TRIANGLE || flipped->GetComponent(c, 0) == 0);
+      curveEdges += T->GetCellType(c) == VTK_LINE && curve->GetComponent(c, 0) >= 0;
+    }
+    EXPECT_GE(marked, expected > 0 ? 3 : 0) << angle; // two flips share no more than a triangle
+    EXPECT_LE(marked, 2 * expected) << angle;
+    EXPECT_EQ(curveEdges, 18 + 6) << angle;
+    std::map<std::pair<vtkIdType, vtkIdType>, int> directed;
+    for (vtkIdType c = T->GetNumberOfLines(); c < T->GetNumberOfCells(); ++c)
+    {
+      vtkIdType n = 0;
+      const vtkIdType* ids = nullptr;
+      T->GetCellPoints(c, n, ids);
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        ++directed[{ ids[k], ids[(k + 1) % n] }];
+      }
+    }
+    for (const auto& [edge, count] : directed)
+    {
+      EXPECT_EQ(count, 1) << angle;
+      EXPECT_EQ(directed.count({ edge.second, edge.first }), 1u) << angle;
+    }
+    EXPECT_EQ(T->GetNumberOfPoints() - T->GetNumberOfLines() + T->GetNumberOfPolys(), 0) << angle;
+    EXPECT_EQ(static_cast<vtkIdType>(directed.size()), 2 * T->GetNumberOfLines()) << angle;
+    EXPECT_EQ(filter->GetPatchLayout()
+                ->GetFieldData()
+                ->GetArray("InvertedTriangleCount")
+                ->GetComponent(0, 0),
+      0)
+      << angle;
+  }
 }
 
 TEST(vtkBaseTriangulation, ReportsWhyWithoutInsertion)
