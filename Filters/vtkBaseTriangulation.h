@@ -96,8 +96,9 @@ public:
 
   ///@{
   /**
-   * Once the sites are in, a patch corner wider than this many degrees is split by flipping the
-   * edge of T across from it into one from the corner, where that clearly narrows it (the corners
+   * Once the sites are in, a patch corner wider than this many degrees, next to a curve or the
+   * boundary, is split by flipping the edge of T across from it into one from the corner, where
+   * that clearly narrows it (the corners
    * the flip merges stay below 130 degrees and 30 narrower): the slivers T gets where base vertices
    * lie along one straight crease. T is then no longer quite the dual of the cells. 360 turns it
    * off. Range [90, 360], default 150.

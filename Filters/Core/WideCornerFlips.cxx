@@ -13,9 +13,9 @@ namespace tqm
 namespace
 {
 /// A flip merges the corners at the ends of the old edge: they must stay this much narrower than
-/// the corner it splits, and below the limit. Smooth surfaces are smoothed well round patch corners
-/// of 150-160 degrees, but less well with the valences a flip changes: it pays only where it
-/// clearly narrows the widest corner (on CAD models, next to creases).
+/// the corner it splits, and below the limit. Smoothing mends patch corners of 150-160 degrees
+/// better than the valences a flip changes: it pays only where it clearly narrows the widest
+/// corner.
 constexpr double MergedCornerMargin = 30.0 * M_PI / 180.0;
 constexpr double MergedCornerLimit = 130.0 * M_PI / 180.0;
 
@@ -47,17 +47,18 @@ void addCornerAngles(const std::vector<Eigen::Vector3d>& positions,
 }
 
 /// T with, per edge, its two triangles, and per base vertex its edge count and whether it is on
-/// the boundary: what deciding a flip needs.
+/// the boundary, or on a curve or the boundary: what deciding a flip needs.
 struct EdgeTriangles
 {
   std::vector<std::array<int, 2>> Triangles; ///< per edge; -1 where there is none
   std::vector<int> Valence;
-  std::vector<char> OnBoundary;
+  std::vector<char> OnBoundary, OnCurve;
 
   explicit EdgeTriangles(const BaseTriangulation& T)
     : Triangles(T.Edges.size(), { -1, -1 })
     , Valence(T.Vertices.size(), 0)
     , OnBoundary(T.Vertices.size(), 0)
+    , OnCurve(T.Vertices.size(), 0)
   {
     for (size_t t = 0; t < T.Triangles.size(); ++t)
     {
@@ -73,6 +74,7 @@ struct EdgeTriangles
       {
         ++this->Valence[end];
         this->OnBoundary[end] = this->OnBoundary[end] || T.EdgeOnBoundary[e];
+        this->OnCurve[end] = this->OnCurve[end] || T.EdgeOnBoundary[e] || T.EdgeFeature[e] >= 0;
       }
     }
   }
@@ -122,6 +124,13 @@ bool allowedFlip(const BaseTriangulation& T,
   const int ka = cornerOf(T, flip.T2, flip.A), kc = cornerOf(T, flip.T2, flip.C);
   flip.D = T.Triangles[flip.T2][3 - ka - kc];
   if (flip.D == flip.B || T.findEdge(flip.B, flip.D) >= 0)
+  {
+    return false;
+  }
+  // Smooth surfaces are better served by sites (the site insertion before): flip only next to
+  // curves and boundaries.
+  if (!adjacency.OnCurve[flip.A] && !adjacency.OnCurve[flip.B] && !adjacency.OnCurve[flip.C] &&
+    !adjacency.OnCurve[flip.D])
   {
     return false;
   }

@@ -13,10 +13,12 @@
 // path is the straight chord there from the wide corner to the opposite corner (as the paths of
 // PatchLayout are), so it stays inside the disk and meets no other path.
 //
-// A flip is made only where it clearly lowers the widest corner of its two patches (the corners it
-// merges, at the ends of the old edge, stay 30 degrees narrower than the one it splits and below
-// 130 degrees), leaves every base vertex at least three edges (two on a boundary) and makes no
-// second edge between two base vertices. The widest corner goes first; an edge made by a flip is
+// A flip is made only next to curves or the boundary (one of the four base vertices of its two
+// triangles ends a curve or boundary segment: on smooth surfaces, site insertion splits wide
+// patches better), only where it clearly lowers the widest corner of its two patches (the corners
+// it merges, at the ends of the old edge, stay 30 degrees narrower than the one it splits and below
+// 130 degrees), where it leaves every base vertex at least three edges (two on a boundary) and
+// makes no second edge between two base vertices. The widest corner goes first; an edge made by a flip is
 // not flipped again, so there are at most as many flips as edges.
 #ifndef tqm_WideCornerFlips_h
 #define tqm_WideCornerFlips_h

@@ -241,8 +241,9 @@
         number_of_elements="1" default_values="150" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="90" max="360"/>
         <Documentation>
-          Once the sites are in, a patch corner wider than this many degrees is split by flipping
-          the edge of T across from it, where that clearly narrows it (the corners the flip merges
+          Once the sites are in, a patch corner wider than this many degrees, next to a curve or
+          the boundary, is split by flipping the edge of T across from it, where that clearly
+          narrows it (the corners the flip merges
           stay below 130 degrees and 30 narrower): the slivers along straight creases. 360: off.
           Default 150.
         </Documentation>

@@ -1,9 +1,11 @@
 // Edge flips of T on a plane quadrilateral a, b, c, d cut into two patches along a-c, the lower one
-// (b, c, a) a sliver with a wide corner at b.
+// (b, c, a) a sliver with a wide corner at b; and on that quadrilateral closed by a pyramid.
 #include "WideCornerFlips.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 
@@ -11,29 +13,31 @@ namespace
 {
 constexpr double Degrees = M_PI / 180.0;
 
-/// The two patches, each a triangle of the plane cut into n x n grid triangles, sharing their
-/// grid points along a-c; T's four vertices are the corners, a = 0, b = 1, c = 2, d = 3.
-struct Quadrilateral
+/// A surface of flat patches, each a triangle of T cut into n x n grid triangles, neighbours
+/// sharing their grid points along their common side; T's vertices are the corners.
+struct PatchedSurface
 {
   tqm::EditableTriangleMesh Surface;
   tqm::BaseTriangulation T;
   std::vector<std::vector<int>> Paths;
-  std::map<std::pair<long, long>, int> Vertex;
+  std::map<std::array<long, 3>, int> Vertex;
 
-  int vertexAt(const Eigen::Vector2d& p)
+  int vertexAt(const Eigen::Vector3d& p)
   {
-    const std::pair<long, long> key{ std::lround(p.x() * 1e6), std::lround(p.y() * 1e6) };
+    const std::array<long, 3> key{
+      std::lround(p.x() * 1e6), std::lround(p.y() * 1e6), std::lround(p.z() * 1e6)
+    };
     const auto it = this->Vertex.find(key);
     if (it != this->Vertex.end())
     {
       return it->second;
     }
-    return this->Vertex[key] = this->Surface.addVertex(Eigen::Vector3d(p.x(), p.y(), 0.0));
+    return this->Vertex[key] = this->Surface.addVertex(p);
   }
 
-  void addPatch(const Eigen::Vector2d& A,
-    const Eigen::Vector2d& B,
-    const Eigen::Vector2d& C,
+  void addPatch(const Eigen::Vector3d& A,
+    const Eigen::Vector3d& B,
+    const Eigen::Vector3d& C,
     int n,
     int patch)
   {
@@ -52,44 +56,61 @@ struct Quadrilateral
     }
   }
 
-  std::vector<int> path(const Eigen::Vector2d& P, const Eigen::Vector2d& Q, int n)
-  {
-    std::vector<int> vertices;
-    for (int k = 0; k <= n; ++k)
-    {
-      vertices.push_back(this->vertexAt(P + (Q - P) * k / double(n)));
-    }
-    return vertices;
-  }
-
-  Quadrilateral(const Eigen::Vector2d& a,
-    const Eigen::Vector2d& b,
-    const Eigen::Vector2d& c,
-    const Eigen::Vector2d& d,
+  PatchedSurface(const std::vector<Eigen::Vector3d>& corners,
+    const std::vector<std::array<int, 3>>& triangles,
     int n = 8)
   {
-    const Eigen::Vector2d corner[4] = { a, b, c, d };
-    this->addPatch(b, c, a, n, 0);
-    this->addPatch(a, c, d, n, 1);
-    for (int v = 0; v < 4; ++v)
+    std::map<std::array<int, 2>, int> uses;
+    for (size_t t = 0; t < triangles.size(); ++t)
+    {
+      const auto& c = triangles[t];
+      this->addPatch(corners[c[0]], corners[c[1]], corners[c[2]], n, static_cast<int>(t));
+      for (int k = 0; k < 3; ++k)
+      {
+        ++uses[{ std::min(c[k], c[(k + 1) % 3]), std::max(c[k], c[(k + 1) % 3]) }];
+      }
+    }
+    for (const Eigen::Vector3d& p : corners)
     {
       tqm::BaseVertex base;
-      base.MeshVertex = this->vertexAt(corner[v]);
+      base.MeshVertex = this->vertexAt(p);
       this->T.Vertices.push_back(base);
     }
-    this->T.Triangles = { { 1, 2, 0 }, { 0, 2, 3 } };
-    this->T.Edges = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 2, 3 } };
-    this->T.EdgeFeature.assign(5, -1);
-    this->T.EdgeOnBoundary = { 1, 0, 1, 1, 1 };
-    this->T.TriangleFace = { 0, 0 };
-    for (const auto& e : this->T.Edges)
+    this->T.Triangles = triangles;
+    this->T.TriangleFace.assign(triangles.size(), 0);
+    for (const auto& [edge, count] : uses) // in increasing order, as T keeps its edges
     {
-      this->Paths.push_back(this->path(corner[e[0]], corner[e[1]], n));
+      this->T.Edges.push_back(edge);
+      this->T.EdgeFeature.push_back(-1);
+      this->T.EdgeOnBoundary.push_back(count == 1);
+      const Eigen::Vector3d P = corners[edge[0]], Q = corners[edge[1]];
+      std::vector<int> path;
+      for (int k = 0; k <= n; ++k)
+      {
+        path.push_back(this->vertexAt(P + (Q - P) * k / double(n)));
+      }
+      this->Paths.push_back(path);
     }
   }
 };
 
-std::vector<std::array<double, 3>> angles(const Quadrilateral& q)
+/// a = 0, b = 1, c = 2, d = 3 in the plane z = 0, patches (b, c, a) and (a, c, d).
+struct Quadrilateral : PatchedSurface
+{
+  Quadrilateral(const Eigen::Vector2d& a,
+    const Eigen::Vector2d& b,
+    const Eigen::Vector2d& c,
+    const Eigen::Vector2d& d)
+    : PatchedSurface({ { a.x(), a.y(), 0.0 },
+                       { b.x(), b.y(), 0.0 },
+                       { c.x(), c.y(), 0.0 },
+                       { d.x(), d.y(), 0.0 } },
+        { { 1, 2, 0 }, { 0, 2, 3 } })
+  {
+  }
+};
+
+std::vector<std::array<double, 3>> angles(const PatchedSurface& q)
 {
   return tqm::patchCornerAngles(q.Surface.Positions, q.Surface.Faces, q.Surface.Region, q.T);
 }
@@ -141,7 +162,7 @@ TEST(WideCornerFlips, SplitTheSliversWideCorner)
 
 TEST(WideCornerFlips, LeaveCurvesAndNarrowCornersAlone)
 {
-  const auto flips = [](Quadrilateral& q, double wideAngle)
+  const auto flips = [](PatchedSurface& q, double wideAngle)
   {
     int count = -1;
     EXPECT_TRUE(tqm::flipWideCorners(q.Surface, q.T, q.Paths, wideAngle * Degrees, count).ok());
@@ -165,4 +186,32 @@ TEST(WideCornerFlips, LeaveCurvesAndNarrowCornersAlone)
   // Nearer, 2 + 124 degrees: flipped.
   Quadrilateral flipped({ -1.0, 0.0 }, { 0.0, -0.04 }, { 1.0, 0.0 }, { -3.0, 3.0 });
   EXPECT_EQ(flips(flipped, 150.0), 1);
+}
+
+TEST(WideCornerFlips, OnlyNextToCurves)
+{
+  // The quadrilateral closed by a pyramid below it (apex e = 4): a closed surface, no boundary.
+  // Its sliver is flipped only once a curve ends at one of the four corners.
+  const std::vector<Eigen::Vector3d> corners{
+    { -1.0, 0.0, 0.0 }, { 0.0, -0.2, 0.0 }, { 1.0, 0.0, 0.0 }, { 0.0, 1.0, 0.0 }, { 0.0, 0.4, -1.0 }
+  };
+  const std::vector<std::array<int, 3>> triangles{
+    { 1, 2, 0 }, { 0, 2, 3 }, { 1, 0, 4 }, { 2, 1, 4 }, { 3, 2, 4 }, { 0, 3, 4 }
+  };
+  for (const bool curve : { false, true })
+  {
+    PatchedSurface closed(corners, triangles);
+    ASSERT_EQ(std::count(closed.T.EdgeOnBoundary.begin(), closed.T.EdgeOnBoundary.end(), 1), 0);
+    ASSERT_EQ(closed.T.eulerCharacteristic(), 2);
+    if (curve)
+    {
+      closed.T.EdgeFeature[closed.T.findEdge(0, 4)] = 0; // a curve from a to e
+    }
+    int flips = -1;
+    ASSERT_TRUE(
+      tqm::flipWideCorners(closed.Surface, closed.T, closed.Paths, 150.0 * Degrees, flips).ok());
+    EXPECT_EQ(flips, curve ? 1 : 0);
+    EXPECT_EQ(closed.T.findEdge(1, 3) >= 0, curve);
+    EXPECT_EQ(closed.T.eulerCharacteristic(), 2);
+  }
 }
