@@ -12,8 +12,10 @@
  * characteristic, consistently oriented with it, in which every curve segment is one edge. Where
  * the decomposition does not give that, the filter inserts sites (farthest-point insertion in the
  * offending cells) and decomposes again, until it does (AutoInsertSites) or fails with an error
- * naming the offending cells. Last, edges of T across from patch corners wider than FlipAngle are
- * flipped where that clearly narrows them (the slivers along straight creases).
+ * naming the offending cells. Last, edges of T across from patch corners wider than FlipAngle,
+ * next to curves or the boundary, are flipped where that clearly narrows them (the slivers along
+ * straight creases); should the layout fail with the flips, T stays without them and a warning
+ * says why.
  *
  * Input 0: the triangle mesh (consistently oriented), for example the output of stage 1.
  * Input 1: the features, as for vtkHarmonicCellDecomposition.

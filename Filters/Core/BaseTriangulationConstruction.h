@@ -15,8 +15,9 @@
 // into its patches and mapped onto it (PatchLayout); a patch whose map squeezes more than 15 % of
 // its area more than 10 times (stage 3's points, spread evenly over the base triangle, would miss
 // it: a protrusion) gets a site too, and the rounds go on. Last, edges of T across from patch
-// corners wider than FlipAngle are flipped where that clearly narrows them (WideCornerFlips), and
-// the layout is built again.
+// corners wider than FlipAngle, next to curves or the boundary, are flipped where that clearly
+// narrows them (WideCornerFlips), and the layout is built again; should that fail, T and the
+// layout stay as they were and FlipFailure says why.
 #ifndef tqm_BaseTriangulationConstruction_h
 #define tqm_BaseTriangulationConstruction_h
 
@@ -41,9 +42,9 @@ struct BaseTriangulationOptions
   /// built again), so that quads are of similar sizes. 0: off. Default: 4. (Patches away from
   /// curves with a corner wider than 180 degrees, whose templates would fold, always get one.)
   double MaxPatchAreaRatio = 4.0;
-  /// Patch corners wider than this many degrees are split by flipping the edge of T across from
-  /// them, where that lowers the widest corner (slivers along straight creases); 360: never.
-  /// Default: 150.
+  /// Patch corners wider than this many degrees, next to curves or the boundary, are split by
+  /// flipping the edge of T across from them where that clearly narrows them (WideCornerFlips:
+  /// slivers along straight creases); 360: never. Default: 150.
   double FlipAngle = 150.0;
 };
 

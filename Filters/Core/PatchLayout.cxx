@@ -195,6 +195,14 @@ Status buildPatchLayout(const SurfaceMesh& mesh,
   double flipAngle)
 {
   layout = PatchLayout();
+  for (size_t t = 0; t < T.Triangles.size(); ++t)
+  {
+    if (T.TriangleFace[t] < 0)
+    {
+      return Status::Error("triangle " + std::to_string(t) +
+        " of T was made by an edge flip: the layout needs T as the dual of the cells");
+    }
+  }
   const std::vector<int>& label = labeling.Label;
   const int nb = static_cast<int>(T.Vertices.size());
   const int ne = static_cast<int>(T.Edges.size());
@@ -407,11 +415,6 @@ Status buildPatchLayout(const SurfaceMesh& mesh,
   std::map<int, int> centroidTriangle; // centroid vertex -> triangle of T
   for (size_t t = 0; t < T.Triangles.size(); ++t)
   {
-    if (T.TriangleFace[t] < 0)
-    {
-      return Status::Error("triangle " + std::to_string(t) +
-        " of T was made by an edge flip: the layout needs T as the dual of the cells");
-    }
     centroidTriangle[centroid[T.TriangleFace[t]]] = static_cast<int>(t);
   }
   std::vector<int> all(refined.faceCount());

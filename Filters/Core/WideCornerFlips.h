@@ -18,8 +18,8 @@
 // patches better), only where it clearly lowers the widest corner of its two patches (the corners
 // it merges, at the ends of the old edge, stay 30 degrees narrower than the one it splits and below
 // 130 degrees), where it leaves every base vertex at least three edges (two on a boundary) and
-// makes no second edge between two base vertices. The widest corner goes first; an edge made by a flip is
-// not flipped again, so there are at most as many flips as edges.
+// makes no second edge between two base vertices. The widest corner goes first; an edge made by a
+// flip is not flipped again, so there are at most as many flips as edges.
 #ifndef tqm_WideCornerFlips_h
 #define tqm_WideCornerFlips_h
 

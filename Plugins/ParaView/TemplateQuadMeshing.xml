@@ -542,7 +542,10 @@
       <DoubleVectorProperty name="FlipAngle" command="SetFlipAngle"
         number_of_elements="1" default_values="150" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="90" max="360"/>
-        <Documentation>Stage 2: patch corners wider than this many degrees are split by edge flips of T where that helps; 360: off. Default 150.</Documentation>
+        <Documentation>
+          Stage 2: patch corners wider than this many degrees, next to curves or the boundary, are
+          split by edge flips of T where that clearly narrows them; 360: off. Default 150.
+        </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Resolution" command="SetResolution" number_of_elements="1"
         default_values="0">

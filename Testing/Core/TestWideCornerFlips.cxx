@@ -190,28 +190,42 @@ TEST(WideCornerFlips, LeaveCurvesAndNarrowCornersAlone)
 
 TEST(WideCornerFlips, OnlyNextToCurves)
 {
-  // The quadrilateral closed by a pyramid below it (apex e = 4): a closed surface, no boundary.
-  // Its sliver is flipped only once a curve ends at one of the four corners.
+  // The quadrilateral closed by a pyramid below it (apex e = 4), one face of which, (d, c, e), is
+  // split at its centre g = 5: a closed surface, no boundary. Its sliver is flipped only once a
+  // curve ends at one of the four corners a, b, c, d; not for one elsewhere (e-g).
+  const Eigen::Vector3d d(0.0, 1.0, 0.0), c(1.0, 0.0, 0.0), e(0.0, 0.4, -1.0);
   const std::vector<Eigen::Vector3d> corners{
-    { -1.0, 0.0, 0.0 }, { 0.0, -0.2, 0.0 }, { 1.0, 0.0, 0.0 }, { 0.0, 1.0, 0.0 }, { 0.0, 0.4, -1.0 }
+    { -1.0, 0.0, 0.0 }, { 0.0, -0.2, 0.0 }, c, d, e, (c + d + e) / 3.0
   };
-  const std::vector<std::array<int, 3>> triangles{
-    { 1, 2, 0 }, { 0, 2, 3 }, { 1, 0, 4 }, { 2, 1, 4 }, { 3, 2, 4 }, { 0, 3, 4 }
-  };
-  for (const bool curve : { false, true })
+  const std::vector<std::array<int, 3>> triangles{ { 1, 2, 0 },
+    { 0, 2, 3 },
+    { 1, 0, 4 },
+    { 2, 1, 4 },
+    { 3, 2, 5 },
+    { 2, 4, 5 },
+    { 4, 3, 5 },
+    { 0, 3, 4 } };
+  const std::array<int, 2> none{ -1, -1 }, away{ 4, 5 }, atA{ 0, 4 };
+  for (const auto& curve : { none, away, atA })
   {
     PatchedSurface closed(corners, triangles);
     ASSERT_EQ(std::count(closed.T.EdgeOnBoundary.begin(), closed.T.EdgeOnBoundary.end(), 1), 0);
     ASSERT_EQ(closed.T.eulerCharacteristic(), 2);
-    if (curve)
+    if (curve[0] >= 0)
     {
-      closed.T.EdgeFeature[closed.T.findEdge(0, 4)] = 0; // a curve from a to e
+      closed.T.EdgeFeature[closed.T.findEdge(curve[0], curve[1])] = 0;
     }
+    const bool flipped = curve == atA;
     int flips = -1;
     ASSERT_TRUE(
       tqm::flipWideCorners(closed.Surface, closed.T, closed.Paths, 150.0 * Degrees, flips).ok());
-    EXPECT_EQ(flips, curve ? 1 : 0);
-    EXPECT_EQ(closed.T.findEdge(1, 3) >= 0, curve);
+    EXPECT_EQ(flips, flipped ? 1 : 0) << curve[0] << "-" << curve[1];
+    EXPECT_EQ(closed.T.findEdge(1, 3) >= 0, flipped);
     EXPECT_EQ(closed.T.eulerCharacteristic(), 2);
+    // The curve stays where it was, whatever the edges' new order.
+    for (size_t k = 0; k < closed.T.Edges.size(); ++k)
+    {
+      EXPECT_EQ(closed.T.EdgeFeature[k] >= 0, curve[0] >= 0 && closed.T.Edges[k] == curve);
+    }
   }
 }

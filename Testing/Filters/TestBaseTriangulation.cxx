@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 #include <string>
 
 using namespace tqm::test;
@@ -457,6 +458,7 @@ TEST(vtkBaseTriangulation, FlipsEdgesAndMarksTheirTriangles)
   // The hex nut has no corner over 150 degrees to flip; over 120 it has two (its quads are worse
   // for them: the default is 150). T stays closed, oriented and of genus 1, with every crease.
   auto mesh = readHexnut();
+  std::set<std::pair<vtkIdType, vtkIdType>> unflippedCurves;
   for (const double angle : { 150.0, 120.0 })
   {
     vtkNew<vtkBaseTriangulation> filter;
@@ -499,6 +501,24 @@ TEST(vtkBaseTriangulation, FlipsEdgesAndMarksTheirTriangles)
     }
     EXPECT_EQ(T->GetNumberOfPoints() - T->GetNumberOfLines() + T->GetNumberOfPolys(), 0) << angle;
     EXPECT_EQ(static_cast<vtkIdType>(directed.size()), 2 * T->GetNumberOfLines()) << angle;
+    // The lines are the triangles' edges, the curves among them those without flips.
+    std::set<std::pair<vtkIdType, vtkIdType>> lines, curves;
+    for (vtkIdType c = 0; c < T->GetNumberOfLines(); ++c)
+    {
+      const vtkIdType a = T->GetCell(c)->GetPointId(0), b = T->GetCell(c)->GetPointId(1);
+      lines.insert({ std::min(a, b), std::max(a, b) });
+      if (curve->GetComponent(c, 0) >= 0)
+      {
+        curves.insert({ std::min(a, b), std::max(a, b) });
+      }
+      EXPECT_EQ(directed.count({ a, b }), 1u) << angle << ": line " << c;
+    }
+    EXPECT_EQ(lines.size(), static_cast<size_t>(T->GetNumberOfLines())) << angle;
+    if (unflippedCurves.empty())
+    {
+      unflippedCurves = curves;
+    }
+    EXPECT_EQ(curves, unflippedCurves) << angle;
     EXPECT_EQ(filter->GetPatchLayout()
                 ->GetFieldData()
                 ->GetArray("InvertedTriangleCount")
@@ -506,6 +526,22 @@ TEST(vtkBaseTriangulation, FlipsEdgesAndMarksTheirTriangles)
       0)
       << angle;
   }
+}
+
+TEST(BaseTriangulation, LayoutNeedsTheDualOfTheCells)
+{
+  // Once T has flipped edges, it is no longer what the layout is read from: refused, not a
+  // failure deep inside.
+  auto mesh = readHexnut();
+  tqm::SurfaceMesh surface;
+  tqm::BaseTriangulationResult result;
+  ASSERT_TRUE(construct(mesh, readHexnutFeatures(mesh), surface, result, true, 4.0, 120.0).ok());
+  ASSERT_GT(result.Layout.Flips, 0);
+  tqm::PatchLayout layout;
+  const tqm::Status st = tqm::buildPatchLayout(
+    result.Mesh, result.Features, result.Labeling, result.Triangulation, layout);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.message().find("made by an edge flip"), std::string::npos) << st.message();
 }
 
 TEST(vtkBaseTriangulation, ReportsWhyWithoutInsertion)

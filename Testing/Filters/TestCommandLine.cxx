@@ -324,6 +324,7 @@ TEST(tqmesh, WritesTheQuadMesh)
          "--mu 2",
          "--rectangle-weight 1.5",
          "--convergence 2",
+         "--flip-angle 45",
          "--harmonic-fields" })
   {
     const CommandResult wrong =

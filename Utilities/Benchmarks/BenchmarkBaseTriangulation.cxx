@@ -54,13 +54,14 @@ void PatchLayout(benchmark::State& state, const char* name, int subdivisions)
     state.SkipWithError("no valid base triangulation");
     return;
   }
+  // The result's T may have flipped edges: the layout starts from the dual of the cells (which it
+  // leaves as it is, flipping nothing).
+  tqm::BaseTriangulation T;
+  std::vector<tqm::BaseTriangulationProblem> problems;
+  tqm::extractBaseTriangulation(result.Mesh, result.Features, result.Labeling, T, problems);
   tqm::PatchLayout layout;
   for (auto _ : state)
   {
-    // The result's T may have flipped edges: start from the dual of the cells.
-    tqm::BaseTriangulation T;
-    std::vector<tqm::BaseTriangulationProblem> problems;
-    tqm::extractBaseTriangulation(result.Mesh, result.Features, result.Labeling, T, problems);
     if (!problems.empty() ||
       !tqm::buildPatchLayout(result.Mesh, result.Features, result.Labeling, T, layout))
     {
