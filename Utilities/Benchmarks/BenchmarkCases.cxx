@@ -44,6 +44,14 @@ vtkPolyData* sharedMesh(const std::string& name, int subdivisions)
   return mesh;
 }
 
+vtkSmartPointer<vtkPolyData> sharedFeatures(const std::string& name, vtkPolyData* mesh)
+{
+  std::string error;
+  return mesh
+    ? tqmesh::readFeatures(std::string(TQM_SHARED_DATA_DIR) + "/features/" + name, mesh, error)
+    : nullptr;
+}
+
 vtkSmartPointer<vtkPolyData> farthestSites(vtkPolyData* mesh, int count)
 {
   const vtkIdType n = mesh->GetNumberOfPoints();

@@ -19,6 +19,9 @@ namespace tqm::benchmarks
 /// absent.
 vtkPolyData* sharedMesh(const std::string& name, int subdivisions);
 
+/// A feature file from ../shared/data/features for `mesh`. Null when absent or unreadable.
+vtkSmartPointer<vtkPolyData> sharedFeatures(const std::string& name, vtkPolyData* mesh);
+
 /// `count` sites by farthest-point sampling (Euclidean, from vertex 0), as a feature polydata.
 vtkSmartPointer<vtkPolyData> farthestSites(vtkPolyData* mesh, int count = 80);
 

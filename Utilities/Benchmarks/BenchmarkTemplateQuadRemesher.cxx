@@ -1,6 +1,7 @@
 // The whole pipeline (vtkTemplateQuadRemesher: stages 1-4) on shared meshes with 80 farthest-point
 // sites, at the automatic resolution (about half the input's vertices in quads), and armadillo also
-// at resolution 6, the goal's ~5K quads:
+// at resolution 6, the goal's ~5K quads; and on a CAD model with its shared crease curves (whose
+// base triangulation gets edge flips):
 //
 //   build/Utilities/Benchmarks/BenchmarkTemplateQuadRemesher --benchmark_repetitions=3
 //
@@ -19,19 +20,13 @@ namespace
 {
 using namespace tqm::benchmarks;
 
-void Remesh(benchmark::State& state, const char* name, int subdivisions, int resolution)
+/// Remeshes `mesh` with `features` at `resolution` (0: automatic).
+void run(benchmark::State& state, vtkPolyData* mesh, vtkPolyData* features, int resolution)
 {
-  vtkPolyData* mesh = sharedMesh(name, subdivisions);
-  if (!mesh)
-  {
-    state.SkipWithError("../shared/data is not here");
-    return;
-  }
-  vtkSmartPointer<vtkPolyData> sites = farthestSites(mesh);
   vtkNew<vtkTemplateQuadRemesher> remesher;
   remesher->SetInputData(0, mesh);
-  remesher->SetFeaturesData(sites);
-  remesher->SetResolution(resolution); // 0: automatic
+  remesher->SetFeaturesData(features);
+  remesher->SetResolution(resolution);
   for (auto _ : state)
   {
     remesher->Modified();
@@ -44,11 +39,36 @@ void Remesh(benchmark::State& state, const char* name, int subdivisions, int res
   state.counters["quads"] = static_cast<double>(remesher->GetOutput()->GetNumberOfCells());
   state.counters["input_vertices"] = static_cast<double>(mesh->GetNumberOfPoints());
 }
+
+void Remesh(benchmark::State& state, const char* name, int subdivisions, int resolution)
+{
+  vtkPolyData* mesh = sharedMesh(name, subdivisions);
+  if (!mesh)
+  {
+    state.SkipWithError("../shared/data is not here");
+    return;
+  }
+  run(state, mesh, farthestSites(mesh), resolution);
+}
+
+void RemeshCurves(benchmark::State& state, const char* name, const char* features)
+{
+  vtkPolyData* mesh = sharedMesh(name, 0);
+  vtkSmartPointer<vtkPolyData> curves = sharedFeatures(features, mesh);
+  if (!curves)
+  {
+    state.SkipWithError("../shared/data is not here");
+    return;
+  }
+  run(state, mesh, curves, 0);
+}
 } // namespace
 
 BENCHMARK_CAPTURE(Remesh, armadillo_26K_80sites, "armadillo.off", 0, 0)
   ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Remesh, armadillo_26K_80sites_resolution6, "armadillo.off", 0, 6)
+  ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(RemeshCurves, fandisk_6K_sharp40, "fandisk.off", "fandisk-sharp40.json")
   ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Remesh, fertility_loop3_288K_80sites, "fertility.off", 3, 0)
   ->Unit(benchmark::kMillisecond)
