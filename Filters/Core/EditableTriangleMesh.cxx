@@ -1,19 +1,13 @@
 #include "EditableTriangleMesh.h"
 
+#include "MeanValueParametrization.h"
+
 #include <algorithm>
 #include <map>
 #include <numeric>
 
 namespace tqm
 {
-
-namespace
-{
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
-{
-  return a.x() * b.y() - a.y() * b.x();
-}
-} // namespace
 
 int EditableTriangleMesh::addVertex(const Eigen::Vector3d& position)
 {
@@ -189,6 +183,41 @@ Status EditableTriangleMesh::traceChord(int sector,
   for (int v : path)
   {
     protectedVertex[v] = 1;
+  }
+  return Status();
+}
+
+std::vector<Eigen::Vector3d> EditableTriangleMesh::positionsOf(const LocalDisk& disk) const
+{
+  std::vector<Eigen::Vector3d> P(disk.VertexOrigin.size());
+  for (size_t l = 0; l < P.size(); ++l)
+  {
+    P[l] = this->Positions[disk.VertexOrigin[l]];
+  }
+  return P;
+}
+
+Status EditableTriangleMesh::mapOntoCircle(const LocalDisk& disk, int sector)
+{
+  const std::vector<Eigen::Vector3d> P = this->positionsOf(disk);
+  Eigen::MatrixX2d UV;
+  if (Status st = meanValueParametrization(P,
+        disk.Corners,
+        disk.Boundary,
+        circleByArcLength(P, disk.Boundary),
+        UV,
+        EdgeWeights::SymmetrizedMeanValue);
+      !st)
+  {
+    return st;
+  }
+  for (size_t i = 0; i < disk.Faces.size(); ++i)
+  {
+    this->Sector[disk.Faces[i]] = sector;
+    for (int c = 0; c < 3; ++c)
+    {
+      this->UV[disk.Faces[i]][c] = UV.row(disk.Corners[i][c]).transpose();
+    }
   }
   return Status();
 }

@@ -24,6 +24,12 @@
 namespace tqm
 {
 
+/// The cross product of two plane vectors (its one component): twice the signed area they span.
+inline double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
+{
+  return a.x() * b.y() - a.y() * b.x();
+}
+
 /// A set of edges, as unordered vertex pairs.
 class EdgeSet
 {
@@ -82,6 +88,13 @@ public:
     int to,
     std::vector<char>& protectedVertex,
     std::vector<int>& path);
+
+  /// The positions of a disk's local vertices.
+  std::vector<Eigen::Vector3d> positionsOf(const LocalDisk& disk) const;
+  /// Maps a disk cut out of this mesh onto the unit circle (its boundary by arc length from
+  /// disk.Boundary[0], the inside by symmetrized mean value weights) and stores the map as the
+  /// UV of its faces, which become sector `sector`.
+  Status mapOntoCircle(const LocalDisk& disk, int sector);
 
   /// The connected pieces of a set of faces, joined across edges the separator does not cut.
   std::vector<std::vector<int>> components(const std::vector<int>& faces,

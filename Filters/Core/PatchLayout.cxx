@@ -13,11 +13,6 @@ namespace tqm
 
 namespace
 {
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
-{
-  return a.x() * b.y() - a.y() * b.x();
-}
-
 /// Step 1: splits the faces into the pieces around their corners; a piece goes to its corner's
 /// cell. Returns, per mesh edge and face, its midpoint and centroid vertex (or -1).
 void refineAlongCells(const SurfaceMesh& mesh,
@@ -149,13 +144,14 @@ Status interfaceGate(const EditableTriangleMesh& refined,
   return Status();
 }
 
-/// The edges of the paths, and per vertex the paths through it (in increasing order); fails where
-/// a path passes a vertex twice.
+/// The edges of the paths, and per vertex the paths through it (in increasing order), both made
+/// afresh; fails where a path passes a vertex twice.
 Status pathIncidence(const std::vector<std::vector<int>>& edgePaths,
   int vertexCount,
   EdgeSet& pathEdges,
   std::vector<std::vector<int>>& vertexPaths)
 {
+  pathEdges = EdgeSet();
   vertexPaths.assign(vertexCount, {});
   for (size_t e = 0; e < edgePaths.size(); ++e)
   {
@@ -339,31 +335,14 @@ Status buildPatchLayout(const SurfaceMesh& mesh,
       std::rotate(loop.begin(),
         at != loop.end() ? at : std::min_element(loop.begin(), loop.end()),
         loop.end());
-      std::vector<Eigen::Vector3d> P(disk.VertexOrigin.size());
-      for (size_t l = 0; l < P.size(); ++l)
-      {
-        P[l] = refined.Positions[disk.VertexOrigin[l]];
-      }
-      Eigen::MatrixX2d UV;
-      st = meanValueParametrization(
-        P, disk.Corners, loop, circleByArcLength(P, loop), UV, EdgeWeights::SymmetrizedMeanValue);
+      st = refined.mapOntoCircle(disk, sectorCount);
       if (!st)
       {
         return Status::Error(where + " cannot be mapped: " + st.message());
       }
-      std::vector<char> onLoop(disk.VertexOrigin.size(), 0);
       for (int l : loop)
       {
-        onLoop[l] = 1;
         protectedVertex[disk.VertexOrigin[l]] = 1;
-      }
-      for (size_t i = 0; i < faces.size(); ++i)
-      {
-        refined.Sector[faces[i]] = sectorCount;
-        for (int c = 0; c < 3; ++c)
-        {
-          refined.UV[faces[i]][c] = UV.row(disk.Corners[i][c]).transpose();
-        }
       }
       // The free edges whose gates lie on this sector's boundary.
       for (int e : cellEdges[b])
@@ -470,7 +449,6 @@ Status buildPatchLayout(const SurfaceMesh& mesh,
   }
   if (layout.Flips > 0)
   {
-    pathEdges = EdgeSet();
     if (Status st = pathIncidence(layout.EdgePaths, refined.vertexCount(), pathEdges, vertexPaths);
         !st)
     {
@@ -564,11 +542,7 @@ Status buildPatchLayout(const SurfaceMesh& mesh,
     {
       return Status::Error(where + " has more boundary than its three paths");
     }
-    std::vector<Eigen::Vector3d> P(disk.VertexOrigin.size());
-    for (size_t l = 0; l < P.size(); ++l)
-    {
-      P[l] = refined.Positions[disk.VertexOrigin[l]];
-    }
+    const std::vector<Eigen::Vector3d> P = refined.positionsOf(disk);
     Eigen::MatrixX2d UV;
     st = meanValueParametrization(P, disk.Corners, loop, boundaryUV, UV);
     if (!st)

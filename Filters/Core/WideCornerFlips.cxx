@@ -1,7 +1,6 @@
 #include "WideCornerFlips.h"
 
 #include "CornerAngle.h"
-#include "MeanValueParametrization.h"
 
 #include <algorithm>
 #include <numeric>
@@ -194,29 +193,10 @@ Status cutAlongChord(EditableTriangleMesh& surface,
   {
     return Status::Error("its two patches do not make a disk: " + st.message());
   }
-  std::vector<Eigen::Vector3d> P(disk.VertexOrigin.size());
-  for (size_t l = 0; l < P.size(); ++l)
-  {
-    P[l] = surface.Positions[disk.VertexOrigin[l]];
-  }
-  Eigen::MatrixX2d UV;
-  st = meanValueParametrization(P,
-    disk.Corners,
-    disk.Boundary,
-    circleByArcLength(P, disk.Boundary),
-    UV,
-    EdgeWeights::SymmetrizedMeanValue);
+  st = surface.mapOntoCircle(disk, sector);
   if (!st)
   {
     return Status::Error("its two patches cannot be mapped: " + st.message());
-  }
-  for (size_t i = 0; i < faces.size(); ++i)
-  {
-    surface.Sector[faces[i]] = sector;
-    for (int c = 0; c < 3; ++c)
-    {
-      surface.UV[faces[i]][c] = UV.row(disk.Corners[i][c]).transpose();
-    }
   }
   // The chord may pass through the old path's inner vertices, nowhere near the others.
   std::vector<char> protectedVertex(surface.vertexCount(), 0);
