@@ -2,9 +2,8 @@
 
 #include "TangentFrame.h"
 
-#include <Eigen/IterativeLinearSolvers>
-
 #include <algorithm>
+#include <cmath>
 
 namespace tqm
 {
@@ -83,26 +82,6 @@ TangentPlaneSystem::TangentPlaneSystem(const std::vector<std::vector<int>>& neig
       }
     }
   }
-  // Column 2j + c holds rows 2i and 2i + 1 for every partner i of j, in order.
-  this->Matrix.resize(2 * unknowns, 2 * unknowns);
-  Eigen::VectorXi sizes(2 * unknowns);
-  for (int j = 0; j < unknowns; ++j)
-  {
-    sizes[2 * j] = sizes[2 * j + 1] = 2 * (this->SlotStart[j + 1] - this->SlotStart[j]);
-  }
-  this->Matrix.reserve(sizes);
-  for (int j = 0; j < unknowns; ++j)
-  {
-    for (int c = 0; c < 2; ++c)
-    {
-      for (int k = this->SlotStart[j]; k < this->SlotStart[j + 1]; ++k)
-      {
-        this->Matrix.insert(2 * this->Partner[k], 2 * j + c) = 0.0;
-        this->Matrix.insert(2 * this->Partner[k] + 1, 2 * j + c) = 0.0;
-      }
-    }
-  }
-  this->Matrix.makeCompressed();
 }
 
 bool TangentPlaneSystem::solve(const std::vector<Eigen::Vector3d>& points,
@@ -173,28 +152,8 @@ bool TangentPlaneSystem::solve(const std::vector<Eigen::Vector3d>& points,
       }
     }
   }
-  // The blocks: weight times F_i^T F_j, column 2j + c, rows 2i + r.
-  double* values = this->Matrix.valuePtr();
-  const int* outer = this->Matrix.outerIndexPtr();
-  for (int j = 0; j < this->Unknowns; ++j)
-  {
-    for (int k = this->SlotStart[j]; k < this->SlotStart[j + 1]; ++k)
-    {
-      const Eigen::Matrix2d block = weight[k] * frame[this->Partner[k]].transpose() * frame[j];
-      const int row = 2 * (k - this->SlotStart[j]);
-      for (int c = 0; c < 2; ++c)
-      {
-        values[outer[2 * j + c] + row] = block(0, c);
-        values[outer[2 * j + c] + row + 1] = block(1, c);
-      }
-    }
-  }
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> solver;
-  solver.setTolerance(tolerance);
-  solver.setMaxIterations(2000);
-  solver.compute(this->Matrix);
-  const Eigen::VectorXd x = solver.solve(b);
-  if (solver.info() != Eigen::Success && solver.info() != Eigen::NoConvergence)
+  Eigen::VectorXd x;
+  if (!this->conjugateGradients(frame, weight, b, tolerance, x))
   {
     return false;
   }
@@ -205,6 +164,67 @@ bool TangentPlaneSystem::solve(const std::vector<Eigen::Vector3d>& points,
     {
       target[v] += frame[this->Unknown[v]] * x.segment<2>(2 * this->Unknown[v]);
     }
+  }
+  return true;
+}
+
+bool TangentPlaneSystem::conjugateGradients(const std::vector<Eigen::Matrix<double, 3, 2>>& frame,
+  const std::vector<double>& weight,
+  const Eigen::VectorXd& b,
+  double tolerance,
+  Eigen::VectorXd& x) const
+{
+  // The matrix is F^T (W kron I_3) F, W the scalar weights by slot and F the block diagonal of
+  // the frames: applied as such, it reads the scalar weights once, not 2 x 2 blocks (four times
+  // the memory traffic). Its diagonal is W's, the frames being orthonormal: the Jacobi
+  // preconditioner.
+  const int m = this->Unknowns;
+  std::vector<Eigen::Vector3d> lifted(m);
+  const auto apply = [&](const Eigen::VectorXd& p, Eigen::VectorXd& result)
+  {
+    for (int i = 0; i < m; ++i)
+    {
+      lifted[i] = frame[i] * p.segment<2>(2 * i);
+    }
+    // W is symmetric: row j holds j's slots.
+    for (int j = 0; j < m; ++j)
+    {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (int k = this->SlotStart[j]; k < this->SlotStart[j + 1]; ++k)
+      {
+        sum += weight[k] * lifted[this->Partner[k]];
+      }
+      result.segment<2>(2 * j) = frame[j].transpose() * sum;
+    }
+  };
+  Eigen::VectorXd inverseDiagonal(2 * m);
+  for (int i = 0; i < m; ++i)
+  {
+    inverseDiagonal.segment<2>(2 * i).setConstant(1.0 / weight[this->DiagonalSlot[i]]);
+  }
+  x.setZero(2 * m);
+  const double threshold = tolerance * tolerance * b.squaredNorm();
+  if (!(threshold > 0.0))
+  {
+    return std::isfinite(threshold);
+  }
+  Eigen::VectorXd r = b, z = inverseDiagonal.cwiseProduct(r), p = z, q(2 * m);
+  double rz = r.dot(z);
+  for (int iteration = 0; iteration < this->MaxIterations && r.squaredNorm() > threshold;
+       ++iteration)
+  {
+    apply(p, q);
+    const double alpha = rz / p.dot(q);
+    if (!std::isfinite(alpha))
+    {
+      return false;
+    }
+    x += alpha * p;
+    r -= alpha * q;
+    z = inverseDiagonal.cwiseProduct(r);
+    const double next = r.dot(z);
+    p = z + (next / rz) * p;
+    rz = next;
   }
   return true;
 }

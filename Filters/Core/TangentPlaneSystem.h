@@ -5,13 +5,13 @@
 // the other points held: the first term evens the edges, the second pulls every quad toward a
 // rectangle shape fitted to it (NearestRectangle) and carried with its centroid. The scalar weight
 // between two points never changes (but for which quads are fitted); only the tangent frames do.
-// So the matrix's pattern, and where every edge's and every quad's weights go in it, are found
-// once, and each solve fills in values (conjugate gradients).
+// So the pattern (per unknown, its partners: its slots), and which slot every edge's and every
+// quad's weights go to, are found once; each solve fills in the weights and runs conjugate
+// gradients on the matrix as frames times weights times frames, never assembled.
 #ifndef tqm_TangentPlaneSystem_h
 #define tqm_TangentPlaneSystem_h
 
 #include <Eigen/Core>
-#include <Eigen/SparseCore>
 
 #include <array>
 #include <vector>
@@ -58,6 +58,16 @@ public:
 
 private:
   int slotOf(int a, int b) const;
+  /// Preconditioned conjugate gradients on the system of the frames and the scalar weights (per
+  /// slot), from x = 0 to a relative residual of `tolerance` (or MaxIterations); false when they
+  /// break down.
+  bool conjugateGradients(const std::vector<Eigen::Matrix<double, 3, 2>>& frame,
+    const std::vector<double>& weight,
+    const Eigen::VectorXd& b,
+    double tolerance,
+    Eigen::VectorXd& x) const;
+
+  static constexpr int MaxIterations = 2000;
 
   const std::vector<std::vector<int>>& Neighbors;
   const std::vector<std::array<int, 4>>& Quads;
@@ -67,7 +77,6 @@ private:
   std::vector<int> DiagonalSlot;             ///< per unknown, its own slot
   std::vector<std::vector<int>> EdgeSlot;    ///< per point, per neighbour: the edge's slot, or -1
   std::vector<std::array<int, 16>> QuadSlot; ///< per quad, per corner pair: its slot, or -1
-  Eigen::SparseMatrix<double> Matrix;
 };
 
 } // namespace tqm
