@@ -340,7 +340,10 @@ Eigen::Vector3d SurfaceProjector::closestPointNear(const Eigen::Vector3d& p,
   const Eigen::MatrixX3i& F = this->Mesh.faces();
   const auto& own = this->Corners[face];
   Eigen::Vector3d closest = closestPointOnTriangle(p, own[0], own[1], own[2]);
-  if (insideFarFromEdges(p, closest, own) && this->unshadowed(face))
+  // Whether `closest`, on face f, is where a walk from f stays.
+  const auto settled = [&](int f)
+  { return insideFarFromEdges(p, closest, this->Corners[f]) && this->unshadowed(f); };
+  if (settled(face))
   {
     normal = (own[1] - own[0]).cross(own[2] - own[0]).normalized();
     return closest; // the walk would stay: no face around comes that near (the common case)
@@ -377,6 +380,10 @@ Eigen::Vector3d SurfaceProjector::closestPointNear(const Eigen::Vector3d& p,
       break;
     }
     face = next;
+    if (settled(face))
+    {
+      break; // the next step would stay, as above
+    }
   }
   const auto& corner = this->Corners[face];
   normal = (corner[1] - corner[0]).cross(corner[2] - corner[0]).normalized();

@@ -33,7 +33,8 @@ public:
   /// the best of them until it stays: the nearest point on the sheet of surface the point was on,
   /// found in one triangle test when the point is above the inside of `face`, farther from its
   /// edges than its height, and no face at the corners of `face` reaches over it (the common case
-  /// in smoothing; the walk gives the same then), else in a few dozen. Without a face (-1) it is
+  /// in smoothing; the walk gives the same then), else in a few dozen (the walk ends as soon as
+  /// the face it reaches is such a face, for the same reason). Without a face (-1) it is
   /// closestPoint(). Not for several threads at once (it notes which faces are unshadowed).
   Eigen::Vector3d closestPointNear(const Eigen::Vector3d& p,
     int& face,
