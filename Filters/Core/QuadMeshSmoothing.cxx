@@ -200,26 +200,35 @@ public:
   /// Every sample to its nearest quad; fails when the quads are no surface.
   Status assign(const std::vector<Eigen::Vector3d>& points)
   {
+    this->SampleDistance.assign(
+      this->Samples.size(), std::numeric_limits<double>::infinity()); // not measured yet
     return nearestQuads(points, this->Quads, this->Samples, this->SampleQuad);
   }
 
   /// Samples follow the quads: once a sweep, each not within the limit of its quad steps to the
   /// nearest quad sharing a point with it (points move little in a sweep); the pulls are renewed.
+  /// A sample whose distance when last measured, plus how far its quad's points have moved since,
+  /// is within the limit stays without a test, that sum its distance's bound.
   void follow(const std::vector<Eigen::Vector3d>& points)
   {
     for (auto& list : this->QuadSamples)
     {
       list.clear();
     }
-    std::fill(this->QuadSlack.begin(), this->QuadSlack.end(), 0.0);
     std::fill(this->Pull.begin(), this->Pull.end(), Eigen::Vector3d::Zero());
     std::fill(this->PullGap.begin(), this->PullGap.end(), 0.0);
-    this->SampleDistance.assign(this->SampleQuad.size(), 0.0);
     for (size_t s = 0; s < this->SampleQuad.size(); ++s)
     {
       const int current = this->SampleQuad[s];
       if (current < 0)
       {
+        continue;
+      }
+      const double bound = this->SampleDistance[s] + this->QuadSlack[current];
+      if (bound <= this->Limit - this->Rounding)
+      {
+        this->QuadSamples[current].push_back(static_cast<int>(s));
+        this->SampleDistance[s] = bound;
         continue;
       }
       double nearest = distanceToQuad(this->Samples[s], points, this->Quads[current]);
@@ -259,6 +268,7 @@ public:
         }
       }
     }
+    std::fill(this->QuadSlack.begin(), this->QuadSlack.end(), 0.0);
   }
 
   /// Whether moving v from `old` to its place in `points` kept the samples of the quads around it
@@ -327,8 +337,9 @@ private:
   const double Limit;
   std::vector<int> SampleQuad;               ///< per sample, -1 when coverage is off
   std::vector<std::vector<int>> QuadSamples; ///< per quad
-  /// Per sample, its distance to its quad at the last follow(); per quad, how far its points have
-  /// moved since, together (a bound on how much the distances can have grown).
+  /// Per sample, its distance to its quad at the last follow() (or a bound on it); per quad, how
+  /// far its points have moved since, together (a bound on how much the distances can have
+  /// grown).
   std::vector<double> SampleDistance, QuadSlack;
   double Rounding = 0.0;             ///< how much clear of the limit a bound must be
   std::vector<Eigen::Vector3d> Pull; ///< per point
