@@ -10,7 +10,7 @@ target_compile_definitions(tqmBenchmarkCases PRIVATE TQM_SHARED_DATA_DIR="${TQM_
 target_compile_options(tqmBenchmarkCases PRIVATE ${TQM_WARNING_FLAGS})
 
 foreach(name BenchmarkHarmonicCellDecomposition BenchmarkBaseTriangulation BenchmarkMaximumWeightMatching
-  BenchmarkTemplateQuadMesh BenchmarkTemplateQuadRemesher)
+  BenchmarkTemplateQuadMesh BenchmarkQuadMeshSmoothing BenchmarkTemplateQuadRemesher)
   add_executable(${name} ${name}.cxx)
   target_link_libraries(${name} PRIVATE tqmBenchmarkCases)
   target_compile_options(${name} PRIVATE ${TQM_WARNING_FLAGS})
