@@ -1,6 +1,6 @@
 #include "ChebyshevCenter.h"
 
-#include <Eigen/LU>
+#include <Eigen/LU> // determinant
 
 #include <algorithm>
 #include <cmath>
@@ -28,28 +28,35 @@ bool chebyshevCenter(const std::vector<HalfPlane>& halfPlanes,
     {
       for (size_t k = j + 1; k < m; ++k)
       {
-        // n . x - t = -c for the three constraints.
-        Eigen::Matrix3d A;
-        Eigen::Vector3d b;
-        const size_t rows[3] = { i, j, k };
-        for (int r = 0; r < 3; ++r)
+        // n . x - t = -c for the three constraints, by Cramer's rule: t first, so that the
+        // vertices no deeper than the best so far cost no more.
+        const HalfPlane* h[3] = { &halfPlanes[i], &halfPlanes[j], &halfPlanes[k] };
+        const auto det = [&](int column, const double* rhs)
         {
-          const HalfPlane& h = halfPlanes[rows[r]];
-          A.row(r) << h.Normal.x(), h.Normal.y(), -1.0;
-          b(r) = -h.Offset;
-        }
-        const Eigen::FullPivLU<Eigen::Matrix3d> lu(A);
-        if (!lu.isInvertible())
+          Eigen::Matrix3d A;
+          for (int r = 0; r < 3; ++r)
+          {
+            A.row(r) << h[r]->Normal.x(), h[r]->Normal.y(), -1.0;
+            if (column >= 0)
+            {
+              A(r, column) = rhs[r];
+            }
+          }
+          return A.determinant();
+        };
+        const double rhs[3] = { -h[0]->Offset, -h[1]->Offset, -h[2]->Offset };
+        const double d = det(-1, rhs);
+        // Rows of length at most sqrt(2) (unit normals): nearly equal normals meet far away.
+        if (!(std::abs(d) > 1e-14))
         {
           continue;
         }
-        const Eigen::Vector3d solution = lu.solve(b);
-        const Eigen::Vector2d x = solution.head<2>();
-        const double t = solution(2);
+        const double t = det(2, rhs) / d;
         if (!(t > depth))
         {
           continue;
         }
+        const Eigen::Vector2d x(det(0, rhs) / d, det(1, rhs) / d);
         bool feasible = true;
         for (size_t l = 0; l < m && feasible; ++l)
         {

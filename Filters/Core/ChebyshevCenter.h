@@ -12,7 +12,8 @@
 namespace tqm
 {
 
-/// The half-plane Normal . x + Offset >= 0; Normal of unit length makes the value a distance.
+/// The half-plane Normal . x + Offset >= 0; Normal of unit length (which makes the value a
+/// distance, and which chebyshevCenter's test for three constraints meeting in a point assumes).
 struct HalfPlane
 {
   Eigen::Vector2d Normal;
