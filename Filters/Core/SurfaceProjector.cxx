@@ -301,6 +301,36 @@ SurfaceProjector::SurfaceProjector(const SurfaceMesh& mesh)
     }
   }
   this->Unshadowed.assign(mesh.faceCount(), -1); // measured when first asked (unshadowed())
+  this->FacesAround.resize(mesh.faceCount());
+  this->BallCenter.resize(mesh.faceCount());
+  this->BallRadius.resize(mesh.faceCount());
+  for (int f = 0; f < mesh.faceCount(); ++f)
+  {
+    const auto& c = this->Corners[f];
+    this->BallCenter[f] = (c[0] + c[1] + c[2]) / 3.0;
+    this->BallRadius[f] = std::max({ (c[0] - this->BallCenter[f]).norm(),
+      (c[1] - this->BallCenter[f]).norm(),
+      (c[2] - this->BallCenter[f]).norm() });
+  }
+}
+
+const std::vector<int>& SurfaceProjector::facesAround(int f) const
+{
+  std::vector<int>& around = this->FacesAround[f];
+  if (around.empty())
+  {
+    const Eigen::MatrixX3i& F = this->Mesh.faces();
+    for (int c = 0; c < 3; ++c)
+    {
+      const int v = F(f, c);
+      around.insert(around.end(),
+        this->VertexFaces.begin() + this->VertexFaceStart[v],
+        this->VertexFaces.begin() + this->VertexFaceStart[v + 1]);
+    }
+    std::sort(around.begin(), around.end());
+    around.erase(std::unique(around.begin(), around.end()), around.end());
+  }
+  return around;
 }
 
 bool SurfaceProjector::unshadowed(int f) const
@@ -337,7 +367,6 @@ Eigen::Vector3d SurfaceProjector::closestPointNear(const Eigen::Vector3d& p,
   {
     return this->closestPoint(p, face, normal);
   }
-  const Eigen::MatrixX3i& F = this->Mesh.faces();
   const auto& own = this->Corners[face];
   Eigen::Vector3d closest = closestPointOnTriangle(p, own[0], own[1], own[2]);
   // Whether `closest`, on face f, is where a walk from f stays.
@@ -348,31 +377,30 @@ Eigen::Vector3d SurfaceProjector::closestPointNear(const Eigen::Vector3d& p,
     normal = (own[1] - own[0]).cross(own[2] - own[0]).normalized();
     return closest; // the walk would stay: no face around comes that near (the common case)
   }
+  // The coordinates' size, for a margin against rounding in the balls' test.
+  const double scale = 1e-12 * p.cwiseAbs().maxCoeff();
   for (int step = 0; step < 16; ++step)
   {
-    double best = std::numeric_limits<double>::infinity();
+    // The nearest of the faces around, ties to the smaller face: starting from the face itself,
+    // a face whose ball is farther than the best so far (by more than rounding) cannot win.
+    double best = (closest - p).squaredNorm(), bestDistance = std::sqrt(best);
     int next = face;
-    for (int c = 0; c < 3; ++c)
+    for (int f : this->facesAround(face))
     {
-      const int v = F(face, c);
-      for (int i = this->VertexFaceStart[v]; i < this->VertexFaceStart[v + 1]; ++i)
+      const double reach = bestDistance + this->BallRadius[f];
+      if ((this->BallCenter[f] - p).norm() > reach * (1.0 + 1e-9) + scale)
       {
-        const int f = this->VertexFaces[i];
-        // A face at two or three of the corners was tested at the first.
-        if ((c > 0 && (F(f, 0) == F(face, 0) || F(f, 1) == F(face, 0) || F(f, 2) == F(face, 0))) ||
-          (c > 1 && (F(f, 0) == F(face, 1) || F(f, 1) == F(face, 1) || F(f, 2) == F(face, 1))))
-        {
-          continue;
-        }
-        const auto& corner = this->Corners[f];
-        const Eigen::Vector3d q = closestPointOnTriangle(p, corner[0], corner[1], corner[2]);
-        const double d = (q - p).squaredNorm();
-        if (d < best || (d == best && f < next))
-        {
-          best = d;
-          closest = q;
-          next = f;
-        }
+        continue;
+      }
+      const auto& corner = this->Corners[f];
+      const Eigen::Vector3d q = closestPointOnTriangle(p, corner[0], corner[1], corner[2]);
+      const double d = (q - p).squaredNorm();
+      if (d < best || (d == best && f < next))
+      {
+        best = d;
+        bestDistance = std::sqrt(d);
+        closest = q;
+        next = f;
       }
     }
     if (next == face)

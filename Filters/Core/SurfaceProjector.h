@@ -57,6 +57,14 @@ private:
   /// closestPointNear. Measured when first asked, so not for several threads at once.
   bool unshadowed(int f) const;
   mutable std::vector<signed char> Unshadowed; ///< per face: 1, 0, or -1 not measured yet
+  /// The faces sharing a corner with face f, f among them, each once; listed when first asked
+  /// (like Unshadowed).
+  const std::vector<int>& facesAround(int f) const;
+  mutable std::vector<std::vector<int>> FacesAround;
+  /// Per face, a ball holding it (its centroid, and its farthest corner's distance from that): no
+  /// point of the face is nearer a query than the ball.
+  std::vector<Eigen::Vector3d> BallCenter;
+  std::vector<double> BallRadius;
 };
 
 /// The closest point to p of triangle (a, b, c).
