@@ -17,6 +17,21 @@
 namespace tqm
 {
 
+namespace
+{
+/// The scaled Jacobian of a corner with sides e1 (to the next point) and e2 (to the previous one)
+/// of lengths l1 and l2.
+double scaledJacobian(const Eigen::Vector3d& e1,
+  double l1,
+  const Eigen::Vector3d& e2,
+  double l2,
+  const Eigen::Vector3d& n)
+{
+  const double lengths = l1 * l2;
+  return lengths > 0.0 ? e1.cross(e2).dot(n) / lengths : 0.0;
+}
+} // namespace
+
 double cornerScaledJacobian(const std::vector<Eigen::Vector3d>& points,
   const std::array<int, 4>& quad,
   int c,
@@ -25,8 +40,7 @@ double cornerScaledJacobian(const std::vector<Eigen::Vector3d>& points,
   const Eigen::Vector3d& p = points[quad[c]];
   const Eigen::Vector3d e1 = points[quad[(c + 1) % 4]] - p;
   const Eigen::Vector3d e2 = points[quad[(c + 3) % 4]] - p;
-  const double lengths = e1.norm() * e2.norm();
-  return lengths > 0.0 ? e1.cross(e2).dot(n) / lengths : 0.0;
+  return scaledJacobian(e1, e1.norm(), e2, e2.norm(), n);
 }
 
 namespace
@@ -58,10 +72,21 @@ double ownWorstCorner(const std::vector<Eigen::Vector3d>& points,
     return 0.0;
   }
   const Eigen::Vector3d n = own.normalized();
+  // cornerScaledJacobian at every corner, each side's vector and length found once (the corner
+  // at c has sides E_c and -E_(c-1): the same numbers).
+  std::array<Eigen::Vector3d, 4> side;
+  std::array<double, 4> length;
+  for (int c = 0; c < 4; ++c)
+  {
+    side[c] = points[q[(c + 1) % 4]] - points[q[c]];
+    length[c] = side[c].norm();
+  }
   double worst = 1.0;
   for (int c = 0; c < 4; ++c)
   {
-    worst = std::min(worst, cornerScaledJacobian(points, q, c, n));
+    const int previous = (c + 3) % 4;
+    worst =
+      std::min(worst, scaledJacobian(side[c], length[c], -side[previous], length[previous], n));
   }
   return worst;
 }
