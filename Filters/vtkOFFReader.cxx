@@ -6,8 +6,13 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <istream>
-#include <sstream>
+#include <string>
+#include <string_view>
+#include <type_traits>
 #include <vector>
 
 vtkStandardNewMacro(vtkOFFReader);
@@ -15,7 +20,8 @@ vtkStandardNewMacro(vtkOFFReader);
 namespace
 {
 /// Yields the whitespace-separated tokens of a file, skipping '#' comments, and knows the line
-/// number.
+/// number. Numbers are parsed with std::from_chars (correctly rounded, like a stream, but without
+/// a stream and its locale per token: reading armadillo's 26K vertices took a quarter second).
 class OFFTokenizer
 {
 public:
@@ -23,44 +29,69 @@ public:
     : In(in)
   {
   }
-  bool next(std::string& token)
+  bool next(std::string_view& token)
   {
-    while (!(this->Line >> token))
+    for (;;)
     {
-      std::string text;
-      if (!std::getline(this->In, text))
+      const size_t begin = this->Text.find_first_not_of(" \t\r\f\v", this->Position);
+      if (begin != std::string::npos)
+      {
+        const size_t end =
+          std::min(this->Text.find_first_of(" \t\r\f\v", begin), this->Text.size());
+        token = std::string_view(this->Text).substr(begin, end - begin);
+        this->Position = end;
+        return true;
+      }
+      if (!std::getline(this->In, this->Text))
       {
         return false;
       }
       ++this->LineNumber;
-      const size_t hash = text.find('#');
-      if (hash != std::string::npos)
-      {
-        text.erase(hash);
-      }
-      this->Line.clear();
-      this->Line.str(text);
+      this->Text.erase(std::min(this->Text.find('#'), this->Text.size()));
+      this->Position = 0;
     }
+  }
+  bool next(std::string& token)
+  {
+    std::string_view view;
+    if (!this->next(view))
+    {
+      return false;
+    }
+    token = view;
     return true;
   }
+  /// The next token as a number (the whole token, finite; a leading '+' allowed).
   template<typename T>
   bool next(T& value)
   {
-    std::string token;
+    std::string_view token;
     if (!this->next(token))
     {
       return false;
     }
-    std::istringstream parse(token);
-    return static_cast<bool>(parse >> value) && parse.eof();
+    if (token.size() > 1 && token[0] == '+' && token[1] != '-')
+    {
+      token.remove_prefix(1);
+    }
+    const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
+    if constexpr (std::is_floating_point_v<T>)
+    {
+      if (!std::isfinite(value)) // "inf" and "nan", which a stream would not read either
+      {
+        return false;
+      }
+    }
+    return error == std::errc() && end == token.data() + token.size();
   }
   /// Drops the rest of the current line (per-element colours).
-  void skipLine() { this->Line.str(std::string()); }
+  void skipLine() { this->Position = this->Text.size(); }
   int lineNumber() const { return this->LineNumber; }
 
 private:
   std::istream& In;
-  std::istringstream Line;
+  std::string Text; ///< the current line, comment removed
+  size_t Position = 0;
   int LineNumber = 0;
 };
 } // namespace

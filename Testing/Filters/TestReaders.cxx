@@ -127,6 +127,36 @@ TEST(vtkOFFReader, ReportsMalformedFiles)
   EXPECT_NE(errors->Messages.find("not an OFF file"), std::string::npos);
 }
 
+TEST(vtkOFFReader, ParsesNumbersWholeAndFinite)
+{
+  // Tabs, CRLF line ends, a leading '+', exponents: read exactly.
+  vtkNew<vtkOFFReader> reader;
+  reader->SetFileName(
+    writeFile("numbers.off", "OFF\r\n3\t1 0\r\n+0.5 -2e-3 1E2\r\n1 0 0\n0 1 0\n3 0 +1 2\r\n")
+      .c_str());
+  ASSERT_EQ(reader->GetExecutive()->Update(), 1);
+  double p[3];
+  reader->GetOutput()->GetPoint(0, p);
+  EXPECT_EQ(p[0], 0.5);
+  EXPECT_EQ(p[1], -2e-3);
+  EXPECT_EQ(p[2], 100.0);
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPolys(), 1);
+  // A token that is only partly a number, a non-finite coordinate, an overflow: rejected.
+  vtkNew<ErrorCatcher> errors;
+  errors->watch(reader);
+  int file = 0; // a new name each time: the same name would not read again
+  for (const char* coordinate : { "1.0x", "nan", "inf", "1e999", "+-1" })
+  {
+    errors->Messages.clear();
+    reader->SetFileName(writeFile("badnumber" + std::to_string(file++) + ".off",
+      std::string("OFF\n3 1 0\n0 0 ") + coordinate + "\n1 0 0\n0 1 0\n3 0 1 2\n")
+                          .c_str());
+    EXPECT_EQ(reader->GetExecutive()->Update(), 0) << coordinate;
+    EXPECT_NE(errors->Messages.find("line 3: bad coordinates of vertex 0"), std::string::npos)
+      << coordinate << ": " << errors->Messages;
+  }
+}
+
 TEST(vtkIndexedOBJReader, KeepsTheFileVertexNumbering)
 {
   // Per-face normals: vtkOBJReader would split every vertex; this reader must keep 4 points.
