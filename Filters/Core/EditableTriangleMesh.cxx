@@ -3,7 +3,6 @@
 #include "MeanValueParametrization.h"
 
 #include <algorithm>
-#include <map>
 #include <numeric>
 
 namespace tqm
@@ -274,8 +273,14 @@ Status EditableTriangleMesh::localDisk(const std::vector<int>& faces,
   // Union-find over corners: corners at one vertex of two joined faces are the same local vertex.
   std::vector<int> parent(3 * faces.size());
   std::iota(parent.begin(), parent.end(), 0);
-  std::function<int(int)> root = [&](int x)
-  { return parent[x] == x ? x : parent[x] = root(parent[x]); };
+  const auto root = [&parent](int x)
+  {
+    while (parent[x] != x)
+    {
+      x = parent[x] = parent[parent[x]]; // path halving
+    }
+    return x;
+  };
   std::vector<char> open(3 * faces.size(), 0); // the edge at this corner is on the boundary
   for (size_t i = 0; i < faces.size(); ++i)
   {
@@ -311,8 +316,9 @@ Status EditableTriangleMesh::localDisk(const std::vector<int>& faces,
       disk.Corners[i][c] = l;
     }
   }
-  std::map<int, int> next; // boundary half-edges
-  int openEdges = 0;
+  const int V = static_cast<int>(disk.VertexOrigin.size()), F = static_cast<int>(faces.size());
+  std::vector<int> next(V, -1); // per local vertex: the next one along its boundary half-edge
+  int openEdges = 0, first = V;
   for (size_t i = 0; i < faces.size(); ++i)
   {
     for (int c = 0; c < 3; ++c)
@@ -320,36 +326,38 @@ Status EditableTriangleMesh::localDisk(const std::vector<int>& faces,
       if (open[3 * i + c])
       {
         ++openEdges;
-        if (!next.emplace(disk.Corners[i][c], disk.Corners[i][(c + 1) % 3]).second)
+        const int from = disk.Corners[i][c];
+        if (next[from] >= 0)
         {
           return Status::Error(
-            "it is pinched at vertex " + std::to_string(disk.VertexOrigin[disk.Corners[i][c]]));
+            "it is pinched at vertex " + std::to_string(disk.VertexOrigin[from]));
         }
+        next[from] = disk.Corners[i][(c + 1) % 3];
+        first = std::min(first, from);
       }
     }
   }
-  const int V = static_cast<int>(disk.VertexOrigin.size()), F = static_cast<int>(faces.size());
+  const size_t boundaryEdges = static_cast<size_t>(openEdges);
   const int E = (3 * F + openEdges) / 2;
-  if (next.empty() || V - E + F != 1)
+  if (openEdges == 0 || V - E + F != 1)
   {
     return Status::Error("it is not a disk (Euler characteristic " + std::to_string(V - E + F) +
-      ", " + std::to_string(next.size()) + " boundary edges)");
+      ", " + std::to_string(openEdges) + " boundary edges)");
   }
-  int v = next.begin()->first;
+  int v = first;
   do
   {
     disk.Boundary.push_back(v);
-    const auto it = next.find(v);
-    if (it == next.end())
+    if (next[v] < 0)
     {
       return Status::Error("its boundary is not closed");
     }
-    v = it->second;
-  } while (v != disk.Boundary.front() && disk.Boundary.size() <= next.size());
-  if (disk.Boundary.size() != next.size())
+    v = next[v];
+  } while (v != disk.Boundary.front() && disk.Boundary.size() <= boundaryEdges);
+  if (disk.Boundary.size() != boundaryEdges)
   {
     return Status::Error("it has " +
-      std::string(disk.Boundary.size() < next.size() ? "more than one" : "a self-touching") +
+      std::string(disk.Boundary.size() < boundaryEdges ? "more than one" : "a self-touching") +
       " boundary loop");
   }
   return Status();
