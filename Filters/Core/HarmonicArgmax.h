@@ -19,33 +19,49 @@ namespace tqm
 class HarmonicArgmax
 {
 public:
-  explicit HarmonicArgmax(int vertexCount)
-    : Label(vertexCount, -1)
-    , Max(vertexCount, -1.0)
-    , LabelValue(vertexCount, -1.0)
+  /// For functions given at `vertices` (each once; kept by reference, so they must outlive this)
+  /// of a mesh of `vertexCount` vertices.
+  HarmonicArgmax(int vertexCount, const std::vector<int>& vertices)
+    : VertexCount(vertexCount)
+    , Vertices(vertices)
+    , Label(vertices.size(), -1)
+    , Max(vertices.size(), -1.0)
+    , LabelValue(vertices.size(), -1.0)
   {
   }
 
-  /// Adds the function of `feature`, whose value at vertices[i] is values[i].
-  void add(int feature, const double* values, const std::vector<int>& vertices)
+  /// Adds the function of `feature`, whose value at vertices[i] is values[i]. (Kept by position
+  /// in `vertices`, so the loop runs over contiguous arrays.)
+  void add(int feature, const double* values)
   {
     constexpr double tieTolerance = 1e-10;
-    for (size_t i = 0; i < vertices.size(); ++i)
+    const size_t n = this->Vertices.size();
+    int* label = this->Label.data();
+    double* max = this->Max.data();
+    double* labelValue = this->LabelValue.data();
+    for (size_t i = 0; i < n; ++i)
     {
-      const int v = vertices[i];
-      if (values[i] > this->LabelValue[v] + tieTolerance)
+      if (values[i] > labelValue[i] + tieTolerance)
       {
-        this->LabelValue[v] = values[i];
-        this->Label[v] = feature;
+        labelValue[i] = values[i];
+        label[i] = feature;
       }
-      this->Max[v] = std::max(this->Max[v], values[i]);
+      max[i] = std::max(max[i], values[i]);
     }
   }
 
-  /// Gives the feature vertices their features and returns labels and maxima.
+  /// Gives the feature vertices their features and returns labels and maxima per vertex (-1 and
+  /// -1 at a vertex neither given nor of a feature).
   void finish(const FeatureSet& features, std::vector<int>& label, std::vector<double>& max)
   {
-    std::vector<int> sharing(this->Label.size(), 0);
+    label.assign(this->VertexCount, -1);
+    max.assign(this->VertexCount, -1.0);
+    for (size_t i = 0; i < this->Vertices.size(); ++i)
+    {
+      label[this->Vertices[i]] = this->Label[i];
+      max[this->Vertices[i]] = this->Max[i];
+    }
+    std::vector<int> sharing(this->VertexCount, 0);
     for (const Feature& f : features.Features)
     {
       for (int v : f.Vertices)
@@ -53,22 +69,22 @@ public:
         ++sharing[v];
       }
     }
-    for (size_t v = 0; v < this->Label.size(); ++v)
+    for (int v = 0; v < this->VertexCount; ++v)
     {
       if (features.VertexFeature[v] >= 0)
       {
-        this->Label[v] = features.VertexFeature[v];
-        this->Max[v] = 1.0 / sharing[v];
+        label[v] = features.VertexFeature[v];
+        max[v] = 1.0 / sharing[v];
       }
     }
-    label.swap(this->Label);
-    max.swap(this->Max);
   }
 
 private:
-  std::vector<int> Label;
-  std::vector<double> Max;
-  std::vector<double> LabelValue;
+  const int VertexCount;
+  const std::vector<int>& Vertices;
+  std::vector<int> Label;         ///< per position in Vertices
+  std::vector<double> Max;        ///< per position in Vertices
+  std::vector<double> LabelValue; ///< per position in Vertices
 };
 
 } // namespace tqm

@@ -66,7 +66,7 @@ Status harmonicCellDecomposition(const SurfaceMesh& mesh,
   {
     vertices[v] = v;
   }
-  HarmonicArgmax argmax(nv);
+  HarmonicArgmax argmax(nv, vertices);
   const int block = std::max(1, options.BlockSize);
   Eigen::MatrixXd H;
   for (int first = 0; first < nf; first += block)
@@ -78,7 +78,7 @@ Status harmonicCellDecomposition(const SurfaceMesh& mesh,
     }
     for (int k = 0; k < count; ++k)
     {
-      argmax.add(first + k, H.col(k).data(), vertices);
+      argmax.add(first + k, H.col(k).data());
     }
     if (options.KeepFields)
     {

@@ -106,12 +106,12 @@ Status IncrementalHarmonicDecomposition::update(const FeatureSet& features,
 
   // Reduced in feature order for the tie rule: first sites, added sites, the rest.
   const std::vector<int>& freeVertices = this->Solver->freeVertices();
-  HarmonicArgmax argmax(static_cast<int>(features.VertexFeature.size()));
+  HarmonicArgmax argmax(static_cast<int>(features.VertexFeature.size()), freeVertices);
   const auto reduce = [&](const Eigen::MatrixXd& fields, int first, int count, int feature)
   {
     for (int k = 0; k < count; ++k)
     {
-      argmax.add(feature + k, fields.col(first + k).data(), freeVertices);
+      argmax.add(feature + k, fields.col(first + k).data());
     }
   };
   reduce(this->Fields, 0, s0, 0);
