@@ -2,6 +2,7 @@
 
 #include "IncrementalHarmonicDecomposition.h"
 #include "LinearSubdivision.h"
+#include "MeanValueCache.h"
 #include "Stopwatch.h"
 #include "WideCornerFlips.h"
 
@@ -352,7 +353,8 @@ std::vector<char> wideCornerPatches(const BaseTriangulationResult& result)
 /// site insertion looks at the dual of the cells). Nothing to flip, nothing to do. Should the
 /// flips fail, the valid T and layout without them stay, and FlipFailure says why.
 void flipWideCornersOfResult(BaseTriangulationResult& result,
-  const BaseTriangulationOptions& options)
+  const BaseTriangulationOptions& options,
+  MeanValueCache& cache)
 {
   const double wideAngle = options.FlipAngle * M_PI / 180.0;
   const PatchLayout& layout = result.Layout;
@@ -367,7 +369,7 @@ void flipWideCornersOfResult(BaseTriangulationResult& result,
   BaseTriangulation T = result.Triangulation;
   PatchLayout flipped;
   const Status status =
-    buildPatchLayout(result.Mesh, result.Features, result.Labeling, T, flipped, wideAngle);
+    buildPatchLayout(result.Mesh, result.Features, result.Labeling, T, flipped, wideAngle, &cache);
   result.LayoutSeconds += clock.lap();
   if (!status)
   {
@@ -409,7 +411,8 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
   const BaseTriangulationOptions& options,
   BaseTriangulationResult& result,
   Status& status,
-  const ProgressCallback& progress)
+  const ProgressCallback& progress,
+  MeanValueCache& cache)
 {
   FeatureInput current = input;
   result.InsertedSites.clear();
@@ -475,8 +478,13 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
     result.TriangulationSeconds += clock.lap();
     if (result.Problems.empty())
     {
-      status = buildPatchLayout(
-        mesh, result.Features, result.Labeling, result.Triangulation, result.Layout);
+      status = buildPatchLayout(mesh,
+        result.Features,
+        result.Labeling,
+        result.Triangulation,
+        result.Layout,
+        std::numeric_limits<double>::infinity(),
+        &cache);
       result.LayoutSeconds += clock.lap();
       if (!status)
       {
@@ -554,14 +562,16 @@ Status constructBaseTriangulation(const SurfaceMesh& mesh,
 {
   result = BaseTriangulationResult();
   result.Mesh = mesh;
+  // The layouts of the rounds and of the flips share their unchanged cells' and patches' maps.
+  MeanValueCache cache;
   for (;;)
   {
     Status status;
     const Outcome outcome =
-      insertSitesUntilValid(result.Mesh, input, options, result, status, progress);
+      insertSitesUntilValid(result.Mesh, input, options, result, status, progress, cache);
     if (outcome == Outcome::Valid)
     {
-      flipWideCornersOfResult(result, options);
+      flipWideCornersOfResult(result, options, cache);
       return status;
     }
     if (outcome == Outcome::Failed || result.Refinements >= options.MaxRefinements)

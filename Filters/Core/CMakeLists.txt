@@ -15,6 +15,7 @@ set(sources
   IncrementalHarmonicDecomposition.cxx
   LinearSubdivision.cxx
   MaximumWeightMatching.cxx
+  MeanValueCache.cxx
   MeanValueParametrization.cxx
   NearestRectangle.cxx
   PatchLayout.cxx

@@ -1,6 +1,6 @@
 #include "EditableTriangleMesh.h"
 
-#include "MeanValueParametrization.h"
+#include "MeanValueCache.h"
 
 #include <algorithm>
 #include <numeric>
@@ -196,11 +196,12 @@ std::vector<Eigen::Vector3d> EditableTriangleMesh::positionsOf(const LocalDisk& 
   return P;
 }
 
-Status EditableTriangleMesh::mapOntoCircle(const LocalDisk& disk, int sector)
+Status EditableTriangleMesh::mapOntoCircle(const LocalDisk& disk, int sector, MeanValueCache* cache)
 {
   const std::vector<Eigen::Vector3d> P = this->positionsOf(disk);
   Eigen::MatrixX2d UV;
-  if (Status st = meanValueParametrization(P,
+  if (Status st = meanValueParametrization(cache,
+        P,
         disk.Corners,
         disk.Boundary,
         circleByArcLength(P, disk.Boundary),

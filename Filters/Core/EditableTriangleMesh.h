@@ -23,6 +23,7 @@
 
 namespace tqm
 {
+class MeanValueCache;
 
 /// The cross product of two plane vectors (its one component): twice the signed area they span.
 inline double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
@@ -93,8 +94,8 @@ public:
   std::vector<Eigen::Vector3d> positionsOf(const LocalDisk& disk) const;
   /// Maps a disk cut out of this mesh onto the unit circle (its boundary by arc length from
   /// disk.Boundary[0], the inside by symmetrized mean value weights) and stores the map as the
-  /// UV of its faces, which become sector `sector`.
-  Status mapOntoCircle(const LocalDisk& disk, int sector);
+  /// UV of its faces, which become sector `sector`. With a cache, a map it holds is reused.
+  Status mapOntoCircle(const LocalDisk& disk, int sector, MeanValueCache* cache = nullptr);
 
   /// The connected pieces of a set of faces, joined across edges the separator does not cut.
   std::vector<std::vector<int>> components(const std::vector<int>& faces,

@@ -1,7 +1,7 @@
 #include "PatchLayout.h"
 
 #include "EditableTriangleMesh.h"
-#include "MeanValueParametrization.h"
+#include "MeanValueCache.h"
 #include "WideCornerFlips.h"
 
 #include <algorithm>
@@ -188,9 +188,14 @@ Status buildPatchLayout(const SurfaceMesh& mesh,
   const BaseVertexLabeling& labeling,
   BaseTriangulation& T,
   PatchLayout& layout,
-  double flipAngle)
+  double flipAngle,
+  MeanValueCache* cache)
 {
   layout = PatchLayout();
+  if (cache)
+  {
+    cache->nextBuild();
+  }
   for (size_t t = 0; t < T.Triangles.size(); ++t)
   {
     if (T.TriangleFace[t] < 0)
@@ -335,7 +340,7 @@ Status buildPatchLayout(const SurfaceMesh& mesh,
       std::rotate(loop.begin(),
         at != loop.end() ? at : std::min_element(loop.begin(), loop.end()),
         loop.end());
-      st = refined.mapOntoCircle(disk, sectorCount);
+      st = refined.mapOntoCircle(disk, sectorCount, cache);
       if (!st)
       {
         return Status::Error(where + " cannot be mapped: " + st.message());
@@ -544,7 +549,8 @@ Status buildPatchLayout(const SurfaceMesh& mesh,
     }
     const std::vector<Eigen::Vector3d> P = refined.positionsOf(disk);
     Eigen::MatrixX2d UV;
-    st = meanValueParametrization(P, disk.Corners, loop, boundaryUV, UV);
+    st = meanValueParametrization(
+      cache, P, disk.Corners, loop, boundaryUV, UV, EdgeWeights::MeanValue);
     if (!st)
     {
       return Status::Error(where + " cannot be parametrized: " + st.message());

@@ -36,6 +36,7 @@
 
 namespace tqm
 {
+class MeanValueCache;
 
 struct PatchLayout
 {
@@ -72,12 +73,15 @@ struct PatchLayout
 /// @param[out] layout  the refined surface, paths, patches and their parametrization
 /// @param[in] flipAngle  patch corners wider than this (radians) are split by flips where they
 ///   can (WideCornerFlips); infinity: no flips, T stays the dual of the cells
+/// @param[in,out] cache  when given, the mean value maps of cells and patches the previous build
+///   (with this cache) had too are reused, not computed again
 Status buildPatchLayout(const SurfaceMesh& mesh,
   const FeatureSet& features,
   const BaseVertexLabeling& labeling,
   BaseTriangulation& T,
   PatchLayout& layout,
-  double flipAngle = std::numeric_limits<double>::infinity());
+  double flipAngle = std::numeric_limits<double>::infinity(),
+  MeanValueCache* cache = nullptr);
 
 } // namespace tqm
 

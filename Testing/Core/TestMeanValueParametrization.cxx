@@ -1,3 +1,4 @@
+#include "MeanValueCache.h"
 #include "MeanValueParametrization.h"
 #include "TestMeshes.h"
 
@@ -123,4 +124,42 @@ TEST(MeanValueParametrization, ReportsVerticesThatDoNotReachTheBoundary)
   boundaryUV << 0, 0, 1, 0, 0, 1;
   Eigen::MatrixX2d UV;
   EXPECT_FALSE(meanValueParametrization(V, F, { 0, 1, 2 }, boundaryUV, UV).ok());
+}
+
+TEST(MeanValueCache, GivesBackExactlyTheMapOfAnEqualInputOnly)
+{
+  const Disk d = jitteredGrid(6, bowl);
+  Eigen::MatrixX2d square(d.Boundary.size(), 2);
+  for (size_t k = 0; k < d.Boundary.size(); ++k)
+  {
+    square.row(k) = d.V[d.Boundary[k]].head<2>().transpose();
+  }
+  Eigen::MatrixX2d direct, first, again;
+  ASSERT_TRUE(meanValueParametrization(d.V, d.F, d.Boundary, square, direct).ok());
+  MeanValueCache cache;
+  ASSERT_TRUE(cache.parametrize(d.V, d.F, d.Boundary, square, first, EdgeWeights::MeanValue).ok());
+  ASSERT_TRUE(cache.parametrize(d.V, d.F, d.Boundary, square, again, EdgeWeights::MeanValue).ok());
+  EXPECT_EQ(cache.misses(), 1);
+  EXPECT_EQ(cache.hits(), 1);
+  EXPECT_TRUE(first == direct);
+  EXPECT_TRUE(again == direct);
+  // Other weights, a position one unit in the last place away: new maps.
+  Eigen::MatrixX2d other;
+  ASSERT_TRUE(
+    cache.parametrize(d.V, d.F, d.Boundary, square, other, EdgeWeights::SymmetrizedMeanValue).ok());
+  Disk moved = d;
+  moved.V[10].z() = std::nextafter(moved.V[10].z(), 1e9);
+  ASSERT_TRUE(
+    cache.parametrize(moved.V, moved.F, moved.Boundary, square, other, EdgeWeights::MeanValue)
+      .ok());
+  EXPECT_EQ(cache.misses(), 3);
+  // A map asked for in a build is kept for the next one, not longer.
+  cache.nextBuild();
+  ASSERT_TRUE(cache.parametrize(d.V, d.F, d.Boundary, square, again, EdgeWeights::MeanValue).ok());
+  EXPECT_EQ(cache.hits(), 2);
+  cache.nextBuild();
+  cache.nextBuild();
+  ASSERT_TRUE(cache.parametrize(d.V, d.F, d.Boundary, square, again, EdgeWeights::MeanValue).ok());
+  EXPECT_EQ(cache.misses(), 4);
+  EXPECT_TRUE(again == direct);
 }
