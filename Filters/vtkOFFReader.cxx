@@ -6,13 +6,12 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include "TextTokens.h"
+
 #include <algorithm>
-#include <charconv>
-#include <cmath>
 #include <istream>
 #include <string>
 #include <string_view>
-#include <type_traits>
 #include <vector>
 
 vtkStandardNewMacro(vtkOFFReader);
@@ -20,8 +19,7 @@ vtkStandardNewMacro(vtkOFFReader);
 namespace
 {
 /// Yields the whitespace-separated tokens of a file, skipping '#' comments, and knows the line
-/// number. Numbers are parsed with std::from_chars (correctly rounded, like a stream, but without
-/// a stream and its locale per token: reading armadillo's 26K vertices took a quarter second).
+/// number.
 class OFFTokenizer
 {
 public:
@@ -31,17 +29,8 @@ public:
   }
   bool next(std::string_view& token)
   {
-    for (;;)
+    while (!tqm::nextToken(this->Text, this->Position, token))
     {
-      const size_t begin = this->Text.find_first_not_of(" \t\r\f\v", this->Position);
-      if (begin != std::string::npos)
-      {
-        const size_t end =
-          std::min(this->Text.find_first_of(" \t\r\f\v", begin), this->Text.size());
-        token = std::string_view(this->Text).substr(begin, end - begin);
-        this->Position = end;
-        return true;
-      }
       if (!std::getline(this->In, this->Text))
       {
         return false;
@@ -50,6 +39,7 @@ public:
       this->Text.erase(std::min(this->Text.find('#'), this->Text.size()));
       this->Position = 0;
     }
+    return true;
   }
   bool next(std::string& token)
   {
@@ -61,28 +51,12 @@ public:
     token = view;
     return true;
   }
-  /// The next token as a number (the whole token, finite; a leading '+' allowed).
+  /// The next token as a number (tqm::parseNumber).
   template<typename T>
   bool next(T& value)
   {
     std::string_view token;
-    if (!this->next(token))
-    {
-      return false;
-    }
-    if (token.size() > 1 && token[0] == '+' && token[1] != '-')
-    {
-      token.remove_prefix(1);
-    }
-    const auto [end, error] = std::from_chars(token.data(), token.data() + token.size(), value);
-    if constexpr (std::is_floating_point_v<T>)
-    {
-      if (!std::isfinite(value)) // "inf" and "nan", which a stream would not read either
-      {
-        return false;
-      }
-    }
-    return error == std::errc() && end == token.data() + token.size();
+    return this->next(token) && tqm::parseNumber(token, value);
   }
   /// Drops the rest of the current line (per-element colours).
   void skipLine() { this->Position = this->Text.size(); }

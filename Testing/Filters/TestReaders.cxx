@@ -127,6 +127,19 @@ TEST(vtkOFFReader, ReportsMalformedFiles)
   EXPECT_NE(errors->Messages.find("not an OFF file"), std::string::npos);
 }
 
+namespace
+{
+/// Both text readers' number test writes its first point as "+0.5 -2e-3 1E2": read exactly.
+void expectFirstPointIsTheSignedExponents(vtkPolyData* mesh)
+{
+  double p[3];
+  mesh->GetPoint(0, p);
+  EXPECT_EQ(p[0], 0.5);
+  EXPECT_EQ(p[1], -2e-3);
+  EXPECT_EQ(p[2], 100.0);
+}
+} // namespace
+
 TEST(vtkOFFReader, ParsesNumbersWholeAndFinite)
 {
   // Tabs, CRLF line ends, a leading '+', exponents: read exactly.
@@ -135,11 +148,7 @@ TEST(vtkOFFReader, ParsesNumbersWholeAndFinite)
     writeFile("numbers.off", "OFF\r\n3\t1 0\r\n+0.5 -2e-3 1E2\r\n1 0 0\n0 1 0\n3 0 +1 2\r\n")
       .c_str());
   ASSERT_EQ(reader->GetExecutive()->Update(), 1);
-  double p[3];
-  reader->GetOutput()->GetPoint(0, p);
-  EXPECT_EQ(p[0], 0.5);
-  EXPECT_EQ(p[1], -2e-3);
-  EXPECT_EQ(p[2], 100.0);
+  expectFirstPointIsTheSignedExponents(reader->GetOutput());
   EXPECT_EQ(reader->GetOutput()->GetNumberOfPolys(), 1);
   // A token that is only partly a number, a non-finite coordinate, an overflow: rejected.
   vtkNew<ErrorCatcher> errors;
@@ -186,6 +195,41 @@ TEST(vtkIndexedOBJReader, ReportsBadFaces)
   EXPECT_NE(errors->Messages.find("face 0 refers to vertex 4, but the file has 3 vertices"),
     std::string::npos)
     << errors->Messages;
+}
+
+TEST(vtkIndexedOBJReader, ParsesLinesTokenByToken)
+{
+  // Tabs, CRLF, a '+', exponents, a colour after the coordinates; faces of 3 and 4 corners.
+  vtkNew<vtkIndexedOBJReader> reader;
+  reader->SetFileName(writeFile("tokens.obj",
+    "# square\r\nv\t+0.5 -2e-3 1E2 1 0 0\r\nv 1 0 0\nv 1 1 0\nv 0 1 0\n\nf 1 2 3 4\r\nf 1/1 3/3 "
+    "4/4\n")
+                        .c_str());
+  ASSERT_EQ(reader->GetExecutive()->Update(), 1);
+  expectFirstPointIsTheSignedExponents(reader->GetOutput());
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPolys(), 2);
+  vtkIdType npts;
+  const vtkIdType* pts;
+  reader->GetOutput()->GetCellPoints(0, npts, pts);
+  EXPECT_EQ(npts, 4);
+  // Each malformed line is named.
+  vtkNew<ErrorCatcher> errors;
+  errors->watch(reader);
+  int file = 0; // a new name each time: the same name would not read again
+  for (const auto& [text, message] : std::vector<std::pair<std::string, std::string>>{
+         { "v 0 0\n", "line 1: bad vertex coordinates" },
+         { "v 0 0 nan\n", "line 1: bad vertex coordinates" },
+         { "v 0 0 1.0x\n", "line 1: bad vertex coordinates" },
+         { "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n", "line 4: a face needs at least 3 corners" },
+         { "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n", "line 4: bad face corner 'x'" },
+         { "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 0 2\n", "line 4: bad face corner '0'" } })
+  {
+    errors->Messages.clear();
+    reader->SetFileName(writeFile("badline" + std::to_string(file++) + ".obj", text).c_str());
+    EXPECT_EQ(reader->GetExecutive()->Update(), 0) << text;
+    EXPECT_NE(errors->Messages.find(message), std::string::npos)
+      << text << ": " << errors->Messages;
+  }
 }
 
 TEST(vtkFeatureJSONReader, SurvivesPathologicalNumbersAndNesting)
