@@ -337,24 +337,13 @@ bool SurfaceProjector::unshadowed(int f) const
 {
   if (this->Unshadowed[f] < 0)
   {
-    const Eigen::MatrixX3i& F = this->Mesh.faces();
     const auto& corner = this->Corners[f];
     const double slack =
       1e-9 * std::sqrt((corner[1] - corner[0]).cross(corner[2] - corner[0]).norm());
-    this->Unshadowed[f] = 1;
-    for (int c = 0; c < 3 && this->Unshadowed[f]; ++c)
-    {
-      const int v = F(f, c);
-      for (int i = this->VertexFaceStart[v]; i < this->VertexFaceStart[v + 1]; ++i)
-      {
-        const int g = this->VertexFaces[i];
-        if (g != f && reachesOver(corner, this->Corners[g], slack))
-        {
-          this->Unshadowed[f] = 0;
-          break;
-        }
-      }
-    }
+    const std::vector<int>& around = this->facesAround(f);
+    this->Unshadowed[f] = std::none_of(around.begin(),
+      around.end(),
+      [&](int g) { return g != f && reachesOver(corner, this->Corners[g], slack); });
   }
   return this->Unshadowed[f] > 0;
 }
