@@ -44,14 +44,6 @@ vtkPolyData* sharedMesh(const std::string& name, int subdivisions)
   return mesh;
 }
 
-vtkSmartPointer<vtkPolyData> sharedFeatures(const std::string& name, vtkPolyData* mesh)
-{
-  std::string error;
-  return mesh
-    ? tqmesh::readFeatures(std::string(TQM_SHARED_DATA_DIR) + "/features/" + name, mesh, error)
-    : nullptr;
-}
-
 vtkSmartPointer<vtkPolyData> farthestSites(vtkPolyData* mesh, int count)
 {
   const vtkIdType n = mesh->GetNumberOfPoints();
@@ -84,6 +76,27 @@ vtkSmartPointer<vtkPolyData> farthestSites(vtkPolyData* mesh, int count)
   features->SetVerts(verts);
   features->GetPointData()->AddArray(ids);
   return features;
+}
+
+bool sharedInput(benchmark::State& state,
+  const char* name,
+  int subdivisions,
+  const char* features,
+  vtkPolyData*& mesh,
+  vtkSmartPointer<vtkPolyData>& featureData)
+{
+  mesh = sharedMesh(name, subdivisions);
+  std::string error;
+  featureData = !mesh ? nullptr
+    : features
+    ? tqmesh::readFeatures(std::string(TQM_SHARED_DATA_DIR) + "/features/" + features, mesh, error)
+    : farthestSites(mesh);
+  if (!featureData)
+  {
+    state.SkipWithError("../shared/data is not here");
+    return false;
+  }
+  return true;
 }
 
 bool setUp(benchmark::State& state, const char* name, int subdivisions, CoreCase& c, int sites)

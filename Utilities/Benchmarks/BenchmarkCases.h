@@ -19,11 +19,34 @@ namespace tqm::benchmarks
 /// absent.
 vtkPolyData* sharedMesh(const std::string& name, int subdivisions);
 
-/// A feature file from ../shared/data/features for `mesh`. Null when absent or unreadable.
-vtkSmartPointer<vtkPolyData> sharedFeatures(const std::string& name, vtkPolyData* mesh);
-
 /// `count` sites by farthest-point sampling (Euclidean, from vertex 0), as a feature polydata.
 vtkSmartPointer<vtkPolyData> farthestSites(vtkPolyData* mesh, int count = 80);
+
+/// The input of a benchmark of whole stages: sharedMesh(name, subdivisions) with the feature file
+/// `features` of ../shared/data/features, or with 80 farthest sites when `features` is null.
+/// Skips the benchmark (SkipWithError) and returns false when the shared data is not here.
+bool sharedInput(benchmark::State& state,
+  const char* name,
+  int subdivisions,
+  const char* features,
+  vtkPolyData*& mesh,
+  vtkSmartPointer<vtkPolyData>& featureData);
+
+/// A benchmark of whole stages: `Run(state, mesh, features, resolution)` on sharedInput(...).
+template<void (*Run)(benchmark::State&, vtkPolyData*, vtkPolyData*, int)>
+void onSharedInput(benchmark::State& state,
+  const char* name,
+  int subdivisions,
+  const char* features,
+  int resolution)
+{
+  vtkPolyData* mesh = nullptr;
+  vtkSmartPointer<vtkPolyData> featureData;
+  if (sharedInput(state, name, subdivisions, features, mesh, featureData))
+  {
+    Run(state, mesh, featureData, resolution);
+  }
+}
 
 /// A shared mesh with its farthest-point sites, resolved for the core algorithms.
 struct CoreCase

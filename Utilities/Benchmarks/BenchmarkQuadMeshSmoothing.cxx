@@ -69,37 +69,17 @@ void run(benchmark::State& state, vtkPolyData* mesh, vtkPolyData* features, int 
   }
 }
 
-void Smooth(benchmark::State& state, const char* name, int subdivisions, int resolution)
-{
-  vtkPolyData* mesh = sharedMesh(name, subdivisions);
-  if (!mesh)
-  {
-    state.SkipWithError("../shared/data is not here");
-    return;
-  }
-  run(state, mesh, farthestSites(mesh), resolution);
-}
-
-void SmoothCurves(benchmark::State& state, const char* name, const char* features)
-{
-  vtkPolyData* mesh = sharedMesh(name, 0);
-  vtkSmartPointer<vtkPolyData> curves = sharedFeatures(features, mesh);
-  if (!curves)
-  {
-    state.SkipWithError("../shared/data is not here");
-    return;
-  }
-  run(state, mesh, curves, 0);
-}
+/// `name` with the feature file `features` (or 80 farthest sites when null) at `resolution`.
+const auto Smooth = onSharedInput<run>;
 } // namespace
 
-BENCHMARK_CAPTURE(Smooth, armadillo_26K_80sites, "armadillo.off", 0, 0)
+BENCHMARK_CAPTURE(Smooth, armadillo_26K_80sites, "armadillo.off", 0, nullptr, 0)
   ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Smooth, armadillo_26K_80sites_resolution6, "armadillo.off", 0, 6)
+BENCHMARK_CAPTURE(Smooth, armadillo_26K_80sites_resolution6, "armadillo.off", 0, nullptr, 6)
   ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(SmoothCurves, fandisk_6K_sharp40, "fandisk.off", "fandisk-sharp40.json")
+BENCHMARK_CAPTURE(Smooth, fandisk_6K_sharp40, "fandisk.off", 0, "fandisk-sharp40.json", 0)
   ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Smooth, fertility_loop3_288K_80sites, "fertility.off", 3, 0)
+BENCHMARK_CAPTURE(Smooth, fertility_loop3_288K_80sites, "fertility.off", 3, nullptr, 0)
   ->Unit(benchmark::kMillisecond)
   ->Iterations(1);
 
