@@ -6,11 +6,15 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include "TextTokens.h"
+
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <istream>
-#include <map>
-#include <sstream>
+#include <string>
+#include <string_view>
 #include <vector>
 
 vtkStandardNewMacro(vtkPLYMeshReader);
@@ -24,11 +28,64 @@ enum class Format
   Big,
 };
 
+struct ScalarType
+{
+  int Size = 0; ///< bytes in a binary body; 0: not a PLY type
+  bool Signed = false;
+  bool Float = false;
+};
+
+/// The PLY type of that name (both the original names and the sized ones); Size 0 when unknown.
+ScalarType scalarType(std::string_view name)
+{
+  struct Named
+  {
+    std::string_view Name;
+    ScalarType Type;
+  };
+  static constexpr Named types[] = { { "char", { 1, true, false } },
+    { "uchar", { 1, false, false } },
+    { "int8", { 1, true, false } },
+    { "uint8", { 1, false, false } },
+    { "short", { 2, true, false } },
+    { "ushort", { 2, false, false } },
+    { "int16", { 2, true, false } },
+    { "uint16", { 2, false, false } },
+    { "int", { 4, true, false } },
+    { "uint", { 4, false, false } },
+    { "int32", { 4, true, false } },
+    { "uint32", { 4, false, false } },
+    { "float", { 4, true, true } },
+    { "float32", { 4, true, true } },
+    { "double", { 8, true, true } },
+    { "float64", { 8, true, true } } };
+  for (const Named& t : types)
+  {
+    if (t.Name == name)
+    {
+      return t.Type;
+    }
+  }
+  return ScalarType();
+}
+
+/// What a property is to this reader.
+enum class Role
+{
+  Skipped,
+  X,
+  Y,
+  Z,
+  Indices,
+};
+
 struct Property
 {
   std::string Name;
-  std::string Type;      ///< value type, or the item type of a list
-  std::string CountType; ///< the count type of a list; empty for a scalar
+  ScalarType Type;  ///< value type, or the item type of a list
+  ScalarType Count; ///< the count type of a list; Size 0 for a scalar
+  Role Use = Role::Skipped;
+  bool isList() const { return this->Count.Size > 0; }
 };
 
 struct Element
@@ -38,77 +95,76 @@ struct Element
   std::vector<Property> Properties;
 };
 
-int sizeOf(const std::string& type)
+/// The values of the body, one at a time, from memory: tokens of the ASCII text (across lines), or
+/// binary values of either byte order.
+class BodyReader
 {
-  static const std::map<std::string, int> sizes = { { "char", 1 },
-    { "uchar", 1 },
-    { "int8", 1 },
-    { "uint8", 1 },
-    { "short", 2 },
-    { "ushort", 2 },
-    { "int16", 2 },
-    { "uint16", 2 },
-    { "int", 4 },
-    { "uint", 4 },
-    { "int32", 4 },
-    { "uint32", 4 },
-    { "float", 4 },
-    { "float32", 4 },
-    { "double", 8 },
-    { "float64", 8 } };
-  const auto it = sizes.find(type);
-  return it == sizes.end() ? 0 : it->second;
-}
+public:
+  BodyReader(std::string_view body, Format format)
+    : Body(body)
+    , Encoding(format)
+  {
+  }
 
-/// Reads one value of a PLY type as double; false at the end of the data or on a bad token.
-bool readValue(std::istream& in, Format format, const std::string& type, double& value)
-{
-  if (format == Format::Ascii)
+  /// The next value as a double; false at the end of the body or on a token that is no number.
+  bool next(const ScalarType& type, double& value)
   {
-    return static_cast<bool>(in >> value);
-  }
-  const int size = sizeOf(type);
-  unsigned char bytes[8];
-  if (!in.read(reinterpret_cast<char*>(bytes), size))
-  {
-    return false;
-  }
-  const bool little = format == Format::Little;
-  unsigned char ordered[8];
-  for (int k = 0; k < size; ++k)
-  {
-    ordered[k] = little ? bytes[k] : bytes[size - 1 - k]; // to little-endian (the machine's order)
-  }
-  const bool isSigned = type == "char" || type == "int8" || type == "short" || type == "int16" ||
-    type == "int" || type == "int32";
-  if (type == "float" || type == "float32")
-  {
-    float f;
-    std::memcpy(&f, ordered, 4);
-    value = f;
-  }
-  else if (type == "double" || type == "float64")
-  {
-    std::memcpy(&value, ordered, 8);
-  }
-  else
-  {
-    std::uint64_t u = 0;
-    for (int k = size - 1; k >= 0; --k)
+    if (this->Encoding == Format::Ascii)
     {
-      u = (u << 8) | ordered[k];
+      if (!tqm::nextToken(this->Body, this->Position, this->Token))
+      {
+        return false;
+      }
+      this->Malformed = !tqm::parseNumber(this->Token, value);
+      return !this->Malformed;
     }
-    if (isSigned && size < 8 && (u >> (8 * size - 1)) & 1u)
+    if (this->Body.size() - this->Position < static_cast<size_t>(type.Size))
     {
-      value = static_cast<double>(static_cast<std::int64_t>(u) - (std::int64_t(1) << (8 * size)));
+      this->Position = this->Body.size();
+      return false;
+    }
+    const auto* bytes = reinterpret_cast<const unsigned char*>(this->Body.data() + this->Position);
+    this->Position += type.Size;
+    const bool little = this->Encoding == Format::Little;
+    std::uint64_t bits = 0; // most significant byte first
+    for (int k = 0; k < type.Size; ++k)
+    {
+      bits = (bits << 8) | bytes[little ? type.Size - 1 - k : k];
+    }
+    if (type.Float && type.Size == 4)
+    {
+      const auto narrow = static_cast<std::uint32_t>(bits);
+      float f;
+      std::memcpy(&f, &narrow, 4);
+      value = f;
+    }
+    else if (type.Float)
+    {
+      std::memcpy(&value, &bits, 8);
+    }
+    else if (type.Signed && type.Size < 8 && ((bits >> (8 * type.Size - 1)) & 1u))
+    {
+      value =
+        static_cast<double>(static_cast<std::int64_t>(bits) - (std::int64_t(1) << (8 * type.Size)));
     }
     else
     {
-      value = static_cast<double>(u);
+      value = static_cast<double>(bits);
     }
+    this->Malformed = !std::isfinite(value);
+    return !this->Malformed;
   }
-  return true;
-}
+
+  /// Why next() failed: a value that is no finite number (else the body ended).
+  bool malformed() const { return this->Malformed; }
+
+private:
+  std::string_view Body;
+  Format Encoding;
+  size_t Position = 0;
+  std::string_view Token;
+  bool Malformed = false;
+};
 } // namespace
 
 bool vtkPLYMeshReader::ReadMesh(std::istream& file, vtkPolyData* output)
@@ -126,68 +182,104 @@ bool vtkPLYMeshReader::ReadMesh(std::istream& file, vtkPolyData* output)
   file.seekg(start);
   Format format = Format::Ascii;
   std::vector<Element> elements;
-  while (std::getline(file, line))
+  bool ended = false;
+  while (!ended && std::getline(file, line))
   {
-    std::istringstream words(line);
-    std::string keyword;
-    words >> keyword;
-    if (keyword == "format")
+    size_t position = 0;
+    std::string_view word;
+    const auto next = [&]() { return tqm::nextToken(line, position, word); };
+    if (!next())
     {
-      std::string name;
-      words >> name;
-      format = name == "ascii" ? Format::Ascii
-                               : (name == "binary_big_endian" ? Format::Big : Format::Little);
-      if (name != "ascii" && name != "binary_little_endian" && name != "binary_big_endian")
+      continue;
+    }
+    if (word == "format")
+    {
+      next();
+      format = word == "ascii" ? Format::Ascii
+                               : (word == "binary_big_endian" ? Format::Big : Format::Little);
+      if (word != "ascii" && word != "binary_little_endian" && word != "binary_big_endian")
       {
-        vtkErrorMacro(<< this->FileName << ": unknown PLY format '" << name << "'");
+        vtkErrorMacro(<< this->FileName << ": unknown PLY format '" << std::string(word) << "'");
         return false;
       }
     }
-    else if (keyword == "element")
+    else if (word == "element")
     {
       Element e;
-      words >> e.Name >> e.Count;
-      if (!words || e.Count > fileSize)
+      const bool named = next();
+      e.Name = named ? std::string(word) : std::string();
+      if (!named || !next() || !tqm::parseNumber(word, e.Count) || e.Count > fileSize)
       {
         vtkErrorMacro(<< this->FileName << ": element '" << e.Name << "' has a bad count");
         return false;
       }
       elements.push_back(e);
     }
-    else if (keyword == "property" && !elements.empty())
+    else if (word == "property" && !elements.empty())
     {
       Property p;
-      std::string type;
-      words >> type;
-      if (type == "list")
+      bool good = next();
+      if (good && word == "list")
       {
-        words >> p.CountType >> p.Type;
+        good = next();
+        p.Count = scalarType(word);
+        good = good && p.Count.Size > 0 && !p.Count.Float && next();
       }
-      else
-      {
-        p.Type = type;
-      }
-      words >> p.Name;
-      if (!words || sizeOf(p.Type) == 0 || (!p.CountType.empty() && sizeOf(p.CountType) == 0))
+      p.Type = scalarType(word);
+      good = good && p.Type.Size > 0 && next();
+      if (!good)
       {
         vtkErrorMacro(<< this->FileName << ": bad property line '" << line << "'");
         return false;
       }
+      p.Name = word;
+      const std::string& element = elements.back().Name;
+      if (element == "vertex" && !p.isList())
+      {
+        p.Use =
+          p.Name == "x" ? Role::X : (p.Name == "y" ? Role::Y : (p.Name == "z" ? Role::Z : p.Use));
+      }
+      else if (element == "face" && p.isList() &&
+        (p.Name == "vertex_indices" || p.Name == "vertex_index"))
+      {
+        p.Use = Role::Indices;
+      }
       elements.back().Properties.push_back(p);
     }
-    else if (keyword == "end_header")
+    else if (word == "end_header")
     {
-      break;
+      ended = true;
     }
   }
 
-  // Body: vertices and faces kept, everything else read past.
+  // Body, read at once: vertices and faces kept, everything else read past.
+  std::string text(fileSize - std::min<unsigned long long>(fileSize, file.tellg()), '\0');
+  file.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<size_t>(file.gcount()));
+  BodyReader values(text, format);
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> polys;
   std::vector<vtkIdType> corners;
   for (const Element& e : elements)
   {
+    const auto failure = [&](unsigned long long i)
+    {
+      if (values.malformed())
+      {
+        vtkErrorMacro(<< this->FileName << ": " << e.Name << " " << i
+                      << " has a value that is not a finite number");
+      }
+      else
+      {
+        vtkErrorMacro(<< this->FileName << ": " << e.Name << " " << i << " ends early");
+      }
+      return false;
+    };
+    if (e.Name == "vertex")
+    {
+      points->Allocate(static_cast<vtkIdType>(e.Count));
+    }
     for (unsigned long long i = 0; i < e.Count; ++i)
     {
       double xyz[3] = { 0.0, 0.0, 0.0 };
@@ -195,23 +287,19 @@ bool vtkPLYMeshReader::ReadMesh(std::istream& file, vtkPolyData* output)
       for (const Property& p : e.Properties)
       {
         double value = 0.0;
-        if (!readValue(file, format, p.CountType.empty() ? p.Type : p.CountType, value))
+        if (!values.next(p.isList() ? p.Count : p.Type, value))
         {
-          vtkErrorMacro(<< this->FileName << ": " << e.Name << " " << i << " ends early");
-          return false;
+          return failure(i);
         }
-        if (p.CountType.empty())
+        if (!p.isList())
         {
-          const int axis = p.Name == "x" ? 0 : (p.Name == "y" ? 1 : (p.Name == "z" ? 2 : -1));
-          if (e.Name == "vertex" && axis >= 0)
+          if (p.Use != Role::Skipped)
           {
-            xyz[axis] = value;
+            xyz[static_cast<int>(p.Use) - static_cast<int>(Role::X)] = value;
           }
           continue;
         }
-        const bool indices =
-          e.Name == "face" && (p.Name == "vertex_indices" || p.Name == "vertex_index");
-        if (value < 0 || value > 1e6)
+        if (value < 0 || value > 1e6 || value != std::floor(value))
         {
           vtkErrorMacro(<< this->FileName << ": " << e.Name << " " << i << " has a bad list size");
           return false;
@@ -219,12 +307,11 @@ bool vtkPLYMeshReader::ReadMesh(std::istream& file, vtkPolyData* output)
         for (long long k = 0; k < static_cast<long long>(value); ++k)
         {
           double item = 0.0;
-          if (!readValue(file, format, p.Type, item))
+          if (!values.next(p.Type, item))
           {
-            vtkErrorMacro(<< this->FileName << ": " << e.Name << " " << i << " ends early");
-            return false;
+            return failure(i);
           }
-          if (indices)
+          if (p.Use == Role::Indices)
           {
             corners.push_back(static_cast<vtkIdType>(item));
             if (item < 0 || item != static_cast<double>(corners.back()))

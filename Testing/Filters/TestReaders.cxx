@@ -13,6 +13,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 
 using namespace tqm::test;
@@ -24,6 +27,19 @@ std::string writeFile(const std::string& name, const std::string& text)
   const std::string path = scratchFile(name);
   std::ofstream(path) << text;
   return path;
+}
+
+/// Appends a value's bytes in the given byte order (the tests run on little-endian machines).
+template<typename T>
+void appendBytes(std::string& out, T value, bool bigEndian)
+{
+  char bytes[sizeof(T)];
+  std::memcpy(bytes, &value, sizeof(T));
+  if (bigEndian)
+  {
+    std::reverse(bytes, bytes + sizeof(T));
+  }
+  out.append(bytes, sizeof(T));
 }
 
 /// Reads a feature file against the bundled model; returns the error text ("" on success).
@@ -302,4 +318,104 @@ TEST(vtkPLYMeshReader, ReportsBadIndicesAndShortBodies)
   reader->SetFileName(writeFile("short.ply", header + "3 0 1\n").c_str());
   EXPECT_EQ(reader->GetExecutive()->Update(), 0);
   EXPECT_NE(errors->Messages.find("face 0 ends early"), std::string::npos) << errors->Messages;
+}
+
+TEST(vtkPLYMeshReader, ReadsBinaryOfEitherByteOrder)
+{
+  // Mixed value types, a skipped scalar and a skipped list, and a face of four corners.
+  const double x[4] = { 0.5, 1.5, 1.5, 0.5 };
+  const float y[4] = { -1.25f, -1.25f, 2.0f, 2.0f };
+  const std::int16_t z[4] = { -3, -3, 300, -32768 };
+  for (const bool big : { false, true })
+  {
+    std::string ply = std::string("ply\nformat ") +
+      (big ? "binary_big_endian" : "binary_little_endian") +
+      " 1.0\nelement vertex 4\nproperty double x\nproperty uchar flag\nproperty float y\n"
+      "property int16 z\nelement face 2\nproperty list uchar float uv\nproperty list uint8 "
+      "uint32 vertex_indices\nend_header\n";
+    for (int v = 0; v < 4; ++v)
+    {
+      appendBytes(ply, x[v], big);
+      appendBytes(ply, std::uint8_t(200), big);
+      appendBytes(ply, y[v], big);
+      appendBytes(ply, z[v], big);
+    }
+    for (const std::vector<std::uint32_t>& face :
+      { std::vector<std::uint32_t>{ 0, 1, 2, 3 }, std::vector<std::uint32_t>{ 2, 1, 0 } })
+    {
+      appendBytes(ply, std::uint8_t(2), big);
+      appendBytes(ply, 0.25f, big);
+      appendBytes(ply, 0.75f, big);
+      appendBytes(ply, static_cast<std::uint8_t>(face.size()), big);
+      for (std::uint32_t c : face)
+      {
+        appendBytes(ply, c, big);
+      }
+    }
+    const std::string name = big ? "big.ply" : "little.ply";
+    vtkNew<vtkPLYMeshReader> reader;
+    reader->SetFileName(writeFile(name, ply).c_str());
+    reader->Update();
+    vtkPolyData* mesh = reader->GetOutput();
+    ASSERT_EQ(mesh->GetNumberOfPoints(), 4) << name;
+    for (int v = 0; v < 4; ++v)
+    {
+      double p[3];
+      mesh->GetPoint(v, p);
+      EXPECT_EQ(p[0], x[v]) << name;
+      EXPECT_EQ(p[1], y[v]) << name;
+      EXPECT_EQ(p[2], z[v]) << name;
+    }
+    ASSERT_EQ(mesh->GetNumberOfPolys(), 2) << name;
+    vtkIdType n;
+    const vtkIdType* corners;
+    mesh->GetPolys()->GetCellAtId(0, n, corners);
+    ASSERT_EQ(n, 4) << name;
+    EXPECT_EQ(corners[3], 3) << name;
+    mesh->GetPolys()->GetCellAtId(1, n, corners);
+    ASSERT_EQ(n, 3) << name;
+    EXPECT_EQ(corners[0], 2) << name;
+
+    // Cut inside the last face's indices.
+    vtkNew<ErrorCatcher> errors;
+    errors->watch(reader);
+    reader->SetFileName(writeFile("cut-" + name, ply.substr(0, ply.size() - 2)).c_str());
+    EXPECT_EQ(reader->GetExecutive()->Update(), 0) << name;
+    EXPECT_NE(errors->Messages.find("face 1 ends early"), std::string::npos) << errors->Messages;
+    EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0) << name;
+  }
+}
+
+TEST(vtkPLYMeshReader, ReadsAsciiValuesAcrossLinesAndRejectsNonNumbers)
+{
+  const std::string header = "ply\r\nformat ascii 1.0\r\nelement vertex 3\r\nproperty float "
+                             "x\r\nproperty float y\r\nproperty float z\r\nelement face "
+                             "1\r\nproperty list uchar int vertex_indices\r\nend_header\r\n";
+  vtkNew<vtkPLYMeshReader> reader;
+  // PLY's ASCII body is a stream of values: line breaks and tabs are only spaces.
+  reader->SetFileName(
+    writeFile("wrapped.ply", header + "0 0\r\n0 +1e0\t0 0\n0 1 0 3\n0 1\n2").c_str());
+  reader->Update();
+  ASSERT_EQ(reader->GetOutput()->GetNumberOfPolys(), 1);
+  double p[3];
+  reader->GetOutput()->GetPoint(1, p);
+  EXPECT_EQ(p[0], 1.0);
+
+  vtkNew<ErrorCatcher> errors;
+  errors->watch(reader);
+  const std::pair<std::string, std::string> bad[] = {
+    { "0 0 0 nan 0 0 0 1 0 3 0 1 2", "vertex 1 has a value that is not a finite number" },
+    { "0 0 0 1 0 0 0 1 0 3 0 1 2x", "face 0 has a value that is not a finite number" },
+    { "0 0 0 1 0 0 0 1 0 3.5 0 1 2", "face 0 has a bad list size" },
+  };
+  int file = 0;
+  for (const auto& [body, message] : bad)
+  {
+    errors->Messages.clear();
+    const std::string name = "bad" + std::to_string(file++) + ".ply";
+    reader->SetFileName(writeFile(name, header + body + "\n").c_str());
+    EXPECT_EQ(reader->GetExecutive()->Update(), 0) << body;
+    EXPECT_NE(errors->Messages.find(message), std::string::npos)
+      << body << ": " << errors->Messages;
+  }
 }
