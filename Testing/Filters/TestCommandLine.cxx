@@ -3,6 +3,7 @@
 #include "TestUtilities.h"
 
 #include "MeshIO.h"
+#include "ProcessHeap.h"
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -22,8 +23,10 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <malloc.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 using namespace tqm::test;
 
@@ -463,4 +466,31 @@ TEST(MeshIO, RejectsHeadersDeclaringMoreThanTheFileHolds)
   EXPECT_NE(error.find("element 'vertex' has a bad count"), std::string::npos) << error;
   EXPECT_FALSE(tqmesh::readMesh(vtk, error));
   EXPECT_NE(error.find("more than the file can hold"), std::string::npos) << error;
+}
+
+TEST(ProcessHeap, ServesLargeBlocksFromTheHeapAndReusesThem)
+{
+  // ctest runs every test in a process of its own: the policy stays in this one.
+  if (!std::ifstream("/sys/kernel/mm/transparent_hugepage/enabled"))
+  {
+    GTEST_SKIP() << "no transparent huge pages on this kernel";
+  }
+  auto* const before = static_cast<char*>(sbrk(0));
+  constexpr std::size_t reserve = std::size_t(256) << 20;
+  ASSERT_TRUE(tqmesh::configureProcessHeap(reserve));
+  EXPECT_GE(static_cast<char*>(sbrk(0)) - before, static_cast<std::ptrdiff_t>(reserve));
+  // By default glibc maps a block this large on its own (hblkhd counts such blocks) and unmaps it
+  // at free.
+  constexpr std::size_t large = std::size_t(100) << 20;
+  const std::size_t mappedBefore = mallinfo2().hblkhd;
+  char* volatile block = static_cast<char*>(std::malloc(large));
+  ASSERT_NE(block, nullptr);
+  block[large - 1] = 1;
+  EXPECT_EQ(mallinfo2().hblkhd, mappedBefore);
+  EXPECT_LE(block + large, static_cast<char*>(sbrk(0)));
+  char* const first = block;
+  std::free(block);
+  block = static_cast<char*>(std::malloc(large));
+  EXPECT_EQ(block, first); // reused, not given back and mapped again
+  std::free(block);
 }

@@ -1,6 +1,6 @@
-# tqmesh, the command-line tool. Its I/O, statistics and rendering live in a small library that the tests
-# use too.
-add_library(tqmeshCommon STATIC MeshIO.cxx Rendering.cxx Statistics.cxx)
+# tqmesh, the command-line tool. Its I/O, statistics, rendering and heap policy live in a small
+# library that the tests and the benchmarks use too (the heap policy: tqmesh only).
+add_library(tqmeshCommon STATIC MeshIO.cxx ProcessHeap.cxx Rendering.cxx Statistics.cxx)
 target_include_directories(tqmeshCommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tqmeshCommon PUBLIC
   TemplateQuadMeshing::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOGeometry VTK::IOLegacy

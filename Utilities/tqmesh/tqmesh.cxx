@@ -8,6 +8,7 @@
 // code 1; output files are written under temporary names and renamed, so a failure leaves none
 // behind.
 #include "MeshIO.h"
+#include "ProcessHeap.h"
 #include "Rendering.h"
 #include "QuadTemplates.h"
 #include "Statistics.h"
@@ -291,6 +292,7 @@ int fail(const std::string& message)
 
 int main(int argc, char* argv[])
 {
+  tqmesh::configureProcessHeap(); // one pipeline, then exit: reuse memory, huge pages
   Options options;
   std::string error;
   if (argc == 2 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help"))
