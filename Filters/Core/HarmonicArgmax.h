@@ -34,7 +34,6 @@ public:
   /// in `vertices`, so the loop runs over contiguous arrays.)
   void add(int feature, const double* values)
   {
-    constexpr double tieTolerance = 1e-10;
     const size_t n = this->Vertices.size();
     int* label = this->Label.data();
     double* max = this->Max.data();
@@ -52,16 +51,33 @@ public:
 
   /// Gives the feature vertices their features and returns labels and maxima per vertex (-1 and
   /// -1 at a vertex neither given nor of a feature).
-  void finish(const FeatureSet& features, std::vector<int>& label, std::vector<double>& max)
+  void finish(const FeatureSet& features, std::vector<int>& label, std::vector<double>& max) const
   {
-    label.assign(this->VertexCount, -1);
-    max.assign(this->VertexCount, -1.0);
-    for (size_t i = 0; i < this->Vertices.size(); ++i)
+    scatter(features, this->VertexCount, this->Vertices, this->Label, this->Max, label, max);
+  }
+
+  /// Per position in `vertices`: the label (a feature) and the largest value so far.
+  const std::vector<int>& labels() const { return this->Label; }
+  const std::vector<double>& maxima() const { return this->Max; }
+
+  /// What finish() returns, from labels and maxima per position in `vertices` (found elsewhere by
+  /// the same rule).
+  static void scatter(const FeatureSet& features,
+    int vertexCount,
+    const std::vector<int>& vertices,
+    const std::vector<int>& positionLabel,
+    const std::vector<double>& positionMax,
+    std::vector<int>& label,
+    std::vector<double>& max)
+  {
+    label.assign(vertexCount, -1);
+    max.assign(vertexCount, -1.0);
+    for (size_t i = 0; i < vertices.size(); ++i)
     {
-      label[this->Vertices[i]] = this->Label[i];
-      max[this->Vertices[i]] = this->Max[i];
+      label[vertices[i]] = positionLabel[i];
+      max[vertices[i]] = positionMax[i];
     }
-    std::vector<int> sharing(this->VertexCount, 0);
+    std::vector<int> sharing(vertexCount, 0);
     for (const Feature& f : features.Features)
     {
       for (int v : f.Vertices)
@@ -69,7 +85,7 @@ public:
         ++sharing[v];
       }
     }
-    for (int v = 0; v < this->VertexCount; ++v)
+    for (int v = 0; v < vertexCount; ++v)
     {
       if (features.VertexFeature[v] >= 0)
       {
@@ -78,6 +94,9 @@ public:
       }
     }
   }
+
+  /// Values within this of the label's do not take the label from it.
+  static constexpr double tieTolerance = 1e-10;
 
 private:
   const int VertexCount;

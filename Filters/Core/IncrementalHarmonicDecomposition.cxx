@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 
 namespace tqm
 {
@@ -19,6 +20,7 @@ Status IncrementalHarmonicDecomposition::initialize(const SurfaceMesh& mesh,
   this->First = features;
   this->Sites.clear();
   this->SiteFields.resize(0, 0);
+  this->LabelColumn.clear();
   return harmonicCellDecomposition(mesh, features, options, *this->Solver, &this->Fields, result);
 }
 
@@ -60,6 +62,7 @@ Status IncrementalHarmonicDecomposition::update(const FeatureSet& features,
   // becomes h - Y C^-1 h_{S2}, and the function of new site s is Y C^-1 e_s: a product of #free x
   // |S2| x #functions, so all rounds together cost what one product with every site would.
   const int known = static_cast<int>(this->Sites.size());
+  Eigen::VectorXd reach; // set when sites are added
   if (m > known)
   {
     const std::vector<int> added(sites.begin() + known, sites.end());
@@ -91,6 +94,13 @@ Status IncrementalHarmonicDecomposition::update(const FeatureSet& features,
     }
     const Eigen::MatrixXd firstAtAdded = C.solve(rowsAt(this->Fields, added));
     const Eigen::MatrixXd knownAtAdded = C.solve(rowsAt(knownFields, added));
+    // Every function moves by Y times its column of those, so at most by reach at each vertex.
+    Eigen::VectorXd largest = firstAtAdded.cwiseAbs().rowwise().maxCoeff();
+    if (known > 0)
+    {
+      largest = largest.cwiseMax(knownAtAdded.cwiseAbs().rowwise().maxCoeff());
+    }
+    reach = Y.cwiseAbs() * largest;
     this->Fields.noalias() -= Y * firstAtAdded;
     if (this->SiteFields.cols() < m)
     {
@@ -104,25 +114,132 @@ Status IncrementalHarmonicDecomposition::update(const FeatureSet& features,
     this->Sites = sites;
   }
 
-  // Reduced in feature order for the tie rule: first sites, added sites, the rest.
-  const std::vector<int>& freeVertices = this->Solver->freeVertices();
-  HarmonicArgmax argmax(static_cast<int>(features.VertexFeature.size()), freeVertices);
-  const auto reduce = [&](const Eigen::MatrixXd& fields, int first, int count, int feature)
+  const int nfree = this->Solver->freeVertexCount();
+  if (static_cast<int>(this->LabelColumn.size()) != nfree)
   {
-    for (int k = 0; k < count; ++k)
+    this->labelAll(s0, m);
+  }
+  else if (m > known)
+  {
+    // A vertex keeps its label when, after the corrections, the label's function still leads
+    // every other by more than the tie tolerance: the old ones moved by at most reach, the new
+    // sites' values are at hand. The others are labelled anew from all their values.
+    constexpr double slack = 1e-12; // rounding in the products, far below the tolerance
+    for (int i = 0; i < nfree; ++i)
     {
-      argmax.add(feature + k, fields.col(first + k).data());
+      const double value = this->column(this->LabelColumn[i])[i];
+      double newSites = -std::numeric_limits<double>::infinity();
+      for (int t = known; t < m; ++t)
+      {
+        newSites = std::max(newSites, this->SiteFields(i, t));
+      }
+      const double lead =
+        std::min(this->Lead[i] + (value - this->LabelValue[i]) - reach[i], value - newSites);
+      if (lead > HarmonicArgmax::tieTolerance + slack)
+      {
+        this->LabelValue[i] = value;
+        this->Maximum[i] = value;
+        this->Lead[i] = lead;
+      }
+      else
+      {
+        this->relabel(i, s0, m);
+      }
     }
-  };
-  reduce(this->Fields, 0, s0, 0);
-  reduce(this->SiteFields, 0, m, s0);
-  reduce(this->Fields, s0, k0 - s0, s0 + m);
+  }
+
+  // Columns to features: first sites, added sites, then the first curves and boundaries.
+  std::vector<int> label(nfree);
+  for (int i = 0; i < nfree; ++i)
+  {
+    const int c = this->LabelColumn[i];
+    label[i] = c < s0 ? c : (c < k0 ? c + m : s0 + c - k0);
+  }
   result = HarmonicCellDecompositionResult();
-  argmax.finish(features, result.Label, result.Max);
+  HarmonicArgmax::scatter(features,
+    static_cast<int>(features.VertexFeature.size()),
+    this->Solver->freeVertices(),
+    label,
+    this->Maximum,
+    result.Label,
+    result.Max);
   result.Backend = this->Solver->backend();
   result.SolveSeconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return Status();
+}
+
+void IncrementalHarmonicDecomposition::labelAll(int firstSites, int siteCount)
+{
+  const int k0 = static_cast<int>(this->Fields.cols());
+  const std::vector<int>& freeVertices = this->Solver->freeVertices();
+  const int nfree = static_cast<int>(freeVertices.size());
+  // Reduced in feature order for the tie rule: first sites, added sites, the rest.
+  HarmonicArgmax argmax(static_cast<int>(this->First.VertexFeature.size()), freeVertices);
+  for (int f = 0; f < k0 + siteCount; ++f)
+  {
+    const int c = this->columnOf(f, firstSites, siteCount);
+    argmax.add(f, this->column(c));
+  }
+  this->LabelColumn.resize(nfree);
+  this->LabelValue.resize(nfree);
+  this->Maximum = argmax.maxima();
+  for (int i = 0; i < nfree; ++i)
+  {
+    const int f = argmax.labels()[i];
+    const int c = this->columnOf(f, firstSites, siteCount);
+    this->LabelColumn[i] = c;
+    this->LabelValue[i] = this->column(c)[i];
+  }
+  // The lead: the label's value over the largest other one.
+  std::vector<double> other(nfree, -std::numeric_limits<double>::infinity());
+  for (int c = 0; c < k0 + siteCount; ++c)
+  {
+    const double* values = this->column(c);
+    for (int i = 0; i < nfree; ++i)
+    {
+      if (c != this->LabelColumn[i])
+      {
+        other[i] = std::max(other[i], values[i]);
+      }
+    }
+  }
+  this->Lead.resize(nfree);
+  for (int i = 0; i < nfree; ++i)
+  {
+    this->Lead[i] = this->LabelValue[i] - other[i];
+  }
+}
+
+void IncrementalHarmonicDecomposition::relabel(int i, int firstSites, int siteCount)
+{
+  const int k0 = static_cast<int>(this->Fields.cols());
+  // HarmonicArgmax's rule, for one vertex.
+  int best = -1;
+  double bestValue = -1.0, max = -1.0;
+  for (int f = 0; f < k0 + siteCount; ++f)
+  {
+    const int c = this->columnOf(f, firstSites, siteCount);
+    const double value = this->column(c)[i];
+    if (value > bestValue + HarmonicArgmax::tieTolerance)
+    {
+      bestValue = value;
+      best = c;
+    }
+    max = std::max(max, value);
+  }
+  double other = -std::numeric_limits<double>::infinity();
+  for (int c = 0; c < k0 + siteCount; ++c)
+  {
+    if (c != best)
+    {
+      other = std::max(other, this->column(c)[i]);
+    }
+  }
+  this->LabelColumn[i] = best;
+  this->LabelValue[i] = bestValue;
+  this->Maximum[i] = max;
+  this->Lead[i] = bestValue - other;
 }
 
 } // namespace tqm

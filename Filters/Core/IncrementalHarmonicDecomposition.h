@@ -4,7 +4,9 @@
 // Adding sites only adds Dirichlet vertices to the problem the first decomposition factored, so
 // the functions of the larger problem are exact corrections of the ones before: a round of new
 // sites S costs one solve per site and a dense product of #free x |S| x #functions (see update),
-// instead of a factorization and a solve per feature. The labels are those
+// instead of a factorization and a solve per feature. The labels are found again only where the
+// round's corrections could change them (a bound on how far they move each function), not by an
+// argmax over every function at every vertex. The labels are those
 // harmonicCellDecomposition gives for the larger feature set (the same tie rule, HarmonicArgmax),
 // up to rounding.
 //
@@ -45,6 +47,28 @@ private:
   /// Sites.size(); spare columns unused), with the first features and Sites as Dirichlet
   /// vertices.
   Eigen::MatrixXd Fields, SiteFields;
+  /// Per free vertex, from the last update: its label as a column (Fields' columns, then
+  /// SiteFields' after them), that function's value, the largest value (for the result), and a
+  /// lower bound on the label's lead over every other function. A round re-examines only the
+  /// vertices whose lead its corrections could overturn.
+  std::vector<int> LabelColumn;
+  std::vector<double> LabelValue, Maximum, Lead;
+
+  const double* column(int c) const
+  {
+    return c < this->Fields.cols() ? this->Fields.col(c).data()
+                                   : this->SiteFields.col(c - this->Fields.cols()).data();
+  }
+  /// The column of feature f (first sites, added sites, then the first curves and boundaries).
+  int columnOf(int f, int firstSites, int siteCount) const
+  {
+    const int k0 = static_cast<int>(this->Fields.cols());
+    return f < firstSites ? f : (f < firstSites + siteCount ? k0 + f - firstSites : f - siteCount);
+  }
+  /// Labels every free vertex anew, function by function (as harmonicCellDecomposition does).
+  void labelAll(int firstSites, int siteCount);
+  /// Labels free vertex i anew from all its values (the same rule, HarmonicArgmax).
+  void relabel(int i, int firstSites, int siteCount);
 };
 
 } // namespace tqm
