@@ -106,16 +106,18 @@ public:
   {
   }
 
-  /// The next value as a double; false at the end of the body or on a token that is no number.
+  /// The next value as a double; false at the end of the body or on an ASCII token that is no
+  /// finite number (as the OFF and OBJ readers; a binary value may be any double).
   bool next(const ScalarType& type, double& value)
   {
     if (this->Encoding == Format::Ascii)
     {
-      if (!tqm::nextToken(this->Body, this->Position, this->Token))
+      std::string_view token;
+      if (!tqm::nextToken(this->Body, this->Position, token))
       {
         return false;
       }
-      this->Malformed = !tqm::parseNumber(this->Token, value);
+      this->Malformed = !tqm::parseNumber(token, value);
       return !this->Malformed;
     }
     if (this->Body.size() - this->Position < static_cast<size_t>(type.Size))
@@ -151,18 +153,16 @@ public:
     {
       value = static_cast<double>(bits);
     }
-    this->Malformed = !std::isfinite(value);
-    return !this->Malformed;
+    return true; // not-a-number and infinities too: the caller checks the values it keeps
   }
 
-  /// Why next() failed: a value that is no finite number (else the body ended).
+  /// Why next() failed: an ASCII token that is no finite number (else the body ended).
   bool malformed() const { return this->Malformed; }
 
 private:
   std::string_view Body;
   Format Encoding;
   size_t Position = 0;
-  std::string_view Token;
   bool Malformed = false;
 };
 } // namespace
@@ -194,7 +194,7 @@ bool vtkPLYMeshReader::ReadMesh(std::istream& file, vtkPolyData* output)
     }
     if (word == "format")
     {
-      next();
+      word = next() ? word : std::string_view();
       format = word == "ascii" ? Format::Ascii
                                : (word == "binary_big_endian" ? Format::Big : Format::Little);
       if (word != "ascii" && word != "binary_little_endian" && word != "binary_big_endian")
@@ -252,8 +252,15 @@ bool vtkPLYMeshReader::ReadMesh(std::istream& file, vtkPolyData* output)
     }
   }
 
+  const std::streampos bodyStart = file.tellg();
+  if (!ended || bodyStart < 0)
+  {
+    vtkErrorMacro(<< this->FileName << ": the PLY header has no end_header line");
+    return false;
+  }
+
   // Body, read at once: vertices and faces kept, everything else read past.
-  std::string text(fileSize - std::min<unsigned long long>(fileSize, file.tellg()), '\0');
+  std::string text(fileSize - std::min<unsigned long long>(fileSize, bodyStart), '\0');
   file.read(text.data(), static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<size_t>(file.gcount()));
   BodyReader values(text, format);
@@ -276,10 +283,6 @@ bool vtkPLYMeshReader::ReadMesh(std::istream& file, vtkPolyData* output)
       }
       return false;
     };
-    if (e.Name == "vertex")
-    {
-      points->Allocate(static_cast<vtkIdType>(e.Count));
-    }
     for (unsigned long long i = 0; i < e.Count; ++i)
     {
       double xyz[3] = { 0.0, 0.0, 0.0 };
@@ -295,11 +298,17 @@ bool vtkPLYMeshReader::ReadMesh(std::istream& file, vtkPolyData* output)
         {
           if (p.Use != Role::Skipped)
           {
-            xyz[static_cast<int>(p.Use) - static_cast<int>(Role::X)] = value;
+            if (!std::isfinite(value))
+            {
+              vtkErrorMacro(<< this->FileName << ": " << e.Name << " " << i
+                            << " has a coordinate that is not a finite number");
+              return false;
+            }
+            xyz[static_cast<int>(p.Use) - static_cast<int>(Role::X)] = value; // X, Y, Z in order
           }
           continue;
         }
-        if (value < 0 || value > 1e6 || value != std::floor(value))
+        if (!(value >= 0 && value <= 1e6) || value != std::floor(value))
         {
           vtkErrorMacro(<< this->FileName << ": " << e.Name << " " << i << " has a bad list size");
           return false;
@@ -313,12 +322,13 @@ bool vtkPLYMeshReader::ReadMesh(std::istream& file, vtkPolyData* output)
           }
           if (p.Use == Role::Indices)
           {
-            corners.push_back(static_cast<vtkIdType>(item));
-            if (item < 0 || item != static_cast<double>(corners.back()))
+            // Checked before the cast: not a number, negative, fractional or too large.
+            if (!(item >= 0 && item < 9.0e18) || item != std::floor(item))
             {
               vtkErrorMacro(<< this->FileName << ": face " << i << " has a bad vertex index");
               return false;
             }
+            corners.push_back(static_cast<vtkIdType>(item));
           }
         }
       }

@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <limits>
 
 using namespace tqm::test;
 
@@ -344,7 +345,7 @@ TEST(vtkPLYMeshReader, ReadsBinaryOfEitherByteOrder)
       { std::vector<std::uint32_t>{ 0, 1, 2, 3 }, std::vector<std::uint32_t>{ 2, 1, 0 } })
     {
       appendBytes(ply, std::uint8_t(2), big);
-      appendBytes(ply, 0.25f, big);
+      appendBytes(ply, std::numeric_limits<float>::quiet_NaN(), big); // skipped: not checked
       appendBytes(ply, 0.75f, big);
       appendBytes(ply, static_cast<std::uint8_t>(face.size()), big);
       for (std::uint32_t c : face)
@@ -383,6 +384,18 @@ TEST(vtkPLYMeshReader, ReadsBinaryOfEitherByteOrder)
     EXPECT_EQ(reader->GetExecutive()->Update(), 0) << name;
     EXPECT_NE(errors->Messages.find("face 1 ends early"), std::string::npos) << errors->Messages;
     EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0) << name;
+
+    // A coordinate that is not a number: the first vertex's x (the first value of the body).
+    std::string nan = ply;
+    std::string bytes;
+    appendBytes(bytes, std::numeric_limits<double>::quiet_NaN(), big);
+    nan.replace(nan.find("end_header\n") + 11, 8, bytes);
+    errors->Messages.clear();
+    reader->SetFileName(writeFile("nan-" + name, nan).c_str());
+    EXPECT_EQ(reader->GetExecutive()->Update(), 0) << name;
+    EXPECT_NE(errors->Messages.find("vertex 0 has a coordinate that is not a finite number"),
+      std::string::npos)
+      << errors->Messages;
   }
 }
 
@@ -407,6 +420,7 @@ TEST(vtkPLYMeshReader, ReadsAsciiValuesAcrossLinesAndRejectsNonNumbers)
     { "0 0 0 nan 0 0 0 1 0 3 0 1 2", "vertex 1 has a value that is not a finite number" },
     { "0 0 0 1 0 0 0 1 0 3 0 1 2x", "face 0 has a value that is not a finite number" },
     { "0 0 0 1 0 0 0 1 0 3.5 0 1 2", "face 0 has a bad list size" },
+    { "0 0 0 1 0 0 0 1 0 3 0 1.5 2", "face 0 has a bad vertex index" },
   };
   int file = 0;
   for (const auto& [body, message] : bad)
@@ -418,4 +432,9 @@ TEST(vtkPLYMeshReader, ReadsAsciiValuesAcrossLinesAndRejectsNonNumbers)
     EXPECT_NE(errors->Messages.find(message), std::string::npos)
       << body << ": " << errors->Messages;
   }
+  errors->Messages.clear();
+  reader->SetFileName(
+    writeFile("noend.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n").c_str());
+  EXPECT_EQ(reader->GetExecutive()->Update(), 0);
+  EXPECT_NE(errors->Messages.find("no end_header"), std::string::npos) << errors->Messages;
 }
