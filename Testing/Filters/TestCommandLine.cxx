@@ -23,7 +23,6 @@
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <malloc.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -468,9 +467,13 @@ TEST(MeshIO, RejectsHeadersDeclaringMoreThanTheFileHolds)
   EXPECT_NE(error.find("more than the file can hold"), std::string::npos) << error;
 }
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+
 TEST(ProcessHeap, ServesLargeBlocksFromTheHeapAndReusesThem)
 {
-  // ctest runs every test in a process of its own: the policy stays in this one.
+  // ctest runs every test in a process of its own: the policy stays in this one. (Under valgrind,
+  // whose malloc ignores mallopt, this fails: the policy is off there.)
   if (!std::ifstream("/sys/kernel/mm/transparent_hugepage/enabled"))
   {
     GTEST_SKIP() << "no transparent huge pages on this kernel";
@@ -494,3 +497,4 @@ TEST(ProcessHeap, ServesLargeBlocksFromTheHeapAndReusesThem)
   EXPECT_EQ(block, first); // reused, not given back and mapped again
   std::free(block);
 }
+#endif

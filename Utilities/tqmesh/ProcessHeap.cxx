@@ -29,19 +29,22 @@ bool configureProcessHeap(std::size_t reserve)
   {
     return false;
   }
-  auto* const begin = static_cast<char*>(sbrk(0));
+  const auto begin = reinterpret_cast<std::uintptr_t>(sbrk(0));
   void* volatile probe = std::malloc(std::size_t(16) << 20); // volatile: not optimized away
-  auto* const end = static_cast<char*>(sbrk(0));
+  const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0));
   std::free(probe);
+  // Later growth in small steps again: a 1 GiB request each time could fail where memory is
+  // limited (strict overcommit, RLIMIT_DATA), and malloc would fall back to mapping.
+  mallopt(M_TOP_PAD, 2 << 20);
   constexpr std::uintptr_t hugePage = std::uintptr_t(2) << 20;
-  auto* const first = reinterpret_cast<char*>(
-    (reinterpret_cast<std::uintptr_t>(begin) + hugePage - 1) & ~(hugePage - 1));
+  const std::uintptr_t first = (begin + hugePage - 1) & ~(hugePage - 1);
+  constexpr auto failed = static_cast<std::uintptr_t>(-1); // what sbrk returns on failure
   // The heap did not grow where sbrk says (malloc fell back to mapping memory): nothing to mark.
-  if (begin == reinterpret_cast<char*>(-1) || end <= first)
+  if (begin == failed || end == failed || end <= first)
   {
     return false;
   }
-  return madvise(first, static_cast<std::size_t>(end - first), MADV_HUGEPAGE) == 0;
+  return madvise(reinterpret_cast<void*>(first), end - first, MADV_HUGEPAGE) == 0;
 #else
   (void)reserve;
   return false;
