@@ -124,9 +124,14 @@ Status IncrementalHarmonicDecomposition::update(const FeatureSet& features,
     // A vertex keeps its label when, after the corrections, the label's function still leads
     // every other by more than the tie tolerance: the old ones moved by at most reach, the new
     // sites' values are at hand. The others are labelled anew from all their values.
-    constexpr double slack = 1e-12; // rounding in the products, far below the tolerance
+    const int a = m - known;
     for (int i = 0; i < nfree; ++i)
     {
+      if (this->LabelColumn[i] < 0)
+      {
+        this->relabel(i, s0, m);
+        continue;
+      }
       const double value = this->column(this->LabelColumn[i])[i];
       double newSites = -std::numeric_limits<double>::infinity();
       for (int t = known; t < m; ++t)
@@ -135,6 +140,8 @@ Status IncrementalHarmonicDecomposition::update(const FeatureSet& features,
       }
       const double lead =
         std::min(this->Lead[i] + (value - this->LabelValue[i]) - reach[i], value - newSites);
+      // The rounding of the products, bounded by what they sum: far below the tolerance.
+      const double slack = 1e-12 + 8.0 * a * std::numeric_limits<double>::epsilon() * reach[i];
       if (lead > HarmonicArgmax::tieTolerance + slack)
       {
         this->LabelValue[i] = value;
@@ -148,12 +155,10 @@ Status IncrementalHarmonicDecomposition::update(const FeatureSet& features,
     }
   }
 
-  // Columns to features: first sites, added sites, then the first curves and boundaries.
   std::vector<int> label(nfree);
   for (int i = 0; i < nfree; ++i)
   {
-    const int c = this->LabelColumn[i];
-    label[i] = c < s0 ? c : (c < k0 ? c + m : s0 + c - k0);
+    label[i] = this->featureOf(this->LabelColumn[i], s0, m);
   }
   result = HarmonicCellDecompositionResult();
   HarmonicArgmax::scatter(features,
@@ -174,7 +179,7 @@ void IncrementalHarmonicDecomposition::labelAll(int firstSites, int siteCount)
   const int k0 = static_cast<int>(this->Fields.cols());
   const std::vector<int>& freeVertices = this->Solver->freeVertices();
   const int nfree = static_cast<int>(freeVertices.size());
-  // Reduced in feature order for the tie rule: first sites, added sites, the rest.
+  // Reduced in feature order, for the tie rule.
   HarmonicArgmax argmax(static_cast<int>(this->First.VertexFeature.size()), freeVertices);
   for (int f = 0; f < k0 + siteCount; ++f)
   {
@@ -186,12 +191,12 @@ void IncrementalHarmonicDecomposition::labelAll(int firstSites, int siteCount)
   this->Maximum = argmax.maxima();
   for (int i = 0; i < nfree; ++i)
   {
-    const int f = argmax.labels()[i];
-    const int c = this->columnOf(f, firstSites, siteCount);
+    const int c = this->columnOf(argmax.labels()[i], firstSites, siteCount);
     this->LabelColumn[i] = c;
-    this->LabelValue[i] = this->column(c)[i];
+    this->LabelValue[i] = c >= 0 ? this->column(c)[i] : -std::numeric_limits<double>::infinity();
   }
-  // The lead: the label's value over the largest other one.
+  // The lead: the label's value over the largest other one (column by column, as the functions are
+  // stored; relabel() reads one vertex's row).
   std::vector<double> other(nfree, -std::numeric_limits<double>::infinity());
   for (int c = 0; c < k0 + siteCount; ++c)
   {
@@ -239,7 +244,7 @@ void IncrementalHarmonicDecomposition::relabel(int i, int firstSites, int siteCo
   this->LabelColumn[i] = best;
   this->LabelValue[i] = bestValue;
   this->Maximum[i] = max;
-  this->Lead[i] = bestValue - other;
+  this->Lead[i] = best >= 0 ? bestValue - other : -std::numeric_limits<double>::infinity();
 }
 
 } // namespace tqm

@@ -6,9 +6,8 @@
 // sites S costs one solve per site and a dense product of #free x |S| x #functions (see update),
 // instead of a factorization and a solve per feature. The labels are found again only where the
 // round's corrections could change them (a bound on how far they move each function), not by an
-// argmax over every function at every vertex. The labels are those
-// harmonicCellDecomposition gives for the larger feature set (the same tie rule, HarmonicArgmax),
-// up to rounding.
+// argmax over every function at every vertex. They are those harmonicCellDecomposition gives for
+// the larger feature set (the same tie rule, HarmonicArgmax), up to rounding.
 //
 // Memory: every function at the free vertices: #free x (#first features + up to twice #added
 // sites) doubles.
@@ -47,10 +46,11 @@ private:
   /// Sites.size(); spare columns unused), with the first features and Sites as Dirichlet
   /// vertices.
   Eigen::MatrixXd Fields, SiteFields;
-  /// Per free vertex, from the last update: its label as a column (Fields' columns, then
-  /// SiteFields' after them), that function's value, the largest value (for the result), and a
-  /// lower bound on the label's lead over every other function. A round re-examines only the
-  /// vertices whose lead its corrections could overturn.
+  /// Per free vertex, from the last update (empty: none since initialize): its label as a column
+  /// (Fields' columns, then SiteFields' after them; -1 where no value is a number), that function's
+  /// value, the largest value (for the result), and a lower bound on the label's lead over every
+  /// other function. A round re-examines only the vertices whose lead its corrections could
+  /// overturn.
   std::vector<int> LabelColumn;
   std::vector<double> LabelValue, Maximum, Lead;
 
@@ -59,11 +59,17 @@ private:
     return c < this->Fields.cols() ? this->Fields.col(c).data()
                                    : this->SiteFields.col(c - this->Fields.cols()).data();
   }
-  /// The column of feature f (first sites, added sites, then the first curves and boundaries).
+  /// The column of feature f, and back. Features are numbered first sites, added sites, then
+  /// the first curves and boundaries; -1 (no label) stays -1.
   int columnOf(int f, int firstSites, int siteCount) const
   {
     const int k0 = static_cast<int>(this->Fields.cols());
     return f < firstSites ? f : (f < firstSites + siteCount ? k0 + f - firstSites : f - siteCount);
+  }
+  int featureOf(int c, int firstSites, int siteCount) const
+  {
+    const int k0 = static_cast<int>(this->Fields.cols());
+    return c < firstSites ? c : (c < k0 ? c + siteCount : firstSites + c - k0);
   }
   /// Labels every free vertex anew, function by function (as harmonicCellDecomposition does).
   void labelAll(int firstSites, int siteCount);
