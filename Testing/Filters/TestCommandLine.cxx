@@ -467,6 +467,23 @@ TEST(MeshIO, RejectsHeadersDeclaringMoreThanTheFileHolds)
   EXPECT_NE(error.find("more than the file can hold"), std::string::npos) << error;
 }
 
+TEST(tqmesh, GivesTheSameMeshWithTheCLibrarysHeap)
+{
+  // The heap policy changes where blocks live, never a value: TQMESH_SYSTEM_HEAP=1 (glibc's
+  // defaults) must give the same file.
+  const std::string arguments = dataFile("Models/hexnut.vtp") + " -f " +
+    dataFile("Models/hexnut-features.json") + " --resolution 4 -o ";
+  const CommandResult tuned = runTqmesh(arguments + scratchFile("heap-tuned.vtp"));
+  ASSERT_EQ(tuned.ExitCode, 0) << tuned.Err;
+  setenv("TQMESH_SYSTEM_HEAP", "1", 1);
+  const CommandResult plain = runTqmesh(arguments + scratchFile("heap-system.vtp"));
+  unsetenv("TQMESH_SYSTEM_HEAP");
+  ASSERT_EQ(plain.ExitCode, 0) << plain.Err;
+  const std::string mesh = slurp(scratchFile("heap-tuned.vtp"));
+  EXPECT_GT(mesh.size(), 10000u);
+  EXPECT_TRUE(mesh == slurp(scratchFile("heap-system.vtp")));
+}
+
 #if defined(__GLIBC__)
 #include <malloc.h>
 

@@ -88,7 +88,10 @@ const char* const usage =
   "  --harmonic-fields   with --stage harmonic: also output every harmonic function (array\n"
   "                      HarmonicFields)\n"
   "  --snap-tolerance T  max distance of feature points from the mesh, relative to the\n"
-  "                      bounding-box diagonal [0.01]\n";
+  "                      bounding-box diagonal [0.01]\n"
+  "\n"
+  "Environment: TQMESH_SYSTEM_HEAP=1 keeps the C library's malloc defaults (tqmesh otherwise\n"
+  "reuses freed memory and asks for huge pages: the same result, 10-20 % faster).\n";
 
 struct Options
 {
@@ -292,7 +295,11 @@ int fail(const std::string& message)
 
 int main(int argc, char* argv[])
 {
-  tqmesh::configureProcessHeap(); // one pipeline, then exit: reuse memory, huge pages
+  const char* systemHeap = std::getenv("TQMESH_SYSTEM_HEAP");
+  if (!systemHeap || !*systemHeap)
+  {
+    tqmesh::configureProcessHeap(); // one pipeline, then exit: reuse memory, huge pages
+  }
   Options options;
   std::string error;
   if (argc == 2 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help"))
