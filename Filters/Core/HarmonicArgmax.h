@@ -40,13 +40,21 @@ public:
     double* labelValue = this->LabelValue.data();
     for (size_t i = 0; i < n; ++i)
     {
-      if (values[i] > labelValue[i] + tieTolerance)
-      {
-        labelValue[i] = values[i];
-        label[i] = feature;
-      }
-      max[i] = std::max(max[i], values[i]);
+      take(feature, values[i], label[i], labelValue[i], max[i]);
     }
+  }
+
+  /// The rule at one vertex: `feature`, with `value` there, takes the label from the one holding
+  /// it (its value `labelValue`) when it exceeds it by more than the tie tolerance; `max` is the
+  /// largest value so far. Start from label -1 and values -1.
+  static void take(int feature, double value, int& label, double& labelValue, double& max)
+  {
+    if (value > labelValue + tieTolerance)
+    {
+      labelValue = value;
+      label = feature;
+    }
+    max = std::max(max, value);
   }
 
   /// Gives the feature vertices their features and returns labels and maxima per vertex (-1 and

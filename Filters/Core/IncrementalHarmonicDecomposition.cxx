@@ -219,19 +219,13 @@ void IncrementalHarmonicDecomposition::labelAll(int firstSites, int siteCount)
 void IncrementalHarmonicDecomposition::relabel(int i, int firstSites, int siteCount)
 {
   const int k0 = static_cast<int>(this->Fields.cols());
-  // HarmonicArgmax's rule, for one vertex.
+  // HarmonicArgmax's rule, for one vertex, in feature order (labels as columns).
   int best = -1;
   double bestValue = -1.0, max = -1.0;
   for (int f = 0; f < k0 + siteCount; ++f)
   {
     const int c = this->columnOf(f, firstSites, siteCount);
-    const double value = this->column(c)[i];
-    if (value > bestValue + HarmonicArgmax::tieTolerance)
-    {
-      bestValue = value;
-      best = c;
-    }
-    max = std::max(max, value);
+    HarmonicArgmax::take(c, this->column(c)[i], best, bestValue, max);
   }
   double other = -std::numeric_limits<double>::infinity();
   for (int c = 0; c < k0 + siteCount; ++c)
