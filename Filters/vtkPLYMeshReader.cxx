@@ -283,6 +283,7 @@ bool vtkPLYMeshReader::ReadMesh(std::istream& file, vtkPolyData* output)
       }
       return false;
     };
+    const bool vertices = e.Name == "vertex", faces = e.Name == "face";
     for (unsigned long long i = 0; i < e.Count; ++i)
     {
       double xyz[3] = { 0.0, 0.0, 0.0 };
@@ -332,11 +333,11 @@ bool vtkPLYMeshReader::ReadMesh(std::istream& file, vtkPolyData* output)
           }
         }
       }
-      if (e.Name == "vertex")
+      if (vertices)
       {
         points->InsertNextPoint(xyz);
       }
-      else if (e.Name == "face")
+      else if (faces)
       {
         for (vtkIdType c : corners)
         {
