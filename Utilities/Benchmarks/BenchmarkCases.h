@@ -48,6 +48,20 @@ void onSharedInput(benchmark::State& state,
   }
 }
 
+/// Registers `function` (an onSharedInput<...>) on the cases the pipeline and stage-4 benchmarks
+/// share: armadillo with 80 farthest sites at the automatic resolution and at 6, fandisk with its
+/// creases, and fertility Loop-subdivided 3 times (288K vertices; one iteration).
+#define TQM_BENCHMARK_SHARED_INPUTS(function)                                                      \
+  BENCHMARK_CAPTURE(function, armadillo_26K_80sites, "armadillo.off", 0, nullptr, 0)               \
+    ->Unit(benchmark::kMillisecond);                                                               \
+  BENCHMARK_CAPTURE(function, armadillo_26K_80sites_resolution6, "armadillo.off", 0, nullptr, 6)   \
+    ->Unit(benchmark::kMillisecond);                                                               \
+  BENCHMARK_CAPTURE(function, fandisk_6K_sharp40, "fandisk.off", 0, "fandisk-sharp40.json", 0)     \
+    ->Unit(benchmark::kMillisecond);                                                               \
+  BENCHMARK_CAPTURE(function, fertility_loop3_288K_80sites, "fertility.off", 3, nullptr, 0)        \
+    ->Unit(benchmark::kMillisecond)                                                                \
+    ->Iterations(1)
+
 /// A shared mesh with its farthest-point sites, resolved for the core algorithms.
 struct CoreCase
 {

@@ -73,14 +73,6 @@ void run(benchmark::State& state, vtkPolyData* mesh, vtkPolyData* features, int 
 const auto Smooth = onSharedInput<run>;
 } // namespace
 
-BENCHMARK_CAPTURE(Smooth, armadillo_26K_80sites, "armadillo.off", 0, nullptr, 0)
-  ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Smooth, armadillo_26K_80sites_resolution6, "armadillo.off", 0, nullptr, 6)
-  ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Smooth, fandisk_6K_sharp40, "fandisk.off", 0, "fandisk-sharp40.json", 0)
-  ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Smooth, fertility_loop3_288K_80sites, "fertility.off", 3, nullptr, 0)
-  ->Unit(benchmark::kMillisecond)
-  ->Iterations(1);
+TQM_BENCHMARK_SHARED_INPUTS(Smooth);
 
 BENCHMARK_MAIN();

@@ -44,14 +44,6 @@ void run(benchmark::State& state, vtkPolyData* mesh, vtkPolyData* features, int 
 const auto Remesh = onSharedInput<run>;
 } // namespace
 
-BENCHMARK_CAPTURE(Remesh, armadillo_26K_80sites, "armadillo.off", 0, nullptr, 0)
-  ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Remesh, armadillo_26K_80sites_resolution6, "armadillo.off", 0, nullptr, 6)
-  ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Remesh, fandisk_6K_sharp40, "fandisk.off", 0, "fandisk-sharp40.json", 0)
-  ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Remesh, fertility_loop3_288K_80sites, "fertility.off", 3, nullptr, 0)
-  ->Unit(benchmark::kMillisecond)
-  ->Iterations(1);
+TQM_BENCHMARK_SHARED_INPUTS(Remesh);
 
 BENCHMARK_MAIN();
