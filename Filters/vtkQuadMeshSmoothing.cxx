@@ -138,6 +138,7 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   options.RectangleWeight = this->RectangleWeight;
   options.SolveInterval = this->SolveInterval;
   options.UntangleSweeps = this->UntangleSweeps;
+  options.PoorQuadJacobian = this->PoorQuadJacobian;
   const std::vector<Eigen::Vector3d> samples = mesh.vertexPositions();
   tqm::QuadMeshSmoothingReport report;
   st = tqm::smoothQuadMesh(points,
@@ -183,5 +184,6 @@ void vtkQuadMeshSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RectangleWeight: " << this->RectangleWeight << "\n";
   os << indent << "SolveInterval: " << this->SolveInterval << "\n";
   os << indent << "UntangleSweeps: " << this->UntangleSweeps << "\n";
+  os << indent << "PoorQuadJacobian: " << this->PoorQuadJacobian << "\n";
   os << indent << "SnapTolerance: " << this->SnapTolerance << "\n";
 }

@@ -89,10 +89,19 @@ public:
   ///@}
 
   ///@{
-  /// Sweeps of untangling for the points of folded or nearly folded quads, before the averaging
-  /// and again after it. Range [0, 100], default 10.
+  /// Sweeps of untangling for the points of folded or nearly folded quads before the averaging,
+  /// and of poor quads (see PoorQuadJacobian) after it. Range [0, 100], default 10.
   vtkSetClampMacro(UntangleSweeps, int, 0, 100);
   vtkGetMacro(UntangleSweeps, int);
+  ///@}
+
+  ///@{
+  /// After the averaging, the free points of quads whose worst corner's scaled Jacobian is below
+  /// this go to the Chebyshev centre of their quads' corners where that betters their worst quad
+  /// (before it, only points of folded or nearly folded quads, below 0.05, are moved). Range
+  /// [0.05, 1], default 0.5.
+  vtkSetClampMacro(PoorQuadJacobian, double, 0.05, 1.0);
+  vtkGetMacro(PoorQuadJacobian, double);
   ///@}
 
   ///@{
@@ -122,6 +131,7 @@ protected:
   double RectangleWeight = 0.95;
   int SolveInterval = 2;
   int UntangleSweeps = 10;
+  double PoorQuadJacobian = 0.5;
   double SnapTolerance = 0.01;
 
 private:

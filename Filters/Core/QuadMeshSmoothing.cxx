@@ -19,6 +19,10 @@ namespace tqm
 
 namespace
 {
+/// Quads whose worst corner's scaled Jacobian is below this are folded or nearly so: the only ones
+/// untangled before the averaging, and after it the only ones whose points make short moves.
+constexpr double NearlyFolded = 0.05;
+
 /// The scaled Jacobian of a corner with sides e1 (to the next point) and e2 (to the previous one)
 /// of lengths l1 and l2.
 double scaledJacobian(const Eigen::Vector3d& e1,
@@ -642,14 +646,17 @@ private:
     return !this->Progress || this->Progress(start[k] + length[k] * std::min(1.0, done));
   }
 
-  /// Untangling: every point of a quad still folded (or nearly) goes to its deepest place
-  /// (deepestPlace) when that betters its worst quad, else tries short moves in its tangent plane
-  /// (along its curve, for curve points) and keeps the one that most improves its worst quad; so
-  /// folds are worked out locally. False when cancelled.
+  /// Untangling: every point of a quad still folded (or nearly; after the averaging, of a poor
+  /// quad) goes to its deepest place (deepestPlace) when that betters its worst quad, else, if its
+  /// worst quad is folded or nearly, tries short moves in its tangent plane (along its curve, for
+  /// curve points) and keeps the one that most improves its worst quad; so folds are worked out
+  /// locally. False when cancelled.
   bool untangle(Phase phase)
   {
     this->Coverage.follow(this->Points); // coverage holds here too
-    constexpr double wanted = 0.05;
+    // Before the averaging only folds (and near folds) matter: it moves every point again.
+    const double wanted =
+      phase == Phase::LastUntangling ? this->Options.PoorQuadJacobian : NearlyFolded;
     for (int sweep = 0; sweep < this->Options.UntangleSweeps; ++sweep)
     {
       std::vector<char> bad(this->N, 0);
@@ -674,7 +681,11 @@ private:
       {
         if (bad[v] && !this->Neighbors[v].empty())
         {
-          this->untanglePoint(v);
+          // Before the averaging every point of a bad quad may make short moves; after it, only
+          // those whose worst quad is folded or nearly (see untanglePoint).
+          this->untanglePoint(v,
+            phase == Phase::LastUntangling ? NearlyFolded
+                                           : std::numeric_limits<double>::infinity());
         }
       }
       if (!this->advance(phase, static_cast<double>(sweep + 1) / this->Options.UntangleSweeps))
@@ -685,7 +696,8 @@ private:
     return this->advance(phase, 1.0);
   }
 
-  void untanglePoint(int v)
+  /// Untangles point v; short moves only when its worst quad is below `shortMovesBelow`.
+  void untanglePoint(int v, double shortMovesBelow)
   {
     // The worst quad around v; a place that inverts a quad that was not, or collapses a side, is
     // never better.
@@ -764,7 +776,17 @@ private:
       }
       this->PointFace[v] = oldFace;
     }
-    // Else the best of short moves in every direction.
+    // Else the best of short moves in every direction, after the averaging only for a point of a
+    // quad folded or nearly: for merely poor quads these moves, which look at the worst quad only,
+    // made the rest worse (fandisk's mean corner deviation 15.3 -> 17.0 degrees,
+    // mech-holes-shark 11.5 -> 12.4).
+    if (!(bestQuality < shortMovesBelow))
+    {
+      this->Points[v] = old;
+      this->PointNormal[v] = oldNormal;
+      this->PointFace[v] = oldFace;
+      return;
+    }
     for (const Eigen::Vector3d& direction : directions)
     {
       for (const double step : { 0.3, 0.1, 0.03 })

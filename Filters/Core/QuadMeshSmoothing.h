@@ -30,7 +30,9 @@
 // (UntangleSweeps sweeps): a free point goes to the Chebyshev centre of the half-planes its quads'
 // corners need in its tangent plane when that betters its worst quad, else every point tries short
 // moves in its tangent plane (along its curve) and keeps the best for its worst quad; coverage
-// binds these moves too, except for points with an inverted quad (a fold is worse).
+// binds these moves too, except for points with an inverted quad (a fold is worse). After the
+// averaging, free points of poor quads (worst scaled Jacobian below PoorQuadJacobian) also go to
+// that Chebyshev centre where it betters their worst quad.
 #ifndef tqm_QuadMeshSmoothing_h
 #define tqm_QuadMeshSmoothing_h
 
@@ -76,9 +78,20 @@ struct QuadMeshSmoothingOptions
   /// 18.9 -> 19.2. 1 leaves the edges uneven (fandisk 22.5, mech-holes-shark 17.0); 0.90-0.94
   /// keep one of stage 3's folds on fandisk (a sliver over an unmarked crease), 0.95-0.97 none.
   double RectangleWeight = 0.95;
-  /// Sweeps of local moves for the points of folded or nearly folded quads, before the averaging
-  /// and again after it.
+  /// Sweeps of local moves for the points of folded or nearly folded quads (worst scaled
+  /// Jacobian below 0.05) before the averaging, and of poor quads too (below PoorQuadJacobian)
+  /// after it.
   int UntangleSweeps = 10;
+  /// After the averaging, the free points of quads whose worst corner's scaled Jacobian is below
+  /// this go to their deepest place (as in the untangling) when that betters their worst quad, in
+  /// [0.05, 1]; short moves stay for points of folded or nearly folded quads (below 0.05).
+  /// Against 0.05, 0.5 lowered the mean corner deviation on seven of the nine shared cases
+  /// (fandisk 17.1 -> 15.2 degrees, mech-holes-shark 12.6 -> 11.5, rocker-arm 8.42 -> 8.31 and
+  /// 6.15 -> 5.98, armadillo 6.30 -> 6.15; bunny and eight 0.04 and 0.02 higher) and left fewer
+  /// quads below 0.3 on all (armadillo 85 -> 45, fandisk 447 -> 301, mech-holes-shark 152 ->
+  /// 105). 0.3 and 0.4 did a little less, 1 was worse on the smooth models. Short moves for
+  /// poor quads too raised the worst quads more but kept fandisk at 17.0.
+  double PoorQuadJacobian = 0.5;
   /// A move may not leave a surface sample farther than this (absolute length) from the quads
   /// around the moved point, nor farther than it was if it already is; 0 lets the mesh go
   /// anywhere.

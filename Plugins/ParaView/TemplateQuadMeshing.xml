@@ -432,10 +432,20 @@
         number_of_elements="1" default_values="10" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="100"/>
         <Documentation>
-          Sweeps of untangling for the points of folded or nearly folded quads, before the
-          averaging and again after it. Default 10.
+          Sweeps of untangling for the points of folded or nearly folded quads before the
+          averaging, and of poor quads (see Poor Quad Jacobian) after it. Default 10.
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="PoorQuadJacobian" command="SetPoorQuadJacobian"
+        number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.05" max="1"/>
+        <Documentation>
+          After the averaging, the free points of quads whose worst corner's scaled Jacobian is
+          below this go to the Chebyshev centre of their quads' corners where that betters their
+          worst quad (before it, only points of folded or nearly folded quads, below 0.05, are
+          moved). Default 0.5.
+        </Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="ConvergenceTolerance" command="SetConvergenceTolerance"
         number_of_elements="1" default_values="0.0075" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>

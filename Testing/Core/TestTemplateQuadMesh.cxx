@@ -871,6 +871,39 @@ TEST(QuadMeshSmoothing, UntanglesAFoldedFlatGrid)
   EXPECT_EQ(folded(), 0);
 }
 
+TEST(QuadMeshSmoothing, BettersPoorQuadsAfterTheAveraging)
+{
+  // A 6 x 6 grid of unit quads, the inner points shaken so that quads are poor (worst corner's
+  // scaled Jacobian below 0.3) but none folded. Untangling alone (no averaging sweeps): the last
+  // one puts the points of quads below PoorQuadJacobian at the Chebyshev centres of their quads'
+  // corners, the first moves only those of quads below 0.05.
+  const FlatGrid grid(7);
+  const std::vector<Eigen::Vector3d> shaken = grid.shaken(0.4);
+  const auto worst = [&](const std::vector<Eigen::Vector3d>& points)
+  {
+    double w = 1.0;
+    for (const auto& q : grid.Quads)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        w = std::min(w, cornerScaledJacobian(points, q, c, Eigen::Vector3d::UnitZ()));
+      }
+    }
+    return w;
+  };
+  ASSERT_GT(worst(shaken), 0.05);
+  ASSERT_LT(worst(shaken), 0.3);
+  QuadMeshSmoothingOptions options;
+  options.Iterations = 0;
+  std::vector<Eigen::Vector3d> points = shaken;
+  grid.smooth(points, options);
+  EXPECT_GT(worst(points), 0.3);
+  options.PoorQuadJacobian = 0.05;
+  points = shaken;
+  grid.smooth(points, options);
+  EXPECT_EQ(points, shaken);
+}
+
 TEST(QuadMeshSmoothing, OneSolvedSweepReachesTheAveragingsFixedPoint)
 {
   // A 12 x 12 grid of unit quads, the inner points shaken: local averaging needs many sweeps to

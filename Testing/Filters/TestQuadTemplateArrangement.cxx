@@ -469,6 +469,7 @@ TEST(vtkQuadMeshSmoothing, SmoothsWithoutFoldingAndKeepsTheCurves)
          "RectangleWeight: 0.95\n",
          "SolveInterval: 2\n",
          "UntangleSweeps: 10\n",
+         "PoorQuadJacobian: 0.5\n",
          "SnapTolerance: 0.01\n" })
   {
     EXPECT_NE(os.str().find(name), std::string::npos) << name;
