@@ -657,6 +657,10 @@ private:
     // Before the averaging only folds (and near folds) matter: it moves every point again.
     const double wanted =
       phase == Phase::LastUntangling ? this->Options.PoorQuadJacobian : NearlyFolded;
+    // Before the averaging every point of a bad quad may make short moves; after it, only those
+    // whose worst quad is folded or nearly (see untanglePoint).
+    const double shortMovesBelow =
+      phase == Phase::LastUntangling ? NearlyFolded : std::numeric_limits<double>::infinity();
     for (int sweep = 0; sweep < this->Options.UntangleSweeps; ++sweep)
     {
       std::vector<char> bad(this->N, 0);
@@ -681,11 +685,7 @@ private:
       {
         if (bad[v] && !this->Neighbors[v].empty())
         {
-          // Before the averaging every point of a bad quad may make short moves; after it, only
-          // those whose worst quad is folded or nearly (see untanglePoint).
-          this->untanglePoint(v,
-            phase == Phase::LastUntangling ? NearlyFolded
-                                           : std::numeric_limits<double>::infinity());
+          this->untanglePoint(v, shortMovesBelow);
         }
       }
       if (!this->advance(phase, static_cast<double>(sweep + 1) / this->Options.UntangleSweeps))
@@ -779,13 +779,10 @@ private:
     // Else the best of short moves in every direction, after the averaging only for a point of a
     // quad folded or nearly: for merely poor quads these moves, which look at the worst quad only,
     // made the rest worse (fandisk's mean corner deviation 15.3 -> 17.0 degrees,
-    // mech-holes-shark 11.5 -> 12.4).
+    // mech-holes-shark 11.5 -> 12.4). Without directions the point stays where it was.
     if (!(bestQuality < shortMovesBelow))
     {
-      this->Points[v] = old;
-      this->PointNormal[v] = oldNormal;
-      this->PointFace[v] = oldFace;
-      return;
+      directions.clear();
     }
     for (const Eigen::Vector3d& direction : directions)
     {
