@@ -23,10 +23,12 @@ int EditableTriangleMesh::addFace(const std::array<int, 3>& corners, int region,
   this->Region.push_back(region);
   this->Sector.push_back(-1);
   this->Origin.push_back(origin);
+  this->Neighbors.push_back({ -1, -1, -1 });
   for (int v : corners)
   {
     this->VertexFaces[v].push_back(f);
   }
+  this->link(f);
   return f;
 }
 
@@ -37,6 +39,36 @@ int EditableTriangleMesh::corner(int f, int v) const
 }
 
 int EditableTriangleMesh::across(int f, int a, int b) const
+{
+  const auto& c = this->Faces[f];
+  const int ca = this->corner(f, a);
+  if (ca >= 0 && c[(ca + 1) % 3] == b)
+  {
+    return this->Neighbors[f][ca];
+  }
+  if (ca >= 0 && c[(ca + 2) % 3] == b)
+  {
+    return this->Neighbors[f][(ca + 2) % 3];
+  }
+  return this->searchAcross(f, a, b);
+}
+
+void EditableTriangleMesh::link(int f)
+{
+  for (int c = 0; c < 3; ++c)
+  {
+    const int a = this->Faces[f][c], b = this->Faces[f][(c + 1) % 3];
+    const int g = this->searchAcross(f, a, b);
+    this->Neighbors[f][c] = g;
+    if (g >= 0)
+    {
+      const int ga = this->corner(g, a);
+      this->Neighbors[g][this->Faces[g][(ga + 1) % 3] == b ? ga : (ga + 2) % 3] = f;
+    }
+  }
+}
+
+int EditableTriangleMesh::searchAcross(int f, int a, int b) const
 {
   for (int g : this->VertexFaces[a])
   {
@@ -59,6 +91,7 @@ int EditableTriangleMesh::splitEdge(int q, int r, double t)
       faces.push_back(f);
     }
   }
+  std::vector<int> pieces;
   for (int f : faces)
   {
     // Corners x -> y along the edge in the face's direction, z opposite.
@@ -78,6 +111,13 @@ int EditableTriangleMesh::splitEdge(int q, int r, double t)
     auto& yf = this->VertexFaces[y];
     yf.erase(std::find(yf.begin(), yf.end(), f));
     this->VertexFaces[w].push_back(f);
+    pieces.push_back(f);
+    pieces.push_back(g);
+  }
+  // addFace linked the new faces while the split faces still had their old corners.
+  for (int f : pieces)
+  {
+    this->link(f);
   }
   return w;
 }

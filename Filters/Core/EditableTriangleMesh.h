@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -35,16 +36,35 @@ inline double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
 class EdgeSet
 {
 public:
-  void insert(int a, int b) { this->Keys.insert(key(a, b)); }
-  bool contains(int a, int b) const { return this->Keys.count(key(a, b)) > 0; }
+  void insert(int a, int b)
+  {
+    this->Keys.insert(key(a, b));
+    const size_t needed = static_cast<size_t>(std::max(a, b)) + 1;
+    if (this->Touched.size() < needed)
+    {
+      this->Touched.resize(needed, 0);
+    }
+    this->Touched[a] = this->Touched[b] = 1;
+  }
+  /// Most queries are edges far from the set (cuts are curves on a surface): the per-vertex test
+  /// answers those without hashing.
+  bool contains(int a, int b) const
+  {
+    return touched(a) && touched(b) && this->Keys.count(key(a, b)) > 0;
+  }
 
 private:
+  bool touched(int v) const
+  {
+    return static_cast<size_t>(v) < this->Touched.size() && this->Touched[v];
+  }
   static std::uint64_t key(int a, int b)
   {
     return (static_cast<std::uint64_t>(std::min(a, b)) << 32) |
       static_cast<std::uint32_t>(std::max(a, b));
   }
   std::unordered_set<std::uint64_t> Keys;
+  std::vector<char> Touched; ///< per vertex: an end of an edge in the set
 };
 
 /// A set of faces cut out of the mesh as a disk of its own.
@@ -112,7 +132,14 @@ private:
   std::vector<int>& markFaces(const std::vector<int>& faces) const;
   void unmarkFaces(const std::vector<int>& faces) const;
 
+  /// The face other than f on edge (a, b), found from a's faces.
+  int searchAcross(int f, int a, int b) const;
+  /// Sets face f's neighbours, and theirs back to f, from the faces at its vertices.
+  void link(int f);
+
   std::vector<std::vector<int>> VertexFaces;
+  /// Per face and corner c: the face across the edge from corner c to corner c + 1, or -1.
+  std::vector<std::array<int, 3>> Neighbors;
   mutable std::vector<int> FaceMark;
 };
 

@@ -166,4 +166,55 @@ TEST(EditableTriangleMesh, NamesWhatIsNotADisk)
   }
 }
 
+TEST(EditableTriangleMesh, KnowsTheFaceAcrossEveryEdgeAfterSplits)
+{
+  // across() answers from neighbours kept up to date by addFace and splitEdge; compare it with a
+  // search of all faces after splits of inner, rim and freshly made edges.
+  EditableTriangleMesh mesh = fan(6, true);
+  mesh.splitEdge(0, 1, 0.5);  // a spoke (two faces): vertex 7
+  mesh.splitEdge(2, 3, 0.25); // the rim (one face): 8
+  mesh.splitEdge(7, 2, 0.5);  // an edge the first split made: 9
+  mesh.splitEdge(0, 7, 0.5);  // half of the first spoke: 10
+  mesh.splitEdge(10, 9, 0.5); // an edge of two faces that two splits made: 11
+  ASSERT_EQ(mesh.vertexCount(), 12);
+  ASSERT_EQ(mesh.faceCount(), 6 + 2 + 1 + 2 + 2 + 2);
+  for (int f = 0; f < mesh.faceCount(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int a = mesh.Faces[f][c], b = mesh.Faces[f][(c + 1) % 3];
+      int expected = -1, found = 0;
+      for (int g = 0; g < mesh.faceCount(); ++g)
+      {
+        const auto& h = mesh.Faces[g];
+        const bool hasA = std::find(h.begin(), h.end(), a) != h.end();
+        const bool hasB = std::find(h.begin(), h.end(), b) != h.end();
+        if (g != f && hasA && hasB)
+        {
+          expected = g;
+          ++found;
+        }
+      }
+      ASSERT_LE(found, 1) << "edge " << a << "-" << b << " is not manifold";
+      EXPECT_EQ(mesh.across(f, a, b), expected) << "face " << f << ", edge " << a << "-" << b;
+      EXPECT_EQ(mesh.across(f, b, a), expected) << "face " << f << ", edge " << b << "-" << a;
+    }
+  }
+}
+
+TEST(EdgeSet, ContainsExactlyTheInsertedEdges)
+{
+  tqm::EdgeSet set;
+  set.insert(3, 1);
+  set.insert(1, 7);
+  EXPECT_TRUE(set.contains(1, 3));
+  EXPECT_TRUE(set.contains(3, 1));
+  EXPECT_TRUE(set.contains(7, 1));
+  // Both ends in the set, the edge not; an end beyond every inserted vertex; an end never seen.
+  EXPECT_FALSE(set.contains(3, 7));
+  EXPECT_FALSE(set.contains(1, 100));
+  EXPECT_FALSE(set.contains(0, 1));
+  EXPECT_FALSE(tqm::EdgeSet().contains(0, 1));
+}
+
 } // namespace
