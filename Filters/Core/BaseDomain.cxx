@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace tqm
 {
@@ -72,21 +73,30 @@ Status BaseDomain::prepare()
       }
     }
     // The boundary loop of the patch, in face direction, split at the corners into the sides.
-    std::map<int, int> next;
-    std::map<std::pair<int, int>, int> uses;
+    // An edge is on the boundary when one face uses it: count uses in a sorted list of keys.
+    const auto key = [](int a, int b)
+    {
+      return (static_cast<std::uint64_t>(std::min(a, b)) << 32) |
+        static_cast<std::uint32_t>(std::max(a, b));
+    };
+    std::vector<std::uint64_t> uses;
+    uses.reserve(3 * patch.Faces.size());
     for (int f : patch.Faces)
     {
       for (int c = 0; c < 3; ++c)
       {
-        ++uses[std::minmax(this->PatchFaces[f][c], this->PatchFaces[f][(c + 1) % 3])];
+        uses.push_back(key(this->PatchFaces[f][c], this->PatchFaces[f][(c + 1) % 3]));
       }
     }
+    std::sort(uses.begin(), uses.end());
+    std::map<int, int> next;
     for (int f : patch.Faces)
     {
       for (int c = 0; c < 3; ++c)
       {
         const int a = this->PatchFaces[f][c], b = this->PatchFaces[f][(c + 1) % 3];
-        if (uses[std::minmax(a, b)] == 1 && !next.emplace(a, b).second)
+        const auto [first, last] = std::equal_range(uses.begin(), uses.end(), key(a, b));
+        if (last - first == 1 && !next.emplace(a, b).second)
         {
           return Status::Error(where + " is pinched");
         }
