@@ -139,6 +139,7 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   options.SolveInterval = this->SolveInterval;
   options.UntangleSweeps = this->UntangleSweeps;
   options.PoorQuadJacobian = this->PoorQuadJacobian;
+  options.JacobianFloor = this->JacobianFloor;
   const std::vector<Eigen::Vector3d> samples = mesh.vertexPositions();
   tqm::QuadMeshSmoothingReport report;
   st = tqm::smoothQuadMesh(points,
@@ -185,5 +186,6 @@ void vtkQuadMeshSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SolveInterval: " << this->SolveInterval << "\n";
   os << indent << "UntangleSweeps: " << this->UntangleSweeps << "\n";
   os << indent << "PoorQuadJacobian: " << this->PoorQuadJacobian << "\n";
+  os << indent << "JacobianFloor: " << this->JacobianFloor << "\n";
   os << indent << "SnapTolerance: " << this->SnapTolerance << "\n";
 }

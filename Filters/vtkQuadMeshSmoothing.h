@@ -105,6 +105,14 @@ public:
   ///@}
 
   ///@{
+  /// An averaging move may not bring a quad's worst corner's scaled Jacobian below this, unless
+  /// the quad is below it already (then the move may not make it worse): no quad is squeezed into
+  /// a sliver. Range [0, 0.5], default 0.02 (0 refuses folds only).
+  vtkSetClampMacro(JacobianFloor, double, 0.0, 0.5);
+  vtkGetMacro(JacobianFloor, double);
+  ///@}
+
+  ///@{
   /// As vtkHarmonicCellDecomposition's: how far feature points given by coordinates may lie from
   /// the surface, relative to its bounding-box diagonal. Range [0, 1], default 0.01.
   vtkSetClampMacro(SnapTolerance, double, 0.0, 1.0);
@@ -132,6 +140,7 @@ protected:
   int SolveInterval = 2;
   int UntangleSweeps = 10;
   double PoorQuadJacobian = 0.5;
+  double JacobianFloor = 0.02;
   double SnapTolerance = 0.01;
 
 private:

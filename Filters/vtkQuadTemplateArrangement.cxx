@@ -4,6 +4,7 @@
 
 #include "AdaptiveResolution.h"
 #include "PolyDataAdapters.h"
+#include "QuadDoublets.h"
 #include "TemplateQuadMesh.h"
 
 #include <vtkCellArray.h>
@@ -89,8 +90,24 @@ tqm::Status domainFromPolyData(vtkPolyData* T, vtkPolyData* patches, tqm::BaseDo
   return domain.prepare();
 }
 
+/// Per point of the quads: whether removeDoublets must keep it (on a curve, or a base vertex that
+/// is a user's feature: one T's "Inserted" point data does not mark, or any without that array).
+std::vector<char> heldPoints(const tqm::QuadMesh& q, vtkPolyData* T)
+{
+  vtkDataArray* inserted = T->GetPointData()->GetArray("Inserted");
+  std::vector<char> held(q.Points.size(), 0);
+  for (size_t v = 0; v < q.Points.size(); ++v)
+  {
+    const int b = q.PointBaseVertex[v];
+    held[v] = q.PointCurve[v] != -1 ||
+      (b >= 0 && !(inserted && b < inserted->GetNumberOfTuples() && inserted->GetComponent(b, 0)));
+  }
+  return held;
+}
+
 void fillOutput(const tqm::QuadMesh& q,
   const tqm::TemplateArrangement& arrangement,
+  int removedDoublets,
   vtkPolyData* output)
 {
   vtkNew<vtkPoints> points;
@@ -145,6 +162,7 @@ void fillOutput(const tqm::QuadMesh& q,
   }
   output->GetFieldData()->AddArray(tqm::intValue("PairCount", arrangement.PairCount));
   output->GetFieldData()->AddArray(tqm::intValue("SingularCount", arrangement.SingularCount));
+  output->GetFieldData()->AddArray(tqm::intValue("RemovedDoubletCount", removedDoublets));
   output->GetFieldData()->AddArray(tqm::intValue("ExtraordinaryVertexCount", extraordinary));
 }
 } // namespace
@@ -210,7 +228,10 @@ int vtkQuadTemplateArrangement::RequestData(vtkInformation*,
     output->Initialize();
     return 0;
   }
-  fillOutput(quads, arrangement, output);
+  const int removed = this->RemoveDoublets
+    ? tqm::removeDoublets(quads, heldPoints(quads, vtkPolyData::GetData(inputVector[0])))
+    : 0;
+  fillOutput(quads, arrangement, removed, output);
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -227,4 +248,5 @@ void vtkQuadTemplateArrangement::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Mu: " << this->Mu << "\n";
   os << indent << "Lambda: " << this->Lambda << "\n";
   os << indent << "ConvexPairsOnly: " << (this->ConvexPairsOnly ? "On" : "Off") << "\n";
+  os << indent << "RemoveDoublets: " << (this->RemoveDoublets ? "On" : "Off") << "\n";
 }

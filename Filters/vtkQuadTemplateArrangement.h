@@ -20,8 +20,9 @@
  * "TemplateType" (0 regular, 1 singular), "TemplatePatch" (the template: matched pairs first, then
  * unmatched triangles). Point data "FeatureCurve" (the curve segment a point lies inside, as T's
  * "CurveId": -2 on a boundary segment, -1 elsewhere) and
- * "BaseVertex" (the base vertex it is, or -1). Field data "PairCount", "SingularCount" and
- * "ExtraordinaryVertexCount" (points of valence other than 4, the boundary excepted).
+ * "BaseVertex" (the base vertex it is, or -1). Field data "PairCount", "SingularCount",
+ * "RemovedDoubletCount" (see RemoveDoublets) and "ExtraordinaryVertexCount" (points of valence
+ * other than 4, the boundary excepted).
  *
  * With an odd Resolution and an unmatched triangle the filter fails naming the triangle (the
  * singular template needs an even Resolution). With AdaptiveResolution every edge of T gets its own
@@ -99,6 +100,18 @@ public:
   vtkBooleanMacro(ConvexPairsOnly, bool);
   ///@}
 
+  ///@{
+  /// Merge the two quads at every doublet (an interior point with two quads, which share both of
+  /// its edges: each has a corner of about 180 degrees there) into one quad and drop the point,
+  /// unless the point is a user's feature (a base vertex not marked in T's "Inserted" point data)
+  /// or lies on a curve (tqm::removeDoublets). The templates make a doublet at an inner base
+  /// vertex of four triangles of T whose two pairs' diagonals both end there. Default on; off
+  /// leaves the templates as they are.
+  vtkSetMacro(RemoveDoublets, bool);
+  vtkGetMacro(RemoveDoublets, bool);
+  vtkBooleanMacro(RemoveDoublets, bool);
+  ///@}
+
   /// The patch layout (input 1).
   void SetPatchLayoutConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
   void SetPatchLayoutData(vtkDataObject* patches) { this->SetInputData(1, patches); }
@@ -116,6 +129,7 @@ protected:
   double Mu = 0.8;
   double Lambda = 10.0;
   bool ConvexPairsOnly = true;
+  bool RemoveDoublets = true;
 
 private:
   vtkQuadTemplateArrangement(const vtkQuadTemplateArrangement&) = delete;

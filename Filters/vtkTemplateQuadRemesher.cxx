@@ -109,6 +109,7 @@ int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
   quads->SetLambda(this->Lambda);
   quads->SetConvexPairsOnly(this->ConvexPairsOnly);
   quads->SetAdaptiveResolution(this->AdaptiveResolution);
+  quads->SetRemoveDoublets(this->RemoveDoublets);
   if (!run(quads, 0.6))
   {
     return 0;
@@ -147,6 +148,7 @@ void vtkTemplateQuadRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Lambda: " << this->Lambda << "\n";
   os << indent << "ConvexPairsOnly: " << (this->ConvexPairsOnly ? "On" : "Off") << "\n";
   os << indent << "AdaptiveResolution: " << (this->AdaptiveResolution ? "On" : "Off") << "\n";
+  os << indent << "RemoveDoublets: " << (this->RemoveDoublets ? "On" : "Off") << "\n";
   os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
   os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
   os << indent << "RelaxationFactor: " << this->RelaxationFactor << "\n";

@@ -47,7 +47,7 @@ public:
    * Stage 3 (see vtkQuadTemplateArrangement). Resolution 0 (the default) chooses it so that the
    * output has about half the input's vertices; MatchingMode default
    * MAXIMUM_WEIGHT_OF_MAXIMUM_CARDINALITY; Mu 0.8; Lambda 10; ConvexPairsOnly on;
-   * AdaptiveResolution off.
+   * AdaptiveResolution off; RemoveDoublets on.
    */
   vtkSetClampMacro(Resolution, int, 0, 64);
   vtkGetMacro(Resolution, int);
@@ -63,6 +63,9 @@ public:
   vtkSetMacro(AdaptiveResolution, bool);
   vtkGetMacro(AdaptiveResolution, bool);
   vtkBooleanMacro(AdaptiveResolution, bool);
+  vtkSetMacro(RemoveDoublets, bool);
+  vtkGetMacro(RemoveDoublets, bool);
+  vtkBooleanMacro(RemoveDoublets, bool);
   ///@}
 
   ///@{
@@ -99,6 +102,7 @@ protected:
   double Lambda = 10.0;
   bool ConvexPairsOnly = true;
   bool AdaptiveResolution = false;
+  bool RemoveDoublets = true;
   int NumberOfIterations = 60;
   double ConvergenceTolerance = 0.0075;
   double RelaxationFactor = 1.0;

@@ -20,6 +20,7 @@ set(sources
   NearestRectangle.cxx
   PatchLayout.cxx
   PositiveDefiniteSolver.cxx
+  QuadDoublets.cxx
   QuadMeshSmoothing.cxx
   QuadMeshStatistics.cxx
   QuadSurfaceDistance.cxx

@@ -901,8 +901,8 @@ private:
   }
 
   /// Moves point v toward `target` (Relaxation of the way, else half of that, up to four times)
-  /// unless that folds a quad around it or uncovers the surface; the length moved, or -1 when it
-  /// stays.
+  /// unless that folds a quad around it, brings one below JacobianFloor (or lower, where it is
+  /// below already) or uncovers the surface; the length moved, or -1 when it stays.
   double moveToward(int v, const Eigen::Vector3d& target)
   {
     const std::vector<int>& around = this->Around[v];
@@ -927,9 +927,10 @@ private:
       {
         after[k] = this->worstAround(v, k);
         const int q = around[k];
-        accepted = after[k] > 0.0 ||
-          (after[k] >= this->QuadWorst[q] &&
-            !brokenBy(this->Points, this->Quads[q], this->QuadMeasured[q] == Measured::Valid));
+        accepted = after[k] > 0.0
+          ? (after[k] >= this->Options.JacobianFloor || after[k] >= this->QuadWorst[q])
+          : (after[k] >= this->QuadWorst[q] &&
+              !brokenBy(this->Points, this->Quads[q], this->QuadMeasured[q] == Measured::Valid));
       }
       if (accepted && this->Coverage.kept(this->Points, v, old))
       {

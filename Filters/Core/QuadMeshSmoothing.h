@@ -32,7 +32,8 @@
 // moves in its tangent plane (along its curve) and keeps the best for its worst quad; coverage
 // binds these moves too, except for points with an inverted quad (a fold is worse). After the
 // averaging, free points of poor quads (worst scaled Jacobian below PoorQuadJacobian) also go to
-// that Chebyshev centre where it betters their worst quad.
+// that Chebyshev centre where it betters their worst quad. An averaging move is refused where it
+// would fold a quad or bring one below JacobianFloor (a sliver the untangling might not open).
 #ifndef tqm_QuadMeshSmoothing_h
 #define tqm_QuadMeshSmoothing_h
 
@@ -92,6 +93,16 @@ struct QuadMeshSmoothingOptions
   /// 105). 0.3 and 0.4 did a little less, 1 was worse on the smooth models. Short moves for
   /// poor quads too raised the worst quads more but kept fandisk at 17.0.
   double PoorQuadJacobian = 0.5;
+  /// An averaging move may not bring a quad's worst corner (scaled Jacobian against the surface)
+  /// below this, unless the quad is below it already (then the move may not make it worse), in
+  /// [0, 0.5]. With 0 (folds refused, nothing more) the averaging could squeeze a quad into a
+  /// sliver whose points the untangling then cannot move without uncovering the surface: scaled
+  /// Jacobians of 1e-12 on armadillo's finger, 0.0004 on rocker-arm-sharp, 0.0000 on fandisk.
+  /// 0.02 kept every shared case's worst quad at 0.02 or better (fandisk's mean corner deviation
+  /// 15.2 -> 13.9 degrees, mech-holes-shark 11.5 -> 11.0, the others within 0.05); 0.05 and 0.1
+  /// left one of stage 3's folds on fandisk (neighbours could no longer make room), 0.01 and 0.03
+  /// kept fandisk at 15.4 and 14.5.
+  double JacobianFloor = 0.02;
   /// A move may not leave a surface sample farther than this (absolute length) from the quads
   /// around the moved point, nor farther than it was if it already is; 0 lets the mesh go
   /// anywhere.

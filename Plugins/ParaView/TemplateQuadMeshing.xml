@@ -329,6 +329,17 @@
           triangulation's straight triangles elsewhere. Default on; off is the paper's pairing.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RemoveDoublets" command="SetRemoveDoublets"
+        number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Merge the two quads at every doublet (an interior point with only two quads, which
+          share both of its edges, each with a corner of about 180 degrees there) into one and
+          drop the point, unless it is one of the user's features or lies on a curve. The
+          templates make a doublet at an inner base vertex of four triangles whose two pairs'
+          diagonals both end there. Default on; off leaves the templates as they are.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="AdaptiveResolution" command="SetAdaptiveResolution"
         number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
@@ -444,6 +455,15 @@
           below this go to the Chebyshev centre of their quads' corners where that betters their
           worst quad (before it, only points of folded or nearly folded quads, below 0.05, are
           moved). Default 0.5.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="JacobianFloor" command="SetJacobianFloor"
+        number_of_elements="1" default_values="0.02" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="0.5"/>
+        <Documentation>
+          An averaging move may not bring a quad's worst corner's scaled Jacobian below this,
+          unless the quad is below it already (then the move may not make it worse): no quad is
+          squeezed into a sliver. Default 0.02; 0 refuses folds only.
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="ConvergenceTolerance" command="SetConvergenceTolerance"
@@ -588,6 +608,14 @@
         number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Stage 3: never pair into a (nearly) non-convex quad. Default on.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RemoveDoublets" command="SetRemoveDoublets"
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Stage 3: merge the two quads at every doublet (an interior point with two quads) that
+          is not a user's feature or on a curve. Default on.
+        </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="AdaptiveResolution" command="SetAdaptiveResolution"
         number_of_elements="1" default_values="0" panel_visibility="advanced">

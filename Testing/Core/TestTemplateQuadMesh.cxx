@@ -1421,3 +1421,46 @@ TEST(QuadMeshSmoothing, KeepsTheCubesCornersCovered)
   EXPECT_LT(limited, 0.5 * before); // the pull brings the quads nearer than stage 3 left them
   EXPECT_GT(free, before);
 }
+
+TEST(QuadMeshSmoothing, AveragingKeepsQuadsAboveTheJacobianFloor)
+{
+  // A 12 x 12 grid of unit quads whose bottom border points are bunched to the left (x = 12 t^4):
+  // the averaging (no untangling, every sweep run) thins some quads there, and without a floor
+  // three end below both 0.3 and where they started. With JacobianFloor 0.3 no move brings a quad
+  // below the floor, or lower still where it started below it.
+  const int side = 13;
+  const FlatGrid grid(side);
+  std::vector<Eigen::Vector3d> start = grid.Points;
+  for (int i = 0; i < side; ++i)
+  {
+    start[i].x() = (side - 1) * std::pow(static_cast<double>(i) / (side - 1), 4.0);
+  }
+  const auto worstCorner =
+    [](const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& q)
+  {
+    double w = 1.0;
+    for (int c = 0; c < 4; ++c)
+    {
+      w = std::min(w, cornerScaledJacobian(points, q, c, Eigen::Vector3d::UnitZ()));
+    }
+    return w;
+  };
+  const auto belowFloor = [&](double jacobianFloor, double threshold)
+  {
+    QuadMeshSmoothingOptions options;
+    options.Iterations = 5;
+    options.Tolerance = 0.0;
+    options.UntangleSweeps = 0;
+    options.JacobianFloor = jacobianFloor;
+    std::vector<Eigen::Vector3d> points = start;
+    grid.smooth(points, options);
+    int count = 0;
+    for (const auto& q : grid.Quads)
+    {
+      count += worstCorner(points, q) < std::min(threshold, worstCorner(start, q)) - 1e-12;
+    }
+    return count;
+  };
+  EXPECT_EQ(belowFloor(0.3, 0.3), 0);
+  EXPECT_GT(belowFloor(0.0, 0.3), 0);
+}

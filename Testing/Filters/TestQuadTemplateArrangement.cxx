@@ -323,7 +323,9 @@ TEST(vtkQuadTemplateArrangement, SingularTemplatesNeedAnEvenResolution)
          "Resolution: 3",
          "AdaptiveResolution: Off",
          "Mu: 0.8",
-         "Lambda: 10" })
+         "Lambda: 10",
+         "ConvexPairsOnly: On",
+         "RemoveDoublets: On" })
   {
     EXPECT_NE(os.str().find(name), std::string::npos) << name;
   }
@@ -395,6 +397,90 @@ TEST(vtkQuadTemplateArrangement, SharedMeshes)
   {
     GTEST_SKIP() << "../shared/data is not here";
   }
+}
+
+TEST(vtkQuadTemplateArrangement, MergesDoubletsExceptAtTheUsersSites)
+{
+  // bunny-sites16's T has an inner base vertex of four triangles whose two pairs' diagonals end
+  // there: the templates give it two quads (a doublet). At an inserted site they are merged; at a
+  // user's site the point stays.
+  vtkSmartPointer<vtkPolyData> mesh, features;
+  std::string error;
+  if (sharedFile("meshes/MANIFEST.md").empty())
+  {
+    GTEST_SKIP() << "../shared/data is not here";
+  }
+  ASSERT_TRUE(readSharedCase({ "bunny.obj", "bunny-sites16" }, mesh, features, error)) << error;
+  vtkNew<vtkBaseTriangulation> base;
+  base->SetInputData(0, mesh);
+  base->SetFeaturesData(features);
+  ASSERT_EQ(base->GetExecutive()->Update(), 1);
+  vtkDataArray* inserted = base->GetOutput(0)->GetPointData()->GetArray("Inserted");
+  ASSERT_NE(inserted, nullptr);
+  // Per kind of base vertex (inserted or the user's), the interior points of valence 2.
+  const auto doublets = [&](vtkPolyData* q)
+  {
+    std::map<std::pair<vtkIdType, vtkIdType>, int> uses;
+    std::vector<int> valence(q->GetNumberOfPoints(), 0);
+    vtkIdType npts;
+    const vtkIdType* pts;
+    for (vtkIdType c = 0; c < q->GetNumberOfCells(); ++c)
+    {
+      q->GetCellPoints(c, npts, pts);
+      for (int k = 0; k < npts; ++k)
+      {
+        ++valence[pts[k]];
+        ++uses[std::minmax(pts[k], pts[(k + 1) % npts])];
+      }
+    }
+    std::set<vtkIdType> boundary;
+    for (const auto& [edge, count] : uses)
+    {
+      if (count == 1)
+      {
+        boundary.insert(edge.first);
+        boundary.insert(edge.second);
+      }
+    }
+    std::map<std::string, int> count;
+    vtkDataArray* baseVertex = q->GetPointData()->GetArray("BaseVertex");
+    for (vtkIdType v = 0; v < q->GetNumberOfPoints(); ++v)
+    {
+      if (valence[v] == 2 && !boundary.count(v))
+      {
+        const int b = static_cast<int>(baseVertex->GetComponent(v, 0));
+        ++count[b < 0 ? "not a base vertex" : inserted->GetComponent(b, 0) ? "inserted" : "user"];
+      }
+    }
+    return count;
+  };
+  vtkNew<vtkQuadTemplateArrangement> quads;
+  quads->SetInputConnection(0, base->GetOutputPort(0));
+  quads->SetPatchLayoutConnection(base->GetOutputPort(1));
+  quads->SetRemoveDoublets(false);
+  ASSERT_EQ(quads->GetExecutive()->Update(), 1);
+  vtkSmartPointer<vtkPolyData> kept = vtkSmartPointer<vtkPolyData>::New();
+  kept->DeepCopy(quads->GetOutput());
+  std::map<std::string, int> before = doublets(kept);
+  ASSERT_GE(before["inserted"], 1);
+  EXPECT_EQ(kept->GetFieldData()->GetArray("RemovedDoubletCount")->GetComponent(0, 0), 0.0);
+
+  quads->SetRemoveDoublets(true);
+  ASSERT_EQ(quads->GetExecutive()->Update(), 1);
+  vtkPolyData* merged = quads->GetOutput();
+  std::map<std::string, int> after = doublets(merged);
+  EXPECT_EQ(after["inserted"], 0);
+  EXPECT_EQ(after["not a base vertex"], 0);
+  EXPECT_EQ(after["user"], before["user"]);
+  const int removed =
+    static_cast<int>(merged->GetFieldData()->GetArray("RemovedDoubletCount")->GetComponent(0, 0));
+  EXPECT_EQ(removed, before["inserted"]);
+  EXPECT_EQ(merged->GetNumberOfCells(), kept->GetNumberOfCells() - removed);
+  EXPECT_EQ(merged->GetNumberOfPoints(), kept->GetNumberOfPoints() - removed);
+  tqm::SurfaceMesh surface;
+  ASSERT_TRUE(tqm::surfaceMeshFromPolyData(mesh, surface).ok());
+  expectValidQuadMesh(
+    merged, surface.eulerCharacteristic(), surface.boundaryLoops().empty(), "bunny, merged");
 }
 
 TEST(vtkQuadTemplateArrangement, WeightedMatchingGivesSquarerQuads)
@@ -470,6 +556,7 @@ TEST(vtkQuadMeshSmoothing, SmoothsWithoutFoldingAndKeepsTheCurves)
          "SolveInterval: 2\n",
          "UntangleSweeps: 10\n",
          "PoorQuadJacobian: 0.5\n",
+         "JacobianFloor: 0.02\n",
          "SnapTolerance: 0.01\n" })
   {
     EXPECT_NE(os.str().find(name), std::string::npos) << name;
@@ -507,6 +594,7 @@ TEST(vtkTemplateQuadRemesher, OneFilterFromTrianglesToSmoothedQuads)
   std::ostringstream os;
   remesher->Print(os);
   EXPECT_NE(os.str().find("RectangleWeight: 0.95\n"), std::string::npos) << os.str();
+  EXPECT_NE(os.str().find("RemoveDoublets: On\n"), std::string::npos) << os.str();
   // The rectangle weight reaches stage 4: plain averaging leaves the corners less square (13.7
   // degrees against 7.8).
   remesher->SetRectangleWeight(0.0);

@@ -44,7 +44,8 @@ const char* const usage =
   "usage: tqmesh INPUT -f FEATURES -o OUTPUT [--stage harmonic|base|quads|smooth]\n"
   "              [--resolution N] [--adaptive-resolution] [--iterations N] [--convergence C]\n"
   "              [--matching default|weight|cardinality]\n"
-  "              [--mu M] [--lambda L] [--nonconvex-pairs] [--patches PATCHES.vtp]\n"
+  "              [--mu M] [--lambda L] [--nonconvex-pairs] [--keep-doublets]\n"
+  "              [--patches PATCHES.vtp]\n"
   "              [--stats STATS.json] [--screenshot PNG] [--harmonic-fields]\n"
   "              [--snap-tolerance T] [--max-surface-distance D] [--rectangle-weight W]\n"
   "              [--flip-angle A]\n"
@@ -76,6 +77,9 @@ const char* const usage =
   "  --mu M, --lambda L  pairing weight: orthogonality against planarity [0.8], sharpness [10]\n"
   "  --nonconvex-pairs   also pair triangles whose quad has a corner over ~172 degrees (the\n"
   "                      paper's pairing; their templates fold there)\n"
+  "  --keep-doublets     keep the templates' doublets (interior points with two quads, both\n"
+  "                      nearly 180 degrees there) rather than merging their quads; a user's\n"
+  "                      site or a curve point is always kept\n"
   "  --flip-angle A      split patch corners wider than A degrees next to curves or the\n"
   "                      boundary by flipping the edge of T across from them, where that\n"
   "                      clearly narrows them (slivers along straight creases), 90-360\n"
@@ -104,6 +108,7 @@ struct Options
   bool HarmonicFields = false;
   bool ConvexPairsOnly = true;
   bool AdaptiveResolution = false;
+  bool RemoveDoublets = true;
   double SnapTolerance = 0.01;
   double MaxSurfaceDistance = 0.01;
   double RectangleWeight = 0.95;
@@ -155,6 +160,10 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     else if (arg == "--adaptive-resolution")
     {
       options.AdaptiveResolution = true;
+    }
+    else if (arg == "--keep-doublets")
+    {
+      options.RemoveDoublets = false;
     }
     else if (!arg.empty() && arg[0] == '-')
     {
@@ -410,6 +419,7 @@ int main(int argc, char* argv[])
     quads->SetLambda(options.Lambda);
     quads->SetConvexPairsOnly(options.ConvexPairsOnly);
     quads->SetAdaptiveResolution(options.AdaptiveResolution);
+    quads->SetRemoveDoublets(options.RemoveDoublets);
     if (!runStage(quads, "quads"))
     {
       return fail(error);

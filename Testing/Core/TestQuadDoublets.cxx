@@ -1,0 +1,119 @@
+// Removing doublets: the two quads of an interior point of valence 2 merged into one, the points
+// and quads renumbered, the mesh still conforming, oriented and of the same Euler characteristic;
+// held and boundary points stay.
+#include "QuadDoublets.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+
+namespace
+{
+using tqm::QuadMesh;
+
+/// A 3 x 3 grid of unit quads whose middle quad (a, b, c, d) is split at its centre v into the
+/// doublet (v, a, b, c), (v, c, d, a). v is point 0, the grid's points 1..16 (row by row); point
+/// k's base vertex is 100 + k, quad q's triangle of T is q.
+QuadMesh gridWithDoublet()
+{
+  QuadMesh mesh;
+  mesh.Points.emplace_back(1.5, 1.5, 0.0);
+  for (int j = 0; j < 4; ++j)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      mesh.Points.emplace_back(i, j, 0.0);
+    }
+  }
+  const auto at = [](int i, int j) { return 1 + 4 * j + i; };
+  for (int j = 0; j < 3; ++j)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      if (i == 1 && j == 1)
+      {
+        mesh.Quads.push_back({ 0, at(1, 1), at(2, 1), at(2, 2) });
+        mesh.Quads.push_back({ 0, at(2, 2), at(1, 2), at(1, 1) });
+      }
+      else
+      {
+        mesh.Quads.push_back({ at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1) });
+      }
+    }
+  }
+  for (size_t q = 0; q < mesh.Quads.size(); ++q)
+  {
+    mesh.QuadTriangle.push_back(static_cast<int>(q));
+    mesh.QuadTemplateType.push_back(tqm::TemplateType::Regular);
+    mesh.QuadTemplate.push_back(static_cast<int>(q));
+  }
+  for (size_t v = 0; v < mesh.Points.size(); ++v)
+  {
+    mesh.PointCurve.push_back(-1);
+    mesh.PointBaseVertex.push_back(100 + static_cast<int>(v));
+  }
+  return mesh;
+}
+
+/// V - E + F, and whether every edge is used at most once in each direction (oriented, manifold).
+int eulerCharacteristic(const QuadMesh& mesh, bool& oriented)
+{
+  std::map<std::pair<int, int>, int> directed;
+  for (const auto& q : mesh.Quads)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      ++directed[{ q[c], q[(c + 1) % 4] }];
+    }
+  }
+  oriented = true;
+  int edges = 0;
+  for (const auto& [edge, count] : directed)
+  {
+    oriented = oriented && count == 1;
+    const bool twin = directed.count({ edge.second, edge.first }) > 0;
+    edges += twin ? (edge.first < edge.second) : 1;
+  }
+  return static_cast<int>(mesh.Points.size()) - edges + static_cast<int>(mesh.Quads.size());
+}
+} // namespace
+
+TEST(QuadDoublets, MergesTheTwoQuadsOfADoublet)
+{
+  QuadMesh mesh = gridWithDoublet();
+  bool oriented = false;
+  ASSERT_EQ(eulerCharacteristic(mesh, oriented), 1);
+  ASSERT_TRUE(oriented);
+  // The grid's boundary points with two quads are not doublets.
+  EXPECT_EQ(tqm::removeDoublets(mesh, std::vector<char>(mesh.Points.size(), 0)), 1);
+  ASSERT_EQ(mesh.Points.size(), 16u);
+  ASSERT_EQ(mesh.Quads.size(), 9u);
+  EXPECT_EQ(eulerCharacteristic(mesh, oriented), 1);
+  EXPECT_TRUE(oriented);
+  // The points keep their order and data, one lower; the merged quad is the grid's middle one
+  // (from its point (1, 1): points 6, 7, 11, 10, now 5, 6, 10, 9) with the first quad's data.
+  ASSERT_EQ(mesh.PointBaseVertex.size(), 16u);
+  for (int v = 0; v < 16; ++v)
+  {
+    EXPECT_EQ(mesh.PointBaseVertex[v], 101 + v);
+    EXPECT_EQ(mesh.Points[v], Eigen::Vector3d(v % 4, v / 4, 0.0));
+  }
+  const std::array<int, 4> middle{ 5, 6, 10, 9 };
+  EXPECT_EQ(mesh.Quads[4], middle);
+  EXPECT_EQ(mesh.QuadTriangle[4], 4);
+  EXPECT_EQ(mesh.QuadTriangle[5], 6); // the quads after the dropped one move up
+  EXPECT_EQ(mesh.QuadTemplate.size(), 9u);
+  EXPECT_EQ(mesh.QuadTemplateType.size(), 9u);
+}
+
+TEST(QuadDoublets, KeepsAHeldPoint)
+{
+  QuadMesh mesh = gridWithDoublet();
+  const QuadMesh before = mesh;
+  std::vector<char> held(mesh.Points.size(), 0);
+  held[0] = 1;
+  EXPECT_EQ(tqm::removeDoublets(mesh, held), 0);
+  EXPECT_EQ(mesh.Quads, before.Quads);
+  EXPECT_EQ(mesh.Points, before.Points);
+}
