@@ -107,7 +107,7 @@ std::vector<char> heldPoints(const tqm::QuadMesh& q, vtkPolyData* T)
 
 void fillOutput(const tqm::QuadMesh& q,
   const tqm::TemplateArrangement& arrangement,
-  int removedDoublets,
+  const tqm::DoubletReport& doublets,
   vtkPolyData* output)
 {
   vtkNew<vtkPoints> points;
@@ -162,7 +162,8 @@ void fillOutput(const tqm::QuadMesh& q,
   }
   output->GetFieldData()->AddArray(tqm::intValue("PairCount", arrangement.PairCount));
   output->GetFieldData()->AddArray(tqm::intValue("SingularCount", arrangement.SingularCount));
-  output->GetFieldData()->AddArray(tqm::intValue("RemovedDoubletCount", removedDoublets));
+  output->GetFieldData()->AddArray(tqm::intValue("MergedDoubletCount", doublets.Merged));
+  output->GetFieldData()->AddArray(tqm::intValue("RotatedDoubletCount", doublets.Rotated));
   output->GetFieldData()->AddArray(tqm::intValue("ExtraordinaryVertexCount", extraordinary));
 }
 } // namespace
@@ -228,10 +229,10 @@ int vtkQuadTemplateArrangement::RequestData(vtkInformation*,
     output->Initialize();
     return 0;
   }
-  const int removed = this->RemoveDoublets
+  const tqm::DoubletReport doublets = this->RemoveDoublets
     ? tqm::removeDoublets(quads, heldPoints(quads, vtkPolyData::GetData(inputVector[0])))
-    : 0;
-  fillOutput(quads, arrangement, removed, output);
+    : tqm::DoubletReport();
+  fillOutput(quads, arrangement, doublets, output);
   this->UpdateProgress(1.0);
   return 1;
 }

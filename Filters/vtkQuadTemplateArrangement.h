@@ -21,8 +21,8 @@
  * unmatched triangles). Point data "FeatureCurve" (the curve segment a point lies inside, as T's
  * "CurveId": -2 on a boundary segment, -1 elsewhere) and
  * "BaseVertex" (the base vertex it is, or -1). Field data "PairCount", "SingularCount",
- * "RemovedDoubletCount" (see RemoveDoublets) and "ExtraordinaryVertexCount" (points of valence
- * other than 4, the boundary excepted).
+ * "MergedDoubletCount" and "RotatedDoubletCount" (see RemoveDoublets) and
+ * "ExtraordinaryVertexCount" (points of valence other than 4, the boundary excepted).
  *
  * With an odd Resolution and an unmatched triangle the filter fails naming the triangle (the
  * singular template needs an even Resolution). With AdaptiveResolution every edge of T gets its own
@@ -101,12 +101,12 @@ public:
   ///@}
 
   ///@{
-  /// Merge the two quads at every doublet (an interior point with two quads, which share both of
-  /// its edges: each has a corner of about 180 degrees there) into one quad and drop the point,
-  /// unless the point is a user's feature (a base vertex not marked in T's "Inserted" point data)
-  /// or lies on a curve (tqm::removeDoublets). The templates make a doublet at an inner base
-  /// vertex of four triangles of T whose two pairs' diagonals both end there. Default on; off
-  /// leaves the templates as they are.
+  /// Remove the doublets (interior points with two quads, which share both of their edges: each
+  /// has a corner of about 180 degrees there; the templates make one at an inner base vertex of
+  /// four triangles of T whose two pairs' diagonals both end there, tqm::removeDoublets): merge
+  /// the two quads into one and drop the point, or, where the point is a user's feature (a base
+  /// vertex not marked in T's "Inserted" point data) or lies on a curve, rotate an edge of the
+  /// two quads so that it gets a third one. Default on; off leaves the templates as they are.
   vtkSetMacro(RemoveDoublets, bool);
   vtkGetMacro(RemoveDoublets, bool);
   vtkBooleanMacro(RemoveDoublets, bool);

@@ -1,7 +1,10 @@
 #include "QuadDoublets.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <set>
 
 namespace tqm
@@ -84,75 +87,236 @@ int cornerOf(const std::array<int, 4>& quad, int v)
   const auto it = std::find(quad.begin(), quad.end(), v);
   return it == quad.end() ? -1 : static_cast<int>(it - quad.begin());
 }
-} // namespace
 
-int removeDoublets(QuadMesh& mesh, const std::vector<char>& held)
+/// The smallest corner scaled Jacobian of a quad against the normal n (not necessarily unit).
+double worstCorner(const std::vector<Eigen::Vector3d>& points,
+  const std::array<int, 4>& quad,
+  const Eigen::Vector3d& n)
 {
-  const int n = static_cast<int>(mesh.Points.size());
-  const std::vector<char> boundary = boundaryPoints(mesh);
-  std::vector<std::vector<int>> pointQuads(n);
-  for (size_t q = 0; q < mesh.Quads.size(); ++q)
+  double worst = 1.0;
+  for (int c = 0; c < 4; ++c)
   {
-    for (int v : mesh.Quads[q])
+    const Eigen::Vector3d& p = points[quad[c]];
+    const Eigen::Vector3d e1 = points[quad[(c + 1) % 4]] - p, e2 = points[quad[(c + 3) % 4]] - p;
+    const double scale = e1.norm() * e2.norm() * n.norm();
+    worst = std::min(worst, scale > 0.0 ? e1.cross(e2).dot(n) / scale : -1.0);
+  }
+  return worst;
+}
+
+/// Its diagonals' cross product: twice a quad's area along its normal.
+Eigen::Vector3d quadNormal(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& q)
+{
+  return (points[q[2]] - points[q[0]]).cross(points[q[3]] - points[q[1]]);
+}
+
+/// The quad mesh being edited: per point its quads, kept up to date, and what is dropped.
+class DoubletEditor
+{
+public:
+  DoubletEditor(QuadMesh& mesh, const std::vector<char>& held)
+    : Mesh(mesh)
+    , Boundary(boundaryPoints(mesh))
+    , Held(held)
+    , PointQuads(mesh.Points.size())
+    , DeadPoint(mesh.Points.size(), 0)
+    , DeadQuad(mesh.Quads.size(), 0)
+  {
+    for (size_t q = 0; q < mesh.Quads.size(); ++q)
     {
-      pointQuads[v].push_back(static_cast<int>(q));
+      for (int v : mesh.Quads[q])
+      {
+        this->PointQuads[v].push_back(static_cast<int>(q));
+      }
     }
   }
-  const auto free = [&](int v)
-  { return !boundary[v] && !(static_cast<size_t>(v) < held.size() && held[v]); };
-  std::set<int> candidates;
-  for (int v = 0; v < n; ++v)
+
+  /// An interior point with two quads that share both its edges: (v, a, b, c) and (v, c, d, a).
+  /// Sets the two quads, the first's corners from v.
+  bool isDoublet(int v, int& q1, int& q2, std::array<int, 4>& s) const
   {
-    if (pointQuads[v].size() == 2 && free(v))
+    if (this->Boundary[v] || this->PointQuads[v].size() != 2)
+    {
+      return false;
+    }
+    q1 = this->PointQuads[v][0];
+    q2 = this->PointQuads[v][1];
+    const auto& first = this->Mesh.Quads[q1];
+    const auto& second = this->Mesh.Quads[q2];
+    const int i = cornerOf(first, v), j = cornerOf(second, v);
+    s = { v, first[(i + 1) % 4], first[(i + 2) % 4], first[(i + 3) % 4] };
+    return second[(j + 1) % 4] == s[3] && second[(j + 3) % 4] == s[1] &&
+      second[(j + 2) % 4] != s[2];
+  }
+
+  bool held(int v) const { return static_cast<size_t>(v) < this->Held.size() && this->Held[v]; }
+
+  /// Merges every doublet whose point is not held, in order of the points' indices (a merge may
+  /// make the two points across doublets in turn).
+  int mergeFree()
+  {
+    std::set<int> candidates;
+    for (int v = 0; v < static_cast<int>(this->PointQuads.size()); ++v)
     {
       candidates.insert(v);
     }
-  }
-  std::vector<char> deadPoint(n, 0), deadQuad(mesh.Quads.size(), 0);
-  int dropped = 0;
-  while (!candidates.empty())
-  {
-    const int v = *candidates.begin();
-    candidates.erase(candidates.begin());
-    if (pointQuads[v].size() != 2)
+    int merged = 0;
+    while (!candidates.empty())
     {
-      continue;
-    }
-    // First quad (v, a, b, c); the second must run (v, c, d, a), the same way round.
-    const int q1 = pointQuads[v][0], q2 = pointQuads[v][1];
-    const auto& first = mesh.Quads[q1];
-    const auto& second = mesh.Quads[q2];
-    const int i = cornerOf(first, v), j = cornerOf(second, v);
-    const int a = first[(i + 1) % 4], b = first[(i + 2) % 4], c = first[(i + 3) % 4];
-    const int d = second[(j + 2) % 4];
-    if (second[(j + 1) % 4] != c || second[(j + 3) % 4] != a || d == b)
-    {
-      continue;
-    }
-    mesh.Quads[q1] = { a, b, c, d };
-    deadQuad[q2] = 1;
-    deadPoint[v] = 1;
-    ++dropped;
-    pointQuads[v].clear();
-    for (int w : { a, c, d })
-    {
-      auto& quads = pointQuads[w];
-      quads.erase(std::find(quads.begin(), quads.end(), q2));
-    }
-    pointQuads[d].push_back(q1);
-    for (int w : { a, c })
-    {
-      if (pointQuads[w].size() == 2 && free(w))
+      const int v = *candidates.begin();
+      candidates.erase(candidates.begin());
+      int q1, q2;
+      std::array<int, 4> s;
+      if (this->held(v) || !this->isDoublet(v, q1, q2, s))
+      {
+        continue;
+      }
+      const int a = s[1], c = s[3],
+                d = this->Mesh.Quads[q2][(cornerOf(this->Mesh.Quads[q2], v) + 2) % 4];
+      this->replace(q1, std::array<int, 4>{ a, s[2], c, d });
+      this->replace(q2, std::nullopt);
+      this->DeadPoint[v] = 1;
+      ++merged;
+      for (int w : { a, c })
       {
         candidates.insert(w);
       }
     }
+    return merged;
   }
-  if (dropped > 0)
+
+  /// Gives every held doublet's point a third edge: one of the four edges of its two quads
+  /// away from it, and the quad across that edge, make a hexagon, split instead by the diagonal
+  /// from the point. The edge is the one whose two new quads have the best worst corner, if that
+  /// betters the doublet's (a corner of about 180 degrees, often folded in the templates); never a
+  /// curve's edge.
+  int rotateHeld()
   {
-    compact(mesh, deadPoint, deadQuad);
+    int rotated = 0;
+    for (int v = 0; v < static_cast<int>(this->PointQuads.size()); ++v)
+    {
+      int q1, q2;
+      std::array<int, 4> s;
+      if (!this->held(v) || !this->isDoublet(v, q1, q2, s))
+      {
+        continue;
+      }
+      const std::vector<Eigen::Vector3d>& P = this->Mesh.Points;
+      const Eigen::Vector3d normal =
+        quadNormal(P, this->Mesh.Quads[q1]) + quadNormal(P, this->Mesh.Quads[q2]);
+      double best = std::min(
+        worstCorner(P, this->Mesh.Quads[q1], normal), worstCorner(P, this->Mesh.Quads[q2], normal));
+      int bestQuad = -1, bestAcross = -1;
+      std::array<int, 4> bestFirst{}, bestSecond{};
+      for (int k : { q1, q2 })
+      {
+        const auto& quad = this->Mesh.Quads[k];
+        const int i = cornerOf(quad, v);
+        const std::array<int, 4> r{ v, quad[(i + 1) % 4], quad[(i + 2) % 4], quad[(i + 3) % 4] };
+        for (int e = 1; e <= 2; ++e)
+        {
+          const int across = this->quadAcross(k, r[e], r[e + 1]);
+          if (across < 0 || across == q1 || across == q2 ||
+            (this->onFeature(r[e]) && this->onFeature(r[e + 1])))
+          {
+            continue;
+          }
+          // The hexagon: r with the edge r[e] -> r[e + 1] replaced by the far side of `across`.
+          const auto& o = this->Mesh.Quads[across];
+          const int at = cornerOf(o, r[e + 1]);
+          std::vector<int> hexagon(r.begin(), r.begin() + e + 1);
+          hexagon.push_back(o[(at + 2) % 4]);
+          hexagon.push_back(o[(at + 3) % 4]);
+          hexagon.insert(hexagon.end(), r.begin() + e + 1, r.end());
+          std::vector<int> sorted = hexagon;
+          std::sort(sorted.begin(), sorted.end());
+          if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+          {
+            continue;
+          }
+          const std::array<int, 4> first{ hexagon[0], hexagon[1], hexagon[2], hexagon[3] };
+          const std::array<int, 4> second{ hexagon[0], hexagon[3], hexagon[4], hexagon[5] };
+          const double worst =
+            std::min(worstCorner(P, first, normal), worstCorner(P, second, normal));
+          if (worst > best)
+          {
+            best = worst;
+            bestQuad = k;
+            bestAcross = across;
+            bestFirst = first;
+            bestSecond = second;
+          }
+        }
+      }
+      if (bestQuad >= 0)
+      {
+        this->replace(bestQuad, bestFirst);
+        this->replace(bestAcross, bestSecond);
+        ++rotated;
+      }
+    }
+    return rotated;
   }
-  return dropped;
+
+  void finish() const { compact(this->Mesh, this->DeadPoint, this->DeadQuad); }
+
+private:
+  /// A point a curve's edge may end at: on a curve or the boundary, or a base vertex.
+  bool onFeature(int v) const
+  {
+    return this->Mesh.PointCurve[v] != -1 || this->Mesh.PointBaseVertex[v] >= 0;
+  }
+
+  /// The quad other than q with the edge b -> a, q having a -> b.
+  int quadAcross(int q, int a, int b) const
+  {
+    for (int g : this->PointQuads[b])
+    {
+      const auto& o = this->Mesh.Quads[g];
+      if (g != q && o[(cornerOf(o, b) + 1) % 4] == a)
+      {
+        return g;
+      }
+    }
+    return -1;
+  }
+
+  /// Gives quad q new corners (none: drops it), keeping the points' quads up to date.
+  void replace(int q, const std::optional<std::array<int, 4>>& corners)
+  {
+    for (int v : this->Mesh.Quads[q])
+    {
+      auto& quads = this->PointQuads[v];
+      quads.erase(std::find(quads.begin(), quads.end(), q));
+    }
+    if (!corners)
+    {
+      this->DeadQuad[q] = 1;
+      return;
+    }
+    this->Mesh.Quads[q] = *corners;
+    for (int v : *corners)
+    {
+      this->PointQuads[v].push_back(q);
+    }
+  }
+
+  QuadMesh& Mesh;
+  const std::vector<char> Boundary;
+  const std::vector<char>& Held;
+  std::vector<std::vector<int>> PointQuads;
+  std::vector<char> DeadPoint, DeadQuad;
+};
+} // namespace
+
+DoubletReport removeDoublets(QuadMesh& mesh, const std::vector<char>& held)
+{
+  DoubletEditor editor(mesh, held);
+  DoubletReport report;
+  report.Merged = editor.mergeFree();
+  report.Rotated = editor.rotateHeld();
+  editor.finish();
+  return report;
 }
 
 } // namespace tqm

@@ -333,11 +333,12 @@
         number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>
-          Merge the two quads at every doublet (an interior point with only two quads, which
-          share both of its edges, each with a corner of about 180 degrees there) into one and
-          drop the point, unless it is one of the user's features or lies on a curve. The
-          templates make a doublet at an inner base vertex of four triangles whose two pairs'
-          diagonals both end there. Default on; off leaves the templates as they are.
+          Remove the doublets (interior points with only two quads, which share both of their
+          edges, each with a corner of about 180 degrees there; the templates make one at an
+          inner base vertex of four triangles whose two pairs' diagonals both end there): merge
+          the two quads into one and drop the point, or, where the point is one of the user's
+          features or lies on a curve, rotate an edge of the two quads so that it gets a third.
+          Default on; off leaves the templates as they are.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="AdaptiveResolution" command="SetAdaptiveResolution"
@@ -613,8 +614,8 @@
         number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>
-          Stage 3: merge the two quads at every doublet (an interior point with two quads) that
-          is not a user's feature or on a curve. Default on.
+          Stage 3: remove every doublet (an interior point with two quads): merge its quads, or
+          rotate an edge where the point is a user's feature or on a curve. Default on.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="AdaptiveResolution" command="SetAdaptiveResolution"

@@ -30,6 +30,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 using namespace tqm::test;
 
@@ -399,88 +400,96 @@ TEST(vtkQuadTemplateArrangement, SharedMeshes)
   }
 }
 
-TEST(vtkQuadTemplateArrangement, MergesDoubletsExceptAtTheUsersSites)
+TEST(vtkQuadTemplateArrangement, RemovesDoublets)
 {
-  // bunny-sites16's T has an inner base vertex of four triangles whose two pairs' diagonals end
-  // there: the templates give it two quads (a doublet). At an inserted site they are merged; at a
-  // user's site the point stays.
+  // The templates give an inner base vertex of four triangles whose two pairs' diagonals end
+  // there two quads (a doublet): bunny-sites16 has one at an inserted site, where the two are
+  // merged, fertility-sites24 two at the user's sites, which stay and get a third edge.
   vtkSmartPointer<vtkPolyData> mesh, features;
   std::string error;
   if (sharedFile("meshes/MANIFEST.md").empty())
   {
     GTEST_SKIP() << "../shared/data is not here";
   }
-  ASSERT_TRUE(readSharedCase({ "bunny.obj", "bunny-sites16" }, mesh, features, error)) << error;
-  vtkNew<vtkBaseTriangulation> base;
-  base->SetInputData(0, mesh);
-  base->SetFeaturesData(features);
-  ASSERT_EQ(base->GetExecutive()->Update(), 1);
-  vtkDataArray* inserted = base->GetOutput(0)->GetPointData()->GetArray("Inserted");
-  ASSERT_NE(inserted, nullptr);
-  // Per kind of base vertex (inserted or the user's), the interior points of valence 2.
-  const auto doublets = [&](vtkPolyData* q)
+  for (const auto& [file, featureFile, expectMerged, expectRotated] :
+    { std::tuple<const char*, const char*, int, int>{ "bunny.obj", "bunny-sites16", 1, 0 },
+      std::tuple<const char*, const char*, int, int>{
+        "fertility.off", "fertility-sites24", 0, 2 } })
   {
-    std::map<std::pair<vtkIdType, vtkIdType>, int> uses;
-    std::vector<int> valence(q->GetNumberOfPoints(), 0);
-    vtkIdType npts;
-    const vtkIdType* pts;
-    for (vtkIdType c = 0; c < q->GetNumberOfCells(); ++c)
+    const std::string name = featureFile;
+    ASSERT_TRUE(readSharedCase({ file, featureFile }, mesh, features, error)) << error;
+    vtkNew<vtkBaseTriangulation> base;
+    base->SetInputData(0, mesh);
+    base->SetFeaturesData(features);
+    ASSERT_EQ(base->GetExecutive()->Update(), 1);
+    vtkDataArray* inserted = base->GetOutput(0)->GetPointData()->GetArray("Inserted");
+    ASSERT_NE(inserted, nullptr);
+    // Per kind of base vertex (inserted or the user's), the interior points of valence 2.
+    const auto doublets = [&](vtkPolyData* q)
     {
-      q->GetCellPoints(c, npts, pts);
-      for (int k = 0; k < npts; ++k)
+      std::map<std::pair<vtkIdType, vtkIdType>, int> uses;
+      std::vector<int> valence(q->GetNumberOfPoints(), 0);
+      vtkIdType npts;
+      const vtkIdType* pts;
+      for (vtkIdType c = 0; c < q->GetNumberOfCells(); ++c)
       {
-        ++valence[pts[k]];
-        ++uses[std::minmax(pts[k], pts[(k + 1) % npts])];
+        q->GetCellPoints(c, npts, pts);
+        for (int k = 0; k < npts; ++k)
+        {
+          ++valence[pts[k]];
+          ++uses[std::minmax(pts[k], pts[(k + 1) % npts])];
+        }
       }
-    }
-    std::set<vtkIdType> boundary;
-    for (const auto& [edge, count] : uses)
-    {
-      if (count == 1)
+      std::set<vtkIdType> boundary;
+      for (const auto& [edge, count] : uses)
       {
-        boundary.insert(edge.first);
-        boundary.insert(edge.second);
+        if (count == 1)
+        {
+          boundary.insert(edge.first);
+          boundary.insert(edge.second);
+        }
       }
-    }
-    std::map<std::string, int> count;
-    vtkDataArray* baseVertex = q->GetPointData()->GetArray("BaseVertex");
-    for (vtkIdType v = 0; v < q->GetNumberOfPoints(); ++v)
-    {
-      if (valence[v] == 2 && !boundary.count(v))
+      std::map<std::string, int> count;
+      vtkDataArray* baseVertex = q->GetPointData()->GetArray("BaseVertex");
+      for (vtkIdType v = 0; v < q->GetNumberOfPoints(); ++v)
       {
-        const int b = static_cast<int>(baseVertex->GetComponent(v, 0));
-        ++count[b < 0 ? "not a base vertex" : inserted->GetComponent(b, 0) ? "inserted" : "user"];
+        if (valence[v] == 2 && !boundary.count(v))
+        {
+          const int b = static_cast<int>(baseVertex->GetComponent(v, 0));
+          ++count[b < 0 ? "not a base vertex" : inserted->GetComponent(b, 0) ? "inserted" : "user"];
+        }
       }
-    }
-    return count;
-  };
-  vtkNew<vtkQuadTemplateArrangement> quads;
-  quads->SetInputConnection(0, base->GetOutputPort(0));
-  quads->SetPatchLayoutConnection(base->GetOutputPort(1));
-  quads->SetRemoveDoublets(false);
-  ASSERT_EQ(quads->GetExecutive()->Update(), 1);
-  vtkSmartPointer<vtkPolyData> kept = vtkSmartPointer<vtkPolyData>::New();
-  kept->DeepCopy(quads->GetOutput());
-  std::map<std::string, int> before = doublets(kept);
-  ASSERT_GE(before["inserted"], 1);
-  EXPECT_EQ(kept->GetFieldData()->GetArray("RemovedDoubletCount")->GetComponent(0, 0), 0.0);
+      return count;
+    };
+    vtkNew<vtkQuadTemplateArrangement> quads;
+    quads->SetInputConnection(0, base->GetOutputPort(0));
+    quads->SetPatchLayoutConnection(base->GetOutputPort(1));
+    quads->SetRemoveDoublets(false);
+    ASSERT_EQ(quads->GetExecutive()->Update(), 1);
+    vtkSmartPointer<vtkPolyData> kept = vtkSmartPointer<vtkPolyData>::New();
+    kept->DeepCopy(quads->GetOutput());
+    std::map<std::string, int> before = doublets(kept);
+    ASSERT_EQ(before["inserted"], expectMerged) << name;
+    ASSERT_EQ(before["user"], expectRotated) << name;
+    EXPECT_EQ(kept->GetFieldData()->GetArray("MergedDoubletCount")->GetComponent(0, 0), 0.0);
 
-  quads->SetRemoveDoublets(true);
-  ASSERT_EQ(quads->GetExecutive()->Update(), 1);
-  vtkPolyData* merged = quads->GetOutput();
-  std::map<std::string, int> after = doublets(merged);
-  EXPECT_EQ(after["inserted"], 0);
-  EXPECT_EQ(after["not a base vertex"], 0);
-  EXPECT_EQ(after["user"], before["user"]);
-  const int removed =
-    static_cast<int>(merged->GetFieldData()->GetArray("RemovedDoubletCount")->GetComponent(0, 0));
-  EXPECT_EQ(removed, before["inserted"]);
-  EXPECT_EQ(merged->GetNumberOfCells(), kept->GetNumberOfCells() - removed);
-  EXPECT_EQ(merged->GetNumberOfPoints(), kept->GetNumberOfPoints() - removed);
-  tqm::SurfaceMesh surface;
-  ASSERT_TRUE(tqm::surfaceMeshFromPolyData(mesh, surface).ok());
-  expectValidQuadMesh(
-    merged, surface.eulerCharacteristic(), surface.boundaryLoops().empty(), "bunny, merged");
+    quads->SetRemoveDoublets(true);
+    ASSERT_EQ(quads->GetExecutive()->Update(), 1);
+    vtkPolyData* merged = quads->GetOutput();
+    std::map<std::string, int> after = doublets(merged);
+    EXPECT_TRUE(after.empty()) << name << ": " << after.begin()->first;
+    vtkFieldData* fd = merged->GetFieldData();
+    EXPECT_EQ(fd->GetArray("MergedDoubletCount")->GetComponent(0, 0), expectMerged) << name;
+    EXPECT_EQ(fd->GetArray("RotatedDoubletCount")->GetComponent(0, 0), expectRotated) << name;
+    EXPECT_EQ(merged->GetNumberOfCells(), kept->GetNumberOfCells() - expectMerged) << name;
+    EXPECT_EQ(merged->GetNumberOfPoints(), kept->GetNumberOfPoints() - expectMerged) << name;
+    tqm::SurfaceMesh surface;
+    ASSERT_TRUE(tqm::surfaceMeshFromPolyData(mesh, surface).ok());
+    expectValidQuadMesh(merged,
+      surface.eulerCharacteristic(),
+      surface.boundaryLoops().empty(),
+      name + ", no doublets");
+  }
 }
 
 TEST(vtkQuadTemplateArrangement, WeightedMatchingGivesSquarerQuads)

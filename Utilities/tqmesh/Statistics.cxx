@@ -180,7 +180,8 @@ void Statistics::setQuadMesh(vtkPolyData* quads)
   q["vertices"] = static_cast<Json::Int64>(quads->GetNumberOfPoints());
   q["matchedPairs"] = intValue(fd, "PairCount");
   q["unmatchedTriangles"] = intValue(fd, "SingularCount");
-  q["removedDoublets"] = intValue(fd, "RemovedDoubletCount");
+  q["mergedDoublets"] = intValue(fd, "MergedDoubletCount");
+  q["rotatedDoublets"] = intValue(fd, "RotatedDoubletCount");
   q["extraordinaryVertices"] = intValue(fd, "ExtraordinaryVertexCount");
 }
 
@@ -280,7 +281,8 @@ std::string Statistics::summary() const
     out << "quad mesh: " << q["quads"].asInt64() << " quads, " << q["vertices"].asInt64()
         << " vertices, " << q["extraordinaryVertices"].asInt() << " extraordinary; "
         << q["matchedPairs"].asInt() << " paired and " << q["unmatchedTriangles"].asInt()
-        << " unpaired triangles of T, " << q["removedDoublets"].asInt() << " doublets merged\n";
+        << " unpaired triangles of T, " << q["mergedDoublets"].asInt() << " doublets merged and "
+        << q["rotatedDoublets"].asInt() << " rotated\n";
   }
   if (this->Root.isMember("quality"))
   {
