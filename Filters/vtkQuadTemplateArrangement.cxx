@@ -19,8 +19,6 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
-#include <map>
-
 vtkStandardNewMacro(vtkQuadTemplateArrangement);
 
 namespace
@@ -139,22 +137,7 @@ void fillOutput(const tqm::QuadMesh& q,
   output->GetPointData()->AddArray(tqm::intArray("BaseVertex", q.PointBaseVertex));
   // Extraordinary: interior points of valence other than 4 (boundary points are told apart by
   // having an edge used once).
-  std::vector<char> onBoundary(q.Points.size(), 0);
-  std::map<std::pair<int, int>, int> uses;
-  for (const auto& quad : q.Quads)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      ++uses[std::minmax(quad[c], quad[(c + 1) % 4])];
-    }
-  }
-  for (const auto& [edge, count] : uses)
-  {
-    if (count == 1)
-    {
-      onBoundary[edge.first] = onBoundary[edge.second] = 1;
-    }
-  }
+  const std::vector<char> onBoundary = tqm::boundaryPoints(q);
   int extraordinary = 0;
   for (size_t v = 0; v < q.Points.size(); ++v)
   {

@@ -1,6 +1,7 @@
 #include "BaseDomain.h"
 
 #include "CornerAngle.h"
+#include "EdgeKey.h"
 
 #include <algorithm>
 #include <cmath>
@@ -74,18 +75,13 @@ Status BaseDomain::prepare()
     }
     // The boundary loop of the patch, in face direction, split at the corners into the sides.
     // An edge is on the boundary when one face uses it: count uses in a sorted list of keys.
-    const auto key = [](int a, int b)
-    {
-      return (static_cast<std::uint64_t>(std::min(a, b)) << 32) |
-        static_cast<std::uint32_t>(std::max(a, b));
-    };
     std::vector<std::uint64_t> uses;
     uses.reserve(3 * patch.Faces.size());
     for (int f : patch.Faces)
     {
       for (int c = 0; c < 3; ++c)
       {
-        uses.push_back(key(this->PatchFaces[f][c], this->PatchFaces[f][(c + 1) % 3]));
+        uses.push_back(edgeKey(this->PatchFaces[f][c], this->PatchFaces[f][(c + 1) % 3]));
       }
     }
     std::sort(uses.begin(), uses.end());
@@ -95,7 +91,7 @@ Status BaseDomain::prepare()
       for (int c = 0; c < 3; ++c)
       {
         const int a = this->PatchFaces[f][c], b = this->PatchFaces[f][(c + 1) % 3];
-        const auto [first, last] = std::equal_range(uses.begin(), uses.end(), key(a, b));
+        const auto [first, last] = std::equal_range(uses.begin(), uses.end(), edgeKey(a, b));
         if (last - first == 1 && !next.emplace(a, b).second)
         {
           return Status::Error(where + " is pinched");

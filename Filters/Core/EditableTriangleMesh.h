@@ -11,6 +11,7 @@
 #ifndef tqm_EditableTriangleMesh_h
 #define tqm_EditableTriangleMesh_h
 
+#include "EdgeKey.h"
 #include "Status.h"
 
 #include <Eigen/Core>
@@ -38,7 +39,7 @@ class EdgeSet
 public:
   void insert(int a, int b)
   {
-    this->Keys.insert(key(a, b));
+    this->Keys.insert(edgeKey(a, b));
     const size_t needed = static_cast<size_t>(std::max(a, b)) + 1;
     if (this->Touched.size() < needed)
     {
@@ -50,18 +51,13 @@ public:
   /// answers those without hashing.
   bool contains(int a, int b) const
   {
-    return touched(a) && touched(b) && this->Keys.count(key(a, b)) > 0;
+    return touched(a) && touched(b) && this->Keys.count(edgeKey(a, b)) > 0;
   }
 
 private:
   bool touched(int v) const
   {
     return static_cast<size_t>(v) < this->Touched.size() && this->Touched[v];
-  }
-  static std::uint64_t key(int a, int b)
-  {
-    return (static_cast<std::uint64_t>(std::min(a, b)) << 32) |
-      static_cast<std::uint32_t>(std::max(a, b));
   }
   std::unordered_set<std::uint64_t> Keys;
   std::vector<char> Touched; ///< per vertex: an end of an edge in the set

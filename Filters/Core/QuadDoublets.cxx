@@ -3,7 +3,6 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
-#include <cstdint>
 #include <optional>
 #include <set>
 
@@ -12,37 +11,6 @@ namespace tqm
 
 namespace
 {
-/// Per point: on an edge that only one quad uses.
-std::vector<char> boundaryPoints(const QuadMesh& mesh)
-{
-  std::vector<std::uint64_t> edges;
-  edges.reserve(4 * mesh.Quads.size());
-  for (const auto& q : mesh.Quads)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      const int a = std::min(q[c], q[(c + 1) % 4]), b = std::max(q[c], q[(c + 1) % 4]);
-      edges.push_back((static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b));
-    }
-  }
-  std::sort(edges.begin(), edges.end());
-  std::vector<char> boundary(mesh.Points.size(), 0);
-  for (size_t i = 0; i < edges.size();)
-  {
-    size_t j = i;
-    while (j < edges.size() && edges[j] == edges[i])
-    {
-      ++j;
-    }
-    if (j - i == 1)
-    {
-      boundary[edges[i] >> 32] = boundary[edges[i] & 0xffffffffu] = 1;
-    }
-    i = j;
-  }
-  return boundary;
-}
-
 /// Drops the entries marked dead, keeping the order of the rest.
 template<class T>
 void dropDead(std::vector<T>& values, const std::vector<char>& dead)
@@ -132,8 +100,8 @@ public:
   }
 
   /// An interior point with two quads that share both its edges: (v, a, b, c) and (v, c, d, a).
-  /// Sets the two quads, the first's corners from v.
-  bool isDoublet(int v, int& q1, int& q2, std::array<int, 4>& s) const
+  /// Sets the two quads, the first's corners from v and the second's corner d.
+  bool isDoublet(int v, int& q1, int& q2, std::array<int, 4>& s, int& d) const
   {
     if (this->Boundary[v] || this->PointQuads[v].size() != 2)
     {
@@ -145,8 +113,8 @@ public:
     const auto& second = this->Mesh.Quads[q2];
     const int i = cornerOf(first, v), j = cornerOf(second, v);
     s = { v, first[(i + 1) % 4], first[(i + 2) % 4], first[(i + 3) % 4] };
-    return second[(j + 1) % 4] == s[3] && second[(j + 3) % 4] == s[1] &&
-      second[(j + 2) % 4] != s[2];
+    d = second[(j + 2) % 4];
+    return second[(j + 1) % 4] == s[3] && second[(j + 3) % 4] == s[1] && d != s[2];
   }
 
   bool held(int v) const { return static_cast<size_t>(v) < this->Held.size() && this->Held[v]; }
@@ -165,14 +133,13 @@ public:
     {
       const int v = *candidates.begin();
       candidates.erase(candidates.begin());
-      int q1, q2;
+      int q1, q2, d;
       std::array<int, 4> s;
-      if (this->held(v) || !this->isDoublet(v, q1, q2, s))
+      if (this->held(v) || !this->isDoublet(v, q1, q2, s, d))
       {
         continue;
       }
-      const int a = s[1], c = s[3],
-                d = this->Mesh.Quads[q2][(cornerOf(this->Mesh.Quads[q2], v) + 2) % 4];
+      const int a = s[1], c = s[3];
       this->replace(q1, std::array<int, 4>{ a, s[2], c, d });
       this->replace(q2, std::nullopt);
       this->DeadPoint[v] = 1;
@@ -195,9 +162,9 @@ public:
     int rotated = 0;
     for (int v = 0; v < static_cast<int>(this->PointQuads.size()); ++v)
     {
-      int q1, q2;
+      int q1, q2, d;
       std::array<int, 4> s;
-      if (!this->held(v) || !this->isDoublet(v, q1, q2, s))
+      if (!this->held(v) || !this->isDoublet(v, q1, q2, s, d))
       {
         continue;
       }

@@ -1,5 +1,7 @@
 #include "TemplateQuadMesh.h"
 
+#include "EdgeKey.h"
+
 #include <algorithm>
 #include <map>
 #include <string>
@@ -152,6 +154,36 @@ Status buildTemplateQuadMesh(const BaseDomain& domain,
     }
   }
   return Status();
+}
+
+/// Per point: on an edge that only one quad uses.
+std::vector<char> boundaryPoints(const QuadMesh& mesh)
+{
+  std::vector<std::uint64_t> edges;
+  edges.reserve(4 * mesh.Quads.size());
+  for (const auto& q : mesh.Quads)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      edges.push_back(edgeKey(q[c], q[(c + 1) % 4]));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  std::vector<char> boundary(mesh.Points.size(), 0);
+  for (size_t i = 0; i < edges.size();)
+  {
+    size_t j = i;
+    while (j < edges.size() && edges[j] == edges[i])
+    {
+      ++j;
+    }
+    if (j - i == 1)
+    {
+      boundary[edges[i] >> 32] = boundary[edges[i] & 0xffffffffu] = 1;
+    }
+    i = j;
+  }
+  return boundary;
 }
 
 } // namespace tqm

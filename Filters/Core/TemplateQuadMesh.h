@@ -25,6 +25,9 @@ struct QuadMesh
   std::vector<int> PointBaseVertex; ///< per point: the base vertex it is, or -1
 };
 
+/// Per point of the quads: 1 on the boundary (an edge that only one quad uses).
+std::vector<char> boundaryPoints(const QuadMesh& mesh);
+
 /// Lays the templates with n segments on every edge of T (the paper's uniform resolution) and
 /// places their points.
 /// @param[in] domain  T and its patches, prepared
