@@ -6,6 +6,7 @@
 #include <vtkGenericCell.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkStaticCellLocator.h>
@@ -264,6 +265,31 @@ Status quadMeshFromPolyData(vtkPolyData* polyData,
       static_cast<int>(pts[3]) });
   }
   return Status();
+}
+
+vtkSmartPointer<vtkPoints> pointsOf(const std::vector<Eigen::Vector3d>& points)
+{
+  auto result = vtkSmartPointer<vtkPoints>::New();
+  result->SetDataTypeToDouble();
+  result->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
+  for (size_t v = 0; v < points.size(); ++v)
+  {
+    result->SetPoint(static_cast<vtkIdType>(v), points[v].data());
+  }
+  return result;
+}
+
+vtkSmartPointer<vtkCellArray> quadCellsOf(const std::vector<std::array<int, 4>>& quads)
+{
+  auto result = vtkSmartPointer<vtkCellArray>::New();
+  result->AllocateExact(
+    static_cast<vtkIdType>(quads.size()), 4 * static_cast<vtkIdType>(quads.size()));
+  for (const auto& q : quads)
+  {
+    const vtkIdType ids[4] = { q[0], q[1], q[2], q[3] };
+    result->InsertNextCell(4, ids);
+  }
+  return result;
 }
 
 } // namespace tqm

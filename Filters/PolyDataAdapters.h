@@ -13,6 +13,8 @@
 #include <array>
 #include <vector>
 
+class vtkCellArray;
+class vtkPoints;
 class vtkPolyData;
 
 namespace tqm
@@ -58,6 +60,12 @@ Status meshAndFeaturesFromPolyData(vtkPolyData* surface,
 Status quadMeshFromPolyData(vtkPolyData* polyData,
   std::vector<Eigen::Vector3d>& points,
   std::vector<std::array<int, 4>>& quads);
+
+/// Double-precision vtkPoints holding `points`.
+vtkSmartPointer<vtkPoints> pointsOf(const std::vector<Eigen::Vector3d>& points);
+
+/// A cell array of the quads, in order.
+vtkSmartPointer<vtkCellArray> quadCellsOf(const std::vector<std::array<int, 4>>& quads);
 
 } // namespace tqm
 

@@ -4,11 +4,14 @@
 
 #include "FeatureSet.h"
 #include "PolyDataAdapters.h"
+#include "QuadMeshRefinement.h"
 #include "QuadMeshSmoothing.h"
 #include "SurfaceProjector.h"
 
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkIdList.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
@@ -29,6 +32,66 @@ namespace
 double distanceToPolyline(const std::vector<Eigen::Vector3d>& line, const Eigen::Vector3d& p)
 {
   return (tqm::closestPointOnPolyline(line, p) - p).norm();
+}
+
+/// The split mesh, with the coarse one's arrays: its field data, a quad's cell data goes to the
+/// quads it splits into, point data is kept at the coarse points and interpolated at the new ones
+/// (bilinearly in their coarse quad), but for FeatureCurve (the new points' curve; -2 on a boundary
+/// segment) and BaseVertex (-1).
+void fillRefinedOutput(vtkPolyData* coarse,
+  const tqm::RefinedQuadMesh& refined,
+  const tqm::FeatureSet& features,
+  vtkPolyData* output)
+{
+  const vtkIdType np = static_cast<vtkIdType>(refined.Points.size());
+  const vtkIdType nq = static_cast<vtkIdType>(refined.Quads.size());
+  const vtkIdType coarsePoints = coarse->GetNumberOfPoints();
+  const vtkIdType split = nq / std::max<vtkIdType>(1, coarse->GetNumberOfCells());
+  output->SetPoints(tqm::pointsOf(refined.Points));
+  output->SetPolys(tqm::quadCellsOf(refined.Quads));
+  // The counts stage 3 reports hold for the split mesh too: the points it adds are regular.
+  output->GetFieldData()->ShallowCopy(coarse->GetFieldData());
+  output->GetCellData()->CopyAllocate(coarse->GetCellData(), nq);
+  for (vtkIdType q = 0; q < nq; ++q)
+  {
+    output->GetCellData()->CopyData(coarse->GetCellData(), q / split, q);
+  }
+  vtkPointData* from = coarse->GetPointData();
+  vtkPointData* to = output->GetPointData();
+  to->InterpolateAllocate(from, np);
+  vtkNew<vtkIdList> corners;
+  corners->SetNumberOfIds(4);
+  std::vector<int> curve(np), baseVertex(np, -1);
+  vtkDataArray* coarseCurve = from->GetArray("FeatureCurve");
+  vtkDataArray* coarseBase = from->GetArray("BaseVertex");
+  for (vtkIdType v = 0; v < np; ++v)
+  {
+    if (v < coarsePoints)
+    {
+      to->CopyData(from, v, v);
+      curve[v] = static_cast<int>(coarseCurve->GetComponent(v, 0));
+      baseVertex[v] = static_cast<int>(coarseBase->GetComponent(v, 0));
+      continue;
+    }
+    const vtkIdType parent = refined.ParentQuad[v];
+    const double u = refined.ParentCoordinates[v].x(), w = refined.ParentCoordinates[v].y();
+    double weights[4] = { (1 - u) * (1 - w), u * (1 - w), u * w, (1 - u) * w };
+    const vtkIdType* ids;
+    vtkIdType count;
+    coarse->GetCellPoints(parent, count, ids);
+    for (int c = 0; c < 4; ++c)
+    {
+      corners->SetId(c, ids[c]);
+    }
+    to->InterpolatePoint(from, v, corners, weights);
+    const int kind = refined.Constraints[v].Kind;
+    curve[v] =
+      kind < 0 ? -1 : (features.Features[kind].Kind == tqm::FeatureKind::Boundary ? -2 : kind);
+  }
+  to->RemoveArray("FeatureCurve");
+  to->RemoveArray("BaseVertex");
+  to->AddArray(tqm::intArray("FeatureCurve", curve));
+  to->AddArray(tqm::intArray("BaseVertex", baseVertex));
 }
 } // namespace
 
@@ -141,34 +204,62 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   options.PoorQuadJacobian = this->PoorQuadJacobian;
   options.JacobianFloor = this->JacobianFloor;
   const std::vector<Eigen::Vector3d> samples = mesh.vertexPositions();
-  tqm::QuadMeshSmoothingReport report;
-  st = tqm::smoothQuadMesh(points,
-    cells,
-    constraints,
-    paths,
-    project,
-    samples,
-    options,
-    report,
-    [this](double progress)
-    {
-      this->UpdateProgress(progress);
-      return !this->GetAbortExecute();
-    });
+  // Coarse to fine: the input's points take about 1 / k^2 of the work (they are that share of
+  // the output's), the split mesh's the rest.
+  const int k = this->CoarseToFineSplit;
+  const double coarseShare = k > 1 ? 0.25 : 1.0;
+  const auto smooth = [&](std::vector<Eigen::Vector3d>& at,
+                        const std::vector<std::array<int, 4>>& quadsOf,
+                        const std::vector<tqm::PointConstraint>& constraintsOf,
+                        double progressStart,
+                        double progressLength,
+                        tqm::QuadMeshSmoothingReport& report)
+  {
+    return tqm::smoothQuadMesh(at,
+      quadsOf,
+      constraintsOf,
+      paths,
+      project,
+      samples,
+      options,
+      report,
+      [this, progressStart, progressLength](double progress)
+      {
+        this->UpdateProgress(progressStart + progressLength * progress);
+        return !this->GetAbortExecute();
+      });
+  };
+  tqm::QuadMeshSmoothingReport coarseReport, report;
+  st = smooth(points, cells, constraints, 0.0, coarseShare, k > 1 ? coarseReport : report);
+  tqm::RefinedQuadMesh refined;
+  if (st && k > 1)
+  {
+    st = tqm::refineQuadMesh(points, cells, constraints, paths, project, k, refined);
+    options.Iterations = this->SplitIterations;
+    st = st ? smooth(refined.Points,
+                refined.Quads,
+                refined.Constraints,
+                coarseShare,
+                1.0 - coarseShare,
+                report)
+            : st;
+  }
   if (!st)
   {
     vtkErrorMacro(<< st.message());
     return 0;
   }
-  output->ShallowCopy(quads);
-  vtkNew<vtkPoints> moved;
-  moved->SetDataTypeToDouble();
-  moved->SetNumberOfPoints(np);
-  for (vtkIdType v = 0; v < np; ++v)
+  if (k > 1)
   {
-    moved->SetPoint(v, points[v].data());
+    fillRefinedOutput(quads, refined, features, output);
+    output->GetFieldData()->AddArray(
+      tqm::intValue("CoarseSmoothingIterations", coarseReport.Iterations));
   }
-  output->SetPoints(moved);
+  else
+  {
+    output->ShallowCopy(quads);
+    output->SetPoints(tqm::pointsOf(points));
+  }
   output->GetFieldData()->AddArray(tqm::intValue("SmoothingIterations", report.Iterations));
   output->GetFieldData()->AddArray(tqm::intValue("RejectedMoves", report.RejectedMoves));
   output->GetFieldData()->AddArray(tqm::doubleValue("SmoothingMeanMove", report.MeanMove));
@@ -187,5 +278,7 @@ void vtkQuadMeshSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "UntangleSweeps: " << this->UntangleSweeps << "\n";
   os << indent << "PoorQuadJacobian: " << this->PoorQuadJacobian << "\n";
   os << indent << "JacobianFloor: " << this->JacobianFloor << "\n";
+  os << indent << "CoarseToFineSplit: " << this->CoarseToFineSplit << "\n";
+  os << indent << "SplitIterations: " << this->SplitIterations << "\n";
   os << indent << "SnapTolerance: " << this->SnapTolerance << "\n";
 }

@@ -23,9 +23,11 @@
  * SolveInterval sweeps falls below ConvergenceTolerance times the mean edge length. See
  * tqm::smoothQuadMesh.
  *
- * Output: the quad mesh with its points moved, every array kept. Field data "SmoothingIterations"
- * (the sweeps done: NumberOfIterations, or fewer when converged), "SmoothingMeanMove" (the last
- * cycle's mean move per sweep, relative to the mean edge) and "RejectedMoves".
+ * Output: the quad mesh with its points moved, every array kept (or, with CoarseToFineSplit, the
+ * split mesh with the arrays carried over). Field data "SmoothingIterations" (the sweeps done:
+ * NumberOfIterations, or fewer when converged; after the split, SplitIterations or fewer, and the
+ * sweeps before it in "CoarseSmoothingIterations"), "SmoothingMeanMove" (the last cycle's mean
+ * move per sweep, relative to the mean edge) and "RejectedMoves".
  * @sa vtkQuadTemplateArrangement
  */
 #ifndef vtkQuadMeshSmoothing_h
@@ -113,6 +115,27 @@ public:
   ///@}
 
   ///@{
+  /// Coarse to fine: with CoarseToFineSplit k > 1, the input is smoothed (NumberOfIterations
+  /// sweeps at most), every quad is split into k x k (new points placed bilinearly in their quad,
+  /// then onto the surface or onto their curve) and the split mesh is smoothed again
+  /// (SplitIterations sweeps at most), so the output has k^2 times the input's quads. Templates
+  /// nest: stage 3's mesh at a k times coarser resolution, split, has the quads of its mesh at the
+  /// finer one (but where a doublet was fixed). The smoothing's rectangle fits settle slowly on
+  /// large meshes, sweeps on the coarse mesh cost k^2 times less, and the split mesh starts near
+  /// its rest: fertility Loop-subdivided 3 times (140K quads), k = 4 and 10 sweeps after the
+  /// split: stage 4 18.0 -> 5.6 s and mean corner deviation 5.54 -> 4.30 degrees. But a coarse
+  /// mesh cannot hold thin parts of the surface, which the split mesh then misses too (armadillo
+  /// and camelhead, k = 2 from resolution 6 and 8: Hausdorff distance 1.09 and 1.74 % of the
+  /// diagonal), and the split of a nearly degenerate quad can fold on a curved surface (the
+  /// 140K-quad case at k = 2: 5 inverted quads): for large meshes finely sampled. Ranges [1, 8]
+  /// and [0, 1000], defaults 1 (the input's quads, smoothed) and 10.
+  vtkSetClampMacro(CoarseToFineSplit, int, 1, 8);
+  vtkGetMacro(CoarseToFineSplit, int);
+  vtkSetClampMacro(SplitIterations, int, 0, 1000);
+  vtkGetMacro(SplitIterations, int);
+  ///@}
+
+  ///@{
   /// As vtkHarmonicCellDecomposition's: how far feature points given by coordinates may lie from
   /// the surface, relative to its bounding-box diagonal. Range [0, 1], default 0.01.
   vtkSetClampMacro(SnapTolerance, double, 0.0, 1.0);
@@ -141,6 +164,8 @@ protected:
   int UntangleSweeps = 10;
   double PoorQuadJacobian = 0.5;
   double JacobianFloor = 0.02;
+  int CoarseToFineSplit = 1;
+  int SplitIterations = 10;
   double SnapTolerance = 0.01;
 
 private:

@@ -108,28 +108,17 @@ void fillOutput(const tqm::QuadMesh& q,
   const tqm::DoubletReport& doublets,
   vtkPolyData* output)
 {
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(q.Points.size()));
-  for (size_t v = 0; v < q.Points.size(); ++v)
-  {
-    points->SetPoint(static_cast<vtkIdType>(v), q.Points[v].data());
-  }
-  vtkNew<vtkCellArray> polys;
-  polys->AllocateExact(q.Quads.size(), 4 * q.Quads.size());
   std::vector<int> type, valence(q.Points.size(), 0);
   for (size_t c = 0; c < q.Quads.size(); ++c)
   {
-    const vtkIdType ids[4] = { q.Quads[c][0], q.Quads[c][1], q.Quads[c][2], q.Quads[c][3] };
-    polys->InsertNextCell(4, ids);
     type.push_back(static_cast<int>(q.QuadTemplateType[c]));
     for (int v : q.Quads[c])
     {
       ++valence[v];
     }
   }
-  output->SetPoints(points);
-  output->SetPolys(polys);
+  output->SetPoints(tqm::pointsOf(q.Points));
+  output->SetPolys(tqm::quadCellsOf(q.Quads));
   output->GetCellData()->AddArray(tqm::intArray("BaseTriangle", q.QuadTriangle));
   output->GetCellData()->AddArray(tqm::intArray("TemplateType", type));
   output->GetCellData()->AddArray(tqm::intArray("TemplatePatch", q.QuadTemplate));

@@ -100,10 +100,18 @@ int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
     ? this->Resolution
     : tqm::automaticTemplateResolution(
         mesh.vertexCount(), static_cast<int>(base->GetOutput()->GetNumberOfPolys()));
+  int coarse = resolution;
+  if (const tqm::Status st =
+        tqm::coarseTemplateResolution(resolution, this->CoarseToFineSplit, coarse);
+      !st)
+  {
+    vtkErrorMacro(<< st.message());
+    return 0;
+  }
   vtkNew<vtkQuadTemplateArrangement> quads;
   quads->SetInputConnection(0, base->GetOutputPort(0));
   quads->SetPatchLayoutConnection(base->GetOutputPort(1));
-  quads->SetResolution(resolution);
+  quads->SetResolution(coarse);
   quads->SetMatchingMode(this->MatchingMode);
   quads->SetMu(this->Mu);
   quads->SetLambda(this->Lambda);
@@ -120,6 +128,8 @@ int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
   smoothing->SetFeaturesData(features);
   smoothing->SetSnapTolerance(this->SnapTolerance);
   smoothing->SetNumberOfIterations(this->NumberOfIterations);
+  smoothing->SetCoarseToFineSplit(this->CoarseToFineSplit);
+  smoothing->SetSplitIterations(this->SplitIterations);
   smoothing->SetConvergenceTolerance(this->ConvergenceTolerance);
   smoothing->SetRelaxationFactor(this->RelaxationFactor);
   smoothing->SetRectangleWeight(this->RectangleWeight);
@@ -150,6 +160,8 @@ void vtkTemplateQuadRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AdaptiveResolution: " << (this->AdaptiveResolution ? "On" : "Off") << "\n";
   os << indent << "RemoveDoublets: " << (this->RemoveDoublets ? "On" : "Off") << "\n";
   os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
+  os << indent << "CoarseToFineSplit: " << this->CoarseToFineSplit << "\n";
+  os << indent << "SplitIterations: " << this->SplitIterations << "\n";
   os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
   os << indent << "RelaxationFactor: " << this->RelaxationFactor << "\n";
   os << indent << "RectangleWeight: " << this->RectangleWeight << "\n";

@@ -72,6 +72,13 @@ public:
   /// Stage 4 (see vtkQuadMeshSmoothing). Defaults 60, 0.0075, 1, 0.95, 0.01.
   vtkSetClampMacro(NumberOfIterations, int, 0, 1000);
   vtkGetMacro(NumberOfIterations, int);
+  /// Coarse to fine (see vtkQuadMeshSmoothing): stage 3 at Resolution / CoarseToFineSplit (which
+  /// must divide it), stage 4 splitting every quad into CoarseToFineSplit x CoarseToFineSplit and
+  /// smoothing again, SplitIterations sweeps at most. Defaults 1 (off) and 10.
+  vtkSetClampMacro(CoarseToFineSplit, int, 1, 8);
+  vtkGetMacro(CoarseToFineSplit, int);
+  vtkSetClampMacro(SplitIterations, int, 0, 1000);
+  vtkGetMacro(SplitIterations, int);
   vtkSetClampMacro(ConvergenceTolerance, double, 0.0, 1.0);
   vtkGetMacro(ConvergenceTolerance, double);
   vtkSetClampMacro(RelaxationFactor, double, 0.01, 1.0);
@@ -104,6 +111,8 @@ protected:
   bool AdaptiveResolution = false;
   bool RemoveDoublets = true;
   int NumberOfIterations = 60;
+  int CoarseToFineSplit = 1;
+  int SplitIterations = 10;
   double ConvergenceTolerance = 0.0075;
   double RelaxationFactor = 1.0;
   double RectangleWeight = 0.95;

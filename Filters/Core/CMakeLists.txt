@@ -21,6 +21,7 @@ set(sources
   PatchLayout.cxx
   PositiveDefiniteSolver.cxx
   QuadDoublets.cxx
+  QuadMeshRefinement.cxx
   QuadMeshSmoothing.cxx
   QuadMeshStatistics.cxx
   QuadSurfaceDistance.cxx

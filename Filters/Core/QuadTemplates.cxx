@@ -174,6 +174,18 @@ int automaticTemplateResolution(int surfaceVertexCount, int baseTriangleCount)
   return std::clamp(2 * static_cast<int>(std::lround(n / 2.0)), 2, 64);
 }
 
+Status coarseTemplateResolution(int resolution, int split, int& coarse)
+{
+  coarse = resolution;
+  if (split < 1 || resolution % split != 0)
+  {
+    return Status::Error("the resolution " + std::to_string(resolution) +
+      " is not a multiple of the coarse-to-fine split " + std::to_string(split));
+  }
+  coarse = resolution / split;
+  return Status();
+}
+
 bool singularTemplateFits(int sab, int sbc, int sca)
 {
   return (sab + sbc + sca) % 2 == 0 && sab < sbc + sca && sbc < sca + sab && sca < sab + sbc;

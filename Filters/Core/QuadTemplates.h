@@ -16,6 +16,8 @@
 #ifndef tqm_QuadTemplates_h
 #define tqm_QuadTemplates_h
 
+#include "Status.h"
+
 #include <Eigen/Core>
 
 #include <array>
@@ -79,6 +81,10 @@ QuadTemplate regularTemplate(const std::vector<std::array<int, 3>>& triangles,
 /// times the surface's): a template pair of resolution n holds about n^2 points, so n is
 /// sqrt(#V / #triangles of T), rounded to an even number (singular templates need one), at least 2.
 int automaticTemplateResolution(int surfaceVertexCount, int baseTriangleCount);
+
+/// The resolution stage 3 lays its templates at when stage 4 splits every quad into split x split
+/// (coarse to fine) to reach `resolution`: resolution / split; fails unless split divides it.
+Status coarseTemplateResolution(int resolution, int split, int& coarse);
 
 /// Whether a triangle with these side segments can hold the singular template: an even sum, and
 /// each side shorter than the other two together.

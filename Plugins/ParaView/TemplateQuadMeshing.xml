@@ -458,6 +458,26 @@
           moved). Default 0.5.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="CoarseToFineSplit" command="SetCoarseToFineSplit"
+        number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="1" max="8"/>
+        <Documentation>
+          Coarse to fine: above 1, the input is smoothed, every quad is split into this many by
+          this many (new points placed in their quad, then onto the surface or their curve), and
+          the split mesh is smoothed again (Split Iterations sweeps at most). Feed it stage 3's
+          mesh at a correspondingly coarser resolution: the result has the quads of the finer one,
+          faster and squarer on large meshes (140K quads: stage 4 18 -> 5.6 s, 5.5 -> 4.3 degrees
+          from square at 4). A coarse mesh cannot hold thin parts of the surface, which the split
+          one then misses too: for large, finely sampled meshes. Default 1 (no split).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SplitIterations" command="SetSplitIterations"
+        number_of_elements="1" default_values="10">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>
+          With Coarse To Fine Split above 1: most sweeps over the split mesh. Default 10.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="JacobianFloor" command="SetJacobianFloor"
         number_of_elements="1" default_values="0.02" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="0.5"/>
@@ -632,6 +652,23 @@
         <Documentation>
           Stage 4: most smoothing sweeps (fewer once converged, see Convergence Tolerance).
           Default 60.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="CoarseToFineSplit" command="SetCoarseToFineSplit"
+        number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="1" max="8"/>
+        <Documentation>
+          Coarse to fine: above 1, stage 3 lays its templates at Resolution divided by this (which
+          must divide it), and stage 4 smooths them, splits every quad into this many by this
+          many and smooths again: faster and squarer on large, finely sampled meshes; thin parts a
+          coarse mesh cannot hold are missed. Default 1 (off).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SplitIterations" command="SetSplitIterations"
+        number_of_elements="1" default_values="10">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>
+          Stage 4, with Coarse To Fine Split above 1: most sweeps after the split. Default 10.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="ConvergenceTolerance" command="SetConvergenceTolerance"

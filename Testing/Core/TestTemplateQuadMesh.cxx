@@ -2,6 +2,7 @@
 #include "AdaptiveResolution.h"
 #include "BaseTriangulationConstruction.h"
 #include "NearestRectangle.h"
+#include "QuadMeshRefinement.h"
 #include "QuadMeshSmoothing.h"
 #include "QuadMeshStatistics.h"
 #include "QuadSurfaceDistance.h"
@@ -1463,4 +1464,100 @@ TEST(QuadMeshSmoothing, AveragingKeepsQuadsAboveTheJacobianFloor)
   };
   EXPECT_EQ(belowFloor(0.3, 0.3), 0);
   EXPECT_GT(belowFloor(0.0, 0.3), 0);
+}
+
+TEST(QuadMeshRefinement, SplitsTheCubesTemplatesIntoTheFinerOnes)
+{
+  // Templates nest: the cube's mesh at resolution 2, every quad split into 3 x 3, has the counts
+  // and the valences of its mesh at resolution 6; the new points on the cube's edges stay on them.
+  const test::MeshData box = test::cube(8);
+  Staged coarse, fine;
+  ASSERT_NO_FATAL_FAILURE(quadMesh(test::buildMesh(box),
+    test::cubeEdgeCurves(box),
+    2,
+    MatchingMode::MaximumWeightOfMaximumCardinality,
+    coarse));
+  ASSERT_NO_FATAL_FAILURE(quadMesh(test::buildMesh(box),
+    test::cubeEdgeCurves(box),
+    6,
+    MatchingMode::MaximumWeightOfMaximumCardinality,
+    fine));
+  const std::vector<std::vector<Eigen::Vector3d>> curves =
+    coarse.Stage2.Features.paths(coarse.Stage2.Mesh.positions());
+  const std::vector<PointConstraint> constraints = constraintsOf(coarse.Quads);
+  RefinedQuadMesh split;
+  ASSERT_TRUE(
+    refineQuadMesh(coarse.Quads.Points, coarse.Quads.Quads, constraints, curves, ontoCube, 3, split)
+      .ok());
+  ASSERT_EQ(split.Quads.size(), fine.Quads.Quads.size());
+  ASSERT_EQ(split.Points.size(), fine.Quads.Points.size());
+  const auto valences = [](size_t points, const std::vector<std::array<int, 4>>& quads)
+  {
+    std::vector<int> valence(points, 0);
+    for (const auto& q : quads)
+    {
+      for (int v : q)
+      {
+        ++valence[v];
+      }
+    }
+    std::map<int, int> histogram;
+    for (int d : valence)
+    {
+      ++histogram[d];
+    }
+    return histogram;
+  };
+  EXPECT_EQ(valences(split.Points.size(), split.Quads),
+    valences(fine.Quads.Points.size(), fine.Quads.Quads));
+  // Closed and consistently oriented: every directed edge once, its reverse once.
+  std::map<std::pair<int, int>, int> directed;
+  for (const auto& q : split.Quads)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      ++directed[{ q[c], q[(c + 1) % 4] }];
+    }
+  }
+  for (const auto& [edge, count] : directed)
+  {
+    ASSERT_EQ(count, 1);
+    ASSERT_EQ(directed.count({ edge.second, edge.first }), 1u);
+  }
+  int onEdges = 0;
+  for (size_t v = 0; v < split.Points.size(); ++v)
+  {
+    if (v < coarse.Quads.Points.size())
+    {
+      EXPECT_EQ(split.Points[v], coarse.Quads.Points[v]) << "coarse points stay";
+      EXPECT_EQ(split.Constraints[v].Kind, constraints[v].Kind);
+      continue;
+    }
+    EXPECT_NEAR(split.Points[v].cwiseAbs().maxCoeff(), 1.0, 1e-12) << "off the cube";
+    const bool onCubeEdge = (split.Points[v].array().abs() > 1.0 - 1e-12).count() >= 2;
+    EXPECT_EQ(split.Constraints[v].Kind >= 0, onCubeEdge) << split.Points[v].transpose();
+    onEdges += split.Constraints[v].Kind >= 0;
+    // Its parent quad's bilinear map puts it there (before the projection, here a no-op inside
+    // a face).
+    EXPECT_GE(split.ParentQuad[v], 0);
+  }
+  EXPECT_EQ(onEdges, 12 * 2 * 2); // 12 edges of the cube, 2 quad edges each, 2 new points each
+  QuadMesh smoothable = fine.Quads;
+  smoothable.Points = split.Points;
+  smoothable.Quads = split.Quads;
+  EXPECT_GT(cornerQuality(smoothable).second, 0.0) << "no corner folded";
+  EXPECT_LT(cornerQuality(smoothable).first, 1.0) << "the cube's faces split into square grids";
+
+  // k = 1 is the mesh itself; k = 0 and a constraint naming no polyline are errors.
+  ASSERT_TRUE(
+    refineQuadMesh(coarse.Quads.Points, coarse.Quads.Quads, constraints, curves, ontoCube, 1, split)
+      .ok());
+  EXPECT_EQ(split.Points, coarse.Quads.Points);
+  EXPECT_EQ(split.Quads, coarse.Quads.Quads);
+  EXPECT_FALSE(
+    refineQuadMesh(coarse.Quads.Points, coarse.Quads.Quads, constraints, curves, ontoCube, 0, split)
+      .ok());
+  EXPECT_FALSE(
+    refineQuadMesh(coarse.Quads.Points, coarse.Quads.Quads, constraints, {}, ontoCube, 2, split)
+      .ok());
 }

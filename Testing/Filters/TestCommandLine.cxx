@@ -327,6 +327,8 @@ TEST(tqmesh, WritesTheQuadMesh)
          "--rectangle-weight 1.5",
          "--convergence 2",
          "--flip-angle 45",
+         "--coarse-to-fine 1.5",
+         "--split-iterations -1",
          "--harmonic-fields" })
   {
     const CommandResult wrong =
@@ -355,6 +357,37 @@ TEST(tqmesh, StopsSmoothingOnceConverged)
   };
   EXPECT_EQ(sweeps("0"), 8);
   EXPECT_EQ(sweeps("1"), 2);
+}
+
+TEST(tqmesh, SmoothsCoarseToFine)
+{
+  // --coarse-to-fine 2 at resolution 4: stage 3 at 2, its quads split into 2 x 2 by stage 4 (the
+  // counts of resolution 4: 64 per pair, 48 per unpaired triangle); a split that does not divide
+  // the resolution is refused, and no file is left.
+  const std::string output = scratchFile("split.vtp"), stats = scratchFile("split.json");
+  const std::string inputs =
+    dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json");
+  const CommandResult run = runTqmesh(inputs + " --resolution 4 --coarse-to-fine 2 -o " + output +
+    " --stats " + stats + " --split-iterations 5");
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  std::ifstream in(stats);
+  Json::Value report;
+  in >> report;
+  const Json::Value& q = report["quads"];
+  EXPECT_EQ(
+    q["quads"].asInt(), 16 * q["matchedPairs"].asInt() + 12 * q["unmatchedTriangles"].asInt());
+  EXPECT_EQ(report["quality"]["scaledJacobianBelow0"].asInt(), 0);
+  std::string error;
+  auto mesh = tqmesh::readMesh(output, error);
+  ASSERT_TRUE(mesh) << error;
+  EXPECT_LE(mesh->GetFieldData()->GetArray("SmoothingIterations")->GetComponent(0, 0), 5);
+  const std::string never = scratchFile("never-split.vtp");
+  const CommandResult wrong = runTqmesh(inputs + " --resolution 4 --coarse-to-fine 3 -o " + never);
+  EXPECT_NE(wrong.ExitCode, 0);
+  EXPECT_EQ(std::count(wrong.Err.begin(), wrong.Err.end(), '\n'), 1) << wrong.Err;
+  EXPECT_NE(wrong.Err.find("not a multiple of the coarse-to-fine split 3"), std::string::npos)
+    << wrong.Err;
+  EXPECT_FALSE(std::ifstream(never).good());
 }
 
 TEST(tqmesh, RunsTheWholePipelineByDefault)

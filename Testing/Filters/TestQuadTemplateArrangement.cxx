@@ -537,16 +537,28 @@ TEST(vtkQuadTemplateArrangement, ConvexPairsGiveSquarerQuads)
   EXPECT_LE(convex.FoldedCorners, any.FoldedCorners);
 }
 
+namespace
+{
+/// Stage 4 on `quads`, with the surface and features they were made for.
+vtkSmartPointer<vtkQuadMeshSmoothing> smoothingOf(vtkPolyData* quads,
+  vtkPolyData* mesh,
+  vtkPolyData* features)
+{
+  auto smoothing = vtkSmartPointer<vtkQuadMeshSmoothing>::New();
+  smoothing->SetInputData(0, quads);
+  smoothing->SetSurfaceData(mesh);
+  smoothing->SetFeaturesData(features);
+  return smoothing;
+}
+} // namespace
+
 TEST(vtkQuadMeshSmoothing, SmoothsWithoutFoldingAndKeepsTheCurves)
 {
   auto mesh = readHexnut();
   auto features = readHexnutFeatures(mesh);
   auto quads = templateQuadMesh(mesh, features, 4);
   const QuadStats before = expectValidQuadMesh(quads, 0, true, "hexnut, stage 3");
-  vtkNew<vtkQuadMeshSmoothing> smoothing;
-  smoothing->SetInputData(0, quads);
-  smoothing->SetSurfaceData(mesh);
-  smoothing->SetFeaturesData(features);
+  auto smoothing = smoothingOf(quads, mesh, features);
   ASSERT_EQ(smoothing->GetExecutive()->Update(), 1);
   vtkPolyData* smoothed = smoothing->GetOutput();
   ASSERT_EQ(smoothed->GetNumberOfCells(), quads->GetNumberOfCells());
@@ -570,6 +582,81 @@ TEST(vtkQuadMeshSmoothing, SmoothsWithoutFoldingAndKeepsTheCurves)
   {
     EXPECT_NE(os.str().find(name), std::string::npos) << name;
   }
+}
+
+TEST(vtkQuadMeshSmoothing, SmoothsCoarseToFine)
+{
+  // The hex nut's templates at resolution 2, smoothed, split into 2 x 2 and smoothed again: the
+  // quads of resolution 4, valid, with the curves reproduced (their new points on them), the
+  // arrays carried over, and squarer than stage 3's at resolution 4.
+  auto mesh = readHexnut();
+  auto features = readHexnutFeatures(mesh);
+  auto coarse = templateQuadMesh(mesh, features, 2);
+  auto fine = templateQuadMesh(mesh, features, 4);
+  const QuadStats stage3 = expectValidQuadMesh(fine, 0, true, "hexnut, stage 3");
+  auto smoothing = smoothingOf(coarse, mesh, features);
+  smoothing->SetCoarseToFineSplit(2);
+  ASSERT_EQ(smoothing->GetExecutive()->Update(), 1);
+  vtkPolyData* split = smoothing->GetOutput();
+  ASSERT_EQ(split->GetNumberOfCells(), 4 * coarse->GetNumberOfCells());
+  EXPECT_EQ(split->GetNumberOfCells(), fine->GetNumberOfCells());
+  EXPECT_EQ(split->GetNumberOfPoints(), fine->GetNumberOfPoints());
+  const QuadStats after = expectValidQuadMesh(split, 0, true, "hexnut, coarse to fine");
+  EXPECT_LT(after.MeanAngleDeviation, stage3.MeanAngleDeviation - 3.0);
+  EXPECT_EQ(after.FoldedCorners, 0);
+  expectCurvesReproduced(split, mesh, features, 4, "hexnut, coarse to fine");
+  for (const char* name : { "BaseTriangle", "TemplateType", "TemplatePatch" })
+  {
+    vtkDataArray* array = split->GetCellData()->GetArray(name);
+    ASSERT_NE(array, nullptr) << name;
+    EXPECT_EQ(array->GetComponent(7, 0), coarse->GetCellData()->GetArray(name)->GetComponent(1, 0))
+      << name << ": quad 1's four quads have its values";
+  }
+  vtkDataArray* base = split->GetPointData()->GetArray("BaseVertex");
+  int baseVertices = 0;
+  for (vtkIdType v = 0; v < split->GetNumberOfPoints(); ++v)
+  {
+    baseVertices += base->GetComponent(v, 0) >= 0;
+  }
+  vtkDataArray* coarseBase = coarse->GetPointData()->GetArray("BaseVertex");
+  int coarseBaseVertices = 0;
+  for (vtkIdType v = 0; v < coarse->GetNumberOfPoints(); ++v)
+  {
+    coarseBaseVertices += coarseBase->GetComponent(v, 0) >= 0;
+  }
+  EXPECT_EQ(baseVertices, coarseBaseVertices);
+  vtkFieldData* fd = split->GetFieldData();
+  EXPECT_GT(fd->GetArray("CoarseSmoothingIterations")->GetComponent(0, 0), 0);
+  EXPECT_GT(fd->GetArray("SmoothingIterations")->GetComponent(0, 0), 0);
+  EXPECT_LE(fd->GetArray("SmoothingIterations")->GetComponent(0, 0), 10);
+  EXPECT_NE(fd->GetArray("PairCount"), nullptr) << "stage 3's counts kept";
+  vtkNew<vtkQuadMeshQuality> quality;
+  quality->SetInputData(0, split);
+  quality->SetSurfaceData(mesh);
+  ASSERT_EQ(quality->GetExecutive()->Update(), 1);
+  EXPECT_GT(
+    quality->GetOutput()->GetFieldData()->GetArray("MinScaledJacobian")->GetComponent(0, 0), 0.0);
+  std::ostringstream os;
+  smoothing->Print(os);
+  EXPECT_NE(os.str().find("CoarseToFineSplit: 2\n"), std::string::npos);
+  EXPECT_NE(os.str().find("SplitIterations: 10\n"), std::string::npos);
+
+  // The remesher lays the templates at Resolution / CoarseToFineSplit, which must divide it.
+  vtkNew<vtkTemplateQuadRemesher> remesher;
+  remesher->SetInputData(0, mesh);
+  remesher->SetFeaturesData(features);
+  remesher->SetResolution(4);
+  remesher->SetCoarseToFineSplit(2);
+  ASSERT_EQ(remesher->GetExecutive()->Update(), 1);
+  EXPECT_EQ(remesher->GetOutput()->GetNumberOfCells(), fine->GetNumberOfCells());
+  remesher->SetCoarseToFineSplit(3);
+  vtkNew<ErrorCatcher> errors;
+  errors->watch(remesher);
+  EXPECT_EQ(remesher->GetExecutive()->Update(), 0);
+  EXPECT_EQ(remesher->GetOutput()->GetNumberOfCells(), 0);
+  EXPECT_NE(
+    errors->Messages.find("not a multiple of the coarse-to-fine split 3"), std::string::npos)
+    << errors->Messages;
 }
 
 TEST(vtkTemplateQuadRemesher, OneFilterFromTrianglesToSmoothedQuads)

@@ -1,7 +1,8 @@
 // The whole pipeline (vtkTemplateQuadRemesher: stages 1-4) on shared meshes with 80 farthest-point
 // sites, at the automatic resolution (about half the input's vertices in quads), and armadillo also
 // at resolution 6, the goal's ~5K quads; and on a CAD model with its shared crease curves (whose
-// base triangulation gets edge flips):
+// base triangulation gets edge flips); and the 288K case coarse to fine (templates at a quarter
+// of the resolution, stage 4 splitting every quad into 4 x 4):
 //
 //   build/Utilities/Benchmarks/BenchmarkTemplateQuadRemesher --benchmark_repetitions=3
 //
@@ -20,13 +21,15 @@ namespace
 {
 using namespace tqm::benchmarks;
 
-/// Remeshes `mesh` with `features` at `resolution` (0: automatic).
+/// Remeshes `mesh` with `features` at `resolution` (0: automatic), coarse to fine by Split.
+template<int Split>
 void run(benchmark::State& state, vtkPolyData* mesh, vtkPolyData* features, int resolution)
 {
   vtkNew<vtkTemplateQuadRemesher> remesher;
   remesher->SetInputData(0, mesh);
   remesher->SetFeaturesData(features);
   remesher->SetResolution(resolution);
+  remesher->SetCoarseToFineSplit(Split);
   for (auto _ : state)
   {
     remesher->Modified();
@@ -41,9 +44,13 @@ void run(benchmark::State& state, vtkPolyData* mesh, vtkPolyData* features, int 
 }
 
 /// `name` with the feature file `features` (or 80 farthest sites when null) at `resolution`.
-const auto Remesh = onSharedInput<run>;
+const auto Remesh = onSharedInput<run<1>>;
+const auto RemeshCoarseToFine = onSharedInput<run<4>>;
 } // namespace
 
 TQM_BENCHMARK_SHARED_INPUTS(Remesh);
+BENCHMARK_CAPTURE(RemeshCoarseToFine, fertility_loop3_288K_80sites, "fertility.off", 3, nullptr, 0)
+  ->Unit(benchmark::kMillisecond)
+  ->Iterations(1);
 
 BENCHMARK_MAIN();

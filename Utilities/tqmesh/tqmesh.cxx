@@ -48,7 +48,7 @@ const char* const usage =
   "              [--patches PATCHES.vtp]\n"
   "              [--stats STATS.json] [--screenshot PNG] [--harmonic-fields]\n"
   "              [--snap-tolerance T] [--max-surface-distance D] [--rectangle-weight W]\n"
-  "              [--flip-angle A]\n"
+  "              [--flip-angle A] [--coarse-to-fine K] [--split-iterations N]\n"
   "\n"
   "  INPUT               triangle mesh: .obj .ply .stl .vtp .vtk .off, or any of them .gz\n"
   "  -f FEATURES         feature file: .json ({\"sites\": [...], \"curves\": [[...], ...]}) or "
@@ -62,6 +62,11 @@ const char* const usage =
   "  --convergence C     smoothing has converged when the points move less than C of the\n"
   "                      mean edge per sweep (on average over a solved and a local sweep);\n"
   "                      0: every sweep runs [0.0075]\n"
+  "  --coarse-to-fine K  lay the templates at 1/K of the resolution, smooth, split every quad\n"
+  "                      into K x K and smooth again (--split-iterations sweeps at most): for\n"
+  "                      large finely sampled meshes, faster and squarer; thin parts a coarse\n"
+  "                      mesh cannot hold are missed. K must divide the resolution, 1-8 [1]\n"
+  "  --split-iterations N  most smoothing sweeps after the split, 0-1000 [10]\n"
   "  --max-surface-distance D  no smoothing move leaves an input vertex farther than D from\n"
   "                      the quads (relative to the bounding-box diagonal; 0: no limit) [0.01]\n"
   "  --rectangle-weight W  smoothing toward each quad's nearest rectangle (square corners)\n"
@@ -103,6 +108,8 @@ struct Options
   std::string Matching = "default";
   int Resolution = 0; // automatic
   int Iterations = 60;
+  int CoarseToFineSplit = 1;
+  int SplitIterations = 10;
   double Convergence = 0.0075;
   double Mu = 0.8, Lambda = 10.0;
   bool HarmonicFields = false;
@@ -117,7 +124,8 @@ struct Options
 
 bool parseArguments(int argc, char* argv[], Options& options, std::string& error)
 {
-  std::string tolerance, resolution, mu, lambda, iterations, convergence, distance, rectangle, flip;
+  std::string tolerance, resolution, mu, lambda, iterations, convergence, distance, rectangle, flip,
+    split, splitIterations;
   const std::map<std::string, std::string*> valued = { { "-f", &options.Features },
     { "--features", &options.Features },
     { "-o", &options.Output },
@@ -135,7 +143,9 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     { "--convergence", &convergence },
     { "--max-surface-distance", &distance },
     { "--rectangle-weight", &rectangle },
-    { "--flip-angle", &flip } };
+    { "--flip-angle", &flip },
+    { "--coarse-to-fine", &split },
+    { "--split-iterations", &splitIterations } };
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
@@ -205,7 +215,8 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     error = "unknown stage '" + options.Stage + "' (available: harmonic, base, quads, smooth)";
     return false;
   }
-  double n = options.Resolution, sweeps = options.Iterations;
+  double n = options.Resolution, sweeps = options.Iterations, k = options.CoarseToFineSplit,
+         fineSweeps = options.SplitIterations;
   if ((!tolerance.empty() && !number(tolerance, "--snap-tolerance", 0, 1, options.SnapTolerance)) ||
     (!resolution.empty() && !number(resolution, "--resolution", 1, 64, n)) ||
     (!mu.empty() && !number(mu, "--mu", 0, 1, options.Mu)) ||
@@ -216,18 +227,28 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
       !number(distance, "--max-surface-distance", 0, 1, options.MaxSurfaceDistance)) ||
     (!rectangle.empty() &&
       !number(rectangle, "--rectangle-weight", 0, 1, options.RectangleWeight)) ||
-    (!flip.empty() && !number(flip, "--flip-angle", 90, 360, options.FlipAngle)))
+    (!flip.empty() && !number(flip, "--flip-angle", 90, 360, options.FlipAngle)) ||
+    (!split.empty() && !number(split, "--coarse-to-fine", 1, 8, k)) ||
+    (!splitIterations.empty() &&
+      !number(splitIterations, "--split-iterations", 0, 1000, fineSweeps)))
   {
     return false;
   }
-  if (n != static_cast<int>(n) || sweeps != static_cast<int>(sweeps))
+  for (const auto& [value, name] : { std::pair<double, const char*>(n, "--resolution"),
+         { sweeps, "--iterations" },
+         { k, "--coarse-to-fine" },
+         { fineSweeps, "--split-iterations" } })
   {
-    error = std::string(n != static_cast<int>(n) ? "--resolution" : "--iterations") +
-      " needs a whole number";
-    return false;
+    if (value != static_cast<int>(value))
+    {
+      error = std::string(name) + " needs a whole number";
+      return false;
+    }
   }
   options.Resolution = static_cast<int>(n);
   options.Iterations = static_cast<int>(sweeps);
+  options.CoarseToFineSplit = static_cast<int>(k);
+  options.SplitIterations = static_cast<int>(fineSweeps);
   if (options.Matching != "default" && options.Matching != "weight" &&
     options.Matching != "cardinality")
   {
@@ -406,10 +427,18 @@ int main(int argc, char* argv[])
   {
     quads->SetInputConnection(0, base->GetOutputPort(0));
     quads->SetPatchLayoutConnection(base->GetOutputPort(1));
-    quads->SetResolution(options.Resolution > 0
-        ? options.Resolution
-        : tqm::automaticTemplateResolution(static_cast<int>(mesh->GetNumberOfPoints()),
-            static_cast<int>(base->GetOutput()->GetNumberOfPolys())));
+    const int resolution = options.Resolution > 0
+      ? options.Resolution
+      : tqm::automaticTemplateResolution(static_cast<int>(mesh->GetNumberOfPoints()),
+          static_cast<int>(base->GetOutput()->GetNumberOfPolys()));
+    // Coarse to fine: stage 3 at the coarse resolution, stage 4 splits the quads.
+    int coarse = resolution;
+    const int split = options.Stage == "smooth" ? options.CoarseToFineSplit : 1;
+    if (const tqm::Status st = tqm::coarseTemplateResolution(resolution, split, coarse); !st)
+    {
+      return fail(st.message());
+    }
+    quads->SetResolution(coarse);
     quads->SetMatchingMode(options.Matching == "cardinality"
         ? vtkQuadTemplateArrangement::MAXIMUM_CARDINALITY
         : (options.Matching == "weight"
@@ -437,6 +466,8 @@ int main(int argc, char* argv[])
     smoothing->SetFeaturesData(features);
     smoothing->SetSnapTolerance(options.SnapTolerance);
     smoothing->SetNumberOfIterations(options.Iterations);
+    smoothing->SetCoarseToFineSplit(options.CoarseToFineSplit);
+    smoothing->SetSplitIterations(options.SplitIterations);
     smoothing->SetConvergenceTolerance(options.Convergence);
     smoothing->SetMaxSurfaceDistance(options.MaxSurfaceDistance);
     smoothing->SetRectangleWeight(options.RectangleWeight);
