@@ -199,6 +199,7 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   options.Tolerance = this->ConvergenceTolerance;
   options.MaxSurfaceDistance = this->MaxSurfaceDistance * mesh.boundingBoxDiagonal();
   options.RectangleWeight = this->RectangleWeight;
+  options.SizeCompensation = this->SizeCompensation;
   options.SolveInterval = this->SolveInterval;
   options.UntangleSweeps = this->UntangleSweeps;
   options.PoorQuadJacobian = this->PoorQuadJacobian;
@@ -274,6 +275,7 @@ void vtkQuadMeshSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
   os << indent << "MaxSurfaceDistance: " << this->MaxSurfaceDistance << "\n";
   os << indent << "RectangleWeight: " << this->RectangleWeight << "\n";
+  os << indent << "SizeCompensation: " << this->SizeCompensation << "\n";
   os << indent << "SolveInterval: " << this->SolveInterval << "\n";
   os << indent << "UntangleSweeps: " << this->UntangleSweeps << "\n";
   os << indent << "PoorQuadJacobian: " << this->PoorQuadJacobian << "\n";

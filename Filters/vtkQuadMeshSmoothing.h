@@ -115,6 +115,15 @@ public:
   ///@}
 
   ///@{
+  /// Each quad's pull toward its rectangle is weighted by (mean quad area / its area) to this
+  /// power, within [1/4, 4]: the pull grows with a quad's area, and without the weight the
+  /// smoothing gives up small quads' shapes (narrow patches, around extraordinary points) for
+  /// large ones'. Range [0, 2], default 0.75 (0: every quad alike).
+  vtkSetClampMacro(SizeCompensation, double, 0.0, 2.0);
+  vtkGetMacro(SizeCompensation, double);
+  ///@}
+
+  ///@{
   /// Coarse to fine: with CoarseToFineSplit k > 1, the input is smoothed (NumberOfIterations
   /// sweeps at most), every quad is split into k x k (new points placed bilinearly in their quad,
   /// then onto the surface or onto their curve) and the split mesh is smoothed again
@@ -160,6 +169,7 @@ protected:
   double ConvergenceTolerance = 0.0075;
   double MaxSurfaceDistance = 0.01;
   double RectangleWeight = 0.95;
+  double SizeCompensation = 0.75;
   int SolveInterval = 2;
   int UntangleSweeps = 10;
   double PoorQuadJacobian = 0.5;

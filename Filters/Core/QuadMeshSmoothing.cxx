@@ -530,6 +530,26 @@ private:
     const int m = static_cast<int>(this->Quads.size());
     this->Rectangles.Offsets.resize(m);
     this->Rectangles.Fitted.assign(m, 0);
+    this->Rectangles.Weight.assign(m, 1.0);
+    if (this->Options.SizeCompensation > 0.0 && m > 0)
+    {
+      // A quad's pull scales with its area (its corners' offsets squared): weighted back by the
+      // mean area over its own, small quads' shapes count as much as large ones'.
+      std::vector<double> area(m);
+      double mean = 0.0;
+      for (int q = 0; q < m; ++q)
+      {
+        area[q] = vectorArea(this->Points, this->Quads[q]).norm();
+        mean += area[q] / m;
+      }
+      constexpr double bound = 4.0; // 10 let one of stage 3's folds on fandisk stay
+      for (int q = 0; q < m; ++q)
+      {
+        const double ratio = area[q] > 0.0 ? mean / area[q] : bound;
+        this->Rectangles.Weight[q] =
+          std::clamp(std::pow(ratio, this->Options.SizeCompensation), 1.0 / bound, bound);
+      }
+    }
     for (int q = 0; q < m; ++q)
     {
       this->measure(q);
@@ -577,17 +597,22 @@ private:
       return this->neighborAverage(v);
     }
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    double weights = 0.0;
     for (int q : around)
     {
       const auto& quad = this->Quads[q];
-      sum += this->centroid(q) +
-        this->Rectangles.Offsets[q][std::find(quad.begin(), quad.end(), v) - quad.begin()];
+      const double f = this->Rectangles.Weight[q];
+      sum += f *
+        (this->centroid(q) +
+          this->Rectangles.Offsets[q][std::find(quad.begin(), quad.end(), v) - quad.begin()]);
+      weights += f;
     }
-    // Weighted as in the solved sweeps' energy (TangentPlaneSystem): each edge 1 - w, each quad w;
+    // Weighted as in the solved sweeps' energy (TangentPlaneSystem): each edge 1 - w, each quad w
+    // times its size compensation;
     // so a free point heads for the same place in both. (A curve point's edges are those along its
     // curve only, so its quads weigh more: 0.97 at w = 0.95 inside a curve.)
     const double edges = (1.0 - w) * static_cast<double>(this->Neighbors[v].size());
-    const double quads = w * static_cast<double>(around.size());
+    const double quads = w * weights;
     return (edges * this->neighborAverage(v) + w * sum) / (edges + quads);
   }
 
@@ -1000,6 +1025,10 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
   if (!(options.RectangleWeight >= 0.0 && options.RectangleWeight <= 1.0))
   {
     return Status::Error("the rectangle weight must be in [0, 1]");
+  }
+  if (!(options.SizeCompensation >= 0.0 && options.SizeCompensation <= 2.0))
+  {
+    return Status::Error("the size compensation must be in [0, 2]");
   }
   if (!(options.SolveTolerance > 0.0 && options.SolveTolerance < 1.0))
   {

@@ -79,6 +79,14 @@ struct QuadMeshSmoothingOptions
   /// 18.9 -> 19.2. 1 leaves the edges uneven (fandisk 22.5, mech-holes-shark 17.0); 0.90-0.94
   /// keep one of stage 3's folds on fandisk (a sliver over an unmarked crease), 0.95-0.97 none.
   double RectangleWeight = 0.95;
+  /// Each quad's pull toward its rectangle is weighted by (mean quad area / its area) to this
+  /// power, within [1/4, 4], in [0, 2]; 0: every quad alike. The pull grows with a quad's area, so
+  /// alike the averaging gave up the shapes of small quads (narrow patches, around extraordinary
+  /// points) for those of large ones: at 0.75 against 0, mean corner deviation fandisk 13.91 ->
+  /// 12.28 degrees, rocker-arm 8.32 -> 7.86 and 5.98 -> 5.65, armadillo 6.20 -> 5.81, eight 4.19 ->
+  /// 3.91, fertility 7.80 -> 7.68 and Loop-subdivided 3 times 5.54 -> 4.98, bunny 5.62 -> 5.69;
+  /// 0.5 and 1 were 2 and 1 degrees worse summed over the nine shared cases, 1.5 worse still.
+  double SizeCompensation = 0.75;
   /// Sweeps of local moves for the points of folded or nearly folded quads (worst scaled
   /// Jacobian below 0.05) before the averaging, and of poor quads too (below PoorQuadJacobian)
   /// after it.

@@ -133,6 +133,7 @@ bool TangentPlaneSystem::solve(const std::vector<Eigen::Vector3d>& points,
       continue;
     }
     const auto& quad = this->Quads[q];
+    const double wq = w * (rectangles.Weight.empty() ? 1.0 : rectangles.Weight[q]);
     const Eigen::Vector3d centroid = quadCentroid(points, quad);
     for (int c = 0; c < 4; ++c)
     {
@@ -142,12 +143,12 @@ bool TangentPlaneSystem::solve(const std::vector<Eigen::Vector3d>& points,
         continue;
       }
       b.segment<2>(2 * i) -=
-        w * frame[i].transpose() * (points[quad[c]] - centroid - rectangles.Offsets[q][c]);
+        wq * frame[i].transpose() * (points[quad[c]] - centroid - rectangles.Offsets[q][c]);
       for (int d = 0; d < 4; ++d)
       {
         if (this->QuadSlot[q][4 * c + d] >= 0)
         {
-          weight[this->QuadSlot[q][4 * c + d]] += w * ((c == d ? 1.0 : 0.0) - 0.25);
+          weight[this->QuadSlot[q][4 * c + d]] += wq * ((c == d ? 1.0 : 0.0) - 0.25);
         }
       }
     }

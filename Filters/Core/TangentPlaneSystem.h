@@ -1,9 +1,10 @@
 // TangentPlaneSystem: the linear system of stage 4's solved sweeps. The free points move in their
 // tangent planes (two unknowns each) to the minimum of
 //   (1 - w) * sum over edges of |p_u - p_v|^2
-//   + w * sum over the fitted quads of sum over corners |p_c - centroid - offset_c|^2,
+//   + w * sum over the fitted quads of f_q sum over corners |p_c - centroid - offset_c|^2,
 // the other points held: the first term evens the edges, the second pulls every quad toward a
-// rectangle shape fitted to it (NearestRectangle) and carried with its centroid. The scalar weight
+// rectangle shape fitted to it (NearestRectangle) and carried with its centroid, f_q the quad's
+// factor (RectangleShapes::Weight). The scalar weight
 // between two points never changes (but for which quads are fitted); only the tangent frames do.
 // So the pattern (per unknown, its partners: its slots), and which slot every edge's and every
 // quad's weights go to, are found once; each solve fills in the weights and runs conjugate
@@ -26,12 +27,13 @@ inline Eigen::Vector3d quadCentroid(const std::vector<Eigen::Vector3d>& points,
   return (points[quad[0]] + points[quad[1]] + points[quad[2]] + points[quad[3]]) / 4.0;
 }
 
-/// Per quad, the shape it is pulled toward: its corners less their centroid, and whether it has
-/// one.
+/// Per quad, the shape it is pulled toward: its corners less their centroid, whether it has one,
+/// and a factor on its pull (none: 1).
 struct RectangleShapes
 {
   std::vector<std::array<Eigen::Vector3d, 4>> Offsets;
   std::vector<char> Fitted;
+  std::vector<double> Weight;
 };
 
 class TangentPlaneSystem

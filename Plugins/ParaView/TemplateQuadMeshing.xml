@@ -458,6 +458,16 @@
           moved). Default 0.5.
         </Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="SizeCompensation" command="SetSizeCompensation"
+        number_of_elements="1" default_values="0.75" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="2"/>
+        <Documentation>
+          Each quad's pull toward its rectangle is weighted by (mean quad area / its area) to this
+          power, within [1/4, 4]: the pull grows with a quad's area, and without the weight the
+          smoothing gives up small quads' shapes (narrow patches, around extraordinary points)
+          for large ones'. Default 0.75; 0 weighs every quad alike.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="CoarseToFineSplit" command="SetCoarseToFineSplit"
         number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="1" max="8"/>

@@ -1219,8 +1219,59 @@ TEST(QuadMeshSmoothing, RectanglesKeepTheCornersSquareWhereAveragingEvensTheEdge
   EXPECT_GT(averaged, 5.0);
   EXPECT_LT(squared, 0.7 * averaged);
   // The grid itself is the fixed point of the rectangles alone (the only one: straight lines
-  // between the border's points).
-  EXPECT_LT(rectangles, 0.5);
+  // between the border's points); the size compensation weighs the narrow columns up to 4 times
+  // the wide ones, which slows the approach (0.46 degrees left after 200 sweeps without it, 0.50
+  // with it).
+  EXPECT_LT(rectangles, 0.6);
+}
+
+TEST(QuadMeshSmoothing, SizeCompensationKeepsSmallQuadsSquare)
+{
+  // A flat grid whose rows and columns crowd toward one corner (quads from 0.01 to 1.8 times the
+  // mean area), shaken, its border fixed: with every quad's pull alike the averaging squares the
+  // large quads at the small ones' expense; weighted by the mean area over their own, the small
+  // quads come out squarer.
+  const int side = 11;
+  FlatGrid grid(side);
+  for (auto& p : grid.Points)
+  {
+    const double s = p.x() / (side - 1), t = p.y() / (side - 1);
+    p.x() = (side - 1) * s * s;
+    p.y() = (side - 1) * t * t;
+  }
+  const auto smallQuadsDeviation = [&](double compensation)
+  {
+    std::vector<Eigen::Vector3d> points = grid.shaken(0.05);
+    QuadMeshSmoothingOptions options;
+    options.SizeCompensation = compensation;
+    grid.smooth(points, options);
+    double sum = 0.0;
+    int count = 0;
+    for (const auto& q : grid.Quads)
+    {
+      if (grid.Points[q[2]].x() > 1.5 || grid.Points[q[2]].y() > 1.5)
+      {
+        continue; // the small quads only: the 3 x 3 nearest the crowded corner
+      }
+      for (int c = 0; c < 4; ++c)
+      {
+        const double sine = cornerScaledJacobian(points, q, c, Eigen::Vector3d::UnitZ());
+        sum += 90.0 - std::asin(std::clamp(sine, -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
+        ++count;
+      }
+    }
+    return sum / count;
+  };
+  const double alike = smallQuadsDeviation(0.0), compensated = smallQuadsDeviation(0.75);
+  std::cout << "small quads' mean corner deviation: alike " << alike << ", compensated "
+            << compensated << " degrees\n";
+  EXPECT_LT(compensated, 0.8 * alike);
+  QuadMeshSmoothingOptions wrong;
+  wrong.SizeCompensation = 3.0;
+  std::vector<Eigen::Vector3d> points = grid.Points;
+  QuadMeshSmoothingReport report;
+  EXPECT_FALSE(
+    smoothQuadMesh(points, grid.Quads, grid.Constraints, {}, ontoPlane, {}, wrong, report).ok());
 }
 
 TEST(QuadMeshSmoothing, StopsOnceTheMeanMoveIsBelowTheTolerance)
