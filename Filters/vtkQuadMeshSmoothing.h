@@ -132,12 +132,13 @@ public:
   /// finer one (but where a doublet was fixed). The smoothing's rectangle fits settle slowly on
   /// large meshes, sweeps on the coarse mesh cost k^2 times less, and the split mesh starts near
   /// its rest: fertility Loop-subdivided 3 times (140K quads), k = 4 and 10 sweeps after the
-  /// split: stage 4 18.0 -> 5.6 s and mean corner deviation 5.54 -> 4.30 degrees. But a coarse
+  /// split: stage 4 19.0 -> 6.1 s and mean corner deviation 4.98 -> 3.94 degrees. But a coarse
   /// mesh cannot hold thin parts of the surface, which the split mesh then misses too (armadillo
   /// and camelhead, k = 2 from resolution 6 and 8: Hausdorff distance 1.09 and 1.74 % of the
-  /// diagonal), and the split of a nearly degenerate quad can fold on a curved surface (the
-  /// 140K-quad case at k = 2: 5 inverted quads): for large meshes finely sampled. Ranges [1, 8]
-  /// and [0, 1000], defaults 1 (the input's quads, smoothed) and 10.
+  /// diagonal), and the split of a nearly degenerate quad, or of one spanning a sharp ridge, can
+  /// fold where the untangling cannot open it (that 140K-quad case: 3 inverted quads at k = 4;
+  /// rocker-arm Loop-subdivided twice: 9): no guarantee against folds, for large meshes finely
+  /// sampled. Ranges [1, 8] and [0, 1000], defaults 1 (the input's quads, smoothed) and 10.
   vtkSetClampMacro(CoarseToFineSplit, int, 1, 8);
   vtkGetMacro(CoarseToFineSplit, int);
   vtkSetClampMacro(SplitIterations, int, 0, 1000);

@@ -476,9 +476,11 @@
           this many (new points placed in their quad, then onto the surface or their curve), and
           the split mesh is smoothed again (Split Iterations sweeps at most). Feed it stage 3's
           mesh at a correspondingly coarser resolution: the result has the quads of the finer one,
-          faster and squarer on large meshes (140K quads: stage 4 18 -> 5.6 s, 5.5 -> 4.3 degrees
+          faster and squarer on large meshes (140K quads: stage 4 19 -> 6.1 s, 5.0 -> 3.9 degrees
           from square at 4). A coarse mesh cannot hold thin parts of the surface, which the split
-          one then misses too: for large, finely sampled meshes. Default 1 (no split).
+          one then misses too, and a split coarse quad can fold where the smoothing cannot open it
+          (3 inverted quads in that case): no guarantee against folds, for large, finely sampled
+          meshes. Default 1 (no split).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="SplitIterations" command="SetSplitIterations"
