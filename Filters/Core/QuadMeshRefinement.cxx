@@ -82,25 +82,19 @@ Status refineQuadMesh(const std::vector<Eigen::Vector3d>& points,
     refined.ParentCoordinates.emplace_back(u, v);
   };
   const int n = static_cast<int>(points.size());
-  constexpr std::array<std::array<double, 2>, 4> cornerUV{
-    { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } }
-  };
   for (size_t q = 0; q < quads.size(); ++q)
   {
-    for (int c = 0; c < 4; ++c)
+    for (int v : quads[q])
     {
-      const int v = quads[q][c];
       if (v < 0 || v >= n)
       {
         return Status::Error("quad " + std::to_string(q) + " has a corner that is no point");
       }
-      if (refined.ParentQuad[v] < 0)
-      {
-        refined.ParentQuad[v] = static_cast<int>(q);
-        refined.ParentCoordinates[v] = { cornerUV[c][0], cornerUV[c][1] };
-      }
     }
   }
+  constexpr std::array<std::array<double, 2>, 4> cornerUV{
+    { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } }
+  };
   // Every edge's k - 1 new points, from its smaller end to its larger, made where the edge first
   // appears (so their order follows the quads', whatever the hash table's).
   std::unordered_map<std::uint64_t, int> firstOnEdge;
@@ -162,7 +156,8 @@ Status refineQuadMesh(const std::vector<Eigen::Vector3d>& points,
     for (int c = 0; c < 4; ++c)
     {
       const int a = quad[c], b = quad[(c + 1) % 4];
-      const int first = firstOnEdge.count(edgeKey(a, b)) ? firstOnEdge[edgeKey(a, b)] : -1;
+      const auto edge = firstOnEdge.find(edgeKey(a, b));
+      const int first = edge == firstOnEdge.end() ? -1 : edge->second; // none when k is 1
       for (int s = 1; s < k; ++s)
       {
         at(side[c][0] + s * side[c][2], side[c][1] + s * side[c][3]) =

@@ -30,7 +30,7 @@ struct RefinedQuadMesh
   std::vector<std::array<int, 4>> Quads;
   std::vector<PointConstraint> Constraints; ///< per point: the coarse ones', and the new ones'
   /// Per point: the coarse quad and its bilinear coordinates there (u along corner 0 to 1, v along
-  /// 0 to 3) it was placed by; coarse points: the first quad with them as corner.
+  /// 0 to 3) a new point was placed by; the coarse points have -1 and (0, 0).
   std::vector<int> ParentQuad;
   std::vector<Eigen::Vector2d> ParentCoordinates;
 };

@@ -542,7 +542,7 @@ private:
         area[q] = vectorArea(this->Points, this->Quads[q]).norm();
         mean += area[q] / m;
       }
-      constexpr double bound = 4.0; // 10 let one of stage 3's folds on fandisk stay
+      constexpr double bound = 4.0; // 3, 6 and 10 let one of stage 3's folds on fandisk stay
       for (int q = 0; q < m; ++q)
       {
         const double ratio = area[q] > 0.0 ? mean / area[q] : bound;
