@@ -10,6 +10,22 @@
 
 namespace tqm
 {
+namespace
+{
+/// Makes room for `needed` columns in M (#rows rows), keeping its first `kept`; spare columns, so
+/// that growing rarely copies.
+template<typename Matrix>
+void reserveColumns(Matrix& M, Eigen::Index rows, Eigen::Index needed, Eigen::Index kept)
+{
+  if (M.cols() >= needed && M.rows() == rows)
+  {
+    return;
+  }
+  Matrix grown(rows, std::max(2 * kept, needed + 8));
+  grown.leftCols(kept) = M.leftCols(kept);
+  M.swap(grown);
+}
+} // namespace
 
 Status IncrementalHarmonicDecomposition::initialize(const SurfaceMesh& mesh,
   const FeatureSet& features,
@@ -20,6 +36,8 @@ Status IncrementalHarmonicDecomposition::initialize(const SurfaceMesh& mesh,
   this->First = features;
   this->Sites.clear();
   this->SiteFields.resize(0, 0);
+  this->Directions.resize(0, 0);
+  this->Weights.resize(0, 0);
   this->LabelColumn.clear();
   return harmonicCellDecomposition(mesh, features, options, *this->Solver, &this->Fields, result);
 }
@@ -59,8 +77,11 @@ Status IncrementalHarmonicDecomposition::update(const FeatureSet& features,
   // them. With z_s = A^-1 e_s (a solve), y_s = z_s - sum over known sites j of z_s(j) h_j is
   // harmonic off the features and the known sites, zero on both, and has its source at s. With Y
   // those columns and C = Y_{S2,S2} (a Schur complement: positive definite), every function h
-  // becomes h - Y C^-1 h_{S2}, and the function of new site s is Y C^-1 e_s: a product of #free x
-  // |S2| x #functions, so all rounds together cost what one product with every site would.
+  // becomes h - Y C^-1 h_{S2}, and the function of new site s is Y C^-1 e_s. The sites' functions
+  // are rewritten (a product of #free x |S2| x #sites); the first features' are not, their
+  // correction joins Directions (Y) and Weights (C^-1 h_{S2}): rewriting them was a product of
+  // #free x |S2| x #first features every round, most of stage 2's harmonic time, where the labels
+  // read one value per vertex.
   const int known = static_cast<int>(this->Sites.size());
   Eigen::VectorXd reach; // set when sites are added
   if (m > known)
@@ -92,7 +113,16 @@ Status IncrementalHarmonicDecomposition::update(const FeatureSet& features,
     {
       return Status::Error("the added sites make a singular system");
     }
-    const Eigen::MatrixXd firstAtAdded = C.solve(rowsAt(this->Fields, added));
+    Eigen::MatrixXd firstAt(a, this->Fields.cols());
+    for (int r = 0; r < a; ++r)
+    {
+      const int i = this->Solver->freeIndex(added[r]);
+      for (Eigen::Index c = 0; c < this->Fields.cols(); ++c)
+      {
+        firstAt(r, c) = this->value(i, static_cast<int>(c));
+      }
+    }
+    const Eigen::MatrixXd firstAtAdded = C.solve(firstAt);
     const Eigen::MatrixXd knownAtAdded = C.solve(rowsAt(knownFields, added));
     // Every function moves by Y times its column of those, so at most by reach at each vertex.
     Eigen::VectorXd largest = firstAtAdded.cwiseAbs().rowwise().maxCoeff();
@@ -101,14 +131,12 @@ Status IncrementalHarmonicDecomposition::update(const FeatureSet& features,
       largest = largest.cwiseMax(knownAtAdded.cwiseAbs().rowwise().maxCoeff());
     }
     reach = Y.cwiseAbs() * largest;
-    this->Fields.noalias() -= Y * firstAtAdded;
-    if (this->SiteFields.cols() < m)
-    {
-      // Spare columns, so that growing rarely copies.
-      Eigen::MatrixXd grown(this->Fields.rows(), std::max(2 * known, m + 8));
-      grown.leftCols(known) = this->SiteFields.leftCols(known);
-      this->SiteFields.swap(grown);
-    }
+    const Eigen::Index nfree = this->Fields.rows();
+    reserveColumns(this->Directions, nfree, m, known);
+    reserveColumns(this->Weights, this->Fields.cols(), m, known);
+    this->Directions.middleCols(known, a) = Y;
+    this->Weights.middleCols(known, a) = firstAtAdded.transpose();
+    reserveColumns(this->SiteFields, nfree, m, known);
     this->SiteFields.leftCols(known).noalias() -= Y * knownAtAdded;
     this->SiteFields.middleCols(known, a) = Y * C.solve(Eigen::MatrixXd::Identity(a, a));
     this->Sites = sites;
@@ -132,7 +160,7 @@ Status IncrementalHarmonicDecomposition::update(const FeatureSet& features,
         this->relabel(i, s0, m);
         continue;
       }
-      const double value = this->column(this->LabelColumn[i])[i];
+      const double value = this->value(i, this->LabelColumn[i]);
       double newSites = -std::numeric_limits<double>::infinity();
       for (int t = known; t < m; ++t)
       {
@@ -179,12 +207,20 @@ void IncrementalHarmonicDecomposition::labelAll(int firstSites, int siteCount)
   const int k0 = static_cast<int>(this->Fields.cols());
   const std::vector<int>& freeVertices = this->Solver->freeVertices();
   const int nfree = static_cast<int>(freeVertices.size());
+  // The first features' functions as they are now, once.
+  const Eigen::Index m = static_cast<Eigen::Index>(this->Sites.size());
+  Eigen::MatrixXd first = this->Fields;
+  if (m > 0)
+  {
+    first.noalias() -= this->Directions.leftCols(m) * this->Weights.leftCols(m).transpose();
+  }
+  const auto column = [&](int c)
+  { return c < k0 ? first.col(c).data() : this->SiteFields.col(c - k0).data(); };
   // Reduced in feature order, for the tie rule.
   HarmonicArgmax argmax(static_cast<int>(this->First.VertexFeature.size()), freeVertices);
   for (int f = 0; f < k0 + siteCount; ++f)
   {
-    const int c = this->columnOf(f, firstSites, siteCount);
-    argmax.add(f, this->column(c));
+    argmax.add(f, column(this->columnOf(f, firstSites, siteCount)));
   }
   this->LabelColumn.resize(nfree);
   this->LabelValue.resize(nfree);
@@ -193,19 +229,19 @@ void IncrementalHarmonicDecomposition::labelAll(int firstSites, int siteCount)
   {
     const int c = this->columnOf(argmax.labels()[i], firstSites, siteCount);
     this->LabelColumn[i] = c;
-    this->LabelValue[i] = c >= 0 ? this->column(c)[i] : -std::numeric_limits<double>::infinity();
+    this->LabelValue[i] = c >= 0 ? column(c)[i] : -std::numeric_limits<double>::infinity();
   }
   // The lead: the label's value over the largest other one (column by column, as the functions are
   // stored; relabel() reads one vertex's row).
   std::vector<double> other(nfree, -std::numeric_limits<double>::infinity());
   for (int c = 0; c < k0 + siteCount; ++c)
   {
-    const double* values = this->column(c);
+    const double* columnValues = column(c);
     for (int i = 0; i < nfree; ++i)
     {
       if (c != this->LabelColumn[i])
       {
-        other[i] = std::max(other[i], values[i]);
+        other[i] = std::max(other[i], columnValues[i]);
       }
     }
   }
@@ -216,23 +252,38 @@ void IncrementalHarmonicDecomposition::labelAll(int firstSites, int siteCount)
   }
 }
 
+Eigen::VectorXd IncrementalHarmonicDecomposition::values(int i) const
+{
+  const Eigen::Index k0 = this->Fields.cols(), m = static_cast<Eigen::Index>(this->Sites.size());
+  Eigen::VectorXd all(k0 + m);
+  all.head(k0) = this->Fields.row(i).transpose();
+  if (m > 0)
+  {
+    all.head(k0).noalias() -=
+      this->Weights.leftCols(m) * this->Directions.row(i).head(m).transpose();
+    all.tail(m) = this->SiteFields.row(i).head(m).transpose();
+  }
+  return all;
+}
+
 void IncrementalHarmonicDecomposition::relabel(int i, int firstSites, int siteCount)
 {
   const int k0 = static_cast<int>(this->Fields.cols());
+  const Eigen::VectorXd value = this->values(i);
   // HarmonicArgmax's rule, for one vertex, in feature order (labels as columns).
   int best = -1;
   double bestValue = -1.0, max = -1.0;
   for (int f = 0; f < k0 + siteCount; ++f)
   {
     const int c = this->columnOf(f, firstSites, siteCount);
-    HarmonicArgmax::take(c, this->column(c)[i], best, bestValue, max);
+    HarmonicArgmax::take(c, value[c], best, bestValue, max);
   }
   double other = -std::numeric_limits<double>::infinity();
   for (int c = 0; c < k0 + siteCount; ++c)
   {
     if (c != best)
     {
-      other = std::max(other, this->column(c)[i]);
+      other = std::max(other, value[c]);
     }
   }
   this->LabelColumn[i] = best;

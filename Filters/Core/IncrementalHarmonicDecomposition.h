@@ -3,14 +3,17 @@
 //
 // Adding sites only adds Dirichlet vertices to the problem the first decomposition factored, so
 // the functions of the larger problem are exact corrections of the ones before: a round of new
-// sites S costs one solve per site and a dense product of #free x |S| x #functions (see update),
-// instead of a factorization and a solve per feature. The labels are found again only where the
-// round's corrections could change them (a bound on how far they move each function), not by an
-// argmax over every function at every vertex. They are those harmonicCellDecomposition gives for
-// the larger feature set (the same tie rule, HarmonicArgmax), up to rounding.
+// sites S costs one solve per site and a dense product of #free x |S| x #added sites (see update),
+// instead of a factorization and a solve per feature. The first features' functions are not
+// rewritten: they stay as solved, with the corrections kept as a low-rank term (the added
+// sites' directions times a weight per function), evaluated only where a value is read. The
+// labels are found again only where the round's corrections could change them (a bound on how
+// far they move each function), not by an argmax over every function at every vertex. They are
+// those harmonicCellDecomposition gives for the larger feature set (the same tie rule,
+// HarmonicArgmax), up to rounding.
 //
-// Memory: every function at the free vertices: #free x (#first features + up to twice #added
-// sites) doubles.
+// Memory: every function at the free vertices, and the corrections' directions: #free x
+// (#first features + up to four times #added sites) doubles.
 #ifndef tqm_IncrementalHarmonicDecomposition_h
 #define tqm_IncrementalHarmonicDecomposition_h
 
@@ -42,10 +45,15 @@ private:
   std::unique_ptr<HarmonicSolver> Solver;
   FeatureSet First;
   std::vector<int> Sites; ///< the added sites the functions are for, in order
-  /// The functions of the first features, and of the added sites (#free by at least
-  /// Sites.size(); spare columns unused), with the first features and Sites as Dirichlet
-  /// vertices.
+  /// The functions of the first features as the first solve gave them (#free by #first
+  /// features), and of the added sites (#free by at least Sites.size(); spare columns unused),
+  /// with the first features and Sites as Dirichlet vertices.
   Eigen::MatrixXd Fields, SiteFields;
+  /// The first features' functions now: Fields minus Directions times Weights transposed (the
+  /// first Sites.size() columns of each; row-major, so one vertex's or one function's
+  /// coefficients are contiguous).
+  using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  RowMajorMatrix Directions, Weights;
   /// Per free vertex, from the last update (empty: none since initialize): its label as a column
   /// (Fields' columns, then SiteFields' after them; -1 where no value is a number), that function's
   /// value, the largest value (for the result), and a lower bound on the label's lead over every
@@ -54,11 +62,21 @@ private:
   std::vector<int> LabelColumn;
   std::vector<double> LabelValue, Maximum, Lead;
 
-  const double* column(int c) const
+  /// Column c's value at free vertex i (Fields' columns, then SiteFields').
+  double value(int i, int c) const
   {
-    return c < this->Fields.cols() ? this->Fields.col(c).data()
-                                   : this->SiteFields.col(c - this->Fields.cols()).data();
+    const int k0 = static_cast<int>(this->Fields.cols());
+    if (c >= k0)
+    {
+      return this->SiteFields(i, c - k0);
+    }
+    const Eigen::Index m = static_cast<Eigen::Index>(this->Sites.size());
+    return m == 0
+      ? this->Fields(i, c)
+      : this->Fields(i, c) - this->Directions.row(i).head(m).dot(this->Weights.row(c).head(m));
   }
+  /// Every column's value at free vertex i.
+  Eigen::VectorXd values(int i) const;
   /// The column of feature f, and back. Features are numbered first sites, added sites, then
   /// the first curves and boundaries; -1 (no label) stays -1.
   int columnOf(int f, int firstSites, int siteCount) const
