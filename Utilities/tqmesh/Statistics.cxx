@@ -1,5 +1,7 @@
 #include "Statistics.h"
 
+#include "EdgeKey.h"
+
 #include <cctype>
 
 #include <vtkAbstractArray.h>
@@ -9,9 +11,11 @@
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <iomanip>
-#include <set>
 #include <sstream>
+#include <vector>
 
 namespace tqmesh
 {
@@ -44,7 +48,9 @@ Json::Value indicesNotEqual(vtkFieldData* fd, const char* name, int expected)
 /// V - E + F of the polygons of a mesh, edges counted once.
 long long eulerCharacteristic(vtkPolyData* mesh)
 {
-  std::set<std::pair<vtkIdType, vtkIdType>> edges;
+  // A sorted list of keys, not a std::set: a tree node per edge was 2 % of tqmesh's time.
+  std::vector<std::uint64_t> edges;
+  edges.reserve(3 * static_cast<size_t>(mesh->GetNumberOfCells()));
   vtkIdType npts;
   const vtkIdType* pts;
   for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
@@ -52,11 +58,13 @@ long long eulerCharacteristic(vtkPolyData* mesh)
     mesh->GetCellPoints(c, npts, pts);
     for (vtkIdType k = 0; k < npts && npts > 2; ++k)
     {
-      const vtkIdType a = pts[k], b = pts[(k + 1) % npts];
-      edges.emplace(std::min(a, b), std::max(a, b));
+      edges.push_back(
+        tqm::edgeKey(static_cast<int>(pts[k]), static_cast<int>(pts[(k + 1) % npts])));
     }
   }
-  return static_cast<long long>(mesh->GetNumberOfPoints()) - static_cast<long long>(edges.size()) +
+  std::sort(edges.begin(), edges.end());
+  const auto distinct = std::unique(edges.begin(), edges.end()) - edges.begin();
+  return static_cast<long long>(mesh->GetNumberOfPoints()) - static_cast<long long>(distinct) +
     mesh->GetNumberOfPolys();
 }
 } // namespace
