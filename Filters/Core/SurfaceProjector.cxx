@@ -411,17 +411,27 @@ Eigen::Vector3d SurfaceProjector::closestPoint(const Eigen::Vector3d& p,
   int& face,
   Eigen::Vector3d& normal) const
 {
-  double best = std::numeric_limits<double>::infinity();
+  double best = std::numeric_limits<double>::infinity(), bestDistance = best;
   Eigen::Vector3d closest = p;
   face = -1;
+  // The coordinates' size, for a margin against rounding in the balls' test.
+  const double scale = 1e-12 * p.cwiseAbs().maxCoeff();
   const auto consider = [&](int f)
   {
+    // A face whose ball is farther than the best so far (by more than rounding) cannot win: most
+    // faces of the cells searched after the first, at a triangle test's fraction of the cost.
+    if ((this->BallCenter[f] - p).norm() >
+      (bestDistance + this->BallRadius[f]) * (1.0 + 1e-9) + scale)
+    {
+      return;
+    }
     const auto& corner = this->Corners[f];
     const Eigen::Vector3d q = closestPointOnTriangle(p, corner[0], corner[1], corner[2]);
     const double d = (q - p).squaredNorm();
     if (d < best || (d == best && f < face))
     {
       best = d;
+      bestDistance = std::sqrt(d);
       closest = q;
       face = f;
     }
