@@ -20,6 +20,7 @@ set(sources
   NearestRectangle.cxx
   PatchLayout.cxx
   PositiveDefiniteSolver.cxx
+  QuadCorners.cxx
   QuadDoublets.cxx
   QuadMeshRefinement.cxx
   QuadMeshSmoothing.cxx

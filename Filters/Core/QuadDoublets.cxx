@@ -1,5 +1,7 @@
 #include "QuadDoublets.h"
 
+#include "QuadCorners.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -54,28 +56,6 @@ int cornerOf(const std::array<int, 4>& quad, int v)
 {
   const auto it = std::find(quad.begin(), quad.end(), v);
   return it == quad.end() ? -1 : static_cast<int>(it - quad.begin());
-}
-
-/// The smallest corner scaled Jacobian of a quad against the normal n (not necessarily unit).
-double worstCorner(const std::vector<Eigen::Vector3d>& points,
-  const std::array<int, 4>& quad,
-  const Eigen::Vector3d& n)
-{
-  double worst = 1.0;
-  for (int c = 0; c < 4; ++c)
-  {
-    const Eigen::Vector3d& p = points[quad[c]];
-    const Eigen::Vector3d e1 = points[quad[(c + 1) % 4]] - p, e2 = points[quad[(c + 3) % 4]] - p;
-    const double scale = e1.norm() * e2.norm() * n.norm();
-    worst = std::min(worst, scale > 0.0 ? e1.cross(e2).dot(n) / scale : -1.0);
-  }
-  return worst;
-}
-
-/// Its diagonals' cross product: twice a quad's area along its normal.
-Eigen::Vector3d quadNormal(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& q)
-{
-  return (points[q[2]] - points[q[0]]).cross(points[q[3]] - points[q[1]]);
 }
 
 /// The quad mesh being edited: per point its quads, kept up to date, and what is dropped.
@@ -170,9 +150,10 @@ public:
       }
       const std::vector<Eigen::Vector3d>& P = this->Mesh.Points;
       const Eigen::Vector3d normal =
-        quadNormal(P, this->Mesh.Quads[q1]) + quadNormal(P, this->Mesh.Quads[q2]);
-      double best = std::min(
-        worstCorner(P, this->Mesh.Quads[q1], normal), worstCorner(P, this->Mesh.Quads[q2], normal));
+        (quadVectorArea(P, this->Mesh.Quads[q1]) + quadVectorArea(P, this->Mesh.Quads[q2]))
+          .normalized();
+      double best = std::min(worstCornerAgainst(P, this->Mesh.Quads[q1], normal),
+        worstCornerAgainst(P, this->Mesh.Quads[q2], normal));
       int bestQuad = -1, bestAcross = -1;
       std::array<int, 4> bestFirst{}, bestSecond{};
       for (int k : { q1, q2 })
@@ -204,7 +185,7 @@ public:
           const std::array<int, 4> first{ hexagon[0], hexagon[1], hexagon[2], hexagon[3] };
           const std::array<int, 4> second{ hexagon[0], hexagon[3], hexagon[4], hexagon[5] };
           const double worst =
-            std::min(worstCorner(P, first, normal), worstCorner(P, second, normal));
+            std::min(worstCornerAgainst(P, first, normal), worstCornerAgainst(P, second, normal));
           if (worst > best)
           {
             best = worst;

@@ -1,6 +1,7 @@
 #include "QuadMeshSmoothing.h"
 
 #include "ChebyshevCenter.h"
+#include "QuadCorners.h"
 #include "NearestRectangle.h"
 #include "QuadSurfaceDistance.h"
 #include "SurfaceProjector.h"
@@ -23,32 +24,6 @@ namespace
 /// untangled before the averaging, and after it the only ones whose points make short moves.
 constexpr double NearlyFolded = 0.05;
 
-/// The scaled Jacobian of a corner with sides e1 (to the next point) and e2 (to the previous one)
-/// of lengths l1 and l2.
-double scaledJacobian(const Eigen::Vector3d& e1,
-  double l1,
-  const Eigen::Vector3d& e2,
-  double l2,
-  const Eigen::Vector3d& n)
-{
-  const double lengths = l1 * l2;
-  return lengths > 0.0 ? e1.cross(e2).dot(n) / lengths : 0.0;
-}
-} // namespace
-
-double cornerScaledJacobian(const std::vector<Eigen::Vector3d>& points,
-  const std::array<int, 4>& quad,
-  int c,
-  const Eigen::Vector3d& n)
-{
-  const Eigen::Vector3d& p = points[quad[c]];
-  const Eigen::Vector3d e1 = points[quad[(c + 1) % 4]] - p;
-  const Eigen::Vector3d e2 = points[quad[(c + 3) % 4]] - p;
-  return scaledJacobian(e1, e1.norm(), e2, e2.norm(), n);
-}
-
-namespace
-{
 /// The surface's normal over a quad: the mean of its points' surface normals.
 Eigen::Vector3d quadNormal(const std::vector<Eigen::Vector3d>& pointNormal,
   const std::array<int, 4>& q)
@@ -57,47 +32,6 @@ Eigen::Vector3d quadNormal(const std::vector<Eigen::Vector3d>& pointNormal,
     pointNormal[q[0]] + pointNormal[q[1]] + pointNormal[q[2]] + pointNormal[q[3]];
   const double length = n.norm();
   return length > 0.0 ? Eigen::Vector3d(n / length) : n;
-}
-
-/// Twice a quad's vector area: the cross product of its diagonals, along its own normal.
-Eigen::Vector3d vectorArea(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& q)
-{
-  return (points[q[2]] - points[q[0]]).cross(points[q[3]] - points[q[1]]);
-}
-
-/// A quad's worst corner scaled Jacobian against its own normal (along `own`, its vector area),
-/// as vtkMeshQuality measures it: not positive means the quad is inverted.
-double ownWorstCorner(const std::vector<Eigen::Vector3d>& points,
-  const std::array<int, 4>& q,
-  const Eigen::Vector3d& own)
-{
-  if (!(own.norm() > 0.0))
-  {
-    return 0.0;
-  }
-  const Eigen::Vector3d n = own.normalized();
-  // cornerScaledJacobian at every corner, each side's vector and length found once (the corner
-  // at c has sides E_c and -E_(c-1): the same numbers).
-  std::array<Eigen::Vector3d, 4> side;
-  std::array<double, 4> length;
-  for (int c = 0; c < 4; ++c)
-  {
-    side[c] = points[q[(c + 1) % 4]] - points[q[c]];
-    length[c] = side[c].norm();
-  }
-  double worst = 1.0;
-  for (int c = 0; c < 4; ++c)
-  {
-    const int previous = (c + 3) % 4;
-    worst =
-      std::min(worst, scaledJacobian(side[c], length[c], -side[previous], length[previous], n));
-  }
-  return worst;
-}
-
-double ownWorstCorner(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& q)
-{
-  return ownWorstCorner(points, q, vectorArea(points, q));
 }
 
 /// Whether a side of the quad has (next to) no length: two of its points made one, which no move
@@ -129,7 +63,7 @@ double worstCorner(const std::vector<Eigen::Vector3d>& points,
   const std::array<int, 4>& q,
   const Eigen::Vector3d& n)
 {
-  const Eigen::Vector3d own = vectorArea(points, q);
+  const Eigen::Vector3d own = quadVectorArea(points, q);
   const double alignment = own.dot(n);
   return alignment > 0.0 ? ownWorstCorner(points, q, own) : -1.0 - std::abs(alignment);
 }
@@ -531,6 +465,11 @@ private:
     this->Rectangles.Offsets.resize(m);
     this->Rectangles.Fitted.assign(m, 0);
     this->Rectangles.Weight.assign(m, 1.0);
+    std::vector<Eigen::Vector3d> own(m); // the quads' vector areas: their sizes and planes
+    for (int q = 0; q < m; ++q)
+    {
+      own[q] = quadVectorArea(this->Points, this->Quads[q]);
+    }
     if (this->Options.SizeCompensation > 0.0 && m > 0)
     {
       // A quad's pull scales with its area (its corners' offsets squared): weighted back by the
@@ -539,7 +478,7 @@ private:
       double mean = 0.0;
       for (int q = 0; q < m; ++q)
       {
-        area[q] = vectorArea(this->Points, this->Quads[q]).norm();
+        area[q] = own[q].norm();
         mean += area[q] / m;
       }
       constexpr double bound = 4.0; // 3, 6 and 10 let one of stage 3's folds on fandisk stay
@@ -562,7 +501,7 @@ private:
                                                                           this->Points[quad[1]],
                                                                           this->Points[quad[2]],
                                                                           this->Points[quad[3]] },
-        vectorArea(this->Points, quad).normalized());
+        own[q].normalized());
       const Eigen::Vector3d centroid = this->centroid(q);
       for (int c = 0; c < 4; ++c)
       {

@@ -38,6 +38,7 @@
 #define tqm_QuadMeshSmoothing_h
 
 #include "ProgressCallback.h"
+#include "QuadCorners.h"
 #include "Status.h"
 
 #include <Eigen/Core>
@@ -160,12 +161,6 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
   const QuadMeshSmoothingOptions& options,
   QuadMeshSmoothingReport& report,
   const ProgressCallback& progress = ProgressCallback());
-
-/// Scaled Jacobian of corner c of a quad against normal n: sin of the corner angle, signed.
-double cornerScaledJacobian(const std::vector<Eigen::Vector3d>& points,
-  const std::array<int, 4>& quad,
-  int c,
-  const Eigen::Vector3d& n);
 
 } // namespace tqm
 

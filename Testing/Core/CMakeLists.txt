@@ -10,6 +10,7 @@ add_executable(TestCore
   TestMaximumWeightMatching.cxx
   TestMeanValueParametrization.cxx
   TestMeshes.cxx
+  TestQuadCorners.cxx
   TestQuadDoublets.cxx
   TestSurfaceMesh.cxx
   TestTemplateQuadMesh.cxx

@@ -1,0 +1,41 @@
+// QuadCorners: the scaled Jacobians of a quad's corners, as vtkMeshQuality measures them (the sine
+// of each corner angle, signed by a normal), for stage 3's doublet repair and stage 4's fold
+// checks. A corner with a side of no length scores 0; a quad is inverted when its worst corner
+// against its own normal is not positive.
+#ifndef tqm_QuadCorners_h
+#define tqm_QuadCorners_h
+
+#include <Eigen/Core>
+
+#include <array>
+#include <vector>
+
+namespace tqm
+{
+
+/// Twice a quad's vector area: the cross product of its diagonals, along its own normal.
+Eigen::Vector3d quadVectorArea(const std::vector<Eigen::Vector3d>& points,
+  const std::array<int, 4>& quad);
+
+/// Scaled Jacobian of corner c of a quad against the unit normal n: sin of the corner angle,
+/// signed.
+double cornerScaledJacobian(const std::vector<Eigen::Vector3d>& points,
+  const std::array<int, 4>& quad,
+  int c,
+  const Eigen::Vector3d& n);
+
+/// The quad's worst corner against the unit normal n.
+double worstCornerAgainst(const std::vector<Eigen::Vector3d>& points,
+  const std::array<int, 4>& quad,
+  const Eigen::Vector3d& n);
+
+/// The quad's worst corner against its own normal (along `own`, its vector area; 0 when the quad
+/// has no area).
+double ownWorstCorner(const std::vector<Eigen::Vector3d>& points,
+  const std::array<int, 4>& quad,
+  const Eigen::Vector3d& own);
+double ownWorstCorner(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& quad);
+
+} // namespace tqm
+
+#endif

@@ -1,0 +1,44 @@
+#include "QuadCorners.h"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace tqm;
+
+TEST(QuadCorners, MeasureCornersAsVtkMeshQualityDoes)
+{
+  // A unit square, a rhombus with 60 and 120 degree corners, an arrow (one reflex corner) and a
+  // quad with two points made one, all in the xy-plane.
+  const std::vector<Eigen::Vector3d> points{ { 0, 0, 0 },
+    { 1, 0, 0 },
+    { 1, 1, 0 },
+    { 0, 1, 0 },
+    { 0.5, std::sqrt(3.0) / 2.0, 0 },
+    { 1.5, std::sqrt(3.0) / 2.0, 0 },
+    { 0.5, 0.2, 0 } };
+  const std::array<int, 4> square{ 0, 1, 2, 3 }, rhombus{ 0, 1, 5, 4 }, arrow{ 0, 1, 2, 6 };
+  const std::array<int, 4> collapsed{ 0, 1, 1, 3 };
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+
+  EXPECT_TRUE(quadVectorArea(points, square).isApprox(2.0 * up)); // twice the area, along +z
+  for (int c = 0; c < 4; ++c)
+  {
+    EXPECT_NEAR(cornerScaledJacobian(points, square, c, up), 1.0, 1e-15);
+    EXPECT_NEAR(cornerScaledJacobian(points, square, c, -up), -1.0, 1e-15);
+    EXPECT_NEAR(cornerScaledJacobian(points, rhombus, c, up), std::sqrt(3.0) / 2.0, 1e-12);
+  }
+  EXPECT_NEAR(ownWorstCorner(points, square), 1.0, 1e-15);
+  EXPECT_NEAR(worstCornerAgainst(points, square, -up), -1.0, 1e-15);
+  // The arrow's corner at (0.5, 0.2) is reflex, 360 degrees less the angle between its sides: the
+  // sine of that, negative; the quad is inverted against its own normal too.
+  const Eigen::Vector3d a = points[0] - points[6], b = points[2] - points[6];
+  const double between = std::acos(a.dot(b) / (a.norm() * b.norm()));
+  EXPECT_NEAR(cornerScaledJacobian(points, arrow, 3, up), std::sin(2.0 * M_PI - between), 1e-12);
+  EXPECT_LT(ownWorstCorner(points, arrow), 0.0);
+  // A side of no length scores 0 at both its corners, not a number or a sign.
+  EXPECT_EQ(cornerScaledJacobian(points, collapsed, 1, up), 0.0);
+  EXPECT_EQ(cornerScaledJacobian(points, collapsed, 2, up), 0.0);
+  EXPECT_EQ(ownWorstCorner(points, { 0, 0, 0, 0 }), 0.0);
+}
