@@ -202,6 +202,7 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   options.SizeCompensation = this->SizeCompensation;
   options.SolveInterval = this->SolveInterval;
   options.UntangleSweeps = this->UntangleSweeps;
+  options.FoldRepairSweeps = this->FoldRepairSweeps;
   options.PoorQuadJacobian = this->PoorQuadJacobian;
   options.JacobianFloor = this->JacobianFloor;
   const std::vector<Eigen::Vector3d> samples = mesh.vertexPositions();
@@ -278,6 +279,7 @@ void vtkQuadMeshSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SizeCompensation: " << this->SizeCompensation << "\n";
   os << indent << "SolveInterval: " << this->SolveInterval << "\n";
   os << indent << "UntangleSweeps: " << this->UntangleSweeps << "\n";
+  os << indent << "FoldRepairSweeps: " << this->FoldRepairSweeps << "\n";
   os << indent << "PoorQuadJacobian: " << this->PoorQuadJacobian << "\n";
   os << indent << "JacobianFloor: " << this->JacobianFloor << "\n";
   os << indent << "CoarseToFineSplit: " << this->CoarseToFineSplit << "\n";

@@ -98,6 +98,14 @@ public:
   ///@}
 
   ///@{
+  /// At most this many sweeps of the joint repair of folds the untangling leaves: the free points
+  /// within three rings of a fold climb together the sum of their quads' worst corners. 0: none.
+  /// Range [0, 1000], default 100.
+  vtkSetClampMacro(FoldRepairSweeps, int, 0, 1000);
+  vtkGetMacro(FoldRepairSweeps, int);
+  ///@}
+
+  ///@{
   /// After the averaging, the free points of quads whose worst corner's scaled Jacobian is below
   /// this go to the Chebyshev centre of their quads' corners where that betters their worst quad
   /// (before it, only points of folded or nearly folded quads, below 0.05, are moved). Range
@@ -173,6 +181,7 @@ protected:
   double SizeCompensation = 0.75;
   int SolveInterval = 2;
   int UntangleSweeps = 10;
+  int FoldRepairSweeps = 100;
   double PoorQuadJacobian = 0.5;
   double JacobianFloor = 0.02;
   int CoarseToFineSplit = 1;

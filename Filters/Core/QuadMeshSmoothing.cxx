@@ -12,6 +12,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <initializer_list>
 #include <limits>
 #include <optional>
 
@@ -372,6 +374,7 @@ public:
     {
       return Status::Error("smoothing cancelled");
     }
+    this->repairFolds();
     return Status();
   }
 
@@ -660,16 +663,190 @@ private:
     return this->advance(phase, 1.0);
   }
 
+  /// Per quad around point v: whether it is valid (not inverted) now.
+  std::vector<char> validQuadsAround(int v) const
+  {
+    std::vector<char> valid;
+    for (int q : this->Around[v])
+    {
+      valid.push_back(ownWorstCorner(this->Points, this->Quads[q]) > 0.0);
+    }
+    return valid;
+  }
+
+  /// The mean length of point v's edges.
+  double meanEdgeLength(int v) const
+  {
+    double length = 0.0;
+    for (int u : this->Neighbors[v])
+    {
+      length += (this->Points[u] - this->Points[v]).norm();
+    }
+    return length / static_cast<double>(this->Neighbors[v].size());
+  }
+
+  /// Moves point v from where it is by each step (times `length`) along each direction and leaves
+  /// it at the move that most raises `value` above `current`, or where it was; with `keepCovered`,
+  /// only moves that keep the surface covered count. Returns the value where v is left.
+  double takeBestShortMove(int v,
+    const std::vector<Eigen::Vector3d>& directions,
+    std::initializer_list<double> steps,
+    double length,
+    bool keepCovered,
+    double current,
+    const std::function<double()>& value)
+  {
+    const Eigen::Vector3d old = this->Points[v], oldNormal = this->PointNormal[v];
+    const int oldFace = this->PointFace[v];
+    Eigen::Vector3d best = old, bestNormal = oldNormal;
+    int bestFace = oldFace;
+    for (const Eigen::Vector3d& direction : directions)
+    {
+      for (const double step : steps)
+      {
+        this->PointFace[v] = oldFace;
+        this->placePoint(v, old, old + step * length * direction);
+        const double q = value();
+        if (q > current && (!keepCovered || this->Coverage.kept(this->Points, v, old)))
+        {
+          current = q;
+          best = this->Points[v];
+          bestNormal = this->PointNormal[v];
+          bestFace = this->PointFace[v];
+        }
+      }
+    }
+    this->Points[v] = best;
+    this->PointNormal[v] = bestNormal;
+    this->PointFace[v] = bestFace;
+    this->Coverage.moved(v, (best - old).norm());
+    this->forget(v);
+    return current;
+  }
+
+  /// A fold the untanglings leave is pinned: each of its points' moves that would open it folds
+  /// one of that point's other quads, and those quads' points are held by theirs. So the free
+  /// points within three rings of the folds climb together, by short moves in their tangent
+  /// planes, the sum over their quads of min(worst corner, 0.3): a point whose quads are all better
+  /// than that stays, one next to a poor quad makes room for it, and a fold's own points open it
+  /// once there is room. No move inverts a valid quad or collapses a side, nor uncovers the surface
+  /// but for points of inverted quads (as in the untangling). Sweeps stop once every quad of the
+  /// region is at JacobianFloor or better, or nothing moves.
+  void repairFolds()
+  {
+    std::vector<char> inRegion(this->N, 0);
+    std::vector<int> region;
+    for (int q = 0; q < static_cast<int>(this->Quads.size()); ++q)
+    {
+      if (ownWorstCorner(this->Points, this->Quads[q]) > 0.0)
+      {
+        continue;
+      }
+      for (int v : this->Quads[q])
+      {
+        if (!inRegion[v])
+        {
+          inRegion[v] = 1;
+          region.push_back(v);
+        }
+      }
+    }
+    for (int ring = 0; ring < 3 && !region.empty(); ++ring)
+    {
+      const size_t end = region.size();
+      for (size_t i = 0; i < end; ++i)
+      {
+        for (int q : this->Around[region[i]])
+        {
+          for (int u : this->Quads[q])
+          {
+            if (!inRegion[u])
+            {
+              inRegion[u] = 1;
+              region.push_back(u);
+            }
+          }
+        }
+      }
+    }
+    std::sort(region.begin(), region.end()); // an order that does not depend on how it was found
+    bool moved = true;
+    for (int sweep = 0; sweep < this->Options.FoldRepairSweeps && moved && !region.empty(); ++sweep)
+    {
+      moved = false;
+      for (int v : region)
+      {
+        if (this->Constraints[v].Kind == PointConstraint::Free && !this->Neighbors[v].empty())
+        {
+          moved = this->climbFromFold(v) || moved;
+        }
+      }
+      double worst = 1.0;
+      for (int v : region)
+      {
+        for (int q : this->Around[v])
+        {
+          worst = std::min(worst, ownWorstCorner(this->Points, this->Quads[q]));
+        }
+      }
+      if (worst >= this->Options.JacobianFloor)
+      {
+        break;
+      }
+    }
+  }
+
+  /// One step of repairFolds for free point v: the best of short moves for the sum of its quads'
+  /// worst corners, each counted up to 0.3. True when v moved.
+  bool climbFromFold(int v)
+  {
+    constexpr double enough = 0.3; // 0.5 left one more of the Loop-subdivided rocker-arm's folds
+    const std::vector<char> wasValid = this->validQuadsAround(v);
+    const auto score = [&]()
+    {
+      double sum = 0.0;
+      for (size_t k = 0; k < this->Around[v].size(); ++k)
+      {
+        const auto& quad = this->Quads[this->Around[v][k]];
+        if (brokenBy(this->Points, quad, wasValid[k]))
+        {
+          return -std::numeric_limits<double>::infinity();
+        }
+        sum += std::min(enough, ownWorstCorner(this->Points, quad));
+      }
+      return sum;
+    };
+    const double before = score();
+    if (before >= enough * static_cast<double>(this->Around[v].size()))
+    {
+      return false; // every quad of v is good enough
+    }
+    const bool keepCovered =
+      std::all_of(wasValid.begin(), wasValid.end(), [](char c) { return c; });
+    // Sixteen directions in the tangent plane, finer steps than the untangling's: the folds left
+    // are among slivers.
+    const Eigen::Matrix<double, 3, 2> frame = tangentFrame(this->PointNormal[v]);
+    std::vector<Eigen::Vector3d> directions;
+    for (int k = 0; k < 16; ++k)
+    {
+      const double angle = k * 3.14159265358979323846 / 8.0;
+      directions.push_back(frame * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+    }
+    return this->takeBestShortMove(v,
+             directions,
+             { 0.3, 0.1, 0.03, 0.01, 0.003, 0.001 },
+             this->meanEdgeLength(v),
+             keepCovered,
+             before,
+             score) > before;
+  }
+
   /// Untangles point v; short moves only when its worst quad is below `shortMovesBelow`.
   void untanglePoint(int v, double shortMovesBelow)
   {
     // The worst quad around v; a place that inverts a quad that was not, or collapses a side, is
     // never better.
-    std::vector<char> wasValid;
-    for (int q : this->Around[v])
-    {
-      wasValid.push_back(ownWorstCorner(this->Points, this->Quads[q]) > 0.0);
-    }
+    const std::vector<char> wasValid = this->validQuadsAround(v);
     const auto quality = [&]()
     {
       double worst = 1.0;
@@ -683,17 +860,10 @@ private:
       }
       return worst;
     };
-    double length = 0.0;
-    for (int u : this->Neighbors[v])
-    {
-      length += (this->Points[u] - this->Points[v]).norm();
-    }
-    length /= static_cast<double>(this->Neighbors[v].size());
+    const double length = this->meanEdgeLength(v);
     const Eigen::Vector3d old = this->Points[v], oldNormal = this->PointNormal[v];
     const int oldFace = this->PointFace[v];
-    Eigen::Vector3d best = old, bestNormal = oldNormal;
-    int bestFace = oldFace;
-    double bestQuality = quality();
+    const double bestQuality = quality();
     // An inverted quad is worse than an uncovered vertex: coverage binds only points whose quads
     // are all valid (nearly folded ones).
     const bool keepCovered = bestQuality > 0.0;
@@ -738,6 +908,8 @@ private:
         this->forget(v);
         return;
       }
+      this->Points[v] = old;
+      this->PointNormal[v] = oldNormal;
       this->PointFace[v] = oldFace;
     }
     // Else the best of short moves in every direction, after the averaging only for a point of a
@@ -748,27 +920,8 @@ private:
     {
       directions.clear();
     }
-    for (const Eigen::Vector3d& direction : directions)
-    {
-      for (const double step : { 0.3, 0.1, 0.03 })
-      {
-        this->PointFace[v] = oldFace;
-        this->placePoint(v, old, old + step * length * direction);
-        const double q = quality();
-        if (q > bestQuality && (!keepCovered || this->Coverage.kept(this->Points, v, old)))
-        {
-          bestQuality = q;
-          best = this->Points[v];
-          bestNormal = this->PointNormal[v];
-          bestFace = this->PointFace[v];
-        }
-      }
-    }
-    this->Points[v] = best;
-    this->PointNormal[v] = bestNormal;
-    this->PointFace[v] = bestFace;
-    this->Coverage.moved(v, (best - old).norm());
-    this->forget(v);
+    this->takeBestShortMove(
+      v, directions, { 0.3, 0.1, 0.03 }, length, keepCovered, bestQuality, quality);
   }
 
   /// The averaging sweeps, every SolveInterval-th toward the solved fixed point; false when

@@ -34,6 +34,9 @@
 // averaging, free points of poor quads (worst scaled Jacobian below PoorQuadJacobian) also go to
 // that Chebyshev centre where it betters their worst quad. An averaging move is refused where it
 // would fold a quad or bring one below JacobianFloor (a sliver the untangling might not open).
+// Last, folds the untanglings leave (pinned by the quads around them) are worked out jointly: the
+// free points within three rings of them climb, by short moves, the sum of their quads' worst
+// corners (FoldRepairSweeps sweeps).
 #ifndef tqm_QuadMeshSmoothing_h
 #define tqm_QuadMeshSmoothing_h
 
@@ -92,6 +95,11 @@ struct QuadMeshSmoothingOptions
   /// Jacobian below 0.05) before the averaging, and of poor quads too (below PoorQuadJacobian)
   /// after it.
   int UntangleSweeps = 10;
+  /// At most this many sweeps of the joint repair of the folds the untanglings leave (0: none).
+  /// The fandisk rotated by 10 and 70 degrees, with adaptive resolution, and mech-holes-shark with
+  /// adaptive resolution kept one or two inverted quads without it, none with it; rocker-arm
+  /// Loop-subdivided twice, coarse to fine (4), 9 -> 1.
+  int FoldRepairSweeps = 100;
   /// After the averaging, the free points of quads whose worst corner's scaled Jacobian is below
   /// this go to their deepest place (as in the untangling) when that betters their worst quad, in
   /// [0.05, 1]; short moves stay for points of folded or nearly folded quads (below 0.05).

@@ -448,6 +448,15 @@
           averaging, and of poor quads (see Poor Quad Jacobian) after it. Default 10.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="FoldRepairSweeps" command="SetFoldRepairSweeps"
+        number_of_elements="1" default_values="100" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>
+          At most this many sweeps of the joint repair of folds the untangling leaves: the free
+          points within three rings of a fold climb together the sum of their quads' worst
+          corners. 0: none. Default 100.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="PoorQuadJacobian" command="SetPoorQuadJacobian"
         number_of_elements="1" default_values="0.5" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.05" max="1"/>

@@ -19,7 +19,9 @@
 #include <vtkMath.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -220,6 +222,25 @@ void expectCurvesReproduced(vtkPolyData* q,
   {
     EXPECT_EQ(onCurve[-2].size(), static_cast<size_t>((n - 1) * boundarySegments)) << name;
   }
+}
+
+/// vtkQuadMeshQuality's field data for quad mesh q of `mesh` and its features; null, with a
+/// failure, when the filter fails.
+vtkSmartPointer<vtkFieldData> qualityFieldData(vtkPolyData* q,
+  vtkPolyData* mesh,
+  vtkPolyData* features,
+  const std::string& name)
+{
+  vtkNew<vtkQuadMeshQuality> quality;
+  quality->SetInputData(0, q);
+  quality->SetSurfaceData(mesh);
+  quality->SetFeaturesData(features);
+  if (quality->GetExecutive()->Update() != 1)
+  {
+    ADD_FAILURE() << name << ": the quality filter failed";
+    return nullptr;
+  }
+  return quality->GetOutput()->GetFieldData();
 }
 
 /// The shared camelhead and its twelve sites; false when ../shared/data is not here.
@@ -803,12 +824,8 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
       const QuadStats s = expectValidQuadMesh(
         q, surface.eulerCharacteristic(), surface.boundaryLoops().empty(), name);
       expectCurvesReproduced(q, mesh, features, n, name);
-      vtkNew<vtkQuadMeshQuality> quality;
-      quality->SetInputData(0, q);
-      quality->SetSurfaceData(mesh);
-      quality->SetFeaturesData(features);
-      ASSERT_EQ(quality->GetExecutive()->Update(), 1) << name;
-      vtkFieldData* fd = quality->GetOutput()->GetFieldData();
+      const vtkSmartPointer<vtkFieldData> fd = qualityFieldData(q, mesh, features, name);
+      ASSERT_NE(fd, nullptr);
       const double inverted = fd->GetArray("ScaledJacobianBelow0")->GetComponent(0, 0);
       const double hausdorff = fd->GetArray("RelativeHausdorffDistance")->GetComponent(0, 0);
       EXPECT_EQ(inverted, 0) << name;
@@ -832,6 +849,71 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
   if (!shared)
   {
     GTEST_SKIP() << "../shared/data is not here";
+  }
+}
+
+TEST(vtkTemplateQuadRemesher, LeavesNoFoldWhenTheInputTurnsOrTheResolutionAdapts)
+{
+  // Fandisk's fold-free result at the default density used to be luck: turned by 10 or 70 degrees
+  // (the same vertices and features), one quad of a thin singular template stayed inverted, and
+  // with adaptive resolution two on fandisk and one on mech-holes-shark. Stage 4's joint repair of
+  // the folds its untangling leaves (FoldRepairSweeps) opens them all.
+  if (sharedFile("meshes/MANIFEST.md").empty())
+  {
+    GTEST_SKIP() << "../shared/data is not here";
+  }
+  const auto turned = [](vtkPolyData* data, double degrees)
+  {
+    // About z, then about x, by the same angle.
+    const double a = vtkMath::RadiansFromDegrees(degrees);
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()) *
+      Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix();
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
+    {
+      Eigen::Vector3d p;
+      data->GetPoint(i, p.data());
+      p = R * p;
+      points->InsertNextPoint(p.data());
+    }
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->DeepCopy(data);
+    copy->SetPoints(points);
+    return copy;
+  };
+  struct Run
+  {
+    std::string File, Features;
+    double Degrees;
+    bool Adaptive;
+  };
+  for (const Run& run : { Run{ "fandisk.off", "fandisk-sharp40", 10.0, false },
+         Run{ "fandisk.off", "fandisk-sharp40", 70.0, false },
+         Run{ "fandisk.off", "fandisk-sharp40", 0.0, true },
+         Run{ "mech-holes-shark.off", "mech-holes-shark-sharp40", 0.0, true } })
+  {
+    const std::string name = run.Features + (run.Adaptive ? " adaptive" : "") + " turned by " +
+      std::to_string(static_cast<int>(run.Degrees));
+    vtkSmartPointer<vtkPolyData> mesh, features;
+    std::string error;
+    ASSERT_TRUE(readSharedCase({ run.File, run.Features }, mesh, features, error)) << error;
+    mesh = turned(mesh, run.Degrees);
+    features = turned(features, run.Degrees);
+    tqm::SurfaceMesh surface;
+    ASSERT_TRUE(tqm::surfaceMeshFromPolyData(mesh, surface).ok()) << name;
+    vtkNew<vtkTemplateQuadRemesher> remesher;
+    remesher->SetInputData(0, mesh);
+    remesher->SetFeaturesData(features);
+    remesher->SetAdaptiveResolution(run.Adaptive);
+    ASSERT_EQ(remesher->GetExecutive()->Update(), 1) << name;
+    vtkPolyData* q = remesher->GetOutput();
+    expectValidQuadMesh(q, surface.eulerCharacteristic(), surface.boundaryLoops().empty(), name);
+    const vtkSmartPointer<vtkFieldData> fd = qualityFieldData(q, mesh, features, name);
+    ASSERT_NE(fd, nullptr);
+    EXPECT_EQ(fd->GetArray("ScaledJacobianBelow0")->GetComponent(0, 0), 0) << name;
+    EXPECT_LE(fd->GetArray("RelativeHausdorffDistance")->GetComponent(0, 0), 0.01005) << name;
   }
 }
 
