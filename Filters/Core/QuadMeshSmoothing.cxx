@@ -770,8 +770,46 @@ private:
       }
     }
     std::sort(region.begin(), region.end()); // an order that does not depend on how it was found
+    // The climb can trade a fold's depth for its neighbours' shape and back: the region is left
+    // as it was at its best sweep (fewest inverted quads, then the deepest worst corner), and the
+    // sweeps stop 10 after the last improvement.
+    const auto measureRegion = [&]()
+    {
+      int inverted = 0;
+      double worst = 1.0;
+      for (int v : region)
+      {
+        for (int q : this->Around[v])
+        {
+          const double corner = ownWorstCorner(this->Points, this->Quads[q]);
+          inverted += !(corner > 0.0);
+          worst = std::min(worst, corner);
+        }
+      }
+      return std::make_pair(-inverted, worst); // larger is better
+    };
+    const auto save = [&](std::vector<Eigen::Vector3d>& points,
+                        std::vector<Eigen::Vector3d>& normals,
+                        std::vector<int>& faces)
+    {
+      points.clear();
+      normals.clear();
+      faces.clear();
+      for (int v : region)
+      {
+        points.push_back(this->Points[v]);
+        normals.push_back(this->PointNormal[v]);
+        faces.push_back(this->PointFace[v]);
+      }
+    };
+    std::vector<Eigen::Vector3d> bestPoints, bestNormals;
+    std::vector<int> bestFaces;
+    save(bestPoints, bestNormals, bestFaces);
+    auto best = measureRegion();
     bool moved = true;
-    for (int sweep = 0; sweep < this->Options.FoldRepairSweeps && moved && !region.empty(); ++sweep)
+    for (int sweep = 0, sinceBest = 0;
+         sweep < this->Options.FoldRepairSweeps && moved && sinceBest < 10 && !region.empty();
+         ++sweep)
     {
       moved = false;
       for (int v : region)
@@ -781,18 +819,27 @@ private:
           moved = this->climbFromFold(v) || moved;
         }
       }
-      double worst = 1.0;
-      for (int v : region)
+      const auto now = measureRegion();
+      ++sinceBest;
+      if (now > best)
       {
-        for (int q : this->Around[v])
-        {
-          worst = std::min(worst, ownWorstCorner(this->Points, this->Quads[q]));
-        }
+        best = now;
+        sinceBest = 0;
+        save(bestPoints, bestNormals, bestFaces);
       }
-      if (worst >= this->Options.JacobianFloor)
+      if (now.second >= this->Options.JacobianFloor)
       {
         break;
       }
+    }
+    for (size_t i = 0; i < region.size(); ++i)
+    {
+      const int v = region[i];
+      this->Coverage.moved(v, (bestPoints[i] - this->Points[v]).norm());
+      this->Points[v] = bestPoints[i];
+      this->PointNormal[v] = bestNormals[i];
+      this->PointFace[v] = bestFaces[i];
+      this->forget(v);
     }
   }
 
