@@ -19,7 +19,8 @@
  * from the quads (the averaging would pull the mesh off tips); the points of quads that far from a
  * surface vertex are pulled towards it. Every SolveInterval-th sweep heads for the averaging's
  * fixed point, solved at once; before and after the sweeps the points of folded quads are
- * untangled. Iterations stop early once the points' mean move per sweep over a cycle of
+ * untangled, and a fold still left is repaired jointly by the free points around it
+ * (FoldRepairSweeps). Iterations stop early once the points' mean move per sweep over a cycle of
  * SolveInterval sweeps falls below ConvergenceTolerance times the mean edge length. See
  * tqm::smoothQuadMesh.
  *
