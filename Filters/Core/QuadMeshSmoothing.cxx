@@ -731,7 +731,8 @@ private:
   /// than that stays, one next to a poor quad makes room for it, and a fold's own points open it
   /// once there is room. No move inverts a valid quad or collapses a side, nor uncovers the surface
   /// but for points of inverted quads (as in the untangling). Sweeps stop once every quad of the
-  /// region is at JacobianFloor or better, or nothing moves.
+  /// region is at JacobianFloor or better, nothing moves, or 10 sweeps bring nothing better; the
+  /// region is left as at its best sweep.
   void repairFolds()
   {
     std::vector<char> inRegion(this->N, 0);
@@ -770,9 +771,8 @@ private:
       }
     }
     std::sort(region.begin(), region.end()); // an order that does not depend on how it was found
-    // The climb can trade a fold's depth for its neighbours' shape and back: the region is left
-    // as it was at its best sweep (fewest inverted quads, then the deepest worst corner), and the
-    // sweeps stop 10 after the last improvement.
+    // The climb can trade a fold's depth for its neighbours' shapes and back: the best sweep is
+    // the one with the fewest inverted quads, then the deepest worst corner.
     const auto measureRegion = [&]()
     {
       int inverted = 0;
