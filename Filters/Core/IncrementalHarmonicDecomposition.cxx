@@ -116,11 +116,8 @@ Status IncrementalHarmonicDecomposition::update(const FeatureSet& features,
     Eigen::MatrixXd firstAt(a, this->Fields.cols());
     for (int r = 0; r < a; ++r)
     {
-      const int i = this->Solver->freeIndex(added[r]);
-      for (Eigen::Index c = 0; c < this->Fields.cols(); ++c)
-      {
-        firstAt(r, c) = this->value(i, static_cast<int>(c));
-      }
+      firstAt.row(r) =
+        this->values(this->Solver->freeIndex(added[r])).head(this->Fields.cols()).transpose();
     }
     const Eigen::MatrixXd firstAtAdded = C.solve(firstAt);
     const Eigen::MatrixXd knownAtAdded = C.solve(rowsAt(knownFields, added));

@@ -36,6 +36,19 @@ Eigen::Vector3d quadNormal(const std::vector<Eigen::Vector3d>& pointNormal,
   return length > 0.0 ? Eigen::Vector3d(n / length) : n;
 }
 
+/// `count` unit directions evenly around the tangent plane of normal n, the first along its frame.
+std::vector<Eigen::Vector3d> tangentDirections(const Eigen::Vector3d& n, int count)
+{
+  const Eigen::Matrix<double, 3, 2> frame = tangentFrame(n);
+  std::vector<Eigen::Vector3d> directions;
+  for (int k = 0; k < count; ++k)
+  {
+    const double angle = k * 3.14159265358979323846 / (count / 2.0);
+    directions.push_back(frame * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+  }
+  return directions;
+}
+
 /// Whether a side of the quad has (next to) no length: two of its points made one, which no move
 /// may do, even to a quad already folded.
 bool hasCollapsedSide(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& q)
@@ -477,17 +490,16 @@ private:
     {
       // A quad's pull scales with its area (its corners' offsets squared): weighted back by the
       // mean area over its own, small quads' shapes count as much as large ones'.
-      std::vector<double> area(m);
       double mean = 0.0;
       for (int q = 0; q < m; ++q)
       {
-        area[q] = own[q].norm();
-        mean += area[q] / m;
+        mean += own[q].norm() / m;
       }
       constexpr double bound = 4.0; // 3, 6 and 10 let one of stage 3's folds on fandisk stay
       for (int q = 0; q < m; ++q)
       {
-        const double ratio = area[q] > 0.0 ? mean / area[q] : bound;
+        const double area = own[q].norm();
+        const double ratio = area > 0.0 ? mean / area : bound;
         this->Rectangles.Weight[q] =
           std::clamp(std::pow(ratio, this->Options.SizeCompensation), 1.0 / bound, bound);
       }
@@ -737,19 +749,22 @@ private:
   {
     std::vector<char> inRegion(this->N, 0);
     std::vector<int> region;
-    for (int q = 0; q < static_cast<int>(this->Quads.size()); ++q)
+    const auto include = [&](const std::array<int, 4>& quad)
     {
-      if (ownWorstCorner(this->Points, this->Quads[q]) > 0.0)
+      for (int u : quad)
       {
-        continue;
-      }
-      for (int v : this->Quads[q])
-      {
-        if (!inRegion[v])
+        if (!inRegion[u])
         {
-          inRegion[v] = 1;
-          region.push_back(v);
+          inRegion[u] = 1;
+          region.push_back(u);
         }
+      }
+    };
+    for (const auto& quad : this->Quads)
+    {
+      if (!(ownWorstCorner(this->Points, quad) > 0.0))
+      {
+        include(quad);
       }
     }
     for (int ring = 0; ring < 3 && !region.empty(); ++ring)
@@ -759,32 +774,29 @@ private:
       {
         for (int q : this->Around[region[i]])
         {
-          for (int u : this->Quads[q])
-          {
-            if (!inRegion[u])
-            {
-              inRegion[u] = 1;
-              region.push_back(u);
-            }
-          }
+          include(this->Quads[q]);
         }
       }
     }
     std::sort(region.begin(), region.end()); // an order that does not depend on how it was found
+    std::vector<int> regionQuads;            // the quads its points move
+    for (int v : region)
+    {
+      regionQuads.insert(regionQuads.end(), this->Around[v].begin(), this->Around[v].end());
+    }
+    std::sort(regionQuads.begin(), regionQuads.end());
+    regionQuads.erase(std::unique(regionQuads.begin(), regionQuads.end()), regionQuads.end());
     // The climb can trade a fold's depth for its neighbours' shapes and back: the best sweep is
     // the one with the fewest inverted quads, then the deepest worst corner.
     const auto measureRegion = [&]()
     {
       int inverted = 0;
       double worst = 1.0;
-      for (int v : region)
+      for (int q : regionQuads)
       {
-        for (int q : this->Around[v])
-        {
-          const double corner = ownWorstCorner(this->Points, this->Quads[q]);
-          inverted += !(corner > 0.0);
-          worst = std::min(worst, corner);
-        }
+        const double corner = ownWorstCorner(this->Points, this->Quads[q]);
+        inverted += !(corner > 0.0);
+        worst = std::min(worst, corner);
       }
       return std::make_pair(-inverted, worst); // larger is better
     };
@@ -872,15 +884,8 @@ private:
       std::all_of(wasValid.begin(), wasValid.end(), [](char c) { return c; });
     // Sixteen directions in the tangent plane, finer steps than the untangling's: the folds left
     // are among slivers.
-    const Eigen::Matrix<double, 3, 2> frame = tangentFrame(this->PointNormal[v]);
-    std::vector<Eigen::Vector3d> directions;
-    for (int k = 0; k < 16; ++k)
-    {
-      const double angle = k * 3.14159265358979323846 / 8.0;
-      directions.push_back(frame * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
-    }
     return this->takeBestShortMove(v,
-             directions,
+             tangentDirections(this->PointNormal[v], 16),
              { 0.3, 0.1, 0.03, 0.01, 0.003, 0.001 },
              this->meanEdgeLength(v),
              keepCovered,
@@ -933,12 +938,7 @@ private:
     }
     else
     {
-      const Eigen::Matrix<double, 3, 2> frame = tangentFrame(oldNormal);
-      for (int k = 0; k < 8; ++k)
-      {
-        const double angle = k * 3.14159265358979323846 / 4.0;
-        directions.push_back(frame * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
-      }
+      directions = tangentDirections(oldNormal, 8);
     }
     // First the place deepest inside the half-planes of its quads' corners, in the tangent plane
     // (on a flat region each corner's sign is linear in the point, so this undoes any fold the
