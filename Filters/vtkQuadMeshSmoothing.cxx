@@ -6,6 +6,7 @@
 #include "PolyDataAdapters.h"
 #include "QuadMeshRefinement.h"
 #include "QuadMeshSmoothing.h"
+#include "SMPParallelFor.h"
 #include "SurfaceProjector.h"
 
 #include <vtkCellArray.h>
@@ -205,6 +206,7 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   options.FoldRepairSweeps = this->FoldRepairSweeps;
   options.PoorQuadJacobian = this->PoorQuadJacobian;
   options.JacobianFloor = this->JacobianFloor;
+  options.Parallel = tqm::smpParallelFor();
   const std::vector<Eigen::Vector3d> samples = mesh.vertexPositions();
   // Coarse to fine: the input's points take about 1 / k^2 of the work (they are that share of
   // the output's), the split mesh's the rest.

@@ -186,8 +186,9 @@ public:
   /// Samples follow the quads: once a sweep, each not within the limit of its quad steps to the
   /// nearest quad sharing a point with it (points move little in a sweep); the pulls are renewed.
   /// A sample whose distance when last measured, plus how far its quad's points have moved since,
-  /// is within the limit stays without a test, that sum its distance's bound.
-  void follow(const std::vector<Eigen::Vector3d>& points)
+  /// is within the limit stays without a test, that sum its distance's bound. The samples are
+  /// measured on `parallel`, then listed (and pull) in their order.
+  void follow(const std::vector<Eigen::Vector3d>& points, const ParallelExecutor& parallel)
   {
     for (auto& list : this->QuadSamples)
     {
@@ -195,55 +196,46 @@ public:
     }
     std::fill(this->Pull.begin(), this->Pull.end(), Eigen::Vector3d::Zero());
     std::fill(this->PullGap.begin(), this->PullGap.end(), 0.0);
-    for (size_t s = 0; s < this->SampleQuad.size(); ++s)
-    {
-      const int current = this->SampleQuad[s];
-      if (current < 0)
+    const int count = static_cast<int>(this->SampleQuad.size());
+    this->SampleGap.resize(count);
+    constexpr int grain = 8192;
+    parallelFor(parallel,
+      count,
+      grain,
+      [&](int begin, int end)
       {
-        continue;
-      }
-      const double bound = this->SampleDistance[s] + this->QuadSlack[current];
-      if (bound <= this->Limit - this->Rounding)
-      {
-        this->QuadSamples[current].push_back(static_cast<int>(s));
-        this->SampleDistance[s] = bound;
-        continue;
-      }
-      double nearest = distanceToQuad(this->Samples[s], points, this->Quads[current]);
-      for (int c = 0; c < 4 && nearest > this->Limit; ++c)
-      {
-        for (int q : this->Around[this->Quads[current][c]])
+        for (int s = begin; s < end; ++s)
         {
-          const double d = distanceToQuad(this->Samples[s], points, this->Quads[q]);
-          if (d < nearest)
-          {
-            nearest = d;
-            this->SampleQuad[s] = q;
-          }
+          this->measureSample(points, s);
         }
+      });
+    for (int s = 0; s < count; ++s)
+    {
+      if (this->SampleQuad[s] < 0)
+      {
+        continue;
       }
       const auto& quad = this->Quads[this->SampleQuad[s]];
-      this->QuadSamples[this->SampleQuad[s]].push_back(static_cast<int>(s));
-      this->SampleDistance[s] = nearest;
-      if (nearest > this->Limit)
+      this->QuadSamples[this->SampleQuad[s]].push_back(s);
+      if (!(this->SampleDistance[s] > this->Limit))
       {
-        // The quad's points are pulled towards the sample by twice the gap (toward the sample
-        // with the largest gap, if several): the averaging, which drew them away, takes about
-        // half of it back.
-        const Eigen::Vector3d gap =
-          2.0 * (this->Samples[s] - closestPointOnQuad(this->Samples[s], points, quad));
-        for (int v : quad)
+        continue;
+      }
+      // The quad's points are pulled towards the sample by twice the gap (toward the sample with
+      // the largest gap, if several): the averaging, which drew them away, takes about half of it
+      // back.
+      const Eigen::Vector3d& gap = this->SampleGap[s];
+      for (int v : quad)
+      {
+        if (gap.norm() <= this->PullGap[v])
         {
-          if (gap.norm() <= this->PullGap[v])
-          {
-            continue;
-          }
-          // A curve point slides to where its curve passes closest to the sample: twice the gap
-          // would be across the curve, not along it.
-          this->PullGap[v] = gap.norm();
-          this->Pull[v] =
-            this->Constraints[v].Kind >= 0 ? Eigen::Vector3d(this->Samples[s] - points[v]) : gap;
+          continue;
         }
+        // A curve point slides to where its curve passes closest to the sample: twice the gap
+        // would be across the curve, not along it.
+        this->PullGap[v] = gap.norm();
+        this->Pull[v] =
+          this->Constraints[v].Kind >= 0 ? Eigen::Vector3d(this->Samples[s] - points[v]) : gap;
       }
     }
     std::fill(this->QuadSlack.begin(), this->QuadSlack.end(), 0.0);
@@ -297,6 +289,43 @@ public:
   }
 
 private:
+  /// follow() for sample s alone: its quad, its distance (or bound), and twice its gap when it is
+  /// beyond the limit.
+  void measureSample(const std::vector<Eigen::Vector3d>& points, int s)
+  {
+    const int current = this->SampleQuad[s];
+    if (current < 0)
+    {
+      return;
+    }
+    const double bound = this->SampleDistance[s] + this->QuadSlack[current];
+    if (bound <= this->Limit - this->Rounding)
+    {
+      this->SampleDistance[s] = bound;
+      return;
+    }
+    double nearest = distanceToQuad(this->Samples[s], points, this->Quads[current]);
+    for (int c = 0; c < 4 && nearest > this->Limit; ++c)
+    {
+      for (int q : this->Around[this->Quads[current][c]])
+      {
+        const double d = distanceToQuad(this->Samples[s], points, this->Quads[q]);
+        if (d < nearest)
+        {
+          nearest = d;
+          this->SampleQuad[s] = q;
+        }
+      }
+    }
+    this->SampleDistance[s] = nearest;
+    if (nearest > this->Limit)
+    {
+      this->SampleGap[s] = 2.0 *
+        (this->Samples[s] -
+          closestPointOnQuad(this->Samples[s], points, this->Quads[this->SampleQuad[s]]));
+    }
+  }
+
   /// The distance from sample s to the quads around v.
   double distanceAround(const std::vector<Eigen::Vector3d>& points, int s, int v) const
   {
@@ -319,9 +348,10 @@ private:
   /// far its points have moved since, together (a bound on how much the distances can have
   /// grown).
   std::vector<double> SampleDistance, QuadSlack;
-  double Rounding = 0.0;             ///< how much clear of the limit a bound must be
-  std::vector<Eigen::Vector3d> Pull; ///< per point
-  std::vector<double> PullGap;       ///< per point, twice the gap its pull is for
+  double Rounding = 0.0;                  ///< how much clear of the limit a bound must be
+  std::vector<Eigen::Vector3d> Pull;      ///< per point
+  std::vector<double> PullGap;            ///< per point, twice the gap its pull is for
+  std::vector<Eigen::Vector3d> SampleGap; ///< per sample beyond the limit: twice its gap
 };
 
 /// One run of smoothQuadMesh: the points, what they may do, and one method per step.
@@ -354,6 +384,8 @@ public:
     , Unknown(points.size(), -1)
   {
     this->findNeighbors();
+    this->colorBlocks();
+    this->SweepMove.assign(this->N, Skipped);
     for (int v = 0; v < this->N; ++v)
     {
       project(points[v], this->PointFace[v], this->PointNormal[v]);
@@ -482,10 +514,17 @@ private:
     this->Rectangles.Fitted.assign(m, 0);
     this->Rectangles.Weight.assign(m, 1.0);
     std::vector<Eigen::Vector3d> own(m); // the quads' vector areas: their sizes and planes
-    for (int q = 0; q < m; ++q)
-    {
-      own[q] = quadVectorArea(this->Points, this->Quads[q]);
-    }
+    constexpr int grain = 4096;
+    parallelFor(this->Options.Parallel,
+      m,
+      grain,
+      [&](int begin, int end)
+      {
+        for (int q = begin; q < end; ++q)
+        {
+          own[q] = quadVectorArea(this->Points, this->Quads[q]);
+        }
+      });
     if (this->Options.SizeCompensation > 0.0 && m > 0)
     {
       // A quad's pull scales with its area (its corners' offsets squared): weighted back by the
@@ -504,26 +543,39 @@ private:
           std::clamp(std::pow(ratio, this->Options.SizeCompensation), 1.0 / bound, bound);
       }
     }
-    for (int q = 0; q < m; ++q)
+    parallelFor(this->Options.Parallel,
+      m,
+      grain,
+      [&](int begin, int end)
+      {
+        for (int q = begin; q < end; ++q)
+        {
+          this->fitRectangle(q, own[q]);
+        }
+      });
+  }
+
+  /// Quad q's nearest rectangle, where it is valid and along the surface; `area` is its vector
+  /// area.
+  void fitRectangle(int q, const Eigen::Vector3d& area)
+  {
+    this->measure(q);
+    if (!(this->QuadWorst[q] > 0.0)) // positive only when valid and along the surface
     {
-      this->measure(q);
-      if (!(this->QuadWorst[q] > 0.0)) // positive only when valid and along the surface
-      {
-        continue;
-      }
-      const auto& quad = this->Quads[q];
-      const std::array<Eigen::Vector3d, 4> rectangle = nearestRectangle({ this->Points[quad[0]],
-                                                                          this->Points[quad[1]],
-                                                                          this->Points[quad[2]],
-                                                                          this->Points[quad[3]] },
-        own[q].normalized());
-      const Eigen::Vector3d centroid = this->centroid(q);
-      for (int c = 0; c < 4; ++c)
-      {
-        this->Rectangles.Offsets[q][c] = rectangle[c] - centroid;
-      }
-      this->Rectangles.Fitted[q] = 1;
+      return;
     }
+    const auto& quad = this->Quads[q];
+    const std::array<Eigen::Vector3d, 4> rectangle = nearestRectangle({ this->Points[quad[0]],
+                                                                        this->Points[quad[1]],
+                                                                        this->Points[quad[2]],
+                                                                        this->Points[quad[3]] },
+      area.normalized());
+    const Eigen::Vector3d centroid = this->centroid(q);
+    for (int c = 0; c < 4; ++c)
+    {
+      this->Rectangles.Offsets[q][c] = rectangle[c] - centroid;
+    }
+    this->Rectangles.Fitted[q] = 1;
   }
 
   Eigen::Vector3d centroid(int q) const { return quadCentroid(this->Points, this->Quads[q]); }
@@ -632,7 +684,7 @@ private:
   /// locally. False when cancelled.
   bool untangle(Phase phase)
   {
-    this->Coverage.follow(this->Points); // coverage holds here too
+    this->Coverage.follow(this->Points, this->Options.Parallel); // coverage holds here too
     // Before the averaging only folds (and near folds) matter: it moves every point again.
     const double wanted =
       phase == Phase::LastUntangling ? this->Options.PoorQuadJacobian : NearlyFolded;
@@ -981,7 +1033,7 @@ private:
     long cycleMoves = 0;                      // and how many points could move
     for (int iteration = 0; iteration < this->Options.Iterations; ++iteration)
     {
-      this->Coverage.follow(this->Points);
+      this->Coverage.follow(this->Points, this->Options.Parallel);
       if (this->Options.RectangleWeight > 0.0)
       {
         this->fitRectangles();
@@ -998,29 +1050,39 @@ private:
           this->Rectangles,
           this->Options.RectangleWeight,
           this->Options.SolveTolerance,
-          relaxed);
-      double largest = 0.0;
-      for (int v = 0; v < this->N; ++v)
+          relaxed,
+          this->Options.Parallel);
+      // Blocks of one colour share no quad, so their moves are independent: they run on
+      // Parallel (a block's points one after another; eight blocks at least to a thread, else
+      // starting the threads costs more than it saves), and each point's move is kept to be
+      // summed in the points' order.
+      constexpr int blocksPerRange = 8;
+      std::fill(this->SweepMove.begin(), this->SweepMove.end(), Skipped);
+      for (const std::vector<int>& blocks : this->BlockColors)
       {
-        if (this->Constraints[v].Kind == PointConstraint::Fixed || this->Neighbors[v].empty())
+        parallelFor(this->Options.Parallel,
+          static_cast<int>(blocks.size()),
+          blocksPerRange,
+          [&](int begin, int end)
+          {
+            std::vector<double> after; // moveToward's, per quad around the point
+            for (int i = begin; i < end; ++i)
+            {
+              for (int v : this->Blocks[blocks[i]])
+              {
+                this->SweepMove[v] = this->sweepPoint(v, global, relaxed, after);
+              }
+            }
+          });
+      }
+      double largest = 0.0;
+      for (const double moved : this->SweepMove)
+      {
+        if (moved == Skipped)
         {
           continue;
         }
         ++cycleMoves;
-        // A point pulled toward an uncovered sample takes the local target: against the solved
-        // one, which moves all its neighbours too, the pull does not win (mech-holes-shark kept
-        // a sample at 1.31 % of the diagonal, rather than within 1 %, solving every 2 sweeps). A
-        // curve point so pulled heads for the sample alone: the average of its neighbours along
-        // the curve draws it back (mech-holes-shark's boundary spike stayed at 1.14 %).
-        const Eigen::Vector3d& pull = this->Coverage.pull(v);
-        const bool solved = global && this->Unknown[v] >= 0 && pull.isZero();
-        Eigen::Vector3d target = this->Points[v];
-        if (this->Constraints[v].Kind < 0 || pull.isZero())
-        {
-          target = solved ? relaxed[v] : this->averagingTarget(v);
-        }
-        target += pull;
-        const double moved = this->moveToward(v, target);
         report.RejectedMoves += moved < 0.0;
         largest = std::max(largest, moved);
         cycleMoved += std::max(0.0, moved);
@@ -1051,6 +1113,90 @@ private:
     return this->advance(Phase::Averaging, 1.0);
   }
 
+  /// One averaging move of point v (a solved sweep's target when `global`): the length moved, -1
+  /// when it stays.
+  double sweepPoint(int v,
+    bool global,
+    const std::vector<Eigen::Vector3d>& relaxed,
+    std::vector<double>& after)
+  {
+    // A point pulled toward an uncovered sample takes the local target: against the solved one,
+    // which moves all its neighbours too, the pull does not win (mech-holes-shark kept a sample at
+    // 1.31 % of the diagonal, rather than within 1 %, solving every 2 sweeps). A curve point so
+    // pulled heads for the sample alone: the average of its neighbours along the curve draws it
+    // back (mech-holes-shark's boundary spike stayed at 1.14 %).
+    const Eigen::Vector3d& pull = this->Coverage.pull(v);
+    const bool solved = global && this->Unknown[v] >= 0 && pull.isZero();
+    Eigen::Vector3d target = this->Points[v];
+    if (this->Constraints[v].Kind < 0 || pull.isZero())
+    {
+      target = solved ? relaxed[v] : this->averagingTarget(v);
+    }
+    target += pull;
+    return this->moveToward(v, target, after);
+  }
+
+  /// The movable points (not fixed, in a quad) in blocks of BlockSize, in increasing order (stage
+  /// 3 numbers a template's points together, so a block is a piece of surface, and each thread
+  /// writes memory of its own: blocks grown breadth first over the edges, their points scattered
+  /// in memory, ran 1.2 times faster on two threads than on one at 288K vertices, these 1.8
+  /// times); and the blocks by colour, no two blocks of a colour sharing a quad. Greedy in that
+  /// order, so the same on every run.
+  void colorBlocks()
+  {
+    constexpr size_t BlockSize = 128;
+    const auto movable = [&](int v)
+    { return this->Constraints[v].Kind != PointConstraint::Fixed && !this->Neighbors[v].empty(); };
+    std::vector<int> block(this->N, -1);
+    for (int v = 0; v < this->N; ++v)
+    {
+      if (!movable(v))
+      {
+        continue;
+      }
+      if (this->Blocks.empty() || this->Blocks.back().size() >= BlockSize)
+      {
+        this->Blocks.emplace_back();
+      }
+      block[v] = static_cast<int>(this->Blocks.size()) - 1;
+      this->Blocks.back().push_back(v);
+    }
+    std::vector<std::vector<int>> conflicts(this->Blocks.size());
+    for (const auto& quad : this->Quads)
+    {
+      for (int a : quad)
+      {
+        for (int c : quad)
+        {
+          if (block[a] >= 0 && block[c] >= 0 && block[a] != block[c])
+          {
+            conflicts[block[a]].push_back(block[c]);
+          }
+        }
+      }
+    }
+    std::vector<int> color(this->Blocks.size(), -1);
+    std::vector<char> taken;
+    for (size_t b = 0; b < this->Blocks.size(); ++b)
+    {
+      taken.assign(taken.size(), 0);
+      for (int c : conflicts[b])
+      {
+        if (color[c] >= 0)
+        {
+          taken.resize(std::max(taken.size(), static_cast<size_t>(color[c]) + 1), 0);
+          taken[color[c]] = 1;
+        }
+      }
+      color[b] = static_cast<int>(std::find(taken.begin(), taken.end(), 0) - taken.begin());
+      if (color[b] >= static_cast<int>(this->BlockColors.size()))
+      {
+        this->BlockColors.resize(color[b] + 1);
+      }
+      this->BlockColors[color[b]].push_back(static_cast<int>(b));
+    }
+  }
+
   double meanEdgeLength() const
   {
     double sum = 0.0;
@@ -1067,7 +1213,7 @@ private:
   /// Moves point v toward `target` (Relaxation of the way, else half of that, up to four times)
   /// unless that folds a quad around it, brings one below JacobianFloor (or lower, where it is
   /// below already) or uncovers the surface; the length moved, or -1 when it stays.
-  double moveToward(int v, const Eigen::Vector3d& target)
+  double moveToward(int v, const Eigen::Vector3d& target, std::vector<double>& after)
   {
     const std::vector<int>& around = this->Around[v];
     const int m = static_cast<int>(around.size());
@@ -1077,7 +1223,6 @@ private:
     {
       this->measure(around[k]);
     }
-    std::vector<double>& after = this->WorstAfterMove;
     after.resize(m);
     const Eigen::Vector3d old = this->Points[v], oldNormal = this->PointNormal[v];
     const int oldFace = this->PointFace[v];
@@ -1138,8 +1283,12 @@ private:
   };
   std::vector<double> QuadWorst;
   std::vector<Measured> QuadMeasured;
-  std::vector<double> WorstAfterMove; ///< moveToward's, per quad around the point
-  std::vector<int> Unknown;           ///< per point: its index in the solved sweeps, or -1
+  /// The averaging sweeps' blocks of points and the blocks by colour (colorBlocks), and per point
+  /// its last move (length, -1 when it stayed, Skipped when it may not move).
+  std::vector<std::vector<int>> Blocks, BlockColors;
+  std::vector<double> SweepMove;
+  static constexpr double Skipped = -2.0;
+  std::vector<int> Unknown; ///< per point: its index in the solved sweeps, or -1
   int Unknowns = 0;
 };
 

@@ -21,6 +21,9 @@
 // averaging alone slides the mesh off tips and thin ridges, shaving them; and the points of a quad
 // farther than that from its nearest samples are pulled towards them (a curve point straight to
 // where its curve passes closest, leaving its average aside).
+// A sweep moves the points block by block, one colour of blocks after another (no two blocks of a
+// colour share a quad, so their moves are independent and run at once on Parallel), each block's
+// points in order: the result is the same whatever runs the blocks.
 // Free points average their neighbours laid into their tangent plane at their true distances;
 // every SolveInterval sweeps they head for the averaging's fixed point (edges and rectangles), one
 // sparse solve instead (but those pulled toward an uncovered sample).
@@ -40,6 +43,7 @@
 #ifndef tqm_QuadMeshSmoothing_h
 #define tqm_QuadMeshSmoothing_h
 
+#include "ParallelFor.h"
 #include "ProgressCallback.h"
 #include "QuadCorners.h"
 #include "Status.h"
@@ -124,6 +128,10 @@ struct QuadMeshSmoothingOptions
   /// around the moved point, nor farther than it was if it already is; 0 lets the mesh go
   /// anywhere.
   double MaxSurfaceDistance = 0.0;
+  /// Runs the loops over quads, samples and unknowns whose iterations are independent (fitting the
+  /// rectangles, following the samples, the solves' matrix products); empty: serially. The result
+  /// does not depend on it.
+  ParallelExecutor Parallel;
 };
 
 struct QuadMeshSmoothingReport

@@ -300,7 +300,14 @@ SurfaceProjector::SurfaceProjector(const SurfaceMesh& mesh)
       this->VertexFaces[fill[F(f, c)]++] = f;
     }
   }
-  this->Unshadowed.assign(mesh.faceCount(), -1); // measured when first asked (unshadowed())
+  // Measured and listed when first asked (unshadowed(), facesAround()).
+  this->Unshadowed = std::make_unique<std::atomic<signed char>[]>(mesh.faceCount());
+  this->FacesAroundListed = std::make_unique<std::atomic<bool>[]>(mesh.faceCount());
+  for (int f = 0; f < mesh.faceCount(); ++f)
+  {
+    this->Unshadowed[f].store(-1, std::memory_order_relaxed);
+    this->FacesAroundListed[f].store(false, std::memory_order_relaxed);
+  }
   this->FacesAround.resize(mesh.faceCount());
   this->BallCenter.resize(mesh.faceCount());
   this->BallRadius.resize(mesh.faceCount());
@@ -316,36 +323,45 @@ SurfaceProjector::SurfaceProjector(const SurfaceMesh& mesh)
 
 const std::vector<int>& SurfaceProjector::facesAround(int f) const
 {
-  std::vector<int>& around = this->FacesAround[f];
-  if (around.empty())
+  if (this->FacesAroundListed[f].load(std::memory_order_acquire))
   {
-    const Eigen::MatrixX3i& F = this->Mesh.faces();
-    for (int c = 0; c < 3; ++c)
-    {
-      const int v = F(f, c);
-      around.insert(around.end(),
-        this->VertexFaces.begin() + this->VertexFaceStart[v],
-        this->VertexFaces.begin() + this->VertexFaceStart[v + 1]);
-    }
-    std::sort(around.begin(), around.end());
-    around.erase(std::unique(around.begin(), around.end()), around.end());
+    return this->FacesAround[f];
   }
-  return around;
+  const Eigen::MatrixX3i& F = this->Mesh.faces();
+  std::vector<int> around;
+  for (int c = 0; c < 3; ++c)
+  {
+    const int v = F(f, c);
+    around.insert(around.end(),
+      this->VertexFaces.begin() + this->VertexFaceStart[v],
+      this->VertexFaces.begin() + this->VertexFaceStart[v + 1]);
+  }
+  std::sort(around.begin(), around.end());
+  around.erase(std::unique(around.begin(), around.end()), around.end());
+  const std::lock_guard<std::mutex> lock(this->FacesAroundMutex);
+  if (!this->FacesAroundListed[f].load(std::memory_order_relaxed))
+  {
+    this->FacesAround[f] = std::move(around);
+    this->FacesAroundListed[f].store(true, std::memory_order_release);
+  }
+  return this->FacesAround[f];
 }
 
 bool SurfaceProjector::unshadowed(int f) const
 {
-  if (this->Unshadowed[f] < 0)
+  signed char known = this->Unshadowed[f].load(std::memory_order_relaxed);
+  if (known < 0)
   {
     const auto& corner = this->Corners[f];
     const double slack =
       1e-9 * std::sqrt((corner[1] - corner[0]).cross(corner[2] - corner[0]).norm());
     const std::vector<int>& around = this->facesAround(f);
-    this->Unshadowed[f] = std::none_of(around.begin(),
+    known = std::none_of(around.begin(),
       around.end(),
       [&](int g) { return g != f && reachesOver(corner, this->Corners[g], slack); });
+    this->Unshadowed[f].store(known, std::memory_order_relaxed);
   }
-  return this->Unshadowed[f] > 0;
+  return known > 0;
 }
 
 Eigen::Vector3d SurfaceProjector::closestPointNear(const Eigen::Vector3d& p,

@@ -14,7 +14,10 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <atomic>
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 namespace tqm
@@ -35,7 +38,8 @@ public:
   /// edges than its height, and no face at the corners of `face` reaches over it (the common case
   /// in smoothing; the walk gives the same then), else in a few dozen (the walk ends as soon as
   /// the face it reaches is such a face, for the same reason). Without a face (-1) it is
-  /// closestPoint(). Not for several threads at once (it notes which faces are unshadowed).
+  /// closestPoint(). Several threads may query at once (what it notes of the faces is kept
+  /// atomically).
   Eigen::Vector3d closestPointNear(const Eigen::Vector3d& p,
     int& face,
     Eigen::Vector3d& normal) const;
@@ -54,13 +58,15 @@ private:
   std::vector<int> VertexFaceStart; ///< CSR: the faces at every vertex
   std::vector<int> VertexFaces;
   /// Whether no face at the corners of face f reaches over it (seen along its normal); see
-  /// closestPointNear. Measured when first asked, so not for several threads at once.
+  /// closestPointNear. Measured when first asked (by any thread: the answer is the same).
   bool unshadowed(int f) const;
-  mutable std::vector<signed char> Unshadowed; ///< per face: 1, 0, or -1 not measured yet
-  /// The faces sharing a corner with face f, f among them, each once; listed when first asked
-  /// (like Unshadowed).
+  std::unique_ptr<std::atomic<signed char>[]> Unshadowed; ///< per face: 1, 0, or -1 not yet
+  /// The faces sharing a corner with face f, f among them, each once, in increasing order; listed
+  /// when first asked, the list published once (FacesAroundListed) under FacesAroundMutex.
   const std::vector<int>& facesAround(int f) const;
   mutable std::vector<std::vector<int>> FacesAround;
+  std::unique_ptr<std::atomic<bool>[]> FacesAroundListed;
+  mutable std::mutex FacesAroundMutex;
   /// Per face, a ball holding it (its centroid, and its farthest corner's distance from that): no
   /// point of the face is nearer a query than the ball.
   std::vector<Eigen::Vector3d> BallCenter;

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <numeric>
 
 namespace tqm
 {
@@ -89,7 +91,8 @@ bool TangentPlaneSystem::solve(const std::vector<Eigen::Vector3d>& points,
   const RectangleShapes& rectangles,
   double w,
   double tolerance,
-  std::vector<Eigen::Vector3d>& target)
+  std::vector<Eigen::Vector3d>& target,
+  const ParallelExecutor& parallel)
 {
   const int n = static_cast<int>(points.size());
   std::vector<Eigen::Matrix<double, 3, 2>> frame(this->Unknowns);
@@ -154,7 +157,7 @@ bool TangentPlaneSystem::solve(const std::vector<Eigen::Vector3d>& points,
     }
   }
   Eigen::VectorXd x;
-  if (!this->conjugateGradients(frame, weight, b, tolerance, x))
+  if (!this->conjugateGradients(frame, weight, b, tolerance, x, parallel))
   {
     return false;
   }
@@ -173,58 +176,110 @@ bool TangentPlaneSystem::conjugateGradients(const std::vector<Eigen::Matrix<doub
   const std::vector<double>& weight,
   const Eigen::VectorXd& b,
   double tolerance,
-  Eigen::VectorXd& x) const
+  Eigen::VectorXd& x,
+  const ParallelExecutor& parallel) const
 {
   // The matrix is F^T (W kron I_3) F, W the scalar weights by slot and F the block diagonal of
   // the frames: applied as such, it reads the scalar weights once, not 2 x 2 blocks (four times
   // the memory traffic). Its diagonal is W's, the frames being orthonormal: the Jacobi
   // preconditioner.
+  //
+  // The vectors are swept in blocks of unknowns, one pass per step of an iteration; each block's
+  // share of a dot product is summed on its own, and the shares in block order, so the sums are
+  // the same whatever runs the blocks (Parallel, from 16K unknowns on).
   const int m = this->Unknowns;
-  std::vector<Eigen::Vector3d> lifted(m);
-  const auto apply = [&](const Eigen::VectorXd& p, Eigen::VectorXd& result)
+  constexpr int Block = 2048, ParallelBlocks = 8;
+  const int blockCount = (m + Block - 1) / Block;
+  const auto eachBlock = [&](const std::function<void(int k, int begin, int end)>& step)
   {
-    for (int i = 0; i < m; ++i)
-    {
-      lifted[i] = frame[i] * p.segment<2>(2 * i);
-    }
-    // W is symmetric: row j holds j's slots.
-    for (int j = 0; j < m; ++j)
-    {
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      for (int k = this->SlotStart[j]; k < this->SlotStart[j + 1]; ++k)
+    parallelFor(parallel,
+      blockCount,
+      ParallelBlocks,
+      [&](int first, int last)
       {
-        sum += weight[k] * lifted[this->Partner[k]];
-      }
-      result.segment<2>(2 * j) = frame[j].transpose() * sum;
-    }
+        for (int k = first; k < last; ++k)
+        {
+          step(k, k * Block, std::min(m, (k + 1) * Block));
+        }
+      });
   };
-  Eigen::VectorXd inverseDiagonal(2 * m);
+  std::vector<double> share(blockCount), squares(blockCount);
+  const auto sum = [](const std::vector<double>& parts)
+  { return std::accumulate(parts.begin(), parts.end(), 0.0); };
+  std::vector<double> inverseDiagonal(m);
   for (int i = 0; i < m; ++i)
   {
-    inverseDiagonal.segment<2>(2 * i).setConstant(1.0 / weight[this->DiagonalSlot[i]]);
+    inverseDiagonal[i] = 1.0 / weight[this->DiagonalSlot[i]];
   }
   x.setZero(2 * m);
-  const double threshold = tolerance * tolerance * b.squaredNorm();
+  Eigen::VectorXd r = b, p = Eigen::VectorXd::Zero(2 * m), q(2 * m);
+  std::vector<Eigen::Vector3d> lifted(m); // F p
+  // r's norm and its preconditioned one (r^T D^-1 r).
+  const auto measureResidual = [&](int k, int begin, int end)
+  {
+    double rz = 0.0, rr = 0.0;
+    for (int i = begin; i < end; ++i)
+    {
+      const double squared = r.segment<2>(2 * i).squaredNorm();
+      rz += inverseDiagonal[i] * squared;
+      rr += squared;
+    }
+    share[k] = rz;
+    squares[k] = rr;
+  };
+  eachBlock(measureResidual);
+  double rz = sum(share), rr = sum(squares);
+  const double threshold = tolerance * tolerance * rr;
   if (!(threshold > 0.0))
   {
     return std::isfinite(threshold);
   }
-  Eigen::VectorXd r = b, z = inverseDiagonal.cwiseProduct(r), p = z, q(2 * m);
-  double rz = r.dot(z);
-  for (int iteration = 0; iteration < this->MaxIterations && r.squaredNorm() > threshold;
-       ++iteration)
+  double beta = 0.0;
+  for (int iteration = 0; iteration < this->MaxIterations && rr > threshold; ++iteration)
   {
-    apply(p, q);
-    const double alpha = rz / p.dot(q);
+    // p = D^-1 r + beta p, lifted onto the surface by the frames; then q = A p and p^T q (W is
+    // symmetric: row j holds j's slots).
+    eachBlock(
+      [&](int, int begin, int end)
+      {
+        for (int i = begin; i < end; ++i)
+        {
+          p.segment<2>(2 * i) =
+            inverseDiagonal[i] * r.segment<2>(2 * i) + beta * p.segment<2>(2 * i);
+          lifted[i] = frame[i] * p.segment<2>(2 * i);
+        }
+      });
+    eachBlock(
+      [&](int k, int begin, int end)
+      {
+        double pq = 0.0;
+        for (int j = begin; j < end; ++j)
+        {
+          Eigen::Vector3d total = Eigen::Vector3d::Zero();
+          for (int slot = this->SlotStart[j]; slot < this->SlotStart[j + 1]; ++slot)
+          {
+            total += weight[slot] * lifted[this->Partner[slot]];
+          }
+          q.segment<2>(2 * j) = frame[j].transpose() * total;
+          pq += p.segment<2>(2 * j).dot(q.segment<2>(2 * j));
+        }
+        share[k] = pq;
+      });
+    const double alpha = rz / sum(share);
     if (!std::isfinite(alpha))
     {
       return false;
     }
-    x += alpha * p;
-    r -= alpha * q;
-    z = inverseDiagonal.cwiseProduct(r);
-    const double next = r.dot(z);
-    p = z + (next / rz) * p;
+    eachBlock(
+      [&](int k, int begin, int end)
+      {
+        x.segment(2 * begin, 2 * (end - begin)) += alpha * p.segment(2 * begin, 2 * (end - begin));
+        r.segment(2 * begin, 2 * (end - begin)) -= alpha * q.segment(2 * begin, 2 * (end - begin));
+        measureResidual(k, begin, end);
+      });
+    const double next = sum(share);
+    rr = sum(squares);
+    beta = next / rz;
     rz = next;
   }
   return true;

@@ -12,6 +12,8 @@
 #ifndef tqm_TangentPlaneSystem_h
 #define tqm_TangentPlaneSystem_h
 
+#include "ParallelFor.h"
+
 #include <Eigen/Core>
 
 #include <array>
@@ -50,13 +52,15 @@ public:
 
   /// Where the minimum puts every point (the held ones where they are), each moving point in the
   /// plane through it normal to its unit `pointNormal`, for edge weight 1 - w and quad weight w,
-  /// w in [0, 1], to a relative residual of `tolerance`. False when the solve fails.
+  /// w in [0, 1], to a relative residual of `tolerance`. False when the solve fails. The matrix
+  /// products run on `parallel` (the result does not depend on it).
   bool solve(const std::vector<Eigen::Vector3d>& points,
     const std::vector<Eigen::Vector3d>& pointNormal,
     const RectangleShapes& rectangles,
     double w,
     double tolerance,
-    std::vector<Eigen::Vector3d>& target);
+    std::vector<Eigen::Vector3d>& target,
+    const ParallelExecutor& parallel = {});
 
 private:
   int slotOf(int a, int b) const;
@@ -67,7 +71,8 @@ private:
     const std::vector<double>& weight,
     const Eigen::VectorXd& b,
     double tolerance,
-    Eigen::VectorXd& x) const;
+    Eigen::VectorXd& x,
+    const ParallelExecutor& parallel) const;
 
   static constexpr int MaxIterations = 2000;
 

@@ -14,11 +14,13 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <random>
 #include <set>
+#include <thread>
 #include <tuple>
 
 using namespace tqm;
@@ -903,6 +905,59 @@ TEST(QuadMeshSmoothing, BettersPoorQuadsAfterTheAveraging)
   points = shaken;
   grid.smooth(points, options);
   EXPECT_EQ(points, shaken);
+}
+
+TEST(QuadMeshSmoothing, GivesTheSameResultOnAnyExecutor)
+{
+  // A 200 x 200 grid, shaken: large enough that every parallel loop of the smoothing (the samples'
+  // coverage, the rectangles, the solves' products, the sweeps' blocks) splits into ranges. An
+  // executor of three threads, each taking every third range and those from the last back, must
+  // give the serial result bit for bit.
+  const FlatGrid grid(201);
+  QuadMeshSmoothingOptions options;
+  options.Iterations = 6;
+  options.MaxSurfaceDistance = 0.25;
+  const auto smoothed = [&](const ParallelExecutor& executor)
+  {
+    std::vector<Eigen::Vector3d> points = grid.shaken(0.3);
+    QuadMeshSmoothingOptions run = options;
+    run.Parallel = executor;
+    grid.smooth(points, run, {}, grid.Points);
+    return points;
+  };
+  std::atomic<int> ranges{ 0 };
+  const ParallelExecutor threeThreads = [&](int count, int grain, const RangeWork& work)
+  {
+    const int pieces = (count + grain - 1) / grain;
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 3; ++t)
+    {
+      threads.emplace_back(
+        [&, t]()
+        {
+          for (int k = pieces - 1 - t; k >= 0; k -= 3)
+          {
+            work(k * grain, std::min(count, (k + 1) * grain));
+            ++ranges;
+          }
+        });
+    }
+    for (std::thread& thread : threads)
+    {
+      thread.join();
+    }
+  };
+  const std::vector<Eigen::Vector3d> serial = smoothed({});
+  const std::vector<Eigen::Vector3d> threaded = smoothed(threeThreads);
+  EXPECT_GT(ranges.load(), 0);
+  ASSERT_EQ(serial.size(), threaded.size());
+  int differing = 0;
+  for (size_t v = 0; v < serial.size(); ++v)
+  {
+    differing += serial[v] != threaded[v];
+  }
+  EXPECT_EQ(differing, 0);
+  EXPECT_NE(serial, grid.shaken(0.3)); // it smoothed
 }
 
 TEST(QuadMeshSmoothing, OneSolvedSweepReachesTheAveragingsFixedPoint)

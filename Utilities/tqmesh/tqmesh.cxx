@@ -28,6 +28,8 @@
 #include <vtkOutputWindow.h>
 #include <vtkPolyData.h>
 #include <vtkRenderWindow.h>
+#include <vtkSMP.h>
+#include <vtkSMPTools.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -49,6 +51,7 @@ const char* const usage =
   "              [--stats STATS.json] [--screenshot PNG] [--harmonic-fields]\n"
   "              [--snap-tolerance T] [--max-surface-distance D] [--rectangle-weight W]\n"
   "              [--flip-angle A] [--coarse-to-fine K] [--split-iterations N]\n"
+  "              [--threads N]\n"
   "\n"
   "  INPUT               triangle mesh: .obj .ply .stl .vtp .vtk .off, or any of them .gz\n"
   "  -f FEATURES         feature file: .json ({\"sites\": [...], \"curves\": [[...], ...]}) or "
@@ -97,6 +100,9 @@ const char* const usage =
   "                      cells, the patches (--stage base) or the quads by template\n"
   "  --harmonic-fields   with --stage harmonic: also output every harmonic function (array\n"
   "                      HarmonicFields)\n"
+  "  --threads N         threads for the loops that can share the work (vtkSMPTools's std::thread\n"
+  "                      backend, unless VTK_SMP_BACKEND_IN_USE names another); the result\n"
+  "                      is the same for every N [all cores]\n"
   "  --snap-tolerance T  max distance of feature points from the mesh, relative to the\n"
   "                      bounding-box diagonal [0.01]\n"
   "\n"
@@ -111,6 +117,7 @@ struct Options
   int Iterations = 60;
   int CoarseToFineSplit = 1;
   int SplitIterations = 10;
+  int Threads = 0; // all cores
   double Convergence = 0.0075;
   double Mu = 0.8, Lambda = 10.0;
   bool HarmonicFields = false;
@@ -123,10 +130,24 @@ struct Options
   double FlipAngle = 150.0;
 };
 
+/// vtkSMPTools with `threads` threads (0: all cores), on its std::thread backend unless the
+/// environment chose one (VTK's default backend may be the sequential one).
+void useThreads(int threads)
+{
+#if defined(VTK_SMP_ENABLE_STDTHREAD) && VTK_SMP_ENABLE_STDTHREAD
+  const char* chosen = std::getenv("VTK_SMP_BACKEND_IN_USE");
+  if (!chosen || !*chosen)
+  {
+    vtkSMPTools::SetBackend("STDThread");
+  }
+#endif
+  vtkSMPTools::Initialize(threads);
+}
+
 bool parseArguments(int argc, char* argv[], Options& options, std::string& error)
 {
   std::string tolerance, resolution, mu, lambda, iterations, convergence, distance, rectangle, flip,
-    split, splitIterations;
+    split, splitIterations, threads;
   const std::map<std::string, std::string*> valued = { { "-f", &options.Features },
     { "--features", &options.Features },
     { "-o", &options.Output },
@@ -146,7 +167,8 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     { "--rectangle-weight", &rectangle },
     { "--flip-angle", &flip },
     { "--coarse-to-fine", &split },
-    { "--split-iterations", &splitIterations } };
+    { "--split-iterations", &splitIterations },
+    { "--threads", &threads } };
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
@@ -217,7 +239,7 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     return false;
   }
   double n = options.Resolution, sweeps = options.Iterations, k = options.CoarseToFineSplit,
-         fineSweeps = options.SplitIterations;
+         fineSweeps = options.SplitIterations, threadCount = options.Threads;
   if ((!tolerance.empty() && !number(tolerance, "--snap-tolerance", 0, 1, options.SnapTolerance)) ||
     (!resolution.empty() && !number(resolution, "--resolution", 1, 64, n)) ||
     (!mu.empty() && !number(mu, "--mu", 0, 1, options.Mu)) ||
@@ -231,14 +253,16 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     (!flip.empty() && !number(flip, "--flip-angle", 90, 360, options.FlipAngle)) ||
     (!split.empty() && !number(split, "--coarse-to-fine", 1, 8, k)) ||
     (!splitIterations.empty() &&
-      !number(splitIterations, "--split-iterations", 0, 1000, fineSweeps)))
+      !number(splitIterations, "--split-iterations", 0, 1000, fineSweeps)) ||
+    (!threads.empty() && !number(threads, "--threads", 1, 1024, threadCount)))
   {
     return false;
   }
   for (const auto& [value, name] : { std::pair<double, const char*>(n, "--resolution"),
          { sweeps, "--iterations" },
          { k, "--coarse-to-fine" },
-         { fineSweeps, "--split-iterations" } })
+         { fineSweeps, "--split-iterations" },
+         { threadCount, "--threads" } })
   {
     if (value != static_cast<int>(value))
     {
@@ -250,6 +274,7 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
   options.Iterations = static_cast<int>(sweeps);
   options.CoarseToFineSplit = static_cast<int>(k);
   options.SplitIterations = static_cast<int>(fineSweeps);
+  options.Threads = static_cast<int>(threadCount);
   if (options.Matching != "default" && options.Matching != "weight" &&
     options.Matching != "cardinality")
   {
@@ -347,6 +372,7 @@ int main(int argc, char* argv[])
   {
     return fail("--screenshot needs an X display; run under xvfb-run -a");
   }
+  useThreads(options.Threads);
   // Errors reach the user as one line: VTK's logger must not print them as well.
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
   vtkNew<WarningOutputWindow> messages;
