@@ -215,12 +215,12 @@ public:
       {
         continue;
       }
-      const auto& quad = this->Quads[this->SampleQuad[s]];
       this->QuadSamples[this->SampleQuad[s]].push_back(s);
       if (!(this->SampleDistance[s] > this->Limit))
       {
         continue;
       }
+      const auto& quad = this->Quads[this->SampleQuad[s]];
       // The quad's points are pulled towards the sample by twice the gap (toward the sample with
       // the largest gap, if several): the averaging, which drew them away, takes about half of it
       // back.
@@ -1053,9 +1053,9 @@ private:
           relaxed,
           this->Options.Parallel);
       // Blocks of one colour share no quad, so their moves are independent: they run on
-      // Parallel (a block's points one after another; eight blocks at least to a thread, else
-      // starting the threads costs more than it saves), and each point's move is kept to be
-      // summed in the points' order.
+      // Parallel, a block's points one after another, in ranges of eight blocks (parallel from
+      // sixteen: fewer cost more to start than they save); each point's move is kept to be summed
+      // in the points' order.
       constexpr int blocksPerRange = 8;
       std::fill(this->SweepMove.begin(), this->SweepMove.end(), Skipped);
       for (const std::vector<int>& blocks : this->BlockColors)
@@ -1136,12 +1136,11 @@ private:
     return this->moveToward(v, target, after);
   }
 
-  /// The movable points (not fixed, in a quad) in blocks of BlockSize, in increasing order (stage
-  /// 3 numbers a template's points together, so a block is a piece of surface, and each thread
-  /// writes memory of its own: blocks grown breadth first over the edges, their points scattered
-  /// in memory, ran 1.2 times faster on two threads than on one at 288K vertices, these 1.8
-  /// times); and the blocks by colour, no two blocks of a colour sharing a quad. Greedy in that
-  /// order, so the same on every run.
+  /// The movable points (not fixed, in a quad) in blocks of BlockSize consecutive ones, and the
+  /// blocks by colour, no two blocks of a colour sharing a quad; greedy in order, so the same on
+  /// every run. Stage 3 numbers a template's points together, so a block is a piece of surface, and
+  /// each thread writes memory of its own (two threads 1.8 times faster than one at 288K vertices;
+  /// blocks grown breadth first over the edges, their points scattered in memory, 1.2 times).
   void colorBlocks()
   {
     constexpr size_t BlockSize = 128;
@@ -1168,7 +1167,9 @@ private:
       {
         for (int c : quad)
         {
-          if (block[a] >= 0 && block[c] >= 0 && block[a] != block[c])
+          if (block[a] >= 0 && block[c] >= 0 && block[a] != block[c] &&
+            std::find(conflicts[block[a]].begin(), conflicts[block[a]].end(), block[c]) ==
+              conflicts[block[a]].end())
           {
             conflicts[block[a]].push_back(block[c]);
           }

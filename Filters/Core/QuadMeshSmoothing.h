@@ -128,8 +128,8 @@ struct QuadMeshSmoothingOptions
   /// around the moved point, nor farther than it was if it already is; 0 lets the mesh go
   /// anywhere.
   double MaxSurfaceDistance = 0.0;
-  /// Runs the loops over quads, samples and unknowns whose iterations are independent (fitting the
-  /// rectangles, following the samples, the solves' matrix products); empty: serially. The result
+  /// Runs the loops whose iterations are independent (a sweep's blocks of one colour, fitting the
+  /// rectangles, following the samples, the solves' vector steps); empty: serially. The result
   /// does not depend on it.
   ParallelExecutor Parallel;
 };

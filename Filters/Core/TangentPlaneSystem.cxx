@@ -186,7 +186,7 @@ bool TangentPlaneSystem::conjugateGradients(const std::vector<Eigen::Matrix<doub
   //
   // The vectors are swept in blocks of unknowns, one pass per step of an iteration; each block's
   // share of a dot product is summed on its own, and the shares in block order, so the sums are
-  // the same whatever runs the blocks (Parallel, from 16K unknowns on).
+  // the same whatever runs the blocks (Parallel, from 16 blocks, about 31K unknowns, on).
   const int m = this->Unknowns;
   constexpr int Block = 2048, ParallelBlocks = 8;
   const int blockCount = (m + Block - 1) / Block;

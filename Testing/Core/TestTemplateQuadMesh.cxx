@@ -909,20 +909,58 @@ TEST(QuadMeshSmoothing, BettersPoorQuadsAfterTheAveraging)
 
 TEST(QuadMeshSmoothing, GivesTheSameResultOnAnyExecutor)
 {
-  // A 200 x 200 grid, shaken: large enough that every parallel loop of the smoothing (the samples'
-  // coverage, the rectangles, the solves' products, the sweeps' blocks) splits into ranges. An
+  // A 200 x 200 grid of quads on a bumpy height field (triangulated, projected onto by
+  // SurfaceProjector), its middle row a curve, every 50th vertex of the surface lifted as a sample
+  // beyond the coverage limit so that quads are pulled: large enough that every parallel loop (the
+  // samples, the rectangles, the solves' products, the sweeps' blocks) splits into ranges. An
   // executor of three threads, each taking every third range and those from the last back, must
   // give the serial result bit for bit.
-  const FlatGrid grid(201);
+  constexpr int side = 201, middle = 100;
+  const auto height = [](double x, double y)
+  { return 0.8 * std::sin(0.11 * x) * std::cos(0.07 * y); };
+  test::MeshData field = test::grid(side - 1);
+  for (Eigen::Index v = 0; v < field.V.rows(); ++v)
+  {
+    field.V(v, 2) = height(field.V(v, 0), field.V(v, 1));
+  }
+  const SurfaceMesh surface = test::buildMesh(field);
+  const SurfaceProjector projector(surface);
+  const SurfaceProjection project = [&](
+                                      const Eigen::Vector3d& p, int& face, Eigen::Vector3d& normal)
+  { return projector.closestPointNear(p, face, normal); };
+  FlatGrid grid(side);
+  std::vector<std::vector<Eigen::Vector3d>> curves(1);
+  for (int i = 0; i < side; ++i)
+  {
+    const int v = middle * side + i;
+    grid.Points[v].z() = height(i, middle);
+    curves[0].push_back(grid.Points[v]);
+    grid.Constraints[v].Kind =
+      grid.Constraints[v].Kind == PointConstraint::Fixed ? PointConstraint::Fixed : 0;
+  }
+  std::vector<Eigen::Vector3d> samples;
+  for (Eigen::Index v = 0; v < field.V.rows(); ++v)
+  {
+    samples.emplace_back(
+      field.V.row(v).transpose() + (v % 50 == 0 ? 0.4 : 0.0) * Eigen::Vector3d::UnitZ());
+  }
   QuadMeshSmoothingOptions options;
   options.Iterations = 6;
-  options.MaxSurfaceDistance = 0.25;
-  const auto smoothed = [&](const ParallelExecutor& executor)
+  options.MaxSurfaceDistance = 0.3;
+  std::vector<Eigen::Vector3d> start = grid.shaken(0.3);
+  for (size_t v = 0; v < start.size(); ++v)
   {
-    std::vector<Eigen::Vector3d> points = grid.shaken(0.3);
+    start[v].z() =
+      grid.Constraints[v].Kind == 0 ? start[v].z() : height(start[v].x(), start[v].y());
+  }
+  const auto smoothed = [&](const ParallelExecutor& executor, QuadMeshSmoothingReport& report)
+  {
+    std::vector<Eigen::Vector3d> points = start;
     QuadMeshSmoothingOptions run = options;
     run.Parallel = executor;
-    grid.smooth(points, run, {}, grid.Points);
+    EXPECT_TRUE(
+      smoothQuadMesh(points, grid.Quads, grid.Constraints, curves, project, samples, run, report)
+        .ok());
     return points;
   };
   std::atomic<int> ranges{ 0 };
@@ -947,8 +985,9 @@ TEST(QuadMeshSmoothing, GivesTheSameResultOnAnyExecutor)
       thread.join();
     }
   };
-  const std::vector<Eigen::Vector3d> serial = smoothed({});
-  const std::vector<Eigen::Vector3d> threaded = smoothed(threeThreads);
+  QuadMeshSmoothingReport serialReport, threadedReport;
+  const std::vector<Eigen::Vector3d> serial = smoothed({}, serialReport);
+  const std::vector<Eigen::Vector3d> threaded = smoothed(threeThreads, threadedReport);
   EXPECT_GT(ranges.load(), 0);
   ASSERT_EQ(serial.size(), threaded.size());
   int differing = 0;
@@ -957,7 +996,11 @@ TEST(QuadMeshSmoothing, GivesTheSameResultOnAnyExecutor)
     differing += serial[v] != threaded[v];
   }
   EXPECT_EQ(differing, 0);
-  EXPECT_NE(serial, grid.shaken(0.3)); // it smoothed
+  EXPECT_EQ(serialReport.Iterations, threadedReport.Iterations);
+  EXPECT_EQ(serialReport.RejectedMoves, threadedReport.RejectedMoves);
+  EXPECT_EQ(serialReport.MeanMove, threadedReport.MeanMove);
+  EXPECT_EQ(serialReport.LastMove, threadedReport.LastMove);
+  EXPECT_NE(serial, start); // it smoothed
 }
 
 TEST(QuadMeshSmoothing, OneSolvedSweepReachesTheAveragingsFixedPoint)

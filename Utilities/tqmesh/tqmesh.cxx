@@ -100,9 +100,10 @@ const char* const usage =
   "                      cells, the patches (--stage base) or the quads by template\n"
   "  --harmonic-fields   with --stage harmonic: also output every harmonic function (array\n"
   "                      HarmonicFields)\n"
-  "  --threads N         threads for the loops that can share the work (vtkSMPTools's std::thread\n"
-  "                      backend, unless VTK_SMP_BACKEND_IN_USE names another); the result\n"
-  "                      is the same for every N [all cores]\n"
+  "  --threads N         threads for the loops that can share the work (vtkSMPTools: VTK's\n"
+  "                      default backend, std::thread where that is sequential, or the one\n"
+  "                      VTK_SMP_BACKEND_IN_USE names); the result is the same for every N\n"
+  "                      [all cores]\n"
   "  --snap-tolerance T  max distance of feature points from the mesh, relative to the\n"
   "                      bounding-box diagonal [0.01]\n"
   "\n"
@@ -130,13 +131,14 @@ struct Options
   double FlipAngle = 150.0;
 };
 
-/// vtkSMPTools with `threads` threads (0: all cores), on its std::thread backend unless the
-/// environment chose one (VTK's default backend may be the sequential one).
+/// vtkSMPTools with `threads` threads (0: all cores), on a parallel backend: VTK's default (TBB in
+/// Debian's VTK 9.1), or std::thread where that is the sequential one (ParaView 5.11's VTK), unless
+/// the environment chose one.
 void useThreads(int threads)
 {
 #if defined(VTK_SMP_ENABLE_STDTHREAD) && VTK_SMP_ENABLE_STDTHREAD
   const char* chosen = std::getenv("VTK_SMP_BACKEND_IN_USE");
-  if (!chosen || !*chosen)
+  if ((!chosen || !*chosen) && std::string(vtkSMPTools::GetBackend()) == "Sequential")
   {
     vtkSMPTools::SetBackend("STDThread");
   }
