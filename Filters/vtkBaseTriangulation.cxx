@@ -5,6 +5,7 @@
 #include "DecompositionFieldData.h"
 #include "DecompositionTopology.h"
 #include "PolyDataAdapters.h"
+#include "SMPParallelFor.h"
 #include "SurfaceMesh.h"
 
 #include <vtkCellArray.h>
@@ -159,6 +160,7 @@ int vtkBaseTriangulation::ExecuteStage(const tqm::SurfaceMesh& mesh,
   options.MaxRefinements = this->MaxRefinements;
   options.MaxPatchAreaRatio = this->MaxPatchAreaRatio;
   options.FlipAngle = this->FlipAngle;
+  options.Parallel = tqm::smpParallelFor();
   options.Harmonic.Laplacian.ClampNegativeWeights = this->ClampNegativeWeights;
   tqm::BaseTriangulationResult result;
   const tqm::Status st = tqm::constructBaseTriangulation(mesh,

@@ -368,8 +368,8 @@ void flipWideCornersOfResult(BaseTriangulationResult& result,
   Stopwatch clock;
   BaseTriangulation T = result.Triangulation;
   PatchLayout flipped;
-  const Status status =
-    buildPatchLayout(result.Mesh, result.Features, result.Labeling, T, flipped, wideAngle, &cache);
+  const Status status = buildPatchLayout(
+    result.Mesh, result.Features, result.Labeling, T, flipped, wideAngle, &cache, options.Parallel);
   result.LayoutSeconds += clock.lap();
   if (!status)
   {
@@ -484,7 +484,8 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
         result.Triangulation,
         result.Layout,
         std::numeric_limits<double>::infinity(),
-        &cache);
+        &cache,
+        options.Parallel);
       result.LayoutSeconds += clock.lap();
       if (!status)
       {

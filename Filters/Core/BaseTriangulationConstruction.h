@@ -46,6 +46,8 @@ struct BaseTriangulationOptions
   /// flipping the edge of T across from them where that clearly narrows them (WideCornerFlips:
   /// slivers along straight creases); 360: never. Default: 150.
   double FlipAngle = 150.0;
+  /// Runs the patch layouts' independent maps; empty: serially. The result does not depend on it.
+  ParallelExecutor Parallel;
 };
 
 /// Stage 1 of the first round, on the input mesh with the user's features only: what a report of

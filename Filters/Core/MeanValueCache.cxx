@@ -63,29 +63,33 @@ Status MeanValueCache::parametrize(const std::vector<Eigen::Vector3d>& V,
     return e.Weights == weights && e.V == V && e.F == F && e.Boundary == boundary &&
       e.BoundaryUV.rows() == boundaryUV.rows() && e.BoundaryUV == boundaryUV;
   };
-  for (auto* generation : { &this->Current, &this->Previous })
   {
-    const auto [begin, end] = generation->equal_range(hash);
-    for (auto it = begin; it != end; ++it)
+    const std::lock_guard<std::mutex> guard(this->Lock);
+    for (auto* generation : { &this->Current, &this->Previous })
     {
-      if (same(it->second))
+      const auto [begin, end] = generation->equal_range(hash);
+      for (auto it = begin; it != end; ++it)
       {
-        ++this->Hits;
-        UV = it->second.UV;
-        if (generation == &this->Previous)
+        if (same(it->second))
         {
-          this->Current.emplace(hash, std::move(it->second));
-          this->Previous.erase(it);
+          ++this->Hits;
+          UV = it->second.UV;
+          if (generation == &this->Previous)
+          {
+            this->Current.emplace(hash, std::move(it->second));
+            this->Previous.erase(it);
+          }
+          return Status();
         }
-        return Status();
       }
     }
+    ++this->Misses;
   }
-  ++this->Misses;
   if (Status st = meanValueParametrization(V, F, boundary, boundaryUV, UV, weights); !st)
   {
     return st;
   }
+  const std::lock_guard<std::mutex> guard(this->Lock);
   this->Current.emplace(hash, Entry{ V, F, boundary, boundaryUV, weights, UV });
   return Status();
 }

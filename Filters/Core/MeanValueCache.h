@@ -12,6 +12,7 @@
 #include "MeanValueParametrization.h"
 
 #include <cstddef>
+#include <mutex>
 #include <unordered_map>
 
 namespace tqm
@@ -21,7 +22,8 @@ class MeanValueCache
 {
 public:
   /// meanValueParametrization of this input: the stored map when there is one, else computed
-  /// (and stored when it succeeds).
+  /// (and stored when it succeeds). Several threads may ask at once (the map is computed outside
+  /// the lock).
   Status parametrize(const std::vector<Eigen::Vector3d>& V,
     const std::vector<std::array<int, 3>>& F,
     const std::vector<int>& boundary,
@@ -47,6 +49,7 @@ private:
   };
   std::unordered_multimap<std::size_t, Entry> Current, Previous;
   int Hits = 0, Misses = 0;
+  std::mutex Lock; ///< over Current, Previous and the counts
 };
 
 /// meanValueParametrization, through `cache` when it is not null.

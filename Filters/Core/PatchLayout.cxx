@@ -189,7 +189,8 @@ Status buildPatchLayout(const SurfaceMesh& mesh,
   BaseTriangulation& T,
   PatchLayout& layout,
   double flipAngle,
-  MeanValueCache* cache)
+  MeanValueCache* cache,
+  const ParallelExecutor& parallel)
 {
   layout = PatchLayout();
   if (cache)
@@ -493,15 +494,20 @@ Status buildPatchLayout(const SurfaceMesh& mesh,
   {
     patchFaces[refined.Region[f]].push_back(f);
   }
-  std::vector<Eigen::RowVector3d> coordinates;
-  for (size_t t = 0; t < T.Triangles.size(); ++t)
+  // Each patch cut out and bounded (in order: the mesh's face marks are shared), then mapped onto
+  // its base triangle (on `parallel`: the maps are independent), then listed in order.
+  const int patchCount = static_cast<int>(T.Triangles.size());
+  std::vector<LocalDisk> disks(patchCount);
+  std::vector<Eigen::MatrixX2d> boundaryUVs(patchCount), UVs(patchCount);
+  std::vector<std::vector<Eigen::Vector3d>> positions(patchCount);
+  const auto where = [](int t) { return "the patch of triangle " + std::to_string(t) + " of T"; };
+  for (int t = 0; t < patchCount; ++t)
   {
-    const std::string where = "the patch of triangle " + std::to_string(t) + " of T";
-    LocalDisk disk;
+    LocalDisk& disk = disks[t];
     Status st = refined.localDisk(patchFaces[t], cutByPaths, disk);
     if (!st)
     {
-      return Status::Error(where + " is not a disk: " + st.message());
+      return Status::Error(where(t) + " is not a disk: " + st.message());
     }
     // Its boundary must be the paths of the triangle's three edges, in order.
     auto& loop = disk.Boundary;
@@ -511,10 +517,11 @@ Status buildPatchLayout(const SurfaceMesh& mesh,
       [&](int l) { return disk.VertexOrigin[l] == T.Vertices[corners[0]].MeshVertex; });
     if (at == loop.end())
     {
-      return Status::Error(where + " does not reach its corner " + std::to_string(corners[0]));
+      return Status::Error(where(t) + " does not reach its corner " + std::to_string(corners[0]));
     }
     std::rotate(loop.begin(), at, loop.end());
-    Eigen::MatrixX2d boundaryUV(loop.size(), 2);
+    Eigen::MatrixX2d& boundaryUV = boundaryUVs[t];
+    boundaryUV.resize(static_cast<Eigen::Index>(loop.size()), 2);
     size_t k = 0;
     const Eigen::Vector2d cornerUV[3] = { { 0.0, 0.0 }, { 1.0, 0.0 }, { 0.0, 1.0 } };
     for (int side = 0; side < 3; ++side)
@@ -536,27 +543,48 @@ Status buildPatchLayout(const SurfaceMesh& mesh,
       {
         if (k >= loop.size() || disk.VertexOrigin[loop[k]] != path[i])
         {
-          return Status::Error(where + " is not bounded by the path of " + edgeName(T, e));
+          return Status::Error(where(t) + " is not bounded by the path of " + edgeName(T, e));
         }
         const double s = along / length;
-        boundaryUV.row(k) = ((1.0 - s) * cornerUV[side] + s * cornerUV[(side + 1) % 3]).transpose();
+        boundaryUV.row(static_cast<Eigen::Index>(k)) =
+          ((1.0 - s) * cornerUV[side] + s * cornerUV[(side + 1) % 3]).transpose();
         along += (refined.Positions[path[i + 1]] - refined.Positions[path[i]]).norm();
       }
     }
     if (k != loop.size())
     {
-      return Status::Error(where + " has more boundary than its three paths");
+      return Status::Error(where(t) + " has more boundary than its three paths");
     }
-    const std::vector<Eigen::Vector3d> P = refined.positionsOf(disk);
-    Eigen::MatrixX2d UV;
-    st = meanValueParametrization(
-      cache, P, disk.Corners, loop, boundaryUV, UV, EdgeWeights::MeanValue);
-    if (!st)
+    positions[t] = refined.positionsOf(disk);
+  }
+  std::vector<Status> mapped(patchCount);
+  parallelFor(parallel,
+    patchCount,
+    8,
+    [&](int begin, int end)
     {
-      return Status::Error(where + " cannot be parametrized: " + st.message());
+      for (int t = begin; t < end; ++t)
+      {
+        mapped[t] = meanValueParametrization(cache,
+          positions[t],
+          disks[t].Corners,
+          disks[t].Boundary,
+          boundaryUVs[t],
+          UVs[t],
+          EdgeWeights::MeanValue);
+      }
+    });
+  std::vector<Eigen::RowVector3d> coordinates;
+  for (int t = 0; t < patchCount; ++t)
+  {
+    if (!mapped[t])
+    {
+      return Status::Error(where(t) + " cannot be parametrized: " + mapped[t].message());
     }
+    const LocalDisk& disk = disks[t];
+    const Eigen::MatrixX2d& UV = UVs[t];
     const int offset = static_cast<int>(layout.PatchVertexOrigin.size());
-    for (size_t l = 0; l < P.size(); ++l)
+    for (size_t l = 0; l < positions[t].size(); ++l)
     {
       layout.PatchVertexOrigin.push_back(disk.VertexOrigin[l]);
       coordinates.emplace_back(1.0 - UV(l, 0) - UV(l, 1), UV(l, 0), UV(l, 1));

@@ -26,6 +26,7 @@
 #define tqm_PatchLayout_h
 
 #include "BaseTriangulation.h"
+#include "ParallelFor.h"
 #include "Status.h"
 
 #include <Eigen/Core>
@@ -75,13 +76,15 @@ struct PatchLayout
 ///   can (WideCornerFlips); infinity: no flips, T stays the dual of the cells
 /// @param[in,out] cache  when given, the mean value maps of cells and patches the previous build
 ///   (with this cache) had too are reused, not computed again
+/// @param[in] parallel  runs the patches' maps (the result does not depend on it)
 Status buildPatchLayout(const SurfaceMesh& mesh,
   const FeatureSet& features,
   const BaseVertexLabeling& labeling,
   BaseTriangulation& T,
   PatchLayout& layout,
   double flipAngle = std::numeric_limits<double>::infinity(),
-  MeanValueCache* cache = nullptr);
+  MeanValueCache* cache = nullptr,
+  const ParallelExecutor& parallel = {});
 
 } // namespace tqm
 

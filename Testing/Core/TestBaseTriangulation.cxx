@@ -6,6 +6,8 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 #include <map>
 
 using namespace tqm;
@@ -123,6 +125,41 @@ double area(const std::vector<Eigen::Vector3d>& P, const std::array<int, 3>& f)
   return 0.5 * (P[f[1]] - P[f[0]]).cross(P[f[2]] - P[f[0]]).norm();
 }
 } // namespace
+
+TEST(PatchLayout, GivesTheSameMapsOnAnyExecutor)
+{
+  // The patches' maps are independent: run by three threads taking them backwards, the layout is
+  // the serial one bit for bit. 26 sites (towards the cube's corners, edges and faces) give T 48
+  // triangles, enough for the maps to be split into ranges.
+  const test::MeshData sphere = test::icosphere(4);
+  const SurfaceMesh mesh = test::buildMesh(sphere);
+  FeatureInput input;
+  for (int x = -1; x <= 1; ++x)
+  {
+    for (int y = -1; y <= 1; ++y)
+    {
+      for (int z = -1; z <= 1; ++z)
+      {
+        if (x != 0 || y != 0 || z != 0)
+        {
+          input.Sites.push_back(
+            test::nearestVertex(sphere.V, Eigen::RowVector3d(x, y, z).normalized()));
+        }
+      }
+    }
+  }
+  std::atomic<int> ranges{ 0 };
+  BaseTriangulationResult serial, threaded;
+  ASSERT_NO_FATAL_FAILURE(layOut(mesh, input, serial));
+  BaseTriangulationOptions options;
+  options.AutoInsertSites = false;
+  options.Parallel = test::threeThreadsBackwards(ranges);
+  ASSERT_TRUE(constructBaseTriangulation(mesh, input, options, threaded).ok());
+  EXPECT_GT(ranges.load(), 0);
+  EXPECT_EQ(serial.Layout.PatchVertexOrigin, threaded.Layout.PatchVertexOrigin);
+  EXPECT_EQ(serial.Layout.PatchFaces, threaded.Layout.PatchFaces);
+  EXPECT_TRUE(serial.Layout.PatchVertexCoordinates == threaded.Layout.PatchVertexCoordinates);
+}
 
 TEST(PatchLayout, OctahedralSitesCutTheSphereIntoEightPatches)
 {

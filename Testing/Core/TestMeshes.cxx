@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <map>
+#include <thread>
 
 namespace tqm::test
 {
@@ -218,6 +219,31 @@ FeatureInput cubeEdgeCurves(const MeshData& box)
     }
   }
   return input;
+}
+
+ParallelExecutor threeThreadsBackwards(std::atomic<int>& ranges)
+{
+  return [&ranges](int count, int grain, const RangeWork& work)
+  {
+    const int pieces = (count + grain - 1) / grain;
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 3; ++t)
+    {
+      threads.emplace_back(
+        [&, t]()
+        {
+          for (int k = pieces - 1 - t; k >= 0; k -= 3)
+          {
+            work(k * grain, std::min(count, (k + 1) * grain));
+            ++ranges;
+          }
+        });
+    }
+    for (std::thread& thread : threads)
+    {
+      thread.join();
+    }
+  };
 }
 
 } // namespace tqm::test

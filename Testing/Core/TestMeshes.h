@@ -3,9 +3,12 @@
 #define tqm_TestMeshes_h
 
 #include "FeatureSet.h"
+#include "ParallelFor.h"
 #include "SurfaceMesh.h"
 
 #include <Eigen/Core>
+
+#include <atomic>
 
 namespace tqm::test
 {
@@ -39,6 +42,10 @@ FeatureInput cubeEdgeCurves(const MeshData& box);
 
 /// Builds a SurfaceMesh and fails the current test if that fails.
 SurfaceMesh buildMesh(const MeshData& data);
+
+/// An executor of three threads, each taking every third range of `grain`, from the last back (an
+/// order far from the serial one); `ranges` counts the ranges run.
+ParallelExecutor threeThreadsBackwards(std::atomic<int>& ranges);
 
 } // namespace tqm::test
 

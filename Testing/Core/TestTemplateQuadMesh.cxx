@@ -20,7 +20,6 @@
 #include <map>
 #include <random>
 #include <set>
-#include <thread>
 #include <tuple>
 
 using namespace tqm;
@@ -912,9 +911,8 @@ TEST(QuadMeshSmoothing, GivesTheSameResultOnAnyExecutor)
   // A 200 x 200 grid of quads on a bumpy height field (triangulated, projected onto by
   // SurfaceProjector), its middle row a curve, every 50th vertex of the surface lifted as a sample
   // beyond the coverage limit so that quads are pulled: large enough that every parallel loop (the
-  // samples, the rectangles, the solves' products, the sweeps' blocks) splits into ranges. An
-  // executor of three threads, each taking every third range and those from the last back, must
-  // give the serial result bit for bit.
+  // samples, the rectangles, the solves' products, the sweeps' blocks) splits into ranges. Three
+  // threads taking the ranges backwards must give the serial result bit for bit.
   constexpr int side = 201, middle = 100;
   const auto height = [](double x, double y)
   { return 0.8 * std::sin(0.11 * x) * std::cos(0.07 * y); };
@@ -964,27 +962,7 @@ TEST(QuadMeshSmoothing, GivesTheSameResultOnAnyExecutor)
     return points;
   };
   std::atomic<int> ranges{ 0 };
-  const ParallelExecutor threeThreads = [&](int count, int grain, const RangeWork& work)
-  {
-    const int pieces = (count + grain - 1) / grain;
-    std::vector<std::thread> threads;
-    for (int t = 0; t < 3; ++t)
-    {
-      threads.emplace_back(
-        [&, t]()
-        {
-          for (int k = pieces - 1 - t; k >= 0; k -= 3)
-          {
-            work(k * grain, std::min(count, (k + 1) * grain));
-            ++ranges;
-          }
-        });
-    }
-    for (std::thread& thread : threads)
-    {
-      thread.join();
-    }
-  };
+  const ParallelExecutor threeThreads = test::threeThreadsBackwards(ranges);
   QuadMeshSmoothingReport serialReport, threadedReport;
   const std::vector<Eigen::Vector3d> serial = smoothed({}, serialReport);
   const std::vector<Eigen::Vector3d> threaded = smoothed(threeThreads, threadedReport);
