@@ -517,6 +517,30 @@ TEST(tqmesh, GivesTheSameMeshWithTheCLibrarysHeap)
   EXPECT_TRUE(mesh == slurp(scratchFile("heap-system.vtp")));
 }
 
+TEST(tqmesh, GivesTheSameMeshOnAnyNumberOfThreads)
+{
+  // Stage 4's sweeps and stage 2's patch maps run on vtkSMPTools' threads: one thread or three must
+  // write the same file. Armadillo (16K quads) is large enough for the sweeps to go parallel.
+  const std::string mesh = sharedFile("meshes/armadillo.off");
+  const std::string features = sharedFile("features/armadillo-sites48.json");
+  if (mesh.empty() || features.empty())
+  {
+    GTEST_SKIP() << "../shared/data is not here";
+  }
+  const std::string arguments = mesh + " -f " + features + " -o ";
+  const CommandResult one = runTqmesh(arguments + scratchFile("threads-1.vtp") + " --threads 1");
+  ASSERT_EQ(one.ExitCode, 0) << one.Err;
+  const CommandResult three = runTqmesh(arguments + scratchFile("threads-3.vtp") + " --threads 3");
+  ASSERT_EQ(three.ExitCode, 0) << three.Err;
+  const std::string serial = slurp(scratchFile("threads-1.vtp"));
+  EXPECT_GT(serial.size(), 100000u);
+  EXPECT_TRUE(serial == slurp(scratchFile("threads-3.vtp")));
+  const CommandResult none = runTqmesh(arguments + scratchFile("threads-0.vtp") + " --threads 0");
+  EXPECT_EQ(none.ExitCode, 2);
+  EXPECT_NE(none.Err.find("--threads needs a number from 1 to 1024"), std::string::npos)
+    << none.Err;
+}
+
 #if defined(__GLIBC__)
 #include <malloc.h>
 
