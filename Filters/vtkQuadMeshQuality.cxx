@@ -5,6 +5,7 @@
 #include "FeatureSet.h"
 #include "PolyDataAdapters.h"
 #include "QuadMeshStatistics.h"
+#include "SMPParallelFor.h"
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -103,7 +104,7 @@ int vtkQuadMeshQuality::RequestData(vtkInformation*,
   tqm::QuadMeshStatistics s;
   if (measuredAgainstSurface)
   {
-    tqm::quadMeshStatistics(points, cells, mesh, pointCurve, curves, s);
+    tqm::quadMeshStatistics(points, cells, mesh, pointCurve, curves, s, tqm::smpParallelFor());
   }
   else
   {

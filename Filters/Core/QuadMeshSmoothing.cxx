@@ -175,12 +175,13 @@ public:
     this->Rounding = 1e-9 * limit + 1e-12 * largest;
   }
 
-  /// Every sample to its nearest quad; fails when the quads are no surface.
-  Status assign(const std::vector<Eigen::Vector3d>& points)
+  /// Every sample to its nearest quad (looked up on `parallel`); fails when the quads are no
+  /// surface.
+  Status assign(const std::vector<Eigen::Vector3d>& points, const ParallelExecutor& parallel)
   {
     this->SampleDistance.assign(
       this->Samples.size(), std::numeric_limits<double>::infinity()); // not measured yet
-    return nearestQuads(points, this->Quads, this->Samples, this->SampleQuad);
+    return nearestQuads(points, this->Quads, this->Samples, this->SampleQuad, nullptr, parallel);
   }
 
   /// Samples follow the quads: once a sweep, each not within the limit of its quad steps to the
@@ -406,7 +407,7 @@ public:
   {
     if (this->Options.MaxSurfaceDistance > 0.0)
     {
-      if (const Status st = this->Coverage.assign(this->Points); !st)
+      if (const Status st = this->Coverage.assign(this->Points, this->Options.Parallel); !st)
       {
         return Status::Error(
           "the quads do not form a surface to measure distances to: " + st.message());

@@ -15,7 +15,8 @@ void quadMeshStatistics(const std::vector<Eigen::Vector3d>& points,
   const SurfaceMesh& surface,
   const std::vector<int>& pointCurve,
   const std::vector<std::vector<Eigen::Vector3d>>& curves,
-  QuadMeshStatistics& statistics)
+  QuadMeshStatistics& statistics,
+  const ParallelExecutor& parallel)
 {
   statistics = QuadMeshStatistics();
   if (quads.empty())
@@ -80,18 +81,30 @@ void quadMeshStatistics(const std::vector<Eigen::Vector3d>& points,
   {
     return; // nothing to measure distances against
   }
-  // Hausdorff, both ways: quad points to the surface, surface vertices to the quads' triangles.
+  // Hausdorff, both ways: quad points to the surface, surface vertices to the quads' triangles
+  // (each distance on its own, the largest taken after: the same on any executor).
   const SurfaceProjector toSurface(surface);
-  double hausdorff = 0.0;
-  int face;
-  Eigen::Vector3d normal;
-  for (size_t v = 0; v < points.size(); ++v)
-  {
-    if (valence[v] > 0)
+  std::vector<double> away(points.size(), 0.0);
+  constexpr int grain = 4096;
+  parallelFor(parallel,
+    static_cast<int>(points.size()),
+    grain,
+    [&](int begin, int end)
     {
-      hausdorff =
-        std::max(hausdorff, (toSurface.closestPoint(points[v], face, normal) - points[v]).norm());
-    }
+      int face;
+      Eigen::Vector3d normal;
+      for (int v = begin; v < end; ++v)
+      {
+        if (valence[v] > 0)
+        {
+          away[v] = (toSurface.closestPoint(points[v], face, normal) - points[v]).norm();
+        }
+      }
+    });
+  double hausdorff = 0.0;
+  for (double d : away)
+  {
+    hausdorff = std::max(hausdorff, d);
   }
   std::vector<int> nearest;
   std::vector<double> distance;
@@ -99,7 +112,8 @@ void quadMeshStatistics(const std::vector<Eigen::Vector3d>& points,
     quads,
     surface.vertexPositions(),
     nearest,
-    &distance); // none if the quads are no surface
+    &distance,
+    parallel); // none if the quads are no surface
   for (double d : distance)
   {
     hausdorff = std::max(hausdorff, d);

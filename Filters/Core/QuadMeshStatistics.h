@@ -12,6 +12,7 @@
 #ifndef tqm_QuadMeshStatistics_h
 #define tqm_QuadMeshStatistics_h
 
+#include "ParallelFor.h"
 #include "SurfaceMesh.h"
 
 #include <Eigen/Core>
@@ -42,12 +43,14 @@ struct QuadMeshStatistics
 /// @param[in] pointCurve  per point: the index into curves of the curve it lies on, or -1
 /// @param[in] curves  polylines of the curves' paths
 /// @param[out] statistics  the measures
+/// @param[in] parallel  runs the distance queries (the result does not depend on it)
 void quadMeshStatistics(const std::vector<Eigen::Vector3d>& points,
   const std::vector<std::array<int, 4>>& quads,
   const SurfaceMesh& surface,
   const std::vector<int>& pointCurve,
   const std::vector<std::vector<Eigen::Vector3d>>& curves,
-  QuadMeshStatistics& statistics);
+  QuadMeshStatistics& statistics,
+  const ParallelExecutor& parallel = {});
 
 } // namespace tqm
 

@@ -45,7 +45,8 @@ Status nearestQuads(const std::vector<Eigen::Vector3d>& points,
   const std::vector<std::array<int, 4>>& quads,
   const std::vector<Eigen::Vector3d>& samples,
   std::vector<int>& quad,
-  std::vector<double>* distance)
+  std::vector<double>* distance,
+  const ParallelExecutor& parallel)
 {
   quad.assign(samples.size(), -1);
   if (distance)
@@ -58,17 +59,24 @@ Status nearestQuads(const std::vector<Eigen::Vector3d>& points,
     return st;
   }
   const SurfaceProjector projector(triangles);
-  Eigen::Vector3d normal;
-  for (size_t s = 0; s < samples.size(); ++s)
-  {
-    int face = -1;
-    const Eigen::Vector3d closest = projector.closestPoint(samples[s], face, normal);
-    quad[s] = face / 2;
-    if (distance)
+  constexpr int grain = 4096;
+  parallelFor(parallel,
+    static_cast<int>(samples.size()),
+    grain,
+    [&](int begin, int end)
     {
-      (*distance)[s] = (closest - samples[s]).norm();
-    }
-  }
+      Eigen::Vector3d normal;
+      for (int s = begin; s < end; ++s)
+      {
+        int face = -1;
+        const Eigen::Vector3d closest = projector.closestPoint(samples[s], face, normal);
+        quad[s] = face / 2;
+        if (distance)
+        {
+          (*distance)[s] = (closest - samples[s]).norm();
+        }
+      }
+    });
   return Status();
 }
 

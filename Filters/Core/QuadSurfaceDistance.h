@@ -3,6 +3,7 @@
 #ifndef tqm_QuadSurfaceDistance_h
 #define tqm_QuadSurfaceDistance_h
 
+#include "ParallelFor.h"
 #include "Status.h"
 #include "SurfaceMesh.h"
 
@@ -29,13 +30,15 @@ double distanceToQuad(const Eigen::Vector3d& p,
   const std::vector<Eigen::Vector3d>& points,
   const std::array<int, 4>& quad);
 
-/// Every sample's nearest quad, and (if asked for) the distance to it. Fails, leaving -1 for every
-/// sample, when the quads do not form a manifold surface.
+/// Every sample's nearest quad, and (if asked for) the distance to it; the samples are looked up
+/// on `parallel` (the result does not depend on it). Fails, leaving -1 for every sample, when the
+/// quads do not form a manifold surface.
 Status nearestQuads(const std::vector<Eigen::Vector3d>& points,
   const std::vector<std::array<int, 4>>& quads,
   const std::vector<Eigen::Vector3d>& samples,
   std::vector<int>& quad,
-  std::vector<double>* distance = nullptr);
+  std::vector<double>* distance = nullptr,
+  const ParallelExecutor& parallel = {});
 
 } // namespace tqm
 
