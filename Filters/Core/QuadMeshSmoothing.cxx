@@ -1,7 +1,6 @@
 #include "QuadMeshSmoothing.h"
 
 #include "ChebyshevCenter.h"
-#include "QuadCorners.h"
 #include "NearestRectangle.h"
 #include "QuadSurfaceDistance.h"
 #include "SurfaceProjector.h"
@@ -1058,7 +1057,6 @@ private:
       // sixteen: fewer cost more to start than they save); each point's move is kept to be summed
       // in the points' order.
       constexpr int blocksPerRange = 8;
-      std::fill(this->SweepMove.begin(), this->SweepMove.end(), Skipped);
       for (const std::vector<int>& blocks : this->BlockColors)
       {
         parallelFor(this->Options.Parallel,
@@ -1286,7 +1284,8 @@ private:
   std::vector<double> QuadWorst;
   std::vector<Measured> QuadMeasured;
   /// The averaging sweeps' blocks of points and the blocks by colour (colorBlocks), and per point
-  /// its last move (length, -1 when it stayed, Skipped when it may not move).
+  /// its last move (length, -1 when it stayed; Skipped, from the start, when it may not move: every
+  /// other point is in a block, so each sweep writes it).
   std::vector<std::vector<int>> Blocks, BlockColors;
   std::vector<double> SweepMove;
   static constexpr double Skipped = -2.0;
