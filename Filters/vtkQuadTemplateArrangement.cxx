@@ -180,20 +180,23 @@ int vtkQuadTemplateArrangement::RequestData(vtkInformation*,
     : st;
   this->UpdateProgress(0.3);
   tqm::QuadMesh quads;
-  if (st && this->AdaptiveResolution)
+  if (st)
   {
+    // Quad edges per edge of T: by length, or the resolution but on short edges.
+    const std::vector<double> length = domain.edgeLengths();
+    const std::vector<int>& partner = arrangement.Partner;
     std::vector<int> segments;
-    st = tqm::adaptiveResolution(domain.Triangles,
-      domain.Edges,
-      domain.edgeLengths(),
-      arrangement.Partner,
-      this->Resolution,
-      segments);
+    st = this->AdaptiveResolution
+      ? tqm::adaptiveResolution(
+          domain.Triangles, domain.Edges, length, partner, this->Resolution, segments)
+      : tqm::shortEdgeResolution(domain.Triangles,
+          domain.Edges,
+          length,
+          partner,
+          this->Resolution,
+          this->ShortEdgeRatio,
+          segments);
     st = st ? tqm::buildTemplateQuadMesh(domain, arrangement, segments, quads) : st;
-  }
-  else if (st)
-  {
-    st = tqm::buildTemplateQuadMesh(domain, arrangement, this->Resolution, quads);
   }
   if (!st)
   {
@@ -218,6 +221,7 @@ void vtkQuadTemplateArrangement::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MatchingMode: " << modes[this->MatchingMode] << "\n";
   os << indent << "Resolution: " << this->Resolution << "\n";
   os << indent << "AdaptiveResolution: " << (this->AdaptiveResolution ? "On" : "Off") << "\n";
+  os << indent << "ShortEdgeRatio: " << this->ShortEdgeRatio << "\n";
   os << indent << "Mu: " << this->Mu << "\n";
   os << indent << "Lambda: " << this->Lambda << "\n";
   os << indent << "ConvexPairsOnly: " << (this->ConvexPairsOnly ? "On" : "Off") << "\n";

@@ -25,9 +25,10 @@
  * "ExtraordinaryVertexCount" (points of valence other than 4, the boundary excepted).
  *
  * With an odd Resolution and an unmatched triangle the filter fails naming the triangle (the
- * singular template needs an even Resolution). With AdaptiveResolution every edge of T gets its own
- * count instead (by its length; the grids become rectangular and the singular template's side
- * points move off the midpoints), and any Resolution works.
+ * singular template needs an even Resolution). Edges of T much shorter than the others get fewer
+ * (ShortEdgeRatio). With AdaptiveResolution every edge of T gets its own count instead (by its
+ * length; the grids become rectangular and the singular template's side points move off the
+ * midpoints), and any Resolution works.
  * @sa vtkBaseTriangulation
  */
 #ifndef vtkQuadTemplateArrangement_h
@@ -74,6 +75,20 @@ public:
   vtkSetMacro(AdaptiveResolution, bool);
   vtkGetMacro(AdaptiveResolution, bool);
   vtkBooleanMacro(AdaptiveResolution, bool);
+  ///@}
+
+  ///@{
+  /// Without AdaptiveResolution: the edges of T shorter than this fraction of T's mean edge length
+  /// (on average over the edges a chain of paired quads ties together) get fewer quad edges than
+  /// Resolution, Resolution times the square root of their length over that fraction (at least 1,
+  /// or 2 around an unpaired triangle; tqm::shortEdgeResolution); the others get Resolution. A
+  /// sliver of T between base vertices close together otherwise gets as many quads as a large
+  /// triangle, all of them degenerate (mech-holes-shark after smoothing: mean corner deviation
+  /// 10.5 -> 9.7 degrees, rocker-arm-sharp 7.86 -> 7.75; the other shared cases have no edge that
+  /// short and stay as they were). 0: Resolution on every edge (the paper's). Range [0, 1],
+  /// default 0.15.
+  vtkSetClampMacro(ShortEdgeRatio, double, 0.0, 1.0);
+  vtkGetMacro(ShortEdgeRatio, double);
   ///@}
 
   ///@{
@@ -126,6 +141,7 @@ protected:
   int MatchingMode = MAXIMUM_WEIGHT_OF_MAXIMUM_CARDINALITY;
   int Resolution = 4;
   bool AdaptiveResolution = false;
+  double ShortEdgeRatio = 0.15;
   double Mu = 0.8;
   double Lambda = 10.0;
   bool ConvexPairsOnly = true;

@@ -117,6 +117,7 @@ int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
   quads->SetLambda(this->Lambda);
   quads->SetConvexPairsOnly(this->ConvexPairsOnly);
   quads->SetAdaptiveResolution(this->AdaptiveResolution);
+  quads->SetShortEdgeRatio(this->ShortEdgeRatio);
   quads->SetRemoveDoublets(this->RemoveDoublets);
   if (!run(quads, 0.6))
   {
@@ -158,6 +159,7 @@ void vtkTemplateQuadRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Lambda: " << this->Lambda << "\n";
   os << indent << "ConvexPairsOnly: " << (this->ConvexPairsOnly ? "On" : "Off") << "\n";
   os << indent << "AdaptiveResolution: " << (this->AdaptiveResolution ? "On" : "Off") << "\n";
+  os << indent << "ShortEdgeRatio: " << this->ShortEdgeRatio << "\n";
   os << indent << "RemoveDoublets: " << (this->RemoveDoublets ? "On" : "Off") << "\n";
   os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
   os << indent << "CoarseToFineSplit: " << this->CoarseToFineSplit << "\n";

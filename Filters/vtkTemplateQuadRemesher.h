@@ -47,7 +47,7 @@ public:
    * Stage 3 (see vtkQuadTemplateArrangement). Resolution 0 (the default) chooses it so that the
    * output has about half the input's vertices; MatchingMode default
    * MAXIMUM_WEIGHT_OF_MAXIMUM_CARDINALITY; Mu 0.8; Lambda 10; ConvexPairsOnly on;
-   * AdaptiveResolution off; RemoveDoublets on.
+   * AdaptiveResolution off; ShortEdgeRatio 0.15; RemoveDoublets on.
    */
   vtkSetClampMacro(Resolution, int, 0, 64);
   vtkGetMacro(Resolution, int);
@@ -63,6 +63,8 @@ public:
   vtkSetMacro(AdaptiveResolution, bool);
   vtkGetMacro(AdaptiveResolution, bool);
   vtkBooleanMacro(AdaptiveResolution, bool);
+  vtkSetClampMacro(ShortEdgeRatio, double, 0.0, 1.0);
+  vtkGetMacro(ShortEdgeRatio, double);
   vtkSetMacro(RemoveDoublets, bool);
   vtkGetMacro(RemoveDoublets, bool);
   vtkBooleanMacro(RemoveDoublets, bool);
@@ -109,6 +111,7 @@ protected:
   double Lambda = 10.0;
   bool ConvexPairsOnly = true;
   bool AdaptiveResolution = false;
+  double ShortEdgeRatio = 0.15;
   bool RemoveDoublets = true;
   int NumberOfIterations = 60;
   int CoarseToFineSplit = 1;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <numeric>
 #include <string>
@@ -11,11 +12,17 @@
 namespace tqm
 {
 
-Status adaptiveResolution(const std::vector<std::array<int, 3>>& triangles,
+namespace
+{
+/// Per edge of T, its segments: every class (edges tied by pairs' quads) gets `target` of its mean
+/// length relative to the mean edge length, rounded (to even at an unpaired triangle), then
+/// unpaired triangles that do not fit are raised, and pairs' diagonals get the common multiple.
+Status countsByClass(const std::vector<std::array<int, 3>>& triangles,
   const std::vector<std::array<int, 2>>& edges,
   const std::vector<double>& edgeLength,
   const std::vector<int>& partner,
   int meanSegments,
+  const std::function<double(double)>& target,
   std::vector<int>& segments)
 {
   segments.clear();
@@ -124,9 +131,9 @@ Status adaptiveResolution(const std::vector<std::array<int, 3>>& triangles,
   {
     if (classSize[e] > 0 && mean > 0.0)
     {
-      const double target = meanSegments * std::sqrt(classLength[e] / classSize[e] / mean);
-      count[e] = even[e] ? std::max(2, 2 * static_cast<int>(std::lround(target / 2.0)))
-                         : std::max(1, static_cast<int>(std::lround(target)));
+      const double wanted = target(classLength[e] / classSize[e] / mean);
+      count[e] = even[e] ? std::max(2, 2 * static_cast<int>(std::lround(wanted / 2.0)))
+                         : std::max(1, static_cast<int>(std::lround(wanted)));
     }
   }
   for (bool raised = true; raised;)
@@ -164,6 +171,56 @@ Status adaptiveResolution(const std::vector<std::array<int, 3>>& triangles,
     segments[q[4]] = std::lcm(segments[q[0]], segments[q[1]]);
   }
   return Status();
+}
+} // namespace
+
+Status adaptiveResolution(const std::vector<std::array<int, 3>>& triangles,
+  const std::vector<std::array<int, 2>>& edges,
+  const std::vector<double>& edgeLength,
+  const std::vector<int>& partner,
+  int meanSegments,
+  std::vector<int>& segments)
+{
+  return countsByClass(
+    triangles,
+    edges,
+    edgeLength,
+    partner,
+    meanSegments,
+    [&](double relative) { return meanSegments * std::sqrt(relative); },
+    segments);
+}
+
+Status shortEdgeResolution(const std::vector<std::array<int, 3>>& triangles,
+  const std::vector<std::array<int, 2>>& edges,
+  const std::vector<double>& edgeLength,
+  const std::vector<int>& partner,
+  int resolution,
+  double shortRatio,
+  std::vector<int>& segments)
+{
+  segments.clear();
+  if (!(shortRatio >= 0.0 && shortRatio <= 1.0))
+  {
+    return Status::Error("the short edge ratio must be in [0, 1]");
+  }
+  const auto unpaired = std::find(partner.begin(), partner.end(), -1);
+  if (resolution % 2 != 0 && unpaired != partner.end())
+  {
+    return Status::Error("triangle " + std::to_string(unpaired - partner.begin()) +
+      " of T is unpaired and its singular template needs an even resolution, not " +
+      std::to_string(resolution));
+  }
+  // Classes at or above the ratio get the resolution exactly (even where it must be: checked).
+  return countsByClass(
+    triangles,
+    edges,
+    edgeLength,
+    partner,
+    resolution,
+    [&](double relative)
+    { return relative >= shortRatio ? resolution : resolution * std::sqrt(relative / shortRatio); },
+    segments);
 }
 
 } // namespace tqm

@@ -39,6 +39,23 @@ Status adaptiveResolution(const std::vector<std::array<int, 3>>& triangles,
   int meanSegments,
   std::vector<int>& segments);
 
+/// Per edge of T, `resolution` segments but on the classes of short edges: a class whose mean
+/// length is below `shortRatio` times the mean edge length gets resolution times the square root of
+/// its length over that, rounded as above (at least 1, or 2 at an unpaired triangle; raised where
+/// an unpaired triangle does not fit). A uniform count gives a sliver of T, between base vertices
+/// close together, as many quads as a large triangle: all of them degenerate (mech-holes-shark
+/// with 0.15: eight such triangles of T, 8 % of the quads, held 28 % of the corner deviation).
+/// With no class that short, every edge gets `resolution`, as buildTemplateQuadMesh's uniform
+/// count gives it; like that count, an odd resolution fails where a triangle is unpaired.
+/// @param[in] shortRatio  in [0, 1]; 0: every edge gets `resolution`
+Status shortEdgeResolution(const std::vector<std::array<int, 3>>& triangles,
+  const std::vector<std::array<int, 2>>& edges,
+  const std::vector<double>& edgeLength,
+  const std::vector<int>& partner,
+  int resolution,
+  double shortRatio,
+  std::vector<int>& segments);
+
 } // namespace tqm
 
 #endif

@@ -260,8 +260,9 @@
       <Documentation short_help="Stage 3: pairs T's triangles by matching and lays quad templates."
         long_help="Pairs the triangles of T by graph matching and maps regular and singular templates onto the surface.">
         Matched pairs get the regular template (Resolution x Resolution quads), unmatched
-        triangles the singular one (three Resolution/2 grids); with AdaptiveResolution the
-        counts follow the edges' lengths (rectangular grids). Cell data: BaseTriangle,
+        triangles the singular one (three Resolution/2 grids); edges much shorter than the
+        others get fewer (ShortEdgeRatio); with AdaptiveResolution the counts follow the edges'
+        lengths (rectangular grids). Cell data: BaseTriangle,
         TemplateType (0 regular, 1 singular), TemplatePatch. Point data: FeatureCurve (-2 on a
         boundary segment, -1 elsewhere), BaseVertex. Field data: PairCount, SingularCount,
         ExtraordinaryVertexCount.
@@ -352,6 +353,18 @@
           smoothing cannot undo on fandisk-like models. Default off.
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="ShortEdgeRatio" command="SetShortEdgeRatio"
+        number_of_elements="1" default_values="0.15">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          Without AdaptiveResolution: edges of the base triangulation shorter than this fraction
+          of its mean edge length (on average over the edges that paired quads tie together) get
+          fewer quad edges, Resolution times the square root of their length over that fraction
+          (at least 1, or 2 around an unpaired triangle); the others get Resolution. Slivers of
+          T between base vertices close together would otherwise get as many quads as a large
+          triangle, all degenerate. 0: Resolution on every edge (the paper's). Default 0.15.
+        </Documentation>
+      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="Quad Meshing"/>
         <RepresentationType view="RenderView" type="Surface With Edges"/>
@@ -667,6 +680,14 @@
           Default off.
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="ShortEdgeRatio" command="SetShortEdgeRatio"
+        number_of_elements="1" default_values="0.15" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          Stage 3, without AdaptiveResolution: base edges shorter than this fraction of the mean
+          get fewer quad edges than Resolution; 0: Resolution on every edge. Default 0.15.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfIterations" command="SetNumberOfIterations"
         number_of_elements="1" default_values="60">
         <IntRangeDomain name="range" min="0" max="1000"/>

@@ -379,6 +379,37 @@ TEST(AdaptiveResolution, PairsShareCountsAcrossTheirQuadAndTheDiagonalTakesAMult
   EXPECT_NE(st.message().find("share no edge"), std::string::npos) << st.message();
 }
 
+TEST(ShortEdgeResolution, OnlyShortClassesGetFewerSegments)
+{
+  // Two unpaired triangles sharing edge (1, 2): lengths 1 (mean of the five 0.8). Edge (0, 1) is
+  // 0.05 long: below 0.15 x 0.8 = 0.12, so 8 sqrt(0.05 / 0.12) = 5.2 -> 6 (even: unpaired); the
+  // others keep 8. (0, 2) 0.98 and (1, 2) 0.97: not short. A lone short side raises nothing (6 + 8
+  // > 8).
+  const std::vector<std::array<int, 3>> triangles{ { 0, 1, 2 }, { 2, 1, 3 } };
+  const std::vector<std::array<int, 2>> edges{ { 0, 1 }, { 1, 2 }, { 0, 2 }, { 1, 3 }, { 2, 3 } };
+  const std::vector<double> length{ 0.05, 0.97, 0.98, 1.0, 1.0 };
+  std::vector<int> segments;
+  ASSERT_TRUE(shortEdgeResolution(triangles, edges, length, { -1, -1 }, 8, 0.15, segments).ok());
+  EXPECT_EQ(segments, (std::vector<int>{ 6, 8, 8, 8, 8 }));
+  // Ratio 0 (or no class that short): the resolution everywhere, the uniform templates' counts.
+  ASSERT_TRUE(shortEdgeResolution(triangles, edges, length, { -1, -1 }, 8, 0.0, segments).ok());
+  EXPECT_EQ(segments, std::vector<int>(5, 8));
+  // Much shorter: the fewest a singular template takes, then raised to fit (2 + 8 > 8 fits).
+  ASSERT_TRUE(shortEdgeResolution(
+    triangles, edges, { 0.001, 0.97, 0.98, 1.0, 1.0 }, { -1, -1 }, 8, 0.15, segments)
+                .ok());
+  EXPECT_EQ(segments[0], 2);
+  // Like the uniform count, an odd resolution needs every triangle paired.
+  const Status st = shortEdgeResolution(triangles, edges, length, { -1, -1 }, 7, 0.15, segments);
+  EXPECT_NE(st.message().find("triangle 0 of T is unpaired"), std::string::npos) << st.message();
+  EXPECT_TRUE(segments.empty());
+  // Paired, an odd resolution works: the quad (0, 1, 3, 2) ties (0, 1) to (2, 3), mean 0.525, and
+  // (1, 3) to (0, 2): neither short against 0.15 x 0.7575 (the diagonal (1, 2) left out), so 7,
+  // and the diagonal 7.
+  ASSERT_TRUE(shortEdgeResolution(triangles, edges, length, { 1, 0 }, 7, 0.15, segments).ok());
+  EXPECT_EQ(segments, std::vector<int>(5, 7));
+}
+
 TEST(AdaptiveResolution, CountsFitTheTemplatesOnAStagedSphere)
 {
   // Octahedral sites and three more near one of them: the counts give a valid closed quad mesh.

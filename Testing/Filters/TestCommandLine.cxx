@@ -325,6 +325,7 @@ TEST(tqmesh, WritesTheQuadMesh)
          "--matching best",
          "--mu 2",
          "--rectangle-weight 1.5",
+         "--short-edges 1.5",
          "--convergence 2",
          "--flip-angle 45",
          "--coarse-to-fine 1.5",
@@ -337,6 +338,34 @@ TEST(tqmesh, WritesTheQuadMesh)
     EXPECT_EQ(wrong.ExitCode, 2) << bad;
     EXPECT_EQ(std::count(wrong.Err.begin(), wrong.Err.end(), '\n'), 1) << wrong.Err;
   }
+}
+
+TEST(tqmesh, ShortEdgesReachStageThree)
+{
+  // The hex nut's T has no edge below 0.15 of the mean: the default gives the uniform templates'
+  // count (36 quads a pair, 27 an unpaired triangle at resolution 6); with 1 every edge shorter
+  // than the mean gets fewer.
+  const auto quads = [](const std::string& ratio)
+  {
+    const std::string stats = scratchFile("short.json");
+    const CommandResult run =
+      runTqmesh(dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json") +
+        " --stage quads --resolution 6 -o " + scratchFile("short.vtp") + " --stats " + stats +
+        (ratio.empty() ? "" : " --short-edges " + ratio));
+    EXPECT_EQ(run.ExitCode, 0) << run.Err;
+    std::ifstream in(stats);
+    Json::Value report;
+    in >> report;
+    const Json::Value& q = report["quads"];
+    return std::make_pair(
+      q["quads"].asInt(), 36 * q["matchedPairs"].asInt() + 27 * q["unmatchedTriangles"].asInt());
+  };
+  const auto [byDefault, uniform] = quads("");
+  EXPECT_EQ(byDefault, uniform);
+  EXPECT_EQ(quads("0"), std::make_pair(uniform, uniform));
+  const auto [fewer, asUniform] = quads("1");
+  EXPECT_EQ(asUniform, uniform);
+  EXPECT_LT(fewer, uniform);
 }
 
 TEST(tqmesh, StopsSmoothingOnceConverged)

@@ -118,13 +118,15 @@ QuadStats expectValidQuadMesh(vtkPolyData* q, int euler, bool closed, const std:
   return stats;
 }
 
-/// Every curve segment is a chain of `n` quad edges (any number for n = 0) from one end to the
-/// other, its points on the curve's path (within 1e-9 of the bounding-box diagonal).
+/// Every curve segment is a chain of `n` quad edges (any number for n = 0; at most n with
+/// `atMost`, as short edges of T get fewer) from one end to the other, its points on the curve's
+/// path (within 1e-9 of the bounding-box diagonal).
 void expectCurvesReproduced(vtkPolyData* q,
   vtkPolyData* mesh,
   vtkPolyData* features,
   int n,
-  const std::string& name)
+  const std::string& name,
+  bool atMost = false)
 {
   tqm::SurfaceMesh surface;
   tqm::FeatureInput input;
@@ -164,7 +166,11 @@ void expectCurvesReproduced(vtkPolyData* q,
     {
       continue; // boundary segments: counted below
     }
-    if (n > 0)
+    if (n > 0 && atMost)
+    {
+      ASSERT_LE(onCurve[i].size(), static_cast<size_t>(n - 1)) << name << ": " << set.describe(i);
+    }
+    else if (n > 0)
     {
       ASSERT_EQ(onCurve[i].size(), static_cast<size_t>(n - 1)) << name << ": " << set.describe(i);
     }
@@ -217,8 +223,12 @@ void expectCurvesReproduced(vtkPolyData* q,
     }
     EXPECT_TRUE(reachesEnd) << name << ": " << set.describe(i) << " does not end at its end";
   }
-  // The boundary: n quad edges per boundary segment, their inner points marked -2.
-  if (n > 0)
+  // The boundary: n quad edges per boundary segment (at most n), their inner points marked -2.
+  if (n > 0 && atMost)
+  {
+    EXPECT_LE(onCurve[-2].size(), static_cast<size_t>((n - 1) * boundarySegments)) << name;
+  }
+  else if (n > 0)
   {
     EXPECT_EQ(onCurve[-2].size(), static_cast<size_t>((n - 1) * boundarySegments)) << name;
   }
@@ -807,8 +817,10 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
   // where the input is, the input's Euler characteristic, every curve reproduced, no inverted quad
   // (fandisk's concave corners between curves among them), and the surface within 1 % of the
   // diagonal of the quads (mech-holes-shark's boundary spike among them). The mean corner deviation
-  // stays within half a degree of today's (before stage 4's rectangle pull it was 9.0-14.6 degrees
-  // on the organic models and rocker-arm, 21.5 and 26.3 on mech-holes-shark and fandisk).
+  // stays within half a degree of today's (2026-12-15, the README's table; before stage 4's
+  // rectangle pull it was 9.0-14.6 degrees on the organic models and rocker-arm, 21.5 and 26.3 on
+  // mech-holes-shark and fandisk; mech-holes-shark was 10.5 before short edges of T got fewer
+  // quads).
   const bool shared = forEachSharedCase(
     [](const std::string& name,
       vtkPolyData* mesh,
@@ -823,22 +835,22 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
       const int n = static_cast<int>(q->GetFieldData()->GetArray("Resolution")->GetComponent(0, 0));
       const QuadStats s = expectValidQuadMesh(
         q, surface.eulerCharacteristic(), surface.boundaryLoops().empty(), name);
-      expectCurvesReproduced(q, mesh, features, n, name);
+      expectCurvesReproduced(q, mesh, features, n, name, true);
       const vtkSmartPointer<vtkFieldData> fd = qualityFieldData(q, mesh, features, name);
       ASSERT_NE(fd, nullptr);
       const double inverted = fd->GetArray("ScaledJacobianBelow0")->GetComponent(0, 0);
       const double hausdorff = fd->GetArray("RelativeHausdorffDistance")->GetComponent(0, 0);
       EXPECT_EQ(inverted, 0) << name;
       EXPECT_LE(hausdorff, 0.01005) << name;
-      const std::map<std::string, double> today = { { "armadillo-sites48", 6.3 },
-        { "bunny-sites16", 5.8 },
+      const std::map<std::string, double> today = { { "armadillo-sites48", 5.9 },
+        { "bunny-sites16", 5.7 },
         { "camelhead-sites12", 4.3 },
-        { "eight-sites16", 4.2 },
-        { "fandisk-sharp40", 19.2 },
-        { "fertility-sites24", 7.9 },
-        { "mech-holes-shark-sharp40", 14.3 },
-        { "rocker-arm-sharp40", 8.5 },
-        { "rocker-arm-sites24", 6.1 } };
+        { "eight-sites16", 3.9 },
+        { "fandisk-sharp40", 12.2 },
+        { "fertility-sites24", 7.7 },
+        { "mech-holes-shark-sharp40", 9.8 },
+        { "rocker-arm-sharp40", 7.8 },
+        { "rocker-arm-sites24", 5.7 } };
       ASSERT_TRUE(today.count(name)) << name << ": a new case needs its deviation here";
       EXPECT_LT(s.MeanAngleDeviation, today.at(name) + 0.5) << name;
       EXPECT_LT(fd->GetArray("RelativeFeatureAlignmentError")->GetComponent(0, 0), 1e-6) << name;

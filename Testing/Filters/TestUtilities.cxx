@@ -147,6 +147,7 @@ vtkSmartPointer<vtkPolyData> templateQuadMesh(vtkPolyData* mesh,
   quads->SetResolution(resolution);
   quads->SetConvexPairsOnly(convexPairsOnly);
   quads->SetAdaptiveResolution(adaptiveResolution);
+  quads->SetShortEdgeRatio(0.0);
   if (mode >= 0)
   {
     quads->SetMatchingMode(mode);

@@ -49,7 +49,9 @@ bool forEachSharedCase(const std::function<void(const std::string& name,
 vtkSmartPointer<vtkPolyData> readHexnut();
 vtkSmartPointer<vtkPolyData> readHexnutFeatures(vtkPolyData* mesh);
 /// Stages 2 and 3 through the pipeline (vtkBaseTriangulation into vtkQuadTemplateArrangement);
-/// mode is a vtkQuadTemplateArrangement::MatchingModes value, -1 for the default.
+/// mode is a vtkQuadTemplateArrangement::MatchingModes value, -1 for the default. Without adaptive
+/// resolution every edge of T gets `resolution` quad edges (ShortEdgeRatio 0), as the tests that
+/// count them expect.
 vtkSmartPointer<vtkPolyData> templateQuadMesh(vtkPolyData* mesh,
   vtkPolyData* features,
   int resolution = 4,

@@ -44,7 +44,8 @@ namespace
 
 const char* const usage =
   "usage: tqmesh INPUT -f FEATURES -o OUTPUT [--stage harmonic|base|quads|smooth]\n"
-  "              [--resolution N] [--adaptive-resolution] [--iterations N] [--convergence C]\n"
+  "              [--resolution N] [--adaptive-resolution] [--short-edges R]\n"
+  "              [--iterations N] [--convergence C]\n"
   "              [--matching default|weight|cardinality]\n"
   "              [--mu M] [--lambda L] [--nonconvex-pairs] [--keep-doublets]\n"
   "              [--patches PATCHES.vtp]\n"
@@ -81,6 +82,9 @@ const char* const usage =
   "  --adaptive-resolution  quad edges by T's edge lengths (the resolution on an edge of\n"
   "                      mean length): squarer quads on CAD models with long and short\n"
   "                      creases (mech-holes-shark), but folds left on fandisk\n"
+  "  --short-edges R     without --adaptive-resolution: edges of T shorter than R times\n"
+  "                      the mean get fewer quad edges (slivers of T between close base\n"
+  "                      vertices); 0: the resolution on every edge, 0-1 [0.15]\n"
   "  --matching M        default (heaviest among the pairings with fewest\n"
   "                      unpaired triangles), weight (heaviest, the paper's) or cardinality\n"
   "  --mu M, --lambda L  pairing weight: orthogonality against planarity [0.8], sharpness [10]\n"
@@ -124,6 +128,7 @@ struct Options
   bool HarmonicFields = false;
   bool ConvexPairsOnly = true;
   bool AdaptiveResolution = false;
+  double ShortEdgeRatio = 0.15;
   bool RemoveDoublets = true;
   double SnapTolerance = 0.01;
   double MaxSurfaceDistance = 0.01;
@@ -148,8 +153,8 @@ void useThreads(int threads)
 
 bool parseArguments(int argc, char* argv[], Options& options, std::string& error)
 {
-  std::string tolerance, resolution, mu, lambda, iterations, convergence, distance, rectangle, flip,
-    split, splitIterations, threads;
+  std::string tolerance, resolution, shortEdges, mu, lambda, iterations, convergence, distance,
+    rectangle, flip, split, splitIterations, threads;
   const std::map<std::string, std::string*> valued = { { "-f", &options.Features },
     { "--features", &options.Features },
     { "-o", &options.Output },
@@ -160,6 +165,7 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     { "--patches", &options.Patches },
     { "--snap-tolerance", &tolerance },
     { "--resolution", &resolution },
+    { "--short-edges", &shortEdges },
     { "--matching", &options.Matching },
     { "--mu", &mu },
     { "--lambda", &lambda },
@@ -244,6 +250,7 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
          fineSweeps = options.SplitIterations, threadCount = options.Threads;
   if ((!tolerance.empty() && !number(tolerance, "--snap-tolerance", 0, 1, options.SnapTolerance)) ||
     (!resolution.empty() && !number(resolution, "--resolution", 1, 64, n)) ||
+    (!shortEdges.empty() && !number(shortEdges, "--short-edges", 0, 1, options.ShortEdgeRatio)) ||
     (!mu.empty() && !number(mu, "--mu", 0, 1, options.Mu)) ||
     (!lambda.empty() && !number(lambda, "--lambda", 0.001, 1000, options.Lambda)) ||
     (!iterations.empty() && !number(iterations, "--iterations", 0, 1000, sweeps)) ||
@@ -477,6 +484,7 @@ int main(int argc, char* argv[])
     quads->SetLambda(options.Lambda);
     quads->SetConvexPairsOnly(options.ConvexPairsOnly);
     quads->SetAdaptiveResolution(options.AdaptiveResolution);
+    quads->SetShortEdgeRatio(options.ShortEdgeRatio);
     quads->SetRemoveDoublets(options.RemoveDoublets);
     if (!runStage(quads, "quads"))
     {
