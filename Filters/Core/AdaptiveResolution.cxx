@@ -129,9 +129,10 @@ Status countsByClass(const std::vector<std::array<int, 3>>& triangles,
   std::vector<int> count(ne, 2); // per class root
   for (int e = 0; e < ne; ++e)
   {
-    if (classSize[e] > 0 && mean > 0.0)
+    if (classSize[e] > 0)
     {
-      const double wanted = target(classLength[e] / classSize[e] / mean);
+      // Edges of no length at all (a T that cannot be meshed anyway): every class as the mean.
+      const double wanted = target(mean > 0.0 ? classLength[e] / classSize[e] / mean : 1.0);
       count[e] = even[e] ? std::max(2, 2 * static_cast<int>(std::lround(wanted / 2.0)))
                          : std::max(1, static_cast<int>(std::lround(wanted)));
     }
