@@ -1,5 +1,7 @@
 #include "PolyDataAdapters.h"
 
+#include "CurveJunctions.h"
+
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkDataArray.h>
@@ -197,6 +199,9 @@ Status featureInputFromPolyData(vtkPolyData* features,
     }
     input.Curves.push_back(std::move(curve));
   }
+  // Every filter reads its features through here, so all of them see the same joined curves (the
+  // feature numbers of T's edges and of stage 4's curves agree).
+  joinCurveEnds(mesh, input, input.Notes);
   return Status();
 }
 

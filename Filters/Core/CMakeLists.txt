@@ -7,6 +7,7 @@ set(sources
   BaseVertexLabeling.cxx
   ChebyshevCenter.cxx
   CotangentLaplacian.cxx
+  CurveJunctions.cxx
   DecompositionTopology.cxx
   EditableTriangleMesh.cxx
   FeatureSet.cxx

@@ -89,54 +89,6 @@ Status checkVertexId(int id, int vertexCount, const std::string& what)
   return Status();
 }
 
-/// Joins control vertices into one edge path; fails on unreachable hops and self-intersections.
-Status curvePath(const SurfaceMesh& mesh,
-  const std::vector<int>& controls,
-  const std::string& name,
-  std::vector<int>& path)
-{
-  std::vector<int> points;
-  for (int v : controls)
-  {
-    if (points.empty() || points.back() != v)
-    {
-      points.push_back(v);
-    }
-  }
-  if (points.size() < 2)
-  {
-    return Status::Error(name + " has fewer than two distinct points");
-  }
-  path.assign(1, points.front());
-  std::vector<int> hop;
-  for (size_t i = 1; i < points.size(); ++i)
-  {
-    if (!shortestEdgePath(mesh, points[i - 1], points[i], hop))
-    {
-      std::ostringstream msg;
-      msg << name << ": no edge path joins vertex " << points[i - 1] << " to vertex " << points[i]
-          << " (they lie in different connected components)";
-      return Status::Error(msg.str());
-    }
-    path.insert(path.end(), hop.begin() + 1, hop.end());
-  }
-  const bool closed = path.front() == path.back();
-  std::vector<int> sorted(path.begin() + (closed ? 1 : 0), path.end());
-  std::sort(sorted.begin(), sorted.end());
-  const auto repeat = std::adjacent_find(sorted.begin(), sorted.end());
-  if (repeat != sorted.end())
-  {
-    std::ostringstream msg;
-    msg << name << " intersects itself at vertex " << *repeat;
-    return Status::Error(msg.str());
-  }
-  if (closed && path.size() < 4)
-  {
-    return Status::Error(name + " is closed but has fewer than 3 edges");
-  }
-  return Status();
-}
-
 /// Boundary segments of one loop: the boundary edges not followed by user curves, cut at every
 /// vertex a user curve touches, and split until the loop carries at least 3 segments.
 std::vector<std::vector<int>> boundarySegments(const SurfaceMesh& mesh,
@@ -212,6 +164,53 @@ std::vector<std::vector<int>> boundarySegments(const SurfaceMesh& mesh,
 }
 
 } // namespace
+
+Status curvePath(const SurfaceMesh& mesh,
+  const std::vector<int>& controls,
+  const std::string& name,
+  std::vector<int>& path)
+{
+  std::vector<int> points;
+  for (int v : controls)
+  {
+    if (points.empty() || points.back() != v)
+    {
+      points.push_back(v);
+    }
+  }
+  if (points.size() < 2)
+  {
+    return Status::Error(name + " has fewer than two distinct points");
+  }
+  path.assign(1, points.front());
+  std::vector<int> hop;
+  for (size_t i = 1; i < points.size(); ++i)
+  {
+    if (!shortestEdgePath(mesh, points[i - 1], points[i], hop))
+    {
+      std::ostringstream msg;
+      msg << name << ": no edge path joins vertex " << points[i - 1] << " to vertex " << points[i]
+          << " (they lie in different connected components)";
+      return Status::Error(msg.str());
+    }
+    path.insert(path.end(), hop.begin() + 1, hop.end());
+  }
+  const bool closed = path.front() == path.back();
+  std::vector<int> sorted(path.begin() + (closed ? 1 : 0), path.end());
+  std::sort(sorted.begin(), sorted.end());
+  const auto repeat = std::adjacent_find(sorted.begin(), sorted.end());
+  if (repeat != sorted.end())
+  {
+    std::ostringstream msg;
+    msg << name << " intersects itself at vertex " << *repeat;
+    return Status::Error(msg.str());
+  }
+  if (closed && path.size() < 4)
+  {
+    return Status::Error(name + " is closed but has fewer than 3 edges");
+  }
+  return Status();
+}
 
 int FeatureSet::siteCount() const
 {
@@ -570,6 +569,7 @@ private:
 Status buildFeatureSet(const SurfaceMesh& mesh, const FeatureInput& input, FeatureSet& features)
 {
   features = FeatureSet();
+  features.Notes = input.Notes;
   FeatureSetBuilder builder(mesh, features);
   Status st = builder.addSites(input.Sites);
   st = st ? builder.addCurves(input.Curves) : st;

@@ -35,6 +35,9 @@ struct FeatureInput
 {
   std::vector<int> Sites;
   std::vector<std::vector<int>> Curves;
+  /// What was done on the user's behalf while reading them (curve ends joined), for logs; the
+  /// feature set starts its notes with these.
+  std::vector<std::string> Notes = {};
 };
 
 enum class FeatureKind
@@ -78,6 +81,13 @@ public:
   /// Every feature's vertices as a polyline of positions (a site: one point).
   std::vector<std::vector<Eigen::Vector3d>> paths(const Eigen::MatrixX3d& positions) const;
 };
+
+/// Joins control vertices into one edge path (shortest edge paths between consecutive ones);
+/// fails, naming `name`, on unreachable hops and self-intersections.
+Status curvePath(const SurfaceMesh& mesh,
+  const std::vector<int>& controls,
+  const std::string& name,
+  std::vector<int>& path);
 
 /// Resolves and validates features on a mesh (see the file comment).
 /// @param[in] mesh  the surface

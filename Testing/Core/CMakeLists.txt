@@ -3,6 +3,7 @@ add_executable(TestCore
   TestBaseTriangulation.cxx
   TestChebyshevCenter.cxx
   TestCotangentLaplacian.cxx
+  TestCurveJunctions.cxx
   TestEditableTriangleMesh.cxx
   TestFeatureSet.cxx
   TestHarmonicCellDecomposition.cxx

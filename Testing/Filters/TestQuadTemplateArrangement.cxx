@@ -820,7 +820,7 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
   // stays within half a degree of today's (2026-12-15, the README's table; before stage 4's
   // rectangle pull it was 9.0-14.6 degrees on the organic models and rocker-arm, 21.5 and 26.3 on
   // mech-holes-shark and fandisk; mech-holes-shark was 10.5 before short edges of T got fewer
-  // quads).
+  // quads, fandisk 12.1 before curve ends that stop short of another curve were joined to it).
   const bool shared = forEachSharedCase(
     [](const std::string& name,
       vtkPolyData* mesh,
@@ -846,7 +846,7 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
         { "bunny-sites16", 5.7 },
         { "camelhead-sites12", 4.3 },
         { "eight-sites16", 3.9 },
-        { "fandisk-sharp40", 12.2 },
+        { "fandisk-sharp40", 9.5 },
         { "fertility-sites24", 7.7 },
         { "mech-holes-shark-sharp40", 9.8 },
         { "rocker-arm-sharp40", 7.8 },
