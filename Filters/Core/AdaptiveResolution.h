@@ -13,7 +13,8 @@
 // does not fit then gets its shortest side's class raised, 2 at a time, until it does (counts only
 // grow and never beyond the triangle's longest side, so this ends). A pair's diagonal gets the
 // least common multiple of its quad's two counts, so the grid's points on it are steps of the
-// edge.
+// edge. shortEdgeResolution() keeps the paper's one count on every class but the short ones (the
+// default of stage 3); adaptiveResolution() follows every class's length.
 #ifndef tqm_AdaptiveResolution_h
 #define tqm_AdaptiveResolution_h
 
