@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <functional>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <optional>
 #include <queue>
@@ -380,6 +381,32 @@ void flipWideCornersOfResult(BaseTriangulationResult& result,
   result.Layout = std::move(flipped);
 }
 
+/// The cells of each problem sites are inserted for (the roots, else all), each cell named by its
+/// base vertex's mesh vertex: the numbers of base vertices shift as sites are added, these do not.
+std::set<std::vector<int>> problemCells(const BaseTriangulationResult& result)
+{
+  bool anyRoot = false;
+  for (const BaseTriangulationProblem& problem : result.Problems)
+  {
+    anyRoot = anyRoot || problem.Root;
+  }
+  std::set<std::vector<int>> named;
+  for (const BaseTriangulationProblem& problem : result.Problems)
+  {
+    if (problem.Root || !anyRoot)
+    {
+      std::vector<int> cells;
+      for (int b : problem.Cells)
+      {
+        cells.push_back(result.Labeling.Vertices[b].MeshVertex);
+      }
+      std::sort(cells.begin(), cells.end());
+      named.insert(cells);
+    }
+  }
+  return named;
+}
+
 std::string describeProblems(const std::vector<BaseTriangulationProblem>& problems)
 {
   std::ostringstream s;
@@ -423,6 +450,12 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
   std::optional<BaseTriangulationResult> lastValid;
   int improvements = 0;
   constexpr int maxImprovements = 6;
+  // A problem of the same cells in this many rounds in a row, a site inserted for it in each, is
+  // one that sites there do not remove (armadillo with 80 sites: at most 4): insertion is stuck,
+  // as when the rounds run out, only sooner (fandisk with a crease ending beside another, before
+  // such ends were joined, went through all 40 rounds so).
+  constexpr int persistentRounds = 8;
+  std::map<std::vector<int>, int> persisting; // cells -> rounds in a row
   const auto lastValidOr = [&](Outcome outcome)
   {
     if (!lastValid)
@@ -532,6 +565,23 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
     }
     const std::vector<int> sites = sitesToInsert(mesh, result, fromFeatures.of(result.Features));
     result.InsertionSeconds += clock.lap();
+    std::map<std::vector<int>, int> seen;
+    bool persistent = false;
+    for (const std::vector<int>& cells : problemCells(result))
+    {
+      const int rounds = seen[cells] = persisting[cells] + 1;
+      persistent = persistent || rounds >= persistentRounds;
+    }
+    persisting.swap(seen);
+    if (persistent)
+    {
+      std::ostringstream msg;
+      msg << "no valid base triangulation: the same problem after " << persistentRounds
+          << " rounds of sites for it (" << result.InsertedSites.size()
+          << " inserted sites): " << describeProblems(result.Problems);
+      status = Status::Error(msg.str());
+      return lastValidOr(Outcome::Stuck);
+    }
     if (sites.empty())
     {
       status =

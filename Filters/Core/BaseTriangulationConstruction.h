@@ -8,7 +8,9 @@
 // split); the problems of T's edges and fans follow from those and are used only when nothing else
 // is wrong. The site is the free vertex farthest along edges from every feature (farthest-point
 // insertion) inside the junction, or else inside the cells, concerned. Then stage 1 runs again (one
-// factorization per round), until T is valid or MaxRounds is reached. Where insertion gets stuck
+// factorization per round), until T is valid or MaxRounds is reached, or the same cells (named by
+// their base vertices' mesh vertices) have a problem in 8 rounds in a row: sites there do not
+// help, and the last valid T stands. Where insertion gets stuck
 // (no free vertex left in a junction: the features are denser than the mesh), the mesh is split
 // 1-to-4 (LinearSubdivision) and everything starts again, at most MaxRefinements times. With
 // AutoInsertSites off it fails at once, naming the problems. Once T is valid, the surface is cut

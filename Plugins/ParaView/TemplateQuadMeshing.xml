@@ -219,7 +219,10 @@
       <IntVectorProperty name="MaxRounds" command="SetMaxRounds" number_of_elements="1"
         default_values="40" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="1000"/>
-        <Documentation>Rounds of site insertion before giving up. Default 40.</Documentation>
+        <Documentation>
+          Rounds of site insertion before giving up (sooner where the same cells have a problem
+          in 8 rounds in a row). Default 40.
+        </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaxRefinements" command="SetMaxRefinements"
         number_of_elements="1" default_values="2" panel_visibility="advanced">

@@ -242,6 +242,35 @@ TEST(BaseTriangulation, SharedMeshesConverge)
   }
 }
 
+TEST(BaseTriangulation, StopsInsertingWhereSitesDoNotHelp)
+{
+  // Fandisk's crease that ends two edges beside another, with that other cut there but no curve
+  // across the gap (the join without its joining curve): two cells meet twice beside the gap, and
+  // every site inserted for them leaves them so. Insertion stops after a few rounds of that, with
+  // the last valid T, instead of running all 40.
+  if (sharedFile("meshes/MANIFEST.md").empty())
+  {
+    GTEST_SKIP() << "../shared/data is not here";
+  }
+  vtkSmartPointer<vtkPolyData> mesh, features;
+  std::string error;
+  ASSERT_TRUE(readSharedCase({ "fandisk.off", "fandisk-sharp40" }, mesh, features, error)) << error;
+  tqm::SurfaceMesh surface;
+  tqm::FeatureInput input;
+  ASSERT_TRUE(tqm::surfaceMeshFromPolyData(mesh, surface).ok());
+  ASSERT_TRUE(tqm::featureInputFromPolyData(features, mesh, surface, 0.01, input).ok());
+  ASSERT_EQ(input.Notes.size(), 1u); // the join: curve 6 cut, curves 33 and 34 appended
+  ASSERT_EQ(input.Curves.size(), 35u);
+  input.Curves.pop_back();
+  tqm::BaseTriangulationResult result;
+  const tqm::Status st =
+    tqm::constructBaseTriangulation(surface, input, tqm::BaseTriangulationOptions(), result);
+  ASSERT_TRUE(st.ok()) << st.message();
+  expectValid(surface, result, "fandisk without the joining curve");
+  EXPECT_EQ(result.Refinements, 0);
+  EXPECT_LE(result.Rounds, 12);
+}
+
 /// The largest patch's area over the median patch's.
 double patchAreaSpread(const tqm::BaseTriangulationResult& result)
 {
