@@ -69,8 +69,8 @@ public:
   ///@}
 
   ///@{
-  /// Rounds of site insertion on one mesh before giving up (sooner where the same cells have a
-  /// problem in 8 rounds in a row). Range [1, 1000], default 40.
+  /// Rounds of site insertion on one mesh before giving up (once a valid T is kept, sooner where
+  /// the same cells have a problem in 8 rounds in a row). Range [1, 1000], default 40.
   vtkSetClampMacro(MaxRounds, int, 1, 1000);
   vtkGetMacro(MaxRounds, int);
   ///@}

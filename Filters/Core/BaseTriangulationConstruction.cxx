@@ -450,10 +450,11 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
   std::optional<BaseTriangulationResult> lastValid;
   int improvements = 0;
   constexpr int maxImprovements = 6;
-  // A problem of the same cells in this many rounds in a row, a site inserted for it in each, is
-  // one that sites there do not remove (armadillo with 80 sites: at most 4): insertion is stuck,
-  // as when the rounds run out, only sooner (fandisk with a crease ending beside another, before
-  // such ends were joined, went through all 40 rounds so).
+  // Once a valid T is kept, a problem of the same cells in this many rounds in a row (a site
+  // inserted for it in each) is taken as one sites there do not remove: the kept T stands, as when
+  // the rounds run out, only sooner (fandisk with a crease ending beside another, before such ends
+  // were joined, went through all 40 rounds so). Before any valid T the rounds go on: camelhead
+  // Loop-subdivided twice, with 80 sites, has a problem for more than 8 rounds and then a T.
   constexpr int persistentRounds = 8;
   std::map<std::vector<int>, int> persisting; // cells -> rounds in a row
   const auto lastValidOr = [&](Outcome outcome)
@@ -573,14 +574,9 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
       persistent = persistent || rounds >= persistentRounds;
     }
     persisting.swap(seen);
-    if (persistent)
+    if (persistent && lastValid)
     {
-      std::ostringstream msg;
-      msg << "no valid base triangulation: the same problem after " << persistentRounds
-          << " rounds of sites for it (" << result.InsertedSites.size()
-          << " inserted sites): " << describeProblems(result.Problems);
-      status = Status::Error(msg.str());
-      return lastValidOr(Outcome::Stuck);
+      return lastValidOr(Outcome::Valid);
     }
     if (sites.empty())
     {

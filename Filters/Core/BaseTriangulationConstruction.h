@@ -8,11 +8,11 @@
 // split); the problems of T's edges and fans follow from those and are used only when nothing else
 // is wrong. The site is the free vertex farthest along edges from every feature (farthest-point
 // insertion) inside the junction, or else inside the cells, concerned. Then stage 1 runs again (one
-// factorization per round), until T is valid or MaxRounds is reached, or the same cells (named by
-// their base vertices' mesh vertices) have a problem in 8 rounds in a row: sites there do not
-// help, and the last valid T stands. Where insertion gets stuck
-// (no free vertex left in a junction: the features are denser than the mesh), the mesh is split
-// 1-to-4 (LinearSubdivision) and everything starts again, at most MaxRefinements times. With
+// factorization per round), until T is valid or MaxRounds is reached (the last valid T, if any,
+// stands; once there is one, also when the same cells, named by their base vertices' mesh
+// vertices, have a problem in 8 rounds in a row: sites there do not help). Where insertion gets
+// stuck (no free vertex left in a junction: the features are denser than the mesh), the mesh is
+// split 1-to-4 (LinearSubdivision) and everything starts again, at most MaxRefinements times. With
 // AutoInsertSites off it fails at once, naming the problems. Once T is valid, the surface is cut
 // into its patches and mapped onto it (PatchLayout); a patch whose map squeezes more than 15 % of
 // its area more than 10 times (stage 3's points, spread evenly over the base triangle, would miss

@@ -220,8 +220,8 @@
         default_values="40" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="1000"/>
         <Documentation>
-          Rounds of site insertion before giving up (sooner where the same cells have a problem
-          in 8 rounds in a row). Default 40.
+          Rounds of site insertion before giving up (once a valid T is kept, sooner where the
+          same cells have a problem in 8 rounds in a row). Default 40.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaxRefinements" command="SetMaxRefinements"
