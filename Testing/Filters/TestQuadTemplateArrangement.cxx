@@ -354,6 +354,7 @@ TEST(vtkQuadTemplateArrangement, SingularTemplatesNeedAnEvenResolution)
   for (const char* name : { "MatchingMode: MaximumWeightOfMaximumCardinality",
          "Resolution: 3",
          "AdaptiveResolution: Off",
+         "ShortEdgeRatio: 0.15",
          "Mu: 0.8",
          "Lambda: 10",
          "ConvexPairsOnly: On",
@@ -722,6 +723,7 @@ TEST(vtkTemplateQuadRemesher, OneFilterFromTrianglesToSmoothedQuads)
   remesher->Print(os);
   EXPECT_NE(os.str().find("RectangleWeight: 0.95\n"), std::string::npos) << os.str();
   EXPECT_NE(os.str().find("RemoveDoublets: On\n"), std::string::npos) << os.str();
+  EXPECT_NE(os.str().find("ShortEdgeRatio: 0.15\n"), std::string::npos) << os.str();
   // The rectangle weight reaches stage 4: plain averaging leaves the corners less square (13.7
   // degrees against 7.8).
   remesher->SetRectangleWeight(0.0);
