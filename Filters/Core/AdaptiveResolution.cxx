@@ -205,12 +205,9 @@ Status shortEdgeResolution(const std::vector<std::array<int, 3>>& triangles,
   {
     return Status::Error("the short edge ratio must be in [0, 1]");
   }
-  const auto unpaired = std::find(partner.begin(), partner.end(), -1);
-  if (resolution % 2 != 0 && unpaired != partner.end())
+  if (Status st = checkUniformResolution(partner, resolution); !st)
   {
-    return Status::Error("triangle " + std::to_string(unpaired - partner.begin()) +
-      " of T is unpaired and its singular template needs an even resolution, not " +
-      std::to_string(resolution));
+    return st;
   }
   // Classes at or above the ratio get the resolution exactly (even where it must be: checked).
   return countsByClass(

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -102,6 +103,19 @@ private:
   std::vector<char> Source;
 };
 
+/// The problems sites are inserted for: derived problems (edges, fans, Euler characteristic) follow
+/// from the cells' own, so those count only when nothing else is wrong.
+std::vector<BaseTriangulationProblem> insertionProblems(
+  const std::vector<BaseTriangulationProblem>& problems)
+{
+  std::vector<BaseTriangulationProblem> roots;
+  std::copy_if(problems.begin(),
+    problems.end(),
+    std::back_inserter(roots),
+    [](const BaseTriangulationProblem& problem) { return problem.Root; });
+  return roots.empty() ? problems : roots;
+}
+
 /// One new site per problem: the free vertex farthest from all features among the vertices of the
 /// faces concerned (where two cells meet a second time), else of the cells concerned; a problem
 /// naming neither takes the farthest vertex of the whole surface (`distance`: from the features).
@@ -111,16 +125,6 @@ std::vector<int> sitesToInsert(const SurfaceMesh& mesh,
 {
   const std::vector<char> onBoundary = boundaryVertices(mesh);
   std::set<int> chosen;
-  // Derived problems (edges, fans, Euler characteristic) follow from the cells' own; insert for
-  // those only when nothing else is wrong.
-  std::vector<BaseTriangulationProblem> roots;
-  for (const BaseTriangulationProblem& problem : result.Problems)
-  {
-    if (problem.Root)
-    {
-      roots.push_back(problem);
-    }
-  }
   std::vector<std::vector<int>> cellVertices(result.Labeling.Vertices.size());
   for (int v = 0; v < mesh.vertexCount(); ++v)
   {
@@ -128,7 +132,7 @@ std::vector<int> sitesToInsert(const SurfaceMesh& mesh,
   }
   std::vector<int> all(mesh.vertexCount());
   std::iota(all.begin(), all.end(), 0);
-  for (const BaseTriangulationProblem& problem : roots.empty() ? result.Problems : roots)
+  for (const BaseTriangulationProblem& problem : insertionProblems(result.Problems))
   {
     // The candidates, level by level: the faces' vertices; when none of them is free, the cells';
     // then the vertices next to the cells (a cell may hold nothing but curve vertices).
@@ -381,28 +385,20 @@ void flipWideCornersOfResult(BaseTriangulationResult& result,
   result.Layout = std::move(flipped);
 }
 
-/// The cells of each problem sites are inserted for (the roots, else all), each cell named by its
-/// base vertex's mesh vertex: the numbers of base vertices shift as sites are added, these do not.
+/// The cells of each problem sites are inserted for, each cell named by its base vertex's mesh
+/// vertex: the numbers of base vertices shift as sites are added, these do not.
 std::set<std::vector<int>> problemCells(const BaseTriangulationResult& result)
 {
-  bool anyRoot = false;
-  for (const BaseTriangulationProblem& problem : result.Problems)
-  {
-    anyRoot = anyRoot || problem.Root;
-  }
   std::set<std::vector<int>> named;
-  for (const BaseTriangulationProblem& problem : result.Problems)
+  for (const BaseTriangulationProblem& problem : insertionProblems(result.Problems))
   {
-    if (problem.Root || !anyRoot)
+    std::vector<int> cells;
+    for (int b : problem.Cells)
     {
-      std::vector<int> cells;
-      for (int b : problem.Cells)
-      {
-        cells.push_back(result.Labeling.Vertices[b].MeshVertex);
-      }
-      std::sort(cells.begin(), cells.end());
-      named.insert(cells);
+      cells.push_back(result.Labeling.Vertices[b].MeshVertex);
     }
+    std::sort(cells.begin(), cells.end());
+    named.insert(cells);
   }
   return named;
 }

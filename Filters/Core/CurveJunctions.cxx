@@ -1,9 +1,10 @@
 #include "CurveJunctions.h"
 
+#include "ShortestEdgePath.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <memory>
 #include <queue>
 #include <set>
 #include <sstream>
@@ -13,16 +14,6 @@ namespace tqm
 
 namespace
 {
-double pathLength(const Eigen::MatrixX3d& V, const std::vector<int>& path, size_t from, size_t to)
-{
-  double length = 0.0;
-  for (size_t k = from; k < to; ++k)
-  {
-    length += (V.row(path[k + 1]) - V.row(path[k])).norm();
-  }
-  return length;
-}
-
 /// Where the curves run: per vertex, the open curve whose inside it is (-1 if none) and its
 /// position there, and whether it is on any curve at all.
 struct CurveMap
@@ -76,7 +67,7 @@ struct SearchSpace
   }
   void reach(int v, double d, int from)
   {
-    if (this->Previous[v] < 0 && std::isinf(this->Distance[v]))
+    if (std::isinf(this->Distance[v])) // first reached
     {
       this->Touched.push_back(v);
     }
@@ -94,12 +85,12 @@ struct SearchSpace
   }
 };
 
-/// The nearest vertex inside a curve not through e that a path of free vertices reaches within
-/// `radius` (Dijkstra by length; ties to the smaller vertex).
+/// The nearest vertex inside a curve not through e that a path of free vertices (on no curve and
+/// not `fixed`) reaches within `radius` (Dijkstra by length; ties to the smaller vertex).
 Join nearestJoin(const SurfaceMesh& mesh,
   const std::vector<std::vector<int>>& paths,
   const CurveMap& curves,
-  const std::vector<char>& blocked,
+  const std::vector<char>& fixed,
   int e,
   double radius,
   SearchSpace& space)
@@ -135,7 +126,7 @@ Join nearestJoin(const SurfaceMesh& mesh,
         }
         continue; // a target: not a way through
       }
-      if (blocked[v])
+      if (fixed[v] || curves.OnCurve[v])
       {
         continue;
       }
@@ -205,20 +196,9 @@ void joinCurveEnds(const SurfaceMesh& mesh, FeatureInput& input, std::vector<std
     }
   }
   // Where the curves run, made again after each join (joins are few).
-  std::unique_ptr<CurveMap> curves;
-  std::vector<char> blocked;
-  const auto mapCurves = [&]
-  {
-    curves = std::make_unique<CurveMap>(n, paths);
-    blocked = fixed;
-    for (int v = 0; v < n; ++v)
-    {
-      blocked[v] = blocked[v] || curves->OnCurve[v];
-    }
-  };
-  mapCurves();
+  CurveMap curves(n, paths);
   SearchSpace space(n);
-  bool joined = false;
+  const size_t given = paths.size();
   for (int e : ends)
   {
     double edges = 0.0;
@@ -231,20 +211,19 @@ void joinCurveEnds(const SurfaceMesh& mesh, FeatureInput& input, std::vector<std
     {
       continue;
     }
-    const Join join = nearestJoin(mesh, paths, *curves, blocked, e, 3.0 * edges / degree, space);
+    const Join join = nearestJoin(mesh, paths, curves, fixed, e, 3.0 * edges / degree, space);
     if (join.Curve < 0)
     {
       continue;
     }
     const std::vector<int>& target = paths[join.Curve];
-    const size_t k = static_cast<size_t>(curves->At[join.Vertex]);
-    if (pathLength(V, target, 0, k) < 4.0 * join.Gap ||
-      pathLength(V, target, k, target.size() - 1) < 4.0 * join.Gap)
+    const auto at = target.begin() + curves.At[join.Vertex];
+    std::vector<int> first(target.begin(), at + 1), second(at, target.end());
+    if (pathLength(mesh, first) < 4.0 * join.Gap || pathLength(mesh, second) < 4.0 * join.Gap)
     {
       continue;
     }
-    std::vector<int> second(target.begin() + static_cast<long>(k), target.end());
-    paths[join.Curve].resize(k + 1);
+    paths[join.Curve] = std::move(first);
     paths.push_back(std::move(second));
     paths.push_back(join.Path);
     std::ostringstream note;
@@ -253,10 +232,9 @@ void joinCurveEnds(const SurfaceMesh& mesh, FeatureInput& input, std::vector<std
          << paths.size() - 2 << ") and joined to the end by curve " << paths.size() - 1 << " ("
          << join.Path.size() - 1 << " edges)";
     notes.push_back(note.str());
-    joined = true;
-    mapCurves();
+    curves = CurveMap(n, paths);
   }
-  if (joined)
+  if (paths.size() > given)
   {
     input.Curves = paths;
   }

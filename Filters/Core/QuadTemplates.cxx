@@ -186,6 +186,18 @@ Status coarseTemplateResolution(int resolution, int split, int& coarse)
   return Status();
 }
 
+Status checkUniformResolution(const std::vector<int>& partner, int resolution)
+{
+  const auto unpaired = std::find(partner.begin(), partner.end(), -1);
+  if (resolution % 2 != 0 && unpaired != partner.end())
+  {
+    return Status::Error("triangle " + std::to_string(unpaired - partner.begin()) +
+      " of T is unpaired and its singular template needs an even resolution, not " +
+      std::to_string(resolution));
+  }
+  return Status();
+}
+
 bool singularTemplateFits(int sab, int sbc, int sca)
 {
   return (sab + sbc + sca) % 2 == 0 && sab < sbc + sca && sbc < sca + sab && sca < sab + sbc;

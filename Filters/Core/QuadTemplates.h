@@ -90,6 +90,10 @@ Status coarseTemplateResolution(int resolution, int split, int& coarse);
 /// each side shorter than the other two together.
 bool singularTemplateFits(int sab, int sbc, int sca);
 
+/// Fails, naming the first unpaired triangle (partner -1), where `resolution` segments on every
+/// edge cannot hold its singular template (an odd resolution).
+Status checkUniformResolution(const std::vector<int>& partner, int resolution);
+
 /// The singular template on triangle t of T; its sides' segments must fit (singularTemplateFits).
 QuadTemplate singularTemplate(const std::vector<std::array<int, 3>>& triangles,
   int t,

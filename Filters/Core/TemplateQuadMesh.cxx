@@ -20,18 +20,9 @@ Status buildTemplateQuadMesh(const BaseDomain& domain,
   {
     return Status::Error("the resolution must be at least 1");
   }
-  const int nt = static_cast<int>(domain.Triangles.size());
-  if (arrangement.SingularCount > 0 && n % 2 != 0)
+  if (Status st = checkUniformResolution(arrangement.Partner, n); !st)
   {
-    for (int t = 0; t < nt; ++t)
-    {
-      if (arrangement.Partner[t] < 0)
-      {
-        return Status::Error("triangle " + std::to_string(t) +
-          " of T is unpaired and its singular template needs an even resolution, not " +
-          std::to_string(n));
-      }
-    }
+    return st;
   }
   return buildTemplateQuadMesh(domain, arrangement, std::vector<int>(domain.Edges.size(), n), mesh);
 }
