@@ -203,6 +203,7 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   options.SizeCompensation = this->SizeCompensation;
   options.SolveInterval = this->SolveInterval;
   options.UntangleSweeps = this->UntangleSweeps;
+  options.CornerSweeps = this->CornerSweeps;
   options.FoldRepairSweeps = this->FoldRepairSweeps;
   options.PoorQuadJacobian = this->PoorQuadJacobian;
   options.JacobianFloor = this->JacobianFloor;
@@ -266,6 +267,7 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   }
   output->GetFieldData()->AddArray(tqm::intValue("SmoothingIterations", report.Iterations));
   output->GetFieldData()->AddArray(tqm::intValue("RejectedMoves", report.RejectedMoves));
+  output->GetFieldData()->AddArray(tqm::intValue("CornerSweeps", report.CornerSweeps));
   output->GetFieldData()->AddArray(tqm::doubleValue("SmoothingMeanMove", report.MeanMove));
   return 1;
 }
@@ -281,6 +283,7 @@ void vtkQuadMeshSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SizeCompensation: " << this->SizeCompensation << "\n";
   os << indent << "SolveInterval: " << this->SolveInterval << "\n";
   os << indent << "UntangleSweeps: " << this->UntangleSweeps << "\n";
+  os << indent << "CornerSweeps: " << this->CornerSweeps << "\n";
   os << indent << "FoldRepairSweeps: " << this->FoldRepairSweeps << "\n";
   os << indent << "PoorQuadJacobian: " << this->PoorQuadJacobian << "\n";
   os << indent << "JacobianFloor: " << this->JacobianFloor << "\n";

@@ -18,7 +18,8 @@
  * dropped, and so is one that would leave a vertex of the surface farther than MaxSurfaceDistance
  * from the quads (the averaging would pull the mesh off tips); the points of quads that far from a
  * surface vertex are pulled towards it. Every SolveInterval-th sweep heads for the averaging's
- * fixed point, solved at once; before and after the sweeps the points of folded quads are
+ * fixed point, solved at once; then corner sweeps (CornerSweeps) move every point toward square
+ * corners directly; before and after the sweeps the points of folded quads are
  * untangled, and a fold still left is repaired jointly by the free points around it
  * (FoldRepairSweeps). Iterations stop early once the points' mean move per sweep over a cycle of
  * SolveInterval sweeps falls below ConvergenceTolerance times the mean edge length. See
@@ -28,7 +29,8 @@
  * split mesh with the arrays carried over). Field data "SmoothingIterations" (the sweeps done:
  * NumberOfIterations, or fewer when converged; after the split, SplitIterations or fewer, and the
  * sweeps before it in "CoarseSmoothingIterations"), "SmoothingMeanMove" (the last cycle's mean
- * move per sweep, relative to the mean edge) and "RejectedMoves".
+ * move per sweep, relative to the mean edge), "CornerSweeps" (the corner sweeps done) and
+ * "RejectedMoves".
  * @sa vtkQuadTemplateArrangement
  */
 #ifndef vtkQuadMeshSmoothing_h
@@ -96,6 +98,15 @@ public:
   /// and of poor quads (see PoorQuadJacobian) after it. Range [0, 100], default 10.
   vtkSetClampMacro(UntangleSweeps, int, 0, 100);
   vtkGetMacro(UntangleSweeps, int);
+  ///@}
+
+  ///@{
+  /// At most this many corner sweeps after the averaging: every point steps toward the least
+  /// squared differences from 90 degrees of the corners it shapes (the averaging squares quads
+  /// through fitted rectangles, which quads between uneven neighbours cannot reach), under the
+  /// same guards. 0: none. Range [0, 1000], default 20.
+  vtkSetClampMacro(CornerSweeps, int, 0, 1000);
+  vtkGetMacro(CornerSweeps, int);
   ///@}
 
   ///@{
@@ -182,6 +193,7 @@ protected:
   double SizeCompensation = 0.75;
   int SolveInterval = 2;
   int UntangleSweeps = 10;
+  int CornerSweeps = 20;
   int FoldRepairSweeps = 100;
   double PoorQuadJacobian = 0.5;
   double JacobianFloor = 0.02;

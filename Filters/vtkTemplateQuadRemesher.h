@@ -87,6 +87,9 @@ public:
   vtkGetMacro(RelaxationFactor, double);
   vtkSetClampMacro(RectangleWeight, double, 0.0, 1.0);
   vtkGetMacro(RectangleWeight, double);
+  /// Stage 4's corner sweeps after the averaging (see vtkQuadMeshSmoothing). Default 20.
+  vtkSetClampMacro(CornerSweeps, int, 0, 1000);
+  vtkGetMacro(CornerSweeps, int);
   vtkSetClampMacro(MaxSurfaceDistance, double, 0.0, 1.0);
   vtkGetMacro(MaxSurfaceDistance, double);
   ///@}
@@ -119,6 +122,7 @@ protected:
   double ConvergenceTolerance = 0.0075;
   double RelaxationFactor = 1.0;
   double RectangleWeight = 0.95;
+  int CornerSweeps = 20;
   double MaxSurfaceDistance = 0.01;
 
 private:

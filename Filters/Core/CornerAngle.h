@@ -21,6 +21,28 @@ inline double cornerAngle(const Eigen::Vector3d& p,
   return std::atan2(u.cross(v).norm(), u.dot(v));
 }
 
+/// How cornerAngle(p, q, r) changes with q: minus the unit direction, normal to q - p in the
+/// corner's plane, toward r, over |q - p| (with r, swap q and r; with p, minus both). Zero where
+/// the corner is flat or a side has no length.
+inline Eigen::Vector3d cornerAngleGradient(const Eigen::Vector3d& p,
+  const Eigen::Vector3d& q,
+  const Eigen::Vector3d& r)
+{
+  const Eigen::Vector3d u = q - p, v = r - p;
+  const double squared = u.squaredNorm();
+  if (!(squared > 0.0))
+  {
+    return Eigen::Vector3d::Zero();
+  }
+  const Eigen::Vector3d across = v - (v.dot(u) / squared) * u; // v's part normal to u
+  const double length = across.norm();
+  if (!(length > 1e-12 * v.norm()))
+  {
+    return Eigen::Vector3d::Zero();
+  }
+  return -across / (length * std::sqrt(squared));
+}
+
 } // namespace tqm
 
 #endif

@@ -1,6 +1,7 @@
 #include "QuadMeshSmoothing.h"
 
 #include "ChebyshevCenter.h"
+#include "CornerAngle.h"
 #include "NearestRectangle.h"
 #include "QuadSurfaceDistance.h"
 #include "SurfaceProjector.h"
@@ -24,6 +25,12 @@ namespace
 /// Quads whose worst corner's scaled Jacobian is below this are folded or nearly so: the only ones
 /// untangled before the averaging, and after it the only ones whose points make short moves.
 constexpr double NearlyFolded = 0.05;
+
+/// Quads whose worst corner's scaled Jacobian is at most this are poor: a curve point of a poor
+/// quad averages its neighbours alone, and the corner sweeps bring no quad below it.
+constexpr double PoorCorner = 0.3;
+
+constexpr double RightAngle = 1.57079632679489661923;
 
 /// The surface's normal over a quad: the mean of its points' surface normals.
 Eigen::Vector3d quadNormal(const std::vector<Eigen::Vector3d>& pointNormal,
@@ -175,9 +182,16 @@ public:
   }
 
   /// Every sample to its nearest quad (looked up on `parallel`); fails when the quads are no
-  /// surface.
-  Status assign(const std::vector<Eigen::Vector3d>& points, const ParallelExecutor& parallel)
+  /// surface. Held to its own quad (`own`), a sample beyond the limit from it must not get farther
+  /// from it; else from the quads around the moved point, so a sample may pass to a neighbour of
+  /// its quad (which follow() then finds), but until it does, that neighbour's moves are not
+  /// checked against it: the averaging's pulls bring such samples back, the corner sweeps have
+  /// none.
+  Status assign(const std::vector<Eigen::Vector3d>& points,
+    const ParallelExecutor& parallel,
+    bool own = false)
   {
+    this->HoldToOwnQuad = own;
     this->SampleDistance.assign(
       this->Samples.size(), std::numeric_limits<double>::infinity()); // not measured yet
     return nearestQuads(points, this->Quads, this->Samples, this->SampleQuad, nullptr, parallel);
@@ -259,12 +273,17 @@ public:
         {
           continue; // the common case, one quad's test
         }
-        const double after = this->distanceAround(points, s, v);
+        const auto distance = [&]()
+        {
+          return this->HoldToOwnQuad ? distanceToQuad(this->Samples[s], points, this->Quads[q])
+                                     : this->distanceAround(points, s, v);
+        };
+        const double after = distance();
         if (after > this->Limit)
         {
           const Eigen::Vector3d moved = points[v];
           points[v] = old;
-          const double before = this->distanceAround(points, s, v);
+          const double before = distance();
           points[v] = moved;
           if (after > before)
           {
@@ -342,6 +361,7 @@ private:
   const std::vector<PointConstraint>& Constraints;
   const std::vector<Eigen::Vector3d>& Samples;
   const double Limit;
+  bool HoldToOwnQuad = false;                ///< see assign()
   std::vector<int> SampleQuad;               ///< per sample, -1 when coverage is off
   std::vector<std::vector<int>> QuadSamples; ///< per quad
   /// Per sample, its distance to its quad at the last follow() (or a bound on it); per quad, how
@@ -420,6 +440,13 @@ public:
       return Status::Error("smoothing cancelled");
     }
     this->repairFolds();
+    // Last the corner sweeps, which neither move the points of folded quads nor fold any: they
+    // change no fold the repair would see (run before it, they left camelhead Loop-subdivided
+    // twice with 4 inverted quads rather than 2).
+    if (!this->straighten(report))
+    {
+      return Status::Error("smoothing cancelled");
+    }
     return Status();
   }
 
@@ -592,9 +619,8 @@ private:
   {
     const double w = this->Options.RectangleWeight;
     const int kind = this->Constraints[v].Kind;
-    constexpr double poor = 0.3;
     const auto fitted = [&](int q) { return this->Rectangles.Fitted[q] != 0; };
-    const auto wellShaped = [&](int q) { return this->QuadWorst[q] > poor; };
+    const auto wellShaped = [&](int q) { return this->QuadWorst[q] > PoorCorner; };
     const auto& around = this->Around[v];
     if (kind == PointConstraint::Fixed || !(w > 0.0) ||
       !std::all_of(around.begin(), around.end(), fitted) ||
@@ -665,6 +691,7 @@ private:
     FirstUntangling,
     Averaging,
     LastUntangling,
+    Straightening,
   };
 
   /// Progress: `done` of phase `phase`, the untanglings 5 % each, the averaging 90 %. A phase
@@ -672,7 +699,7 @@ private:
   /// the bar goes on from the next phase's start. False when cancelled.
   bool advance(Phase phase, double done)
   {
-    constexpr double start[] = { 0.0, 0.05, 0.95 }, length[] = { 0.05, 0.9, 0.05 };
+    constexpr double start[] = { 0.0, 0.05, 0.8, 0.85 }, length[] = { 0.05, 0.75, 0.05, 0.15 };
     const int k = static_cast<int>(phase);
     return !this->Progress || this->Progress(start[k] + length[k] * std::min(1.0, done));
   }
@@ -945,6 +972,20 @@ private:
              score) > before;
   }
 
+  /// The unit direction of curve point v's curve where it is (zero when none): a nudge of a tenth
+  /// of `length` towards a neighbour on the curve, projected back onto the curve within twice the
+  /// nudge (its own stretch, as placePoint keeps it).
+  Eigen::Vector3d curveDirection(int v, double length) const
+  {
+    const Eigen::Vector3d& p = this->Points[v];
+    const Eigen::Vector3d toward = (this->Points[this->Neighbors[v][0]] - p).normalized();
+    const Eigen::Vector3d along =
+      closestPointOnPolylineNear(
+        this->Polylines[this->Constraints[v].Kind], p, p + 0.1 * length * toward, 0.2 * length) -
+      p;
+    return along.norm() > 0.0 ? Eigen::Vector3d(along.normalized()) : Eigen::Vector3d::Zero();
+  }
+
   /// Untangles point v; short moves only when its worst quad is below `shortMovesBelow`.
   void untanglePoint(int v, double shortMovesBelow)
   {
@@ -976,16 +1017,10 @@ private:
     std::vector<Eigen::Vector3d> directions;
     if (kind >= 0)
     {
-      // The curve's direction here: a nudge towards a neighbour on the curve, projected back onto
-      // the curve within twice the nudge (its own stretch, as placePoint keeps it).
-      const Eigen::Vector3d toward = (this->Points[this->Neighbors[v][0]] - old).normalized();
-      const Eigen::Vector3d along =
-        closestPointOnPolylineNear(
-          this->Polylines[kind], old, old + 0.1 * length * toward, 0.2 * length) -
-        old;
-      if (along.norm() > 0.0)
+      const Eigen::Vector3d along = this->curveDirection(v, length);
+      if (!along.isZero())
       {
-        directions = { along.normalized(), -along.normalized() };
+        directions = { along, -along };
       }
     }
     else
@@ -1052,28 +1087,8 @@ private:
           this->Options.SolveTolerance,
           relaxed,
           this->Options.Parallel);
-      // Blocks of one colour share no quad, so their moves are independent: they run on
-      // Parallel, a block's points one after another, in ranges of eight blocks (parallel from
-      // sixteen: fewer cost more to start than they save); each point's move is kept to be summed
-      // in the points' order.
-      constexpr int blocksPerRange = 8;
-      for (const std::vector<int>& blocks : this->BlockColors)
-      {
-        parallelFor(this->Options.Parallel,
-          static_cast<int>(blocks.size()),
-          blocksPerRange,
-          [&](int begin, int end)
-          {
-            std::vector<double> after; // moveToward's, per quad around the point
-            for (int i = begin; i < end; ++i)
-            {
-              for (int v : this->Blocks[blocks[i]])
-              {
-                this->SweepMove[v] = this->sweepPoint(v, global, relaxed, after);
-              }
-            }
-          });
-      }
+      this->sweepBlocks([&](int v, std::vector<double>& after)
+        { return this->sweepPoint(v, global, relaxed, after); });
       double largest = 0.0;
       for (const double moved : this->SweepMove)
       {
@@ -1110,6 +1125,161 @@ private:
       }
     }
     return this->advance(Phase::Averaging, 1.0);
+  }
+
+  /// One sweep over the movable points: SweepMove[v] = move(v, scratch), the length point v
+  /// moved (-1 when it stayed). Blocks of one colour share no quad, so their moves are
+  /// independent: they run on Parallel, a block's points one after another, in ranges of eight
+  /// blocks (parallel from sixteen: fewer cost more to start than they save); each point's move
+  /// is kept to be summed in the points' order.
+  void sweepBlocks(const std::function<double(int v, std::vector<double>& scratch)>& move)
+  {
+    constexpr int blocksPerRange = 8;
+    for (const std::vector<int>& blocks : this->BlockColors)
+    {
+      parallelFor(this->Options.Parallel,
+        static_cast<int>(blocks.size()),
+        blocksPerRange,
+        [&](int begin, int end)
+        {
+          std::vector<double> scratch; // moveToward's, per quad around the point
+          for (int i = begin; i < end; ++i)
+          {
+            for (int v : this->Blocks[blocks[i]])
+            {
+              this->SweepMove[v] = move(v, scratch);
+            }
+          }
+        });
+    }
+  }
+
+  /// The corner sweeps, last: every movable point steps (Gauss-Newton, in its tangent plane or
+  /// along its curve) toward the least sum of squared differences from 90 degrees of the corners
+  /// it shapes, those at it and at its two neighbours in each of its quads. The averaging squares
+  /// quads through their rectangles, which a quad between uneven neighbours cannot reach; the
+  /// corners themselves are what the statistics measure. A step is kept only where it lowers that
+  /// sum, under the averaging's guards (moveToward), with no quad brought to PoorCorner or below
+  /// (else the sum trades a sliver's corner for its neighbours': the worst quads of seven of the
+  /// nine shared cases fell to the floor of 0.02). CornerSweeps sweeps, unless one moves nothing
+  /// (their moves shrink slowly: no tolerance stops them well). False when cancelled.
+  bool straighten(QuadMeshSmoothingReport& report)
+  {
+    // Every sample to its nearest quad afresh, and held to it (see SurfaceCoverage::assign). The
+    // quads are those assign() took at the start, so it cannot fail here.
+    if (this->Options.MaxSurfaceDistance > 0.0 && this->Options.CornerSweeps > 0 &&
+      !this->Coverage.assign(this->Points, this->Options.Parallel, true))
+    {
+      return true;
+    }
+    for (int sweep = 0; sweep < this->Options.CornerSweeps; ++sweep)
+    {
+      this->Coverage.follow(this->Points, this->Options.Parallel);
+      this->sweepBlocks(
+        [&](int v, std::vector<double>& after) { return this->straightenPoint(v, after); });
+      double moved = 0.0;
+      for (const double m : this->SweepMove)
+      {
+        moved += std::max(0.0, m);
+      }
+      report.CornerSweeps = sweep + 1;
+      if (!this->advance(
+            Phase::Straightening, static_cast<double>(sweep + 1) / this->Options.CornerSweeps))
+      {
+        return false;
+      }
+      if (!(moved > 0.0))
+      {
+        break;
+      }
+    }
+    return this->advance(Phase::Straightening, 1.0);
+  }
+
+  /// The sum of squared differences from a right angle of the corners point v shapes.
+  double cornerEnergy(int v) const
+  {
+    double sum = 0.0;
+    for (int q : this->Around[v])
+    {
+      const auto& quad = this->Quads[q];
+      const int c = static_cast<int>(std::find(quad.begin(), quad.end(), v) - quad.begin());
+      for (int k : { c + 3, c, c + 1 })
+      {
+        const double angle = cornerAngle(this->Points[quad[k % 4]],
+                               this->Points[quad[(k + 3) % 4]],
+                               this->Points[quad[(k + 1) % 4]]) -
+          RightAngle;
+        sum += angle * angle;
+      }
+    }
+    return sum;
+  }
+
+  /// One corner step of point v (see straighten): the length moved, -1 when it stays. Points of
+  /// folded quads, or of quads turned against the surface, stay: their angles mean nothing.
+  double straightenPoint(int v, std::vector<double>& after)
+  {
+    for (int q : this->Around[v])
+    {
+      this->measure(q);
+      if (!(this->QuadWorst[q] > 0.0))
+      {
+        return -1.0;
+      }
+    }
+    Eigen::Matrix<double, 3, 2> basis = Eigen::Matrix<double, 3, 2>::Zero();
+    const double length = this->meanEdgeLength(v);
+    if (this->Constraints[v].Kind == PointConstraint::Free)
+    {
+      basis = tangentFrame(this->PointNormal[v]);
+    }
+    else
+    {
+      basis.col(0) = this->curveDirection(v, length);
+    }
+    // The residuals (corner angle less a right angle) and their gradients in v's directions.
+    Eigen::Matrix2d normal = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d rhs = Eigen::Vector2d::Zero();
+    double before = 0.0; // cornerEnergy(v)
+    const auto add = [&](double angle, const Eigen::Vector3d& gradient)
+    {
+      const Eigen::Vector2d j = basis.transpose() * gradient;
+      normal += j * j.transpose();
+      rhs += (angle - RightAngle) * j;
+      before += (angle - RightAngle) * (angle - RightAngle);
+    };
+    const Eigen::Vector3d& p = this->Points[v];
+    for (int q : this->Around[v])
+    {
+      const auto& quad = this->Quads[q];
+      const int c = static_cast<int>(std::find(quad.begin(), quad.end(), v) - quad.begin());
+      const Eigen::Vector3d& next = this->Points[quad[(c + 1) % 4]];
+      const Eigen::Vector3d& opposite = this->Points[quad[(c + 2) % 4]];
+      const Eigen::Vector3d& previous = this->Points[quad[(c + 3) % 4]];
+      add(cornerAngle(p, previous, next),
+        -cornerAngleGradient(p, previous, next) - cornerAngleGradient(p, next, previous));
+      add(cornerAngle(next, p, opposite), cornerAngleGradient(next, p, opposite));
+      add(cornerAngle(previous, opposite, p), cornerAngleGradient(previous, p, opposite));
+    }
+    if (basis.col(1).isZero())
+    {
+      normal(1, 1) = 1.0; // a curve point: one direction only
+    }
+    // A little damping, and steps of at most half an edge: where the corners barely change with
+    // the point, Gauss-Newton would send it far.
+    normal.diagonal().array() += 1e-6 * normal.trace() + 1e-300;
+    Eigen::Vector3d step = basis * normal.ldlt().solve(-rhs);
+    if (!step.allFinite() || step.isZero())
+    {
+      return -1.0;
+    }
+    if (step.norm() > 0.5 * length)
+    {
+      step *= 0.5 * length / step.norm();
+    }
+    return this->moveToward(
+      v, p + step, after, [&]() { return this->cornerEnergy(v) < before; }, PoorCorner);
   }
 
   /// One averaging move of point v (a solved sweep's target when `global`): the length moved, -1
@@ -1211,10 +1381,16 @@ private:
   }
 
   /// Moves point v toward `target` (Relaxation of the way, else half of that, up to four times)
-  /// unless that folds a quad around it, brings one below JacobianFloor (or lower, where it is
-  /// below already) or uncovers the surface; the length moved, or -1 when it stays.
-  double moveToward(int v, const Eigen::Vector3d& target, std::vector<double>& after)
+  /// unless that folds a quad around it, brings one below `floor` (JacobianFloor if none; or
+  /// lower, where it is below already), uncovers the surface or is not `better`; the length moved,
+  /// or -1 when it stays.
+  double moveToward(int v,
+    const Eigen::Vector3d& target,
+    std::vector<double>& after,
+    const std::function<bool()>& better = {},
+    std::optional<double> floor = {})
   {
+    const double lowest = floor.value_or(this->Options.JacobianFloor);
     const std::vector<int>& around = this->Around[v];
     const int m = static_cast<int>(around.size());
     // The corner quality of the quads around the point before the move (kept in QuadWorst and
@@ -1237,11 +1413,11 @@ private:
         after[k] = this->worstAround(v, k);
         const int q = around[k];
         accepted = after[k] > 0.0
-          ? (after[k] >= this->Options.JacobianFloor || after[k] >= this->QuadWorst[q])
+          ? (after[k] >= lowest || after[k] >= this->QuadWorst[q])
           : (after[k] >= this->QuadWorst[q] &&
               !brokenBy(this->Points, this->Quads[q], this->QuadMeasured[q] == Measured::Valid));
       }
-      if (accepted && this->Coverage.kept(this->Points, v, old))
+      if (accepted && (!better || better()) && this->Coverage.kept(this->Points, v, old))
       {
         const double distance = (this->Points[v] - old).norm();
         this->Coverage.moved(v, distance);

@@ -37,9 +37,14 @@
 // averaging, free points of poor quads (worst scaled Jacobian below PoorQuadJacobian) also go to
 // that Chebyshev centre where it betters their worst quad. An averaging move is refused where it
 // would fold a quad or bring one below JacobianFloor (a sliver the untangling might not open).
-// Last, folds the untanglings leave (pinned by the quads around them) are worked out jointly: the
+// Then folds the untanglings leave (pinned by the quads around them) are worked out jointly: the
 // free points within three rings of them climb, by short moves, the sum of their quads' worst
-// corners (FoldRepairSweeps sweeps).
+// corners (FoldRepairSweeps sweeps). Last, corner sweeps (CornerSweeps): every point of valid
+// quads takes a Gauss-Newton step, in its tangent plane or along its curve, toward the least sum of
+// squared differences from 90 degrees of the corners it shapes, kept where it lowers that sum
+// under the averaging's guards and brings no quad below a worst corner of 0.3 (or lower, where it
+// is below already). The rectangles square each quad on its own; these sweeps trade corners
+// between neighbours, which is what a quad between uneven neighbours needs.
 #ifndef tqm_QuadMeshSmoothing_h
 #define tqm_QuadMeshSmoothing_h
 
@@ -99,6 +104,15 @@ struct QuadMeshSmoothingOptions
   /// Jacobian below 0.05) before the averaging, and of poor quads too (below PoorQuadJacobian)
   /// after it.
   int UntangleSweeps = 10;
+  /// Corner sweeps, last (0: none; fewer only when one moves nothing): each point steps toward
+  /// the least squared differences from 90 degrees of the corners it shapes (see above). 20
+  /// against none: mean corner deviation fandisk 9.45 -> 6.32 degrees, mech-holes-shark 9.73 ->
+  /// 7.55, armadillo 5.87 -> 4.21, the nine shared cases summed 59.98 -> 46.07, none with a worse
+  /// worst quad or more folds; 10 and 40 sweeps summed 47.75 and 44.72. With the averaging's floor
+  /// (JacobianFloor) rather than 0.3 the worst quads of seven of the nine fell to it; run before
+  /// the last untangling they summed 46.93, before the fold repair they left camelhead
+  /// Loop-subdivided twice with 4 inverted quads rather than 2.
+  int CornerSweeps = 20;
   /// At most this many sweeps of the joint repair of the folds the untanglings leave (0: none).
   /// The fandisk rotated by 10 and 70 degrees, with adaptive resolution, and mech-holes-shark with
   /// adaptive resolution kept one or two inverted quads without it, none with it; rocker-arm
@@ -138,6 +152,7 @@ struct QuadMeshSmoothingReport
 {
   int Iterations = 0;    ///< sweeps done
   int RejectedMoves = 0; ///< averaging moves dropped (a fold-over, or the surface uncovered)
+  int CornerSweeps = 0;  ///< corner sweeps done
   double LastMove = 0.0; ///< largest move of the last sweep
   /// The last cycle's mean move per sweep, relative to the mean edge length (0 with no sweep).
   double MeanMove = 0.0;

@@ -464,6 +464,15 @@
           averaging, and of poor quads (see Poor Quad Jacobian) after it. Default 10.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="CornerSweeps" command="SetCornerSweeps"
+        number_of_elements="1" default_values="20" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>
+          At most this many corner sweeps after the averaging: every point steps toward the least
+          squared differences from 90 degrees of the corners it shapes, under the same guards
+          (no fold, no sliver, the surface covered). 0: none. Default 20.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="FoldRepairSweeps" command="SetFoldRepairSweeps"
         number_of_elements="1" default_values="100" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000"/>
@@ -738,6 +747,14 @@
           neighbours' average (even edges). Default 0.95.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="CornerSweeps" command="SetCornerSweeps"
+        number_of_elements="1" default_values="20" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>
+          Stage 4: at most this many corner sweeps after the averaging, every point stepping
+          toward square corners directly. 0: none. Default 20.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="MaxSurfaceDistance" command="SetMaxSurfaceDistance"
         number_of_elements="1" default_values="0.01" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>

@@ -1,3 +1,4 @@
+#include "CornerAngle.h"
 #include "QuadCorners.h"
 
 #include <Eigen/Geometry>
@@ -41,4 +42,35 @@ TEST(QuadCorners, MeasureCornersAsVtkMeshQualityDoes)
   EXPECT_EQ(cornerScaledJacobian(points, collapsed, 1, up), 0.0);
   EXPECT_EQ(cornerScaledJacobian(points, collapsed, 2, up), 0.0);
   EXPECT_EQ(ownWorstCorner(points, { 0, 0, 0, 0 }), 0.0);
+}
+
+TEST(CornerAngle, GradientMatchesFiniteDifferences)
+{
+  // The angle at p of (p, q, r), moved by central differences at q and at r, against
+  // cornerAngleGradient; and at p, minus the sum of both. Corners of 30, 90 and 150 degrees in
+  // space, and a flat one (zero gradient, by definition).
+  const Eigen::Vector3d p(0.2, -0.1, 0.3);
+  const double h = 1e-6;
+  for (const double degrees : { 30.0, 90.0, 150.0 })
+  {
+    const double a = degrees * M_PI / 180.0;
+    const Eigen::Vector3d q = p + Eigen::Vector3d(1.3, 0.2, -0.4);
+    const Eigen::Vector3d axis = (q - p).normalized();
+    const Eigen::Vector3d normal = axis.unitOrthogonal();
+    const Eigen::Vector3d r = p + 0.7 * (std::cos(a) * axis + std::sin(a) * normal);
+    ASSERT_NEAR(cornerAngle(p, q, r), a, 1e-12);
+    const Eigen::Vector3d atQ = cornerAngleGradient(p, q, r), atR = cornerAngleGradient(p, r, q);
+    for (int k = 0; k < 3; ++k)
+    {
+      const Eigen::Vector3d e = h * Eigen::Vector3d::Unit(k);
+      EXPECT_NEAR((cornerAngle(p, q + e, r) - cornerAngle(p, q - e, r)) / (2 * h), atQ[k], 1e-7);
+      EXPECT_NEAR((cornerAngle(p, q, r + e) - cornerAngle(p, q, r - e)) / (2 * h), atR[k], 1e-7);
+      EXPECT_NEAR(
+        (cornerAngle(p + e, q, r) - cornerAngle(p - e, q, r)) / (2 * h), -(atQ[k] + atR[k]), 1e-7);
+    }
+    EXPECT_NEAR(atQ.norm(), 1.0 / (q - p).norm(), 1e-12); // a unit turn over the side's length
+  }
+  EXPECT_TRUE(cornerAngleGradient(p, p + Eigen::Vector3d::UnitX(), p + 2 * Eigen::Vector3d::UnitX())
+                .isZero());
+  EXPECT_TRUE(cornerAngleGradient(p, p, p + Eigen::Vector3d::UnitY()).isZero());
 }

@@ -1,7 +1,9 @@
 // Stage 3 on code-made surfaces: templates, the conforming quad mesh and its placement.
 #include "AdaptiveResolution.h"
 #include "BaseTriangulationConstruction.h"
+#include "CornerAngle.h"
 #include "NearestRectangle.h"
+#include "QuadCorners.h"
 #include "QuadMeshRefinement.h"
 #include "QuadMeshSmoothing.h"
 #include "QuadMeshStatistics.h"
@@ -873,6 +875,19 @@ struct FlatGrid
   }
 };
 
+/// A flat grid of side - 1 by side - 1 rectangles whose columns crowd to the left (x = (side - 1)
+/// t^2), its border fixed.
+FlatGrid crowdedGrid(int side)
+{
+  FlatGrid grid(side);
+  for (Eigen::Vector3d& p : grid.Points)
+  {
+    const double t = p.x() / (side - 1);
+    p.x() = (side - 1) * t * t;
+  }
+  return grid;
+}
+
 } // namespace
 
 TEST(QuadMeshSmoothing, UntanglesAFoldedFlatGrid)
@@ -907,9 +922,9 @@ TEST(QuadMeshSmoothing, UntanglesAFoldedFlatGrid)
 TEST(QuadMeshSmoothing, BettersPoorQuadsAfterTheAveraging)
 {
   // A 6 x 6 grid of unit quads, the inner points shaken so that quads are poor (worst corner's
-  // scaled Jacobian below 0.3) but none folded. Untangling alone (no averaging sweeps): the last
-  // one puts the points of quads below PoorQuadJacobian at the Chebyshev centres of their quads'
-  // corners, the first moves only those of quads below 0.05.
+  // scaled Jacobian below 0.3) but none folded. Untangling alone (no averaging or corner sweeps):
+  // the last one puts the points of quads below PoorQuadJacobian at the Chebyshev centres of their
+  // quads' corners, the first moves only those of quads below 0.05.
   const FlatGrid grid(7);
   const std::vector<Eigen::Vector3d> shaken = grid.shaken(0.4);
   const auto worst = [&](const std::vector<Eigen::Vector3d>& points)
@@ -928,6 +943,7 @@ TEST(QuadMeshSmoothing, BettersPoorQuadsAfterTheAveraging)
   ASSERT_LT(worst(shaken), 0.3);
   QuadMeshSmoothingOptions options;
   options.Iterations = 0;
+  options.CornerSweeps = 0;
   std::vector<Eigen::Vector3d> points = shaken;
   grid.smooth(points, options);
   EXPECT_GT(worst(points), 0.3);
@@ -1293,20 +1309,15 @@ TEST(QuadMeshSmoothing, RectanglesKeepTheCornersSquareWhereAveragingEvensTheEdge
   // A 10 x 10 flat grid of rectangles whose columns crowd to the left (x = 10 t^2), its border
   // fixed: plain averaging evens the inner columns out and bends them (slanted corners where they
   // meet the crowded rows at the border), the pull toward each quad's nearest rectangle keeps
-  // them straight. All start from the grid shaken.
-  const int side = 11;
-  FlatGrid grid(side);
-  for (size_t v = 0; v < grid.Points.size(); ++v)
-  {
-    const double t = grid.Points[v].x() / (side - 1);
-    grid.Points[v].x() = (side - 1) * t * t;
-  }
+  // them straight. All start from the grid shaken; no corner sweeps (they square what is left).
+  const FlatGrid grid = crowdedGrid(11);
   const auto deviation = [&](double weight)
   {
     std::vector<Eigen::Vector3d> points = grid.shaken(0.1);
     QuadMeshSmoothingOptions options;
     options.Iterations = 200;
     options.RectangleWeight = weight;
+    options.CornerSweeps = 0;
     grid.smooth(points, options);
     double sum = 0.0;
     for (const auto& q : grid.Quads)
@@ -1412,11 +1423,70 @@ TEST(QuadMeshSmoothing, StopsOnceTheMeanMoveIsBelowTheTolerance)
   EXPECT_EQ(all.Iterations, 200);
 }
 
+TEST(QuadMeshSmoothing, CornerSweepsSquareWhatTheAveragingLeaves)
+{
+  // The 10 x 10 grid whose columns crowd to the left (x = 10 t^2), border fixed, shaken and
+  // averaged plainly (rectangle weight 0, no corner sweeps): slanted corners. Corner sweeps alone
+  // from there (no averaging, no untangling) must at least halve the mean corner deviation, fold
+  // nothing and bring no quad to a worst corner below min(0.3, its own). The grid itself, all
+  // right angles, they leave as it is.
+  const FlatGrid grid = crowdedGrid(11);
+  const auto worstCorners = [&](const std::vector<Eigen::Vector3d>& points)
+  {
+    std::vector<double> worst;
+    for (const auto& q : grid.Quads)
+    {
+      worst.push_back(worstCornerAgainst(points, q, Eigen::Vector3d::UnitZ()));
+    }
+    return worst;
+  };
+  const auto deviation = [&](const std::vector<Eigen::Vector3d>& points)
+  {
+    double sum = 0.0;
+    for (const auto& q : grid.Quads)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        const double angle =
+          cornerAngle(points[q[c]], points[q[(c + 1) % 4]], points[q[(c + 3) % 4]]);
+        sum += std::abs(angle * 180.0 / 3.14159265358979323846 - 90.0);
+      }
+    }
+    return sum / (4.0 * grid.Quads.size());
+  };
+  std::vector<Eigen::Vector3d> points = grid.shaken(0.1);
+  QuadMeshSmoothingOptions options;
+  options.Iterations = 200;
+  options.RectangleWeight = 0.0;
+  options.CornerSweeps = 0;
+  grid.smooth(points, options);
+  const double averaged = deviation(points);
+  const std::vector<double> before = worstCorners(points);
+  options.Iterations = 0;
+  options.UntangleSweeps = 0;
+  options.CornerSweeps = 20;
+  const QuadMeshSmoothingReport report = grid.smooth(points, options);
+  const double swept = deviation(points);
+  std::cout << "mean corner deviation: averaged " << averaged << ", then " << report.CornerSweeps
+            << " corner sweeps " << swept << " degrees\n";
+  EXPECT_GT(averaged, 5.0);
+  EXPECT_LT(swept, 0.5 * averaged);
+  const std::vector<double> after = worstCorners(points);
+  for (size_t q = 0; q < after.size(); ++q)
+  {
+    EXPECT_GE(after[q], std::min(0.3, before[q])) << "quad " << q;
+  }
+  std::vector<Eigen::Vector3d> rectangles = grid.Points;
+  EXPECT_EQ(grid.smooth(rectangles, options).CornerSweeps, 1); // nothing to move
+  EXPECT_EQ(rectangles, grid.Points);
+}
+
 TEST(QuadMeshSmoothing, ProgressGoesOnFromWherePhasesEnd)
 {
   // The shaken grid converges long before 200 sweeps: the progress never goes back, ends at 1,
-  // and reports the ends of the first untangling (5 %) and of the averaging (95 %) however early
-  // they stop, the averaging's sweeps (each 0.9 / 200) in between.
+  // and reports the ends of the first untangling (5 %), of the averaging (80 %) and of the last
+  // untangling (85 %) however early they stop, the averaging's sweeps (each 0.75 / 200) and the
+  // corner sweeps (each 0.15 / 20) in between.
   const FlatGrid grid(11);
   std::vector<Eigen::Vector3d> points = grid.shaken(0.3);
   QuadMeshSmoothingOptions options;
@@ -1438,9 +1508,18 @@ TEST(QuadMeshSmoothing, ProgressGoesOnFromWherePhasesEnd)
   ASSERT_LT(averaging + report.Iterations, reported.end());
   for (int sweep = 0; sweep < report.Iterations; ++sweep)
   {
-    EXPECT_DOUBLE_EQ(averaging[sweep], 0.05 + 0.9 * (sweep + 1) / 200.0);
+    EXPECT_DOUBLE_EQ(averaging[sweep], 0.05 + 0.75 * (sweep + 1) / 200.0);
   }
-  EXPECT_DOUBLE_EQ(averaging[report.Iterations], 0.95);
+  EXPECT_DOUBLE_EQ(averaging[report.Iterations], 0.8);
+  // Last the corner sweeps, then their end again.
+  ASSERT_EQ(report.CornerSweeps, options.CornerSweeps); // the moves shrink, but never to nothing
+  const auto corners = reported.end() - (report.CornerSweeps + 1);
+  ASSERT_GT(corners, averaging + report.Iterations);
+  EXPECT_DOUBLE_EQ(corners[-1], 0.85);
+  for (int sweep = 0; sweep < report.CornerSweeps; ++sweep)
+  {
+    EXPECT_DOUBLE_EQ(corners[sweep], 0.85 + 0.15 * (sweep + 1) / options.CornerSweeps);
+  }
   EXPECT_DOUBLE_EQ(reported.back(), 1.0);
 }
 
@@ -1541,7 +1620,8 @@ TEST(QuadMeshSmoothing, KeepsTheCubesCornersCovered)
   // A cube with a site at each face centre: every base triangle covers a corner, which the quads
   // cut. Averaging rounds the cube towards a sphere, leaving its corners far from the quads; the
   // surface-distance limit keeps every vertex of the cube within the limit, or within what stage 3
-  // left, of the quads, and the pull towards far vertices brings the quads nearer.
+  // left, of the quads, and the pull towards far vertices brings the quads nearer. The corner
+  // sweeps, which have no pull, keep the limit too.
   const test::MeshData box = test::cube(8);
   Staged s;
   ASSERT_NO_FATAL_FAILURE(quadMesh(test::buildMesh(box),
@@ -1561,11 +1641,12 @@ TEST(QuadMeshSmoothing, KeepsTheCubesCornersCovered)
     EXPECT_TRUE(nearestQuads(points, s.Quads.Quads, samples, quad, &distance).ok());
     return *std::max_element(distance.begin(), distance.end());
   };
-  const auto smoothed = [&](double limit)
+  const auto smoothed = [&](double limit, int cornerSweeps)
   {
     std::vector<Eigen::Vector3d> points = s.Quads.Points;
     QuadMeshSmoothingOptions options;
     options.MaxSurfaceDistance = limit;
+    options.CornerSweeps = cornerSweeps;
     QuadMeshSmoothingReport report;
     EXPECT_TRUE(smoothQuadMesh(
       points, s.Quads.Quads, constraintsOf(s.Quads), {}, ontoCube, samples, options, report)
@@ -1573,20 +1654,22 @@ TEST(QuadMeshSmoothing, KeepsTheCubesCornersCovered)
     return farthest(points);
   };
   constexpr double limit = 0.05;
-  const double before = farthest(s.Quads.Points), free = smoothed(0.0), limited = smoothed(limit);
-  std::cout << "farthest cube vertex from the quads: stage 3 " << before << ", smoothed freely "
-            << free << ", with the limit " << limited << "\n";
+  const double before = farthest(s.Quads.Points), free = smoothed(0.0, 0),
+               limited = smoothed(limit, 0), squared = smoothed(limit, 20);
+  std::cout << "farthest cube vertex from the quads: stage 3 " << before << ", averaged freely "
+            << free << ", with the limit " << limited << ", and corner sweeps " << squared << "\n";
   EXPECT_LE(limited, std::max(before, limit) + 1e-9);
   EXPECT_LT(limited, 0.5 * before); // the pull brings the quads nearer than stage 3 left them
   EXPECT_GT(free, before);
+  EXPECT_LE(squared, std::max(limited, limit) + 1e-9);
 }
 
 TEST(QuadMeshSmoothing, AveragingKeepsQuadsAboveTheJacobianFloor)
 {
   // A 12 x 12 grid of unit quads whose bottom border points are bunched to the left (x = 12 t^4):
-  // the averaging (no untangling, every sweep run) thins some quads there, and without a floor
-  // three end below both 0.3 and where they started. With JacobianFloor 0.3 no move brings a quad
-  // below the floor, or lower still where it started below it.
+  // the averaging (no untangling or corner sweeps, every sweep run) thins some quads there, and
+  // without a floor three end below both 0.3 and where they started. With JacobianFloor 0.3 no
+  // move brings a quad below the floor, or lower still where it started below it.
   const int side = 13;
   const FlatGrid grid(side);
   std::vector<Eigen::Vector3d> start = grid.Points;
@@ -1610,6 +1693,7 @@ TEST(QuadMeshSmoothing, AveragingKeepsQuadsAboveTheJacobianFloor)
     options.Iterations = 5;
     options.Tolerance = 0.0;
     options.UntangleSweeps = 0;
+    options.CornerSweeps = 0;
     options.JacobianFloor = jacobianFloor;
     std::vector<Eigen::Vector3d> points = start;
     grid.smooth(points, options);

@@ -724,13 +724,24 @@ TEST(vtkTemplateQuadRemesher, OneFilterFromTrianglesToSmoothedQuads)
   EXPECT_NE(os.str().find("RectangleWeight: 0.95\n"), std::string::npos) << os.str();
   EXPECT_NE(os.str().find("RemoveDoublets: On\n"), std::string::npos) << os.str();
   EXPECT_NE(os.str().find("ShortEdgeRatio: 0.15\n"), std::string::npos) << os.str();
-  // The rectangle weight reaches stage 4: plain averaging leaves the corners less square (13.7
-  // degrees against 7.8).
+  EXPECT_NE(os.str().find("CornerSweeps: 20\n"), std::string::npos) << os.str();
+  // The corner sweeps reach stage 4 (they run all 20 here) and square the corners further; so
+  // does the rectangle weight: without corner sweeps, plain averaging leaves the corners less
+  // square.
+  EXPECT_EQ(q->GetFieldData()->GetArray("CornerSweeps")->GetComponent(0, 0), 20);
+  remesher->SetCornerSweeps(0);
+  ASSERT_EQ(remesher->GetExecutive()->Update(), 1);
+  const QuadStats unswept = expectValidQuadMesh(remesher->GetOutput(), 0, true, "hexnut unswept");
+  EXPECT_GT(unswept.MeanAngleDeviation, s.MeanAngleDeviation + 1.0);
   remesher->SetRectangleWeight(0.0);
   ASSERT_EQ(remesher->GetExecutive()->Update(), 1);
   const QuadStats plain = expectValidQuadMesh(remesher->GetOutput(), 0, true, "hexnut averaged");
-  EXPECT_GT(plain.MeanAngleDeviation, s.MeanAngleDeviation + 2.0);
+  EXPECT_GT(plain.MeanAngleDeviation, unswept.MeanAngleDeviation + 2.0);
+  std::cout << "hexnut mean corner deviation: " << s.MeanAngleDeviation << " degrees, "
+            << unswept.MeanAngleDeviation << " without corner sweeps, " << plain.MeanAngleDeviation
+            << " averaged plainly\n";
   remesher->SetRectangleWeight(0.95);
+  remesher->SetCornerSweeps(20);
   // A stage's error is the remesher's, with an empty output.
   remesher->AutoInsertSitesOff();
   vtkNew<ErrorCatcher> errors;
@@ -822,7 +833,8 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
   // stays within half a degree of today's (2026-12-15, the README's table; before stage 4's
   // rectangle pull it was 9.0-14.6 degrees on the organic models and rocker-arm, 21.5 and 26.3 on
   // mech-holes-shark and fandisk; mech-holes-shark was 10.5 before short edges of T got fewer
-  // quads, fandisk 12.1 before curve ends that stop short of another curve were joined to it).
+  // quads, fandisk 12.1 before curve ends that stop short of another curve were joined to it, and
+  // the nine 3.9-9.7 before stage 4's corner sweeps).
   const bool shared = forEachSharedCase(
     [](const std::string& name,
       vtkPolyData* mesh,
@@ -844,15 +856,15 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
       const double hausdorff = fd->GetArray("RelativeHausdorffDistance")->GetComponent(0, 0);
       EXPECT_EQ(inverted, 0) << name;
       EXPECT_LE(hausdorff, 0.01005) << name;
-      const std::map<std::string, double> today = { { "armadillo-sites48", 5.9 },
-        { "bunny-sites16", 5.7 },
-        { "camelhead-sites12", 4.3 },
-        { "eight-sites16", 3.9 },
-        { "fandisk-sharp40", 9.5 },
-        { "fertility-sites24", 7.7 },
-        { "mech-holes-shark-sharp40", 9.8 },
-        { "rocker-arm-sharp40", 7.8 },
-        { "rocker-arm-sites24", 5.7 } };
+      const std::map<std::string, double> today = { { "armadillo-sites48", 4.2 },
+        { "bunny-sites16", 4.9 },
+        { "camelhead-sites12", 3.4 },
+        { "eight-sites16", 3.3 },
+        { "fandisk-sharp40", 6.3 },
+        { "fertility-sites24", 6.4 },
+        { "mech-holes-shark-sharp40", 7.6 },
+        { "rocker-arm-sharp40", 6.1 },
+        { "rocker-arm-sites24", 3.9 } };
       ASSERT_TRUE(today.count(name)) << name << ": a new case needs its deviation here";
       EXPECT_LT(s.MeanAngleDeviation, today.at(name) + 0.5) << name;
       EXPECT_LT(fd->GetArray("RelativeFeatureAlignmentError")->GetComponent(0, 0), 1e-6) << name;

@@ -45,7 +45,7 @@ namespace
 const char* const usage =
   "usage: tqmesh INPUT -f FEATURES -o OUTPUT [--stage harmonic|base|quads|smooth]\n"
   "              [--resolution N] [--adaptive-resolution] [--short-edges R]\n"
-  "              [--iterations N] [--convergence C]\n"
+  "              [--iterations N] [--convergence C] [--corner-sweeps N]\n"
   "              [--matching default|weight|cardinality]\n"
   "              [--mu M] [--lambda L] [--nonconvex-pairs] [--keep-doublets]\n"
   "              [--patches PATCHES.vtp]\n"
@@ -66,6 +66,8 @@ const char* const usage =
   "  --convergence C     smoothing has converged when the points move less than C of the\n"
   "                      mean edge per sweep (on average over a solved and a local sweep);\n"
   "                      0: every sweep runs [0.0075]\n"
+  "  --corner-sweeps N   most sweeps after the averaging that move every point toward square\n"
+  "                      corners directly (fewer once converged), 0-1000 [20]\n"
   "  --coarse-to-fine K  lay the templates at 1/K of the resolution, smooth, split every quad\n"
   "                      into K x K and smooth again (--split-iterations sweeps at most): for\n"
   "                      large finely sampled meshes, faster and squarer; thin parts a coarse\n"
@@ -122,6 +124,7 @@ struct Options
   int Iterations = 60;
   int CoarseToFineSplit = 1;
   int SplitIterations = 10;
+  int CornerSweeps = 20;
   int Threads = 0; // all cores
   double Convergence = 0.0075;
   double Mu = 0.8, Lambda = 10.0;
@@ -154,7 +157,7 @@ void useThreads(int threads)
 bool parseArguments(int argc, char* argv[], Options& options, std::string& error)
 {
   std::string tolerance, resolution, shortEdges, mu, lambda, iterations, convergence, distance,
-    rectangle, flip, split, splitIterations, threads;
+    rectangle, flip, split, splitIterations, cornerSweeps, threads;
   const std::map<std::string, std::string*> valued = { { "-f", &options.Features },
     { "--features", &options.Features },
     { "-o", &options.Output },
@@ -176,6 +179,7 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     { "--flip-angle", &flip },
     { "--coarse-to-fine", &split },
     { "--split-iterations", &splitIterations },
+    { "--corner-sweeps", &cornerSweeps },
     { "--threads", &threads } };
   for (int i = 1; i < argc; ++i)
   {
@@ -247,7 +251,8 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     return false;
   }
   double n = options.Resolution, sweeps = options.Iterations, k = options.CoarseToFineSplit,
-         fineSweeps = options.SplitIterations, threadCount = options.Threads;
+         fineSweeps = options.SplitIterations, corners = options.CornerSweeps,
+         threadCount = options.Threads;
   if ((!tolerance.empty() && !number(tolerance, "--snap-tolerance", 0, 1, options.SnapTolerance)) ||
     (!resolution.empty() && !number(resolution, "--resolution", 1, 64, n)) ||
     (!shortEdges.empty() && !number(shortEdges, "--short-edges", 0, 1, options.ShortEdgeRatio)) ||
@@ -263,6 +268,7 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     (!split.empty() && !number(split, "--coarse-to-fine", 1, 8, k)) ||
     (!splitIterations.empty() &&
       !number(splitIterations, "--split-iterations", 0, 1000, fineSweeps)) ||
+    (!cornerSweeps.empty() && !number(cornerSweeps, "--corner-sweeps", 0, 1000, corners)) ||
     (!threads.empty() && !number(threads, "--threads", 1, 1024, threadCount)))
   {
     return false;
@@ -271,6 +277,7 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
          { sweeps, "--iterations" },
          { k, "--coarse-to-fine" },
          { fineSweeps, "--split-iterations" },
+         { corners, "--corner-sweeps" },
          { threadCount, "--threads" } })
   {
     if (value != static_cast<int>(value))
@@ -283,6 +290,7 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
   options.Iterations = static_cast<int>(sweeps);
   options.CoarseToFineSplit = static_cast<int>(k);
   options.SplitIterations = static_cast<int>(fineSweeps);
+  options.CornerSweeps = static_cast<int>(corners);
   options.Threads = static_cast<int>(threadCount);
   if (options.Matching != "default" && options.Matching != "weight" &&
     options.Matching != "cardinality")
@@ -508,6 +516,7 @@ int main(int argc, char* argv[])
     smoothing->SetConvergenceTolerance(options.Convergence);
     smoothing->SetMaxSurfaceDistance(options.MaxSurfaceDistance);
     smoothing->SetRectangleWeight(options.RectangleWeight);
+    smoothing->SetCornerSweeps(options.CornerSweeps);
     if (!runStage(smoothing, "smooth"))
     {
       return fail(error);
