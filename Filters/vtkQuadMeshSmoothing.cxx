@@ -259,6 +259,8 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
     fillRefinedOutput(quads, refined, features, output);
     output->GetFieldData()->AddArray(
       tqm::intValue("CoarseSmoothingIterations", coarseReport.Iterations));
+    output->GetFieldData()->AddArray(
+      tqm::intValue("CoarseCornerSweeps", coarseReport.CornerSweeps));
   }
   else
   {

@@ -18,19 +18,19 @@
  * dropped, and so is one that would leave a vertex of the surface farther than MaxSurfaceDistance
  * from the quads (the averaging would pull the mesh off tips); the points of quads that far from a
  * surface vertex are pulled towards it. Every SolveInterval-th sweep heads for the averaging's
- * fixed point, solved at once; then corner sweeps (CornerSweeps) move every point toward square
- * corners directly; before and after the sweeps the points of folded quads are
+ * fixed point, solved at once; before and after the sweeps the points of folded quads are
  * untangled, and a fold still left is repaired jointly by the free points around it
  * (FoldRepairSweeps). Iterations stop early once the points' mean move per sweep over a cycle of
- * SolveInterval sweeps falls below ConvergenceTolerance times the mean edge length. See
+ * SolveInterval sweeps falls below ConvergenceTolerance times the mean edge length. Last,
+ * CornerSweeps corner sweeps move the points of valid quads toward square corners directly. See
  * tqm::smoothQuadMesh.
  *
  * Output: the quad mesh with its points moved, every array kept (or, with CoarseToFineSplit, the
  * split mesh with the arrays carried over). Field data "SmoothingIterations" (the sweeps done:
  * NumberOfIterations, or fewer when converged; after the split, SplitIterations or fewer, and the
  * sweeps before it in "CoarseSmoothingIterations"), "SmoothingMeanMove" (the last cycle's mean
- * move per sweep, relative to the mean edge), "CornerSweeps" (the corner sweeps done) and
- * "RejectedMoves".
+ * move per sweep, relative to the mean edge), "CornerSweeps" (the corner sweeps done; after the
+ * split, on the split mesh, and those before it in "CoarseCornerSweeps") and "RejectedMoves".
  * @sa vtkQuadTemplateArrangement
  */
 #ifndef vtkQuadMeshSmoothing_h
@@ -101,10 +101,13 @@ public:
   ///@}
 
   ///@{
-  /// At most this many corner sweeps after the averaging: every point steps toward the least
-  /// squared differences from 90 degrees of the corners it shapes (the averaging squares quads
-  /// through fitted rectangles, which quads between uneven neighbours cannot reach), under the
-  /// same guards. 0: none. Range [0, 1000], default 20.
+  /// Corner sweeps, last (after the fold repair): every point of valid quads steps toward the
+  /// least squared differences from 90 degrees of the corners it shapes (the averaging squares
+  /// quads through fitted rectangles, which quads between uneven neighbours cannot reach); a step
+  /// is kept where it lowers that sum, folds nothing, keeps the surface covered and brings no quad
+  /// below a worst scaled Jacobian of 0.3 (or lower, where it is below already). All of them run
+  /// unless one moves nothing. With CoarseToFineSplit, on the coarse and on the split mesh. 0:
+  /// none. Range [0, 1000], default 20.
   vtkSetClampMacro(CornerSweeps, int, 0, 1000);
   vtkGetMacro(CornerSweeps, int);
   ///@}

@@ -685,7 +685,8 @@ private:
   }
 
   /// The parts of the run, in order, for progress: the untanglings move only the points of poor
-  /// quads, so their sweeps are quick; the averaging's take almost all of the time.
+  /// quads, so their sweeps are quick; the averaging's and the corner sweeps' take the time (20
+  /// corner sweeps about half as long as the averaging's 60). The fold repair reports nothing.
   enum class Phase
   {
     FirstUntangling,
@@ -694,12 +695,13 @@ private:
     Straightening,
   };
 
-  /// Progress: `done` of phase `phase`, the untanglings 5 % each, the averaging 90 %. A phase
+  /// Progress: `done` of phase `phase`, the untanglings 5 % each, the averaging 60 %, the corner
+  /// sweeps 30 %. A phase
   /// that ends before its last sweep (converged, or nothing left to untangle) reports done = 1, so
   /// the bar goes on from the next phase's start. False when cancelled.
   bool advance(Phase phase, double done)
   {
-    constexpr double start[] = { 0.0, 0.05, 0.8, 0.85 }, length[] = { 0.05, 0.75, 0.05, 0.15 };
+    constexpr double start[] = { 0.0, 0.05, 0.65, 0.7 }, length[] = { 0.05, 0.6, 0.05, 0.3 };
     const int k = static_cast<int>(phase);
     return !this->Progress || this->Progress(start[k] + length[k] * std::min(1.0, done));
   }
@@ -1159,18 +1161,18 @@ private:
   /// it shapes, those at it and at its two neighbours in each of its quads. The averaging squares
   /// quads through their rectangles, which a quad between uneven neighbours cannot reach; the
   /// corners themselves are what the statistics measure. A step is kept only where it lowers that
-  /// sum, under the averaging's guards (moveToward), with no quad brought to PoorCorner or below
+  /// sum, under the averaging's guards (moveToward), with no quad brought below PoorCorner
   /// (else the sum trades a sliver's corner for its neighbours': the worst quads of seven of the
   /// nine shared cases fell to the floor of 0.02). CornerSweeps sweeps, unless one moves nothing
   /// (their moves shrink slowly: no tolerance stops them well). False when cancelled.
   bool straighten(QuadMeshSmoothingReport& report)
   {
     // Every sample to its nearest quad afresh, and held to it (see SurfaceCoverage::assign). The
-    // quads are those assign() took at the start, so it cannot fail here.
+    // quads are those assign() took at the start, so it cannot fail here (if it did, no sweeps).
     if (this->Options.MaxSurfaceDistance > 0.0 && this->Options.CornerSweeps > 0 &&
       !this->Coverage.assign(this->Points, this->Options.Parallel, true))
     {
-      return true;
+      return this->advance(Phase::Straightening, 1.0);
     }
     for (int sweep = 0; sweep < this->Options.CornerSweeps; ++sweep)
     {
@@ -1204,7 +1206,7 @@ private:
     {
       const auto& quad = this->Quads[q];
       const int c = static_cast<int>(std::find(quad.begin(), quad.end(), v) - quad.begin());
-      for (int k : { c + 3, c, c + 1 })
+      for (int k : { c, c + 1, c + 3 }) // as straightenPoint sums them: the same bits
       {
         const double angle = cornerAngle(this->Points[quad[k % 4]],
                                this->Points[quad[(k + 3) % 4]],
@@ -1262,13 +1264,13 @@ private:
       add(cornerAngle(next, p, opposite), cornerAngleGradient(next, p, opposite));
       add(cornerAngle(previous, opposite, p), cornerAngleGradient(previous, p, opposite));
     }
+    // A little damping, and steps of at most half an edge: where the corners barely change with
+    // the point, Gauss-Newton would send it far.
+    normal.diagonal().array() += 1e-6 * normal.trace() + 1e-300;
     if (basis.col(1).isZero())
     {
       normal(1, 1) = 1.0; // a curve point: one direction only
     }
-    // A little damping, and steps of at most half an edge: where the corners barely change with
-    // the point, Gauss-Newton would send it far.
-    normal.diagonal().array() += 1e-6 * normal.trace() + 1e-300;
     Eigen::Vector3d step = basis * normal.ldlt().solve(-rhs);
     if (!step.allFinite() || step.isZero())
     {

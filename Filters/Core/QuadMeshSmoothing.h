@@ -17,7 +17,8 @@
 // with non-positive scaled Jacobian (against the quad's own normal, as vtkMeshQuality measures it),
 // where it had none, or make an already bad quad worse, is halved up to four times and otherwise
 // dropped: no fold-overs are created. So is a move that leaves a surface sample (a vertex of the
-// input) farther than MaxSurfaceDistance from the quads around the point, and farther than before:
+// input) farther than MaxSurfaceDistance from the quads around the point (in the corner sweeps,
+// from its own nearest quad, found afresh before them), and farther than before:
 // averaging alone slides the mesh off tips and thin ridges, shaving them; and the points of a quad
 // farther than that from its nearest samples are pulled towards them (a curve point straight to
 // where its curve passes closest, leaving its average aside).
@@ -107,7 +108,7 @@ struct QuadMeshSmoothingOptions
   /// Corner sweeps, last (0: none; fewer only when one moves nothing): each point steps toward
   /// the least squared differences from 90 degrees of the corners it shapes (see above). 20
   /// against none: mean corner deviation fandisk 9.45 -> 6.32 degrees, mech-holes-shark 9.73 ->
-  /// 7.55, armadillo 5.87 -> 4.21, the nine shared cases summed 59.98 -> 46.07, none with a worse
+  /// 7.57, armadillo 5.87 -> 4.21, the nine shared cases summed 59.98 -> 46.09, none with a worse
   /// worst quad or more folds; 10 and 40 sweeps summed 47.75 and 44.72. With the averaging's floor
   /// (JacobianFloor) rather than 0.3 the worst quads of seven of the nine fell to it; run before
   /// the last untangling they summed 46.93, before the fold repair they left camelhead

@@ -381,10 +381,11 @@
         Sites and curve ends stay; a move that would fold a quad, or leave the surface farther than
         Max Surface Distance from the quads, is shortened or dropped, and quads that far from the
         surface are pulled towards it. Every Solve Interval sweeps one heads for the averaging's
-        fixed point, solved at once; folded quads are untangled before and after the sweeps. Output: the quads
+        fixed point, solved at once; folded quads are untangled before and after the sweeps, and
+        last, Corner Sweeps move the points toward square corners directly. Output: the quads
         with their points moved, every array kept, and field data SmoothingIterations (fewer than
         Number Of Iterations when converged), SmoothingMeanMove (the last cycle's mean move per
-        sweep, relative to the mean edge) and RejectedMoves.
+        sweep, relative to the mean edge), CornerSweeps and RejectedMoves.
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -468,9 +469,11 @@
         number_of_elements="1" default_values="20" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>
-          At most this many corner sweeps after the averaging: every point steps toward the least
-          squared differences from 90 degrees of the corners it shapes, under the same guards
-          (no fold, no sliver, the surface covered). 0: none. Default 20.
+          Corner sweeps, last (after the fold repair): every point of valid quads steps toward the
+          least squared differences from 90 degrees of the corners it shapes, kept where that sum
+          falls, nothing folds, the surface stays covered and no quad drops below a worst scaled
+          Jacobian of 0.3 (or lower, where it is below already). All run unless one moves nothing.
+          0: none. Default 20.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="FoldRepairSweeps" command="SetFoldRepairSweeps"
@@ -751,8 +754,8 @@
         number_of_elements="1" default_values="20" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>
-          Stage 4: at most this many corner sweeps after the averaging, every point stepping
-          toward square corners directly. 0: none. Default 20.
+          Stage 4: corner sweeps, last, every point of valid quads stepping toward square corners
+          directly (see Quad Mesh Smoothing). 0: none. Default 20.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MaxSurfaceDistance" command="SetMaxSurfaceDistance"

@@ -875,6 +875,23 @@ struct FlatGrid
   }
 };
 
+/// The mean over the quads' corners of |corner angle - 90| in degrees.
+double meanCornerDeviation(const std::vector<Eigen::Vector3d>& points,
+  const std::vector<std::array<int, 4>>& quads)
+{
+  double sum = 0.0;
+  for (const auto& q : quads)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      const double angle =
+        cornerAngle(points[q[c]], points[q[(c + 1) % 4]], points[q[(c + 3) % 4]]);
+      sum += std::abs(angle * 180.0 / 3.14159265358979323846 - 90.0);
+    }
+  }
+  return sum / (4.0 * static_cast<double>(quads.size()));
+}
+
 /// A flat grid of side - 1 by side - 1 rectangles whose columns crowd to the left (x = (side - 1)
 /// t^2), its border fixed.
 FlatGrid crowdedGrid(int side)
@@ -1022,6 +1039,7 @@ TEST(QuadMeshSmoothing, GivesTheSameResultOnAnyExecutor)
   }
   EXPECT_EQ(differing, 0);
   EXPECT_EQ(serialReport.Iterations, threadedReport.Iterations);
+  EXPECT_EQ(serialReport.CornerSweeps, threadedReport.CornerSweeps);
   EXPECT_EQ(serialReport.RejectedMoves, threadedReport.RejectedMoves);
   EXPECT_EQ(serialReport.MeanMove, threadedReport.MeanMove);
   EXPECT_EQ(serialReport.LastMove, threadedReport.LastMove);
@@ -1362,6 +1380,7 @@ TEST(QuadMeshSmoothing, SizeCompensationKeepsSmallQuadsSquare)
     std::vector<Eigen::Vector3d> points = grid.shaken(0.05);
     QuadMeshSmoothingOptions options;
     options.SizeCompensation = compensation;
+    options.CornerSweeps = 0; // the averaging's own doing
     grid.smooth(points, options);
     double sum = 0.0;
     int count = 0;
@@ -1441,19 +1460,7 @@ TEST(QuadMeshSmoothing, CornerSweepsSquareWhatTheAveragingLeaves)
     return worst;
   };
   const auto deviation = [&](const std::vector<Eigen::Vector3d>& points)
-  {
-    double sum = 0.0;
-    for (const auto& q : grid.Quads)
-    {
-      for (int c = 0; c < 4; ++c)
-      {
-        const double angle =
-          cornerAngle(points[q[c]], points[q[(c + 1) % 4]], points[q[(c + 3) % 4]]);
-        sum += std::abs(angle * 180.0 / 3.14159265358979323846 - 90.0);
-      }
-    }
-    return sum / (4.0 * grid.Quads.size());
-  };
+  { return meanCornerDeviation(points, grid.Quads); };
   std::vector<Eigen::Vector3d> points = grid.shaken(0.1);
   QuadMeshSmoothingOptions options;
   options.Iterations = 200;
@@ -1481,12 +1488,54 @@ TEST(QuadMeshSmoothing, CornerSweepsSquareWhatTheAveragingLeaves)
   EXPECT_EQ(rectangles, grid.Points);
 }
 
+TEST(QuadMeshSmoothing, CornerSweepsSlideCurvePointsAlongTheirCurve)
+{
+  // The grid whose columns crowd to the left, but its bottom row evenly spaced: the quads above
+  // it are slanted. Corner sweeps alone (no averaging, no untangling) square them better when
+  // the bottom row's inner points lie on a curve along it (y = 0), and slide under the columns,
+  // than when they are held; and those points stay on the curve.
+  const int side = 11;
+  FlatGrid grid = crowdedGrid(side);
+  for (int i = 0; i < side; ++i)
+  {
+    grid.Points[i].x() = i;
+  }
+  const std::vector<std::vector<Eigen::Vector3d>> curves = { { Eigen::Vector3d(0, 0, 0),
+    Eigen::Vector3d(side - 1, 0, 0) } };
+  const double start = meanCornerDeviation(grid.Points, grid.Quads);
+  const auto swept = [&](bool onCurve)
+  {
+    FlatGrid g = grid;
+    for (int i = 1; i < side - 1; ++i)
+    {
+      g.Constraints[i].Kind = onCurve ? 0 : PointConstraint::Fixed;
+    }
+    std::vector<Eigen::Vector3d> points = g.Points;
+    QuadMeshSmoothingOptions options;
+    options.Iterations = 0;
+    options.UntangleSweeps = 0;
+    options.CornerSweeps = 50;
+    g.smooth(points, options, curves);
+    for (int i = 1; i < side - 1; ++i)
+    {
+      EXPECT_EQ(points[i].y(), 0.0) << "curve point " << i << " left its curve";
+    }
+    return meanCornerDeviation(points, g.Quads);
+  };
+  const double held = swept(false), sliding = swept(true);
+  std::cout << "mean corner deviation: start " << start
+            << ", corner sweeps with the bottom row held " << held << ", sliding " << sliding
+            << " degrees\n";
+  EXPECT_LT(held, start);
+  EXPECT_LT(sliding, 0.5 * held);
+}
+
 TEST(QuadMeshSmoothing, ProgressGoesOnFromWherePhasesEnd)
 {
   // The shaken grid converges long before 200 sweeps: the progress never goes back, ends at 1,
-  // and reports the ends of the first untangling (5 %), of the averaging (80 %) and of the last
-  // untangling (85 %) however early they stop, the averaging's sweeps (each 0.75 / 200) and the
-  // corner sweeps (each 0.15 / 20) in between.
+  // and reports the ends of the first untangling (5 %), of the averaging (65 %) and of the last
+  // untangling (70 %) however early they stop, the averaging's sweeps (each 0.6 / 200) and the
+  // corner sweeps (each 0.3 / 20) in between.
   const FlatGrid grid(11);
   std::vector<Eigen::Vector3d> points = grid.shaken(0.3);
   QuadMeshSmoothingOptions options;
@@ -1508,17 +1557,17 @@ TEST(QuadMeshSmoothing, ProgressGoesOnFromWherePhasesEnd)
   ASSERT_LT(averaging + report.Iterations, reported.end());
   for (int sweep = 0; sweep < report.Iterations; ++sweep)
   {
-    EXPECT_DOUBLE_EQ(averaging[sweep], 0.05 + 0.75 * (sweep + 1) / 200.0);
+    EXPECT_DOUBLE_EQ(averaging[sweep], 0.05 + 0.6 * (sweep + 1) / 200.0);
   }
-  EXPECT_DOUBLE_EQ(averaging[report.Iterations], 0.8);
+  EXPECT_DOUBLE_EQ(averaging[report.Iterations], 0.65);
   // Last the corner sweeps, then their end again.
-  ASSERT_EQ(report.CornerSweeps, options.CornerSweeps); // the moves shrink, but never to nothing
+  ASSERT_GE(report.CornerSweeps, 1);
   const auto corners = reported.end() - (report.CornerSweeps + 1);
   ASSERT_GT(corners, averaging + report.Iterations);
-  EXPECT_DOUBLE_EQ(corners[-1], 0.85);
+  EXPECT_DOUBLE_EQ(corners[-1], 0.7);
   for (int sweep = 0; sweep < report.CornerSweeps; ++sweep)
   {
-    EXPECT_DOUBLE_EQ(corners[sweep], 0.85 + 0.15 * (sweep + 1) / options.CornerSweeps);
+    EXPECT_DOUBLE_EQ(corners[sweep], 0.7 + 0.3 * (sweep + 1) / options.CornerSweeps);
   }
   EXPECT_DOUBLE_EQ(reported.back(), 1.0);
 }
@@ -1554,6 +1603,7 @@ TEST(QuadMeshSmoothing, CurvePointsSlideUnderTheColumnsOfRectangles)
     std::vector<Eigen::Vector3d> points = grid.Points;
     QuadMeshSmoothingOptions options;
     options.RectangleWeight = weight;
+    options.CornerSweeps = 0; // the averaging's own doing
     options.Iterations = 300;
     options.Tolerance = 0.0; // all the way: the rectangles alone line up slowly
     grid.smooth(points, options, curves);

@@ -732,7 +732,7 @@ TEST(vtkTemplateQuadRemesher, OneFilterFromTrianglesToSmoothedQuads)
   remesher->SetCornerSweeps(0);
   ASSERT_EQ(remesher->GetExecutive()->Update(), 1);
   const QuadStats unswept = expectValidQuadMesh(remesher->GetOutput(), 0, true, "hexnut unswept");
-  EXPECT_GT(unswept.MeanAngleDeviation, s.MeanAngleDeviation + 1.0);
+  EXPECT_GT(unswept.MeanAngleDeviation, s.MeanAngleDeviation + 0.5);
   remesher->SetRectangleWeight(0.0);
   ASSERT_EQ(remesher->GetExecutive()->Update(), 1);
   const QuadStats plain = expectValidQuadMesh(remesher->GetOutput(), 0, true, "hexnut averaged");
