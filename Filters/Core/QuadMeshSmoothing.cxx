@@ -32,6 +32,12 @@ constexpr double PoorCorner = 0.3;
 
 constexpr double RightAngle = 1.57079632679489661923;
 
+/// The corner sweeps' steps are this many times the Gauss-Newton step (successive
+/// over-relaxation: a point's own step undershoots, its neighbours moving after it). The nine
+/// shared cases' mean corner deviation summed 46.09 at 1, 44.93 at 1.3, 44.05 at 1.6, 43.81 at
+/// 1.75 and 1.9, 45.11 at 2.5 (20 sweeps; at 1.6, 10 sweeps 45.49).
+constexpr double CornerOverRelaxation = 1.8;
+
 /// The surface's normal over a quad: the mean of its points' surface normals.
 Eigen::Vector3d quadNormal(const std::vector<Eigen::Vector3d>& pointNormal,
   const std::array<int, 4>& q)
@@ -1156,12 +1162,12 @@ private:
     }
   }
 
-  /// The corner sweeps, last: every movable point steps (Gauss-Newton, in its tangent plane or
-  /// along its curve) toward the least sum of squared differences from 90 degrees of the corners
-  /// it shapes, those at it and at its two neighbours in each of its quads. The averaging squares
-  /// quads through their rectangles, which a quad between uneven neighbours cannot reach; the
-  /// corners themselves are what the statistics measure. A step is kept only where it lowers that
-  /// sum, under the averaging's guards (moveToward), with no quad brought below PoorCorner
+  /// The corner sweeps, last: every movable point steps (Gauss-Newton, over-relaxed, in its tangent
+  /// plane or along its curve) toward the least sum of squared differences from 90 degrees of the
+  /// corners it shapes, those at it and at its two neighbours in each of its quads. The averaging
+  /// squares quads through their rectangles, which a quad between uneven neighbours cannot reach;
+  /// the corners themselves are what the statistics measure. A step is kept only where it lowers
+  /// that sum, under the averaging's guards (moveToward), with no quad brought below PoorCorner
   /// (else the sum trades a sliver's corner for its neighbours': the worst quads of seven of the
   /// nine shared cases fell to the floor of 0.02). CornerSweeps sweeps, unless one moves nothing
   /// (their moves shrink slowly: no tolerance stops them well). False when cancelled.
@@ -1271,7 +1277,7 @@ private:
     {
       normal(1, 1) = 1.0; // a curve point: one direction only
     }
-    Eigen::Vector3d step = basis * normal.ldlt().solve(-rhs);
+    Eigen::Vector3d step = CornerOverRelaxation * basis * normal.ldlt().solve(-rhs);
     if (!step.allFinite() || step.isZero())
     {
       return -1.0;

@@ -41,11 +41,11 @@
 // Then folds the untanglings leave (pinned by the quads around them) are worked out jointly: the
 // free points within three rings of them climb, by short moves, the sum of their quads' worst
 // corners (FoldRepairSweeps sweeps). Last, corner sweeps (CornerSweeps): every point of valid
-// quads takes a Gauss-Newton step, in its tangent plane or along its curve, toward the least sum of
-// squared differences from 90 degrees of the corners it shapes, kept where it lowers that sum
-// under the averaging's guards and brings no quad below a worst corner of 0.3 (or lower, where it
-// is below already). The rectangles square each quad on its own; these sweeps trade corners
-// between neighbours, which is what a quad between uneven neighbours needs.
+// quads takes an over-relaxed Gauss-Newton step, in its tangent plane or along its curve, toward
+// the least sum of squared differences from 90 degrees of the corners it shapes, kept where it
+// lowers that sum under the averaging's guards and brings no quad below a worst corner of 0.3 (or
+// lower, where it is below already). The rectangles square each quad on its own; these sweeps trade
+// corners between neighbours, which is what a quad between uneven neighbours needs.
 #ifndef tqm_QuadMeshSmoothing_h
 #define tqm_QuadMeshSmoothing_h
 
@@ -107,12 +107,13 @@ struct QuadMeshSmoothingOptions
   int UntangleSweeps = 10;
   /// Corner sweeps, last (0: none; fewer only when one moves nothing): each point steps toward
   /// the least squared differences from 90 degrees of the corners it shapes (see above). 20
-  /// against none: mean corner deviation fandisk 9.45 -> 6.32 degrees, mech-holes-shark 9.73 ->
-  /// 7.57, armadillo 5.87 -> 4.21, the nine shared cases summed 59.98 -> 46.09, none with a worse
-  /// worst quad or more folds; 10 and 40 sweeps summed 47.75 and 44.72. With the averaging's floor
-  /// (JacobianFloor) rather than 0.3 the worst quads of seven of the nine fell to it; run before
-  /// the last untangling they summed 46.93, before the fold repair they left camelhead
-  /// Loop-subdivided twice with 4 inverted quads rather than 2.
+  /// against none: mean corner deviation fandisk 9.45 -> 6.16 degrees, mech-holes-shark 9.73 ->
+  /// 7.38, armadillo 5.87 -> 3.72, the nine shared cases summed 59.98 -> 43.73, no more folds, no
+  /// worst quad below 0.3 that was above it; not over-relaxed, 10 and 40 sweeps summed 47.75 and
+  /// 44.72 against 46.09. With the averaging's floor (JacobianFloor) rather than 0.3 the worst
+  /// quads of seven of the nine fell to it; run before the last untangling they summed 46.93,
+  /// before the fold repair they left camelhead Loop-subdivided twice with 4 inverted quads rather
+  /// than 2.
   int CornerSweeps = 20;
   /// At most this many sweeps of the joint repair of the folds the untanglings leave (0: none).
   /// The fandisk rotated by 10 and 70 degrees, with adaptive resolution, and mech-holes-shark with

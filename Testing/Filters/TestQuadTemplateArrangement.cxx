@@ -856,15 +856,15 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
       const double hausdorff = fd->GetArray("RelativeHausdorffDistance")->GetComponent(0, 0);
       EXPECT_EQ(inverted, 0) << name;
       EXPECT_LE(hausdorff, 0.01005) << name;
-      const std::map<std::string, double> today = { { "armadillo-sites48", 4.2 },
-        { "bunny-sites16", 4.9 },
-        { "camelhead-sites12", 3.4 },
-        { "eight-sites16", 3.3 },
-        { "fandisk-sharp40", 6.3 },
-        { "fertility-sites24", 6.4 },
-        { "mech-holes-shark-sharp40", 7.6 },
-        { "rocker-arm-sharp40", 6.1 },
-        { "rocker-arm-sites24", 3.9 } };
+      const std::map<std::string, double> today = { { "armadillo-sites48", 3.7 },
+        { "bunny-sites16", 4.8 },
+        { "camelhead-sites12", 3.2 },
+        { "eight-sites16", 3.1 },
+        { "fandisk-sharp40", 6.2 },
+        { "fertility-sites24", 6.2 },
+        { "mech-holes-shark-sharp40", 7.4 },
+        { "rocker-arm-sharp40", 5.8 },
+        { "rocker-arm-sites24", 3.4 } };
       ASSERT_TRUE(today.count(name)) << name << ": a new case needs its deviation here";
       EXPECT_LT(s.MeanAngleDeviation, today.at(name) + 0.5) << name;
       EXPECT_LT(fd->GetArray("RelativeFeatureAlignmentError")->GetComponent(0, 0), 1e-6) << name;
