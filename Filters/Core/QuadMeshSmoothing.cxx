@@ -274,8 +274,12 @@ public:
         // measured at the sweep's start, plus their movement since and this step, still within
         // the limit (less a rounding margin) needs no test.
         const double bound = this->SampleDistance[s] + this->QuadSlack[q] + step;
-        if (bound <= this->Limit - this->Rounding ||
-          distanceToQuad(this->Samples[s], points, this->Quads[q]) <= this->Limit)
+        if (bound <= this->Limit - this->Rounding)
+        {
+          continue;
+        }
+        const double toOwn = distanceToQuad(this->Samples[s], points, this->Quads[q]);
+        if (toOwn <= this->Limit)
         {
           continue; // the common case, one quad's test
         }
@@ -284,7 +288,7 @@ public:
           return this->HoldToOwnQuad ? distanceToQuad(this->Samples[s], points, this->Quads[q])
                                      : this->distanceAround(points, s, v);
         };
-        const double after = distance();
+        const double after = this->HoldToOwnQuad ? toOwn : this->distanceAround(points, s, v);
         if (after > this->Limit)
         {
           const Eigen::Vector3d moved = points[v];
@@ -1204,23 +1208,36 @@ private:
     return this->advance(Phase::Straightening, 1.0);
   }
 
-  /// The sum of squared differences from a right angle of the corners point v shapes.
-  double cornerEnergy(int v) const
+  /// Calls f(a, b, c, role) for each corner point v shapes, cornerAngle(a, b, c), in one order:
+  /// in each of its quads its own corner (v is a: role 0), the next point's (v is b: 1) and the
+  /// previous point's (v is c: 2).
+  template<class F>
+  void forEachShapedCorner(int v, F&& f) const
   {
-    double sum = 0.0;
     for (int q : this->Around[v])
     {
       const auto& quad = this->Quads[q];
       const int c = static_cast<int>(std::find(quad.begin(), quad.end(), v) - quad.begin());
-      for (int k : { c, c + 1, c + 3 }) // as straightenPoint sums them: the same bits
-      {
-        const double angle = cornerAngle(this->Points[quad[k % 4]],
-                               this->Points[quad[(k + 3) % 4]],
-                               this->Points[quad[(k + 1) % 4]]) -
-          RightAngle;
-        sum += angle * angle;
-      }
+      const Eigen::Vector3d& next = this->Points[quad[(c + 1) % 4]];
+      const Eigen::Vector3d& opposite = this->Points[quad[(c + 2) % 4]];
+      const Eigen::Vector3d& previous = this->Points[quad[(c + 3) % 4]];
+      const Eigen::Vector3d& p = this->Points[v];
+      f(p, previous, next, 0);
+      f(next, p, opposite, 1);
+      f(previous, opposite, p, 2);
     }
+  }
+
+  /// The sum of squared differences from a right angle of the corners point v shapes.
+  double cornerEnergy(int v) const
+  {
+    double sum = 0.0;
+    this->forEachShapedCorner(v,
+      [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, int)
+      {
+        const double angle = cornerAngle(a, b, c) - RightAngle;
+        sum += angle * angle;
+      });
     return sum;
   }
 
@@ -1246,30 +1263,35 @@ private:
     {
       basis.col(0) = this->curveDirection(v, length);
     }
-    // The residuals (corner angle less a right angle) and their gradients in v's directions.
+    // The residuals (corner angle less a right angle) and their gradients in v's directions,
+    // and their squares summed as cornerEnergy sums them (the same bits).
     Eigen::Matrix2d normal = Eigen::Matrix2d::Zero();
     Eigen::Vector2d rhs = Eigen::Vector2d::Zero();
-    double before = 0.0; // cornerEnergy(v)
-    const auto add = [&](double angle, const Eigen::Vector3d& gradient)
-    {
-      const Eigen::Vector2d j = basis.transpose() * gradient;
-      normal += j * j.transpose();
-      rhs += (angle - RightAngle) * j;
-      before += (angle - RightAngle) * (angle - RightAngle);
-    };
+    double before = 0.0;
+    this->forEachShapedCorner(v,
+      [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, int role)
+      {
+        // v at a side's end moves that end; v at the corner moves it against both.
+        Eigen::Vector3d gradient;
+        if (role == 1)
+        {
+          gradient = cornerAngleGradient(a, b, c);
+        }
+        else if (role == 2)
+        {
+          gradient = cornerAngleGradient(a, c, b);
+        }
+        else
+        {
+          gradient = -cornerAngleGradient(a, b, c) - cornerAngleGradient(a, c, b);
+        }
+        const Eigen::Vector2d j = basis.transpose() * gradient;
+        const double residual = cornerAngle(a, b, c) - RightAngle;
+        normal += j * j.transpose();
+        rhs += residual * j;
+        before += residual * residual;
+      });
     const Eigen::Vector3d& p = this->Points[v];
-    for (int q : this->Around[v])
-    {
-      const auto& quad = this->Quads[q];
-      const int c = static_cast<int>(std::find(quad.begin(), quad.end(), v) - quad.begin());
-      const Eigen::Vector3d& next = this->Points[quad[(c + 1) % 4]];
-      const Eigen::Vector3d& opposite = this->Points[quad[(c + 2) % 4]];
-      const Eigen::Vector3d& previous = this->Points[quad[(c + 3) % 4]];
-      add(cornerAngle(p, previous, next),
-        -cornerAngleGradient(p, previous, next) - cornerAngleGradient(p, next, previous));
-      add(cornerAngle(next, p, opposite), cornerAngleGradient(next, p, opposite));
-      add(cornerAngle(previous, opposite, p), cornerAngleGradient(previous, p, opposite));
-    }
     // A little damping, and steps of at most half an edge: where the corners barely change with
     // the point, Gauss-Newton would send it far.
     normal.diagonal().array() += 1e-6 * normal.trace() + 1e-300;
