@@ -19,11 +19,11 @@
  * from the quads (the averaging would pull the mesh off tips); the points of quads that far from a
  * surface vertex are pulled towards it. Every SolveInterval-th sweep heads for the averaging's
  * fixed point, solved at once; before and after the sweeps the points of folded quads are
- * untangled, and a fold still left is repaired jointly by the free points around it
- * (FoldRepairSweeps). Iterations stop early once the points' mean move per sweep over a cycle of
- * SolveInterval sweeps falls below ConvergenceTolerance times the mean edge length. Last,
- * CornerSweeps corner sweeps move the points of valid quads toward square corners directly. See
- * tqm::smoothQuadMesh.
+ * untangled, and a fold still left is repaired jointly by the free points around it, and then a
+ * quad still below the Jacobian floor (FoldRepairSweeps). Iterations stop early once the points'
+ * mean move per sweep over a cycle of SolveInterval sweeps falls below ConvergenceTolerance times
+ * the mean edge length. Last, CornerSweeps corner sweeps move the points of valid quads toward
+ * square corners directly. See tqm::smoothQuadMesh.
  *
  * Output: the quad mesh with its points moved, every array kept (or, with CoarseToFineSplit, the
  * split mesh with the arrays carried over). Field data "SmoothingIterations" (the sweeps done:
@@ -114,7 +114,8 @@ public:
 
   ///@{
   /// At most this many sweeps of the joint repair of folds the untangling leaves: the free points
-  /// within three rings of a fold climb together the sum of their quads' worst corners. 0: none.
+  /// within three rings of a fold climb together the sum of their quads' worst corners; then as
+  /// many of the same around the quads still below JacobianFloor. 0: none.
   /// Range [0, 1000], default 100.
   vtkSetClampMacro(FoldRepairSweeps, int, 0, 1000);
   vtkGetMacro(FoldRepairSweeps, int);

@@ -16,6 +16,7 @@
 #include <initializer_list>
 #include <limits>
 #include <optional>
+#include <tuple>
 
 namespace tqm
 {
@@ -449,7 +450,14 @@ public:
     {
       return Status::Error("smoothing cancelled");
     }
-    this->repairFolds();
+    // The folds first; then, as a region of its own, the slivers below JacobianFloor (from stage
+    // 3, or from a split on coarse to fine) and the folds still left: seeded with both at once, the
+    // climb gave camelhead Loop-subdivided twice 4 inverted quads rather than 2.
+    this->repairFolds(0.0);
+    if (this->Options.JacobianFloor > 0.0)
+    {
+      this->repairFolds(this->Options.JacobianFloor);
+    }
     // Last the corner sweeps, which neither move the points of folded quads nor fold any: they
     // change no fold the repair would see (run before it, they left camelhead Loop-subdivided
     // twice with 4 inverted quads rather than 2).
@@ -829,14 +837,15 @@ private:
 
   /// A fold the untanglings leave is pinned: each of its points' moves that would open it folds
   /// one of that point's other quads, and those quads' points are held by theirs. So the free
-  /// points within three rings of the folds climb together, by short moves in their tangent
-  /// planes, the sum over their quads of min(worst corner, 0.3): a point whose quads are all better
-  /// than that stays, one next to a poor quad makes room for it, and a fold's own points open it
-  /// once there is room. No move inverts a valid quad or collapses a side, nor uncovers the surface
-  /// but for points of inverted quads (as in the untangling). Sweeps stop once every quad of the
-  /// region is at JacobianFloor or better, nothing moves, or 10 sweeps bring nothing better; the
-  /// region is left as at its best sweep.
-  void repairFolds()
+  /// points within three rings of the folds (the quads whose worst corner is not above `below`)
+  /// climb together, by short moves in their tangent planes, the sum over their quads of
+  /// min(worst corner, 0.3): a point whose quads are all better than that stays, one next to a
+  /// poor quad makes room for it, and a fold's own points open it once there is room. No move
+  /// inverts a valid quad or collapses a side, nor uncovers the surface but for points of inverted
+  /// quads (as in the untangling). Sweeps stop once every quad of the region is at JacobianFloor or
+  /// better, nothing moves, or 10 sweeps bring nothing better; the region is left as at its best
+  /// sweep (the fewest inverted quads, then the deepest worst corner), so no worse than it was.
+  void repairFolds(double below)
   {
     std::vector<char> inRegion(this->N, 0);
     std::vector<int> region;
@@ -853,7 +862,7 @@ private:
     };
     for (const auto& quad : this->Quads)
     {
-      if (!(ownWorstCorner(this->Points, quad) > 0.0))
+      if (!(ownWorstCorner(this->Points, quad) > below))
       {
         include(quad);
       }
@@ -878,18 +887,22 @@ private:
     std::sort(regionQuads.begin(), regionQuads.end());
     regionQuads.erase(std::unique(regionQuads.begin(), regionQuads.end()), regionQuads.end());
     // The climb can trade a fold's depth for its neighbours' shapes and back: the best sweep is
-    // the one with the fewest inverted quads, then the deepest worst corner.
+    // the one with the fewest inverted quads, then, for folds, the deepest worst corner, for
+    // slivers the least they lack of JacobianFloor summed (a fold the climb cannot open is the
+    // worst corner, and would hide every sliver it raises).
+    const double floor = this->Options.JacobianFloor;
     const auto measureRegion = [&]()
     {
       int inverted = 0;
-      double worst = 1.0;
+      double worst = 1.0, lacking = 0.0;
       for (int q : regionQuads)
       {
         const double corner = ownWorstCorner(this->Points, this->Quads[q]);
         inverted += !(corner > 0.0);
         worst = std::min(worst, corner);
+        lacking += std::max(0.0, floor - corner);
       }
-      return std::make_pair(-inverted, worst); // larger is better
+      return std::make_tuple(-inverted, below > 0.0 ? -lacking : worst, worst); // larger is better
     };
     const auto save = [&](std::vector<Eigen::Vector3d>& points,
                         std::vector<Eigen::Vector3d>& normals,
@@ -930,7 +943,7 @@ private:
         sinceBest = 0;
         save(bestPoints, bestNormals, bestFaces);
       }
-      if (now.second >= this->Options.JacobianFloor)
+      if (std::get<2>(now) >= floor)
       {
         break;
       }

@@ -40,12 +40,13 @@
 // would fold a quad or bring one below JacobianFloor (a sliver the untangling might not open).
 // Then folds the untanglings leave (pinned by the quads around them) are worked out jointly: the
 // free points within three rings of them climb, by short moves, the sum of their quads' worst
-// corners (FoldRepairSweeps sweeps). Last, corner sweeps (CornerSweeps): every point of valid
-// quads takes an over-relaxed Gauss-Newton step, in its tangent plane or along its curve, toward
-// the least sum of squared differences from 90 degrees of the corners it shapes, kept where it
-// lowers that sum under the averaging's guards and brings no quad below a worst corner of 0.3 (or
-// lower, where it is below already). The rectangles square each quad on its own; these sweeps trade
-// corners between neighbours, which is what a quad between uneven neighbours needs.
+// corners (FoldRepairSweeps sweeps); then so do those around the quads still below JacobianFloor
+// (slivers) and any fold left, in a region of their own. Last, corner sweeps (CornerSweeps): every
+// point of valid quads takes an over-relaxed Gauss-Newton step, in its tangent plane or along its
+// curve, toward the least sum of squared differences from 90 degrees of the corners it shapes, kept
+// where it lowers that sum under the averaging's guards and brings no quad below a worst corner of
+// 0.3 (or lower, where it is below already). The rectangles square each quad on its own; these
+// sweeps trade corners between neighbours, which is what a quad between uneven neighbours needs.
 #ifndef tqm_QuadMeshSmoothing_h
 #define tqm_QuadMeshSmoothing_h
 
@@ -115,7 +116,8 @@ struct QuadMeshSmoothingOptions
   /// before the fold repair they left camelhead Loop-subdivided twice with 4 inverted quads rather
   /// than 2.
   int CornerSweeps = 20;
-  /// At most this many sweeps of the joint repair of the folds the untanglings leave (0: none).
+  /// At most this many sweeps of the joint repair of the folds the untanglings leave, and as many
+  /// again of the slivers below JacobianFloor (0: none).
   /// The fandisk rotated by 10 and 70 degrees, with adaptive resolution, and mech-holes-shark with
   /// adaptive resolution kept one or two inverted quads without it, none with it; rocker-arm
   /// Loop-subdivided twice, coarse to fine (4), 9 -> 1.

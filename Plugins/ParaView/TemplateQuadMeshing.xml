@@ -482,7 +482,8 @@
         <Documentation>
           At most this many sweeps of the joint repair of folds the untangling leaves: the free
           points within three rings of a fold climb together the sum of their quads' worst
-          corners. 0: none. Default 100.
+          corners; then as many of the same around the quads still below the Jacobian floor
+          (JacobianFloor). 0: none. Default 100.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="PoorQuadJacobian" command="SetPoorQuadJacobian"

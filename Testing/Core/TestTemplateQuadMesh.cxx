@@ -970,6 +970,43 @@ TEST(QuadMeshSmoothing, BettersPoorQuadsAfterTheAveraging)
   EXPECT_EQ(points, shaken);
 }
 
+TEST(QuadMeshSmoothing, RepairRaisesSliversAboveTheJacobianFloor)
+{
+  // A 4 x 4 grid of unit quads, its centre point pushed almost onto the diagonal of its top-right
+  // quad: that quad is nearly a triangle, valid but a sliver (worst corner 0.01), none folded.
+  // With no averaging, untangling or corner sweeps, only the repair's second region (the slivers
+  // below JacobianFloor) can move it: it lifts the sliver above the floor; without the repair the
+  // point stays.
+  const FlatGrid grid(5);
+  std::vector<Eigen::Vector3d> start = grid.Points;
+  start[2 * 5 + 2] = Eigen::Vector3d(2.4975, 2.4975, 0.0);
+  const auto worst = [&](const std::vector<Eigen::Vector3d>& points)
+  {
+    double w = 1.0;
+    for (const auto& q : grid.Quads)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        w = std::min(w, cornerScaledJacobian(points, q, c, Eigen::Vector3d::UnitZ()));
+      }
+    }
+    return w;
+  };
+  QuadMeshSmoothingOptions options;
+  ASSERT_GT(worst(start), 0.0);
+  ASSERT_LT(worst(start), options.JacobianFloor);
+  options.Iterations = 0;
+  options.UntangleSweeps = 0;
+  options.CornerSweeps = 0;
+  std::vector<Eigen::Vector3d> points = start;
+  grid.smooth(points, options);
+  EXPECT_GE(worst(points), options.JacobianFloor);
+  options.FoldRepairSweeps = 0;
+  points = start;
+  grid.smooth(points, options);
+  EXPECT_EQ(points, start);
+}
+
 TEST(QuadMeshSmoothing, GivesTheSameResultOnAnyExecutor)
 {
   // A 200 x 200 grid of quads on a bumpy height field (triangulated, projected onto by
