@@ -875,6 +875,21 @@ struct FlatGrid
   }
 };
 
+/// The worst corner's scaled Jacobian (against +z) over flat quads.
+double worstGridCorner(const std::vector<std::array<int, 4>>& quads,
+  const std::vector<Eigen::Vector3d>& points)
+{
+  double w = 1.0;
+  for (const auto& q : quads)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      w = std::min(w, cornerScaledJacobian(points, q, c, Eigen::Vector3d::UnitZ()));
+    }
+  }
+  return w;
+}
+
 /// The mean over the quads' corners of |corner angle - 90| in degrees.
 double meanCornerDeviation(const std::vector<Eigen::Vector3d>& points,
   const std::vector<std::array<int, 4>>& quads)
@@ -945,17 +960,7 @@ TEST(QuadMeshSmoothing, BettersPoorQuadsAfterTheAveraging)
   const FlatGrid grid(7);
   const std::vector<Eigen::Vector3d> shaken = grid.shaken(0.4);
   const auto worst = [&](const std::vector<Eigen::Vector3d>& points)
-  {
-    double w = 1.0;
-    for (const auto& q : grid.Quads)
-    {
-      for (int c = 0; c < 4; ++c)
-      {
-        w = std::min(w, cornerScaledJacobian(points, q, c, Eigen::Vector3d::UnitZ()));
-      }
-    }
-    return w;
-  };
+  { return worstGridCorner(grid.Quads, points); };
   ASSERT_GT(worst(shaken), 0.05);
   ASSERT_LT(worst(shaken), 0.3);
   QuadMeshSmoothingOptions options;
@@ -981,17 +986,7 @@ TEST(QuadMeshSmoothing, RepairRaisesSliversAboveTheJacobianFloor)
   std::vector<Eigen::Vector3d> start = grid.Points;
   start[2 * 5 + 2] = Eigen::Vector3d(2.4975, 2.4975, 0.0);
   const auto worst = [&](const std::vector<Eigen::Vector3d>& points)
-  {
-    double w = 1.0;
-    for (const auto& q : grid.Quads)
-    {
-      for (int c = 0; c < 4; ++c)
-      {
-        w = std::min(w, cornerScaledJacobian(points, q, c, Eigen::Vector3d::UnitZ()));
-      }
-    }
-    return w;
-  };
+  { return worstGridCorner(grid.Quads, points); };
   QuadMeshSmoothingOptions options;
   ASSERT_GT(worst(start), 0.0);
   ASSERT_LT(worst(start), options.JacobianFloor);
