@@ -844,7 +844,8 @@ private:
   /// inverts a valid quad or collapses a side, nor uncovers the surface but for points of inverted
   /// quads (as in the untangling). Sweeps stop once every quad of the region is at JacobianFloor or
   /// better, nothing moves, or 10 sweeps bring nothing better; the region is left as at its best
-  /// sweep (the fewest inverted quads, then the deepest worst corner), so no worse than it was.
+  /// sweep (the fewest inverted quads, then the deepest worst corner, or with `below` above 0 the
+  /// least its quads lack of JacobianFloor), so no worse than it was.
   void repairFolds(double below)
   {
     std::vector<char> inRegion(this->N, 0);
