@@ -289,7 +289,7 @@ public:
           return this->HoldToOwnQuad ? distanceToQuad(this->Samples[s], points, this->Quads[q])
                                      : this->distanceAround(points, s, v);
         };
-        const double after = this->HoldToOwnQuad ? toOwn : this->distanceAround(points, s, v);
+        const double after = this->HoldToOwnQuad ? toOwn : distance();
         if (after > this->Limit)
         {
           const Eigen::Vector3d moved = points[v];
