@@ -1,13 +1,15 @@
-// vtkQuadMeshSmoothing: a thin adapter over tqm::smoothQuadMesh, projecting with
-// tqm::SurfaceProjector.
+// vtkQuadMeshSmoothing: a thin adapter over tqm::smoothQuadMesh (and tqm::refineQuadMesh,
+// tqm::collapseInvertedQuads), projecting with tqm::SurfaceProjector.
 #include "vtkQuadMeshSmoothing.h"
 
 #include "FeatureSet.h"
+#include "FoldedQuadCollapse.h"
 #include "PolyDataAdapters.h"
 #include "QuadMeshRefinement.h"
 #include "QuadMeshSmoothing.h"
 #include "SMPParallelFor.h"
 #include "SurfaceProjector.h"
+#include "TemplateQuadMesh.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -24,12 +26,17 @@
 
 #include <Eigen/Geometry>
 
+#include <functional>
+#include <numeric>
 #include <set>
 
 vtkStandardNewMacro(vtkQuadMeshSmoothing);
 
 namespace
 {
+/// At most this many rounds of collapsing the folds left and smoothing again.
+constexpr int MaxCollapsePasses = 3;
+
 double distanceToPolyline(const std::vector<Eigen::Vector3d>& line, const Eigen::Vector3d& p)
 {
   return (tqm::closestPointOnPolyline(line, p) - p).norm();
@@ -93,6 +100,86 @@ void fillRefinedOutput(vtkPolyData* coarse,
   to->RemoveArray("BaseVertex");
   to->AddArray(tqm::intArray("FeatureCurve", curve));
   to->AddArray(tqm::intArray("BaseVertex", baseVertex));
+}
+
+/// Folds the moves cannot open (darts pinned by their neighbours) collapsed, and the mesh smoothed
+/// again (`smooth`), MaxCollapsePasses times at most: each time fewer folds, or none collapsible.
+/// `collapsed` counts the quads collapsed; when there are any, `last` is the mesh, its origins
+/// relative to the one given.
+tqm::Status collapseFoldsLeft(const std::vector<Eigen::Vector3d>& points,
+  const std::vector<std::array<int, 4>>& quads,
+  const std::vector<tqm::PointConstraint>& constraints,
+  const tqm::SurfaceProjection& project,
+  const std::function<tqm::Status(tqm::CollapsedQuadMesh&)>& smooth,
+  tqm::CollapsedQuadMesh& last,
+  int& collapsed)
+{
+  collapsed = 0;
+  if (tqm::invertedQuadCount(points, quads) == 0)
+  {
+    return tqm::Status();
+  }
+  last.Points = points;
+  last.Quads = quads;
+  last.Constraints = constraints;
+  last.PointOrigin.resize(points.size());
+  std::iota(last.PointOrigin.begin(), last.PointOrigin.end(), 0);
+  last.QuadOrigin.resize(quads.size());
+  std::iota(last.QuadOrigin.begin(), last.QuadOrigin.end(), 0);
+  for (int pass = 0; pass < MaxCollapsePasses && tqm::invertedQuadCount(last.Points, last.Quads);
+       ++pass)
+  {
+    tqm::CollapsedQuadMesh less;
+    tqm::collapseInvertedQuads(last.Points, last.Quads, last.Constraints, project, less);
+    if (less.Collapsed == 0)
+    {
+      break;
+    }
+    collapsed += less.Collapsed;
+    for (int& v : less.PointOrigin)
+    {
+      v = last.PointOrigin[v];
+    }
+    for (int& q : less.QuadOrigin)
+    {
+      q = last.QuadOrigin[q];
+    }
+    last = std::move(less);
+    if (const tqm::Status st = smooth(last); !st)
+    {
+      return st;
+    }
+  }
+  return tqm::Status();
+}
+
+/// The output once folds were collapsed: the mesh's points and quads, each with the arrays of the
+/// point or quad of `output` it came from.
+void keepCollapsedOutput(const std::vector<Eigen::Vector3d>& points,
+  const std::vector<std::array<int, 4>>& quads,
+  const std::vector<int>& pointOrigin,
+  const std::vector<int>& quadOrigin,
+  vtkPolyData* output)
+{
+  vtkNew<vtkPolyData> kept;
+  kept->SetPoints(tqm::pointsOf(points));
+  kept->SetPolys(tqm::quadCellsOf(quads));
+  // Stage 3's counts, but for its extraordinary points: the collapses add some.
+  kept->GetFieldData()->ShallowCopy(output->GetFieldData());
+  kept->GetFieldData()->RemoveArray("ExtraordinaryVertexCount");
+  kept->GetFieldData()->AddArray(
+    tqm::intValue("ExtraordinaryVertexCount", tqm::extraordinaryPointCount(points.size(), quads)));
+  kept->GetPointData()->CopyAllocate(output->GetPointData(), pointOrigin.size());
+  for (size_t v = 0; v < pointOrigin.size(); ++v)
+  {
+    kept->GetPointData()->CopyData(output->GetPointData(), pointOrigin[v], v);
+  }
+  kept->GetCellData()->CopyAllocate(output->GetCellData(), quadOrigin.size());
+  for (size_t q = 0; q < quadOrigin.size(); ++q)
+  {
+    kept->GetCellData()->CopyData(output->GetCellData(), quadOrigin[q], q);
+  }
+  output->ShallowCopy(kept);
 }
 } // namespace
 
@@ -249,6 +336,24 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
                 report)
             : st;
   }
+  tqm::CollapsedQuadMesh last;
+  int collapsed = 0;
+  if (st && this->CollapseFolds)
+  {
+    options.Iterations = 0; // the passes after a collapse
+    st = collapseFoldsLeft(
+      k > 1 ? refined.Points : points,
+      k > 1 ? refined.Quads : cells,
+      k > 1 ? refined.Constraints : constraints,
+      project,
+      [&](tqm::CollapsedQuadMesh& mesh)
+      {
+        tqm::QuadMeshSmoothingReport again;
+        return smooth(mesh.Points, mesh.Quads, mesh.Constraints, 1.0, 0.0, again);
+      },
+      last,
+      collapsed);
+  }
   if (!st)
   {
     vtkErrorMacro(<< st.message());
@@ -267,6 +372,11 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
     output->ShallowCopy(quads);
     output->SetPoints(tqm::pointsOf(points));
   }
+  if (collapsed > 0)
+  {
+    keepCollapsedOutput(last.Points, last.Quads, last.PointOrigin, last.QuadOrigin, output);
+  }
+  output->GetFieldData()->AddArray(tqm::intValue("CollapsedFolds", collapsed));
   output->GetFieldData()->AddArray(tqm::intValue("SmoothingIterations", report.Iterations));
   output->GetFieldData()->AddArray(tqm::intValue("RejectedMoves", report.RejectedMoves));
   output->GetFieldData()->AddArray(tqm::intValue("CornerSweeps", report.CornerSweeps));
@@ -291,5 +401,6 @@ void vtkQuadMeshSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "JacobianFloor: " << this->JacobianFloor << "\n";
   os << indent << "CoarseToFineSplit: " << this->CoarseToFineSplit << "\n";
   os << indent << "SplitIterations: " << this->SplitIterations << "\n";
+  os << indent << "CollapseFolds: " << this->CollapseFolds << "\n";
   os << indent << "SnapTolerance: " << this->SnapTolerance << "\n";
 }

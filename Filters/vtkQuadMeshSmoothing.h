@@ -23,14 +23,18 @@
  * quad still below the Jacobian floor (FoldRepairSweeps). Iterations stop early once the points'
  * mean move per sweep over a cycle of SolveInterval sweeps falls below ConvergenceTolerance times
  * the mean edge length. Last, CornerSweeps corner sweeps move the points of valid quads toward
- * square corners directly. See tqm::smoothQuadMesh.
+ * square corners directly. See tqm::smoothQuadMesh. A fold that no move opens (a dart of free
+ * points pinned by their neighbours) is collapsed along a diagonal, its ends merged, and the mesh
+ * smoothed again without averaging sweeps (CollapseFolds; see tqm::collapseInvertedQuads).
  *
  * Output: the quad mesh with its points moved, every array kept (or, with CoarseToFineSplit, the
  * split mesh with the arrays carried over). Field data "SmoothingIterations" (the sweeps done:
  * NumberOfIterations, or fewer when converged; after the split, SplitIterations or fewer, and the
  * sweeps before it in "CoarseSmoothingIterations"), "SmoothingMeanMove" (the last cycle's mean
  * move per sweep, relative to the mean edge), "CornerSweeps" (the corner sweeps done; after the
- * split, on the split mesh, and those before it in "CoarseCornerSweeps") and "RejectedMoves".
+ * split, on the split mesh, and those before it in "CoarseCornerSweeps"), "RejectedMoves" and
+ * "CollapsedFolds" (the quads collapsed; their points and quads dropped, the others keep their
+ * arrays, and "ExtraordinaryVertexCount" is counted again).
  * @sa vtkQuadTemplateArrangement
  */
 #ifndef vtkQuadMeshSmoothing_h
@@ -170,6 +174,18 @@ public:
   ///@}
 
   ///@{
+  /// Collapse the folds the smoothing leaves where a diagonal of free points allows it (both ends
+  /// free interior points, the mesh staying manifold and its other two corners keeping three
+  /// edges or more), then smooth again without averaging sweeps, three times at most: an all-quad
+  /// mesh of the same Euler characteristic, one point and one quad fewer per collapse, and three
+  /// extraordinary points more. Fandisk turned by 25 degrees kept one inverted quad without it,
+  /// camelhead Loop-subdivided twice with 80 sites two; none with it. Default on.
+  vtkSetMacro(CollapseFolds, bool);
+  vtkGetMacro(CollapseFolds, bool);
+  vtkBooleanMacro(CollapseFolds, bool);
+  ///@}
+
+  ///@{
   /// As vtkHarmonicCellDecomposition's: how far feature points given by coordinates may lie from
   /// the surface, relative to its bounding-box diagonal. Range [0, 1], default 0.01.
   vtkSetClampMacro(SnapTolerance, double, 0.0, 1.0);
@@ -203,6 +219,7 @@ protected:
   double JacobianFloor = 0.02;
   int CoarseToFineSplit = 1;
   int SplitIterations = 10;
+  bool CollapseFolds = true;
   double SnapTolerance = 0.01;
 
 private:

@@ -108,14 +108,10 @@ void fillOutput(const tqm::QuadMesh& q,
   const tqm::DoubletReport& doublets,
   vtkPolyData* output)
 {
-  std::vector<int> type, valence(q.Points.size(), 0);
+  std::vector<int> type;
   for (size_t c = 0; c < q.Quads.size(); ++c)
   {
     type.push_back(static_cast<int>(q.QuadTemplateType[c]));
-    for (int v : q.Quads[c])
-    {
-      ++valence[v];
-    }
   }
   output->SetPoints(tqm::pointsOf(q.Points));
   output->SetPolys(tqm::quadCellsOf(q.Quads));
@@ -124,19 +120,12 @@ void fillOutput(const tqm::QuadMesh& q,
   output->GetCellData()->AddArray(tqm::intArray("TemplatePatch", q.QuadTemplate));
   output->GetPointData()->AddArray(tqm::intArray("FeatureCurve", q.PointCurve));
   output->GetPointData()->AddArray(tqm::intArray("BaseVertex", q.PointBaseVertex));
-  // Extraordinary: interior points of valence other than 4 (boundary points are told apart by
-  // having an edge used once).
-  const std::vector<char> onBoundary = tqm::boundaryPoints(q);
-  int extraordinary = 0;
-  for (size_t v = 0; v < q.Points.size(); ++v)
-  {
-    extraordinary += !onBoundary[v] && valence[v] != 4;
-  }
   output->GetFieldData()->AddArray(tqm::intValue("PairCount", arrangement.PairCount));
   output->GetFieldData()->AddArray(tqm::intValue("SingularCount", arrangement.SingularCount));
   output->GetFieldData()->AddArray(tqm::intValue("MergedDoubletCount", doublets.Merged));
   output->GetFieldData()->AddArray(tqm::intValue("RotatedDoubletCount", doublets.Rotated));
-  output->GetFieldData()->AddArray(tqm::intValue("ExtraordinaryVertexCount", extraordinary));
+  output->GetFieldData()->AddArray(tqm::intValue(
+    "ExtraordinaryVertexCount", tqm::extraordinaryPointCount(q.Points.size(), q.Quads)));
 }
 } // namespace
 

@@ -131,6 +131,7 @@ int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
   smoothing->SetNumberOfIterations(this->NumberOfIterations);
   smoothing->SetCoarseToFineSplit(this->CoarseToFineSplit);
   smoothing->SetSplitIterations(this->SplitIterations);
+  smoothing->SetCollapseFolds(this->CollapseFolds);
   smoothing->SetConvergenceTolerance(this->ConvergenceTolerance);
   smoothing->SetRelaxationFactor(this->RelaxationFactor);
   smoothing->SetRectangleWeight(this->RectangleWeight);
@@ -165,6 +166,7 @@ void vtkTemplateQuadRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
   os << indent << "CoarseToFineSplit: " << this->CoarseToFineSplit << "\n";
   os << indent << "SplitIterations: " << this->SplitIterations << "\n";
+  os << indent << "CollapseFolds: " << (this->CollapseFolds ? "On" : "Off") << "\n";
   os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
   os << indent << "RelaxationFactor: " << this->RelaxationFactor << "\n";
   os << indent << "RectangleWeight: " << this->RectangleWeight << "\n";

@@ -92,6 +92,10 @@ public:
   vtkGetMacro(CornerSweeps, int);
   vtkSetClampMacro(MaxSurfaceDistance, double, 0.0, 1.0);
   vtkGetMacro(MaxSurfaceDistance, double);
+  /// Stage 4's collapse of the folds no move opens (see vtkQuadMeshSmoothing). Default on.
+  vtkSetMacro(CollapseFolds, bool);
+  vtkGetMacro(CollapseFolds, bool);
+  vtkBooleanMacro(CollapseFolds, bool);
   ///@}
 
 protected:
@@ -123,6 +127,7 @@ protected:
   double RelaxationFactor = 1.0;
   double RectangleWeight = 0.95;
   int CornerSweeps = 20;
+  bool CollapseFolds = true;
   double MaxSurfaceDistance = 0.01;
 
 private:

@@ -11,6 +11,7 @@ set(sources
   DecompositionTopology.cxx
   EditableTriangleMesh.cxx
   FeatureSet.cxx
+  FoldedQuadCollapse.cxx
   HarmonicCellDecomposition.cxx
   HarmonicSolver.cxx
   IncrementalHarmonicDecomposition.cxx

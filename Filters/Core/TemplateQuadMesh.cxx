@@ -150,9 +150,33 @@ Status buildTemplateQuadMesh(const BaseDomain& domain,
 /// Per point: on an edge that only one quad uses.
 std::vector<char> boundaryPoints(const QuadMesh& mesh)
 {
+  return boundaryPoints(mesh.Points.size(), mesh.Quads);
+}
+
+int extraordinaryPointCount(size_t pointCount, const std::vector<std::array<int, 4>>& quads)
+{
+  std::vector<int> valence(pointCount, 0);
+  for (const auto& q : quads)
+  {
+    for (int v : q)
+    {
+      ++valence[v];
+    }
+  }
+  const std::vector<char> onBoundary = boundaryPoints(pointCount, quads);
+  int extraordinary = 0;
+  for (size_t v = 0; v < pointCount; ++v)
+  {
+    extraordinary += !onBoundary[v] && valence[v] != 4;
+  }
+  return extraordinary;
+}
+
+std::vector<char> boundaryPoints(size_t pointCount, const std::vector<std::array<int, 4>>& quads)
+{
   std::vector<std::uint64_t> edges;
-  edges.reserve(4 * mesh.Quads.size());
-  for (const auto& q : mesh.Quads)
+  edges.reserve(4 * quads.size());
+  for (const auto& q : quads)
   {
     for (int c = 0; c < 4; ++c)
     {
@@ -160,7 +184,7 @@ std::vector<char> boundaryPoints(const QuadMesh& mesh)
     }
   }
   std::sort(edges.begin(), edges.end());
-  std::vector<char> boundary(mesh.Points.size(), 0);
+  std::vector<char> boundary(pointCount, 0);
   for (size_t i = 0; i < edges.size();)
   {
     size_t j = i;

@@ -27,6 +27,10 @@ struct QuadMesh
 
 /// Per point of the quads: 1 on the boundary (an edge that only one quad uses).
 std::vector<char> boundaryPoints(const QuadMesh& mesh);
+std::vector<char> boundaryPoints(size_t pointCount, const std::vector<std::array<int, 4>>& quads);
+
+/// The extraordinary points: interior ones (see boundaryPoints) with other than four quads.
+int extraordinaryPointCount(size_t pointCount, const std::vector<std::array<int, 4>>& quads);
 
 /// Lays the templates with n segments on every edge of T (the paper's uniform resolution) and
 /// places their points.

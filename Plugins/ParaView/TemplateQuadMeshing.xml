@@ -385,7 +385,8 @@
         last, Corner Sweeps move the points toward square corners directly. Output: the quads
         with their points moved, every array kept, and field data SmoothingIterations (fewer than
         Number Of Iterations when converged), SmoothingMeanMove (the last cycle's mean move per
-        sweep, relative to the mean edge), CornerSweeps and RejectedMoves.
+        sweep, relative to the mean edge), CornerSweeps, RejectedMoves and CollapsedFolds (see
+        Collapse Folds).
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -526,6 +527,17 @@
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>
           With Coarse To Fine Split above 1: most sweeps over the split mesh. Default 10.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="CollapseFolds" command="SetCollapseFolds"
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Collapse the folds no smoothing move opens (a dart of free points pinned by the quads
+          around it) along a diagonal whose two ends are free interior points, merging them, and
+          smooth again without averaging sweeps, three times at most: one point and one quad
+          fewer per collapse, three extraordinary points more, the Euler characteristic kept.
+          The count is in field data CollapsedFolds. Default on; off leaves such folds.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="JacobianFloor" command="SetJacobianFloor"
@@ -727,6 +739,14 @@
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>
           Stage 4, with Coarse To Fine Split above 1: most sweeps after the split. Default 10.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="CollapseFolds" command="SetCollapseFolds"
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Stage 4: collapse the folds no smoothing move opens, merging the free ends of a
+          diagonal (see Quad Mesh Smoothing). Default on.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="ConvergenceTolerance" command="SetConvergenceTolerance"

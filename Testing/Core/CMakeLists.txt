@@ -6,6 +6,7 @@ add_executable(TestCore
   TestCurveJunctions.cxx
   TestEditableTriangleMesh.cxx
   TestFeatureSet.cxx
+  TestFoldedQuadCollapse.cxx
   TestHarmonicCellDecomposition.cxx
   TestLinearSubdivision.cxx
   TestMaximumWeightMatching.cxx

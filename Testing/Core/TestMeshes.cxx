@@ -9,6 +9,29 @@
 namespace tqm::test
 {
 
+int quadMeshEulerCharacteristic(int points,
+  const std::vector<std::array<int, 4>>& quads,
+  bool& oriented)
+{
+  std::map<std::pair<int, int>, int> directed;
+  for (const auto& q : quads)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      ++directed[{ q[c], q[(c + 1) % 4] }];
+    }
+  }
+  oriented = true;
+  int edges = 0;
+  for (const auto& [edge, count] : directed)
+  {
+    oriented = oriented && count == 1;
+    const bool twin = directed.count({ edge.second, edge.first }) > 0;
+    edges += twin ? (edge.first < edge.second) : 1;
+  }
+  return points - edges + static_cast<int>(quads.size());
+}
+
 MeshData grid(int n)
 {
   MeshData m;

@@ -8,7 +8,9 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <atomic>
+#include <vector>
 
 namespace tqm::test
 {
@@ -39,6 +41,12 @@ FeatureInput octahedralSites(const Eigen::MatrixX3d& V);
 
 /// The 12 edges of cube() as curves, each from its corner at -1 to its corner at +1.
 FeatureInput cubeEdgeCurves(const MeshData& box);
+
+/// V - E + F of a quad mesh of `points` points, and whether every edge is used at most once in
+/// each direction (oriented, manifold).
+int quadMeshEulerCharacteristic(int points,
+  const std::vector<std::array<int, 4>>& quads,
+  bool& oriented);
 
 /// Builds a SurfaceMesh and fails the current test if that fails.
 SurfaceMesh buildMesh(const MeshData& data);

@@ -3,6 +3,8 @@
 // still conforming, oriented and of the same Euler characteristic; boundary points left alone.
 #include "QuadDoublets.h"
 
+#include "TestMeshes.h"
+
 #include <Eigen/Geometry>
 
 #include <gtest/gtest.h>
@@ -59,26 +61,11 @@ QuadMesh gridWithDoublet()
   return mesh;
 }
 
-/// V - E + F, and whether every edge is used at most once in each direction (oriented, manifold).
+/// V - E + F, and whether the mesh is oriented and manifold (see quadMeshEulerCharacteristic).
 int eulerCharacteristic(const QuadMesh& mesh, bool& oriented)
 {
-  std::map<std::pair<int, int>, int> directed;
-  for (const auto& q : mesh.Quads)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      ++directed[{ q[c], q[(c + 1) % 4] }];
-    }
-  }
-  oriented = true;
-  int edges = 0;
-  for (const auto& [edge, count] : directed)
-  {
-    oriented = oriented && count == 1;
-    const bool twin = directed.count({ edge.second, edge.first }) > 0;
-    edges += twin ? (edge.first < edge.second) : 1;
-  }
-  return static_cast<int>(mesh.Points.size()) - edges + static_cast<int>(mesh.Quads.size());
+  return tqm::test::quadMeshEulerCharacteristic(
+    static_cast<int>(mesh.Points.size()), mesh.Quads, oriented);
 }
 } // namespace
 

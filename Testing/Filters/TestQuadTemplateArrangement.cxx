@@ -883,7 +883,9 @@ TEST(vtkTemplateQuadRemesher, LeavesNoFoldWhenTheInputTurnsOrTheResolutionAdapts
   // Fandisk's fold-free result at the default density used to be luck: turned by 10 or 70 degrees
   // (the same vertices and features), one quad of a thin singular template stayed inverted, and
   // with adaptive resolution two on fandisk and one on mech-holes-shark. Stage 4's joint repair of
-  // the folds its untangling leaves (FoldRepairSweeps) opens them all.
+  // the folds its untangling leaves (FoldRepairSweeps) opens them all. Turned by 25 degrees, a
+  // dart of free points stays pinned in a crumpled template over an unmarked crease: it is
+  // collapsed (CollapsedFolds), and only there.
   if (sharedFile("meshes/MANIFEST.md").empty())
   {
     GTEST_SKIP() << "../shared/data is not here";
@@ -914,14 +916,18 @@ TEST(vtkTemplateQuadRemesher, LeavesNoFoldWhenTheInputTurnsOrTheResolutionAdapts
     std::string File, Features;
     double Degrees;
     bool Adaptive;
+    int Collapsed;
+    bool Collapse = true;
   };
-  for (const Run& run : { Run{ "fandisk.off", "fandisk-sharp40", 10.0, false },
-         Run{ "fandisk.off", "fandisk-sharp40", 70.0, false },
-         Run{ "fandisk.off", "fandisk-sharp40", 0.0, true },
-         Run{ "mech-holes-shark.off", "mech-holes-shark-sharp40", 0.0, true } })
+  for (const Run& run : { Run{ "fandisk.off", "fandisk-sharp40", 10.0, false, 0 },
+         Run{ "fandisk.off", "fandisk-sharp40", 25.0, false, 1 },
+         Run{ "fandisk.off", "fandisk-sharp40", 25.0, false, 0, false },
+         Run{ "fandisk.off", "fandisk-sharp40", 70.0, false, 0 },
+         Run{ "fandisk.off", "fandisk-sharp40", 0.0, true, 0 },
+         Run{ "mech-holes-shark.off", "mech-holes-shark-sharp40", 0.0, true, 0 } })
   {
     const std::string name = run.Features + (run.Adaptive ? " adaptive" : "") + " turned by " +
-      std::to_string(static_cast<int>(run.Degrees));
+      std::to_string(static_cast<int>(run.Degrees)) + (run.Collapse ? "" : ", folds kept");
     vtkSmartPointer<vtkPolyData> mesh, features;
     std::string error;
     ASSERT_TRUE(readSharedCase({ run.File, run.Features }, mesh, features, error)) << error;
@@ -933,13 +939,19 @@ TEST(vtkTemplateQuadRemesher, LeavesNoFoldWhenTheInputTurnsOrTheResolutionAdapts
     remesher->SetInputData(0, mesh);
     remesher->SetFeaturesData(features);
     remesher->SetAdaptiveResolution(run.Adaptive);
+    remesher->SetCollapseFolds(run.Collapse);
     ASSERT_EQ(remesher->GetExecutive()->Update(), 1) << name;
     vtkPolyData* q = remesher->GetOutput();
     expectValidQuadMesh(q, surface.eulerCharacteristic(), surface.boundaryLoops().empty(), name);
+    EXPECT_EQ(q->GetFieldData()->GetArray("CollapsedFolds")->GetComponent(0, 0), run.Collapsed)
+      << name;
     const vtkSmartPointer<vtkFieldData> fd = qualityFieldData(q, mesh, features, name);
     ASSERT_NE(fd, nullptr);
-    EXPECT_EQ(fd->GetArray("ScaledJacobianBelow0")->GetComponent(0, 0), 0) << name;
+    // Without the collapse, the fold it removes stays (the case tests it).
+    EXPECT_EQ(fd->GetArray("ScaledJacobianBelow0")->GetComponent(0, 0), run.Collapse ? 0 : 1)
+      << name;
     EXPECT_LE(fd->GetArray("RelativeHausdorffDistance")->GetComponent(0, 0), 0.01005) << name;
+    EXPECT_LT(fd->GetArray("RelativeFeatureAlignmentError")->GetComponent(0, 0), 1e-6) << name;
   }
 }
 

@@ -45,7 +45,7 @@ namespace
 const char* const usage =
   "usage: tqmesh INPUT -f FEATURES -o OUTPUT [--stage harmonic|base|quads|smooth]\n"
   "              [--resolution N] [--adaptive-resolution] [--short-edges R]\n"
-  "              [--iterations N] [--convergence C] [--corner-sweeps N]\n"
+  "              [--iterations N] [--convergence C] [--corner-sweeps N] [--keep-folds]\n"
   "              [--matching default|weight|cardinality]\n"
   "              [--mu M] [--lambda L] [--nonconvex-pairs] [--keep-doublets]\n"
   "              [--patches PATCHES.vtp]\n"
@@ -68,6 +68,9 @@ const char* const usage =
   "                      0: every sweep runs [0.0075]\n"
   "  --corner-sweeps N   sweeps, last, that move every point toward square corners directly\n"
   "                      (fewer only when one moves nothing), 0-1000 [20]\n"
+  "  --keep-folds        leave the folds smoothing cannot open rather than collapsing them\n"
+  "                      (merging the ends of a diagonal of free points: one point and one\n"
+  "                      quad fewer, three extraordinary points more)\n"
   "  --coarse-to-fine K  lay the templates at 1/K of the resolution, smooth, split every quad\n"
   "                      into K x K and smooth again (--split-iterations sweeps at most): for\n"
   "                      large finely sampled meshes, faster and squarer; thin parts a coarse\n"
@@ -133,6 +136,7 @@ struct Options
   bool AdaptiveResolution = false;
   double ShortEdgeRatio = 0.15;
   bool RemoveDoublets = true;
+  bool CollapseFolds = true;
   double SnapTolerance = 0.01;
   double MaxSurfaceDistance = 0.01;
   double RectangleWeight = 0.95;
@@ -209,6 +213,10 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     else if (arg == "--keep-doublets")
     {
       options.RemoveDoublets = false;
+    }
+    else if (arg == "--keep-folds")
+    {
+      options.CollapseFolds = false;
     }
     else if (!arg.empty() && arg[0] == '-')
     {
@@ -517,6 +525,7 @@ int main(int argc, char* argv[])
     smoothing->SetMaxSurfaceDistance(options.MaxSurfaceDistance);
     smoothing->SetRectangleWeight(options.RectangleWeight);
     smoothing->SetCornerSweeps(options.CornerSweeps);
+    smoothing->SetCollapseFolds(options.CollapseFolds);
     if (!runStage(smoothing, "smooth"))
     {
       return fail(error);

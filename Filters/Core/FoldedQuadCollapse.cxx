@@ -1,0 +1,221 @@
+#include "FoldedQuadCollapse.h"
+
+#include "QuadCorners.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace tqm
+{
+
+int invertedQuadCount(const std::vector<Eigen::Vector3d>& points,
+  const std::vector<std::array<int, 4>>& quads)
+{
+  return static_cast<int>(std::count_if(quads.begin(),
+    quads.end(),
+    [&](const std::array<int, 4>& quad) { return !(ownWorstCorner(points, quad) > 0.0); }));
+}
+
+namespace
+{
+/// The mesh around every point, and which of quad q's diagonals may go (see the header).
+class CollapseSite
+{
+public:
+  CollapseSite(const std::vector<Eigen::Vector3d>& points,
+    const std::vector<std::array<int, 4>>& quads,
+    const std::vector<PointConstraint>& constraints)
+    : Points(points)
+    , Quads(quads)
+    , Constraints(constraints)
+    , Around(points.size())
+    , Neighbors(points.size())
+    , Scratch(points)
+  {
+    for (size_t q = 0; q < quads.size(); ++q)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        const int a = quads[q][c], b = quads[q][(c + 1) % 4];
+        this->Around[a].push_back(static_cast<int>(q));
+        this->Neighbors[a].push_back(b);
+        this->Neighbors[b].push_back(a);
+      }
+    }
+    for (auto& list : this->Neighbors)
+    {
+      std::sort(list.begin(), list.end());
+      list.erase(std::unique(list.begin(), list.end()), list.end());
+    }
+  }
+
+  /// Whether quad q's diagonal from its corner c may be collapsed.
+  bool allows(int q, int c) const
+  {
+    const auto& quad = this->Quads[q];
+    const int a = quad[c], b = quad[(c + 1) % 4], e = quad[(c + 2) % 4], d = quad[(c + 3) % 4];
+    if (!this->interiorFree(a) || !this->interiorFree(e) || this->Neighbors[b].size() < 4 ||
+      this->Neighbors[d].size() < 4 ||
+      std::binary_search(this->Neighbors[a].begin(), this->Neighbors[a].end(), e))
+    {
+      return false;
+    }
+    const auto sharing = std::count_if(this->Around[a].begin(),
+      this->Around[a].end(),
+      [&](int r)
+      {
+        const auto& other = this->Quads[r];
+        return std::find(other.begin(), other.end(), e) != other.end();
+      });
+    std::vector<int> common;
+    std::set_intersection(this->Neighbors[a].begin(),
+      this->Neighbors[a].end(),
+      this->Neighbors[e].begin(),
+      this->Neighbors[e].end(),
+      std::back_inserter(common));
+    return sharing == 1 && common.size() == 2;
+  }
+
+  /// The worst corner of the quads around a and e but q once e is merged into a, put at `place`.
+  double worstAfter(int q, int a, int e, const Eigen::Vector3d& place)
+  {
+    this->Scratch[a] = place;
+    double worst = std::numeric_limits<double>::infinity();
+    for (int v : { a, e })
+    {
+      for (int r : this->Around[v])
+      {
+        if (r == q)
+        {
+          continue;
+        }
+        std::array<int, 4> quad = this->Quads[r];
+        std::replace(quad.begin(), quad.end(), e, a);
+        worst = std::min(worst, ownWorstCorner(this->Scratch, quad));
+      }
+    }
+    this->Scratch[a] = this->Points[a];
+    return worst;
+  }
+
+  const std::vector<int>& around(int v) const { return this->Around[v]; }
+
+private:
+  /// A free point every edge of which has a quad on both sides.
+  bool interiorFree(int v) const
+  {
+    return this->Constraints[v].Kind == PointConstraint::Free &&
+      this->Around[v].size() == this->Neighbors[v].size();
+  }
+
+  const std::vector<Eigen::Vector3d>& Points;
+  const std::vector<std::array<int, 4>>& Quads;
+  const std::vector<PointConstraint>& Constraints;
+  std::vector<std::vector<int>> Around, Neighbors;
+  std::vector<Eigen::Vector3d> Scratch; ///< the points, one of them moved while measured
+};
+} // namespace
+
+void collapseInvertedQuads(const std::vector<Eigen::Vector3d>& points,
+  const std::vector<std::array<int, 4>>& quads,
+  const std::vector<PointConstraint>& constraints,
+  const SurfaceProjection& project,
+  CollapsedQuadMesh& result)
+{
+  const int n = static_cast<int>(points.size());
+  const int m = static_cast<int>(quads.size());
+  CollapseSite site(points, quads, constraints);
+  std::vector<int> mergedInto(n);
+  for (int v = 0; v < n; ++v)
+  {
+    mergedInto[v] = v;
+  }
+  std::vector<Eigen::Vector3d> place = points;
+  std::vector<char> touched(n, 0), removed(m, 0);
+  result.Collapsed = 0;
+  for (int q = 0; q < m; ++q)
+  {
+    const auto& quad = quads[q];
+    if (ownWorstCorner(points, quad) > 0.0 ||
+      std::any_of(quad.begin(), quad.end(), [&](int v) { return touched[v]; }))
+    {
+      continue;
+    }
+    double best = -std::numeric_limits<double>::infinity();
+    int bestCorner = -1;
+    Eigen::Vector3d bestPlace;
+    for (int c = 0; c < 2; ++c)
+    {
+      if (!site.allows(q, c))
+      {
+        continue;
+      }
+      const int a = quad[c], e = quad[c + 2];
+      int face = -1;
+      Eigen::Vector3d normal;
+      const Eigen::Vector3d middle = project(0.5 * (points[a] + points[e]), face, normal);
+      for (const Eigen::Vector3d& candidate : { points[a], points[e], middle })
+      {
+        const double worst = site.worstAfter(q, a, e, candidate);
+        if (worst > best)
+        {
+          best = worst;
+          bestCorner = c;
+          bestPlace = candidate;
+        }
+      }
+    }
+    if (bestCorner < 0)
+    {
+      continue;
+    }
+    const int a = quad[bestCorner], e = quad[bestCorner + 2];
+    mergedInto[e] = a;
+    place[a] = bestPlace;
+    removed[q] = 1;
+    ++result.Collapsed;
+    // No later collapse may see these quads, whose points and places have changed.
+    for (int v : { a, e })
+    {
+      for (int r : site.around(v))
+      {
+        for (int u : quads[r])
+        {
+          touched[u] = 1;
+        }
+      }
+    }
+  }
+  std::vector<int> index(n, -1);
+  result.Points.clear();
+  result.Constraints.clear();
+  result.PointOrigin.clear();
+  for (int v = 0; v < n; ++v)
+  {
+    if (mergedInto[v] == v)
+    {
+      index[v] = static_cast<int>(result.Points.size());
+      result.Points.push_back(place[v]);
+      result.Constraints.push_back(constraints[v]);
+      result.PointOrigin.push_back(v);
+    }
+  }
+  result.Quads.clear();
+  result.QuadOrigin.clear();
+  for (int q = 0; q < m; ++q)
+  {
+    if (removed[q])
+    {
+      continue;
+    }
+    std::array<int, 4> quad;
+    for (int c = 0; c < 4; ++c)
+    {
+      quad[c] = index[mergedInto[quads[q][c]]];
+    }
+    result.Quads.push_back(quad);
+    result.QuadOrigin.push_back(q);
+  }
+}
+
+} // namespace tqm

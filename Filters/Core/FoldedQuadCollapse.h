@@ -1,0 +1,55 @@
+// FoldedQuadCollapse: stage 4's last resort against a fold its moves cannot open.
+//
+// A quad can stay inverted when every move of its points that would open it folds another quad
+// around them, and those quads' points are held by theirs in turn (a dart of free points pinned
+// in a crumpled template). Moving points cannot help there; changing the mesh can: the inverted
+// quad (a, b, c, d) is collapsed along a diagonal, a and c merged into one point, so the quad
+// goes, and its sides b-a and b-c become one edge, as do d-a and d-c. The result is a conforming
+// all-quad mesh of the same Euler characteristic (one point, two edges and one quad fewer),
+// oriented as before; b and d each lose an edge, the merged point has the edges of both.
+//
+// A diagonal is collapsed only where that keeps the mesh manifold and every feature: both ends
+// free (no site, curve or boundary point moves or goes), no quad but this one and no edge joining
+// them, b and d their only common neighbours, and b and d keeping three edges or more (else they
+// would be doublets). Of the diagonals and the merged point's places (either end, or their
+// midpoint on the surface), the one whose quads' worst corner is best is taken. Quads are
+// collapsed in order of their indices, and none touching the quads around an earlier collapse of
+// the same call, so the result depends on nothing else.
+#ifndef tqm_FoldedQuadCollapse_h
+#define tqm_FoldedQuadCollapse_h
+
+#include "QuadMeshSmoothing.h"
+
+namespace tqm
+{
+
+struct CollapsedQuadMesh
+{
+  std::vector<Eigen::Vector3d> Points;
+  std::vector<std::array<int, 4>> Quads; ///< oriented as the input's
+  std::vector<PointConstraint> Constraints;
+  /// Per point: the input point it is (a merged point: the diagonal's first end, a); per quad:
+  /// the input quad it is.
+  std::vector<int> PointOrigin, QuadOrigin;
+  int Collapsed = 0; ///< quads collapsed
+};
+
+/// The number of inverted quads (worst corner against their own normal not positive).
+int invertedQuadCount(const std::vector<Eigen::Vector3d>& points,
+  const std::vector<std::array<int, 4>>& quads);
+
+/// Collapses the inverted quads that allow it (see above).
+/// @param[in] points  the quad mesh's points
+/// @param[in] quads  its quads, consistently oriented, manifold
+/// @param[in] constraints  per point (as smoothQuadMesh takes them)
+/// @param[in] project  onto the surface, for a merged point between the diagonal's ends
+/// @param[out] result  the mesh with those quads collapsed (a copy of the input if none)
+void collapseInvertedQuads(const std::vector<Eigen::Vector3d>& points,
+  const std::vector<std::array<int, 4>>& quads,
+  const std::vector<PointConstraint>& constraints,
+  const SurfaceProjection& project,
+  CollapsedQuadMesh& result);
+
+} // namespace tqm
+
+#endif

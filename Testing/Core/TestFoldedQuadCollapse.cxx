@@ -1,0 +1,123 @@
+// Collapsing folded quads: an inverted quad of free points goes, its diagonal's ends merged; the
+// mesh stays conforming, oriented, of the same Euler characteristic, with no inverted quad; held
+// points neither move nor go, and a quad they would have to merge stays.
+#include "FoldedQuadCollapse.h"
+
+#include "TestMeshes.h"
+
+#include <gtest/gtest.h>
+
+namespace
+{
+/// A 4 x 4 grid of unit quads in the plane z = 0, point (i, j) numbered i + 5 j, its boundary
+/// fixed; point (2, 2) pushed to (1.3, 1.3), inside the triangle of (1, 1), (2, 1) and (1, 2), so
+/// that quad (1, 1)-(2, 2) is a dart, reflex (inverted) there, and the quads around it are not.
+struct DartGrid
+{
+  std::vector<Eigen::Vector3d> Points;
+  std::vector<std::array<int, 4>> Quads;
+  std::vector<tqm::PointConstraint> Constraints;
+  int Dart = -1; ///< the inverted quad
+};
+
+DartGrid dartGrid()
+{
+  DartGrid g;
+  const auto at = [](int i, int j) { return i + 5 * j; };
+  for (int j = 0; j <= 4; ++j)
+  {
+    for (int i = 0; i <= 4; ++i)
+    {
+      g.Points.emplace_back(i, j, 0.0);
+      tqm::PointConstraint c;
+      c.Kind = (i == 0 || j == 0 || i == 4 || j == 4) ? tqm::PointConstraint::Fixed
+                                                      : tqm::PointConstraint::Free;
+      g.Constraints.push_back(c);
+    }
+  }
+  for (int j = 0; j < 4; ++j)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      if (i == 1 && j == 1)
+      {
+        g.Dart = static_cast<int>(g.Quads.size());
+      }
+      g.Quads.push_back({ at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1) });
+    }
+  }
+  g.Points[at(2, 2)] = Eigen::Vector3d(1.3, 1.3, 0.0);
+  return g;
+}
+
+/// Onto the plane z = 0.
+Eigen::Vector3d ontoPlane(const Eigen::Vector3d& p, int& face, Eigen::Vector3d& normal)
+{
+  face = 0;
+  normal = Eigen::Vector3d::UnitZ();
+  return { p.x(), p.y(), 0.0 };
+}
+} // namespace
+
+TEST(FoldedQuadCollapse, CollapsesADartOfFreePoints)
+{
+  const DartGrid g = dartGrid();
+  ASSERT_EQ(tqm::invertedQuadCount(g.Points, g.Quads), 1);
+  tqm::CollapsedQuadMesh result;
+  tqm::collapseInvertedQuads(g.Points, g.Quads, g.Constraints, ontoPlane, result);
+  EXPECT_EQ(result.Collapsed, 1);
+  ASSERT_EQ(result.Points.size(), g.Points.size() - 1);
+  ASSERT_EQ(result.Quads.size(), g.Quads.size() - 1);
+  ASSERT_EQ(result.Constraints.size(), result.Points.size());
+  bool oriented = false;
+  EXPECT_EQ(tqm::test::quadMeshEulerCharacteristic(
+              static_cast<int>(result.Points.size()), result.Quads, oriented),
+    1);
+  EXPECT_TRUE(oriented);
+  EXPECT_EQ(tqm::invertedQuadCount(result.Points, result.Quads), 0);
+  // Every point is the one it came from (the merged one excepted: it may be placed anew), every
+  // quad the one it came from with the merged end renamed; the dart is gone.
+  int moved = 0;
+  for (size_t v = 0; v < result.Points.size(); ++v)
+  {
+    const int from = result.PointOrigin[v];
+    EXPECT_EQ(result.Constraints[v].Kind, g.Constraints[from].Kind);
+    if (result.Points[v] != g.Points[from])
+    {
+      ++moved;
+      EXPECT_EQ(g.Constraints[from].Kind, tqm::PointConstraint::Free);
+    }
+  }
+  EXPECT_LE(moved, 1);
+  for (size_t q = 0; q < result.Quads.size(); ++q)
+  {
+    EXPECT_NE(result.QuadOrigin[q], g.Dart);
+    int renamed = 0;
+    for (int c = 0; c < 4; ++c)
+    {
+      renamed += result.PointOrigin[result.Quads[q][c]] != g.Quads[result.QuadOrigin[q]][c];
+    }
+    EXPECT_LE(renamed, 1) << "quad " << q;
+  }
+}
+
+TEST(FoldedQuadCollapse, KeepsHeldPointsAndQuadsThatAreNotInverted)
+{
+  // Nothing inverted: the same mesh.
+  DartGrid g = dartGrid();
+  const std::vector<Eigen::Vector3d> folded = g.Points;
+  g.Points[12] = Eigen::Vector3d(2.0, 2.0, 0.0);
+  tqm::CollapsedQuadMesh result;
+  tqm::collapseInvertedQuads(g.Points, g.Quads, g.Constraints, ontoPlane, result);
+  EXPECT_EQ(result.Collapsed, 0);
+  EXPECT_EQ(result.Points, g.Points);
+  EXPECT_EQ(result.Quads, g.Quads);
+  // The dart again, one end of each diagonal held (a site, a curve point): it stays.
+  g.Points = folded;
+  g.Constraints[6].Kind = tqm::PointConstraint::Fixed; // (1, 1)
+  g.Constraints[7].Kind = 0;                           // (2, 1), on curve 0
+  tqm::collapseInvertedQuads(g.Points, g.Quads, g.Constraints, ontoPlane, result);
+  EXPECT_EQ(result.Collapsed, 0);
+  EXPECT_EQ(result.Quads, g.Quads);
+  EXPECT_EQ(tqm::invertedQuadCount(result.Points, result.Quads), 1);
+}
