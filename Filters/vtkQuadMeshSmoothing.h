@@ -34,7 +34,7 @@
  * move per sweep, relative to the mean edge), "CornerSweeps" (the corner sweeps done; after the
  * split, on the split mesh, and those before it in "CoarseCornerSweeps"), "RejectedMoves" and
  * "CollapsedFolds" (the quads collapsed; their points and quads dropped, the others keep their
- * arrays, and "ExtraordinaryVertexCount" is counted again).
+ * arrays, and "ExtraordinaryVertexCount" is counted again) and "CoarseToFineSplit".
  * @sa vtkQuadTemplateArrangement
  */
 #ifndef vtkQuadMeshSmoothing_h
@@ -165,8 +165,10 @@ public:
   /// and camelhead, k = 2 from resolution 6 and 8: Hausdorff distance 1.09 and 1.74 % of the
   /// diagonal), and the split of a nearly degenerate quad, or of one spanning a sharp ridge, can
   /// fold where the untangling cannot open it (that 140K-quad case: 3 inverted quads at k = 4;
-  /// rocker-arm Loop-subdivided twice: 9): no guarantee against folds, for large meshes finely
-  /// sampled. Ranges [1, 8] and [0, 1000], defaults 1 (the input's quads, smoothed) and 10.
+  /// rocker-arm Loop-subdivided twice: 9), as darts that CollapseFolds then removes, leaving
+  /// slivers (worst scaled Jacobian down to 4e-5): for large meshes finely sampled, where
+  /// vtkTemplateQuadRemesher and tqmesh choose it by default (see tqm::coarseToFineSplit).
+  /// Ranges [1, 8] and [0, 1000], defaults 1 (the input's quads, smoothed) and 10.
   vtkSetClampMacro(CoarseToFineSplit, int, 1, 8);
   vtkGetMacro(CoarseToFineSplit, int);
   vtkSetClampMacro(SplitIterations, int, 0, 1000);

@@ -96,14 +96,14 @@ int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
   {
     return 0;
   }
-  const int resolution = this->Resolution > 0
+  int resolution = this->Resolution > 0
     ? this->Resolution
     : tqm::automaticTemplateResolution(
         mesh.vertexCount(), static_cast<int>(base->GetOutput()->GetNumberOfPolys()));
+  const int split = tqm::coarseToFineSplit(
+    this->CoarseToFineSplit, this->AdaptiveResolution, this->Resolution == 0, resolution);
   int coarse = resolution;
-  if (const tqm::Status st =
-        tqm::coarseTemplateResolution(resolution, this->CoarseToFineSplit, coarse);
-      !st)
+  if (const tqm::Status st = tqm::coarseTemplateResolution(resolution, split, coarse); !st)
   {
     vtkErrorMacro(<< st.message());
     return 0;
@@ -129,7 +129,7 @@ int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
   smoothing->SetFeaturesData(features);
   smoothing->SetSnapTolerance(this->SnapTolerance);
   smoothing->SetNumberOfIterations(this->NumberOfIterations);
-  smoothing->SetCoarseToFineSplit(this->CoarseToFineSplit);
+  smoothing->SetCoarseToFineSplit(split);
   smoothing->SetSplitIterations(this->SplitIterations);
   smoothing->SetCollapseFolds(this->CollapseFolds);
   smoothing->SetConvergenceTolerance(this->ConvergenceTolerance);

@@ -76,8 +76,10 @@ public:
   vtkGetMacro(NumberOfIterations, int);
   /// Coarse to fine (see vtkQuadMeshSmoothing): stage 3 at Resolution / CoarseToFineSplit (which
   /// must divide it), stage 4 splitting every quad into CoarseToFineSplit x CoarseToFineSplit and
-  /// smoothing again, SplitIterations sweeps at most. Defaults 1 (off) and 10.
-  vtkSetClampMacro(CoarseToFineSplit, int, 1, 8);
+  /// smoothing again, SplitIterations sweeps at most. CoarseToFineSplit 0 (the default) chooses:
+  /// 4 from a resolution of 32, 2 from 24, none below or with AdaptiveResolution (an automatic
+  /// resolution moves by 2 to fit; see tqm::coarseToFineSplit). SplitIterations default 10.
+  vtkSetClampMacro(CoarseToFineSplit, int, 0, 8);
   vtkGetMacro(CoarseToFineSplit, int);
   vtkSetClampMacro(SplitIterations, int, 0, 1000);
   vtkGetMacro(SplitIterations, int);
@@ -121,7 +123,7 @@ protected:
   double ShortEdgeRatio = 0.15;
   bool RemoveDoublets = true;
   int NumberOfIterations = 60;
-  int CoarseToFineSplit = 1;
+  int CoarseToFineSplit = 0;
   int SplitIterations = 10;
   double ConvergenceTolerance = 0.0075;
   double RelaxationFactor = 1.0;

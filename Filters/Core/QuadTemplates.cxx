@@ -1,6 +1,7 @@
 #include "QuadTemplates.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -184,6 +185,34 @@ Status coarseTemplateResolution(int resolution, int split, int& coarse)
   }
   coarse = resolution / split;
   return Status();
+}
+
+int coarseToFineSplit(int requested, bool adaptive, bool adjustable, int& resolution)
+{
+  if (requested > 0 || adaptive)
+  {
+    return std::max(1, requested);
+  }
+  // Below these the coarse mesh is too coarse for thin parts of the surface (armadillo and
+  // camelhead split by 2 from resolutions 6 and 8 missed them by 1.1 and 1.7 % of the diagonal).
+  constexpr std::array<std::pair<int, int>, 2> smallest = { { { 4, 32 }, { 2, 24 } } };
+  if (resolution < smallest.back().second)
+  {
+    return 1;
+  }
+  for (const auto& [split, from] : smallest)
+  {
+    for (int change : { 0, 2, -2 })
+    {
+      const int r = resolution + change;
+      if ((change == 0 || adjustable) && r >= from && r % (2 * split) == 0)
+      {
+        resolution = r;
+        return split;
+      }
+    }
+  }
+  return 1;
 }
 
 Status checkUniformResolution(const std::vector<int>& partner, int resolution)

@@ -86,6 +86,17 @@ int automaticTemplateResolution(int surfaceVertexCount, int baseTriangleCount);
 /// (coarse to fine) to reach `resolution`: resolution / split; fails unless split divides it.
 Status coarseTemplateResolution(int resolution, int split, int& coarse);
 
+/// The coarse-to-fine split for a requested one: itself when above 0, none (1) with adaptive
+/// resolution; 0 (automatic) splits large resolutions (finely sampled surfaces), where the
+/// smoothing's sweeps converge slowly and the split mesh starts near its rest (see
+/// QuadMeshRefinement.h): 4 from a resolution of 32, 2 from 24, none below, the coarse resolution
+/// even (singular templates need it). Where the resolution is not such a multiple, the next split
+/// that fits is taken, or, if `adjustable` (an automatic resolution, about right only), the
+/// resolution moves by 2 to the nearest that fits (up first), but not from below 24.
+/// @param[in,out] resolution  quad edges per edge of T
+/// @return the split
+int coarseToFineSplit(int requested, bool adaptive, bool adjustable, int& resolution);
+
 /// Whether a triangle with these side segments can hold the singular template: an even sum, and
 /// each side shorter than the other two together.
 bool singularTemplateFits(int sab, int sbc, int sca);

@@ -518,8 +518,8 @@
           faster and squarer on large meshes (140K quads: stage 4 19 -> 6.1 s, 5.0 -> 3.9 degrees
           from square at 4). A coarse mesh cannot hold thin parts of the surface, which the split
           one then misses too, and a split coarse quad can fold where the smoothing cannot open it
-          (3 inverted quads in that case): no guarantee against folds, for large, finely sampled
-          meshes. Default 1 (no split).
+          (3 inverted quads in that case; Collapse Folds removes such darts, leaving slivers): for
+          large, finely sampled meshes, where the remesher chooses it. Default 1 (no split).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="SplitIterations" command="SetSplitIterations"
@@ -725,13 +725,15 @@
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="CoarseToFineSplit" command="SetCoarseToFineSplit"
-        number_of_elements="1" default_values="1">
-        <IntRangeDomain name="range" min="1" max="8"/>
+        number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="8"/>
         <Documentation>
           Coarse to fine: above 1, stage 3 lays its templates at Resolution divided by this (which
           must divide it), and stage 4 smooths them, splits every quad into this many by this
           many and smooths again: faster and squarer on large, finely sampled meshes; thin parts a
-          coarse mesh cannot hold are missed. Default 1 (off).
+          coarse mesh cannot hold are missed. 1: off. Default 0 (automatic): 4 from a resolution
+          of 32, 2 from 24, off below and with Adaptive Resolution (an automatic resolution moves
+          by 2 to fit).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="SplitIterations" command="SetSplitIterations"

@@ -8,6 +8,7 @@
 #include "QuadMeshSmoothing.h"
 #include "QuadMeshStatistics.h"
 #include "QuadSurfaceDistance.h"
+#include "QuadTemplates.h"
 #include "SurfaceProjector.h"
 #include "TangentPlaneSystem.h"
 #include "TemplateQuadMesh.h"
@@ -343,6 +344,34 @@ TEST(QuadTemplates, RegularTemplateIsAGridOfItsTwoCounts)
   EXPECT_EQ(points[std::make_pair(0, 2)], 4);
   EXPECT_EQ(points[std::make_pair(1, 3)], 4);
   EXPECT_EQ(points[std::make_pair(0, 1)], 0); // a 3 x 5 grid's diagonal meets no inner point
+}
+
+TEST(QuadTemplates, CoarseToFineSplitsLargeResolutionsIntoEvenCoarseOnes)
+{
+  struct Case
+  {
+    int Requested;
+    bool Adaptive, Adjustable;
+    int Resolution, Split, Resolved;
+  };
+  for (const Case& c : { Case{ 0, false, true, 22, 1, 22 }, // small: none
+         Case{ 0, false, true, 24, 2, 24 },                 // 2 from 24, coarse 12
+         Case{ 0, false, true, 26, 2, 28 },                 // 26 / 2 is odd: 28
+         Case{ 0, false, true, 28, 2, 28 },                 // 28 / 4 is odd, 24 and 32 too far: 2
+         Case{ 0, false, true, 30, 4, 32 },                 // 32 / 4 = 8
+         Case{ 0, false, true, 38, 4, 40 },                 // the next multiple of 8 first
+         Case{ 0, false, true, 34, 4, 32 },                 // the one below when the next is not
+         Case{ 0, false, false, 38, 1, 38 }, // a given resolution stays, 19 odd: none
+         Case{ 0, false, false, 36, 2, 36 },
+         Case{ 0, true, true, 40, 1, 40 },  // adaptive: none
+         Case{ 3, false, true, 30, 3, 30 }, // a requested split stands
+         Case{ 1, false, true, 64, 1, 64 } })
+  {
+    int resolution = c.Resolution;
+    EXPECT_EQ(tqm::coarseToFineSplit(c.Requested, c.Adaptive, c.Adjustable, resolution), c.Split)
+      << c.Resolution;
+    EXPECT_EQ(resolution, c.Resolved) << c.Resolution;
+  }
 }
 
 TEST(AdaptiveResolution, RaisesAnUnpairedTriangleUntilItFits)

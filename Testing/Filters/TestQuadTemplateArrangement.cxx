@@ -691,13 +691,22 @@ TEST(vtkQuadMeshSmoothing, SmoothsCoarseToFine)
     << errors->Messages;
 }
 
-TEST(vtkTemplateQuadRemesher, OneFilterFromTrianglesToSmoothedQuads)
+/// The remesher on the bundled hex nut, with its features.
+vtkSmartPointer<vtkTemplateQuadRemesher> hexnutRemesher(vtkSmartPointer<vtkPolyData>& mesh,
+  vtkSmartPointer<vtkPolyData>& features)
 {
-  auto mesh = readHexnut();
-  auto features = readHexnutFeatures(mesh);
-  vtkNew<vtkTemplateQuadRemesher> remesher;
+  mesh = readHexnut();
+  features = readHexnutFeatures(mesh);
+  auto remesher = vtkSmartPointer<vtkTemplateQuadRemesher>::New();
   remesher->SetInputData(0, mesh);
   remesher->SetFeaturesData(features);
+  return remesher;
+}
+
+TEST(vtkTemplateQuadRemesher, OneFilterFromTrianglesToSmoothedQuads)
+{
+  vtkSmartPointer<vtkPolyData> mesh, features;
+  const auto remesher = hexnutRemesher(mesh, features);
   ASSERT_EQ(remesher->GetExecutive()->Update(), 1);
   vtkPolyData* q = remesher->GetOutput();
   const int n = static_cast<int>(q->GetFieldData()->GetArray("Resolution")->GetComponent(0, 0));
@@ -750,6 +759,39 @@ TEST(vtkTemplateQuadRemesher, OneFilterFromTrianglesToSmoothedQuads)
   EXPECT_EQ(remesher->GetOutput()->GetNumberOfCells(), 0);
   EXPECT_NE(errors->Messages.find("meet along 2 separate interfaces"), std::string::npos)
     << errors->Messages;
+}
+
+TEST(vtkTemplateQuadRemesher, SplitsLargeResolutionsCoarseToFine)
+{
+  // From resolution 24 on, CoarseToFineSplit 0 (the default) lays the templates 2 (from 32, 4)
+  // times coarser, smooths them, splits every quad and smooths again: the fine templates' quads
+  // (templates nest), as valid, and no squarer without the split.
+  vtkSmartPointer<vtkPolyData> mesh, features;
+  const auto remesher = hexnutRemesher(mesh, features);
+  remesher->SetResolution(24);
+  ASSERT_EQ(remesher->GetExecutive()->Update(), 1);
+  vtkNew<vtkPolyData> split;
+  split->DeepCopy(remesher->GetOutput());
+  vtkFieldData* fd = split->GetFieldData();
+  EXPECT_EQ(fd->GetArray("CoarseToFineSplit")->GetComponent(0, 0), 2);
+  EXPECT_EQ(fd->GetArray("Resolution")->GetComponent(0, 0), 24);
+  EXPECT_NE(fd->GetArray("CoarseSmoothingIterations"), nullptr);
+  const QuadStats s = expectValidQuadMesh(split, 0, true, "hexnut split");
+  expectCurvesReproduced(split, mesh, features, 24, "hexnut split");
+  const vtkSmartPointer<vtkFieldData> measured =
+    qualityFieldData(split, mesh, features, "hexnut split");
+  ASSERT_NE(measured, nullptr);
+  EXPECT_EQ(measured->GetArray("ScaledJacobianBelow0")->GetComponent(0, 0), 0);
+  remesher->SetCoarseToFineSplit(1);
+  ASSERT_EQ(remesher->GetExecutive()->Update(), 1);
+  vtkPolyData* whole = remesher->GetOutput();
+  EXPECT_EQ(whole->GetFieldData()->GetArray("CoarseToFineSplit")->GetComponent(0, 0), 1);
+  EXPECT_EQ(whole->GetNumberOfCells(), split->GetNumberOfCells());
+  const QuadStats w = expectValidQuadMesh(whole, 0, true, "hexnut at 24");
+  EXPECT_LE(s.MeanAngleDeviation, w.MeanAngleDeviation + 0.1);
+  std::cout << "hexnut at resolution 24: " << split->GetNumberOfCells() << " quads, "
+            << s.MeanAngleDeviation << " degrees split from 12, " << w.MeanAngleDeviation
+            << " laid at 24\n";
 }
 
 TEST(vtkQuadMeshSmoothing, NeverMergesTwoPoints)

@@ -1,8 +1,9 @@
-// The whole pipeline (vtkTemplateQuadRemesher: stages 1-4) on shared meshes with 80 farthest-point
-// sites, at the automatic resolution (about half the input's vertices in quads), and armadillo also
-// at resolution 6, the goal's ~5K quads; and on a CAD model with its shared crease curves (whose
-// base triangulation gets edge flips); and the 288K case coarse to fine (templates at a quarter
-// of the resolution, stage 4 splitting every quad into 4 x 4):
+// The whole pipeline (vtkTemplateQuadRemesher: stages 1-4, its defaults) on shared meshes with 80
+// farthest-point sites, at the automatic resolution (about half the input's vertices in quads), and
+// armadillo also at resolution 6, the goal's ~5K quads; and on a CAD model with its shared crease
+// curves (whose base triangulation gets edge flips); the 288K case (resolution 32) is laid coarse
+// to fine by default (templates at a quarter of the resolution, stage 4 splitting every quad into
+// 4 x 4), and single-level too for comparison:
 //
 //   build/Utilities/Benchmarks/BenchmarkTemplateQuadRemesher --benchmark_repetitions=3
 //
@@ -21,7 +22,8 @@ namespace
 {
 using namespace tqm::benchmarks;
 
-/// Remeshes `mesh` with `features` at `resolution` (0: automatic), coarse to fine by Split.
+/// Remeshes `mesh` with `features` at `resolution` (0: automatic), coarse to fine by Split (0:
+/// automatic).
 template<int Split>
 void run(benchmark::State& state, vtkPolyData* mesh, vtkPolyData* features, int resolution)
 {
@@ -44,12 +46,12 @@ void run(benchmark::State& state, vtkPolyData* mesh, vtkPolyData* features, int 
 }
 
 /// `name` with the feature file `features` (or 80 farthest sites when null) at `resolution`.
-const auto Remesh = onSharedInput<run<1>>;
-const auto RemeshCoarseToFine = onSharedInput<run<4>>;
+const auto Remesh = onSharedInput<run<0>>;
+const auto RemeshSingleLevel = onSharedInput<run<1>>;
 } // namespace
 
 TQM_BENCHMARK_SHARED_INPUTS(Remesh);
-BENCHMARK_CAPTURE(RemeshCoarseToFine, fertility_loop3_288K_80sites, "fertility.off", 3, nullptr, 0)
+BENCHMARK_CAPTURE(RemeshSingleLevel, fertility_loop3_288K_80sites, "fertility.off", 3, nullptr, 0)
   ->Unit(benchmark::kMillisecond)
   ->Iterations(1);
 

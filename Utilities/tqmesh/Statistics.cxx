@@ -191,6 +191,11 @@ void Statistics::setQuadMesh(vtkPolyData* quads)
   q["mergedDoublets"] = intValue(fd, "MergedDoubletCount");
   q["rotatedDoublets"] = intValue(fd, "RotatedDoubletCount");
   q["extraordinaryVertices"] = intValue(fd, "ExtraordinaryVertexCount");
+  if (fd->GetArray("CoarseToFineSplit"))
+  {
+    q["coarseToFineSplit"] = intValue(fd, "CoarseToFineSplit");
+    q["collapsedFolds"] = intValue(fd, "CollapsedFolds");
+  }
 }
 
 void Statistics::setQuality(vtkPolyData* measured)

@@ -30,7 +30,7 @@ public:
   /// of the patch layout (vtkBaseTriangulation's two outputs).
   void setBaseTriangulation(vtkPolyData* triangulation, vtkPolyData* patches);
   /// Stage 3: pairs, singular templates, quads, points, extraordinary vertices
-  /// (vtkQuadTemplateArrangement).
+  /// (vtkQuadTemplateArrangement); after stage 4 also its coarse-to-fine split and collapsed folds.
   void setQuadMesh(vtkPolyData* quads);
   /// The final mesh's quality (vtkQuadMeshQuality's field data).
   void setQuality(vtkPolyData* measured);

@@ -72,10 +72,11 @@ const char* const usage =
   "                      (merging the ends of a diagonal of free points: one point and one\n"
   "                      quad fewer, three extraordinary points more)\n"
   "  --coarse-to-fine K  lay the templates at 1/K of the resolution, smooth, split every quad\n"
-  "                      into K x K and smooth again (--split-iterations sweeps at most): for\n"
-  "                      large finely sampled meshes, faster and squarer; thin parts a coarse\n"
-  "                      mesh cannot hold are missed, and split quads may fold. K must divide\n"
-  "                      the resolution, 1-8 [1]\n"
+  "                      into K x K and smooth again (--split-iterations sweeps at most):\n"
+  "                      faster and squarer where the surface is finely sampled; thin parts a\n"
+  "                      coarse mesh cannot hold are missed. K must divide the resolution, 1-8;\n"
+  "                      0: 4 from a resolution of 32, 2 from 24, else 1 (an automatic\n"
+  "                      resolution moves by 2 to fit; not with --adaptive-resolution) [0]\n"
   "  --split-iterations N  most smoothing sweeps after the split, 0-1000 [10]\n"
   "  --max-surface-distance D  no smoothing move leaves an input vertex farther than D from\n"
   "                      the quads (relative to the bounding-box diagonal; 0: no limit) [0.01]\n"
@@ -125,7 +126,7 @@ struct Options
   std::string Matching = "default";
   int Resolution = 0; // automatic
   int Iterations = 60;
-  int CoarseToFineSplit = 1;
+  int CoarseToFineSplit = 0; // automatic
   int SplitIterations = 10;
   int CornerSweeps = 20;
   int Threads = 0; // all cores
@@ -273,7 +274,7 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     (!rectangle.empty() &&
       !number(rectangle, "--rectangle-weight", 0, 1, options.RectangleWeight)) ||
     (!flip.empty() && !number(flip, "--flip-angle", 90, 360, options.FlipAngle)) ||
-    (!split.empty() && !number(split, "--coarse-to-fine", 1, 8, k)) ||
+    (!split.empty() && !number(split, "--coarse-to-fine", 0, 8, k)) ||
     (!splitIterations.empty() &&
       !number(splitIterations, "--split-iterations", 0, 1000, fineSweeps)) ||
     (!cornerSweeps.empty() && !number(cornerSweeps, "--corner-sweeps", 0, 1000, corners)) ||
@@ -475,17 +476,22 @@ int main(int argc, char* argv[])
     stats.addStageTime("base", clock.lap());
   }
   vtkNew<vtkQuadTemplateArrangement> quads;
+  int split = 1; // coarse to fine
   if (options.Stage == "quads" || options.Stage == "smooth")
   {
     quads->SetInputConnection(0, base->GetOutputPort(0));
     quads->SetPatchLayoutConnection(base->GetOutputPort(1));
-    const int resolution = options.Resolution > 0
+    int resolution = options.Resolution > 0
       ? options.Resolution
       : tqm::automaticTemplateResolution(static_cast<int>(mesh->GetNumberOfPoints()),
           static_cast<int>(base->GetOutput()->GetNumberOfPolys()));
     // Coarse to fine: stage 3 at the coarse resolution, stage 4 splits the quads.
     int coarse = resolution;
-    const int split = options.Stage == "smooth" ? options.CoarseToFineSplit : 1;
+    if (options.Stage == "smooth")
+    {
+      split = tqm::coarseToFineSplit(
+        options.CoarseToFineSplit, options.AdaptiveResolution, options.Resolution == 0, resolution);
+    }
     if (const tqm::Status st = tqm::coarseTemplateResolution(resolution, split, coarse); !st)
     {
       return fail(st.message());
@@ -519,7 +525,7 @@ int main(int argc, char* argv[])
     smoothing->SetFeaturesData(features);
     smoothing->SetSnapTolerance(options.SnapTolerance);
     smoothing->SetNumberOfIterations(options.Iterations);
-    smoothing->SetCoarseToFineSplit(options.CoarseToFineSplit);
+    smoothing->SetCoarseToFineSplit(split);
     smoothing->SetSplitIterations(options.SplitIterations);
     smoothing->SetConvergenceTolerance(options.Convergence);
     smoothing->SetMaxSurfaceDistance(options.MaxSurfaceDistance);
