@@ -7,6 +7,7 @@
 #include "PolyDataAdapters.h"
 #include "QuadMeshRefinement.h"
 #include "QuadMeshSmoothing.h"
+#include "QuadSurfaceDistance.h"
 #include "SMPParallelFor.h"
 #include "SurfaceProjector.h"
 #include "TemplateQuadMesh.h"
@@ -372,6 +373,27 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
     output->ShallowCopy(quads);
     output->SetPoints(tqm::pointsOf(points));
   }
+  // What the result is judged by: its folds, and after a split the surface samples farther from
+  // the quads than the limit (a coarse mesh can miss thin parts that the split one cannot reach).
+  const std::vector<Eigen::Vector3d>& finalPoints =
+    collapsed > 0 ? last.Points : (k > 1 ? refined.Points : points);
+  const std::vector<std::array<int, 4>>& finalQuads =
+    collapsed > 0 ? last.Quads : (k > 1 ? refined.Quads : cells);
+  if (k > 1 && options.MaxSurfaceDistance > 0.0)
+  {
+    std::vector<int> nearest;
+    std::vector<double> distance;
+    int uncovered = 0;
+    if (tqm::nearestQuads(finalPoints, finalQuads, samples, nearest, &distance, options.Parallel))
+    {
+      uncovered = static_cast<int>(std::count_if(distance.begin(),
+        distance.end(),
+        [&](double d) { return d > options.MaxSurfaceDistance * (1.0 + 1e-9); }));
+    }
+    output->GetFieldData()->AddArray(tqm::intValue("UncoveredSamples", uncovered));
+  }
+  output->GetFieldData()->AddArray(
+    tqm::intValue("InvertedQuads", tqm::invertedQuadCount(finalPoints, finalQuads)));
   if (collapsed > 0)
   {
     keepCollapsedOutput(last.Points, last.Quads, last.PointOrigin, last.QuadOrigin, output);
@@ -383,6 +405,18 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   output->GetFieldData()->AddArray(tqm::intValue("CornerSweeps", report.CornerSweeps));
   output->GetFieldData()->AddArray(tqm::doubleValue("SmoothingMeanMove", report.MeanMove));
   return 1;
+}
+
+bool vtkQuadMeshSmoothing::SplitFellShort(vtkPolyData* output)
+{
+  vtkFieldData* fd = output->GetFieldData();
+  const auto value = [fd](const char* name)
+  {
+    vtkDataArray* a = fd->GetArray(name);
+    return a && a->GetNumberOfTuples() > 0 ? a->GetComponent(0, 0) : 0.0;
+  };
+  return value("CoarseToFineSplit") > 1 &&
+    (value("InvertedQuads") > 0 || value("UncoveredSamples") > 0);
 }
 
 void vtkQuadMeshSmoothing::PrintSelf(ostream& os, vtkIndent indent)

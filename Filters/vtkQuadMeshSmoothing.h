@@ -34,7 +34,8 @@
  * move per sweep, relative to the mean edge), "CornerSweeps" (the corner sweeps done; after the
  * split, on the split mesh, and those before it in "CoarseCornerSweeps"), "RejectedMoves" and
  * "CollapsedFolds" (the quads collapsed; their points and quads dropped, the others keep their
- * arrays, and "ExtraordinaryVertexCount" is counted again) and "CoarseToFineSplit".
+ * arrays, and "ExtraordinaryVertexCount" is counted again), "CoarseToFineSplit", "InvertedQuads"
+ * and, after a split, "UncoveredSamples" (see SplitFellShort).
  * @sa vtkQuadTemplateArrangement
  */
 #ifndef vtkQuadMeshSmoothing_h
@@ -193,6 +194,14 @@ public:
   vtkSetClampMacro(SnapTolerance, double, 0.0, 1.0);
   vtkGetMacro(SnapTolerance, double);
   ///@}
+
+  /// Whether an output of this filter split coarse to fine and left an inverted quad or a surface
+  /// vertex farther than MaxSurfaceDistance from the quads ("InvertedQuads", "UncoveredSamples"):
+  /// a coarse mesh can miss thin or crumpled parts of the surface that the split one cannot reach
+  /// (camelhead Loop-subdivided twice with 12 sites, split by 4: 1.27 % of the diagonal), where the
+  /// templates laid at the full resolution do not. vtkTemplateQuadRemesher and tqmesh then lay and
+  /// smooth them so, when they chose the split.
+  static bool SplitFellShort(vtkPolyData* output);
 
   /// The input surface (port 1) and the features (port 2).
   void SetSurfaceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }

@@ -141,6 +141,17 @@ int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
   {
     return 0;
   }
+  // A split chosen here that fell short gives way to the templates laid at the full resolution.
+  if (split > 1 && this->CoarseToFineSplit == 0 &&
+    vtkQuadMeshSmoothing::SplitFellShort(smoothing->GetOutput()))
+  {
+    quads->SetResolution(resolution);
+    smoothing->SetCoarseToFineSplit(1);
+    if (!run(quads, 1.0) || !run(smoothing, 1.0))
+    {
+      return 0;
+    }
+  }
   output->ShallowCopy(smoothing->GetOutput());
   output->GetFieldData()->AddArray(tqm::intValue("Resolution", resolution));
   return 1;

@@ -662,6 +662,25 @@ TEST(vtkQuadMeshSmoothing, SmoothsCoarseToFine)
   EXPECT_GT(fd->GetArray("SmoothingIterations")->GetComponent(0, 0), 0);
   EXPECT_LE(fd->GetArray("SmoothingIterations")->GetComponent(0, 0), 10);
   EXPECT_NE(fd->GetArray("PairCount"), nullptr) << "stage 3's counts kept";
+  // What the remesher judges an automatic split by: no fold, every surface vertex covered here;
+  // either one wrong, and it falls short (unless nothing was split).
+  EXPECT_EQ(fd->GetArray("CoarseToFineSplit")->GetComponent(0, 0), 2);
+  EXPECT_EQ(fd->GetArray("InvertedQuads")->GetComponent(0, 0), 0);
+  ASSERT_NE(fd->GetArray("UncoveredSamples"), nullptr);
+  EXPECT_EQ(fd->GetArray("UncoveredSamples")->GetComponent(0, 0), 0);
+  EXPECT_FALSE(vtkQuadMeshSmoothing::SplitFellShort(split));
+  for (const char* name : { "InvertedQuads", "UncoveredSamples" })
+  {
+    vtkNew<vtkPolyData> judged;
+    judged->ShallowCopy(split);
+    vtkNew<vtkFieldData> counts;
+    counts->DeepCopy(fd);
+    counts->GetArray(name)->SetComponent(0, 0, 1);
+    judged->SetFieldData(counts);
+    EXPECT_TRUE(vtkQuadMeshSmoothing::SplitFellShort(judged)) << name;
+    counts->GetArray("CoarseToFineSplit")->SetComponent(0, 0, 1);
+    EXPECT_FALSE(vtkQuadMeshSmoothing::SplitFellShort(judged)) << name;
+  }
   vtkNew<vtkQuadMeshQuality> quality;
   quality->SetInputData(0, split);
   quality->SetSurfaceData(mesh);

@@ -476,12 +476,12 @@ int main(int argc, char* argv[])
     stats.addStageTime("base", clock.lap());
   }
   vtkNew<vtkQuadTemplateArrangement> quads;
-  int split = 1; // coarse to fine
+  int split = 1, resolution = 0; // coarse to fine from this resolution
   if (options.Stage == "quads" || options.Stage == "smooth")
   {
     quads->SetInputConnection(0, base->GetOutputPort(0));
     quads->SetPatchLayoutConnection(base->GetOutputPort(1));
-    int resolution = options.Resolution > 0
+    resolution = options.Resolution > 0
       ? options.Resolution
       : tqm::automaticTemplateResolution(static_cast<int>(mesh->GetNumberOfPoints()),
           static_cast<int>(base->GetOutput()->GetNumberOfPolys()));
@@ -535,6 +535,20 @@ int main(int argc, char* argv[])
     if (!runStage(smoothing, "smooth"))
     {
       return fail(error);
+    }
+    // A split chosen here that fell short gives way to the templates laid at the full resolution.
+    if (split > 1 && options.CoarseToFineSplit == 0 &&
+      vtkQuadMeshSmoothing::SplitFellShort(smoothing->GetOutput()))
+    {
+      std::cerr << "tqmesh: coarse to fine left a fold or a surface vertex uncovered: the "
+                   "templates at resolution "
+                << resolution << " instead\n";
+      quads->SetResolution(resolution);
+      smoothing->SetCoarseToFineSplit(1);
+      if (!runStage(quads, "quads") || !runStage(smoothing, "smooth"))
+      {
+        return fail(error);
+      }
     }
     stats.addStageTime("smooth", clock.lap());
     measure->SetInputConnection(0, smoothing->GetOutputPort());
