@@ -733,7 +733,8 @@
           many and smooths again: faster and squarer on large, finely sampled meshes; thin parts a
           coarse mesh cannot hold are missed. 1: off. Default 0 (automatic): 4 from a resolution
           of 32, 2 from 24, off below and with Adaptive Resolution (an automatic resolution moves
-          by 2 to fit).
+          by 2 to fit); should the split leave a fold or a surface vertex farther than Max Surface
+          Distance from the quads, the templates are laid at the full resolution instead.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="SplitIterations" command="SetSplitIterations"
