@@ -407,16 +407,26 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   return 1;
 }
 
+namespace
+{
+/// A count in the field data of a smoothing's output (0 without it).
+double countOf(vtkPolyData* output, const char* name)
+{
+  vtkDataArray* a = output->GetFieldData()->GetArray(name);
+  return a && a->GetNumberOfTuples() > 0 ? a->GetComponent(0, 0) : 0.0;
+}
+} // namespace
+
 bool vtkQuadMeshSmoothing::SplitFellShort(vtkPolyData* output)
 {
-  vtkFieldData* fd = output->GetFieldData();
-  const auto value = [fd](const char* name)
-  {
-    vtkDataArray* a = fd->GetArray(name);
-    return a && a->GetNumberOfTuples() > 0 ? a->GetComponent(0, 0) : 0.0;
-  };
-  return value("CoarseToFineSplit") > 1 &&
-    (value("InvertedQuads") > 0 || value("UncoveredSamples") > 0);
+  return countOf(output, "CoarseToFineSplit") > 1 &&
+    (countOf(output, "InvertedQuads") > 0 || countOf(output, "UncoveredSamples") > 0);
+}
+
+bool vtkQuadMeshSmoothing::WholeIsBetter(vtkPolyData* split, vtkPolyData* whole)
+{
+  const double before = countOf(split, "InvertedQuads"), after = countOf(whole, "InvertedQuads");
+  return after < before || (after == before && countOf(split, "UncoveredSamples") > 0);
 }
 
 void vtkQuadMeshSmoothing::PrintSelf(ostream& os, vtkIndent indent)

@@ -203,6 +203,12 @@ public:
   /// smooth them so, when they chose the split.
   static bool SplitFellShort(vtkPolyData* output);
 
+  /// Whether `whole`, the templates laid at the full resolution, is better than `split`, a split
+  /// that fell short: fewer inverted quads, or as many and `split` uncovered the surface. (On
+  /// rocker-arm-sharp at resolution 32, split by 4, both keep one fold the collapse cannot take,
+  /// at 1.79 and 3.36 degrees: the split stays.)
+  static bool WholeIsBetter(vtkPolyData* split, vtkPolyData* whole);
+
   /// The input surface (port 1) and the features (port 2).
   void SetSurfaceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
   void SetSurfaceData(vtkDataObject* surface) { this->SetInputData(1, surface); }

@@ -141,18 +141,25 @@ int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
   {
     return 0;
   }
-  // A split chosen here that fell short gives way to the templates laid at the full resolution.
-  if (split > 1 && this->CoarseToFineSplit == 0 &&
-    vtkQuadMeshSmoothing::SplitFellShort(smoothing->GetOutput()))
+  // A split chosen here that fell short gives way to the templates laid at the full resolution,
+  // where those are better.
+  vtkNew<vtkPolyData> result;
+  result->ShallowCopy(smoothing->GetOutput());
+  if (split > 1 && this->CoarseToFineSplit == 0 && vtkQuadMeshSmoothing::SplitFellShort(result))
   {
+    result->DeepCopy(smoothing->GetOutput()); // the next run rewrites the filter's output
     quads->SetResolution(resolution);
     smoothing->SetCoarseToFineSplit(1);
     if (!run(quads, 1.0) || !run(smoothing, 1.0))
     {
       return 0;
     }
+    if (vtkQuadMeshSmoothing::WholeIsBetter(result, smoothing->GetOutput()))
+    {
+      result->ShallowCopy(smoothing->GetOutput());
+    }
   }
-  output->ShallowCopy(smoothing->GetOutput());
+  output->ShallowCopy(result);
   output->GetFieldData()->AddArray(tqm::intValue("Resolution", resolution));
   return 1;
 }

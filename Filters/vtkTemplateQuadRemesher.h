@@ -79,8 +79,8 @@ public:
   /// smoothing again, SplitIterations sweeps at most. CoarseToFineSplit 0 (the default) chooses:
   /// 4 from a resolution of 32, 2 from 24, none below or with AdaptiveResolution (an automatic
   /// resolution moves by 2 to fit; see tqm::coarseToFineSplit), and where that split falls short
-  /// (vtkQuadMeshSmoothing::SplitFellShort) the full resolution after all. SplitIterations
-  /// default 10.
+  /// (vtkQuadMeshSmoothing::SplitFellShort) the full resolution after all, where that is better
+  /// (WholeIsBetter). SplitIterations default 10.
   vtkSetClampMacro(CoarseToFineSplit, int, 0, 8);
   vtkGetMacro(CoarseToFineSplit, int);
   vtkSetClampMacro(SplitIterations, int, 0, 1000);

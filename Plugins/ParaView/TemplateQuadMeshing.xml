@@ -734,7 +734,8 @@
           coarse mesh cannot hold are missed. 1: off. Default 0 (automatic): 4 from a resolution
           of 32, 2 from 24, off below and with Adaptive Resolution (an automatic resolution moves
           by 2 to fit); should the split leave a fold or a surface vertex farther than Max Surface
-          Distance from the quads, the templates are laid at the full resolution instead.
+          Distance from the quads, the templates are laid at the full resolution, and kept where
+          they fold fewer quads (or as many, covering the surface).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="SplitIterations" command="SetSplitIterations"

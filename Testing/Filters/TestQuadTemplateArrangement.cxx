@@ -678,8 +678,22 @@ TEST(vtkQuadMeshSmoothing, SmoothsCoarseToFine)
     counts->GetArray(name)->SetComponent(0, 0, 1);
     judged->SetFieldData(counts);
     EXPECT_TRUE(vtkQuadMeshSmoothing::SplitFellShort(judged)) << name;
+    // The templates laid whole win with fewer folds, or as many where the split uncovered the
+    // surface; the split mesh itself (no fold, all covered) is the whole one's stand-in.
+    EXPECT_TRUE(vtkQuadMeshSmoothing::WholeIsBetter(judged, split)) << name;
+    EXPECT_FALSE(vtkQuadMeshSmoothing::WholeIsBetter(split, judged)) << name;
     counts->GetArray("CoarseToFineSplit")->SetComponent(0, 0, 1);
     EXPECT_FALSE(vtkQuadMeshSmoothing::SplitFellShort(judged)) << name;
+  }
+  {
+    // A fold both ways, the surface covered: the split stays.
+    vtkNew<vtkPolyData> folded;
+    folded->ShallowCopy(split);
+    vtkNew<vtkFieldData> counts;
+    counts->DeepCopy(fd);
+    counts->GetArray("InvertedQuads")->SetComponent(0, 0, 1);
+    folded->SetFieldData(counts);
+    EXPECT_FALSE(vtkQuadMeshSmoothing::WholeIsBetter(folded, folded));
   }
   vtkNew<vtkQuadMeshQuality> quality;
   quality->SetInputData(0, split);

@@ -536,22 +536,31 @@ int main(int argc, char* argv[])
     {
       return fail(error);
     }
-    // A split chosen here that fell short gives way to the templates laid at the full resolution.
+    // A split chosen here that fell short gives way to the templates laid at the full resolution,
+    // where those are better.
+    vtkNew<vtkPolyData> smoothed;
+    smoothed->ShallowCopy(smoothing->GetOutput());
     if (split > 1 && options.CoarseToFineSplit == 0 &&
-      vtkQuadMeshSmoothing::SplitFellShort(smoothing->GetOutput()))
+      vtkQuadMeshSmoothing::SplitFellShort(smoothed))
     {
-      std::cerr << "tqmesh: coarse to fine left a fold or a surface vertex uncovered: the "
-                   "templates at resolution "
-                << resolution << " instead\n";
+      smoothed->DeepCopy(smoothing->GetOutput()); // the next run rewrites the filter's output
       quads->SetResolution(resolution);
       smoothing->SetCoarseToFineSplit(1);
       if (!runStage(quads, "quads") || !runStage(smoothing, "smooth"))
       {
         return fail(error);
       }
+      const bool whole = vtkQuadMeshSmoothing::WholeIsBetter(smoothed, smoothing->GetOutput());
+      std::cerr << "tqmesh: coarse to fine left a fold or a surface vertex uncovered; kept "
+                << (whole ? "the templates laid at resolution " : "it, not those at resolution ")
+                << resolution << "\n";
+      if (whole)
+      {
+        smoothed->ShallowCopy(smoothing->GetOutput());
+      }
     }
     stats.addStageTime("smooth", clock.lap());
-    measure->SetInputConnection(0, smoothing->GetOutputPort());
+    measure->SetInputData(0, smoothed);
     measure->SetSurfaceData(mesh);
     measure->SetFeaturesData(features);
     if (!tqmesh::runAlgorithm(measure, error))
