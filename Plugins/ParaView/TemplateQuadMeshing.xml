@@ -385,8 +385,9 @@
         last, Corner Sweeps move the points toward square corners directly. Output: the quads
         with their points moved, every array kept, and field data SmoothingIterations (fewer than
         Number Of Iterations when converged), SmoothingMeanMove (the last cycle's mean move per
-        sweep, relative to the mean edge), CornerSweeps, RejectedMoves and CollapsedFolds (see
-        Collapse Folds).
+        sweep, relative to the mean edge), CornerSweeps, RejectedMoves, CollapsedFolds (see
+        Collapse Folds), CoarseToFineSplit, InvertedQuads and, after a split, UncoveredSamples
+        (surface vertices farther than Max Surface Distance from the quads).
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
