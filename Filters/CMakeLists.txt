@@ -15,7 +15,9 @@ set(classes
 
 vtk_module_add_module(TemplateQuadMeshing::Filters
   CLASSES ${classes}
-  SOURCES DecompositionFieldData.cxx PolyDataAdapters.cxx SMPParallelFor.cxx
-  PRIVATE_HEADERS DecompositionFieldData.h PolyDataAdapters.h SMPParallelFor.h TextTokens.h)
+  SOURCES CoarseToFineFallback.cxx DecompositionFieldData.cxx PolyDataAdapters.cxx
+    SMPParallelFor.cxx
+  PRIVATE_HEADERS CoarseToFineFallback.h DecompositionFieldData.h PolyDataAdapters.h
+    SMPParallelFor.h TextTokens.h)
 vtk_module_link(TemplateQuadMeshing::Filters PRIVATE TemplateQuadMeshingCore)
 vtk_module_compile_options(TemplateQuadMeshing::Filters PRIVATE ${TQM_WARNING_FLAGS})

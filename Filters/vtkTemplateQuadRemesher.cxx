@@ -1,6 +1,7 @@
 // vtkTemplateQuadRemesher: the stage filters chained, their errors and progress forwarded.
 #include "vtkTemplateQuadRemesher.h"
 
+#include "CoarseToFineFallback.h"
 #include "PolyDataAdapters.h"
 #include "QuadTemplates.h"
 #include "SurfaceMesh.h"
@@ -141,23 +142,16 @@ int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
   {
     return 0;
   }
-  // A split chosen here that fell short gives way to the templates laid at the full resolution,
-  // where those are better.
   vtkNew<vtkPolyData> result;
-  result->ShallowCopy(smoothing->GetOutput());
-  if (split > 1 && this->CoarseToFineSplit == 0 && vtkQuadMeshSmoothing::SplitFellShort(result))
+  if (tqm::layWholeIfSplitFellShort(
+        split > 1 && this->CoarseToFineSplit == 0,
+        resolution,
+        quads,
+        smoothing,
+        [&](vtkAlgorithm* stage) { return run(stage, 1.0); },
+        result) == tqm::SplitFallback::Failed)
   {
-    result->DeepCopy(smoothing->GetOutput()); // the next run rewrites the filter's output
-    quads->SetResolution(resolution);
-    smoothing->SetCoarseToFineSplit(1);
-    if (!run(quads, 1.0) || !run(smoothing, 1.0))
-    {
-      return 0;
-    }
-    if (vtkQuadMeshSmoothing::WholeIsBetter(result, smoothing->GetOutput()))
-    {
-      result->ShallowCopy(smoothing->GetOutput());
-    }
+    return 0;
   }
   output->ShallowCopy(result);
   output->GetFieldData()->AddArray(tqm::intValue("Resolution", resolution));

@@ -7,6 +7,7 @@
 // and optionally a JSON report and an offscreen picture. Errors are one line on stderr and exit
 // code 1; output files are written under temporary names and renamed, so a failure leaves none
 // behind.
+#include "CoarseToFineFallback.h"
 #include "MeshIO.h"
 #include "ProcessHeap.h"
 #include "Rendering.h"
@@ -536,28 +537,25 @@ int main(int argc, char* argv[])
     {
       return fail(error);
     }
-    // A split chosen here that fell short gives way to the templates laid at the full resolution,
-    // where those are better.
     vtkNew<vtkPolyData> smoothed;
-    smoothed->ShallowCopy(smoothing->GetOutput());
-    if (split > 1 && options.CoarseToFineSplit == 0 &&
-      vtkQuadMeshSmoothing::SplitFellShort(smoothed))
+    const tqm::SplitFallback fallback = tqm::layWholeIfSplitFellShort(
+      split > 1 && options.CoarseToFineSplit == 0,
+      resolution,
+      quads,
+      smoothing,
+      [&](vtkAlgorithm* stage)
+      { return runStage(stage, stage == quads.GetPointer() ? "quads" : "smooth"); },
+      smoothed);
+    if (fallback == tqm::SplitFallback::Failed)
     {
-      smoothed->DeepCopy(smoothing->GetOutput()); // the next run rewrites the filter's output
-      quads->SetResolution(resolution);
-      smoothing->SetCoarseToFineSplit(1);
-      if (!runStage(quads, "quads") || !runStage(smoothing, "smooth"))
-      {
-        return fail(error);
-      }
-      const bool whole = vtkQuadMeshSmoothing::WholeIsBetter(smoothed, smoothing->GetOutput());
+      return fail(error);
+    }
+    if (fallback != tqm::SplitFallback::NotNeeded)
+    {
       std::cerr << "tqmesh: coarse to fine left a fold or a surface vertex uncovered; kept "
-                << (whole ? "the templates laid at resolution " : "it, not those at resolution ")
+                << (fallback == tqm::SplitFallback::WholeKept ? "the templates laid at resolution "
+                                                              : "it, not those at resolution ")
                 << resolution << "\n";
-      if (whole)
-      {
-        smoothed->ShallowCopy(smoothing->GetOutput());
-      }
     }
     stats.addStageTime("smooth", clock.lap());
     measure->SetInputData(0, smoothed);
