@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <numeric>
 
 namespace tqm
 {
@@ -125,11 +126,8 @@ void collapseInvertedQuads(const std::vector<Eigen::Vector3d>& points,
   const int n = static_cast<int>(points.size());
   const int m = static_cast<int>(quads.size());
   CollapseSite site(points, quads, constraints);
-  std::vector<int> mergedInto(n);
-  for (int v = 0; v < n; ++v)
-  {
-    mergedInto[v] = v;
-  }
+  std::vector<int> mergedInto(n); // per point: itself, or the point it merges into
+  std::iota(mergedInto.begin(), mergedInto.end(), 0);
   std::vector<Eigen::Vector3d> place = points;
   std::vector<char> touched(n, 0), removed(m, 0);
   result.Collapsed = 0;
