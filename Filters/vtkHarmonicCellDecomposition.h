@@ -65,10 +65,11 @@ public:
 
   ///@{
   /**
-   * Number of right-hand sides solved together. Larger blocks are faster and use #V * BlockSize
-   * doubles. Range [1, 1024], default 16.
+   * Number of right-hand sides solved together, using #V * BlockSize doubles; 0 chooses for the
+   * factorization: 4 for the simplicial one (meshes below 50K vertices), 16 for the supernodal
+   * one, the fastest measured. Range [0, 1024], default 0.
    */
-  vtkSetClampMacro(BlockSize, int, 1, 1024);
+  vtkSetClampMacro(BlockSize, int, 0, 1024);
   vtkGetMacro(BlockSize, int);
   ///@}
 
@@ -90,7 +91,7 @@ protected:
     vtkPolyData* output) override;
 
   bool ComputeHarmonicFields = false;
-  int BlockSize = 16;
+  int BlockSize = 0;
   double LaplacianSeconds = 0.0;
   double FactorizationSeconds = 0.0;
   double SolveSeconds = 0.0;

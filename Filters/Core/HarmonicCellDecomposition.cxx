@@ -67,7 +67,7 @@ Status harmonicCellDecomposition(const SurfaceMesh& mesh,
     vertices[v] = v;
   }
   HarmonicArgmax argmax(nv, vertices);
-  const int block = std::max(1, options.BlockSize);
+  const int block = options.BlockSize > 0 ? options.BlockSize : solver.preferredBlockSize();
   Eigen::MatrixXd H;
   for (int first = 0; first < nf; first += block)
   {

@@ -30,8 +30,9 @@ struct HarmonicCellDecompositionOptions
 {
   CotangentLaplacianOptions Laplacian;
   PositiveDefiniteSolver::Backend Backend = PositiveDefiniteSolver::Backend::Automatic;
-  /// Right-hand sides per solve; bounds memory at #V * BlockSize doubles. Default: 16.
-  int BlockSize = 16;
+  /// Right-hand sides per solve, bounding memory at #V * BlockSize doubles; 0: the solver's
+  /// preferred block (PositiveDefiniteSolver::preferredBlockSize). Default: 0.
+  int BlockSize = 0;
   /// Keep every harmonic function (#V by #features) for inspection. Default: false.
   bool KeepFields = false;
 };

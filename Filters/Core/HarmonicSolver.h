@@ -50,6 +50,8 @@ public:
   int freeIndex(int v) const { return this->FreeIndex[v]; }
   int freeVertexCount() const { return static_cast<int>(this->FreeVertices.size()); }
   PositiveDefiniteSolver::Backend backend() const { return this->Solver.backend(); }
+  /// See PositiveDefiniteSolver::preferredBlockSize.
+  int preferredBlockSize() const { return this->Solver.preferredBlockSize(); }
   /// Wall-clock seconds spent by precompute() in the factorization (analysis included).
   double factorSeconds() const { return this->FactorTime; }
 

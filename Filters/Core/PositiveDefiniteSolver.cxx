@@ -147,6 +147,11 @@ Status PositiveDefiniteSolver::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& 
   return d.Eigen.info() == Eigen::Success ? Status() : Status::Error("the solve failed");
 }
 
+int PositiveDefiniteSolver::preferredBlockSize() const
+{
+  return this->Impl->Used == Backend::CholmodSupernodal ? 16 : 4;
+}
+
 const char* toString(PositiveDefiniteSolver::Backend backend)
 {
   switch (backend)

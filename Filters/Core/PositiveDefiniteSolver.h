@@ -49,6 +49,13 @@ public:
   /// The backend actually used (Automatic is resolved at factor()).
   Backend backend() const;
 
+  /// How many right-hand sides solve() takes best at once with the backend actually used: 4 for
+  /// the simplicial factors (their triangular solves step through right-hand sides four at a time,
+  /// so wider blocks only grow the working set: armadillo's 80 harmonic functions 178 -> 124 ms
+  /// from 16 to 4), 16 for the supernodal one (whose blocked solves gain with width: 288K vertices,
+  /// 4.9 -> 4.2 s from 4 to 16).
+  int preferredBlockSize() const;
+
 private:
   struct Internals;
   std::unique_ptr<Internals> Impl;

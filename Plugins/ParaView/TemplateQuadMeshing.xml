@@ -182,10 +182,12 @@
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="BlockSize" command="SetBlockSize" number_of_elements="1"
-        default_values="16" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="1" max="1024"/>
+        default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024"/>
         <Documentation>
-          Right-hand sides solved together; larger is faster and uses more memory. Default 16.
+          Right-hand sides solved together (memory: one value per vertex and right-hand side);
+          0 chooses the fastest measured for the factorization: 4 below 50K vertices (simplicial),
+          16 above (supernodal). Default 0.
         </Documentation>
       </IntVectorProperty>
       <Hints>

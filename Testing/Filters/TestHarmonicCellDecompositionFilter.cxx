@@ -223,7 +223,7 @@ TEST(vtkHarmonicCellDecomposition, PrintsEveryParameter)
   for (const char* name : { "SnapTolerance: 0.01",
          "ComputeHarmonicFields: Off",
          "ClampNegativeWeights: On",
-         "BlockSize: 16" })
+         "BlockSize: 0" })
   {
     EXPECT_NE(os.str().find(name), std::string::npos) << name;
   }

@@ -1,6 +1,7 @@
 // Stage 1 timings, each case with 80 sites placed by farthest-point sampling:
 //  - StageOne: the whole vtkHarmonicCellDecomposition on a ~25K-vertex mesh (armadillo) and a
-//    ~290K-vertex mesh (fertility, Loop-subdivided three times); the argument is the BlockSize;
+//    ~290K-vertex mesh (fertility, Loop-subdivided three times); the argument is the BlockSize (0:
+//    the solver's choice);
 //  - Backend: the core decomposition with each linear-solver backend, on both meshes;
 //  - Parts: the mesh adjacency, the feature set, the Laplacian and the topology report.
 //
@@ -120,14 +121,14 @@ BENCHMARK_CAPTURE(Parts, fertility_loop3_288K, "fertility.off", 3)
   ->Arg(3)
   ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(StageOne, armadillo_26K_80sites, "armadillo.off", 0)
+  ->Arg(0)
   ->Arg(4)
-  ->Arg(8)
   ->Arg(16)
   ->Arg(80)
   ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(StageOne, fertility_loop3_288K_80sites, "fertility.off", 3)
+  ->Arg(0)
   ->Arg(4)
-  ->Arg(8)
   ->Arg(16)
   ->Arg(80)
   ->Unit(benchmark::kMillisecond)
