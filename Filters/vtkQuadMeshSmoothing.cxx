@@ -27,8 +27,6 @@
 
 #include <Eigen/Geometry>
 
-#include <functional>
-#include <numeric>
 #include <set>
 
 vtkStandardNewMacro(vtkQuadMeshSmoothing);
@@ -101,57 +99,6 @@ void fillRefinedOutput(vtkPolyData* coarse,
   to->RemoveArray("BaseVertex");
   to->AddArray(tqm::intArray("FeatureCurve", curve));
   to->AddArray(tqm::intArray("BaseVertex", baseVertex));
-}
-
-/// Folds the moves cannot open (darts pinned by their neighbours) collapsed, and the mesh smoothed
-/// again (`smooth`), MaxCollapsePasses times at most: each time fewer folds, or none collapsible.
-/// `collapsed` counts the quads collapsed; when there are any, `last` is the mesh, its origins
-/// relative to the one given.
-tqm::Status collapseFoldsLeft(const std::vector<Eigen::Vector3d>& points,
-  const std::vector<std::array<int, 4>>& quads,
-  const std::vector<tqm::PointConstraint>& constraints,
-  const tqm::SurfaceProjection& project,
-  const std::function<tqm::Status(tqm::CollapsedQuadMesh&)>& smooth,
-  tqm::CollapsedQuadMesh& last,
-  int& collapsed)
-{
-  collapsed = 0;
-  if (tqm::invertedQuadCount(points, quads) == 0)
-  {
-    return tqm::Status();
-  }
-  last.Points = points;
-  last.Quads = quads;
-  last.Constraints = constraints;
-  last.PointOrigin.resize(points.size());
-  std::iota(last.PointOrigin.begin(), last.PointOrigin.end(), 0);
-  last.QuadOrigin.resize(quads.size());
-  std::iota(last.QuadOrigin.begin(), last.QuadOrigin.end(), 0);
-  for (int pass = 0; pass < MaxCollapsePasses && tqm::invertedQuadCount(last.Points, last.Quads);
-       ++pass)
-  {
-    tqm::CollapsedQuadMesh less;
-    tqm::collapseInvertedQuads(last.Points, last.Quads, last.Constraints, project, less);
-    if (less.Collapsed == 0)
-    {
-      break;
-    }
-    collapsed += less.Collapsed;
-    for (int& v : less.PointOrigin)
-    {
-      v = last.PointOrigin[v];
-    }
-    for (int& q : less.QuadOrigin)
-    {
-      q = last.QuadOrigin[q];
-    }
-    last = std::move(less);
-    if (const tqm::Status st = smooth(last); !st)
-    {
-      return st;
-    }
-  }
-  return tqm::Status();
 }
 
 /// The output once folds were collapsed: the mesh's points and quads, each with the arrays of the
@@ -338,11 +285,10 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
             : st;
   }
   tqm::CollapsedQuadMesh last;
-  int collapsed = 0;
   if (st && this->CollapseFolds)
   {
     options.Iterations = 0; // the passes after a collapse
-    st = collapseFoldsLeft(
+    st = tqm::collapseFoldsAndSmooth(
       k > 1 ? refined.Points : points,
       k > 1 ? refined.Quads : cells,
       k > 1 ? refined.Constraints : constraints,
@@ -352,9 +298,10 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
         tqm::QuadMeshSmoothingReport again;
         return smooth(mesh.Points, mesh.Quads, mesh.Constraints, 1.0, 0.0, again);
       },
-      last,
-      collapsed);
+      MaxCollapsePasses,
+      last);
   }
+  const int collapsed = last.Collapsed;
   if (!st)
   {
     vtkErrorMacro(<< st.message());

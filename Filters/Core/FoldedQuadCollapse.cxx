@@ -216,4 +216,56 @@ void collapseInvertedQuads(const std::vector<Eigen::Vector3d>& points,
   }
 }
 
+Status collapseFoldsAndSmooth(const std::vector<Eigen::Vector3d>& points,
+  const std::vector<std::array<int, 4>>& quads,
+  const std::vector<PointConstraint>& constraints,
+  const SurfaceProjection& project,
+  const std::function<Status(CollapsedQuadMesh&)>& smooth,
+  int passes,
+  CollapsedQuadMesh& result)
+{
+  result = CollapsedQuadMesh();
+  if (invertedQuadCount(points, quads) == 0)
+  {
+    return Status();
+  }
+  result.Points = points;
+  result.Quads = quads;
+  result.Constraints = constraints;
+  result.PointOrigin.resize(points.size());
+  std::iota(result.PointOrigin.begin(), result.PointOrigin.end(), 0);
+  result.QuadOrigin.resize(quads.size());
+  std::iota(result.QuadOrigin.begin(), result.QuadOrigin.end(), 0);
+  int collapsed = 0;
+  for (int pass = 0; pass < passes && invertedQuadCount(result.Points, result.Quads) > 0; ++pass)
+  {
+    CollapsedQuadMesh less;
+    collapseInvertedQuads(result.Points, result.Quads, result.Constraints, project, less);
+    if (less.Collapsed == 0)
+    {
+      break;
+    }
+    collapsed += less.Collapsed;
+    for (int& v : less.PointOrigin)
+    {
+      v = result.PointOrigin[v];
+    }
+    for (int& q : less.QuadOrigin)
+    {
+      q = result.QuadOrigin[q];
+    }
+    result = std::move(less);
+    result.Collapsed = collapsed;
+    if (Status st = smooth(result); !st)
+    {
+      return st;
+    }
+  }
+  if (collapsed == 0)
+  {
+    result = CollapsedQuadMesh();
+  }
+  return Status();
+}
+
 } // namespace tqm

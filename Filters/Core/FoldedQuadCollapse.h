@@ -20,6 +20,8 @@
 
 #include "QuadMeshSmoothing.h"
 
+#include <functional>
+
 namespace tqm
 {
 
@@ -48,6 +50,19 @@ void collapseInvertedQuads(const std::vector<Eigen::Vector3d>& points,
   const std::vector<std::array<int, 4>>& quads,
   const std::vector<PointConstraint>& constraints,
   const SurfaceProjection& project,
+  CollapsedQuadMesh& result);
+
+/// Stage 4's last step: collapses the inverted quads that allow it and smooths the result again
+/// (`smooth`, in place), up to `passes` times, while quads are inverted and some collapse: a
+/// collapse's smoothing may open or close other folds. When none was collapsed, `result` is left
+/// with Collapsed 0 and no mesh; else it holds the last mesh, its origins relative to the input,
+/// and Collapsed counts the quads collapsed in all passes. Fails only when `smooth` does.
+Status collapseFoldsAndSmooth(const std::vector<Eigen::Vector3d>& points,
+  const std::vector<std::array<int, 4>>& quads,
+  const std::vector<PointConstraint>& constraints,
+  const SurfaceProjection& project,
+  const std::function<Status(CollapsedQuadMesh&)>& smooth,
+  int passes,
   CollapsedQuadMesh& result);
 
 } // namespace tqm

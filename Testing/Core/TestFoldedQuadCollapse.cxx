@@ -1,6 +1,7 @@
 // Collapsing folded quads: an inverted quad of free points goes, its diagonal's ends merged; the
 // mesh stays conforming, oriented, of the same Euler characteristic, with no inverted quad; held
-// points neither move nor go, and a quad they would have to merge stays.
+// points neither move nor go, and a quad they would have to merge stays; collapsing and smoothing
+// again repeat while folds are left that collapse.
 #include "FoldedQuadCollapse.h"
 
 #include "TestMeshes.h"
@@ -120,4 +121,45 @@ TEST(FoldedQuadCollapse, KeepsHeldPointsAndQuadsThatAreNotInverted)
   EXPECT_EQ(result.Collapsed, 0);
   EXPECT_EQ(result.Quads, g.Quads);
   EXPECT_EQ(tqm::invertedQuadCount(result.Points, result.Quads), 1);
+}
+
+TEST(FoldedQuadCollapse, CollapsesAndSmoothsUntilNoFoldIsLeft)
+{
+  const DartGrid g = dartGrid();
+  int smoothed = 0;
+  const auto countSmoothing = [&](tqm::CollapsedQuadMesh& mesh)
+  {
+    ++smoothed;
+    EXPECT_EQ(mesh.Points.size(), mesh.PointOrigin.size());
+    EXPECT_EQ(mesh.Quads.size(), mesh.QuadOrigin.size());
+    return tqm::Status();
+  };
+  tqm::CollapsedQuadMesh result;
+  ASSERT_TRUE(tqm::collapseFoldsAndSmooth(
+    g.Points, g.Quads, g.Constraints, ontoPlane, countSmoothing, 3, result));
+  // One pass collapses the dart and smooths once; the next finds no fold and stops.
+  EXPECT_EQ(result.Collapsed, 1);
+  EXPECT_EQ(smoothed, 1);
+  EXPECT_EQ(result.Quads.size(), g.Quads.size() - 1);
+  EXPECT_EQ(tqm::invertedQuadCount(result.Points, result.Quads), 0);
+
+  // A smoothing that fails is the loop's failure.
+  const auto failing = [](tqm::CollapsedQuadMesh&) { return tqm::Status::Error("aborted"); };
+  EXPECT_FALSE(
+    tqm::collapseFoldsAndSmooth(g.Points, g.Quads, g.Constraints, ontoPlane, failing, 3, result));
+
+  // No pass, or nothing collapsible (an end of each diagonal held): no mesh, no smoothing.
+  smoothed = 0;
+  ASSERT_TRUE(tqm::collapseFoldsAndSmooth(
+    g.Points, g.Quads, g.Constraints, ontoPlane, countSmoothing, 0, result));
+  EXPECT_EQ(result.Collapsed, 0);
+  EXPECT_TRUE(result.Quads.empty());
+  DartGrid held = g;
+  held.Constraints[6].Kind = tqm::PointConstraint::Fixed;
+  held.Constraints[7].Kind = 0;
+  ASSERT_TRUE(tqm::collapseFoldsAndSmooth(
+    held.Points, held.Quads, held.Constraints, ontoPlane, countSmoothing, 3, result));
+  EXPECT_EQ(result.Collapsed, 0);
+  EXPECT_TRUE(result.Points.empty());
+  EXPECT_EQ(smoothed, 0);
 }
