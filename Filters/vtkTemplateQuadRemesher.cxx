@@ -72,8 +72,11 @@ int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
   {
     span.Start = span.End;
     span.End = done;
-    stage->AddObserver(vtkCommand::ErrorEvent, onError);
-    stage->AddObserver(vtkCommand::ProgressEvent, onProgress);
+    if (!stage->HasObserver(vtkCommand::ErrorEvent, onError)) // a fallback runs stages again
+    {
+      stage->AddObserver(vtkCommand::ErrorEvent, onError);
+      stage->AddObserver(vtkCommand::ProgressEvent, onProgress);
+    }
     if (stage->GetExecutive()->Update() == 1 && error.empty())
     {
       this->UpdateProgress(done);
