@@ -50,17 +50,19 @@ public:
     }
   }
 
-  /// Whether quad q's diagonal from its corner c may be collapsed.
-  bool allows(int q, int c) const
+  /// Whether quad q's diagonal from its corner c may be collapsed, and if so which of its ends
+  /// stays (`kept`; the other merges into it): either when both are free, the held one else.
+  bool allows(int q, int c, int& kept) const
   {
     const auto& quad = this->Quads[q];
     const int a = quad[c], b = quad[(c + 1) % 4], e = quad[(c + 2) % 4], d = quad[(c + 3) % 4];
-    if (!this->interiorFree(a) || !this->interiorFree(e) || this->Neighbors[b].size() < 4 ||
-      this->Neighbors[d].size() < 4 ||
+    if (!this->interior(a) || !this->interior(e) || (this->held(a) && this->held(e)) ||
+      this->Neighbors[b].size() < 4 || this->Neighbors[d].size() < 4 ||
       std::binary_search(this->Neighbors[a].begin(), this->Neighbors[a].end(), e))
     {
       return false;
     }
+    kept = this->held(e) ? e : a;
     const auto sharing = std::count_if(this->Around[a].begin(),
       this->Around[a].end(),
       [&](int r)
@@ -102,12 +104,10 @@ public:
   const std::vector<int>& around(int v) const { return this->Around[v]; }
 
 private:
-  /// A free point every edge of which has a quad on both sides.
-  bool interiorFree(int v) const
-  {
-    return this->Constraints[v].Kind == PointConstraint::Free &&
-      this->Around[v].size() == this->Neighbors[v].size();
-  }
+  /// A point every edge of which has a quad on both sides.
+  bool interior(int v) const { return this->Around[v].size() == this->Neighbors[v].size(); }
+  /// A site or a curve point: it may not move.
+  bool held(int v) const { return this->Constraints[v].Kind != PointConstraint::Free; }
 
   const std::vector<Eigen::Vector3d>& Points;
   const std::vector<std::array<int, 4>>& Quads;
@@ -140,34 +140,41 @@ void collapseInvertedQuads(const std::vector<Eigen::Vector3d>& points,
       continue;
     }
     double best = -std::numeric_limits<double>::infinity();
-    int bestCorner = -1;
+    int bestKept = -1, bestGone = -1;
     Eigen::Vector3d bestPlace;
     for (int c = 0; c < 2; ++c)
     {
-      if (!site.allows(q, c))
+      int kept = -1;
+      if (!site.allows(q, c, kept))
       {
         continue;
       }
-      const int a = quad[c], e = quad[c + 2];
-      int face = -1;
-      Eigen::Vector3d normal;
-      const Eigen::Vector3d middle = project(0.5 * (points[a] + points[e]), face, normal);
-      for (const Eigen::Vector3d& candidate : { points[a], points[e], middle })
+      const int gone = kept == quad[c] ? quad[c + 2] : quad[c];
+      std::vector<Eigen::Vector3d> candidates{ points[kept] };
+      if (constraints[kept].Kind == PointConstraint::Free)
       {
-        const double worst = site.worstAfter(q, a, e, candidate);
+        int face = -1;
+        Eigen::Vector3d normal;
+        candidates.push_back(points[gone]);
+        candidates.push_back(project(0.5 * (points[kept] + points[gone]), face, normal));
+      }
+      for (const Eigen::Vector3d& candidate : candidates)
+      {
+        const double worst = site.worstAfter(q, kept, gone, candidate);
         if (worst > best)
         {
           best = worst;
-          bestCorner = c;
+          bestKept = kept;
+          bestGone = gone;
           bestPlace = candidate;
         }
       }
     }
-    if (bestCorner < 0)
+    if (bestKept < 0)
     {
       continue;
     }
-    const int a = quad[bestCorner], e = quad[bestCorner + 2];
+    const int a = bestKept, e = bestGone;
     mergedInto[e] = a;
     place[a] = bestPlace;
     removed[q] = 1;
@@ -225,7 +232,8 @@ Status collapseFoldsAndSmooth(const std::vector<Eigen::Vector3d>& points,
   CollapsedQuadMesh& result)
 {
   result = CollapsedQuadMesh();
-  if (invertedQuadCount(points, quads) == 0)
+  int folds = invertedQuadCount(points, quads);
+  if (folds == 0)
   {
     return Status();
   }
@@ -237,7 +245,7 @@ Status collapseFoldsAndSmooth(const std::vector<Eigen::Vector3d>& points,
   result.QuadOrigin.resize(quads.size());
   std::iota(result.QuadOrigin.begin(), result.QuadOrigin.end(), 0);
   int collapsed = 0;
-  for (int pass = 0; pass < passes && invertedQuadCount(result.Points, result.Quads) > 0; ++pass)
+  for (int pass = 0; pass < passes && folds > 0; ++pass)
   {
     CollapsedQuadMesh less;
     collapseInvertedQuads(result.Points, result.Quads, result.Constraints, project, less);
@@ -245,7 +253,6 @@ Status collapseFoldsAndSmooth(const std::vector<Eigen::Vector3d>& points,
     {
       break;
     }
-    collapsed += less.Collapsed;
     for (int& v : less.PointOrigin)
     {
       v = result.PointOrigin[v];
@@ -254,12 +261,21 @@ Status collapseFoldsAndSmooth(const std::vector<Eigen::Vector3d>& points,
     {
       q = result.QuadOrigin[q];
     }
-    result = std::move(less);
-    result.Collapsed = collapsed;
-    if (Status st = smooth(result); !st)
+    if (Status st = smooth(less); !st)
     {
       return st;
     }
+    // A pass is kept only when it leaves fewer folds: a merged point held where it was may fold
+    // the quads it takes over, and smoothing may not open them.
+    const int left = invertedQuadCount(less.Points, less.Quads);
+    if (left >= folds)
+    {
+      break;
+    }
+    folds = left;
+    collapsed += less.Collapsed;
+    result = std::move(less);
+    result.Collapsed = collapsed;
   }
   if (collapsed == 0)
   {

@@ -9,12 +9,14 @@
 // oriented as before; b and d each lose an edge, the merged point has the edges of both.
 //
 // A diagonal is collapsed only where that keeps the mesh manifold and every feature: both ends
-// free (no site, curve or boundary point moves or goes), no quad but this one and no edge joining
-// them, b and d their only common neighbours, and b and d keeping three edges or more (else they
-// would be doublets). Of the diagonals and the merged point's places (either end, or their
-// midpoint on the surface), the one whose quads' worst corner is best is taken. Quads are
-// collapsed in order of their indices, and none touching the quads around an earlier collapse of
-// the same call, so the result depends on nothing else.
+// interior (no boundary point goes), at most one of them held (a site or a curve point), no quad
+// but this one and no edge joining them, b and d their only common neighbours, and b and d
+// keeping three edges or more (else they would be doublets). A held end stays where it is, with
+// its constraint, and the free end merges into it (a fold beside a crease: rocker-arm-sharp40 at
+// resolution 32); between two free ends, of the diagonals and the merged point's places (either
+// end, or their midpoint on the surface), the one whose quads' worst corner is best is taken.
+// Quads are collapsed in order of their indices, and none touching the quads around an earlier
+// collapse of the same call, so the result depends on nothing else.
 #ifndef tqm_FoldedQuadCollapse_h
 #define tqm_FoldedQuadCollapse_h
 
@@ -30,8 +32,8 @@ struct CollapsedQuadMesh
   std::vector<Eigen::Vector3d> Points;
   std::vector<std::array<int, 4>> Quads; ///< oriented as the input's
   std::vector<PointConstraint> Constraints;
-  /// Per point: the input point it is (a merged point: the diagonal's first end, a); per quad:
-  /// the input quad it is.
+  /// Per point: the input point it is (a merged point: the end kept, the held one, else the
+  /// diagonal's first, a); per quad: the input quad it is.
   std::vector<int> PointOrigin, QuadOrigin;
   int Collapsed = 0; ///< quads collapsed
 };
@@ -53,10 +55,11 @@ void collapseInvertedQuads(const std::vector<Eigen::Vector3d>& points,
   CollapsedQuadMesh& result);
 
 /// Stage 4's last step: collapses the inverted quads that allow it and smooths the result again
-/// (`smooth`, in place), up to `passes` times, while quads are inverted and some collapse: a
-/// collapse's smoothing may open or close other folds. When none was collapsed, `result` is left
-/// with Collapsed 0 and no mesh; else it holds the last mesh, its origins relative to the input,
-/// and Collapsed counts the quads collapsed in all passes. Fails only when `smooth` does.
+/// (`smooth`, in place), up to `passes` times, while quads are inverted and some collapse, keeping
+/// a pass only when it leaves fewer inverted quads than before it (else stopping): a collapse's
+/// smoothing may open or close other folds. When no pass was kept, `result` is left with
+/// Collapsed 0 and no mesh; else it holds the last mesh kept, its origins relative to the input,
+/// and Collapsed counts the quads collapsed in the passes kept. Fails only when `smooth` does.
 Status collapseFoldsAndSmooth(const std::vector<Eigen::Vector3d>& points,
   const std::vector<std::array<int, 4>>& quads,
   const std::vector<PointConstraint>& constraints,

@@ -1,7 +1,7 @@
 // Collapsing folded quads: an inverted quad of free points goes, its diagonal's ends merged; the
 // mesh stays conforming, oriented, of the same Euler characteristic, with no inverted quad; held
-// points neither move nor go, and a quad they would have to merge stays; collapsing and smoothing
-// again repeat while folds are left that collapse.
+// points neither move nor go (a free end merges into a held one), a quad whose diagonals join held
+// points stays; collapsing and smoothing again repeat while folds are left that collapse.
 #include "FoldedQuadCollapse.h"
 
 #include "TestMeshes.h"
@@ -113,10 +113,48 @@ TEST(FoldedQuadCollapse, KeepsHeldPointsAndQuadsThatAreNotInverted)
   EXPECT_EQ(result.Collapsed, 0);
   EXPECT_EQ(result.Points, g.Points);
   EXPECT_EQ(result.Quads, g.Quads);
-  // The dart again, one end of each diagonal held (a site, a curve point): it stays.
+  // The dart again, one end of each diagonal held (a site, a curve point): the free end merges
+  // into the held one, which stays where it was, with its constraint.
   g.Points = folded;
   g.Constraints[6].Kind = tqm::PointConstraint::Fixed; // (1, 1)
   g.Constraints[7].Kind = 0;                           // (2, 1), on curve 0
+  tqm::collapseInvertedQuads(g.Points, g.Quads, g.Constraints, ontoPlane, result);
+  ASSERT_EQ(result.Collapsed, 1);
+  bool oriented = false;
+  EXPECT_EQ(tqm::test::quadMeshEulerCharacteristic(
+              static_cast<int>(result.Points.size()), result.Quads, oriented),
+    1);
+  EXPECT_TRUE(oriented);
+  for (int held : { 6, 7 })
+  {
+    const auto it = std::find(result.PointOrigin.begin(), result.PointOrigin.end(), held);
+    ASSERT_NE(it, result.PointOrigin.end()) << "point " << held << " went";
+    const size_t v = static_cast<size_t>(it - result.PointOrigin.begin());
+    EXPECT_EQ(result.Points[v], g.Points[held]);
+    EXPECT_EQ(result.Constraints[v].Kind, g.Constraints[held].Kind);
+  }
+  const bool elevenGone =
+    std::find(result.PointOrigin.begin(), result.PointOrigin.end(), 11) == result.PointOrigin.end();
+  const bool twelveGone =
+    std::find(result.PointOrigin.begin(), result.PointOrigin.end(), 12) == result.PointOrigin.end();
+  EXPECT_NE(elevenGone, twelveGone); // one free end merged
+  // Held there, the merged point leaves two quads flat at it (smoothing would open them): no
+  // better than the fold, so collapsing and smoothing keep nothing.
+  EXPECT_EQ(tqm::invertedQuadCount(result.Points, result.Quads), 2);
+  tqm::CollapsedQuadMesh kept;
+  ASSERT_TRUE(tqm::collapseFoldsAndSmooth(
+    g.Points,
+    g.Quads,
+    g.Constraints,
+    ontoPlane,
+    [](tqm::CollapsedQuadMesh&) { return tqm::Status(); },
+    3,
+    kept));
+  EXPECT_EQ(kept.Collapsed, 0);
+  EXPECT_TRUE(kept.Points.empty());
+  // Both ends of each diagonal held: it stays.
+  g.Constraints[12].Kind = tqm::PointConstraint::Fixed; // (2, 2), moved
+  g.Constraints[11].Kind = 0;                           // (1, 2)
   tqm::collapseInvertedQuads(g.Points, g.Quads, g.Constraints, ontoPlane, result);
   EXPECT_EQ(result.Collapsed, 0);
   EXPECT_EQ(result.Quads, g.Quads);
@@ -156,7 +194,9 @@ TEST(FoldedQuadCollapse, CollapsesAndSmoothsUntilNoFoldIsLeft)
   EXPECT_TRUE(result.Quads.empty());
   DartGrid held = g;
   held.Constraints[6].Kind = tqm::PointConstraint::Fixed;
+  held.Constraints[12].Kind = tqm::PointConstraint::Fixed;
   held.Constraints[7].Kind = 0;
+  held.Constraints[11].Kind = 0;
   ASSERT_TRUE(tqm::collapseFoldsAndSmooth(
     held.Points, held.Quads, held.Constraints, ontoPlane, countSmoothing, 3, result));
   EXPECT_EQ(result.Collapsed, 0);
