@@ -23,9 +23,9 @@
  * quad still below the Jacobian floor (FoldRepairSweeps). Iterations stop early once the points'
  * mean move per sweep over a cycle of SolveInterval sweeps falls below ConvergenceTolerance times
  * the mean edge length. Last, CornerSweeps corner sweeps move the points of valid quads toward
- * square corners directly. See tqm::smoothQuadMesh. A fold that no move opens (a dart of free
- * points pinned by their neighbours) is collapsed along a diagonal, its ends merged, and the mesh
- * smoothed again without averaging sweeps (CollapseFolds; see tqm::collapseInvertedQuads).
+ * square corners directly. See tqm::smoothQuadMesh. A fold that no move opens (a dart of points
+ * pinned by their neighbours) is collapsed along a diagonal, its ends merged, and the mesh
+ * smoothed again without averaging sweeps (CollapseFolds; see tqm::collapseFoldsAndSmooth).
  *
  * Output: the quad mesh with its points moved, every array kept (or, with CoarseToFineSplit, the
  * split mesh with the arrays carried over). Field data "SmoothingIterations" (the sweeps done:
@@ -177,12 +177,14 @@ public:
   ///@}
 
   ///@{
-  /// Collapse the folds the smoothing leaves where a diagonal of free points allows it (both ends
-  /// free interior points, the mesh staying manifold and its other two corners keeping three
-  /// edges or more), then smooth again without averaging sweeps, three times at most: an all-quad
-  /// mesh of the same Euler characteristic, one point and one quad fewer per collapse, and three
-  /// extraordinary points more. Fandisk turned by 25 degrees kept one inverted quad without it,
-  /// camelhead Loop-subdivided twice with 80 sites two; none with it. Default on.
+  /// Collapse the folds the smoothing leaves where a diagonal allows it (both ends interior, at
+  /// most one held: a free end merges into a site or curve point, which stays; the mesh staying
+  /// manifold and its other two corners keeping three edges or more), then smooth again without
+  /// averaging sweeps, three times at most, each pass kept only if it leaves fewer folds: an
+  /// all-quad mesh of the same Euler characteristic, one point and one quad fewer per collapse,
+  /// and three extraordinary points more. Fandisk turned by 25 degrees kept one inverted quad
+  /// without it, camelhead Loop-subdivided twice with 80 sites two, rocker-arm-sharp40 at
+  /// resolution 24 one (beside a crease); none with it. Default on.
   vtkSetMacro(CollapseFolds, bool);
   vtkGetMacro(CollapseFolds, bool);
   vtkBooleanMacro(CollapseFolds, bool);
@@ -204,9 +206,7 @@ public:
   static bool SplitFellShort(vtkPolyData* output);
 
   /// Whether `whole`, the templates laid at the full resolution, is better than `split`, a split
-  /// that fell short: fewer inverted quads, or as many and `split` uncovered the surface. (On
-  /// rocker-arm-sharp at resolution 32, split by 4, both keep one fold the collapse cannot take,
-  /// at 1.79 and 3.36 degrees: the split stays.)
+  /// that fell short: fewer inverted quads, or as many and `split` uncovered the surface.
   static bool WholeIsBetter(vtkPolyData* split, vtkPolyData* whole);
 
   /// The input surface (port 1) and the features (port 2).

@@ -536,10 +536,12 @@
         number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>
-          Collapse the folds no smoothing move opens (a dart of free points pinned by the quads
-          around it) along a diagonal whose two ends are free interior points, merging them, and
-          smooth again without averaging sweeps, three times at most: one point and one quad
-          fewer per collapse, three extraordinary points more, the Euler characteristic kept.
+          Collapse the folds no smoothing move opens (a dart of points pinned by the quads around
+          it) along a diagonal whose ends are interior points, merging them (a free end into a
+          site or curve point, which stays; never two of those), and smooth again without
+          averaging sweeps, three times at most, a pass kept only if it leaves fewer folds: one
+          point and one quad fewer per collapse, three extraordinary points more, the Euler
+          characteristic kept.
           The count is in field data CollapsedFolds. Default on; off leaves such folds.
         </Documentation>
       </IntVectorProperty>
@@ -752,8 +754,8 @@
         number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>
-          Stage 4: collapse the folds no smoothing move opens, merging the free ends of a
-          diagonal (see Quad Mesh Smoothing). Default on.
+          Stage 4: collapse the folds no smoothing move opens, merging the ends of a diagonal
+          (see Quad Mesh Smoothing). Default on.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="ConvergenceTolerance" command="SetConvergenceTolerance"
