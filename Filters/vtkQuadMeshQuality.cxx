@@ -119,13 +119,16 @@ int vtkQuadMeshQuality::RequestData(vtkInformation*,
     quadMeasure(quads, &vtkMeshQuality::SetQuadQualityMeasureToMinAngle, "MinAngle");
   vtkSmartPointer<vtkDataArray> maxAngle =
     quadMeasure(quads, &vtkMeshQuality::SetQuadQualityMeasureToMaxAngle, "MaxAngle");
+  vtkSmartPointer<vtkDataArray> edgeRatio =
+    quadMeasure(quads, &vtkMeshQuality::SetQuadQualityMeasureToEdgeRatio, "EdgeRatio");
   output->GetCellData()->AddArray(jacobian);
   output->GetCellData()->AddArray(minAngle);
   output->GetCellData()->AddArray(maxAngle);
+  output->GetCellData()->AddArray(edgeRatio);
   output->GetPointData()->AddArray(tqm::intArray("Valence", s.Valence));
 
-  double jMin = 1.0, jSum = 0.0, aMin = 360.0, aMax = 0.0;
-  int below03 = 0, below0 = 0;
+  double jMin = 1.0, jSum = 0.0, aMin = 360.0, aMax = 0.0, rMax = 1.0;
+  int below03 = 0, below0 = 0, above10 = 0;
   for (vtkIdType c = 0; c < jacobian->GetNumberOfTuples(); ++c)
   {
     const double j = jacobian->GetComponent(c, 0);
@@ -135,6 +138,10 @@ int vtkQuadMeshQuality::RequestData(vtkInformation*,
     below0 += j < 0.0;
     aMin = std::min(aMin, minAngle->GetComponent(c, 0));
     aMax = std::max(aMax, maxAngle->GetComponent(c, 0));
+    // Corners cannot tell a strip from a square: a quad's longest side over its shortest can.
+    const double r = edgeRatio->GetComponent(c, 0);
+    rMax = std::max(rMax, r);
+    above10 += r > 10.0;
   }
   vtkFieldData* fd = output->GetFieldData();
   const double count = std::max<vtkIdType>(1, jacobian->GetNumberOfTuples());
@@ -144,6 +151,8 @@ int vtkQuadMeshQuality::RequestData(vtkInformation*,
   fd->AddArray(tqm::intValue("ScaledJacobianBelow0", below0));
   fd->AddArray(tqm::doubleValue("MinCornerAngle", aMin));
   fd->AddArray(tqm::doubleValue("MaxCornerAngle", aMax));
+  fd->AddArray(tqm::doubleValue("MaxEdgeRatio", rMax));
+  fd->AddArray(tqm::intValue("EdgeRatioAbove10", above10));
   fd->AddArray(tqm::doubleValue("MeanCornerDeviation", s.MeanCornerDeviation));
   fd->AddArray(tqm::doubleValue("P95CornerDeviation", s.P95CornerDeviation));
   fd->AddArray(tqm::doubleValue("MaxCornerDeviation", s.MaxCornerDeviation));

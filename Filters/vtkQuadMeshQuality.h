@@ -7,14 +7,16 @@
  * surface, for the two-sided Hausdorff distance. Input 2 (optional, with input 1): the features,
  * for the alignment error of the quad points marked on curves (point data "FeatureCurve").
  *
- * Output: the quad mesh with cell data "ScaledJacobian", "MinAngle", "MaxAngle" (degrees) and
- * point data "Valence" (edges at the point); field data "MinScaledJacobian", "MeanScaledJacobian",
- * "ScaledJacobianBelow03", "ScaledJacobianBelow0" (quad counts), "MinCornerAngle",
- * "MaxCornerAngle", "MeanCornerDeviation", "P95CornerDeviation", "MaxCornerDeviation" (degrees from
- * 90), "ExtraordinaryVertexCount" (interior valence other than 4), "IrregularBoundaryVertexCount"
- * (boundary valence other than 3), "ValenceHistogram" (tuples of valence and count), and with the
- * surface "RelativeHausdorffDistance" and "RelativeFeatureAlignmentError" (fractions of the
- * surface's bounding-box diagonal).
+ * Output: the quad mesh with cell data "ScaledJacobian", "MinAngle", "MaxAngle" (degrees),
+ * "EdgeRatio" (longest side over shortest) and point data "Valence" (edges at the point); field
+ * data "MinScaledJacobian", "MeanScaledJacobian", "ScaledJacobianBelow03", "ScaledJacobianBelow0"
+ * (quad counts), "MinCornerAngle", "MaxCornerAngle", "MaxEdgeRatio", "EdgeRatioAbove10" (quads
+ * longer than ten times their width, which no corner measure sees), "MeanCornerDeviation",
+ * "P95CornerDeviation", "MaxCornerDeviation" (degrees from 90), "ExtraordinaryVertexCount"
+ * (interior valence other than 4), "IrregularBoundaryVertexCount" (boundary valence other than 3),
+ * "ValenceHistogram" (tuples of valence and count), and with the surface
+ * "RelativeHausdorffDistance" and "RelativeFeatureAlignmentError" (fractions of the surface's
+ * bounding-box diagonal).
  */
 #ifndef vtkQuadMeshQuality_h
 #define vtkQuadMeshQuality_h

@@ -242,6 +242,7 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   options.FoldRepairSweeps = this->FoldRepairSweeps;
   options.PoorQuadJacobian = this->PoorQuadJacobian;
   options.JacobianFloor = this->JacobianFloor;
+  options.MinEdgeRatio = this->MinEdgeRatio;
   options.Parallel = tqm::smpParallelFor();
   const std::vector<Eigen::Vector3d> samples = mesh.vertexPositions();
   // Coarse to fine: the input's points take about 1 / k^2 of the work (they are that share of
@@ -391,6 +392,7 @@ void vtkQuadMeshSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FoldRepairSweeps: " << this->FoldRepairSweeps << "\n";
   os << indent << "PoorQuadJacobian: " << this->PoorQuadJacobian << "\n";
   os << indent << "JacobianFloor: " << this->JacobianFloor << "\n";
+  os << indent << "MinEdgeRatio: " << this->MinEdgeRatio << "\n";
   os << indent << "CoarseToFineSplit: " << this->CoarseToFineSplit << "\n";
   os << indent << "SplitIterations: " << this->SplitIterations << "\n";
   os << indent << "CollapseFolds: " << this->CollapseFolds << "\n";

@@ -144,6 +144,18 @@ public:
   ///@}
 
   ///@{
+  /// No averaging move or corner step may bring a quad's shortest side below this fraction of its
+  /// longest, unless the quad is below it already (then the move may not make it thinner): the
+  /// corner measures cannot see a quad squeezed into a strip, which has square corners, and
+  /// without it the corner sweeps squeezed rows of quads together (fandisk: 546 of 3500 quads
+  /// thinner than 1:100, 1010 than 1:10; with it 6 and 354, 6.16 -> 8.54 degrees from square on
+  /// average). See tqm::QuadMeshSmoothingOptions::MinEdgeRatio. Range [0, 0.99], default 0.1 (0:
+  /// no limit).
+  vtkSetClampMacro(MinEdgeRatio, double, 0.0, 0.99);
+  vtkGetMacro(MinEdgeRatio, double);
+  ///@}
+
+  ///@{
   /// Each quad's pull toward its rectangle is weighted by (mean quad area / its area) to this
   /// power, within [1/4, 4]: the pull grows with a quad's area, and without the weight the
   /// smoothing gives up small quads' shapes (narrow patches, around extraordinary points) for
@@ -234,6 +246,7 @@ protected:
   int FoldRepairSweeps = 100;
   double PoorQuadJacobian = 0.5;
   double JacobianFloor = 0.02;
+  double MinEdgeRatio = 0.1;
   int CoarseToFineSplit = 1;
   int SplitIterations = 10;
   bool CollapseFolds = true;

@@ -139,6 +139,7 @@ int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
   smoothing->SetConvergenceTolerance(this->ConvergenceTolerance);
   smoothing->SetRelaxationFactor(this->RelaxationFactor);
   smoothing->SetRectangleWeight(this->RectangleWeight);
+  smoothing->SetMinEdgeRatio(this->MinEdgeRatio);
   smoothing->SetCornerSweeps(this->CornerSweeps);
   smoothing->SetMaxSurfaceDistance(this->MaxSurfaceDistance);
   if (!run(smoothing, 1.0))
@@ -185,6 +186,7 @@ void vtkTemplateQuadRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
   os << indent << "RelaxationFactor: " << this->RelaxationFactor << "\n";
   os << indent << "RectangleWeight: " << this->RectangleWeight << "\n";
+  os << indent << "MinEdgeRatio: " << this->MinEdgeRatio << "\n";
   os << indent << "CornerSweeps: " << this->CornerSweeps << "\n";
   os << indent << "MaxSurfaceDistance: " << this->MaxSurfaceDistance << "\n";
 }

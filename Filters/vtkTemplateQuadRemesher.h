@@ -91,6 +91,9 @@ public:
   vtkGetMacro(RelaxationFactor, double);
   vtkSetClampMacro(RectangleWeight, double, 0.0, 1.0);
   vtkGetMacro(RectangleWeight, double);
+  /// Stage 4's least side ratio of a quad (see vtkQuadMeshSmoothing). Default 0.1.
+  vtkSetClampMacro(MinEdgeRatio, double, 0.0, 0.99);
+  vtkGetMacro(MinEdgeRatio, double);
   /// Stage 4's corner sweeps after the averaging (see vtkQuadMeshSmoothing). Default 20.
   vtkSetClampMacro(CornerSweeps, int, 0, 1000);
   vtkGetMacro(CornerSweeps, int);
@@ -130,6 +133,7 @@ protected:
   double ConvergenceTolerance = 0.0075;
   double RelaxationFactor = 1.0;
   double RectangleWeight = 0.95;
+  double MinEdgeRatio = 0.1;
   int CornerSweeps = 20;
   bool CollapseFolds = true;
   double MaxSurfaceDistance = 0.01;

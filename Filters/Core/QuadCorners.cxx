@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <limits>
 
 namespace tqm
 {
@@ -71,6 +72,18 @@ double ownWorstCorner(const std::vector<Eigen::Vector3d>& points,
 double ownWorstCorner(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& quad)
 {
   return ownWorstCorner(points, quad, quadVectorArea(points, quad));
+}
+
+double edgeRatio(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& quad)
+{
+  double shortest = std::numeric_limits<double>::infinity(), longest = 0.0;
+  for (int c = 0; c < 4; ++c)
+  {
+    const double length = (points[quad[(c + 1) % 4]] - points[quad[c]]).norm();
+    shortest = std::min(shortest, length);
+    longest = std::max(longest, length);
+  }
+  return longest > 0.0 ? shortest / longest : 0.0;
 }
 
 } // namespace tqm

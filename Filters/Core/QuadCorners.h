@@ -36,6 +36,11 @@ double ownWorstCorner(const std::vector<Eigen::Vector3d>& points,
   const Eigen::Vector3d& own);
 double ownWorstCorner(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& quad);
 
+/// The quad's shortest side over its longest, in [0, 1] (0 when every side has no length): how
+/// far it is from collapsing into a strip, which no corner measure sees (a thin rectangle has
+/// square corners).
+double edgeRatio(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& quad);
+
 } // namespace tqm
 
 #endif

@@ -30,6 +30,11 @@ constexpr double NearlyFolded = 0.05;
 /// Quads whose worst corner's scaled Jacobian is at most this are poor: a curve point of a poor
 /// quad averages its neighbours alone, and the corner sweeps bring no quad below it.
 constexpr double PoorCorner = 0.3;
+/// Points whose quads all have a worst corner at or above this are held to MinEdgeRatio; a
+/// poorer quad's corners come first (at JacobianFloor, 0.02, fandisk turned by 70 degrees kept a
+/// fold and a sample 1.11 % of the diagonal away; at 0.3 fandisk kept 91 quads thinner than 1:100
+/// rather than 25).
+constexpr double EdgeRatioHeldFrom = 0.1;
 
 constexpr double RightAngle = 1.57079632679489661923;
 
@@ -1426,8 +1431,8 @@ private:
 
   /// Moves point v toward `target` (Relaxation of the way, else half of that, up to four times)
   /// unless that folds a quad around it, brings one below `floor` (JacobianFloor if none; or
-  /// lower, where it is below already), uncovers the surface or is not `better`; the length moved,
-  /// or -1 when it stays.
+  /// lower, where it is below already) or below MinEdgeRatio (likewise), uncovers the surface or
+  /// is not `better`; the length moved, or -1 when it stays.
   double moveToward(int v,
     const Eigen::Vector3d& target,
     std::vector<double>& after,
@@ -1443,7 +1448,20 @@ private:
     {
       this->measure(around[k]);
     }
-    after.resize(m);
+    // after[k]: quad k's worst corner after the move; after[m + k]: the least edge ratio it may
+    // have then (MinEdgeRatio, or its own before the move if lower). None for a point pulled
+    // toward an uncovered sample (covering the surface comes first: fandisk turned by 10 degrees
+    // was left 1.19 % of the diagonal from it) or of a poor quad (see EdgeRatioHeldFrom).
+    after.resize(2 * m);
+    const bool poor = std::any_of(around.begin(),
+      around.end(),
+      [&](int q) { return !(this->QuadWorst[q] >= EdgeRatioHeldFrom); });
+    const double ratioFloor =
+      this->Coverage.pull(v).isZero() && !poor ? this->Options.MinEdgeRatio : 0.0;
+    for (int k = 0; k < m; ++k)
+    {
+      after[m + k] = std::min(ratioFloor, edgeRatio(this->Points, this->Quads[around[k]]));
+    }
     const Eigen::Vector3d old = this->Points[v], oldNormal = this->PointNormal[v];
     const int oldFace = this->PointFace[v];
     double step = this->Options.Relaxation;
@@ -1460,6 +1478,7 @@ private:
           ? (after[k] >= lowest || after[k] >= this->QuadWorst[q])
           : (after[k] >= this->QuadWorst[q] &&
               !brokenBy(this->Points, this->Quads[q], this->QuadMeasured[q] == Measured::Valid));
+        accepted = accepted && edgeRatio(this->Points, this->Quads[q]) >= after[m + k];
       }
       if (accepted && (!better || better()) && this->Coverage.kept(this->Points, v, old))
       {
@@ -1542,6 +1561,10 @@ Status smoothQuadMesh(std::vector<Eigen::Vector3d>& points,
   if (!(options.SolveTolerance > 0.0 && options.SolveTolerance < 1.0))
   {
     return Status::Error("the solve tolerance must be in (0, 1)");
+  }
+  if (!(options.MinEdgeRatio >= 0.0 && options.MinEdgeRatio < 1.0))
+  {
+    return Status::Error("the least edge ratio must be in [0, 1)");
   }
   for (const PointConstraint& c : constraints)
   {

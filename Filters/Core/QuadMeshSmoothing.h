@@ -142,6 +142,20 @@ struct QuadMeshSmoothingOptions
   /// left one of stage 3's folds on fandisk (neighbours could no longer make room), 0.01 and 0.03
   /// kept fandisk at 15.4 and 14.5.
   double JacobianFloor = 0.02;
+  /// An averaging move or a corner step may not bring a quad's shortest side below this fraction
+  /// of its longest, unless the quad is below it already (then the move may not make it worse), in
+  /// [0, 1). The corner measures cannot see a quad squeezed into a strip (a thin rectangle has
+  /// square corners), and without it the corner sweeps squeezed rows of quads together where that
+  /// squared corners: quads thinner than 1:100, none from stage 3, fandisk 546 of 3500,
+  /// mech-holes-shark 279, rocker-arm 396 and 206, armadillo 593, every shared case some (the dark
+  /// bands of a picture); thinner than 1:10, fandisk 1010 (stage 3: 208), armadillo 1260. 0.1 left
+  /// 0-6 below 1:100 and fandisk 354, armadillo 56 below 1:10; the mean corner deviation rose on
+  /// the CAD models (fandisk 6.16 -> 8.54 degrees, mech-holes-shark 7.38 -> 9.02, rocker-arm-sharp
+  /// 5.79 -> 6.02: what their strips had bought) and by 0.1 at most on the others. 0.05 left
+  /// fandisk 1025 and armadillo 1150 quads below 1:10 (6.86 and 3.72 degrees), 0.2 and 0.3 held
+  /// the averaging back (fandisk 14.2, 17.3), the corner sweeps alone held at 0.1 kept the
+  /// averaging's strips (fandisk 75 below 1:100). 0: no limit.
+  double MinEdgeRatio = 0.1;
   /// A move may not leave a surface sample farther than this (absolute length) from the quads
   /// around the moved point, nor farther than it was if it already is; 0 lets the mesh go
   /// anywhere.

@@ -554,6 +554,16 @@
           squeezed into a sliver. Default 0.02; 0 refuses folds only.
         </Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinEdgeRatio" command="SetMinEdgeRatio"
+        number_of_elements="1" default_values="0.1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="0.99"/>
+        <Documentation>
+          No averaging move or corner step may bring a quad's shortest side below this fraction
+          of its longest, unless the quad is below it already (then it may not get thinner):
+          corner angles cannot see a quad squeezed into a strip, and without it the corner sweeps
+          squeeze rows of quads together. Default 0.1; 0 turns it off.
+        </Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="ConvergenceTolerance" command="SetConvergenceTolerance"
         number_of_elements="1" default_values="0.0075" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
@@ -580,9 +590,11 @@
     <SourceProxy name="TQMQuadMeshQuality" class="vtkQuadMeshQuality" label="Quad Mesh Quality">
       <Documentation short_help="Measures a quad mesh: scaled Jacobian, angles, valences, distances."
         long_help="Per-quad scaled Jacobian and corner angles (vtkMeshQuality), point valences, and the project's statistics as field data.">
-        Cell data ScaledJacobian, MinAngle, MaxAngle; point data Valence; field data
-        MinScaledJacobian, MeanScaledJacobian, ScaledJacobianBelow03, ScaledJacobianBelow0,
-        Min/MaxCornerAngle, Mean/P95/MaxCornerDeviation (degrees from 90),
+        Cell data ScaledJacobian, MinAngle, MaxAngle, EdgeRatio (longest side over shortest);
+        point data Valence; field data MinScaledJacobian, MeanScaledJacobian,
+        ScaledJacobianBelow03, ScaledJacobianBelow0, Min/MaxCornerAngle, MaxEdgeRatio,
+        EdgeRatioAbove10 (quads ten times longer than wide, which angles do not see),
+        Mean/P95/MaxCornerDeviation (degrees from 90),
         ExtraordinaryVertexCount, IrregularBoundaryVertexCount, ValenceHistogram, and with the
         surface RelativeHausdorffDistance, with the features RelativeFeatureAlignmentError.
       </Documentation>
@@ -778,6 +790,14 @@
         <Documentation>
           Stage 4: pull of the quads' nearest rectangles (square corners) against that of the
           neighbours' average (even edges). Default 0.95.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinEdgeRatio" command="SetMinEdgeRatio"
+        number_of_elements="1" default_values="0.1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="0.99"/>
+        <Documentation>
+          Stage 4: the least ratio of a quad's shortest side to its longest that a move may
+          bring it to (see Quad Mesh Smoothing). Default 0.1; 0 turns it off.
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="CornerSweeps" command="SetCornerSweeps"

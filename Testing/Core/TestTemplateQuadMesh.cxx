@@ -1397,6 +1397,9 @@ TEST(QuadMeshSmoothing, RectanglesKeepTheCornersSquareWhereAveragingEvensTheEdge
     options.Iterations = 200;
     options.RectangleWeight = weight;
     options.CornerSweeps = 0;
+    // The crowded column's quads are 1:10 and shaken thinner: held at their edge ratio, they
+    // would slow the approach this measures.
+    options.MinEdgeRatio = 0.0;
     grid.smooth(points, options);
     double sum = 0.0;
     for (const auto& q : grid.Quads)

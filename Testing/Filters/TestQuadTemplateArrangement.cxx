@@ -12,6 +12,7 @@
 #include "vtkTemplateQuadRemesher.h"
 
 #include <vtkCallbackCommand.h>
+#include <vtkCell.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkExecutive.h>
@@ -251,6 +252,28 @@ vtkSmartPointer<vtkFieldData> qualityFieldData(vtkPolyData* q,
     return nullptr;
   }
   return quality->GetOutput()->GetFieldData();
+}
+
+/// The quads of q whose longest side is more than `ratio` times their shortest (strips).
+int quadsLongerThan(vtkPolyData* q, double ratio)
+{
+  int count = 0;
+  for (vtkIdType c = 0; c < q->GetNumberOfCells(); ++c)
+  {
+    vtkCell* cell = q->GetCell(c);
+    double shortest = VTK_DOUBLE_MAX, longest = 0.0;
+    for (int k = 0; k < 4; ++k)
+    {
+      double a[3], b[3];
+      q->GetPoint(cell->GetPointId(k), a);
+      q->GetPoint(cell->GetPointId((k + 1) % 4), b);
+      const double length = std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+      shortest = std::min(shortest, length);
+      longest = std::max(longest, length);
+    }
+    count += longest > ratio * shortest;
+  }
+  return count;
 }
 
 /// The shared camelhead and its twelve sites; false when ../shared/data is not here.
@@ -610,6 +633,7 @@ TEST(vtkQuadMeshSmoothing, SmoothsWithoutFoldingAndKeepsTheCurves)
          "UntangleSweeps: 10\n",
          "PoorQuadJacobian: 0.5\n",
          "JacobianFloor: 0.02\n",
+         "MinEdgeRatio: 0.1\n",
          "SnapTolerance: 0.01\n" })
   {
     EXPECT_NE(os.str().find(name), std::string::npos) << name;
@@ -759,6 +783,15 @@ TEST(vtkTemplateQuadRemesher, OneFilterFromTrianglesToSmoothedQuads)
     quality->GetOutput()->GetFieldData()->GetArray("ScaledJacobianBelow0")->GetComponent(0, 0), 0);
   EXPECT_GT(
     quality->GetOutput()->GetFieldData()->GetArray("MinScaledJacobian")->GetComponent(0, 0), 0.0);
+  // The strips' measure, vtkMeshQuality's edge ratio, counts what the sides say.
+  vtkDataArray* ratios = quality->GetOutput()->GetCellData()->GetArray("EdgeRatio");
+  ASSERT_NE(ratios, nullptr);
+  EXPECT_DOUBLE_EQ(
+    quality->GetOutput()->GetFieldData()->GetArray("MaxEdgeRatio")->GetComponent(0, 0),
+    ratios->GetRange(0)[1]);
+  EXPECT_EQ(quality->GetOutput()->GetFieldData()->GetArray("EdgeRatioAbove10")->GetComponent(0, 0),
+    quadsLongerThan(q, 10.0));
+  EXPECT_GE(ratios->GetRange(0)[0], 1.0);
   std::cout << "hexnut remeshed at resolution " << n << ": " << q->GetNumberOfCells() << " quads, "
             << s.MeanAngleDeviation << " degrees, " << s.FoldedCorners << " folded corners\n";
   std::ostringstream os;
@@ -767,6 +800,7 @@ TEST(vtkTemplateQuadRemesher, OneFilterFromTrianglesToSmoothedQuads)
   EXPECT_NE(os.str().find("RemoveDoublets: On\n"), std::string::npos) << os.str();
   EXPECT_NE(os.str().find("ShortEdgeRatio: 0.15\n"), std::string::npos) << os.str();
   EXPECT_NE(os.str().find("CornerSweeps: 20\n"), std::string::npos) << os.str();
+  EXPECT_NE(os.str().find("MinEdgeRatio: 0.1\n"), std::string::npos) << os.str();
   // The corner sweeps reach stage 4 (they run all 20 here) and square the corners further; so
   // does the rectangle weight: without corner sweeps, plain averaging leaves the corners less
   // square.
@@ -904,12 +938,14 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
   // The acceptance, case by case, at the automatic resolution: all-quad, manifold, closed
   // where the input is, the input's Euler characteristic, every curve reproduced, no inverted quad
   // (fandisk's concave corners between curves among them), and the surface within 1 % of the
-  // diagonal of the quads (mech-holes-shark's boundary spike among them). The mean corner deviation
-  // stays within half a degree of today's (2026-12-15, the README's table; before stage 4's
-  // rectangle pull it was 9.0-14.6 degrees on the organic models and rocker-arm, 21.5 and 26.3 on
-  // mech-holes-shark and fandisk; mech-holes-shark was 10.5 before short edges of T got fewer
-  // quads, fandisk 12.1 before curve ends that stop short of another curve were joined to it, and
-  // the nine 3.9-9.7 before stage 4's corner sweeps).
+  // diagonal of the quads (mech-holes-shark's boundary spike among them). No strips: at most 1 %
+  // of the quads longer than 100 times their width and 11 % than 10 times (fandisk 25 and 341 of
+  // 3500, mech-holes-shark 22 and 140 of 2681; before stage 4's MinEdgeRatio 546 and 1010, 279 and
+  // 494, every case some beyond 100, and they bought the CAD models' low corner deviations:
+  // fandisk 6.16 degrees, mech-holes-shark 7.38). The mean
+  // corner deviation stays within half a degree of today's (2026-12-15, the README's table; before
+  // stage 4's rectangle pull it was 9.0-14.6 degrees on the organic models and rocker-arm, 21.5
+  // and 26.3 on mech-holes-shark and fandisk, and the nine 3.9-9.7 before its corner sweeps).
   const bool shared = forEachSharedCase(
     [](const std::string& name,
       vtkPolyData* mesh,
@@ -931,15 +967,20 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
       const double hausdorff = fd->GetArray("RelativeHausdorffDistance")->GetComponent(0, 0);
       EXPECT_EQ(inverted, 0) << name;
       EXPECT_LE(hausdorff, 0.01005) << name;
+      const vtkIdType quads = q->GetNumberOfCells();
+      vtkDataArray* edgeRatio = fd->GetArray("EdgeRatioAbove10");
+      ASSERT_NE(edgeRatio, nullptr) << name;
+      EXPECT_LE(edgeRatio->GetComponent(0, 0), 0.11 * quads) << name;
+      EXPECT_LE(quadsLongerThan(q, 100.0), 0.01 * quads) << name;
       const std::map<std::string, double> today = { { "armadillo-sites48", 3.7 },
         { "bunny-sites16", 4.8 },
         { "camelhead-sites12", 3.2 },
         { "eight-sites16", 3.1 },
-        { "fandisk-sharp40", 6.2 },
-        { "fertility-sites24", 6.2 },
-        { "mech-holes-shark-sharp40", 7.4 },
-        { "rocker-arm-sharp40", 5.8 },
-        { "rocker-arm-sites24", 3.4 } };
+        { "fandisk-sharp40", 8.3 },
+        { "fertility-sites24", 6.3 },
+        { "mech-holes-shark-sharp40", 8.4 },
+        { "rocker-arm-sharp40", 6.1 },
+        { "rocker-arm-sites24", 3.6 } };
       ASSERT_TRUE(today.count(name)) << name << ": a new case needs its deviation here";
       EXPECT_LT(s.MeanAngleDeviation, today.at(name) + 0.5) << name;
       EXPECT_LT(fd->GetArray("RelativeFeatureAlignmentError")->GetComponent(0, 0), 1e-6) << name;

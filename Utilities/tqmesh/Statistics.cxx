@@ -206,6 +206,7 @@ void Statistics::setQuality(vtkPolyData* measured)
          "MeanScaledJacobian",
          "MinCornerAngle",
          "MaxCornerAngle",
+         "MaxEdgeRatio",
          "MeanCornerDeviation",
          "P95CornerDeviation",
          "MaxCornerDeviation",
@@ -221,6 +222,7 @@ void Statistics::setQuality(vtkPolyData* measured)
   }
   for (const char* name : { "ScaledJacobianBelow03",
          "ScaledJacobianBelow0",
+         "EdgeRatioAbove10",
          "ExtraordinaryVertexCount",
          "IrregularBoundaryVertexCount" })
   {
@@ -303,7 +305,8 @@ std::string Statistics::summary() const
     out << "quality: corners " << q["meanCornerDeviation"].asDouble()
         << " degrees from square on average (95 % within " << q["p95CornerDeviation"].asDouble()
         << "), scaled Jacobian min " << q["minScaledJacobian"].asDouble() << " ("
-        << q["scaledJacobianBelow0"].asInt() << " quads below 0), Hausdorff "
+        << q["scaledJacobianBelow0"].asInt() << " quads below 0), " << q["edgeRatioAbove10"].asInt()
+        << " quads longer than 10 times their width, Hausdorff "
         << 100.0 * q["relativeHausdorffDistance"].asDouble() << " % of the diagonal\n";
   }
   out << "time:";

@@ -52,7 +52,8 @@ const char* const usage =
   "              [--patches PATCHES.vtp]\n"
   "              [--stats STATS.json] [--screenshot PNG] [--harmonic-fields]\n"
   "              [--snap-tolerance T] [--max-surface-distance D] [--rectangle-weight W]\n"
-  "              [--flip-angle A] [--coarse-to-fine K] [--split-iterations N]\n"
+  "              [--min-edge-ratio R] [--flip-angle A] [--coarse-to-fine K]\n"
+  "              [--split-iterations N]\n"
   "              [--threads N]\n"
   "\n"
   "  INPUT               triangle mesh: .obj .ply .stl .vtp .vtk .off, or any of them .gz\n"
@@ -83,6 +84,9 @@ const char* const usage =
   "                      the quads (relative to the bounding-box diagonal; 0: no limit) [0.01]\n"
   "  --rectangle-weight W  smoothing toward each quad's nearest rectangle (square corners)\n"
   "                      rather than toward even edges, 0-1 [0.95]\n"
+  "  --min-edge-ratio R  no smoothing move makes a quad's shortest side less than R times its\n"
+  "                      longest (or shorter, if it is already): square corners alone let\n"
+  "                      rows of quads be squeezed into strips; 0: no limit, 0-0.99 [0.1]\n"
   "  --resolution N      quad edges per edge of T, 1-64 (even where a triangle stays\n"
   "                      unpaired, unless adaptive) [automatic: about half the input's\n"
   "                      vertices]\n"
@@ -142,6 +146,7 @@ struct Options
   double SnapTolerance = 0.01;
   double MaxSurfaceDistance = 0.01;
   double RectangleWeight = 0.95;
+  double MinEdgeRatio = 0.1;
   double FlipAngle = 150.0;
 };
 
@@ -163,7 +168,7 @@ void useThreads(int threads)
 bool parseArguments(int argc, char* argv[], Options& options, std::string& error)
 {
   std::string tolerance, resolution, shortEdges, mu, lambda, iterations, convergence, distance,
-    rectangle, flip, split, splitIterations, cornerSweeps, threads;
+    rectangle, edgeRatio, flip, split, splitIterations, cornerSweeps, threads;
   const std::map<std::string, std::string*> valued = { { "-f", &options.Features },
     { "--features", &options.Features },
     { "-o", &options.Output },
@@ -182,6 +187,7 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     { "--convergence", &convergence },
     { "--max-surface-distance", &distance },
     { "--rectangle-weight", &rectangle },
+    { "--min-edge-ratio", &edgeRatio },
     { "--flip-angle", &flip },
     { "--coarse-to-fine", &split },
     { "--split-iterations", &splitIterations },
@@ -274,6 +280,7 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
       !number(distance, "--max-surface-distance", 0, 1, options.MaxSurfaceDistance)) ||
     (!rectangle.empty() &&
       !number(rectangle, "--rectangle-weight", 0, 1, options.RectangleWeight)) ||
+    (!edgeRatio.empty() && !number(edgeRatio, "--min-edge-ratio", 0, 0.99, options.MinEdgeRatio)) ||
     (!flip.empty() && !number(flip, "--flip-angle", 90, 360, options.FlipAngle)) ||
     (!split.empty() && !number(split, "--coarse-to-fine", 0, 8, k)) ||
     (!splitIterations.empty() &&
@@ -531,6 +538,7 @@ int main(int argc, char* argv[])
     smoothing->SetConvergenceTolerance(options.Convergence);
     smoothing->SetMaxSurfaceDistance(options.MaxSurfaceDistance);
     smoothing->SetRectangleWeight(options.RectangleWeight);
+    smoothing->SetMinEdgeRatio(options.MinEdgeRatio);
     smoothing->SetCornerSweeps(options.CornerSweeps);
     smoothing->SetCollapseFolds(options.CollapseFolds);
     if (!runStage(smoothing, "smooth"))
