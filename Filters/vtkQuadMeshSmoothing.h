@@ -35,7 +35,8 @@
  * split, on the split mesh, and those before it in "CoarseCornerSweeps"), "RejectedMoves" and
  * "CollapsedFolds" (the quads collapsed; their points and quads dropped, the others keep their
  * arrays, and "ExtraordinaryVertexCount" is counted again), "CoarseToFineSplit", "InvertedQuads"
- * and, after a split, "UncoveredSamples" (see SplitFellShort).
+ * (inverted or flat: a worst corner of 1e-6 or less) and, after a split, "UncoveredSamples" (see
+ * SplitFellShort).
  * @sa vtkQuadTemplateArrangement
  */
 #ifndef vtkQuadMeshSmoothing_h

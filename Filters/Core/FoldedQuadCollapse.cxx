@@ -9,12 +9,23 @@
 namespace tqm
 {
 
+namespace
+{
+/// Whether a quad is inverted, or so flat that it might as well be: a worst corner (scaled
+/// Jacobian against its own normal) at or below 1e-6, a corner within 0.0001 degrees of 0 or 180
+/// (rocker-arm-sharp40 at resolution 24 kept quads with their four points in a line, at 6e-15).
+bool foldedOrFlat(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& quad)
+{
+  return !(ownWorstCorner(points, quad) > 1e-6);
+}
+} // namespace
+
 int invertedQuadCount(const std::vector<Eigen::Vector3d>& points,
   const std::vector<std::array<int, 4>>& quads)
 {
   return static_cast<int>(std::count_if(quads.begin(),
     quads.end(),
-    [&](const std::array<int, 4>& quad) { return !(ownWorstCorner(points, quad) > 0.0); }));
+    [&](const std::array<int, 4>& quad) { return foldedOrFlat(points, quad); }));
 }
 
 namespace
@@ -134,7 +145,7 @@ void collapseInvertedQuads(const std::vector<Eigen::Vector3d>& points,
   for (int q = 0; q < m; ++q)
   {
     const auto& quad = quads[q];
-    if (ownWorstCorner(points, quad) > 0.0 ||
+    if (!foldedOrFlat(points, quad) ||
       std::any_of(quad.begin(), quad.end(), [&](int v) { return touched[v]; }))
     {
       continue;

@@ -38,11 +38,13 @@ struct CollapsedQuadMesh
   int Collapsed = 0; ///< quads collapsed
 };
 
-/// The number of inverted quads (worst corner against their own normal not positive).
+/// The number of inverted quads, or flat ones (worst corner against their own normal 1e-6 or less:
+/// four points in a line count as not inverted by the scaled Jacobian's sign, and are no better).
 int invertedQuadCount(const std::vector<Eigen::Vector3d>& points,
   const std::vector<std::array<int, 4>>& quads);
 
-/// Collapses the inverted quads that allow it (see above).
+/// Collapses the inverted (or flat, as invertedQuadCount counts them) quads that allow it (see
+/// above).
 /// @param[in] points  the quad mesh's points
 /// @param[in] quads  its quads, consistently oriented, manifold
 /// @param[in] constraints  per point (as smoothQuadMesh takes them)

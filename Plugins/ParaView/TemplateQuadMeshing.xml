@@ -388,7 +388,8 @@
         with their points moved, every array kept, and field data SmoothingIterations (fewer than
         Number Of Iterations when converged), SmoothingMeanMove (the last cycle's mean move per
         sweep, relative to the mean edge), CornerSweeps, RejectedMoves, CollapsedFolds (see
-        Collapse Folds), CoarseToFineSplit, InvertedQuads and, after a split, UncoveredSamples
+        Collapse Folds), CoarseToFineSplit, InvertedQuads (inverted or flat: a worst corner's
+        scaled Jacobian of 1e-6 or less) and, after a split, UncoveredSamples
         (surface vertices farther than Max Surface Distance from the quads).
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">

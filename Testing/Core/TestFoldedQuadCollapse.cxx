@@ -203,3 +203,17 @@ TEST(FoldedQuadCollapse, CollapsesAndSmoothsUntilNoFoldIsLeft)
   EXPECT_TRUE(result.Points.empty());
   EXPECT_EQ(smoothed, 0);
 }
+
+TEST(FoldedQuadCollapse, CountsFlatQuadsAsInverted)
+{
+  // Point (2, 1) pushed onto the diagonal from (1, 1) to (2, 2), a hair to its right: quad
+  // (1, 1)-(2, 2) keeps a positive scaled Jacobian there (about 1e-9) but a corner of 180 degrees.
+  DartGrid g = dartGrid();
+  g.Points[12] = Eigen::Vector3d(2.0, 2.0, 0.0);
+  EXPECT_EQ(tqm::invertedQuadCount(g.Points, g.Quads), 0);
+  g.Points[7] = Eigen::Vector3d(1.5, 1.5 - 1e-9, 0.0);
+  EXPECT_GT(tqm::ownWorstCorner(g.Points, g.Quads[g.Dart]), 0.0);
+  EXPECT_EQ(tqm::invertedQuadCount(g.Points, g.Quads), 1);
+  g.Points[7] = Eigen::Vector3d(1.5, 1.4, 0.0); // a corner of 169 degrees: a poor quad, not flat
+  EXPECT_EQ(tqm::invertedQuadCount(g.Points, g.Quads), 0);
+}
