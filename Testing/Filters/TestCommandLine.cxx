@@ -325,6 +325,7 @@ TEST(tqmesh, WritesTheQuadMesh)
          "--matching best",
          "--mu 2",
          "--rectangle-weight 1.5",
+         "--min-edge-ratio 1",
          "--short-edges 1.5",
          "--convergence 2",
          "--flip-angle 45",
@@ -435,10 +436,16 @@ TEST(tqmesh, RunsTheWholePipelineByDefault)
          "relativeHausdorffDistance",
          "relativeFeatureAlignmentError",
          "valenceHistogram",
-         "extraordinaryVertexCount" })
+         "extraordinaryVertexCount",
+         "maxEdgeRatio",
+         "edgeRatioAbove10" })
   {
     EXPECT_TRUE(q.isMember(key)) << key;
   }
+  // The hex nut's quads are held to 1:10 (MinEdgeRatio), and stage 3 makes none thinner.
+  EXPECT_EQ(q["edgeRatioAbove10"].asInt(), 0);
+  EXPECT_LE(q["maxEdgeRatio"].asDouble(), 10.0);
+  EXPECT_NE(run.Out.find("0 quads longer than 10 times their width"), std::string::npos) << run.Out;
   EXPECT_LT(q["relativeHausdorffDistance"].asDouble(), 0.01);
   EXPECT_LT(q["relativeFeatureAlignmentError"].asDouble(), 1e-6);
   EXPECT_TRUE(report["seconds"].isMember("smooth"));
