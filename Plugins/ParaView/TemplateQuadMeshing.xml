@@ -354,8 +354,9 @@
           Give every edge of the base triangulation quad edges by its length (Resolution times
           the square root of its length over the mean; equal on the opposite sides of paired
           quads, even around unpaired triangles) instead of Resolution on every edge (the
-          paper's). Squarer quads where the base triangles are uneven, but some folds the
-          smoothing cannot undo on fandisk-like models. Default off.
+          paper's). Squarer quads on average where the base triangles are uneven, and fewer
+          strips (fandisk 8.26 -> 7.90 degrees from square), but poorer worst quads (fandisk's
+          scaled Jacobian 0.059 -> 0.0006). Default off.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="ShortEdgeRatio" command="SetShortEdgeRatio"
