@@ -94,10 +94,13 @@ class Plugin(unittest.TestCase):
         self.assertGreater(field(quality, "MinScaledJacobian"), 0.0)
         self.assertLess(field(quality, "RelativeHausdorffDistance"), 0.01)
         self.assertLess(field(quality, "RelativeFeatureAlignmentError"), 1e-6)
+        self.assertIn("EdgeRatio", arrays(quality))
+        self.assertLessEqual(field(quality, "MaxEdgeRatio"), 10.0)  # held to 1:10
 
     def test_composite_filter(self):
         remesher = TemplateQuadRemesher(Input=self.mesh, Features=self.features)  # noqa: F821
         self.assertEqual(remesher.NumberOfIterations, 60)
+        self.assertAlmostEqual(remesher.MinEdgeRatio, 0.1)
         result = fetch(remesher)
         self.assert_all_quads_closed_genus_one(result)
         self.assertIn("Resolution", arrays(result))
