@@ -108,7 +108,8 @@ struct QuadMeshSmoothingOptions
   int UntangleSweeps = 10;
   /// Corner sweeps, last (0: none; fewer only when one moves nothing): each point steps toward
   /// the least squared differences from 90 degrees of the corners it shapes (see above). 20
-  /// against none: mean corner deviation fandisk 9.45 -> 6.16 degrees, mech-holes-shark 9.73 ->
+  /// against none, before MinEdgeRatio (some of it strips, see there): mean corner deviation
+  /// fandisk 9.45 -> 6.16 degrees, mech-holes-shark 9.73 ->
   /// 7.38, armadillo 5.87 -> 3.72, the nine shared cases summed 59.98 -> 43.73, no more folds, no
   /// worst quad below 0.3 that was above it; not over-relaxed, 10 and 40 sweeps summed 47.75 and
   /// 44.72 against 46.09. With the averaging's floor (JacobianFloor) rather than 0.3 the worst
