@@ -190,9 +190,10 @@ public:
   ///@}
 
   ///@{
-  /// Collapse the folds the smoothing leaves where a diagonal allows it (both ends interior, at
-  /// most one held: a free end merges into a site or curve point, which stays; the mesh staying
-  /// manifold and its other two corners keeping three edges or more), then smooth again without
+  /// Collapse the folds the smoothing leaves where a diagonal allows it (at most one end held: a
+  /// free interior end merges into a site, curve or boundary point, which stays; the mesh staying
+  /// manifold and its other two corners keeping three edges or more inside, two on the boundary),
+  /// then smooth again without
   /// averaging sweeps, three times at most, each pass kept only if it leaves fewer folds: an
   /// all-quad mesh of the same Euler characteristic, one point and one quad fewer per collapse,
   /// and three extraordinary points more. Fandisk turned by 25 degrees kept one inverted quad

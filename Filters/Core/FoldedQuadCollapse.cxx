@@ -67,13 +67,23 @@ public:
   {
     const auto& quad = this->Quads[q];
     const int a = quad[c], b = quad[(c + 1) % 4], e = quad[(c + 2) % 4], d = quad[(c + 3) % 4];
-    if (!this->interior(a) || !this->interior(e) || (this->held(a) && this->held(e)) ||
-      this->Neighbors[b].size() < 4 || this->Neighbors[d].size() < 4 ||
+    // b and d each lose an edge: inside, three must stay (two make a doublet); on the boundary,
+    // two (one quad at a corner).
+    const auto keepsEnough = [&](int v)
+    { return this->Neighbors[v].size() >= (this->interior(v) ? 4u : 3u); };
+    if ((this->held(a) && this->held(e)) || !keepsEnough(b) || !keepsEnough(d) ||
       std::binary_search(this->Neighbors[a].begin(), this->Neighbors[a].end(), e))
     {
       return false;
     }
     kept = this->held(e) ? e : a;
+    // The end that goes is a free interior point; the one kept may be on the boundary when held
+    // there (its fan of quads, a path, takes the other's cycle in place of q: still a path).
+    const int gone = kept == a ? e : a;
+    if (!this->interior(gone) || !(this->interior(kept) || this->held(kept)))
+    {
+      return false;
+    }
     const auto sharing = std::count_if(this->Around[a].begin(),
       this->Around[a].end(),
       [&](int r)

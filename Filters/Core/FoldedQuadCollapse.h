@@ -8,12 +8,13 @@
 // all-quad mesh of the same Euler characteristic (one point, two edges and one quad fewer),
 // oriented as before; b and d each lose an edge, the merged point has the edges of both.
 //
-// A diagonal is collapsed only where that keeps the mesh manifold and every feature: both ends
-// interior (no boundary point goes), at most one of them held (a site or a curve point), no quad
-// but this one and no edge joining them, b and d their only common neighbours, and b and d
-// keeping three edges or more (else they would be doublets). A held end stays where it is, with
-// its constraint, and the free end merges into it (a fold beside a crease: rocker-arm-sharp40 at
-// resolution 32); between two free ends, of the diagonals and the merged point's places (either
+// A diagonal is collapsed only where that keeps the mesh manifold and every feature: at most one
+// end held (a site, a curve or a boundary point), the free one interior, no quad but this one and
+// no edge joining them, b and d their only common neighbours, and b and d keeping three edges or
+// more inside (else they would be doublets), two on the boundary. A held end stays where it is,
+// with its constraint, and the free end merges into it (a fold beside a crease: rocker-arm-sharp40
+// at resolution 32; at the boundary: camelhead Loop-subdivided twice at resolution 32, split by
+// 4); between two free ends, of the diagonals and the merged point's places (either
 // end, or their midpoint on the surface), the one whose quads' worst corner is best is taken.
 // Quads are collapsed in order of their indices, and none touching the quads around an earlier
 // collapse of the same call, so the result depends on nothing else.

@@ -539,8 +539,8 @@
         <BooleanDomain name="bool"/>
         <Documentation>
           Collapse the folds no smoothing move opens (a dart of points pinned by the quads around
-          it) along a diagonal whose ends are interior points, merging them (a free end into a
-          site or curve point, which stays; never two of those), and smooth again without
+          it) along a diagonal, merging its ends (a free interior end into a site, curve or
+          boundary point, which stays; never two of those), and smooth again without
           averaging sweeps, three times at most, a pass kept only if it leaves fewer folds: one
           point and one quad fewer per collapse, three extraordinary points more, the Euler
           characteristic kept.

@@ -217,3 +217,38 @@ TEST(FoldedQuadCollapse, CountsFlatQuadsAsInverted)
   g.Points[7] = Eigen::Vector3d(1.5, 1.4, 0.0); // a corner of 169 degrees: a poor quad, not flat
   EXPECT_EQ(tqm::invertedQuadCount(g.Points, g.Quads), 0);
 }
+
+TEST(FoldedQuadCollapse, MergesIntoAHeldBoundaryPoint)
+{
+  // A dart against the boundary: point (1, 2) pushed to (0.3, 1.3), inside the triangle of (0, 1),
+  // (1, 1) and (0, 2), so that quad (0, 1)-(1, 2) is reflex there. Each of its diagonals joins a
+  // fixed boundary point and a free interior one: the free one merges into the boundary point,
+  // which stays, and (0, 1)'s and (0, 2)'s neighbours along the boundary keep two edges or more.
+  DartGrid g = dartGrid();
+  g.Points[12] = Eigen::Vector3d(2.0, 2.0, 0.0);
+  g.Points[11] = Eigen::Vector3d(0.3, 1.3, 0.0);
+  const int dart = 4; // the quad of (0, 1), (1, 1), (1, 2) and (0, 2)
+  ASSERT_EQ(g.Quads[dart], (std::array<int, 4>{ 5, 6, 11, 10 }));
+  ASSERT_LE(tqm::ownWorstCorner(g.Points, g.Quads[dart]), 0.0);
+  tqm::CollapsedQuadMesh result;
+  tqm::collapseInvertedQuads(g.Points, g.Quads, g.Constraints, ontoPlane, result);
+  ASSERT_EQ(result.Collapsed, 1);
+  bool oriented = false;
+  EXPECT_EQ(tqm::test::quadMeshEulerCharacteristic(
+              static_cast<int>(result.Points.size()), result.Quads, oriented),
+    1);
+  EXPECT_TRUE(oriented);
+  for (int held : { 5, 10 })
+  {
+    const auto it = std::find(result.PointOrigin.begin(), result.PointOrigin.end(), held);
+    ASSERT_NE(it, result.PointOrigin.end()) << "boundary point " << held << " went";
+    EXPECT_EQ(result.Points[static_cast<size_t>(it - result.PointOrigin.begin())], g.Points[held]);
+  }
+  const auto gone = [&](int v)
+  {
+    return std::find(result.PointOrigin.begin(), result.PointOrigin.end(), v) ==
+      result.PointOrigin.end();
+  };
+  EXPECT_NE(gone(6), gone(11)); // one free end merged
+  EXPECT_EQ(std::count(result.QuadOrigin.begin(), result.QuadOrigin.end(), dart), 0);
+}
