@@ -8,6 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <initializer_list>
+
 namespace
 {
 /// A 4 x 4 grid of unit quads in the plane z = 0, point (i, j) numbered i + 5 j, its boundary
@@ -58,6 +61,35 @@ Eigen::Vector3d ontoPlane(const Eigen::Vector3d& p, int& face, Eigen::Vector3d& 
   normal = Eigen::Vector3d::UnitZ();
   return { p.x(), p.y(), 0.0 };
 }
+
+/// Whether point v of the grid went in the collapse.
+bool went(const tqm::CollapsedQuadMesh& result, int v)
+{
+  return std::find(result.PointOrigin.begin(), result.PointOrigin.end(), v) ==
+    result.PointOrigin.end();
+}
+
+/// One quad of the grid collapsed, the mesh still an oriented disk, and the points `held` where
+/// they were, constrained as they were.
+void expectCollapsedKeeping(const DartGrid& g,
+  const tqm::CollapsedQuadMesh& result,
+  std::initializer_list<int> held)
+{
+  ASSERT_EQ(result.Collapsed, 1);
+  bool oriented = false;
+  EXPECT_EQ(tqm::test::quadMeshEulerCharacteristic(
+              static_cast<int>(result.Points.size()), result.Quads, oriented),
+    1);
+  EXPECT_TRUE(oriented);
+  for (int v : held)
+  {
+    const auto it = std::find(result.PointOrigin.begin(), result.PointOrigin.end(), v);
+    ASSERT_NE(it, result.PointOrigin.end()) << "point " << v << " went";
+    const size_t k = static_cast<size_t>(it - result.PointOrigin.begin());
+    EXPECT_EQ(result.Points[k], g.Points[v]);
+    EXPECT_EQ(result.Constraints[k].Kind, g.Constraints[v].Kind);
+  }
+}
 } // namespace
 
 TEST(FoldedQuadCollapse, CollapsesADartOfFreePoints)
@@ -66,15 +98,10 @@ TEST(FoldedQuadCollapse, CollapsesADartOfFreePoints)
   ASSERT_EQ(tqm::invertedQuadCount(g.Points, g.Quads), 1);
   tqm::CollapsedQuadMesh result;
   tqm::collapseInvertedQuads(g.Points, g.Quads, g.Constraints, ontoPlane, result);
-  EXPECT_EQ(result.Collapsed, 1);
   ASSERT_EQ(result.Points.size(), g.Points.size() - 1);
   ASSERT_EQ(result.Quads.size(), g.Quads.size() - 1);
   ASSERT_EQ(result.Constraints.size(), result.Points.size());
-  bool oriented = false;
-  EXPECT_EQ(tqm::test::quadMeshEulerCharacteristic(
-              static_cast<int>(result.Points.size()), result.Quads, oriented),
-    1);
-  EXPECT_TRUE(oriented);
+  expectCollapsedKeeping(g, result, {});
   EXPECT_EQ(tqm::invertedQuadCount(result.Points, result.Quads), 0);
   // Every point is the one it came from (the merged one excepted: it may be placed anew), every
   // quad the one it came from with the merged end renamed; the dart is gone.
@@ -119,25 +146,8 @@ TEST(FoldedQuadCollapse, KeepsHeldPointsAndQuadsThatAreNotInverted)
   g.Constraints[6].Kind = tqm::PointConstraint::Fixed; // (1, 1)
   g.Constraints[7].Kind = 0;                           // (2, 1), on curve 0
   tqm::collapseInvertedQuads(g.Points, g.Quads, g.Constraints, ontoPlane, result);
-  ASSERT_EQ(result.Collapsed, 1);
-  bool oriented = false;
-  EXPECT_EQ(tqm::test::quadMeshEulerCharacteristic(
-              static_cast<int>(result.Points.size()), result.Quads, oriented),
-    1);
-  EXPECT_TRUE(oriented);
-  for (int held : { 6, 7 })
-  {
-    const auto it = std::find(result.PointOrigin.begin(), result.PointOrigin.end(), held);
-    ASSERT_NE(it, result.PointOrigin.end()) << "point " << held << " went";
-    const size_t v = static_cast<size_t>(it - result.PointOrigin.begin());
-    EXPECT_EQ(result.Points[v], g.Points[held]);
-    EXPECT_EQ(result.Constraints[v].Kind, g.Constraints[held].Kind);
-  }
-  const bool elevenGone =
-    std::find(result.PointOrigin.begin(), result.PointOrigin.end(), 11) == result.PointOrigin.end();
-  const bool twelveGone =
-    std::find(result.PointOrigin.begin(), result.PointOrigin.end(), 12) == result.PointOrigin.end();
-  EXPECT_NE(elevenGone, twelveGone); // one free end merged
+  expectCollapsedKeeping(g, result, { 6, 7 });
+  EXPECT_NE(went(result, 11), went(result, 12)); // one free end merged
   // Held there, the merged point leaves two quads flat at it (smoothing would open them): no
   // better than the fold, so collapsing and smoothing keep nothing.
   EXPECT_EQ(tqm::invertedQuadCount(result.Points, result.Quads), 2);
@@ -232,23 +242,7 @@ TEST(FoldedQuadCollapse, MergesIntoAHeldBoundaryPoint)
   ASSERT_LE(tqm::ownWorstCorner(g.Points, g.Quads[dart]), 0.0);
   tqm::CollapsedQuadMesh result;
   tqm::collapseInvertedQuads(g.Points, g.Quads, g.Constraints, ontoPlane, result);
-  ASSERT_EQ(result.Collapsed, 1);
-  bool oriented = false;
-  EXPECT_EQ(tqm::test::quadMeshEulerCharacteristic(
-              static_cast<int>(result.Points.size()), result.Quads, oriented),
-    1);
-  EXPECT_TRUE(oriented);
-  for (int held : { 5, 10 })
-  {
-    const auto it = std::find(result.PointOrigin.begin(), result.PointOrigin.end(), held);
-    ASSERT_NE(it, result.PointOrigin.end()) << "boundary point " << held << " went";
-    EXPECT_EQ(result.Points[static_cast<size_t>(it - result.PointOrigin.begin())], g.Points[held]);
-  }
-  const auto gone = [&](int v)
-  {
-    return std::find(result.PointOrigin.begin(), result.PointOrigin.end(), v) ==
-      result.PointOrigin.end();
-  };
-  EXPECT_NE(gone(6), gone(11)); // one free end merged
+  expectCollapsedKeeping(g, result, { 5, 10 });
+  EXPECT_NE(went(result, 6), went(result, 11)); // one free end merged
   EXPECT_EQ(std::count(result.QuadOrigin.begin(), result.QuadOrigin.end(), dart), 0);
 }
