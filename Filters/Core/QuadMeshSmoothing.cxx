@@ -1448,21 +1448,32 @@ private:
     {
       this->measure(around[k]);
     }
-    // after[k]: quad k's worst corner after the move; after[m + k]: the least edge ratio it may
-    // have then (MinEdgeRatio, or its own before the move if lower). None for a point pulled
-    // toward an uncovered sample (covering the surface comes first: fandisk turned by 10 degrees
-    // was left 1.19 % of the diagonal from it) or of a poor quad (see EdgeRatioHeldFrom).
-    after.resize(2 * m);
+    after.resize(m);
+    // The edge ratio a quad must keep: MinEdgeRatio, or its own before the move if lower. None for
+    // a point pulled toward an uncovered sample (covering the surface comes first: fandisk turned
+    // by 10 degrees was left 1.19 % of the diagonal from it) or of a poor quad (see
+    // EdgeRatioHeldFrom).
     const bool poor = std::any_of(around.begin(),
       around.end(),
       [&](int q) { return !(this->QuadWorst[q] >= EdgeRatioHeldFrom); });
     const double ratioFloor =
       this->Coverage.pull(v).isZero() && !poor ? this->Options.MinEdgeRatio : 0.0;
-    for (int k = 0; k < m; ++k)
-    {
-      after[m + k] = std::min(ratioFloor, edgeRatio(this->Points, this->Quads[around[k]]));
-    }
     const Eigen::Vector3d old = this->Points[v], oldNormal = this->PointNormal[v];
+    // Whether quad q keeps its edge ratio; its ratio before the move is needed (v put back for a
+    // moment) only when the one after is below the floor, which is rare.
+    const auto keepsRatio = [&](int q)
+    {
+      const double ratio = edgeRatio(this->Points, this->Quads[q]);
+      if (ratio >= ratioFloor)
+      {
+        return true;
+      }
+      const Eigen::Vector3d moved = this->Points[v];
+      this->Points[v] = old;
+      const double before = edgeRatio(this->Points, this->Quads[q]);
+      this->Points[v] = moved;
+      return ratio >= before;
+    };
     const int oldFace = this->PointFace[v];
     double step = this->Options.Relaxation;
     for (int attempt = 0; attempt < 5; ++attempt, step *= 0.5)
@@ -1478,7 +1489,7 @@ private:
           ? (after[k] >= lowest || after[k] >= this->QuadWorst[q])
           : (after[k] >= this->QuadWorst[q] &&
               !brokenBy(this->Points, this->Quads[q], this->QuadMeasured[q] == Measured::Valid));
-        accepted = accepted && edgeRatio(this->Points, this->Quads[q]) >= after[m + k];
+        accepted = accepted && keepsRatio(q);
       }
       if (accepted && (!better || better()) && this->Coverage.kept(this->Points, v, old))
       {
