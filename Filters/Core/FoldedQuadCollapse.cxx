@@ -127,7 +127,7 @@ public:
 private:
   /// A point every edge of which has a quad on both sides.
   bool interior(int v) const { return this->Around[v].size() == this->Neighbors[v].size(); }
-  /// A site or a curve point: it may not move.
+  /// A site, a curve point or a boundary point (which slides on its boundary): it may not go.
   bool held(int v) const { return this->Constraints[v].Kind != PointConstraint::Free; }
 
   const std::vector<Eigen::Vector3d>& Points;

@@ -1463,6 +1463,10 @@ private:
     // moment) only when the one after is below the floor, which is rare.
     const auto keepsRatio = [&](int q)
     {
+      if (!(ratioFloor > 0.0))
+      {
+        return true; // no floor here: nothing to measure
+      }
       const double ratio = edgeRatio(this->Points, this->Quads[q]);
       if (ratio >= ratioFloor)
       {
