@@ -151,6 +151,16 @@ private:
   vtkSmartPointer<vtkStaticCellLocator> Locator;
   vtkNew<vtkGenericCell> Cell;
 };
+/// A named one-component array of type Array holding `values`.
+template<class Array, class T>
+vtkSmartPointer<Array> namedArray(const char* name, const std::vector<T>& values)
+{
+  auto array = vtkSmartPointer<Array>::New();
+  array->SetName(name);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), array->GetPointer(0));
+  return array;
+}
 } // namespace
 
 Status featureInputFromPolyData(vtkPolyData* features,
@@ -207,11 +217,7 @@ Status featureInputFromPolyData(vtkPolyData* features,
 
 vtkSmartPointer<vtkIntArray> intArray(const char* name, const std::vector<int>& values)
 {
-  auto array = vtkSmartPointer<vtkIntArray>::New();
-  array->SetName(name);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-  std::copy(values.begin(), values.end(), array->GetPointer(0));
-  return array;
+  return namedArray<vtkIntArray>(name, values);
 }
 
 vtkSmartPointer<vtkIntArray> intValue(const char* name, int value)
@@ -219,12 +225,14 @@ vtkSmartPointer<vtkIntArray> intValue(const char* name, int value)
   return intArray(name, std::vector<int>{ value });
 }
 
+vtkSmartPointer<vtkDoubleArray> doubleArray(const char* name, const std::vector<double>& values)
+{
+  return namedArray<vtkDoubleArray>(name, values);
+}
+
 vtkSmartPointer<vtkDoubleArray> doubleValue(const char* name, double value)
 {
-  auto a = vtkSmartPointer<vtkDoubleArray>::New();
-  a->SetName(name);
-  a->InsertNextValue(value);
-  return a;
+  return doubleArray(name, std::vector<double>{ value });
 }
 
 Status meshAndFeaturesFromPolyData(vtkPolyData* surface,

@@ -42,6 +42,9 @@ Status featureInputFromPolyData(vtkPolyData* features,
 /// A named int array holding `values` (one component).
 vtkSmartPointer<vtkIntArray> intArray(const char* name, const std::vector<int>& values);
 
+/// A named double array holding `values` (one component).
+vtkSmartPointer<vtkDoubleArray> doubleArray(const char* name, const std::vector<double>& values);
+
 /// A named one-value int array, for field data.
 vtkSmartPointer<vtkIntArray> intValue(const char* name, int value);
 

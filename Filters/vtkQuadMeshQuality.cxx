@@ -125,6 +125,7 @@ int vtkQuadMeshQuality::RequestData(vtkInformation*,
   output->GetCellData()->AddArray(minAngle);
   output->GetCellData()->AddArray(maxAngle);
   output->GetCellData()->AddArray(edgeRatio);
+  output->GetCellData()->AddArray(tqm::doubleArray("Bend", s.Bend));
   output->GetPointData()->AddArray(tqm::intArray("Valence", s.Valence));
 
   double jMin = 1.0, jSum = 0.0, aMin = 360.0, aMax = 0.0, rMax = 1.0;
@@ -153,6 +154,8 @@ int vtkQuadMeshQuality::RequestData(vtkInformation*,
   fd->AddArray(tqm::doubleValue("MaxCornerAngle", aMax));
   fd->AddArray(tqm::doubleValue("MaxEdgeRatio", rMax));
   fd->AddArray(tqm::intValue("EdgeRatioAbove10", above10));
+  fd->AddArray(tqm::doubleValue("MaxBend", s.MaxBend));
+  fd->AddArray(tqm::intValue("FoldedOverQuads", s.FoldedOverQuads));
   fd->AddArray(tqm::doubleValue("MeanCornerDeviation", s.MeanCornerDeviation));
   fd->AddArray(tqm::doubleValue("P95CornerDeviation", s.P95CornerDeviation));
   fd->AddArray(tqm::doubleValue("MaxCornerDeviation", s.MaxCornerDeviation));

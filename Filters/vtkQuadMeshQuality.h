@@ -8,10 +8,13 @@
  * for the alignment error of the quad points marked on curves (point data "FeatureCurve").
  *
  * Output: the quad mesh with cell data "ScaledJacobian", "MinAngle", "MaxAngle" (degrees),
- * "EdgeRatio" (longest side over shortest) and point data "Valence" (edges at the point); field
- * data "MinScaledJacobian", "MeanScaledJacobian", "ScaledJacobianBelow03", "ScaledJacobianBelow0"
+ * "EdgeRatio" (longest side over shortest), "Bend" (degrees between the normals of the quad's two
+ * triangles, see tqm::quadBend) and point data "Valence" (edges at the point); field data
+ * "MinScaledJacobian", "MeanScaledJacobian", "ScaledJacobianBelow03", "ScaledJacobianBelow0"
  * (quad counts), "MinCornerAngle", "MaxCornerAngle", "MaxEdgeRatio", "EdgeRatioAbove10" (quads
- * longer than ten times their width, which no corner measure sees), "MeanCornerDeviation",
+ * longer than ten times their width, which no corner measure sees), "MaxBend", "FoldedOverQuads"
+ * (bent more than 90 degrees: folded over a ridge, which the scaled Jacobian, measured against
+ * the quad's mean normal, does not see), "MeanCornerDeviation",
  * "P95CornerDeviation", "MaxCornerDeviation" (degrees from 90), "ExtraordinaryVertexCount"
  * (interior valence other than 4), "IrregularBoundaryVertexCount" (boundary valence other than 3),
  * "ValenceHistogram" (tuples of valence and count), and with the surface

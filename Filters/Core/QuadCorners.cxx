@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace tqm
@@ -84,6 +85,25 @@ double edgeRatio(const std::vector<Eigen::Vector3d>& points, const std::array<in
     longest = std::max(longest, length);
   }
   return longest > 0.0 ? shortest / longest : 0.0;
+}
+
+double quadBend(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& quad)
+{
+  double least = std::numeric_limits<double>::infinity();
+  for (int d = 0; d < 2; ++d)
+  {
+    // The split along the diagonal from corner d: triangles (d, d+1, d+2) and (d, d+2, d+3).
+    const Eigen::Vector3d& a = points[quad[d]];
+    const Eigen::Vector3d diagonal = points[quad[d + 2]] - a;
+    const Eigen::Vector3d first = (points[quad[d + 1]] - a).cross(diagonal);
+    const Eigen::Vector3d second = diagonal.cross(points[quad[(d + 3) % 4]] - a);
+    if (first.norm() > 0.0 && second.norm() > 0.0)
+    {
+      // atan2 of the sine and cosine: accurate near 0 and 180 degrees, where acos is not.
+      least = std::min(least, std::atan2(first.cross(second).norm(), first.dot(second)));
+    }
+  }
+  return std::isfinite(least) ? least * 180.0 / 3.14159265358979323846 : 0.0;
 }
 
 } // namespace tqm

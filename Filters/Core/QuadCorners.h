@@ -41,6 +41,15 @@ double ownWorstCorner(const std::vector<Eigen::Vector3d>& points, const std::arr
 /// square corners).
 double edgeRatio(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& quad);
 
+/// How far the quad is bent, in degrees: the angle between the normals of the two triangles a
+/// diagonal splits it into, for the diagonal where that is smaller (so a straight corner, which
+/// leaves one split a triangle of no area, does not count as a bend). 0 for a planar convex quad;
+/// one triangle turned about a diagonal by t gives less than min(t, 90); over 90 only for a quad
+/// folded onto itself whichever way it is split (a bow tie: 180; a quad wrapped over a thin
+/// ridge), which the corners' scaled Jacobians, measured against the quad's own mean normal, need
+/// not see. 0 when neither split has two triangles with area.
+double quadBend(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& quad);
+
 } // namespace tqm
 
 #endif

@@ -1,6 +1,7 @@
 #include "QuadMeshStatistics.h"
 
 #include "CornerAngle.h"
+#include "QuadCorners.h"
 #include "QuadSurfaceDistance.h"
 #include "SurfaceProjector.h"
 
@@ -47,6 +48,14 @@ void quadMeshStatistics(const std::vector<Eigen::Vector3d>& points,
   statistics.P95CornerDeviation =
     deviation[std::min(deviation.size() - 1, static_cast<size_t>(0.95 * deviation.size()))];
   statistics.MaxCornerDeviation = deviation.back();
+  statistics.Bend.resize(quads.size());
+  for (size_t q = 0; q < quads.size(); ++q)
+  {
+    const double bend = quadBend(points, quads[q]);
+    statistics.Bend[q] = bend;
+    statistics.MaxBend = std::max(statistics.MaxBend, bend);
+    statistics.FoldedOverQuads += bend > 90.0;
+  }
 
   // Valence: edges at a point.
   std::vector<char> onBoundary(points.size(), 0);

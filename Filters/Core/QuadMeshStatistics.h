@@ -2,6 +2,8 @@
 // Jacobian and corner angles come from vtkMeshQuality in the VTK layer).
 //
 //  - corner deviation: |90 degrees - corner angle| over all corners (mean, 95th percentile, max);
+//  - bend: per quad the angle between the normals of its two triangles (QuadCorners' quadBend); a
+//    quad bent more than 90 degrees is folded over a ridge, which no corner measure sees;
 //  - valences (edges at a point): interior points of valence other than 4 are extraordinary;
 //    boundary points (on an edge used once) of valence other than 3 are counted apart; the
 //    histogram of all valences;
@@ -29,6 +31,9 @@ struct QuadMeshStatistics
   double MeanCornerDeviation = 0.0; ///< degrees
   double P95CornerDeviation = 0.0;
   double MaxCornerDeviation = 0.0;
+  std::vector<double> Bend; ///< per quad, degrees (see quadBend)
+  double MaxBend = 0.0;
+  int FoldedOverQuads = 0;             ///< bent more than 90 degrees
   int ExtraordinaryVertices = 0;       ///< interior, valence != 4
   int IrregularBoundaryVertices = 0;   ///< on the boundary, valence != 3
   std::map<int, int> ValenceHistogram; ///< valence -> points

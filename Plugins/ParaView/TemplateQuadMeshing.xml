@@ -592,10 +592,13 @@
     <SourceProxy name="TQMQuadMeshQuality" class="vtkQuadMeshQuality" label="Quad Mesh Quality">
       <Documentation short_help="Measures a quad mesh: scaled Jacobian, angles, valences, distances."
         long_help="Per-quad scaled Jacobian and corner angles (vtkMeshQuality), point valences, and the project's statistics as field data.">
-        Cell data ScaledJacobian, MinAngle, MaxAngle, EdgeRatio (longest side over shortest);
-        point data Valence; field data MinScaledJacobian, MeanScaledJacobian,
+        Cell data ScaledJacobian, MinAngle, MaxAngle, EdgeRatio (longest side over shortest),
+        Bend (degrees between the normals of the quad's two triangles, for the diagonal that
+        bends it less); point data Valence; field data MinScaledJacobian, MeanScaledJacobian,
         ScaledJacobianBelow03, ScaledJacobianBelow0, Min/MaxCornerAngle, MaxEdgeRatio,
-        EdgeRatioAbove10 (quads ten times longer than wide, which angles do not see),
+        EdgeRatioAbove10 (quads ten times longer than wide, which angles do not see), MaxBend,
+        FoldedOverQuads (bent over 90 degrees: folded over a thin ridge, which the scaled Jacobian
+        need not see),
         Mean/P95/MaxCornerDeviation (degrees from 90),
         ExtraordinaryVertexCount, IrregularBoundaryVertexCount, ValenceHistogram, and with the
         surface RelativeHausdorffDistance, with the features RelativeFeatureAlignmentError.

@@ -44,6 +44,48 @@ TEST(QuadCorners, MeasureCornersAsVtkMeshQualityDoes)
   EXPECT_EQ(ownWorstCorner(points, { 0, 0, 0, 0 }), 0.0);
 }
 
+TEST(QuadCorners, BendIsZeroForPlanarQuadsAndOverRightAngleOnlyForFoldedOnes)
+{
+  const std::vector<Eigen::Vector3d> flat{
+    { 0, 0, 0 },
+    { 1, 0, 0 },
+    { 1, 1, 0 },
+    { 0, 1, 0 },
+    { 2, 0, 0 },    // with 0 and 1: a straight corner at 1
+    { 0.5, 0.2, 0 } // with 4 and 6: a bow tie
+  };
+  std::vector<Eigen::Vector3d> points = flat;
+  points.emplace_back(1.5, 0.2, 0);
+  EXPECT_NEAR(quadBend(points, { 0, 1, 2, 3 }), 0.0, 1e-12);
+  EXPECT_NEAR(quadBend(points, { 0, 1, 4, 2 }), 0.0, 1e-12); // split along 1-2 is degenerate
+  EXPECT_NEAR(quadBend(points, { 0, 4, 5, 6 }), 180.0, 1e-9);
+  EXPECT_EQ(quadBend(points, { 0, 0, 0, 0 }), 0.0);
+  // The diamond (0,0,0), (1,-1,0), (2,0,0), (1,1,0) with its last point turned about the diagonal
+  // from the first to the third by t: the split along that diagonal bends by t, the other less,
+  // and the bend grows with t but stays below 90 degrees (one triangle turned is no fold).
+  double before = 0.0;
+  for (const double degrees : { 10.0, 30.0, 90.0, 150.0, 179.0 })
+  {
+    const double t = degrees * M_PI / 180.0;
+    const std::vector<Eigen::Vector3d> diamond{
+      { 0, 0, 0 }, { 1, -1, 0 }, { 2, 0, 0 }, { 1, std::cos(t), std::sin(t) }
+    };
+    const double bend = quadBend(diamond, { 0, 1, 2, 3 });
+    EXPECT_GT(bend, before) << degrees;
+    EXPECT_LE(bend, std::min(degrees, 90.0)) << degrees;
+    before = bend;
+  }
+  EXPECT_GT(before, 89.9);
+  // A quad wrapped over a thin wall: a side on each face of a wall 0.02 thick, crossed (a bow tie
+  // seen along the wall). Its corners against its own normal all score about 0.1, so the scaled
+  // Jacobian passes it; its bend does not.
+  const std::vector<Eigen::Vector3d> wrapped{
+    { 0, 0, 0.5 }, { 0, 1, 0.5 }, { 0.02, 1, 0.3 }, { 0.02, 0, 0.7 }
+  };
+  EXPECT_GT(ownWorstCorner(wrapped, { 0, 1, 2, 3 }), 0.09);
+  EXPECT_GT(quadBend(wrapped, { 0, 1, 2, 3 }), 160.0);
+}
+
 TEST(CornerAngle, GradientMatchesFiniteDifferences)
 {
   // The angle at p of (p, q, r), moved by central differences at q and at r, against

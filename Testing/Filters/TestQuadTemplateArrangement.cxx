@@ -792,6 +792,15 @@ TEST(vtkTemplateQuadRemesher, OneFilterFromTrianglesToSmoothedQuads)
   EXPECT_EQ(quality->GetOutput()->GetFieldData()->GetArray("EdgeRatioAbove10")->GetComponent(0, 0),
     quadsLongerThan(q, 10.0));
   EXPECT_GE(ratios->GetRange(0)[0], 1.0);
+  // No quad folded over a ridge (bent more than 90 degrees, which the scaled Jacobian need not
+  // see): the hex nut's creases are all curves, so its quads bend only with the rounded hole.
+  vtkDataArray* bends = quality->GetOutput()->GetCellData()->GetArray("Bend");
+  ASSERT_NE(bends, nullptr);
+  EXPECT_DOUBLE_EQ(quality->GetOutput()->GetFieldData()->GetArray("MaxBend")->GetComponent(0, 0),
+    bends->GetRange(0)[1]);
+  EXPECT_EQ(
+    quality->GetOutput()->GetFieldData()->GetArray("FoldedOverQuads")->GetComponent(0, 0), 0);
+  EXPECT_LT(bends->GetRange(0)[1], 20.0); // 9.2 degrees (2026-12-15)
   std::cout << "hexnut remeshed at resolution " << n << ": " << q->GetNumberOfCells() << " quads, "
             << s.MeanAngleDeviation << " degrees, " << s.FoldedCorners << " folded corners\n";
   std::ostringstream os;
@@ -972,6 +981,10 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
       ASSERT_NE(edgeRatio, nullptr) << name;
       EXPECT_LE(edgeRatio->GetComponent(0, 0), 0.11 * quads) << name;
       EXPECT_LE(quadsLongerThan(q, 100.0), 0.01 * quads) << name;
+      // Quads folded over a ridge (bent more than 90 degrees whichever diagonal splits them; the
+      // scaled Jacobian passes them) are few: rocker-arm-sharp 17 of 6418 (across thin walls),
+      // 0-4 on the others.
+      EXPECT_LE(fd->GetArray("FoldedOverQuads")->GetComponent(0, 0), 0.005 * quads) << name;
       const std::map<std::string, double> today = { { "armadillo-sites48", 3.7 },
         { "bunny-sites16", 4.8 },
         { "camelhead-sites12", 3.2 },

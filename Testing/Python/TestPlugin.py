@@ -96,6 +96,8 @@ class Plugin(unittest.TestCase):
         self.assertLess(field(quality, "RelativeFeatureAlignmentError"), 1e-6)
         self.assertIn("EdgeRatio", arrays(quality))
         self.assertLessEqual(field(quality, "MaxEdgeRatio"), 10.0)  # held to 1:10
+        self.assertIn("Bend", arrays(quality))
+        self.assertEqual(field(quality, "FoldedOverQuads"), 0)
 
     def test_composite_filter(self):
         remesher = TemplateQuadRemesher(Input=self.mesh, Features=self.features)  # noqa: F821

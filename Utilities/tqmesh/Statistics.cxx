@@ -207,6 +207,7 @@ void Statistics::setQuality(vtkPolyData* measured)
          "MinCornerAngle",
          "MaxCornerAngle",
          "MaxEdgeRatio",
+         "MaxBend",
          "MeanCornerDeviation",
          "P95CornerDeviation",
          "MaxCornerDeviation",
@@ -223,6 +224,7 @@ void Statistics::setQuality(vtkPolyData* measured)
   for (const char* name : { "ScaledJacobianBelow03",
          "ScaledJacobianBelow0",
          "EdgeRatioAbove10",
+         "FoldedOverQuads",
          "ExtraordinaryVertexCount",
          "IrregularBoundaryVertexCount" })
   {
@@ -306,8 +308,9 @@ std::string Statistics::summary() const
         << " degrees from square on average (95 % within " << q["p95CornerDeviation"].asDouble()
         << "), scaled Jacobian min " << q["minScaledJacobian"].asDouble() << " ("
         << q["scaledJacobianBelow0"].asInt() << " quads below 0), " << q["edgeRatioAbove10"].asInt()
-        << " quads longer than 10 times their width, Hausdorff "
-        << 100.0 * q["relativeHausdorffDistance"].asDouble() << " % of the diagonal\n";
+        << " quads longer than 10 times their width, " << q["foldedOverQuads"].asInt()
+        << " folded over a ridge, Hausdorff " << 100.0 * q["relativeHausdorffDistance"].asDouble()
+        << " % of the diagonal\n";
   }
   out << "time:";
   for (const auto& [stage, seconds] : this->Times)
