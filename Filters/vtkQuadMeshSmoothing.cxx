@@ -248,6 +248,9 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   // Coarse to fine: the input's points take about 1 / k^2 of the work (they are that share of
   // the output's), the split mesh's the rest.
   const int k = this->CoarseToFineSplit;
+  // Unfolding the coarse mesh of a split would unfold quads four times too large, in ways the
+  // split mesh's sweeps then cannot undo (rocker-arm-sharp at resolution 32: an inverted quad).
+  options.UnfoldSweeps = k > 1 ? 0 : this->UnfoldSweeps;
   const double coarseShare = k > 1 ? 0.25 : 1.0;
   const auto smooth = [&](std::vector<Eigen::Vector3d>& at,
                         const std::vector<std::array<int, 4>>& quadsOf,
@@ -277,6 +280,7 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   {
     st = tqm::refineQuadMesh(points, cells, constraints, paths, project, k, refined);
     options.Iterations = this->SplitIterations;
+    options.UnfoldSweeps = this->UnfoldSweeps;
     st = st ? smooth(refined.Points,
                 refined.Quads,
                 refined.Constraints,
@@ -390,6 +394,7 @@ void vtkQuadMeshSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "UntangleSweeps: " << this->UntangleSweeps << "\n";
   os << indent << "CornerSweeps: " << this->CornerSweeps << "\n";
   os << indent << "FoldRepairSweeps: " << this->FoldRepairSweeps << "\n";
+  os << indent << "UnfoldSweeps: " << this->UnfoldSweeps << "\n";
   os << indent << "PoorQuadJacobian: " << this->PoorQuadJacobian << "\n";
   os << indent << "JacobianFloor: " << this->JacobianFloor << "\n";
   os << indent << "MinEdgeRatio: " << this->MinEdgeRatio << "\n";

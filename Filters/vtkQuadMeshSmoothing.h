@@ -23,7 +23,9 @@
  * quad still below the Jacobian floor (FoldRepairSweeps). Iterations stop early once the points'
  * mean move per sweep over a cycle of SolveInterval sweeps falls below ConvergenceTolerance times
  * the mean edge length. Last, CornerSweeps corner sweeps move the points of valid quads toward
- * square corners directly. See tqm::smoothQuadMesh. A fold that no move opens (a dart of points
+ * square corners directly, and the points of quads folded over a ridge (bent more than 90 degrees,
+ * which the scaled Jacobian need not see) make short moves to unfold them (UnfoldSweeps). See
+ * tqm::smoothQuadMesh. A fold that no move opens (a dart of points
  * pinned by their neighbours) is collapsed along a diagonal, its ends merged, and the mesh
  * smoothed again without averaging sweeps (CollapseFolds; see tqm::collapseFoldsAndSmooth).
  *
@@ -125,6 +127,16 @@ public:
   /// Range [0, 1000], default 100.
   vtkSetClampMacro(FoldRepairSweeps, int, 0, 1000);
   vtkGetMacro(FoldRepairSweeps, int);
+  ///@}
+
+  ///@{
+  /// At most this many sweeps, last, of short moves of the free points of quads folded over a
+  /// ridge (bent more than 90 degrees whichever diagonal splits them, tqm::quadBend), each to the
+  /// least bend beyond 90 of its quads, none brought below a worst scaled Jacobian of 0.1 (or
+  /// below where it is, if lower) and the surface kept covered. With CoarseToFineSplit, on the
+  /// split mesh only. 0: none. Range [0, 1000], default 30.
+  vtkSetClampMacro(UnfoldSweeps, int, 0, 1000);
+  vtkGetMacro(UnfoldSweeps, int);
   ///@}
 
   ///@{
@@ -246,6 +258,7 @@ protected:
   int UntangleSweeps = 10;
   int CornerSweeps = 20;
   int FoldRepairSweeps = 100;
+  int UnfoldSweeps = 30;
   double PoorQuadJacobian = 0.5;
   double JacobianFloor = 0.02;
   double MinEdgeRatio = 0.1;

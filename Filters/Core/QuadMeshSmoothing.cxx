@@ -36,6 +36,11 @@ constexpr double PoorCorner = 0.3;
 /// rather than 25).
 constexpr double EdgeRatioHeldFrom = 0.1;
 
+/// A quad bent more than this many degrees (quadBend) is folded over a ridge; the unfolding moves
+/// (QuadMeshSmoothingOptions::UnfoldSweeps) bring no quad's worst corner below UnfoldFloor.
+constexpr double FoldedOverBend = 90.0;
+constexpr double UnfoldFloor = 0.1;
+
 constexpr double RightAngle = 1.57079632679489661923;
 
 /// The corner sweeps' steps are this many times the Gauss-Newton step (successive
@@ -470,6 +475,7 @@ public:
     {
       return Status::Error("smoothing cancelled");
     }
+    this->unfold();
     return Status();
   }
 
@@ -963,6 +969,80 @@ private:
       this->PointFace[v] = bestFaces[i];
       this->forget(v);
     }
+  }
+
+  /// The quads folded over a ridge (bent beyond FoldedOverBend) that no corner measure sees: their
+  /// free points, in order, make the short move that most lowers the bend beyond FoldedOverBend
+  /// of their quads, none of which may break or fall below UnfoldFloor (or below its worst corner
+  /// now, if lower), the surface kept covered; UnfoldSweeps sweeps, or until none moves.
+  void unfold()
+  {
+    std::vector<char> inRegion(this->N, 0);
+    std::vector<int> region;
+    for (const auto& quad : this->Quads)
+    {
+      if (quadBend(this->Points, quad) > FoldedOverBend)
+      {
+        for (int u : quad)
+        {
+          if (!inRegion[u] && this->Constraints[u].Kind == PointConstraint::Free &&
+            !this->Neighbors[u].empty())
+          {
+            inRegion[u] = 1;
+            region.push_back(u);
+          }
+        }
+      }
+    }
+    std::sort(region.begin(), region.end()); // found in quad order; moved in point order
+    bool moved = !region.empty();
+    for (int sweep = 0; sweep < this->Options.UnfoldSweeps && moved; ++sweep)
+    {
+      moved = false;
+      for (int v : region)
+      {
+        moved = this->unfoldPoint(v) || moved;
+      }
+    }
+  }
+
+  /// One move of unfold() for free point v; true when v moved.
+  bool unfoldPoint(int v)
+  {
+    const std::vector<int>& around = this->Around[v];
+    const std::vector<char> wasValid = this->validQuadsAround(v);
+    std::vector<double> floor;
+    for (int q : around)
+    {
+      floor.push_back(std::min(UnfoldFloor, ownWorstCorner(this->Points, this->Quads[q])));
+    }
+    const auto excess = [&]()
+    {
+      double sum = 0.0;
+      for (size_t k = 0; k < around.size(); ++k)
+      {
+        const auto& quad = this->Quads[around[k]];
+        if (brokenBy(this->Points, quad, wasValid[k]) ||
+          ownWorstCorner(this->Points, quad) < floor[k])
+        {
+          return -std::numeric_limits<double>::infinity();
+        }
+        sum += std::max(0.0, quadBend(this->Points, quad) - FoldedOverBend);
+      }
+      return -sum; // larger is better
+    };
+    const double before = excess();
+    if (!(before < 0.0))
+    {
+      return false; // none of v's quads is folded over
+    }
+    return this->takeBestShortMove(v,
+             tangentDirections(this->PointNormal[v], 16),
+             { 0.3, 0.1, 0.03, 0.01 },
+             this->meanEdgeLength(v),
+             true,
+             before,
+             excess) > before;
   }
 
   /// One step of repairFolds for free point v: the best of short moves for the sum of its quads'

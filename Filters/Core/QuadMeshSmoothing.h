@@ -47,6 +47,8 @@
 // where it lowers that sum under the averaging's guards and brings no quad below a worst corner of
 // 0.3 (or lower, where it is below already). The rectangles square each quad on its own; these
 // sweeps trade corners between neighbours, which is what a quad between uneven neighbours needs.
+// Then the free points of quads folded over a ridge (quadBend over 90 degrees, which the scaled
+// Jacobian need not see) make short moves to unfold them (UnfoldSweeps).
 #ifndef tqm_QuadMeshSmoothing_h
 #define tqm_QuadMeshSmoothing_h
 
@@ -123,6 +125,15 @@ struct QuadMeshSmoothingOptions
   /// adaptive resolution kept one or two inverted quads without it, none with it; rocker-arm
   /// Loop-subdivided twice, coarse to fine (4), 9 -> 1.
   int FoldRepairSweeps = 100;
+  /// At most this many sweeps, last, of short moves of the free points of quads folded over a ridge
+  /// (bent more than 90 degrees whichever diagonal splits them, see quadBend: the scaled Jacobian,
+  /// measured against a quad's own mean normal, passes them), to the least bend beyond 90 of their
+  /// quads, no quad's worst corner brought below 0.1 (or below where it is, if lower) and the
+  /// surface kept covered (0: none). On the nine shared cases 35 such quads -> 8 (rocker-arm-sharp
+  /// 17 -> 5, across thin walls), the mean corner deviation summed 47.33 -> 47.62 degrees (an
+  /// unfolded quad's corners are no longer square), the worst quads as before or better. With no
+  /// floor on the worst corners the worst quads fell to 0.02-0.05; not lowering any, 35 -> 35.
+  int UnfoldSweeps = 30;
   /// After the averaging, the free points of quads whose worst corner's scaled Jacobian is below
   /// this go to their deepest place (as in the untangling) when that betters their worst quad, in
   /// [0.05, 1]; short moves stay for points of folded or nearly folded quads (below 0.05).

@@ -492,6 +492,18 @@
           (JacobianFloor). 0: none. Default 100.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="UnfoldSweeps" command="SetUnfoldSweeps"
+        number_of_elements="1" default_values="30" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>
+          At most this many sweeps, last, of short moves of the free points of quads folded over a
+          ridge (bent more than 90 degrees whichever diagonal splits them, cell data Bend of Quad
+          Mesh Quality; the scaled Jacobian need not see them), each to the least bend beyond 90
+          of its quads, none brought below a worst scaled Jacobian of 0.1 (or below where it is,
+          if lower) and the surface kept covered. With CoarseToFineSplit, on the split mesh only.
+          0: none. Default 30.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="PoorQuadJacobian" command="SetPoorQuadJacobian"
         number_of_elements="1" default_values="0.5" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.05" max="1"/>

@@ -631,6 +631,7 @@ TEST(vtkQuadMeshSmoothing, SmoothsWithoutFoldingAndKeepsTheCurves)
          "RectangleWeight: 0.95\n",
          "SolveInterval: 2\n",
          "UntangleSweeps: 10\n",
+         "UnfoldSweeps: 30\n",
          "PoorQuadJacobian: 0.5\n",
          "JacobianFloor: 0.02\n",
          "MinEdgeRatio: 0.1\n",
@@ -942,6 +943,43 @@ TEST(vtkQuadMeshSmoothing, KeepsCoveringTips)
   EXPECT_LE(after[0.01], std::max(before, 0.01) * 1.05);
 }
 
+TEST(vtkQuadMeshSmoothing, UnfoldsQuadsFoldedOverRidges)
+{
+  // Rocker-arm's thin walls and crease ends leave quads folded over them (bent more than 90
+  // degrees whichever diagonal splits them), which the scaled Jacobian passes: the unfolding
+  // sweeps open most, with no quad inverted and the surface still covered.
+  vtkSmartPointer<vtkPolyData> mesh, features;
+  std::string error;
+  if (sharedFile("meshes/MANIFEST.md").empty())
+  {
+    GTEST_SKIP() << "../shared/data is not here";
+  }
+  ASSERT_TRUE(readSharedCase({ "rocker-arm.off", "rocker-arm-sharp40" }, mesh, features, error))
+    << error;
+  const vtkSmartPointer<vtkPolyData> quads = templateQuadMesh(mesh, features, 8);
+  ASSERT_NE(quads, nullptr);
+  std::map<int, vtkSmartPointer<vtkFieldData>> measured;
+  for (const int sweeps : { 0, 30 })
+  {
+    vtkNew<vtkQuadMeshSmoothing> smoothing;
+    smoothing->SetInputData(0, quads);
+    smoothing->SetSurfaceData(mesh);
+    smoothing->SetFeaturesData(features);
+    smoothing->SetUnfoldSweeps(sweeps);
+    ASSERT_EQ(smoothing->GetExecutive()->Update(), 1);
+    measured[sweeps] = qualityFieldData(smoothing->GetOutput(), mesh, features, "rocker-arm");
+    ASSERT_NE(measured[sweeps], nullptr);
+  }
+  const auto value = [&](int sweeps, const char* name)
+  { return measured[sweeps]->GetArray(name)->GetComponent(0, 0); };
+  std::cout << "rocker-arm-sharp40 at resolution 8: " << value(0, "FoldedOverQuads")
+            << " quads folded over a ridge, " << value(30, "FoldedOverQuads") << " unfolded\n";
+  EXPECT_GE(value(0, "FoldedOverQuads"), 5);
+  EXPECT_LE(value(30, "FoldedOverQuads"), value(0, "FoldedOverQuads") / 2);
+  EXPECT_EQ(value(30, "ScaledJacobianBelow0"), 0);
+  EXPECT_LE(value(30, "RelativeHausdorffDistance"), 0.01005);
+}
+
 TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
 {
   // The acceptance, case by case, at the automatic resolution: all-quad, manifold, closed
@@ -982,9 +1020,9 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
       EXPECT_LE(edgeRatio->GetComponent(0, 0), 0.11 * quads) << name;
       EXPECT_LE(quadsLongerThan(q, 100.0), 0.01 * quads) << name;
       // Quads folded over a ridge (bent more than 90 degrees whichever diagonal splits them; the
-      // scaled Jacobian passes them) are few: rocker-arm-sharp 17 of 6418 (across thin walls),
-      // 0-4 on the others.
-      EXPECT_LE(fd->GetArray("FoldedOverQuads")->GetComponent(0, 0), 0.005 * quads) << name;
+      // scaled Jacobian passes them) are few: rocker-arm-sharp 5 of 6418 (across thin walls; 17
+      // before stage 4's unfolding sweeps), 0-1 on the others.
+      EXPECT_LE(fd->GetArray("FoldedOverQuads")->GetComponent(0, 0), 0.002 * quads) << name;
       const std::map<std::string, double> today = { { "armadillo-sites48", 3.7 },
         { "bunny-sites16", 4.8 },
         { "camelhead-sites12", 3.2 },
@@ -992,7 +1030,7 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
         { "fandisk-sharp40", 8.3 },
         { "fertility-sites24", 6.3 },
         { "mech-holes-shark-sharp40", 8.4 },
-        { "rocker-arm-sharp40", 6.1 },
+        { "rocker-arm-sharp40", 6.2 },
         { "rocker-arm-sites24", 3.6 } };
       ASSERT_TRUE(today.count(name)) << name << ": a new case needs its deviation here";
       EXPECT_LT(s.MeanAngleDeviation, today.at(name) + 0.5) << name;
