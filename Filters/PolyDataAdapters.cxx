@@ -151,6 +151,7 @@ private:
   vtkSmartPointer<vtkStaticCellLocator> Locator;
   vtkNew<vtkGenericCell> Cell;
 };
+
 /// A named one-component array of type Array holding `values`.
 template<class Array, class T>
 vtkSmartPointer<Array> namedArray(const char* name, const std::vector<T>& values)

@@ -245,12 +245,12 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   options.MinEdgeRatio = this->MinEdgeRatio;
   options.Parallel = tqm::smpParallelFor();
   const std::vector<Eigen::Vector3d> samples = mesh.vertexPositions();
+  const int k = this->CoarseToFineSplit;
+  // Unfolding the coarse mesh of a split would unfold quads k times too large, in ways the split
+  // mesh's sweeps then cannot undo (rocker-arm-sharp at resolution 32: an inverted quad).
+  options.UnfoldSweeps = k > 1 ? 0 : this->UnfoldSweeps;
   // Coarse to fine: the input's points take about 1 / k^2 of the work (they are that share of
   // the output's), the split mesh's the rest.
-  const int k = this->CoarseToFineSplit;
-  // Unfolding the coarse mesh of a split would unfold quads four times too large, in ways the
-  // split mesh's sweeps then cannot undo (rocker-arm-sharp at resolution 32: an inverted quad).
-  options.UnfoldSweeps = k > 1 ? 0 : this->UnfoldSweeps;
   const double coarseShare = k > 1 ? 0.25 : 1.0;
   const auto smooth = [&](std::vector<Eigen::Vector3d>& at,
                         const std::vector<std::array<int, 4>>& quadsOf,

@@ -22,12 +22,12 @@
  * untangled, and a fold still left is repaired jointly by the free points around it, and then a
  * quad still below the Jacobian floor (FoldRepairSweeps). Iterations stop early once the points'
  * mean move per sweep over a cycle of SolveInterval sweeps falls below ConvergenceTolerance times
- * the mean edge length. Last, CornerSweeps corner sweeps move the points of valid quads toward
- * square corners directly, and the points of quads folded over a ridge (bent more than 90 degrees,
- * which the scaled Jacobian need not see) make short moves to unfold them (UnfoldSweeps). See
- * tqm::smoothQuadMesh. A fold that no move opens (a dart of points
- * pinned by their neighbours) is collapsed along a diagonal, its ends merged, and the mesh
- * smoothed again without averaging sweeps (CollapseFolds; see tqm::collapseFoldsAndSmooth).
+ * the mean edge length. Then CornerSweeps corner sweeps move the points of valid quads toward
+ * square corners directly, and last the points of quads folded over a ridge (bent more than 90
+ * degrees, which the scaled Jacobian need not see) make short moves to unfold them
+ * (UnfoldSweeps). See tqm::smoothQuadMesh. A fold that no move opens (a dart of points pinned by
+ * their neighbours) is collapsed along a diagonal, its ends merged, and the mesh smoothed again
+ * without averaging sweeps (CollapseFolds; see tqm::collapseFoldsAndSmooth).
  *
  * Output: the quad mesh with its points moved, every array kept (or, with CoarseToFineSplit, the
  * split mesh with the arrays carried over). Field data "SmoothingIterations" (the sweeps done:
@@ -109,13 +109,13 @@ public:
   ///@}
 
   ///@{
-  /// Corner sweeps, last (after the fold repair): every point of valid quads steps toward the
-  /// least squared differences from 90 degrees of the corners it shapes (the averaging squares
-  /// quads through fitted rectangles, which quads between uneven neighbours cannot reach); a step
-  /// is kept where it lowers that sum, folds nothing, keeps the surface covered and brings no quad
-  /// below a worst scaled Jacobian of 0.3 (or lower, where it is below already). All of them run
-  /// unless one moves nothing. With CoarseToFineSplit, on the coarse and on the split mesh. 0:
-  /// none. Range [0, 1000], default 20.
+  /// Corner sweeps, after the fold repair (and before the unfolding): every point of valid quads
+  /// steps toward the least squared differences from 90 degrees of the corners it shapes (the
+  /// averaging squares quads through fitted rectangles, which quads between uneven neighbours
+  /// cannot reach); a step is kept where it lowers that sum, folds nothing, keeps the surface
+  /// covered and brings no quad below a worst scaled Jacobian of 0.3 (or lower, where it is below
+  /// already). All of them run unless one moves nothing. With CoarseToFineSplit, on the coarse and
+  /// on the split mesh. 0: none. Range [0, 1000], default 20.
   vtkSetClampMacro(CornerSweeps, int, 0, 1000);
   vtkGetMacro(CornerSweeps, int);
   ///@}
@@ -130,11 +130,11 @@ public:
   ///@}
 
   ///@{
-  /// At most this many sweeps, last, of short moves of the free points of quads folded over a
-  /// ridge (bent more than 90 degrees whichever diagonal splits them, tqm::quadBend), each to the
-  /// least bend beyond 90 of its quads, none brought below a worst scaled Jacobian of 0.1 (or
-  /// below where it is, if lower) and the surface kept covered. With CoarseToFineSplit, on the
-  /// split mesh only. 0: none. Range [0, 1000], default 30.
+  /// At most this many sweeps, after the corner sweeps, of short moves of the free points of quads
+  /// folded over a ridge (bent more than 90 degrees whichever diagonal splits them, tqm::quadBend),
+  /// each to the least bend beyond 90 of its quads, none brought below a worst scaled Jacobian of
+  /// 0.1 (or below where it is, if lower) and the surface kept covered. With CoarseToFineSplit, on
+  /// the split mesh only. 0: none. Range [0, 1000], default 30.
   vtkSetClampMacro(UnfoldSweeps, int, 0, 1000);
   vtkGetMacro(UnfoldSweeps, int);
   ///@}

@@ -42,12 +42,13 @@ double ownWorstCorner(const std::vector<Eigen::Vector3d>& points, const std::arr
 double edgeRatio(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& quad);
 
 /// How far the quad is bent, in degrees: the angle between the normals of the two triangles a
-/// diagonal splits it into, for the diagonal where that is smaller (so a straight corner, which
-/// leaves one split a triangle of no area, does not count as a bend). 0 for a planar convex quad;
-/// one triangle turned about a diagonal by t gives less than min(t, 90); over 90 only for a quad
-/// folded onto itself whichever way it is split (a bow tie: 180; a quad wrapped over a thin
-/// ridge), which the corners' scaled Jacobians, measured against the quad's own mean normal, need
-/// not see. 0 when neither split has two triangles with area.
+/// diagonal splits it into, for the diagonal where that is smaller (four points in space admit
+/// either triangulation; a split with a triangle of no area is skipped). 0 for a planar convex
+/// quad, 180 for a bow tie; one triangle turned about a diagonal by t gives at most t (below 90
+/// for a square, more for a long kite). Over 90 the quad is folded onto itself whichever way it is
+/// split, as a quad wrapped over a thin ridge is, which the corners' scaled Jacobians, measured
+/// against the quad's own mean normal, need not see. 0 when neither split has two triangles with
+/// area.
 double quadBend(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& quad);
 
 } // namespace tqm

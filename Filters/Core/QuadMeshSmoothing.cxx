@@ -468,9 +468,10 @@ public:
     {
       this->repairFolds(this->Options.JacobianFloor);
     }
-    // Last the corner sweeps, which neither move the points of folded quads nor fold any: they
+    // Then the corner sweeps, which neither move the points of folded quads nor fold any: they
     // change no fold the repair would see (run before it, they left camelhead Loop-subdivided
-    // twice with 4 inverted quads rather than 2).
+    // twice with 4 inverted quads rather than 2); last the unfolding of the quads folded over a
+    // ridge, which no corner measure sees.
     if (!this->straighten(report))
     {
       return Status::Error("smoothing cancelled");
@@ -974,9 +975,14 @@ private:
   /// The quads folded over a ridge (bent beyond FoldedOverBend) that no corner measure sees: their
   /// free points, in order, make the short move that most lowers the bend beyond FoldedOverBend
   /// of their quads, none of which may break or fall below UnfoldFloor (or below its worst corner
-  /// now, if lower), the surface kept covered; UnfoldSweeps sweeps, or until none moves.
+  /// now, if lower), measured against the surface, the surface kept covered; UnfoldSweeps sweeps,
+  /// or until none moves.
   void unfold()
   {
+    if (this->Options.UnfoldSweeps <= 0)
+    {
+      return;
+    }
     std::vector<char> inRegion(this->N, 0);
     std::vector<int> region;
     for (const auto& quad : this->Quads)
@@ -1011,10 +1017,19 @@ private:
   {
     const std::vector<int>& around = this->Around[v];
     const std::vector<char> wasValid = this->validQuadsAround(v);
+    // Per quad around: the worst corner against the surface (turned against it: below -1) it must
+    // keep, UnfoldFloor or lower where it is below already. No MinEdgeRatio: opening a fold comes
+    // first, as for the points of poor quads (held to it, rocker-arm-sharp kept 7 of its 17 rather
+    // than 5).
+    const auto worstOf = [&](int q)
+    {
+      const auto& quad = this->Quads[q];
+      return worstCorner(this->Points, quad, quadNormal(this->PointNormal, quad));
+    };
     std::vector<double> floor;
     for (int q : around)
     {
-      floor.push_back(std::min(UnfoldFloor, ownWorstCorner(this->Points, this->Quads[q])));
+      floor.push_back(std::min(UnfoldFloor, worstOf(q)));
     }
     const auto excess = [&]()
     {
@@ -1022,8 +1037,7 @@ private:
       for (size_t k = 0; k < around.size(); ++k)
       {
         const auto& quad = this->Quads[around[k]];
-        if (brokenBy(this->Points, quad, wasValid[k]) ||
-          ownWorstCorner(this->Points, quad) < floor[k])
+        if (brokenBy(this->Points, quad, wasValid[k]) || worstOf(around[k]) < floor[k])
         {
           return -std::numeric_limits<double>::infinity();
         }
@@ -1265,15 +1279,16 @@ private:
     }
   }
 
-  /// The corner sweeps, last: every movable point steps (Gauss-Newton, over-relaxed, in its tangent
-  /// plane or along its curve) toward the least sum of squared differences from 90 degrees of the
-  /// corners it shapes, those at it and at its two neighbours in each of its quads. The averaging
-  /// squares quads through their rectangles, which a quad between uneven neighbours cannot reach;
-  /// the corners themselves are what the statistics measure. A step is kept only where it lowers
-  /// that sum, under the averaging's guards (moveToward), with no quad brought below PoorCorner
-  /// (else the sum trades a sliver's corner for its neighbours': the worst quads of seven of the
-  /// nine shared cases fell to the floor of 0.02). CornerSweeps sweeps, unless one moves nothing
-  /// (their moves shrink slowly: no tolerance stops them well). False when cancelled.
+  /// The corner sweeps, before the unfolding: every movable point steps (Gauss-Newton,
+  /// over-relaxed, in its tangent plane or along its curve) toward the least sum of squared
+  /// differences from 90 degrees of the corners it shapes, those at it and at its two neighbours in
+  /// each of its quads. The averaging squares quads through their rectangles, which a quad between
+  /// uneven neighbours cannot reach; the corners themselves are what the statistics measure. A step
+  /// is kept only where it lowers that sum, under the averaging's guards (moveToward), with no quad
+  /// brought below PoorCorner (else the sum trades a sliver's corner for its neighbours': the worst
+  /// quads of seven of the nine shared cases fell to the floor of 0.02). CornerSweeps sweeps,
+  /// unless one moves nothing (their moves shrink slowly: no tolerance stops them well). False when
+  /// cancelled.
   bool straighten(QuadMeshSmoothingReport& report)
   {
     // Every sample to its nearest quad afresh, and held to it (see SurfaceCoverage::assign). The

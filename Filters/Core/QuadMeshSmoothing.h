@@ -41,7 +41,7 @@
 // Then folds the untanglings leave (pinned by the quads around them) are worked out jointly: the
 // free points within three rings of them climb, by short moves, the sum of their quads' worst
 // corners (FoldRepairSweeps sweeps); then so do those around the quads still below JacobianFloor
-// (slivers) and any fold left, in a region of their own. Last, corner sweeps (CornerSweeps): every
+// (slivers) and any fold left, in a region of their own. Then corner sweeps (CornerSweeps): every
 // point of valid quads takes an over-relaxed Gauss-Newton step, in its tangent plane or along its
 // curve, toward the least sum of squared differences from 90 degrees of the corners it shapes, kept
 // where it lowers that sum under the averaging's guards and brings no quad below a worst corner of
@@ -108,16 +108,15 @@ struct QuadMeshSmoothingOptions
   /// Jacobian below 0.05) before the averaging, and of poor quads too (below PoorQuadJacobian)
   /// after it.
   int UntangleSweeps = 10;
-  /// Corner sweeps, last (0: none; fewer only when one moves nothing): each point steps toward
-  /// the least squared differences from 90 degrees of the corners it shapes (see above). 20
-  /// against none, before MinEdgeRatio (some of it strips, see there): mean corner deviation
-  /// fandisk 9.45 -> 6.16 degrees, mech-holes-shark 9.73 ->
-  /// 7.38, armadillo 5.87 -> 3.72, the nine shared cases summed 59.98 -> 43.73, no more folds, no
-  /// worst quad below 0.3 that was above it; not over-relaxed, 10 and 40 sweeps summed 47.75 and
-  /// 44.72 against 46.09. With the averaging's floor (JacobianFloor) rather than 0.3 the worst
-  /// quads of seven of the nine fell to it; run before the last untangling they summed 46.93,
-  /// before the fold repair they left camelhead Loop-subdivided twice with 4 inverted quads rather
-  /// than 2.
+  /// Corner sweeps, after the fold repair (0: none; fewer only when one moves nothing): each point
+  /// steps toward the least squared differences from 90 degrees of the corners it shapes (see
+  /// above). 20 against none, before MinEdgeRatio (some of it strips, see there): mean corner
+  /// deviation fandisk 9.45 -> 6.16 degrees, mech-holes-shark 9.73 -> 7.38, armadillo 5.87 -> 3.72,
+  /// the nine shared cases summed 59.98 -> 43.73, no more folds, no worst quad below 0.3 that was
+  /// above it; not over-relaxed, 10 and 40 sweeps summed 47.75 and 44.72 against 46.09. With the
+  /// averaging's floor (JacobianFloor) rather than 0.3 the worst quads of seven of the nine fell to
+  /// it; run before the last untangling they summed 46.93, before the fold repair they left
+  /// camelhead Loop-subdivided twice with 4 inverted quads rather than 2.
   int CornerSweeps = 20;
   /// At most this many sweeps of the joint repair of the folds the untanglings leave, and as many
   /// again of the slivers below JacobianFloor (0: none).
@@ -125,14 +124,15 @@ struct QuadMeshSmoothingOptions
   /// adaptive resolution kept one or two inverted quads without it, none with it; rocker-arm
   /// Loop-subdivided twice, coarse to fine (4), 9 -> 1.
   int FoldRepairSweeps = 100;
-  /// At most this many sweeps, last, of short moves of the free points of quads folded over a ridge
-  /// (bent more than 90 degrees whichever diagonal splits them, see quadBend: the scaled Jacobian,
-  /// measured against a quad's own mean normal, passes them), to the least bend beyond 90 of their
-  /// quads, no quad's worst corner brought below 0.1 (or below where it is, if lower) and the
-  /// surface kept covered (0: none). On the nine shared cases 35 such quads -> 8 (rocker-arm-sharp
-  /// 17 -> 5, across thin walls), the mean corner deviation summed 47.33 -> 47.62 degrees (an
-  /// unfolded quad's corners are no longer square), the worst quads as before or better. With no
-  /// floor on the worst corners the worst quads fell to 0.02-0.05; not lowering any, 35 -> 35.
+  /// At most this many sweeps, after the corner sweeps, of short moves of the free points of quads
+  /// folded over a ridge (bent more than 90 degrees whichever diagonal splits them, see quadBend:
+  /// the scaled Jacobian, measured against a quad's own mean normal, passes them), to the least
+  /// bend beyond 90 of their quads, no quad's worst corner against the surface brought below 0.1
+  /// (or below where it is, if lower) and the surface kept covered (0: none). On the nine shared
+  /// cases 35 such quads -> 10 (rocker-arm-sharp 17 -> 5, across thin walls), the mean corner
+  /// deviation summed 47.33 -> 47.60 degrees (an unfolded quad's corners are no longer square),
+  /// the worst quads as before or better but fertility's. With no floor on the worst corners the
+  /// worst quads fell to 0.02-0.05; not lowering any, 35 -> 35; held to MinEdgeRatio, 14.
   int UnfoldSweeps = 30;
   /// After the averaging, the free points of quads whose worst corner's scaled Jacobian is below
   /// this go to their deepest place (as in the untangling) when that betters their worst quad, in

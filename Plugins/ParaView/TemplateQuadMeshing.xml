@@ -384,8 +384,9 @@
         Sites and curve ends stay; a move that would fold a quad, or leave the surface farther than
         Max Surface Distance from the quads, is shortened or dropped, and quads that far from the
         surface are pulled towards it. Every Solve Interval sweeps one heads for the averaging's
-        fixed point, solved at once; folded quads are untangled before and after the sweeps, and
-        last, Corner Sweeps move the points toward square corners directly. Output: the quads
+        fixed point, solved at once; folded quads are untangled before and after the sweeps, then
+        Corner Sweeps move the points toward square corners directly, and last, Unfold Sweeps
+        unfold quads folded over a ridge (which the scaled Jacobian need not see). Output: the quads
         with their points moved, every array kept, and field data SmoothingIterations (fewer than
         Number Of Iterations when converged), SmoothingMeanMove (the last cycle's mean move per
         sweep, relative to the mean edge), CornerSweeps, RejectedMoves, CollapsedFolds (see
@@ -475,7 +476,7 @@
         number_of_elements="1" default_values="20" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>
-          Corner sweeps, last (after the fold repair): every point of valid quads steps toward the
+          Corner sweeps, after the fold repair (and before the unfolding): every point of valid quads steps toward the
           least squared differences from 90 degrees of the corners it shapes, kept where that sum
           falls, nothing folds, the surface stays covered and no quad drops below a worst scaled
           Jacobian of 0.3 (or lower, where it is below already). All run unless one moves nothing.
@@ -496,7 +497,7 @@
         number_of_elements="1" default_values="30" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>
-          At most this many sweeps, last, of short moves of the free points of quads folded over a
+          At most this many sweeps, after the corner sweeps, of short moves of the free points of quads folded over a
           ridge (bent more than 90 degrees whichever diagonal splits them, cell data Bend of Quad
           Mesh Quality; the scaled Jacobian need not see them), each to the least bend beyond 90
           of its quads, none brought below a worst scaled Jacobian of 0.1 (or below where it is,
@@ -821,8 +822,8 @@
         number_of_elements="1" default_values="20" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>
-          Stage 4: corner sweeps, last, every point of valid quads stepping toward square corners
-          directly (see Quad Mesh Smoothing). 0: none. Default 20.
+          Stage 4: corner sweeps after the fold repair, every point of valid quads stepping toward
+          square corners directly (see Quad Mesh Smoothing). 0: none. Default 20.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MaxSurfaceDistance" command="SetMaxSurfaceDistance"

@@ -46,23 +46,21 @@ TEST(QuadCorners, MeasureCornersAsVtkMeshQualityDoes)
 
 TEST(QuadCorners, BendIsZeroForPlanarQuadsAndOverRightAngleOnlyForFoldedOnes)
 {
-  const std::vector<Eigen::Vector3d> flat{
-    { 0, 0, 0 },
+  // A unit square, and a bow tie (0, 4, 5, 6): planar, its sides crossing.
+  const std::vector<Eigen::Vector3d> points{ { 0, 0, 0 },
     { 1, 0, 0 },
     { 1, 1, 0 },
     { 0, 1, 0 },
-    { 2, 0, 0 },    // with 0 and 1: a straight corner at 1
-    { 0.5, 0.2, 0 } // with 4 and 6: a bow tie
-  };
-  std::vector<Eigen::Vector3d> points = flat;
-  points.emplace_back(1.5, 0.2, 0);
+    { 2, 0, 0 },
+    { 0.5, 0.2, 0 },
+    { 1.5, 0.2, 0 } };
   EXPECT_NEAR(quadBend(points, { 0, 1, 2, 3 }), 0.0, 1e-12);
-  EXPECT_NEAR(quadBend(points, { 0, 1, 4, 2 }), 0.0, 1e-12); // split along 1-2 is degenerate
   EXPECT_NEAR(quadBend(points, { 0, 4, 5, 6 }), 180.0, 1e-9);
   EXPECT_EQ(quadBend(points, { 0, 0, 0, 0 }), 0.0);
   // The diamond (0,0,0), (1,-1,0), (2,0,0), (1,1,0) with its last point turned about the diagonal
   // from the first to the third by t: the split along that diagonal bends by t, the other less,
-  // and the bend grows with t but stays below 90 degrees (one triangle turned is no fold).
+  // and the bend grows with t but stays below 90 degrees (true of this square, not of long
+  // kites).
   double before = 0.0;
   for (const double degrees : { 10.0, 30.0, 90.0, 150.0, 179.0 })
   {

@@ -447,10 +447,11 @@ TEST(tqmesh, RunsTheWholePipelineByDefault)
   // The hex nut's quads are held to 1:10 (MinEdgeRatio), and stage 3 makes none thinner.
   EXPECT_EQ(q["edgeRatioAbove10"].asInt(), 0);
   EXPECT_LE(q["maxEdgeRatio"].asDouble(), 10.0);
+  EXPECT_EQ(q["foldedOverQuads"].asInt(), 0); // its creases are all curves
+  EXPECT_LT(q["maxBend"].asDouble(), 20.0);
   EXPECT_NE(run.Out.find("0 quads longer than 10 times their width, 0 folded over a ridge"),
     std::string::npos)
     << run.Out;
-  EXPECT_EQ(q["foldedOverQuads"].asInt(), 0);
   EXPECT_LT(q["relativeHausdorffDistance"].asDouble(), 0.01);
   EXPECT_LT(q["relativeFeatureAlignmentError"].asDouble(), 1e-6);
   EXPECT_TRUE(report["seconds"].isMember("smooth"));

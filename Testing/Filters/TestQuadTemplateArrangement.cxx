@@ -1021,7 +1021,7 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
       EXPECT_LE(quadsLongerThan(q, 100.0), 0.01 * quads) << name;
       // Quads folded over a ridge (bent more than 90 degrees whichever diagonal splits them; the
       // scaled Jacobian passes them) are few: rocker-arm-sharp 5 of 6418 (across thin walls; 17
-      // before stage 4's unfolding sweeps), 0-1 on the others.
+      // before stage 4's unfolding sweeps), 0-2 on the others.
       EXPECT_LE(fd->GetArray("FoldedOverQuads")->GetComponent(0, 0), 0.002 * quads) << name;
       const std::map<std::string, double> today = { { "armadillo-sites48", 3.7 },
         { "bunny-sites16", 4.8 },
