@@ -1017,19 +1017,22 @@ private:
   {
     const std::vector<int>& around = this->Around[v];
     const std::vector<char> wasValid = this->validQuadsAround(v);
-    // Per quad around: the worst corner against the surface (turned against it: below -1) it must
-    // keep, UnfoldFloor or lower where it is below already. No MinEdgeRatio: opening a fold comes
-    // first, as for the points of poor quads (held to it, rocker-arm-sharp kept 7 of its 17 rather
-    // than 5).
+    // Per quad around: its worst corner against its own normal and against the surface (turned
+    // against it: below -1), each to stay at UnfoldFloor or, where it is below already, where it is
+    // (against the surface alone, a quad already turned could be flattened: mech-holes-shark at
+    // resolution 32 kept a quad at 5e-14). No MinEdgeRatio: opening a fold comes first, as for the
+    // points of poor quads (held to it, rocker-arm-sharp kept 7 of its 17 rather than 5).
     const auto worstOf = [&](int q)
     {
       const auto& quad = this->Quads[q];
-      return worstCorner(this->Points, quad, quadNormal(this->PointNormal, quad));
+      return std::make_pair(ownWorstCorner(this->Points, quad),
+        worstCorner(this->Points, quad, quadNormal(this->PointNormal, quad)));
     };
-    std::vector<double> floor;
+    std::vector<std::pair<double, double>> floor;
     for (int q : around)
     {
-      floor.push_back(std::min(UnfoldFloor, worstOf(q)));
+      const auto [own, surface] = worstOf(q);
+      floor.emplace_back(std::min(UnfoldFloor, own), std::min(UnfoldFloor, surface));
     }
     const auto excess = [&]()
     {
@@ -1037,7 +1040,9 @@ private:
       for (size_t k = 0; k < around.size(); ++k)
       {
         const auto& quad = this->Quads[around[k]];
-        if (brokenBy(this->Points, quad, wasValid[k]) || worstOf(around[k]) < floor[k])
+        const auto [own, surface] = worstOf(around[k]);
+        if (brokenBy(this->Points, quad, wasValid[k]) || own < floor[k].first ||
+          surface < floor[k].second)
         {
           return -std::numeric_limits<double>::infinity();
         }
