@@ -51,6 +51,10 @@ double edgeRatio(const std::vector<Eigen::Vector3d>& points, const std::array<in
 /// area.
 double quadBend(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& quad);
 
+/// A quad bent more than this many degrees (quadBend) is folded over a ridge: the statistics count
+/// it (FoldedOverQuads) and stage 4's unfolding sweeps open it.
+constexpr double FoldedOverBend = 90.0;
+
 } // namespace tqm
 
 #endif

@@ -36,9 +36,8 @@ constexpr double PoorCorner = 0.3;
 /// rather than 25).
 constexpr double EdgeRatioHeldFrom = 0.1;
 
-/// A quad bent more than this many degrees (quadBend) is folded over a ridge; the unfolding moves
-/// (QuadMeshSmoothingOptions::UnfoldSweeps) bring no quad's worst corner below UnfoldFloor.
-constexpr double FoldedOverBend = 90.0;
+/// The unfolding moves (QuadMeshSmoothingOptions::UnfoldSweeps) of quads folded over a ridge
+/// (FoldedOverBend) bring no quad's worst corner below this.
 constexpr double UnfoldFloor = 0.1;
 
 constexpr double RightAngle = 1.57079632679489661923;

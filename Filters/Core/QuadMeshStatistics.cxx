@@ -54,7 +54,7 @@ void quadMeshStatistics(const std::vector<Eigen::Vector3d>& points,
     const double bend = quadBend(points, quads[q]);
     statistics.Bend[q] = bend;
     statistics.MaxBend = std::max(statistics.MaxBend, bend);
-    statistics.FoldedOverQuads += bend > 90.0;
+    statistics.FoldedOverQuads += bend > FoldedOverBend;
   }
 
   // Valence: edges at a point.
