@@ -44,6 +44,7 @@ message(STATUS "TemplateQuadMeshing: VTK ${VTK_VERSION} from ${VTK_DIR}")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CHOLMOD)
+find_package(KLU)
 find_package(Boost 1.74 REQUIRED)
 
 # Warnings on for our own code only.

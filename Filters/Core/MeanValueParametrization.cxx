@@ -4,6 +4,9 @@
 #include <Eigen/SparseCore>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
+#ifdef TQM_HAVE_KLU
+#include <Eigen/KLUSupport>
+#endif
 
 #include <cmath>
 
@@ -102,7 +105,13 @@ Status meanValueParametrization(const std::vector<Eigen::Vector3d>& V,
   }
   else
   {
+    // These systems are small (a cell or a patch, tens to thousands of unknowns), where KLU's
+    // left-looking LU costs a fraction of the supernodal SparseLU.
+#ifdef TQM_HAVE_KLU
+    Eigen::KLU<Eigen::SparseMatrix<double>> lu(A);
+#else
     Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
+#endif
     if (lu.info() != Eigen::Success)
     {
       return Status::Error(singular);

@@ -200,9 +200,7 @@ public:
   /// Every sample to its nearest quad (looked up on `parallel`); fails when the quads are no
   /// surface. Held to its own quad (`own`), a sample beyond the limit from it must not get farther
   /// from it; else from the quads around the moved point, so a sample may pass to a neighbour of
-  /// its quad (which follow() then finds), but until it does, that neighbour's moves are not
-  /// checked against it: the averaging's pulls bring such samples back, the corner sweeps have
-  /// none.
+  /// its quad (which moved() hands it to).
   Status assign(const std::vector<Eigen::Vector3d>& points,
     const ParallelExecutor& parallel,
     bool own = false)
@@ -318,12 +316,56 @@ public:
   /// Where point v is pulled, relative to where it is.
   const Eigen::Vector3d& pull(int v) const { return this->Pull[v]; }
 
-  /// Point v moved this far (since the last follow()): the quads around it may have too.
-  void moved(int v, double distance)
+  /// Point v moved this far (since the last follow()), to where it is in `points`: the quads
+  /// around it may have too. A sample of theirs now beyond the limit from its quad passes at once
+  /// to the nearest quad around v, if that is nearer: kept() lets a sample's quad move away from it
+  /// while a neighbouring quad covers it, and until follow() found the sample there, that
+  /// neighbour's moves were not checked against it (fandisk turned by 10 degrees: 1.058 % from
+  /// the surface after the last untangling, whose moves no averaging pull follows).
+  void moved(const std::vector<Eigen::Vector3d>& points, int v, double distance)
   {
     for (int q : this->Around[v])
     {
       this->QuadSlack[q] += distance;
+    }
+    if (distance == 0.0)
+    {
+      return;
+    }
+    for (int q : this->Around[v])
+    {
+      std::vector<int>& list = this->QuadSamples[q];
+      for (size_t i = 0; i < list.size();)
+      {
+        const int s = list[i];
+        if (this->SampleDistance[s] + this->QuadSlack[q] <= this->Limit - this->Rounding)
+        {
+          ++i;
+          continue;
+        }
+        double nearest = distanceToQuad(this->Samples[s], points, this->Quads[q]);
+        int to = q;
+        for (size_t k = 0; k < this->Around[v].size() && nearest > this->Limit; ++k)
+        {
+          const int r = this->Around[v][k];
+          const double d = distanceToQuad(this->Samples[s], points, this->Quads[r]);
+          if (d < nearest)
+          {
+            nearest = d;
+            to = r;
+          }
+        }
+        if (to == q)
+        {
+          ++i;
+          continue;
+        }
+        // Measured now: its bound grows from here with to's later moves only.
+        this->SampleQuad[s] = to;
+        this->SampleDistance[s] = nearest - this->QuadSlack[to];
+        this->QuadSamples[to].push_back(s);
+        list.erase(list.begin() + static_cast<std::ptrdiff_t>(i));
+      }
     }
   }
 
@@ -841,7 +883,7 @@ private:
     this->Points[v] = best;
     this->PointNormal[v] = bestNormal;
     this->PointFace[v] = bestFace;
-    this->Coverage.moved(v, (best - old).norm());
+    this->Coverage.moved(this->Points, v, (best - old).norm());
     this->forget(v);
     return current;
   }
@@ -963,8 +1005,9 @@ private:
     for (size_t i = 0; i < region.size(); ++i)
     {
       const int v = region[i];
-      this->Coverage.moved(v, (bestPoints[i] - this->Points[v]).norm());
+      const double distance = (bestPoints[i] - this->Points[v]).norm();
       this->Points[v] = bestPoints[i];
+      this->Coverage.moved(this->Points, v, distance);
       this->PointNormal[v] = bestNormals[i];
       this->PointFace[v] = bestFaces[i];
       this->forget(v);
@@ -1167,7 +1210,7 @@ private:
       this->placePoint(v, old, old + move);
       if (quality() > bestQuality && (!keepCovered || this->Coverage.kept(this->Points, v, old)))
       {
-        this->Coverage.moved(v, (this->Points[v] - old).norm());
+        this->Coverage.moved(this->Points, v, (this->Points[v] - old).norm());
         this->forget(v);
         return;
       }
@@ -1597,7 +1640,7 @@ private:
       if (accepted && (!better || better()) && this->Coverage.kept(this->Points, v, old))
       {
         const double distance = (this->Points[v] - old).norm();
-        this->Coverage.moved(v, distance);
+        this->Coverage.moved(this->Points, v, distance);
         for (int k = 0; k < m; ++k)
         {
           this->record(around[k], after[k]);
