@@ -357,6 +357,8 @@ public:
         }
         if (to == q)
         {
+          // Measured now: a tighter bound, which spares the next tests until q moves that far.
+          this->SampleDistance[s] = nearest - this->QuadSlack[q];
           ++i;
           continue;
         }
