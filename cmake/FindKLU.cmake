@@ -3,6 +3,14 @@
 # Defines the imported target KLU::KLU and KLU_FOUND.
 find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse)
 find_library(KLU_LIBRARY klu)
+# What libklu needs, for a static libklu.a (a shared one names them itself).
+foreach(dependency btf amd colamd suitesparseconfig)
+  find_library(KLU_${dependency}_LIBRARY ${dependency})
+  if(KLU_${dependency}_LIBRARY)
+    list(APPEND KLU_DEPENDENCIES "${KLU_${dependency}_LIBRARY}")
+  endif()
+  mark_as_advanced(KLU_${dependency}_LIBRARY)
+endforeach()
 
 include(FindPackageHandleStandardArgs)
 find_package_handle_standard_args(KLU REQUIRED_VARS KLU_LIBRARY KLU_INCLUDE_DIR)
@@ -11,6 +19,7 @@ if(KLU_FOUND AND NOT TARGET KLU::KLU)
   add_library(KLU::KLU UNKNOWN IMPORTED)
   set_target_properties(KLU::KLU PROPERTIES
     IMPORTED_LOCATION "${KLU_LIBRARY}"
-    INTERFACE_INCLUDE_DIRECTORIES "${KLU_INCLUDE_DIR}")
+    INTERFACE_INCLUDE_DIRECTORIES "${KLU_INCLUDE_DIR}"
+    INTERFACE_LINK_LIBRARIES "${KLU_DEPENDENCIES}")
 endif()
 mark_as_advanced(KLU_INCLUDE_DIR KLU_LIBRARY)

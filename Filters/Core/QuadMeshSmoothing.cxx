@@ -200,7 +200,8 @@ public:
   /// Every sample to its nearest quad (looked up on `parallel`); fails when the quads are no
   /// surface. Held to its own quad (`own`), a sample beyond the limit from it must not get farther
   /// from it; else from the quads around the moved point, so a sample may pass to a neighbour of
-  /// its quad (which moved() hands it to).
+  /// its quad. Either way moved() hands a sample its quad has left beyond the limit to a nearer
+  /// quad around the moved point.
   Status assign(const std::vector<Eigen::Vector3d>& points,
     const ParallelExecutor& parallel,
     bool own = false)
@@ -278,9 +279,9 @@ public:
     {
       for (int s : this->QuadSamples[q])
       {
-        // A distance to a quad grows no faster than the quad's points move: the sample's, as
-        // measured at the sweep's start, plus their movement since and this step, still within
-        // the limit (less a rounding margin) needs no test.
+        // A distance to a quad grows no faster than the quad's points move: the sample's, as last
+        // measured, plus their movement since and this step, still within the limit (less a
+        // rounding margin) needs no test.
         const double bound = this->SampleDistance[s] + this->QuadSlack[q] + step;
         if (bound <= this->Limit - this->Rounding)
         {
@@ -316,12 +317,13 @@ public:
   /// Where point v is pulled, relative to where it is.
   const Eigen::Vector3d& pull(int v) const { return this->Pull[v]; }
 
-  /// Point v moved this far (since the last follow()), to where it is in `points`: the quads
-  /// around it may have too. A sample of theirs now beyond the limit from its quad passes at once
-  /// to the nearest quad around v, if that is nearer: kept() lets a sample's quad move away from it
-  /// while a neighbouring quad covers it, and until follow() found the sample there, that
-  /// neighbour's moves were not checked against it (fandisk turned by 10 degrees: 1.058 % from
-  /// the surface after the last untangling, whose moves no averaging pull follows).
+  /// Point v made a move of this length, to where it is in `points`: the quads around it may have
+  /// moved as far. A sample of theirs now beyond the limit from its quad passes at once to a quad
+  /// around v that is nearer (the first within the limit, else the nearest): kept() lets a
+  /// sample's quad move away from it while a neighbouring quad covers it, and until follow() found
+  /// the sample there, that neighbour's moves were not checked against it (fandisk turned by 10
+  /// degrees: 1.058 % of the diagonal from the surface after the last untangling, whose moves no
+  /// averaging pull follows, and 1.028 % at the end).
   void moved(const std::vector<Eigen::Vector3d>& points, int v, double distance)
   {
     for (int q : this->Around[v])
@@ -428,9 +430,10 @@ private:
   bool HoldToOwnQuad = false;                ///< see assign()
   std::vector<int> SampleQuad;               ///< per sample, -1 when coverage is off
   std::vector<std::vector<int>> QuadSamples; ///< per quad
-  /// Per sample, its distance to its quad at the last follow() (or a bound on it); per quad, how
-  /// far its points have moved since, together (a bound on how much the distances can have
-  /// grown).
+  /// Per quad, how far its points have moved since the last follow(), together (a bound on how
+  /// much the distances to it can have grown); per sample, its distance to its quad when last
+  /// measured (or a bound on it) less its quad's slack then, so that SampleDistance + QuadSlack
+  /// bounds the distance now (infinite until measured).
   std::vector<double> SampleDistance, QuadSlack;
   double Rounding = 0.0;                  ///< how much clear of the limit a bound must be
   std::vector<Eigen::Vector3d> Pull;      ///< per point

@@ -18,7 +18,8 @@
 // where it had none, or make an already bad quad worse, is halved up to four times and otherwise
 // dropped: no fold-overs are created. So is a move that leaves a surface sample (a vertex of the
 // input) farther than MaxSurfaceDistance from the quads around the point (in the corner sweeps,
-// from its own nearest quad, found afresh before them), and farther than before:
+// from its own nearest quad, found afresh before them; a sample passes to a nearer quad as soon as
+// a move takes its own beyond the limit), and farther than before:
 // averaging alone slides the mesh off tips and thin ridges, shaving them; and the points of a quad
 // farther than that from its nearest samples are pulled towards them (a curve point straight to
 // where its curve passes closest, leaving its average aside).

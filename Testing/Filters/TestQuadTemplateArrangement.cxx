@@ -985,7 +985,7 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
   // The acceptance, case by case, at the automatic resolution: all-quad, manifold, closed
   // where the input is, the input's Euler characteristic, every curve reproduced, no inverted quad
   // (fandisk's concave corners between curves among them), and the surface within 1 % of the
-  // diagonal of the quads (mech-holes-shark's boundary spike among them). No strips: at most 1.5 %
+  // diagonal of the quads (mech-holes-shark's boundary spike among them). No strips: at most 1.2 %
   // of the quads longer than 100 times their width and 11 % than 10 times (fandisk 13 and 340 of
   // 3500, mech-holes-shark 28 and 144 of 2681, most of them in one fan of long quads on its flat
   // side at x = 0.5, whose count moves by a few with any change upstream; before stage 4's
@@ -1019,7 +1019,7 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
       vtkDataArray* edgeRatio = fd->GetArray("EdgeRatioAbove10");
       ASSERT_NE(edgeRatio, nullptr) << name;
       EXPECT_LE(edgeRatio->GetComponent(0, 0), 0.11 * quads) << name;
-      EXPECT_LE(quadsLongerThan(q, 100.0), 0.015 * quads) << name;
+      EXPECT_LE(quadsLongerThan(q, 100.0), 0.012 * quads) << name;
       // Quads folded over a ridge (bent more than 90 degrees whichever diagonal splits them; the
       // scaled Jacobian passes them) are few: 0-2 on each case (rocker-arm-sharp 2 of 6418, across
       // thin walls; 17 before stage 4's unfolding sweeps).
