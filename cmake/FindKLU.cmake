@@ -15,11 +15,8 @@ endforeach()
 include(FindPackageHandleStandardArgs)
 find_package_handle_standard_args(KLU REQUIRED_VARS KLU_LIBRARY KLU_INCLUDE_DIR)
 
-if(KLU_FOUND AND NOT TARGET KLU::KLU)
-  add_library(KLU::KLU UNKNOWN IMPORTED)
-  set_target_properties(KLU::KLU PROPERTIES
-    IMPORTED_LOCATION "${KLU_LIBRARY}"
-    INTERFACE_INCLUDE_DIRECTORIES "${KLU_INCLUDE_DIR}"
-    INTERFACE_LINK_LIBRARIES "${KLU_DEPENDENCIES}")
+include(${CMAKE_CURRENT_LIST_DIR}/SuiteSparseTarget.cmake)
+if(KLU_FOUND)
+  tqm_suitesparse_target(KLU "${KLU_LIBRARY}" "${KLU_INCLUDE_DIR}" ${KLU_DEPENDENCIES})
 endif()
 mark_as_advanced(KLU_INCLUDE_DIR KLU_LIBRARY)
