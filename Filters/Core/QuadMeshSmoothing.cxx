@@ -94,15 +94,21 @@ bool brokenBy(const std::vector<Eigen::Vector3d>& points,
   return (wasValid && !(ownWorstCorner(points, q) > 0.0)) || hasCollapsedSide(points, q);
 }
 
-/// The quality of a quad: its own worst corner, or below -1 when its normal opposes the surface's
-/// normal n.
+/// The quality of a quad of this vector area whose own worst corner (ownWorstCorner) is `own`:
+/// that, or below -1 when its normal opposes the surface's normal n.
+double worstCorner(const Eigen::Vector3d& area, double own, const Eigen::Vector3d& n)
+{
+  const double alignment = area.dot(n);
+  return alignment > 0.0 ? own : -1.0 - std::abs(alignment);
+}
+
+/// The quality of a quad (see above).
 double worstCorner(const std::vector<Eigen::Vector3d>& points,
   const std::array<int, 4>& q,
   const Eigen::Vector3d& n)
 {
-  const Eigen::Vector3d own = quadVectorArea(points, q);
-  const double alignment = own.dot(n);
-  return alignment > 0.0 ? ownWorstCorner(points, q, own) : -1.0 - std::abs(alignment);
+  const Eigen::Vector3d area = quadVectorArea(points, q);
+  return worstCorner(area, ownWorstCorner(points, q, area), n);
 }
 /// The move of point v, in its tangent plane (normal n), to where the corners of its quads (those
 /// it is a side of) are as far from folding as they can be: each such corner is a triangle
@@ -350,6 +356,10 @@ public:
         for (size_t k = 0; k < this->Around[v].size() && nearest > this->Limit; ++k)
         {
           const int r = this->Around[v][k];
+          if (r == q)
+          {
+            continue;
+          }
           const double d = distanceToQuad(this->Samples[s], points, this->Quads[r]);
           if (d < nearest)
           {
@@ -1072,8 +1082,9 @@ private:
     const auto worstOf = [&](int q)
     {
       const auto& quad = this->Quads[q];
-      return std::make_pair(ownWorstCorner(this->Points, quad),
-        worstCorner(this->Points, quad, quadNormal(this->PointNormal, quad)));
+      const Eigen::Vector3d area = quadVectorArea(this->Points, quad);
+      const double own = ownWorstCorner(this->Points, quad, area);
+      return std::make_pair(own, worstCorner(area, own, quadNormal(this->PointNormal, quad)));
     };
     std::vector<std::pair<double, double>> floor;
     for (int q : around)
