@@ -43,10 +43,33 @@ constexpr double UnfoldFloor = 0.1;
 constexpr double RightAngle = 1.57079632679489661923;
 
 /// The corner sweeps' steps are this many times the Gauss-Newton step (successive
-/// over-relaxation: a point's own step undershoots, its neighbours moving after it). The nine
-/// shared cases' mean corner deviation summed 46.09 at 1, 44.93 at 1.3, 44.05 at 1.6, 43.81 at
-/// 1.75 and 1.9, 45.11 at 2.5 (20 sweeps; at 1.6, 10 sweeps 45.49).
-constexpr double CornerOverRelaxation = 1.8;
+/// over-relaxation: a point's own step undershoots, its neighbours moving after it). With the
+/// squared differences, the nine shared cases' mean corner deviation summed 46.09 at 1, 44.93 at
+/// 1.3, 44.05 at 1.6, 43.81 at 1.75 and 1.9, 45.11 at 2.5 (20 sweeps; at 1.6, 10 sweeps 45.49).
+/// With cornerPenalty's (whose reweighted steps are shorter still) 46.72 at 1.4, 45.40 at 1.8,
+/// 45.06 at 1.95, 45.25 at 2.3, 45.56 at 2.7.
+constexpr double CornerOverRelaxation = 1.95;
+
+/// The corner sweeps' penalty on a corner's difference r from a right angle is
+/// sqrt(r^2 + s^2) with s this many radians (about 5.7 degrees): |r| for large differences, as
+/// the mean corner deviation counts them, squared near zero so the steps stay smooth. Squared
+/// differences let a few corners far from square outweigh many close to it. Against them (at
+/// over-relaxation 1.8) the nine shared cases summed 47.11 -> 47.09 at s = 0.01, 46.13 at 0.02,
+/// 45.94 at 0.03, 45.58 at 0.05, 45.43 at 0.07, 45.40 at 0.1, 45.51 at 0.13, 45.82 at 0.2.
+constexpr double CornerPenaltyScale = 0.1;
+
+/// The corner sweeps' penalty on difference r (see CornerPenaltyScale).
+double cornerPenalty(double r)
+{
+  return std::sqrt(r * r + CornerPenaltyScale * CornerPenaltyScale);
+}
+
+/// The weight of difference r in a reweighted Gauss-Newton step on cornerPenalty (its
+/// derivative over r): the step of the weighted squares is one of the penalty, and a shorter one.
+double cornerWeight(double r)
+{
+  return 1.0 / cornerPenalty(r);
+}
 
 /// The surface's normal over a quad: the mean of its points' surface normals.
 Eigen::Vector3d quadNormal(const std::vector<Eigen::Vector3d>& pointNormal,
@@ -1343,15 +1366,15 @@ private:
   }
 
   /// The corner sweeps, before the unfolding: every movable point steps (Gauss-Newton,
-  /// over-relaxed, in its tangent plane or along its curve) toward the least sum of squared
-  /// differences from 90 degrees of the corners it shapes, those at it and at its two neighbours in
-  /// each of its quads. The averaging squares quads through their rectangles, which a quad between
-  /// uneven neighbours cannot reach; the corners themselves are what the statistics measure. A step
-  /// is kept only where it lowers that sum, under the averaging's guards (moveToward), with no quad
-  /// brought below PoorCorner (else the sum trades a sliver's corner for its neighbours': the worst
-  /// quads of seven of the nine shared cases fell to the floor of 0.02). CornerSweeps sweeps,
-  /// unless one moves nothing (their moves shrink slowly: no tolerance stops them well). False when
-  /// cancelled.
+  /// over-relaxed, reweighted, in its tangent plane or along its curve) toward the least sum of
+  /// cornerPenalty over the differences from 90 degrees of the corners it shapes, those at it and
+  /// at its two neighbours in each of its quads. The averaging squares quads through their
+  /// rectangles, which a quad between uneven neighbours cannot reach; the corners themselves are
+  /// what the statistics measure. A step is kept only where it lowers that sum, under the
+  /// averaging's guards (moveToward), with no quad brought below PoorCorner (else the sum trades a
+  /// sliver's corner for its neighbours': the worst quads of seven of the nine shared cases fell to
+  /// the floor of 0.02). CornerSweeps sweeps, unless one moves nothing (their moves shrink slowly:
+  /// no tolerance stops them well). False when cancelled.
   bool straighten(QuadMeshSmoothingReport& report)
   {
     // Every sample to its nearest quad afresh, and held to it (see SurfaceCoverage::assign). The
@@ -1405,7 +1428,8 @@ private:
     }
   }
 
-  /// The sum of squared differences from a right angle of the corners point v shapes.
+  /// The sum of cornerPenalty over the differences from a right angle of the corners point v
+  /// shapes.
   double cornerEnergy(int v) const
   {
     double sum = 0.0;
@@ -1413,7 +1437,7 @@ private:
       [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, int)
       {
         const double angle = cornerAngle(a, b, c) - RightAngle;
-        sum += angle * angle;
+        sum += cornerPenalty(angle);
       });
     return sum;
   }
@@ -1441,7 +1465,8 @@ private:
       basis.col(0) = this->curveDirection(v, length);
     }
     // The residuals (corner angle less a right angle) and their gradients in v's directions,
-    // and their squares summed as cornerEnergy sums them (the same bits).
+    // weighted for cornerPenalty, and their penalties summed as cornerEnergy sums them (the same
+    // bits).
     Eigen::Matrix2d normal = Eigen::Matrix2d::Zero();
     Eigen::Vector2d rhs = Eigen::Vector2d::Zero();
     double before = 0.0;
@@ -1464,9 +1489,10 @@ private:
         }
         const Eigen::Vector2d j = basis.transpose() * gradient;
         const double residual = cornerAngle(a, b, c) - RightAngle;
-        normal += j * j.transpose();
-        rhs += residual * j;
-        before += residual * residual;
+        const double weight = cornerWeight(residual);
+        normal += weight * j * j.transpose();
+        rhs += weight * residual * j;
+        before += cornerPenalty(residual);
       });
     const Eigen::Vector3d& p = this->Points[v];
     // A little damping, and steps of at most half an edge: where the corners barely change with

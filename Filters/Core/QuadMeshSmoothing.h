@@ -44,7 +44,8 @@
 // corners (FoldRepairSweeps sweeps); then so do those around the quads still below JacobianFloor
 // (slivers) and any fold left, in a region of their own. Then corner sweeps (CornerSweeps): every
 // point of valid quads takes an over-relaxed Gauss-Newton step, in its tangent plane or along its
-// curve, toward the least sum of squared differences from 90 degrees of the corners it shapes, kept
+// curve, toward the least sum of sqrt(r^2 + 0.1^2) over the differences r (radians) from 90 degrees
+// of the corners it shapes (near |r|, which the mean corner deviation sums), kept
 // where it lowers that sum under the averaging's guards and brings no quad below a worst corner of
 // 0.3 (or lower, where it is below already). The rectangles square each quad on its own; these
 // sweeps trade corners between neighbours, which is what a quad between uneven neighbours needs.
@@ -110,14 +111,16 @@ struct QuadMeshSmoothingOptions
   /// after it.
   int UntangleSweeps = 10;
   /// Corner sweeps, after the fold repair (0: none; fewer only when one moves nothing): each point
-  /// steps toward the least squared differences from 90 degrees of the corners it shapes (see
-  /// above). 20 against none, before MinEdgeRatio (some of it strips, see there): mean corner
-  /// deviation fandisk 9.45 -> 6.16 degrees, mech-holes-shark 9.73 -> 7.38, armadillo 5.87 -> 3.72,
-  /// the nine shared cases summed 59.98 -> 43.73, no more folds, no worst quad below 0.3 that was
-  /// above it; not over-relaxed, 10 and 40 sweeps summed 47.75 and 44.72 against 46.09. With the
-  /// averaging's floor (JacobianFloor) rather than 0.3 the worst quads of seven of the nine fell to
-  /// it; run before the last untangling they summed 46.93, before the fold repair they left
-  /// camelhead Loop-subdivided twice with 4 inverted quads rather than 2.
+  /// steps toward the least smoothed absolute differences from 90 degrees of the corners it
+  /// shapes (see above; at over-relaxation 1.8, 10, 20, 30 and 40 sweeps summed 47.17, 45.40,
+  /// 44.68 and 44.26 over the nine shared cases). Of squared differences, 20 against none, before
+  /// MinEdgeRatio (some of it strips, see there): mean corner deviation fandisk 9.45 -> 6.16
+  /// degrees, mech-holes-shark 9.73 -> 7.38, armadillo 5.87 -> 3.72, the nine shared cases
+  /// summed 59.98 -> 43.73, no more folds, no worst quad below 0.3 that was above it; not
+  /// over-relaxed, 10 and 40 sweeps summed 47.75 and 44.72 against 46.09. With the averaging's
+  /// floor (JacobianFloor) rather than 0.3 the worst quads of seven of the nine fell to it; run
+  /// before the last untangling they summed 46.93, before the fold repair they left camelhead
+  /// Loop-subdivided twice with 4 inverted quads rather than 2.
   int CornerSweeps = 20;
   /// At most this many sweeps of the joint repair of the folds the untanglings leave, and as many
   /// again of the slivers below JacobianFloor (0: none).

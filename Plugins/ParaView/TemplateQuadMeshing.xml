@@ -477,7 +477,7 @@
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>
           Corner sweeps, after the fold repair (and before the unfolding): every point of valid quads steps toward the
-          least squared differences from 90 degrees of the corners it shapes, kept where that sum
+          least sum of (smoothed) absolute differences from 90 degrees of the corners it shapes, kept where that sum
           falls, nothing folds, the surface stays covered and no quad drops below a worst scaled
           Jacobian of 0.3 (or lower, where it is below already). All run unless one moves nothing.
           0: none. Default 20.

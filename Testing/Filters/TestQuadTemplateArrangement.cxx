@@ -1021,18 +1021,18 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
       EXPECT_LE(edgeRatio->GetComponent(0, 0), 0.11 * quads) << name;
       EXPECT_LE(quadsLongerThan(q, 100.0), 0.012 * quads) << name;
       // Quads folded over a ridge (bent more than 90 degrees whichever diagonal splits them; the
-      // scaled Jacobian passes them) are few: 0-2 on each case (rocker-arm-sharp 2 of 6418, across
+      // scaled Jacobian passes them) are few: 0-3 on each case (rocker-arm-sharp 3 of 6418, across
       // thin walls; 17 before stage 4's unfolding sweeps).
       EXPECT_LE(fd->GetArray("FoldedOverQuads")->GetComponent(0, 0), 0.002 * quads) << name;
-      const std::map<std::string, double> today = { { "armadillo-sites48", 3.75 },
-        { "bunny-sites16", 4.71 },
-        { "camelhead-sites12", 3.20 },
-        { "eight-sites16", 3.13 },
-        { "fandisk-sharp40", 8.04 },
-        { "fertility-sites24", 6.26 },
-        { "mech-holes-shark-sharp40", 8.38 },
-        { "rocker-arm-sharp40", 6.09 },
-        { "rocker-arm-sites24", 3.55 } };
+      const std::map<std::string, double> today = { { "armadillo-sites48", 3.66 },
+        { "bunny-sites16", 4.46 },
+        { "camelhead-sites12", 3.09 },
+        { "eight-sites16", 3.01 },
+        { "fandisk-sharp40", 7.80 },
+        { "fertility-sites24", 5.90 },
+        { "mech-holes-shark-sharp40", 7.97 },
+        { "rocker-arm-sharp40", 5.76 },
+        { "rocker-arm-sites24", 3.41 } };
       ASSERT_TRUE(today.count(name)) << name << ": a new case needs its deviation here";
       EXPECT_LT(s.MeanAngleDeviation, today.at(name) + 0.5) << name;
       EXPECT_LT(fd->GetArray("RelativeFeatureAlignmentError")->GetComponent(0, 0), 1e-6) << name;
