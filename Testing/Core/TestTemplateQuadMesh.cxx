@@ -1510,9 +1510,10 @@ TEST(QuadMeshSmoothing, CornerSweepsSquareWhatTheAveragingLeaves)
 {
   // The 10 x 10 grid whose columns crowd to the left (x = 10 t^2), border fixed, shaken and
   // averaged plainly (rectangle weight 0, no corner sweeps): slanted corners. Corner sweeps alone
-  // from there (no averaging, no untangling) must at least halve the mean corner deviation, fold
-  // nothing and bring no quad to a worst corner below min(0.3, its own). The grid itself, all
-  // right angles, they leave as it is.
+  // from there (no averaging, no untangling) must take the mean corner deviation below a tenth
+  // (10.9 -> 0.69 degrees; 2.2 when they minimised the squared differences rather than the
+  // smoothed absolute ones), fold nothing and bring no quad to a worst corner below min(0.3, its
+  // own). The grid itself, all right angles, they leave as it is.
   const FlatGrid grid = crowdedGrid(11);
   const auto worstCorners = [&](const std::vector<Eigen::Vector3d>& points)
   {
@@ -1541,7 +1542,7 @@ TEST(QuadMeshSmoothing, CornerSweepsSquareWhatTheAveragingLeaves)
   std::cout << "mean corner deviation: averaged " << averaged << ", then " << report.CornerSweeps
             << " corner sweeps " << swept << " degrees\n";
   EXPECT_GT(averaged, 5.0);
-  EXPECT_LT(swept, 0.5 * averaged);
+  EXPECT_LT(swept, 0.1 * averaged);
   const std::vector<double> after = worstCorners(points);
   for (size_t q = 0; q < after.size(); ++q)
   {
