@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <limits>
 #include <numeric>
+#include <unordered_map>
 
 namespace tqm
 {
@@ -138,6 +139,131 @@ private:
 };
 } // namespace
 
+namespace
+{
+/// Gives the curve points that a collapse beside their curve left with one quad on that side (its
+/// corner there straight: three of its points on the curve) a second quad, by turning an edge (see
+/// the header); returns how many. A quad with such a corner, F = (m, n, f, p) from the curve point
+/// m, its sides m-n and p-m on the curve, and H the quad across its side n-f (or f-p) make a
+/// hexagon; its other diagonal from m splits it into two quads that both have a corner at m. The
+/// neighbour along the curve, n (or p), gives up F, so its fan on that side must go on past H;
+/// f gives up an edge, so it must keep three (two on the boundary). Quads are taken in order, and
+/// none touching an earlier turn, so the result depends on nothing else.
+int turnStraightCurveCorners(CollapsedQuadMesh& mesh)
+{
+  const int n = static_cast<int>(mesh.Points.size());
+  std::vector<std::vector<int>> neighbors(n);
+  std::vector<int> quadsAt(n, 0);
+  std::unordered_map<long long, int> edgeQuad; // directed edge a -> b: its quad
+  const auto key = [&](int a, int b) { return static_cast<long long>(a) * n + b; };
+  for (size_t q = 0; q < mesh.Quads.size(); ++q)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      const int a = mesh.Quads[q][c], b = mesh.Quads[q][(c + 1) % 4];
+      edgeQuad[key(a, b)] = static_cast<int>(q);
+      neighbors[a].push_back(b);
+      neighbors[b].push_back(a);
+      ++quadsAt[a];
+    }
+  }
+  for (auto& list : neighbors)
+  {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  const auto kind = [&](int v) { return mesh.Constraints[v].Kind; };
+  const auto adjacent = [&](int a, int b)
+  { return std::binary_search(neighbors[a].begin(), neighbors[a].end(), b); };
+  // f may give up an edge: three stay inside (two make a doublet), two on the boundary.
+  const auto spares = [&](int f)
+  {
+    const size_t inside = static_cast<size_t>(quadsAt[f]) == neighbors[f].size() ? 4 : 3;
+    return neighbors[f].size() >= inside;
+  };
+  const auto quadAcross = [&](int a, int b)
+  {
+    const auto it = edgeQuad.find(key(b, a));
+    return it == edgeQuad.end() ? -1 : it->second;
+  };
+  std::vector<char> touched(n, 0);
+  int turned = 0;
+  for (size_t q = 0; q < mesh.Quads.size(); ++q)
+  {
+    const auto& quad = mesh.Quads[q];
+    if (!foldedOrFlat(mesh.Points, quad) ||
+      std::any_of(quad.begin(), quad.end(), [&](int v) { return touched[v]; }))
+    {
+      continue;
+    }
+    for (int c = 0; c < 4; ++c)
+    {
+      const int m = quad[c], next = quad[(c + 1) % 4], f = quad[(c + 2) % 4],
+                previous = quad[(c + 3) % 4];
+      if (!(kind(m) >= 0 && kind(next) == kind(m) && kind(previous) == kind(m)) || !spares(f))
+      {
+        continue;
+      }
+      // Turning toward `next`: H = (f, next, h1, h2), the new quads (m, next, h1, h2) and
+      // (h2, f, previous, m); toward `previous`: H = (previous, f, h1, h2), the new quads
+      // (m, next, f, h1) and (h1, h2, previous, m).
+      double best = -std::numeric_limits<double>::infinity();
+      int bestAcross = -1;
+      std::array<int, 4> bestF{}, bestH{};
+      for (const bool towardNext : { true, false })
+      {
+        const int across = towardNext ? quadAcross(next, f) : quadAcross(f, previous);
+        if (across < 0 || static_cast<size_t>(across) == q)
+        {
+          continue;
+        }
+        const auto& h = mesh.Quads[across];
+        const int start =
+          static_cast<int>(std::find(h.begin(), h.end(), towardNext ? f : previous) - h.begin());
+        const int h1 = h[(start + 2) % 4], h2 = h[(start + 3) % 4];
+        const int giving = towardNext ? next : previous; // gives up F
+        const int beyond = towardNext ? h1 : h2;         // its neighbour in H past f
+        const int diagonal = towardNext ? h2 : h1;       // joins m in the new quads
+        if (kind(beyond) == kind(giving) || touched[h1] || touched[h2] || diagonal == m ||
+          adjacent(m, diagonal))
+        {
+          continue;
+        }
+        const std::array<int, 4> newF =
+          towardNext ? std::array<int, 4>{ m, next, h1, h2 } : std::array<int, 4>{ m, next, f, h1 };
+        const std::array<int, 4> newH = towardNext ? std::array<int, 4>{ h2, f, previous, m }
+                                                   : std::array<int, 4>{ h1, h2, previous, m };
+        const double worst =
+          std::min(ownWorstCorner(mesh.Points, newF), ownWorstCorner(mesh.Points, newH));
+        if (worst > best)
+        {
+          best = worst;
+          bestAcross = across;
+          bestF = newF;
+          bestH = newH;
+        }
+      }
+      if (bestAcross < 0)
+      {
+        continue;
+      }
+      for (const auto* changed : { &mesh.Quads[q], &mesh.Quads[bestAcross] })
+      {
+        for (int v : *changed)
+        {
+          touched[v] = 1;
+        }
+      }
+      mesh.Quads[q] = bestF;
+      mesh.Quads[bestAcross] = bestH;
+      ++turned;
+      break;
+    }
+  }
+  return turned;
+}
+} // namespace
+
 void collapseInvertedQuads(const std::vector<Eigen::Vector3d>& points,
   const std::vector<std::array<int, 4>>& quads,
   const std::vector<PointConstraint>& constraints,
@@ -242,6 +368,7 @@ void collapseInvertedQuads(const std::vector<Eigen::Vector3d>& points,
     result.Quads.push_back(quad);
     result.QuadOrigin.push_back(q);
   }
+  result.Turned = result.Collapsed > 0 ? turnStraightCurveCorners(result) : 0;
 }
 
 Status collapseFoldsAndSmooth(const std::vector<Eigen::Vector3d>& points,
@@ -265,7 +392,7 @@ Status collapseFoldsAndSmooth(const std::vector<Eigen::Vector3d>& points,
   std::iota(result.PointOrigin.begin(), result.PointOrigin.end(), 0);
   result.QuadOrigin.resize(quads.size());
   std::iota(result.QuadOrigin.begin(), result.QuadOrigin.end(), 0);
-  int collapsed = 0;
+  int collapsed = 0, turned = 0;
   for (int pass = 0; pass < passes && folds > 0; ++pass)
   {
     CollapsedQuadMesh less;
@@ -295,8 +422,10 @@ Status collapseFoldsAndSmooth(const std::vector<Eigen::Vector3d>& points,
     }
     folds = left;
     collapsed += less.Collapsed;
+    turned += less.Turned;
     result = std::move(less);
     result.Collapsed = collapsed;
+    result.Turned = turned;
   }
   if (collapsed == 0)
   {

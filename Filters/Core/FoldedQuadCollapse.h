@@ -18,6 +18,18 @@
 // end, or their midpoint on the surface), the one whose quads' worst corner is best is taken.
 // Quads are collapsed in order of their indices, and none touching the quads around an earlier
 // collapse of the same call, so the result depends on nothing else.
+//
+// Beside a curve a collapse leaves a flat quad: in the row of quads along the curve, (a, b, e, d)
+// with d-e on the curve, either diagonal takes a quad from d or e on that side, and a curve point
+// that had two there keeps one, whose corner at it lies between two sides on the curve (straight;
+// collapsing that quad in turn only moves the flaw to the next one along the row: rocker-arm
+// Loop-subdivided twice, rocker-arm-sharp40 at resolution 32). So after the collapses such a flat
+// quad (m, n, f, p), m-n and p-m on the curve, and the quad across its side n-f or f-p have that
+// edge turned: of the hexagon the two quads make, the diagonal from m instead, so that m has two
+// quads on that side, taken from the neighbour along the curve (n or p) whose fan there goes on
+// past the second quad; f gives up an edge (it must keep three inside, two on the boundary); of
+// the two sides, the one whose new quads' worst corner is best. No point moves; the smoothing
+// after the collapse opens the new quads.
 #ifndef tqm_FoldedQuadCollapse_h
 #define tqm_FoldedQuadCollapse_h
 
@@ -37,6 +49,7 @@ struct CollapsedQuadMesh
   /// diagonal's first, a); per quad: the input quad it is.
   std::vector<int> PointOrigin, QuadOrigin;
   int Collapsed = 0; ///< quads collapsed
+  int Turned = 0;    ///< edges turned beside curves after them (see collapseInvertedQuads)
 };
 
 /// The number of inverted quads, or flat ones (worst corner against their own normal 1e-6 or less:
@@ -44,8 +57,8 @@ struct CollapsedQuadMesh
 int invertedQuadCount(const std::vector<Eigen::Vector3d>& points,
   const std::vector<std::array<int, 4>>& quads);
 
-/// Collapses the inverted (or flat, as invertedQuadCount counts them) quads that allow it (see
-/// above).
+/// Collapses the inverted (or flat, as invertedQuadCount counts them) quads that allow it, and
+/// turns the edges beside the flat quads this leaves at curves (see above).
 /// @param[in] points  the quad mesh's points
 /// @param[in] quads  its quads, consistently oriented, manifold
 /// @param[in] constraints  per point (as smoothQuadMesh takes them)

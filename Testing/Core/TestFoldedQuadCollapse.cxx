@@ -10,12 +10,12 @@
 
 #include <algorithm>
 #include <initializer_list>
+#include <set>
 
 namespace
 {
-/// A 4 x 4 grid of unit quads in the plane z = 0, point (i, j) numbered i + 5 j, its boundary
-/// fixed; point (2, 2) pushed to (1.3, 1.3), inside the triangle of (1, 1), (2, 1) and (1, 2), so
-/// that quad (1, 1)-(2, 2) is a dart, reflex (inverted) there, and the quads around it are not.
+/// A grid of unit quads in the plane z = 0 with one quad made a dart (reflex, inverted, at one
+/// corner), the quads around it not inverted.
 struct DartGrid
 {
   std::vector<Eigen::Vector3d> Points;
@@ -24,34 +24,46 @@ struct DartGrid
   int Dart = -1; ///< the inverted quad
 };
 
-DartGrid dartGrid()
+/// A `columns` x `rows` grid of unit quads in the plane z = 0, point (i, j) numbered
+/// i + (columns + 1) j, its boundary fixed, row `curveRow`'s inner points on curve 0 (none if -1),
+/// the others free; the quad from (i, j) to (i + 1, j + 1) a dart, its point (i + 1, j + 1)
+/// pushed to (i + 0.3, j + 0.3), inside the triangle of its other three.
+DartGrid unitGridWithDart(int columns, int rows, int curveRow, int i0, int j0)
 {
   DartGrid g;
-  const auto at = [](int i, int j) { return i + 5 * j; };
-  for (int j = 0; j <= 4; ++j)
+  const auto at = [&](int i, int j) { return i + (columns + 1) * j; };
+  for (int j = 0; j <= rows; ++j)
   {
-    for (int i = 0; i <= 4; ++i)
+    for (int i = 0; i <= columns; ++i)
     {
       g.Points.emplace_back(i, j, 0.0);
       tqm::PointConstraint c;
-      c.Kind = (i == 0 || j == 0 || i == 4 || j == 4) ? tqm::PointConstraint::Fixed
-                                                      : tqm::PointConstraint::Free;
+      c.Kind = (i == 0 || j == 0 || i == columns || j == rows) ? tqm::PointConstraint::Fixed
+        : j == curveRow                                        ? 0
+                                                               : tqm::PointConstraint::Free;
       g.Constraints.push_back(c);
     }
   }
-  for (int j = 0; j < 4; ++j)
+  for (int j = 0; j < rows; ++j)
   {
-    for (int i = 0; i < 4; ++i)
+    for (int i = 0; i < columns; ++i)
     {
-      if (i == 1 && j == 1)
+      if (i == i0 && j == j0)
       {
         g.Dart = static_cast<int>(g.Quads.size());
       }
       g.Quads.push_back({ at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1) });
     }
   }
-  g.Points[at(2, 2)] = Eigen::Vector3d(1.3, 1.3, 0.0);
+  g.Points[at(i0 + 1, j0 + 1)] = Eigen::Vector3d(i0 + 0.3, j0 + 0.3, 0.0);
   return g;
+}
+
+/// A 4 x 4 grid, point (i, j) numbered i + 5 j, its boundary fixed, the rest free; point (2, 2)
+/// pushed to (1.3, 1.3): quad (1, 1)-(2, 2) is the dart.
+DartGrid dartGrid()
+{
+  return unitGridWithDart(4, 4, -1, 1, 1);
 }
 
 /// Onto the plane z = 0.
@@ -245,4 +257,87 @@ TEST(FoldedQuadCollapse, MergesIntoAHeldBoundaryPoint)
   expectCollapsedKeeping(g, result, { 5, 10 });
   EXPECT_NE(went(result, 6), went(result, 11)); // one free end merged
   EXPECT_EQ(std::count(result.QuadOrigin.begin(), result.QuadOrigin.end(), dart), 0);
+}
+
+namespace
+{
+/// A 6 x 4 grid, point (i, j) numbered i + 7 j, its boundary fixed and the inner points of row
+/// j = 2 on curve 0; point (3, 3) pushed to (2.3, 2.3): quad (2, 2)-(3, 3), in the row of quads
+/// along the curve, is the dart.
+DartGrid curveRowGrid()
+{
+  return unitGridWithDart(6, 4, 2, 2, 2);
+}
+
+/// The quads with a corner at a curve point between two sides along that curve.
+int straightCurveCorners(const tqm::CollapsedQuadMesh& mesh)
+{
+  int count = 0;
+  for (const auto& quad : mesh.Quads)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      const int kind = mesh.Constraints[quad[c]].Kind;
+      count += kind >= 0 && mesh.Constraints[quad[(c + 1) % 4]].Kind == kind &&
+        mesh.Constraints[quad[(c + 3) % 4]].Kind == kind;
+    }
+  }
+  return count;
+}
+
+/// Plain averaging of the free points, in place, as a stand-in for stage 4's smoothing.
+tqm::Status averageFreePoints(tqm::CollapsedQuadMesh& mesh)
+{
+  for (int sweep = 0; sweep < 50; ++sweep)
+  {
+    std::vector<Eigen::Vector3d> sum(mesh.Points.size(), Eigen::Vector3d::Zero());
+    std::vector<int> count(mesh.Points.size(), 0);
+    for (const auto& quad : mesh.Quads)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        for (int side : { 1, 3 })
+        {
+          sum[quad[c]] += mesh.Points[quad[(c + side) % 4]];
+          ++count[quad[c]];
+        }
+      }
+    }
+    for (size_t v = 0; v < mesh.Points.size(); ++v)
+    {
+      if (mesh.Constraints[v].Kind == tqm::PointConstraint::Free && count[v] > 0)
+      {
+        mesh.Points[v] = sum[v] / count[v];
+      }
+    }
+  }
+  return tqm::Status();
+}
+} // namespace
+
+TEST(FoldedQuadCollapse, TurnsAnEdgeWhereACollapseBesideACurveLeavesAStraightCorner)
+{
+  // Either diagonal of the dart joins a curve point and a free one: the free one merges into the
+  // curve point, and the other curve point of the dart keeps one quad above the curve, its corner
+  // there straight (three points on the curve): flat whatever the free points do. The collapse
+  // turns the edge between that quad and its neighbour along the row, and the curve point has two
+  // quads again: plain averaging of the free points then leaves nothing inverted or flat.
+  const DartGrid g = curveRowGrid();
+  ASSERT_EQ(tqm::invertedQuadCount(g.Points, g.Quads), 1);
+  tqm::CollapsedQuadMesh result;
+  tqm::collapseInvertedQuads(g.Points, g.Quads, g.Constraints, ontoPlane, result);
+  EXPECT_EQ(result.Turned, 1);
+  EXPECT_EQ(straightCurveCorners(result), 0);
+  expectCollapsedKeeping(g, result, { 15, 16, 17, 18, 19 });
+  for (const auto& quad : result.Quads) // no point twice, no quad twice
+  {
+    EXPECT_EQ(std::set<int>(quad.begin(), quad.end()).size(), 4u);
+    EXPECT_EQ(std::count(result.Quads.begin(), result.Quads.end(), quad), 1);
+  }
+  tqm::CollapsedQuadMesh smoothed;
+  ASSERT_TRUE(tqm::collapseFoldsAndSmooth(
+    g.Points, g.Quads, g.Constraints, ontoPlane, averageFreePoints, 3, smoothed));
+  EXPECT_EQ(smoothed.Collapsed, 1);
+  EXPECT_EQ(smoothed.Turned, 1);
+  EXPECT_EQ(tqm::invertedQuadCount(smoothed.Points, smoothed.Quads), 0);
 }
