@@ -3,8 +3,10 @@
 #include "QuadCorners.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numeric>
+#include <set>
 #include <unordered_map>
 
 namespace tqm
@@ -143,19 +145,20 @@ namespace
 {
 /// Gives the curve points that a collapse beside their curve left with one quad on that side (its
 /// corner there straight: three of its points on the curve) a second quad, by turning an edge (see
-/// the header); returns how many. A quad with such a corner, F = (m, n, f, p) from the curve point
-/// m, its sides m-n and p-m on the curve, and H the quad across its side n-f (or f-p) make a
-/// hexagon; its other diagonal from m splits it into two quads that both have a corner at m. The
-/// neighbour along the curve, n (or p), gives up F, so its fan on that side must go on past H;
-/// f gives up an edge, so it must keep three (two on the boundary). Quads are taken in order, and
-/// none touching an earlier turn, so the result depends on nothing else.
+/// the header); returns how many. A flat quad with such a corner, F = (m, n, f, p) from the curve
+/// point m, n and p on m's curve or its ends, f free, and H the quad across its side n-f (or f-p)
+/// make a hexagon; its other diagonal from m splits it into two quads that both have a corner at
+/// m. The neighbour along the curve, n (or p), gives up F, so its fan on that side must go on past
+/// H (its other side in H not along the curve); f gives up an edge, so it must keep three (two on
+/// the boundary). Quads are taken in order, and none touching an earlier turn, so the result
+/// depends on nothing else.
 int turnStraightCurveCorners(CollapsedQuadMesh& mesh)
 {
-  const int n = static_cast<int>(mesh.Points.size());
-  std::vector<std::vector<int>> neighbors(n);
-  std::vector<int> quadsAt(n, 0);
+  const int count = static_cast<int>(mesh.Points.size());
+  std::vector<std::vector<int>> neighbors(count);
+  std::vector<int> quadsAt(count, 0);
   std::unordered_map<long long, int> edgeQuad; // directed edge a -> b: its quad
-  const auto key = [&](int a, int b) { return static_cast<long long>(a) * n + b; };
+  const auto key = [&](int a, int b) { return static_cast<long long>(a) * count + b; };
   for (size_t q = 0; q < mesh.Quads.size(); ++q)
   {
     for (int c = 0; c < 4; ++c)
@@ -186,7 +189,17 @@ int turnStraightCurveCorners(CollapsedQuadMesh& mesh)
     const auto it = edgeQuad.find(key(b, a));
     return it == edgeQuad.end() ? -1 : it->second;
   };
-  std::vector<char> touched(n, 0);
+  // The corner at m, between sides to `previous` and `next`, straight (within 1 degree).
+  const auto straight = [&](int m, int previous, int next)
+  {
+    const Eigen::Vector3d a = mesh.Points[previous] - mesh.Points[m];
+    const Eigen::Vector3d b = mesh.Points[next] - mesh.Points[m];
+    return a.dot(b) <= -std::cos(M_PI / 180.0) * a.norm() * b.norm();
+  };
+  // A neighbour of m along its curve: on it, or an end (a fixed point).
+  const auto alongCurve = [&](int m, int v)
+  { return kind(v) == kind(m) || kind(v) == PointConstraint::Fixed; };
+  std::vector<char> touched(count, 0);
   int turned = 0;
   for (size_t q = 0; q < mesh.Quads.size(); ++q)
   {
@@ -200,7 +213,9 @@ int turnStraightCurveCorners(CollapsedQuadMesh& mesh)
     {
       const int m = quad[c], next = quad[(c + 1) % 4], f = quad[(c + 2) % 4],
                 previous = quad[(c + 3) % 4];
-      if (!(kind(m) >= 0 && kind(next) == kind(m) && kind(previous) == kind(m)) || !spares(f))
+      // f free: its sides in F are no curve's (the turn takes one of them away).
+      if (!(kind(m) >= 0 && alongCurve(m, next) && alongCurve(m, previous)) ||
+        kind(f) != PointConstraint::Free || !spares(f) || !straight(m, previous, next))
       {
         continue;
       }
@@ -221,10 +236,14 @@ int turnStraightCurveCorners(CollapsedQuadMesh& mesh)
         const int start =
           static_cast<int>(std::find(h.begin(), h.end(), towardNext ? f : previous) - h.begin());
         const int h1 = h[(start + 2) % 4], h2 = h[(start + 3) % 4];
-        const int giving = towardNext ? next : previous; // gives up F
-        const int beyond = towardNext ? h1 : h2;         // its neighbour in H past f
-        const int diagonal = towardNext ? h2 : h1;       // joins m in the new quads
-        if (kind(beyond) == kind(giving) || touched[h1] || touched[h2] || diagonal == m ||
+        const int beyond = towardNext ? h1 : h2;   // the giving point's other neighbour in H
+        const int diagonal = towardNext ? h2 : h1; // joins m in the new quads
+        // The point giving up F keeps a quad past H on that side only where its side to `beyond`
+        // is not along its curve (which a curve point there, or a straight corner at it
+        // between m and `beyond`, the curve's end beyond it, would mean).
+        const int giving = towardNext ? next : previous;
+        if (kind(beyond) == kind(giving) || straight(giving, m, beyond) || touched[h1] ||
+          touched[h2] || std::set<int>{ m, next, f, previous, h1, h2 }.size() != 6 ||
           adjacent(m, diagonal))
         {
           continue;

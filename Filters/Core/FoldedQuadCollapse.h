@@ -24,12 +24,13 @@
 // that had two there keeps one, whose corner at it lies between two sides on the curve (straight;
 // collapsing that quad in turn only moves the flaw to the next one along the row: rocker-arm
 // Loop-subdivided twice, rocker-arm-sharp40 at resolution 32). So after the collapses such a flat
-// quad (m, n, f, p), m-n and p-m on the curve, and the quad across its side n-f or f-p have that
-// edge turned: of the hexagon the two quads make, the diagonal from m instead, so that m has two
-// quads on that side, taken from the neighbour along the curve (n or p) whose fan there goes on
-// past the second quad; f gives up an edge (it must keep three inside, two on the boundary); of
-// the two sides, the one whose new quads' worst corner is best. No point moves; the smoothing
-// after the collapse opens the new quads.
+// quad (m, n, f, p), straight at m, n and p on m's curve (or its ends), f free, and the quad across
+// its side n-f or f-p have that edge turned: of the hexagon the two quads make, the diagonal from
+// m instead, so that m has two quads on that side, taken from the neighbour along the curve (n or
+// p) whose fan there goes on past the second quad; f gives up an edge (it must keep three inside,
+// two on the boundary); of the two sides, the one whose new quads' worst corner is best. No point
+// moves; the smoothing after the collapse opens the new quads. Only after a collapse: a flat quad
+// that none made is left as it is.
 #ifndef tqm_FoldedQuadCollapse_h
 #define tqm_FoldedQuadCollapse_h
 
@@ -46,7 +47,8 @@ struct CollapsedQuadMesh
   std::vector<std::array<int, 4>> Quads; ///< oriented as the input's
   std::vector<PointConstraint> Constraints;
   /// Per point: the input point it is (a merged point: the end kept, the held one, else the
-  /// diagonal's first, a); per quad: the input quad it is.
+  /// diagonal's first, a); per quad: the input quad it is (a quad of a turned edge: the one whose
+  /// place it takes, which shared its curve side or its other points).
   std::vector<int> PointOrigin, QuadOrigin;
   int Collapsed = 0; ///< quads collapsed
   int Turned = 0;    ///< edges turned beside curves after them (see collapseInvertedQuads)

@@ -46,8 +46,9 @@ constexpr double RightAngle = 1.57079632679489661923;
 /// over-relaxation: a point's own step undershoots, its neighbours moving after it). With the
 /// squared differences, the nine shared cases' mean corner deviation summed 46.09 at 1, 44.93 at
 /// 1.3, 44.05 at 1.6, 43.81 at 1.75 and 1.9, 45.11 at 2.5 (20 sweeps; at 1.6, 10 sweeps 45.49).
-/// With cornerPenalty's (whose reweighted steps are shorter still) 46.72 at 1.4, 45.40 at 1.8,
-/// 45.06 at 1.95, 45.25 at 2.3, 45.56 at 2.7.
+/// With cornerPenalty's (reweighted steps, see cornerWeight) 46.72 at 1.4, 45.40 at 1.8, 45.06 at
+/// 1.95, 45.25 at 2.3, 45.56 at 2.7. Each step is kept only where it lowers the penalty (see
+/// straightenPoint), which is what makes steps this long safe.
 constexpr double CornerOverRelaxation = 1.95;
 
 /// The corner sweeps' penalty on a corner's difference r from a right angle is
@@ -64,8 +65,10 @@ double cornerPenalty(double r)
   return std::sqrt(r * r + CornerPenaltyScale * CornerPenaltyScale);
 }
 
-/// The weight of difference r in a reweighted Gauss-Newton step on cornerPenalty (its
-/// derivative over r): the step of the weighted squares is one of the penalty, and a shorter one.
+/// The weight of difference r in a reweighted Gauss-Newton step on cornerPenalty, P'(r) / r: the
+/// weighted squares' gradient is the penalty's, so their step is a descent direction of it (the
+/// step of the quadratic that bounds the penalty from above, as the square root is concave in
+/// r^2).
 double cornerWeight(double r)
 {
   return 1.0 / cornerPenalty(r);

@@ -27,8 +27,14 @@ struct DartGrid
 /// A `columns` x `rows` grid of unit quads in the plane z = 0, point (i, j) numbered
 /// i + (columns + 1) j, its boundary fixed, row `curveRow`'s inner points on curve 0 (none if -1),
 /// the others free; the quad from (i, j) to (i + 1, j + 1) a dart, its point (i + 1, j + 1)
-/// pushed to (i + 0.3, j + 0.3), inside the triangle of its other three.
-DartGrid unitGridWithDart(int columns, int rows, int curveRow, int i0, int j0)
+/// pushed to (i + 0.3, j + 0.3), inside the triangle of its other three (`mirrored`: its point
+/// (i, j + 1) pushed to (i + 0.7, j + 0.3)).
+DartGrid unitGridWithDart(int columns,
+  int rows,
+  int curveRow,
+  int i0,
+  int j0,
+  bool mirrored = false)
 {
   DartGrid g;
   const auto at = [&](int i, int j) { return i + (columns + 1) * j; };
@@ -55,7 +61,14 @@ DartGrid unitGridWithDart(int columns, int rows, int curveRow, int i0, int j0)
       g.Quads.push_back({ at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1) });
     }
   }
-  g.Points[at(i0 + 1, j0 + 1)] = Eigen::Vector3d(i0 + 0.3, j0 + 0.3, 0.0);
+  if (mirrored)
+  {
+    g.Points[at(i0, j0 + 1)] = Eigen::Vector3d(i0 + 0.7, j0 + 0.3, 0.0);
+  }
+  else
+  {
+    g.Points[at(i0 + 1, j0 + 1)] = Eigen::Vector3d(i0 + 0.3, j0 + 0.3, 0.0);
+  }
   return g;
 }
 
@@ -262,11 +275,43 @@ TEST(FoldedQuadCollapse, MergesIntoAHeldBoundaryPoint)
 namespace
 {
 /// A 6 x 4 grid, point (i, j) numbered i + 7 j, its boundary fixed and the inner points of row
-/// j = 2 on curve 0; point (3, 3) pushed to (2.3, 2.3): quad (2, 2)-(3, 3), in the row of quads
-/// along the curve, is the dart.
-DartGrid curveRowGrid()
+/// j = 2 on curve 0; point (3, 3) pushed to (2.3, 2.3) (`mirrored`: to (3.7, 2.3)): quad
+/// (2, 2)-(3, 3) (`mirrored`: (3, 2)-(4, 3)), in the row of quads along the curve, is the dart.
+DartGrid curveRowGrid(bool mirrored)
 {
-  return unitGridWithDart(6, 4, 2, 2, 2);
+  return mirrored ? unitGridWithDart(6, 4, 2, 3, 2, true) : unitGridWithDart(6, 4, 2, 2, 2);
+}
+
+/// Whether every side of the row j = 2 of curveRowGrid, (0, 2) to (6, 2), is a side of a quad.
+bool curveKept(const tqm::CollapsedQuadMesh& mesh)
+{
+  for (int i = 0; i < 6; ++i)
+  {
+    const auto at = [&](int v)
+    {
+      return static_cast<int>(
+        std::find(mesh.PointOrigin.begin(), mesh.PointOrigin.end(), v) - mesh.PointOrigin.begin());
+    };
+    const int a = at(14 + i), b = at(15 + i);
+    const bool side = std::any_of(mesh.Quads.begin(),
+      mesh.Quads.end(),
+      [&](const std::array<int, 4>& quad)
+      {
+        for (int c = 0; c < 4; ++c)
+        {
+          if ((quad[c] == a && quad[(c + 1) % 4] == b) || (quad[c] == b && quad[(c + 1) % 4] == a))
+          {
+            return true;
+          }
+        }
+        return false;
+      });
+    if (!side)
+    {
+      return false;
+    }
+  }
+  return true;
 }
 
 /// The quads with a corner at a curve point between two sides along that curve.
@@ -320,24 +365,30 @@ TEST(FoldedQuadCollapse, TurnsAnEdgeWhereACollapseBesideACurveLeavesAStraightCor
   // Either diagonal of the dart joins a curve point and a free one: the free one merges into the
   // curve point, and the other curve point of the dart keeps one quad above the curve, its corner
   // there straight (three points on the curve): flat whatever the free points do. The collapse
-  // turns the edge between that quad and its neighbour along the row, and the curve point has two
-  // quads again: plain averaging of the free points then leaves nothing inverted or flat.
-  const DartGrid g = curveRowGrid();
-  ASSERT_EQ(tqm::invertedQuadCount(g.Points, g.Quads), 1);
-  tqm::CollapsedQuadMesh result;
-  tqm::collapseInvertedQuads(g.Points, g.Quads, g.Constraints, ontoPlane, result);
-  EXPECT_EQ(result.Turned, 1);
-  EXPECT_EQ(straightCurveCorners(result), 0);
-  expectCollapsedKeeping(g, result, { 15, 16, 17, 18, 19 });
-  for (const auto& quad : result.Quads) // no point twice, no quad twice
+  // turns the edge between that quad and the one beyond its free corner that took over the merged
+  // point's quads (the other way, its neighbour along the row, would leave the next curve point
+  // with one quad), and the curve point has two quads again: plain averaging of the free points
+  // then leaves nothing inverted or flat. The dart mirrored turns the other way.
+  for (const bool mirrored : { false, true })
   {
-    EXPECT_EQ(std::set<int>(quad.begin(), quad.end()).size(), 4u);
-    EXPECT_EQ(std::count(result.Quads.begin(), result.Quads.end(), quad), 1);
+    const DartGrid g = curveRowGrid(mirrored);
+    ASSERT_EQ(tqm::invertedQuadCount(g.Points, g.Quads), 1) << mirrored;
+    tqm::CollapsedQuadMesh result;
+    tqm::collapseInvertedQuads(g.Points, g.Quads, g.Constraints, ontoPlane, result);
+    EXPECT_EQ(result.Turned, 1) << mirrored;
+    EXPECT_EQ(straightCurveCorners(result), 0) << mirrored;
+    EXPECT_TRUE(curveKept(result)) << mirrored;
+    expectCollapsedKeeping(g, result, { 15, 16, 17, 18, 19 });
+    for (const auto& quad : result.Quads) // no point twice, no quad twice
+    {
+      EXPECT_EQ(std::set<int>(quad.begin(), quad.end()).size(), 4u);
+      EXPECT_EQ(std::count(result.Quads.begin(), result.Quads.end(), quad), 1);
+    }
+    tqm::CollapsedQuadMesh smoothed;
+    ASSERT_TRUE(tqm::collapseFoldsAndSmooth(
+      g.Points, g.Quads, g.Constraints, ontoPlane, averageFreePoints, 3, smoothed));
+    EXPECT_EQ(smoothed.Collapsed, 1) << mirrored;
+    EXPECT_EQ(smoothed.Turned, 1) << mirrored;
+    EXPECT_EQ(tqm::invertedQuadCount(smoothed.Points, smoothed.Quads), 0) << mirrored;
   }
-  tqm::CollapsedQuadMesh smoothed;
-  ASSERT_TRUE(tqm::collapseFoldsAndSmooth(
-    g.Points, g.Quads, g.Constraints, ontoPlane, averageFreePoints, 3, smoothed));
-  EXPECT_EQ(smoothed.Collapsed, 1);
-  EXPECT_EQ(smoothed.Turned, 1);
-  EXPECT_EQ(tqm::invertedQuadCount(smoothed.Points, smoothed.Quads), 0);
 }
