@@ -351,6 +351,7 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
     keepCollapsedOutput(last.Points, last.Quads, last.PointOrigin, last.QuadOrigin, output);
   }
   output->GetFieldData()->AddArray(tqm::intValue("CollapsedFolds", collapsed));
+  output->GetFieldData()->AddArray(tqm::intValue("TurnedEdges", collapsed > 0 ? last.Turned : 0));
   output->GetFieldData()->AddArray(tqm::intValue("CoarseToFineSplit", k));
   output->GetFieldData()->AddArray(tqm::intValue("SmoothingIterations", report.Iterations));
   output->GetFieldData()->AddArray(tqm::intValue("RejectedMoves", report.RejectedMoves));

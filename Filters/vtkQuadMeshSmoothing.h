@@ -36,9 +36,10 @@
  * move per sweep, relative to the mean edge), "CornerSweeps" (the corner sweeps done; after the
  * split, on the split mesh, and those before it in "CoarseCornerSweeps"), "RejectedMoves" and
  * "CollapsedFolds" (the quads collapsed; their points and quads dropped, the others keep their
- * arrays, and "ExtraordinaryVertexCount" is counted again), "CoarseToFineSplit", "InvertedQuads"
- * (inverted or flat: a worst corner of 1e-6 or less) and, after a split, "UncoveredSamples" (see
- * SplitFellShort).
+ * arrays, and "ExtraordinaryVertexCount" is counted again), "TurnedEdges" (edges turned where a
+ * collapse beside a curve left a quad straight at a curve point), "CoarseToFineSplit",
+ * "InvertedQuads" (inverted or flat: a worst corner of 1e-6 or less) and, after a split,
+ * "UncoveredSamples" (see SplitFellShort).
  * @sa vtkQuadTemplateArrangement
  */
 #ifndef vtkQuadMeshSmoothing_h

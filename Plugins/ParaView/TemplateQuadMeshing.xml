@@ -389,8 +389,8 @@
         unfold quads folded over a ridge (which the scaled Jacobian need not see). Output: the quads
         with their points moved, every array kept, and field data SmoothingIterations (fewer than
         Number Of Iterations when converged), SmoothingMeanMove (the last cycle's mean move per
-        sweep, relative to the mean edge), CornerSweeps, RejectedMoves, CollapsedFolds (see
-        Collapse Folds), CoarseToFineSplit, InvertedQuads (inverted or flat: a worst corner's
+        sweep, relative to the mean edge), CornerSweeps, RejectedMoves, CollapsedFolds and
+        TurnedEdges (see Collapse Folds), CoarseToFineSplit, InvertedQuads (inverted or flat: a worst corner's
         scaled Jacobian of 1e-6 or less) and, after a split, UncoveredSamples
         (surface vertices farther than Max Surface Distance from the quads).
       </Documentation>
@@ -556,8 +556,11 @@
           boundary point, which stays; never two of those), and smooth again without
           averaging sweeps, three times at most, a pass kept only if it leaves fewer folds: one
           point and one quad fewer per collapse, three extraordinary points more, the Euler
-          characteristic kept.
-          The count is in field data CollapsedFolds. Default on; off leaves such folds.
+          characteristic kept. Where a collapse beside a curve leaves a curve point with one quad
+          on that side (its corner straight), the edge between that quad and its neighbour is
+          turned so the point has two.
+          The counts are in field data CollapsedFolds and TurnedEdges. Default on; off leaves such
+          folds.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="JacobianFloor" command="SetJacobianFloor"

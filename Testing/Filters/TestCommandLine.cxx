@@ -455,6 +455,12 @@ TEST(tqmesh, RunsTheWholePipelineByDefault)
   EXPECT_LT(q["relativeHausdorffDistance"].asDouble(), 0.01);
   EXPECT_LT(q["relativeFeatureAlignmentError"].asDouble(), 1e-6);
   EXPECT_TRUE(report["seconds"].isMember("smooth"));
+  // Nothing to collapse on the hex nut, and so no edge turned beside a curve.
+  for (const char* key : { "collapsedFolds", "turnedEdges" })
+  {
+    ASSERT_TRUE(report["quads"].isMember(key)) << key;
+    EXPECT_EQ(report["quads"][key].asInt(), 0) << key;
+  }
   // The user's decomposition is reported as with --stage harmonic, from stage 2's first round
   // (stage 1 does not run on its own).
   EXPECT_EQ(report["features"]["count"].asInt(), 27);

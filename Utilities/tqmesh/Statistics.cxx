@@ -195,6 +195,7 @@ void Statistics::setQuadMesh(vtkPolyData* quads)
   {
     q["coarseToFineSplit"] = intValue(fd, "CoarseToFineSplit");
     q["collapsedFolds"] = intValue(fd, "CollapsedFolds");
+    q["turnedEdges"] = intValue(fd, "TurnedEdges");
   }
 }
 
