@@ -1,5 +1,6 @@
 #include "FoldedQuadCollapse.h"
 
+#include "CornerAngle.h"
 #include "QuadCorners.h"
 
 #include <algorithm>
@@ -7,7 +8,6 @@
 #include <limits>
 #include <numeric>
 #include <set>
-#include <unordered_map>
 
 namespace tqm
 {
@@ -70,12 +70,8 @@ public:
   {
     const auto& quad = this->Quads[q];
     const int a = quad[c], b = quad[(c + 1) % 4], e = quad[(c + 2) % 4], d = quad[(c + 3) % 4];
-    // b and d each lose an edge: inside, three must stay (two make a doublet); on the boundary,
-    // two (one quad at a corner).
-    const auto keepsEnough = [&](int v)
-    { return this->Neighbors[v].size() >= (this->interior(v) ? 4u : 3u); };
-    if ((this->held(a) && this->held(e)) || !keepsEnough(b) || !keepsEnough(d) ||
-      std::binary_search(this->Neighbors[a].begin(), this->Neighbors[a].end(), e))
+    if ((this->held(a) && this->held(e)) || !this->sparesAnEdge(b) || !this->sparesAnEdge(d) ||
+      this->adjacent(a, e))
     {
       return false;
     }
@@ -127,6 +123,34 @@ public:
 
   const std::vector<int>& around(int v) const { return this->Around[v]; }
 
+  /// Whether point v may lose an edge: inside, three must stay (two make a doublet); on the
+  /// boundary, two (one quad at a corner).
+  bool sparesAnEdge(int v) const
+  {
+    return this->Neighbors[v].size() >= (this->interior(v) ? 4u : 3u);
+  }
+
+  /// Whether an edge joins points a and b.
+  bool adjacent(int a, int b) const
+  {
+    return std::binary_search(this->Neighbors[a].begin(), this->Neighbors[a].end(), b);
+  }
+
+  /// The quad with the side from a to b (a before b in its order), or -1.
+  int withSide(int a, int b) const
+  {
+    for (int r : this->Around[a])
+    {
+      const auto& quad = this->Quads[r];
+      const auto at = std::find(quad.begin(), quad.end(), a) - quad.begin();
+      if (quad[(at + 1) % 4] == b)
+      {
+        return r;
+      }
+    }
+    return -1;
+  }
+
 private:
   /// A point every edge of which has a quad on both sides.
   bool interior(int v) const { return this->Around[v].size() == this->Neighbors[v].size(); }
@@ -154,47 +178,16 @@ namespace
 /// depends on nothing else.
 int turnStraightCurveCorners(CollapsedQuadMesh& mesh)
 {
+  // The mesh as the turns find it: a turn changes only quads whose points are all touched, and
+  // nothing about a touched point is looked up again.
+  const CollapseSite site(mesh.Points, mesh.Quads, mesh.Constraints);
   const int count = static_cast<int>(mesh.Points.size());
-  std::vector<std::vector<int>> neighbors(count);
-  std::vector<int> quadsAt(count, 0);
-  std::unordered_map<long long, int> edgeQuad; // directed edge a -> b: its quad
-  const auto key = [&](int a, int b) { return static_cast<long long>(a) * count + b; };
-  for (size_t q = 0; q < mesh.Quads.size(); ++q)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      const int a = mesh.Quads[q][c], b = mesh.Quads[q][(c + 1) % 4];
-      edgeQuad[key(a, b)] = static_cast<int>(q);
-      neighbors[a].push_back(b);
-      neighbors[b].push_back(a);
-      ++quadsAt[a];
-    }
-  }
-  for (auto& list : neighbors)
-  {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-  }
   const auto kind = [&](int v) { return mesh.Constraints[v].Kind; };
-  const auto adjacent = [&](int a, int b)
-  { return std::binary_search(neighbors[a].begin(), neighbors[a].end(), b); };
-  // f may give up an edge: three stay inside (two make a doublet), two on the boundary.
-  const auto spares = [&](int f)
-  {
-    const size_t inside = static_cast<size_t>(quadsAt[f]) == neighbors[f].size() ? 4 : 3;
-    return neighbors[f].size() >= inside;
-  };
-  const auto quadAcross = [&](int a, int b)
-  {
-    const auto it = edgeQuad.find(key(b, a));
-    return it == edgeQuad.end() ? -1 : it->second;
-  };
   // The corner at m, between sides to `previous` and `next`, straight (within 1 degree).
   const auto straight = [&](int m, int previous, int next)
   {
-    const Eigen::Vector3d a = mesh.Points[previous] - mesh.Points[m];
-    const Eigen::Vector3d b = mesh.Points[next] - mesh.Points[m];
-    return a.dot(b) <= -std::cos(M_PI / 180.0) * a.norm() * b.norm();
+    return cornerAngle(mesh.Points[m], mesh.Points[previous], mesh.Points[next]) >=
+      M_PI * (1.0 - 1.0 / 180.0);
   };
   // A neighbour of m along its curve: on it, or an end (a fixed point).
   const auto alongCurve = [&](int m, int v)
@@ -215,7 +208,7 @@ int turnStraightCurveCorners(CollapsedQuadMesh& mesh)
                 previous = quad[(c + 3) % 4];
       // f free: its sides in F are no curve's (the turn takes one of them away).
       if (!(kind(m) >= 0 && alongCurve(m, next) && alongCurve(m, previous)) ||
-        kind(f) != PointConstraint::Free || !spares(f) || !straight(m, previous, next))
+        kind(f) != PointConstraint::Free || !site.sparesAnEdge(f) || !straight(m, previous, next))
       {
         continue;
       }
@@ -227,7 +220,7 @@ int turnStraightCurveCorners(CollapsedQuadMesh& mesh)
       std::array<int, 4> bestF{}, bestH{};
       for (const bool towardNext : { true, false })
       {
-        const int across = towardNext ? quadAcross(next, f) : quadAcross(f, previous);
+        const int across = towardNext ? site.withSide(f, next) : site.withSide(previous, f);
         if (across < 0 || static_cast<size_t>(across) == q)
         {
           continue;
@@ -244,7 +237,7 @@ int turnStraightCurveCorners(CollapsedQuadMesh& mesh)
         const int giving = towardNext ? next : previous;
         if (kind(beyond) == kind(giving) || straight(giving, m, beyond) || touched[h1] ||
           touched[h2] || std::set<int>{ m, next, f, previous, h1, h2 }.size() != 6 ||
-          adjacent(m, diagonal))
+          site.adjacent(m, diagonal))
         {
           continue;
         }
