@@ -44,6 +44,54 @@ Eigen::Vector3d bilinear(const std::vector<Eigen::Vector3d>& points,
   return (1.0 - u) * (1.0 - v) * points[q[0]] + u * (1.0 - v) * points[q[1]] +
     u * v * points[q[2]] + (1.0 - u) * v * points[q[3]];
 }
+
+/// The k - 1 points splitting the edge from a to b along curve `line` (both on it) into k: the
+/// curve's closest points to the chord's, near a; but where two of them, or one and an end, are
+/// closer than a tenth of an even share of the chord, spread by arc length along the curve
+/// between the ends instead (where the curve bends away from the chord at an end, the closest
+/// points pile up on it: rocker-arm-sharp40 at resolution 32 split 8 had three on a curve's end,
+/// quads with a side of no length). Not everywhere by arc length: where smoothing left a curve
+/// edge across a stretch much longer than the chord, its points are better near the chord
+/// (rocker-arm-sharp40 at 32 split 4 had an inverted quad so).
+std::vector<Eigen::Vector3d> pointsOnCurveEdge(const std::vector<Eigen::Vector3d>& line,
+  const Eigen::Vector3d& a,
+  const Eigen::Vector3d& b,
+  int k)
+{
+  std::vector<Eigen::Vector3d> placed;
+  const double gap = 0.1 * (b - a).norm() / k;
+  bool piled = false;
+  for (int s = 1; s < k; ++s)
+  {
+    const double t = static_cast<double>(s) / k;
+    const Eigen::Vector3d x = (1.0 - t) * a + t * b;
+    placed.push_back(closestPointOnPolylineNear(line, a, x, 4.0 * (x - a).norm()));
+    piled = piled || (placed.back() - (s > 1 ? placed[s - 2] : a)).norm() < gap;
+  }
+  piled = piled || (b - placed.back()).norm() < gap;
+  for (int s = 1; s < k && piled; ++s)
+  {
+    placed[s - 1] = pointAlongPolyline(line, a, b, static_cast<double>(s) / k);
+  }
+  return placed;
+}
+
+/// The k - 1 points splitting the edge from a to b into k, projected onto the surface.
+std::vector<Eigen::Vector3d> pointsOnSurfaceEdge(const SurfaceProjection& project,
+  const Eigen::Vector3d& a,
+  const Eigen::Vector3d& b,
+  int k)
+{
+  std::vector<Eigen::Vector3d> placed;
+  for (int s = 1; s < k; ++s)
+  {
+    const double t = static_cast<double>(s) / k;
+    int face = -1;
+    Eigen::Vector3d normal;
+    placed.push_back(project((1.0 - t) * a + t * b, face, normal));
+  }
+  return placed;
+}
 } // namespace
 
 Status refineQuadMesh(const std::vector<Eigen::Vector3d>& points,
@@ -111,27 +159,17 @@ Status refineQuadMesh(const std::vector<Eigen::Vector3d>& points,
       }
       const int lo = std::min(a, b), hi = std::max(a, b);
       const int curve = edgeCurve(points, constraints, polylines, lo, hi);
+      const std::vector<Eigen::Vector3d> placed = curve >= 0
+        ? pointsOnCurveEdge(polylines[curve], points[lo], points[hi], k)
+        : pointsOnSurfaceEdge(project, points[lo], points[hi], k);
       for (int s = 1; s < k; ++s)
       {
         const double t = static_cast<double>(s) / k;
-        const Eigen::Vector3d x = (1.0 - t) * points[lo] + t * points[hi];
-        Eigen::Vector3d placed;
-        if (curve >= 0)
-        {
-          placed = closestPointOnPolylineNear(
-            polylines[curve], points[lo], x, 4.0 * (x - points[lo]).norm());
-        }
-        else
-        {
-          int face = -1;
-          Eigen::Vector3d normal;
-          placed = project(x, face, normal);
-        }
         // The quad's own coordinates of the point: along side c from corner c.
         const double along = lo == a ? t : 1.0 - t;
         const auto& from = cornerUV[c];
         const auto& to = cornerUV[(c + 1) % 4];
-        addPoint(placed,
+        addPoint(placed[s - 1],
           curve >= 0 ? curve : PointConstraint::Free,
           static_cast<int>(q),
           from[0] + along * (to[0] - from[0]),

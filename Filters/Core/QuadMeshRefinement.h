@@ -12,7 +12,9 @@
 //
 // New points are placed where the bilinear map of their quad puts them, then onto the surface, or,
 // on an edge along a curve (both ends on it: points that slide on it, or one such and one of the
-// curve's ends), onto the curve, where they slide in turn.
+// curve's ends), onto the curve, where they slide in turn: at its closest points to the edge's
+// chord, or, where those pile up (the curve bends away from the chord at an end), evenly by arc
+// length between the edge's ends.
 #ifndef tqm_QuadMeshRefinement_h
 #define tqm_QuadMeshRefinement_h
 

@@ -78,6 +78,74 @@ Eigen::Vector3d closestPointOnPolyline(const std::vector<Eigen::Vector3d>& line,
   return closestPointOnPolylineNear(line, line.front(), p, std::numeric_limits<double>::infinity());
 }
 
+namespace
+{
+/// The arc length at every point of a polyline, from its first.
+std::vector<double> arcLengths(const std::vector<Eigen::Vector3d>& line)
+{
+  std::vector<double> arc(line.size(), 0.0);
+  for (size_t k = 1; k < line.size(); ++k)
+  {
+    arc[k] = arc[k - 1] + (line[k] - line[k - 1]).norm();
+  }
+  return arc;
+}
+
+/// The arc length of the polyline's point closest to p.
+double arcLengthAt(const std::vector<Eigen::Vector3d>& line,
+  const std::vector<double>& arc,
+  const Eigen::Vector3d& p)
+{
+  double nearest = std::numeric_limits<double>::infinity(), at = 0.0;
+  for (size_t k = 0; k + 1 < line.size(); ++k)
+  {
+    const double s = segmentParameter(line, k, p);
+    const double d = (p - (line[k] + s * (line[k + 1] - line[k]))).squaredNorm();
+    if (d < nearest)
+    {
+      nearest = d;
+      at = arc[k] + s * (arc[k + 1] - arc[k]);
+    }
+  }
+  return at;
+}
+
+/// Whether a polyline is a loop: its last point its first.
+bool closedPolyline(const std::vector<Eigen::Vector3d>& line)
+{
+  return line.size() > 2 && line.front() == line.back();
+}
+} // namespace
+
+Eigen::Vector3d pointAlongPolyline(const std::vector<Eigen::Vector3d>& line,
+  const Eigen::Vector3d& from,
+  const Eigen::Vector3d& to,
+  double t)
+{
+  if (line.size() < 2)
+  {
+    return line.front();
+  }
+  const std::vector<double> arc = arcLengths(line);
+  const double total = arc.back();
+  const double start = arcLengthAt(line, arc, from);
+  double length = arcLengthAt(line, arc, to) - start;
+  double s = start + t * length;
+  if (closedPolyline(line))
+  {
+    // The shorter way round.
+    length -= length > 0.5 * total ? total : (length < -0.5 * total ? -total : 0.0);
+    s = start + t * length;
+    s += s > total ? -total : (s < 0.0 ? total : 0.0);
+  }
+  s = std::clamp(s, 0.0, total);
+  const size_t k = std::clamp<size_t>(
+    std::upper_bound(arc.begin(), arc.end(), s) - arc.begin(), 1, line.size() - 1);
+  const double piece = arc[k] - arc[k - 1];
+  const double u = piece > 0.0 ? std::clamp((s - arc[k - 1]) / piece, 0.0, 1.0) : 0.0;
+  return line[k - 1] + u * (line[k] - line[k - 1]);
+}
+
 Eigen::Vector3d closestPointOnPolylineNear(const std::vector<Eigen::Vector3d>& line,
   const Eigen::Vector3d& from,
   const Eigen::Vector3d& p,
@@ -88,32 +156,14 @@ Eigen::Vector3d closestPointOnPolylineNear(const std::vector<Eigen::Vector3d>& l
     return line.front();
   }
   // Arc length at every point; where `from` is, unless every segment is within reach.
-  std::vector<double> arc(line.size(), 0.0);
-  for (size_t k = 1; k < line.size(); ++k)
-  {
-    arc[k] = arc[k - 1] + (line[k] - line[k - 1]).norm();
-  }
+  const std::vector<double> arc = arcLengths(line);
   const double total = arc.back();
-  const bool closed = line.size() > 2 && line.front() == line.back();
+  const bool closed = closedPolyline(line);
   if (closed && 2.0 * reach >= total)
   {
     reach = std::numeric_limits<double>::infinity(); // the window holds the whole loop
   }
-  double at = 0.0;
-  if (reach < total)
-  {
-    double nearest = std::numeric_limits<double>::infinity();
-    for (size_t k = 0; k + 1 < line.size(); ++k)
-    {
-      const double s = segmentParameter(line, k, from);
-      const double d = (from - (line[k] + s * (line[k + 1] - line[k]))).squaredNorm();
-      if (d < nearest)
-      {
-        nearest = d;
-        at = arc[k] + s * (arc[k + 1] - arc[k]);
-      }
-    }
-  }
+  const double at = reach < total ? arcLengthAt(line, arc, from) : 0.0;
   // The window [at - reach, at + reach] of arc length, repeated a turn either way when closed.
   Eigen::Vector3d best = from;
   double bestDistance = std::numeric_limits<double>::infinity();

@@ -92,6 +92,14 @@ Eigen::Vector3d closestPointOnPolylineNear(const std::vector<Eigen::Vector3d>& l
   const Eigen::Vector3d& p,
   double reach);
 
+/// The point a fraction t of the arc length from `from` to `to` (points on a polyline) along it,
+/// the shorter way round a closed one: points spread along a stretch of curve stay in order on
+/// it, where the closest points to a chord between its ends may pile up at a bend.
+Eigen::Vector3d pointAlongPolyline(const std::vector<Eigen::Vector3d>& line,
+  const Eigen::Vector3d& from,
+  const Eigen::Vector3d& to,
+  double t);
+
 } // namespace tqm
 
 #endif

@@ -795,6 +795,47 @@ TEST(Polyline, ClosestPointNearWrapsRoundAClosedLoop)
     1e-15);
 }
 
+TEST(Polyline, PointsAlongAStretchKeepTheirOrderRoundABend)
+{
+  // A hook: from (0, 0) down to (0, -0.2), across to (1, -0.2), up to (1, 1). The chord between
+  // its ends leaves (0, 0) away from the first leg, so the curve's points closest to the chord's
+  // first points are (0, 0) itself; spread by arc length (2.4 in all) they go round, evenly.
+  const std::vector<Eigen::Vector3d> hook{
+    { 0, 0, 0 }, { 0, -0.2, 0 }, { 1, -0.2, 0 }, { 1, 1, 0 }
+  };
+  const Eigen::Vector3d from(0, 0, 0), to(1, 1, 0);
+  const auto at = [](double s)
+  {
+    return s <= 0.2
+      ? Eigen::Vector3d(0, -s, 0)
+      : (s <= 1.2 ? Eigen::Vector3d(s - 0.2, -0.2, 0) : Eigen::Vector3d(1, s - 1.4, 0));
+  };
+  for (int s = 1; s < 8; ++s)
+  {
+    const double t = s / 8.0;
+    EXPECT_LT((pointAlongPolyline(hook, from, to, t) - at(2.4 * t)).norm(), 1e-15) << "t " << t;
+  }
+  for (const double t : { 0.125, 0.25 })
+  {
+    EXPECT_LT(
+      (closestPointOnPolylineNear(hook, from, t * to, 4.0 * t * to.norm()) - from).norm(), 1e-15)
+      << "t " << t;
+  }
+  // Backward, from a point inside a segment.
+  EXPECT_LT(
+    (pointAlongPolyline(hook, Eigen::Vector3d(0.5, -0.2, 0), from, 0.25) - at(0.525)).norm(),
+    1e-15);
+  // Round a closed loop the shorter way, over the seam: the unit square from (0.1, 0) back to
+  // (0, 0.3) passes (0, 0).
+  const std::vector<Eigen::Vector3d> square{
+    { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0, 0, 0 }
+  };
+  const Eigen::Vector3d a(0.1, 0, 0), b(0, 0.3, 0);
+  EXPECT_LT((pointAlongPolyline(square, a, b, 0.25) - Eigen::Vector3d(0, 0, 0)).norm(), 1e-15);
+  EXPECT_LT((pointAlongPolyline(square, a, b, 0.75) - Eigen::Vector3d(0, 0.2, 0)).norm(), 1e-15);
+  EXPECT_LT((pointAlongPolyline(square, b, a, 0.75) - Eigen::Vector3d(0, 0, 0)).norm(), 1e-15);
+}
+
 TEST(QuadMeshStatistics, AFlatGridIsPerfect)
 {
   // The 4 x 4 grid's squares as quads, measured against the grid's own triangles.
