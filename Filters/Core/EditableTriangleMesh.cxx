@@ -11,7 +11,9 @@ namespace tqm
 int EditableTriangleMesh::addVertex(const Eigen::Vector3d& position)
 {
   this->Positions.push_back(position);
-  this->VertexFaces.emplace_back();
+  // Room for a regular vertex's six faces at once, not grown a face at a time (a layout adds
+  // faces to every vertex of the surface).
+  this->VertexFaces.emplace_back().reserve(6);
   return this->vertexCount() - 1;
 }
 

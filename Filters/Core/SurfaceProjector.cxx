@@ -261,6 +261,40 @@ bool reachesOver(const std::array<Eigen::Vector3d, 3>& f,
 }
 } // namespace
 
+namespace
+{
+/// Sorts (key, face) pairs by key, keeping the faces' order within a key: as std::sort of the
+/// pairs when they come in increasing face order, but by radix (16 bits a pass over the keys'
+/// 63), some 8 times fewer instructions than std::sort at 200K pairs.
+void sortByKey(std::vector<std::pair<std::int64_t, int>>& pairs)
+{
+  constexpr int Bits = 16, Buckets = 1 << Bits;
+  std::vector<std::pair<std::int64_t, int>> other(pairs.size());
+  std::vector<size_t> start(Buckets + 1);
+  for (int shift = 0; shift < 64; shift += Bits)
+  {
+    std::fill(start.begin(), start.end(), 0);
+    for (const auto& p : pairs)
+    {
+      ++start[((p.first >> shift) & (Buckets - 1)) + 1];
+    }
+    if (start[1] == pairs.size())
+    {
+      continue; // every key has this digit 0 (the top one, mostly): nothing moves
+    }
+    for (int b = 0; b < Buckets; ++b)
+    {
+      start[b + 1] += start[b];
+    }
+    for (const auto& p : pairs)
+    {
+      other[start[(p.first >> shift) & (Buckets - 1)]++] = p;
+    }
+    pairs.swap(other);
+  }
+}
+} // namespace
+
 std::int64_t SurfaceProjector::key(int x, int y, int z)
 {
   // 21 bits per axis, offset so that negative indices (points outside the box) are keys too.
@@ -318,7 +352,7 @@ SurfaceProjector::SurfaceProjector(const SurfaceMesh& mesh)
       }
     }
   }
-  std::sort(binned.begin(), binned.end());
+  sortByKey(binned);
   for (const auto& [k, f] : binned)
   {
     if (this->CellKeys.empty() || this->CellKeys.back() != k)
