@@ -160,7 +160,7 @@ int vtkBaseTriangulation::ExecuteStage(const tqm::SurfaceMesh& mesh,
   options.MaxRefinements = this->MaxRefinements;
   options.MaxPatchAreaRatio = this->MaxPatchAreaRatio;
   options.FlipAngle = this->FlipAngle;
-  options.Parallel = tqm::smpParallelFor();
+  options.Parallel = tqm::smpParallelFor(this->NumberOfThreads);
   options.Harmonic.Laplacian.ClampNegativeWeights = this->ClampNegativeWeights;
   tqm::BaseTriangulationResult result;
   const tqm::Status st = tqm::constructBaseTriangulation(mesh,
@@ -216,5 +216,6 @@ void vtkBaseTriangulation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxRefinements: " << this->MaxRefinements << "\n";
   os << indent << "MaxPatchAreaRatio: " << this->MaxPatchAreaRatio << "\n";
   os << indent << "FlipAngle: " << this->FlipAngle << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "Flips: " << this->Flips << "\n";
 }

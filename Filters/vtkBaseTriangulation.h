@@ -110,6 +110,16 @@ public:
   vtkGetMacro(FlipAngle, double);
   ///@}
 
+  ///@{
+  /// Threads for the patch layout's patches: 0, the backend and threads the application chose for
+  /// VTK, or, in place of its threads where that is VTK's sequential backend by default
+  /// (ParaView 5.11's VTK) and VTK_SMP_BACKEND_IN_USE chose none, std::thread's on every core for
+  /// these loops only; 1: serially; N: N threads (VTK 9.2 and later). The output is the same, bit
+  /// for bit, for every choice. Range [0, 1024], default 0.
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
   /// The number of edges of T the last run flipped (see FlipAngle).
   vtkGetMacro(Flips, int);
 
@@ -148,6 +158,7 @@ protected:
   int MaxRefinements = 2;
   double MaxPatchAreaRatio = 4.0;
   double FlipAngle = 150.0;
+  int NumberOfThreads = 0;
   int Flips = 0;
   double InitialLaplacianSeconds = 0.0;
   double InitialFactorizationSeconds = 0.0;

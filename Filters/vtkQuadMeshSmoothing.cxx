@@ -243,7 +243,7 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   options.PoorQuadJacobian = this->PoorQuadJacobian;
   options.JacobianFloor = this->JacobianFloor;
   options.MinEdgeRatio = this->MinEdgeRatio;
-  options.Parallel = tqm::smpParallelFor();
+  options.Parallel = tqm::smpParallelFor(this->NumberOfThreads);
   const std::vector<Eigen::Vector3d> samples = mesh.vertexPositions();
   const int k = this->CoarseToFineSplit;
   // Unfolding the coarse mesh of a split would unfold quads k times too large, in ways the split
@@ -401,6 +401,7 @@ void vtkQuadMeshSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinEdgeRatio: " << this->MinEdgeRatio << "\n";
   os << indent << "CoarseToFineSplit: " << this->CoarseToFineSplit << "\n";
   os << indent << "SplitIterations: " << this->SplitIterations << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "CollapseFolds: " << this->CollapseFolds << "\n";
   os << indent << "SnapTolerance: " << this->SnapTolerance << "\n";
 }

@@ -170,6 +170,16 @@ public:
   ///@}
 
   ///@{
+  /// Threads for the sweeps (blocks of points sharing no quad move at once) and the solves: 0,
+  /// the backend and threads the application chose for VTK, or, in place of its threads where that
+  /// is VTK's sequential backend by default (ParaView 5.11's VTK) and VTK_SMP_BACKEND_IN_USE chose
+  /// none, std::thread's on every core for these loops only; 1: serially; N: N threads (VTK 9.2 and
+  /// later). The output is the same, bit for bit, for every choice. Range [0, 1024], default 0.
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
   /// Each quad's pull toward its rectangle is weighted by (mean quad area / its area) to this
   /// power, within [1/4, 4]: the pull grows with a quad's area, and without the weight the
   /// smoothing gives up small quads' shapes (narrow patches, around extraordinary points) for
@@ -263,6 +273,7 @@ protected:
   double PoorQuadJacobian = 0.5;
   double JacobianFloor = 0.02;
   double MinEdgeRatio = 0.1;
+  int NumberOfThreads = 0;
   int CoarseToFineSplit = 1;
   int SplitIterations = 10;
   bool CollapseFolds = true;

@@ -96,6 +96,7 @@ int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
   base->SetMaxRefinements(this->MaxRefinements);
   base->SetMaxPatchAreaRatio(this->MaxPatchAreaRatio);
   base->SetFlipAngle(this->FlipAngle);
+  base->SetNumberOfThreads(this->NumberOfThreads);
   if (!run(base, 0.5))
   {
     return 0;
@@ -135,6 +136,7 @@ int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
   smoothing->SetNumberOfIterations(this->NumberOfIterations);
   smoothing->SetCoarseToFineSplit(split);
   smoothing->SetSplitIterations(this->SplitIterations);
+  smoothing->SetNumberOfThreads(this->NumberOfThreads);
   smoothing->SetCollapseFolds(this->CollapseFolds);
   smoothing->SetConvergenceTolerance(this->ConvergenceTolerance);
   smoothing->SetRelaxationFactor(this->RelaxationFactor);
@@ -189,4 +191,5 @@ void vtkTemplateQuadRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinEdgeRatio: " << this->MinEdgeRatio << "\n";
   os << indent << "CornerSweeps: " << this->CornerSweeps << "\n";
   os << indent << "MaxSurfaceDistance: " << this->MaxSurfaceDistance << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

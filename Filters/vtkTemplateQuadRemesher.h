@@ -105,6 +105,16 @@ public:
   vtkBooleanMacro(CollapseFolds, bool);
   ///@}
 
+  ///@{
+  /// Threads for stages 2 and 4 (see vtkBaseTriangulation and vtkQuadMeshSmoothing): 0, the
+  /// backend and threads the application chose for VTK, or, in place of its threads where that is
+  /// VTK's sequential backend by default (ParaView 5.11's VTK) and VTK_SMP_BACKEND_IN_USE chose
+  /// none, std::thread's on every core for these loops only; 1: serially; N: N threads (VTK 9.2 and
+  /// later). The output is the same, bit for bit, for every choice. Range [0, 1024], default 0.
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
 protected:
   vtkTemplateQuadRemesher() = default;
   ~vtkTemplateQuadRemesher() override = default;
@@ -137,6 +147,7 @@ protected:
   int CornerSweeps = 20;
   bool CollapseFolds = true;
   double MaxSurfaceDistance = 0.01;
+  int NumberOfThreads = 0;
 
 private:
   vtkTemplateQuadRemesher(const vtkTemplateQuadRemesher&) = delete;

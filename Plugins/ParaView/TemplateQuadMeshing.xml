@@ -253,6 +253,16 @@
           Default 150.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads"
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024"/>
+        <Documentation>
+          Threads for the patch layout, patch by patch. 0: every core (ParaView's own VTK runs its loops on one thread
+          unless started with VTK_SMP_BACKEND_IN_USE set; these loops then use std::thread's
+          backend, for their own time only); 1: one thread; N: N threads. The output is the same
+          for every choice. Default 0.
+        </Documentation>
+      </IntVectorProperty>
       <OutputPort name="Base Triangulation" index="0"/>
       <OutputPort name="Patch Layout" index="1"/>
       <Hints>
@@ -599,6 +609,16 @@
           surface, relative to its bounding-box diagonal. Default 0.01.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads"
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024"/>
+        <Documentation>
+          Threads for the sweeps (blocks of points that share no quad move at once) and the solves. 0: every core (ParaView's own VTK runs its loops on one thread
+          unless started with VTK_SMP_BACKEND_IN_USE set; these loops then use std::thread's
+          backend, for their own time only); 1: one thread; N: N threads. The output is the same
+          for every choice. Default 0.
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Quad Meshing"/>
         <RepresentationType view="RenderView" type="Surface With Edges"/>
@@ -837,6 +857,16 @@
           surface's vertices from the quads. 0: no limit. Default 0.01.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads"
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024"/>
+        <Documentation>
+          Threads for stages 2 and 4 (the patch layout; the sweeps and solves). 0: every core (ParaView's own VTK runs its loops on one thread
+          unless started with VTK_SMP_BACKEND_IN_USE set; these loops then use std::thread's
+          backend, for their own time only); 1: one thread; N: N threads. The output is the same
+          for every choice. Default 0.
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Quad Meshing"/>
         <RepresentationType view="RenderView" type="Surface With Edges"/>

@@ -22,6 +22,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 #include <vtkSmartPointer.h>
 
 #include <Eigen/Core>
@@ -836,6 +837,42 @@ TEST(vtkTemplateQuadRemesher, OneFilterFromTrianglesToSmoothedQuads)
   EXPECT_EQ(remesher->GetOutput()->GetNumberOfCells(), 0);
   EXPECT_NE(errors->Messages.find("meet along 2 separate interfaces"), std::string::npos)
     << errors->Messages;
+}
+
+TEST(vtkTemplateQuadRemesher, GivesTheSameMeshOnAnyNumberOfThreads)
+{
+  // NumberOfThreads 1, 0 (every core: on ParaView's VTK, whose backend is sequential by default,
+  // std::thread's for the stages' loops only) and 3 give the same points, bit for bit, and the
+  // application's backend is the same after.
+  vtkSmartPointer<vtkPolyData> mesh, features;
+  const auto remesher = hexnutRemesher(mesh, features);
+#if defined(VTK_SMP_ENABLE_STDTHREAD) && VTK_SMP_ENABLE_STDTHREAD
+  const auto backendNow = []() { return std::string(vtkSMPTools::GetBackend()); };
+#else
+  const auto backendNow = []() { return std::string(); }; // VTK 9.1: one backend, TBB
+#endif
+  const std::string backend = backendNow();
+  std::vector<std::vector<double>> points;
+  for (const int threads : { 1, 0, 3 })
+  {
+    remesher->SetNumberOfThreads(threads);
+    ASSERT_EQ(remesher->GetExecutive()->Update(), 1) << threads << " threads";
+    vtkPolyData* q = remesher->GetOutput();
+    std::vector<double> xyz;
+    for (vtkIdType i = 0; i < q->GetNumberOfPoints(); ++i)
+    {
+      const double* x = q->GetPoint(i);
+      xyz.insert(xyz.end(), x, x + 3);
+    }
+    points.push_back(xyz);
+    EXPECT_EQ(backend, backendNow()) << threads << " threads";
+  }
+  ASSERT_FALSE(points[0].empty());
+  EXPECT_TRUE(points[1] == points[0]);
+  EXPECT_TRUE(points[2] == points[0]);
+  std::ostringstream os;
+  remesher->Print(os);
+  EXPECT_NE(os.str().find("NumberOfThreads: 3\n"), std::string::npos) << os.str();
 }
 
 TEST(vtkTemplateQuadRemesher, SplitsLargeResolutionsCoarseToFine)

@@ -11,6 +11,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <sys/stat.h>
@@ -42,6 +43,12 @@ vtkPolyData* sharedMesh(const std::string& name, int subdivisions)
     }
   }
   return mesh;
+}
+
+int filterThreads()
+{
+  const char* backend = std::getenv("VTK_SMP_BACKEND_IN_USE");
+  return backend && *backend ? 0 : 1;
 }
 
 vtkSmartPointer<vtkPolyData> farthestSites(vtkPolyData* mesh, int count)

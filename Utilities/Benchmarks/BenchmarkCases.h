@@ -19,6 +19,10 @@ namespace tqm::benchmarks
 /// absent.
 vtkPolyData* sharedMesh(const std::string& name, int subdivisions);
 
+/// The filters' NumberOfThreads: 1, since the goals are on one core, unless VTK_SMP_BACKEND_IN_USE
+/// names a backend: then 0, its threads (VTK_SMP_MAX_THREADS sets how many).
+int filterThreads();
+
 /// `count` sites by farthest-point sampling (Euclidean, from vertex 0), as a feature polydata.
 vtkSmartPointer<vtkPolyData> farthestSites(vtkPolyData* mesh, int count = 80);
 

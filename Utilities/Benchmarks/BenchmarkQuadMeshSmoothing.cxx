@@ -31,6 +31,7 @@ void run(benchmark::State& state, vtkPolyData* mesh, vtkPolyData* features, int 
   vtkNew<vtkBaseTriangulation> base;
   base->SetInputData(0, mesh);
   base->SetFeaturesData(features);
+  base->SetNumberOfThreads(filterThreads());
   if (base->GetExecutive()->Update() != 1)
   {
     state.SkipWithError("stage 2 failed");
@@ -52,6 +53,7 @@ void run(benchmark::State& state, vtkPolyData* mesh, vtkPolyData* features, int 
   smoothing->SetInputConnection(0, quads->GetOutputPort());
   smoothing->SetSurfaceData(mesh);
   smoothing->SetFeaturesData(features);
+  smoothing->SetNumberOfThreads(filterThreads());
   for (auto _ : state)
   {
     smoothing->Modified();

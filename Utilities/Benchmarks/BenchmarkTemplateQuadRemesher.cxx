@@ -32,6 +32,7 @@ void run(benchmark::State& state, vtkPolyData* mesh, vtkPolyData* features, int 
   remesher->SetFeaturesData(features);
   remesher->SetResolution(resolution);
   remesher->SetCoarseToFineSplit(Split);
+  remesher->SetNumberOfThreads(filterThreads());
   for (auto _ : state)
   {
     remesher->Modified();
