@@ -2,10 +2,12 @@
 #include "HarmonicCellDecomposition.h"
 #include "HarmonicSolver.h"
 #include "IncrementalHarmonicDecomposition.h"
+#include "PositiveDefiniteSolver.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <string>
@@ -206,6 +208,89 @@ TEST(HarmonicSolver, SolvesALinearProblemOnAGridExactly)
     const double x = grid.V(v, 0) / n;
     EXPECT_NEAR(H(v, 0), 1.0 - x, 1e-12);
     EXPECT_NEAR(H(v, 1), x, 1e-12);
+  }
+}
+
+namespace
+{
+/// The 5-point Laplacian of an m x m grid plus `shift` times the identity: positive definite.
+/// With `diagonals`, every point is joined to its diagonal neighbours too (another pattern, so
+/// another fill-reducing permutation).
+Eigen::SparseMatrix<double> gridMatrix(int m, double shift, bool diagonals = false)
+{
+  std::vector<Eigen::Triplet<double>> entries;
+  const auto at = [m](int i, int j) { return i + m * j; };
+  for (int j = 0; j < m; ++j)
+  {
+    for (int i = 0; i < m; ++i)
+    {
+      double degree = 0.0;
+      for (int dj = -1; dj <= 1; ++dj)
+      {
+        for (int di = -1; di <= 1; ++di)
+        {
+          const bool edge = (di == 0) != (dj == 0);
+          const bool diagonal = di != 0 && dj != 0;
+          if (!(edge || (diagonals && diagonal)) || i + di < 0 || i + di >= m || j + dj < 0 ||
+            j + dj >= m)
+          {
+            continue;
+          }
+          entries.emplace_back(at(i, j), at(i + di, j + dj), -1.0);
+          degree += 1.0;
+        }
+      }
+      entries.emplace_back(at(i, j), at(i, j), degree + shift);
+    }
+  }
+  Eigen::SparseMatrix<double> A(m * m, m * m);
+  A.setFromTriplets(entries.begin(), entries.end());
+  return A;
+}
+} // namespace
+
+TEST(PositiveDefiniteSolver, SparseRightHandSidesSolveAsDenseOnes)
+{
+  // CHOLMOD's simplicial factor solves a column with few nonzeros forward on its reach only:
+  // unit columns, a few nonzeros, an empty column and a dense one all agree with Eigen's solver
+  // and leave residuals at rounding, and again after factoring a matrix of another pattern.
+  if (!PositiveDefiniteSolver::haveCholmod())
+  {
+    GTEST_SKIP() << "built without CHOLMOD";
+  }
+  for (const bool diagonals : { false, true })
+  {
+    const Eigen::SparseMatrix<double> A = gridMatrix(30, 0.01, diagonals);
+    const Eigen::Index n = A.rows();
+    Eigen::MatrixXd B = Eigen::MatrixXd::Zero(n, 6);
+    B(0, 0) = 1.0;
+    B(n / 2, 1) = 1.0;
+    B(17, 2) = 0.5;
+    B(400, 2) = -2.0;
+    B(899, 2) = 1.5;
+    B.col(4) = Eigen::VectorXd::LinSpaced(n, -1.0, 1.0);
+    B(123, 5) = 3.0;
+    PositiveDefiniteSolver cholmod(PositiveDefiniteSolver::Backend::CholmodSimplicial);
+    PositiveDefiniteSolver eigen(PositiveDefiniteSolver::Backend::EigenSimplicial);
+    // First another matrix, solved, then refactored: the permutation is the new factor's.
+    const Eigen::SparseMatrix<double> other = gridMatrix(30, 0.5, !diagonals);
+    Eigen::MatrixXd X, Y;
+    ASSERT_TRUE(cholmod.factor(other).ok());
+    ASSERT_TRUE(cholmod.solve(B, X).ok());
+    EXPECT_LT((other * X - B).cwiseAbs().maxCoeff(), 1e-12 * X.cwiseAbs().maxCoeff());
+    ASSERT_TRUE(cholmod.factor(A).ok());
+    ASSERT_TRUE(eigen.factor(A).ok());
+    ASSERT_TRUE(cholmod.solve(B, X).ok());
+    ASSERT_TRUE(eigen.solve(B, Y).ok());
+    ASSERT_EQ(X.rows(), n);
+    ASSERT_EQ(X.cols(), B.cols());
+    for (Eigen::Index k = 0; k < B.cols(); ++k)
+    {
+      const double scale = std::max(1.0, Y.col(k).cwiseAbs().maxCoeff());
+      EXPECT_LT((X.col(k) - Y.col(k)).cwiseAbs().maxCoeff(), 1e-12 * scale) << "column " << k;
+      EXPECT_LT((A * X.col(k) - B.col(k)).cwiseAbs().maxCoeff(), 1e-12 * scale) << "column " << k;
+    }
+    EXPECT_EQ(X.col(3).cwiseAbs().maxCoeff(), 0.0);
   }
 }
 
