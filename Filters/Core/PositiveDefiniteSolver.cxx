@@ -17,11 +17,11 @@ namespace
 /// reuses its result and workspace, so that solving block after block does not allocate (large
 /// allocations are fresh pages each time, and faulting them in cost as much as the solves).
 ///
-/// With a simplicial LL' factor, a right-hand side with few nonzeros (a harmonic function's
-/// sources: the neighbours of one feature's vertices) is solved forward only where L \ b can be
+/// With a simplicial LL' factor, each right-hand side is solved forward only where L \ b can be
 /// nonzero, the reach of its pattern in L's elimination tree (cholmod_solve2 with a Bset), and
-/// then backward as a dense block: a unit source's forward solve walks one path of the tree
-/// rather than every column of L. The forward pass does the same arithmetic on the entries it
+/// then all backward as a dense block: the harmonic functions' right-hand sides have few nonzeros
+/// (the neighbours of one feature's vertices), and a unit source's forward solve walks one path
+/// of the tree rather than every column of L. The forward pass does the same arithmetic on the entries it
 /// reaches as the dense one (the others stay exact zeros), in the tree's order rather than the
 /// columns'.
 class CholmodSolver : public Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>
