@@ -12,8 +12,10 @@ namespace tqm
 {
 namespace
 {
-/// Makes room for `needed` columns in M (#rows rows), keeping its first `kept`; spare columns, so
-/// that growing rarely copies.
+/// Makes room for `needed` columns in M (#rows rows), keeping its first `kept`; the room at least
+/// doubles, so that growing rarely copies (doubling what was kept grew it by a round's sites at a
+/// time while few were kept: six copies of two #free x #sites matrices on fertility
+/// Loop-subdivided 3 times with 150 added sites).
 template<typename Matrix>
 void reserveColumns(Matrix& M, Eigen::Index rows, Eigen::Index needed, Eigen::Index kept)
 {
@@ -21,7 +23,7 @@ void reserveColumns(Matrix& M, Eigen::Index rows, Eigen::Index needed, Eigen::In
   {
     return;
   }
-  Matrix grown(rows, std::max(2 * kept, needed + 8));
+  Matrix grown(rows, std::max(M.rows() == rows ? 2 * M.cols() : 0, needed + 8));
   grown.leftCols(kept) = M.leftCols(kept);
   M.swap(grown);
 }

@@ -50,10 +50,14 @@ private:
   /// with the first features and Sites as Dirichlet vertices.
   Eigen::MatrixXd Fields, SiteFields;
   /// The first features' functions now: Fields minus Directions times Weights transposed (the
-  /// first Sites.size() columns of each; row-major, so one vertex's or one function's
-  /// coefficients are contiguous).
+  /// first Sites.size() columns of each). Directions (#free rows) is column-major, as SiteFields:
+  /// growing it copies only the columns in use and leaves the spare ones untouched (row-major, a
+  /// copy touched every page of the grown matrix: at 288K vertices and 150 added sites, hundreds
+  /// of megabytes faulted in each time); Weights is row-major, one function's coefficients
+  /// contiguous.
   using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  RowMajorMatrix Directions, Weights;
+  Eigen::MatrixXd Directions;
+  RowMajorMatrix Weights;
   /// Per free vertex, from the last update (empty: none since initialize): its label as a column
   /// (Fields' columns, then SiteFields' after them; -1 where no value is a number), that function's
   /// value, the largest value (for the result), and a lower bound on the label's lead over every
