@@ -21,9 +21,9 @@ namespace
 /// nonzero, the reach of its pattern in L's elimination tree (cholmod_solve2 with a Bset), and
 /// then all backward as a dense block: the harmonic functions' right-hand sides have few nonzeros
 /// (the neighbours of one feature's vertices), and a unit source's forward solve walks one path
-/// of the tree rather than every column of L. The forward pass does the same arithmetic on the entries it
-/// reaches as the dense one (the others stay exact zeros), in the tree's order rather than the
-/// columns'.
+/// of the tree rather than every column of L. The forward pass does the same arithmetic on the
+/// entries it reaches as the dense one (the others stay exact zeros), in the tree's order rather
+/// than the columns'.
 class CholmodSolver : public Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>
 {
 public:
