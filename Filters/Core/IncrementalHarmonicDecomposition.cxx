@@ -24,7 +24,10 @@ void reserveColumns(Matrix& M, Eigen::Index rows, Eigen::Index needed, Eigen::In
     return;
   }
   Matrix grown(rows, std::max(M.rows() == rows ? 2 * M.cols() : 0, needed + 8));
-  grown.leftCols(kept) = M.leftCols(kept);
+  if (kept > 0)
+  {
+    grown.leftCols(kept) = M.leftCols(kept);
+  }
   M.swap(grown);
 }
 } // namespace

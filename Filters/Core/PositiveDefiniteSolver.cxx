@@ -32,9 +32,9 @@ public:
   bool solveInto(const Eigen::MatrixXd& B, Eigen::MatrixXd& X)
   {
     const cholmod_factor* L = this->m_cholmodFactor;
-    if (L->is_super || !L->is_ll)
+    if (L->is_super || !L->is_ll || B.rows() != static_cast<Eigen::Index>(L->n))
     {
-      return this->solveDense(CHOLMOD_A, B, X);
+      return this->solveDense(CHOLMOD_A, B, X); // (which refuses a B of the wrong size)
     }
     const Eigen::Index n = B.rows();
     const int* perm = static_cast<const int*>(L->Perm);
@@ -112,11 +112,14 @@ private:
     if (!this->Pattern)
     {
       this->Pattern = cholmod_allocate_sparse(n, 1, n, false, true, 0, CHOLMOD_PATTERN, common);
+    }
+    if (!this->Rhs)
+    {
       this->Rhs = cholmod_allocate_dense(n, 1, n, CHOLMOD_REAL, common);
-      if (!this->Pattern || !this->Rhs)
-      {
-        return false;
-      }
+    }
+    if (!this->Pattern || !this->Rhs)
+    {
+      return false; // out of memory
     }
     int* rows = static_cast<int*>(this->Pattern->i);
     double* values = static_cast<double*>(this->Rhs->x);
