@@ -30,13 +30,6 @@ void smpFor(int count, int grain, const RangeWork& work)
 }
 
 #ifdef TQM_HAVE_SMP_LOCAL_SCOPE
-/// Whether the backend in use is the sequential one by default: nobody chose it.
-bool sequentialByDefault()
-{
-  const char* chosen = std::getenv("VTK_SMP_BACKEND_IN_USE");
-  return (!chosen || !*chosen) && std::string(vtkSMPTools::GetBackend()) == "Sequential";
-}
-
 /// The executor running the loops on `backend` with `threads` threads (0: every core).
 ParallelExecutor scoped(int threads, const std::string& backend)
 {
@@ -49,6 +42,16 @@ ParallelExecutor scoped(int threads, const std::string& backend)
 #endif
 } // namespace
 
+bool sequentialBackendByDefault()
+{
+#if defined(VTK_SMP_ENABLE_STDTHREAD) && VTK_SMP_ENABLE_STDTHREAD
+  const char* chosen = std::getenv("VTK_SMP_BACKEND_IN_USE");
+  return (!chosen || !*chosen) && std::string(vtkSMPTools::GetBackend()) == "Sequential";
+#else
+  return false;
+#endif
+}
+
 ParallelExecutor smpParallelFor(int threads)
 {
   if (threads == 1)
@@ -56,7 +59,7 @@ ParallelExecutor smpParallelFor(int threads)
     return {};
   }
 #ifdef TQM_HAVE_SMP_LOCAL_SCOPE
-  if (sequentialByDefault())
+  if (sequentialBackendByDefault())
   {
     const int cores = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
     return cores > 1 ? scoped(threads, "STDThread") : ParallelExecutor();

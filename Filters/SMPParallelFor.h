@@ -15,6 +15,11 @@
 namespace tqm
 {
 
+/// Whether vtkSMPTools runs on its sequential backend only because that is VTK's default (as in
+/// ParaView 5.11's VTK): VTK_SMP_BACKEND_IN_USE chose none. False where VTK has no backend to
+/// choose at run time.
+bool sequentialBackendByDefault();
+
 /// An executor running its ranges through vtkSMPTools::For as above, for `threads` threads (0:
 /// see above); empty (serial) where that comes to a single thread.
 ParallelExecutor smpParallelFor(int threads = 0);

@@ -163,10 +163,7 @@ private:
   std::vector<std::vector<int>> Around, Neighbors;
   std::vector<Eigen::Vector3d> Scratch; ///< the points, one of them moved while measured
 };
-} // namespace
 
-namespace
-{
 /// Gives the curve points that a collapse beside their curve left with one quad on that side (its
 /// corner there straight: three of its points on the curve) a second quad, by turning an edge (see
 /// the header); returns how many. A flat quad with such a corner, F = (m, n, f, p) from the curve

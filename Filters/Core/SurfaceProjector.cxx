@@ -130,13 +130,16 @@ Eigen::Vector3d pointAlongPolyline(const std::vector<Eigen::Vector3d>& line,
   const double total = arc.back();
   const double start = arcLengthAt(line, arc, from);
   double length = arcLengthAt(line, arc, to) - start;
-  double s = start + t * length;
-  if (closedPolyline(line))
+  const bool closed = closedPolyline(line);
+  if (closed)
   {
     // The shorter way round.
     length -= length > 0.5 * total ? total : (length < -0.5 * total ? -total : 0.0);
-    s = start + t * length;
-    s += s > total ? -total : (s < 0.0 ? total : 0.0);
+  }
+  double s = start + t * length;
+  if (closed)
+  {
+    s += s > total ? -total : (s < 0.0 ? total : 0.0); // over the seam
   }
   s = std::clamp(s, 0.0, total);
   const size_t k = std::clamp<size_t>(
@@ -259,10 +262,7 @@ bool reachesOver(const std::array<Eigen::Vector3d, 3>& f,
   }
   return true;
 }
-} // namespace
 
-namespace
-{
 /// Sorts (key, face) pairs by key, keeping the faces' order within a key: as std::sort of the
 /// pairs when they come in increasing face order, but by radix (16 bits a pass over the keys'
 /// 63), some 8 times fewer instructions than std::sort at 200K pairs.

@@ -10,8 +10,9 @@
 #include "CoarseToFineFallback.h"
 #include "MeshIO.h"
 #include "ProcessHeap.h"
-#include "Rendering.h"
 #include "QuadTemplates.h"
+#include "Rendering.h"
+#include "SMPParallelFor.h"
 #include "Statistics.h"
 #include "Stopwatch.h"
 
@@ -156,8 +157,7 @@ struct Options
 void useThreads(int threads)
 {
 #if defined(VTK_SMP_ENABLE_STDTHREAD) && VTK_SMP_ENABLE_STDTHREAD
-  const char* chosen = std::getenv("VTK_SMP_BACKEND_IN_USE");
-  if ((!chosen || !*chosen) && std::string(vtkSMPTools::GetBackend()) == "Sequential")
+  if (tqm::sequentialBackendByDefault())
   {
     vtkSMPTools::SetBackend("STDThread");
   }
