@@ -59,6 +59,7 @@ Status nearestQuads(const std::vector<Eigen::Vector3d>& points,
     return st;
   }
   const SurfaceProjector projector(triangles);
+  const std::vector<int> order = projector.queryOrder(samples);
   constexpr int grain = 4096;
   parallelFor(parallel,
     static_cast<int>(samples.size()),
@@ -66,8 +67,9 @@ Status nearestQuads(const std::vector<Eigen::Vector3d>& points,
     [&](int begin, int end)
     {
       Eigen::Vector3d normal;
-      for (int s = begin; s < end; ++s)
+      for (int i = begin; i < end; ++i)
       {
+        const int s = order[i];
         int face = -1;
         const Eigen::Vector3d closest = projector.closestPoint(samples[s], face, normal);
         quad[s] = face / 2;

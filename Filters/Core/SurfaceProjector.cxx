@@ -302,6 +302,28 @@ std::int64_t SurfaceProjector::key(int x, int y, int z)
   return (part(x) << 42) | (part(y) << 21) | part(z);
 }
 
+std::int64_t SurfaceProjector::keyOf(const Eigen::Vector3d& p) const
+{
+  const Eigen::Vector3i cell = ((p - this->Origin) / this->CellSize).array().floor().cast<int>();
+  return key(cell.x(), cell.y(), cell.z());
+}
+
+std::vector<int> SurfaceProjector::queryOrder(const std::vector<Eigen::Vector3d>& points) const
+{
+  std::vector<std::pair<std::int64_t, int>> keyed(points.size());
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    keyed[i] = { this->keyOf(points[i]), static_cast<int>(i) };
+  }
+  sortByKey(keyed);
+  std::vector<int> order(points.size());
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    order[i] = keyed[i].second;
+  }
+  return order;
+}
+
 SurfaceProjector::SurfaceProjector(const SurfaceMesh& mesh)
   : Mesh(mesh)
 {

@@ -44,8 +44,14 @@ public:
     int& face,
     Eigen::Vector3d& normal) const;
 
+  /// The indices of `points` in the order of the grid's cells they fall in (ties by index):
+  /// queries made in that order find their cells and faces in cache, where a mesh's vertex order
+  /// (of a subdivided mesh, say) jumps about the surface.
+  std::vector<int> queryOrder(const std::vector<Eigen::Vector3d>& points) const;
+
 private:
   static std::int64_t key(int x, int y, int z);
+  std::int64_t keyOf(const Eigen::Vector3d& p) const;
 
   const SurfaceMesh& Mesh;
   Eigen::Vector3d Origin;

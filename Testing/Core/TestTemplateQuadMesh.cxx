@@ -702,6 +702,46 @@ TEST(SurfaceProjector, AgreesWithBruteForce)
   }
 }
 
+TEST(SurfaceProjector, QueryOrderListsEveryPointOnceNearTheNextOne)
+{
+  // Points in no order, some outside the surface's box: each listed once, points in one place
+  // together and by index, and a point's successor mostly near it (cell by cell), where in the
+  // points' own order it is anywhere in the box.
+  const test::MeshData box = test::cube(5);
+  const SurfaceMesh mesh = test::buildMesh(box);
+  const SurfaceProjector projector(mesh);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> coordinate(-3.0, 3.0);
+  std::vector<Eigen::Vector3d> points(4000);
+  for (Eigen::Vector3d& p : points)
+  {
+    p = Eigen::Vector3d(coordinate(random), coordinate(random), coordinate(random));
+  }
+  points[17] = points[3];
+  const std::vector<int> order = projector.queryOrder(points);
+  ASSERT_EQ(order.size(), points.size());
+  std::vector<int> position(points.size(), -1);
+  for (int i = 0; i < static_cast<int>(order.size()); ++i)
+  {
+    ASSERT_TRUE(order[i] >= 0 && order[i] < static_cast<int>(points.size()));
+    ASSERT_EQ(position[order[i]], -1) << "listed twice: " << order[i];
+    position[order[i]] = i;
+  }
+  EXPECT_EQ(position[17], position[3] + 1);
+  const auto meanStep = [&](const auto& at)
+  {
+    double sum = 0.0;
+    for (size_t i = 1; i < points.size(); ++i)
+    {
+      sum += (points[at(i)] - points[at(i - 1)]).norm();
+    }
+    return sum / static_cast<double>(points.size() - 1);
+  };
+  const double ordered = meanStep([&](size_t i) { return order[i]; });
+  const double unordered = meanStep([&](size_t i) { return static_cast<int>(i); });
+  EXPECT_LT(ordered, 0.25 * unordered) << ordered << " against " << unordered;
+}
+
 TEST(SurfaceProjector, ClosestPointNearFindsTheNearestPointFromAFaceNearby)
 {
   // Points moved a little off the surface (as smoothing moves them), projected from the face the
