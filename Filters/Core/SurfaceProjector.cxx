@@ -406,15 +406,12 @@ SurfaceProjector::SurfaceProjector(const SurfaceMesh& mesh)
       this->VertexFaces[fill[F(f, c)]++] = f;
     }
   }
-  // Measured and listed when first asked (unshadowed(), facesAround()).
+  // Measured when first asked (unshadowed()).
   this->Unshadowed = std::make_unique<std::atomic<signed char>[]>(mesh.faceCount());
-  this->FacesAroundListed = std::make_unique<std::atomic<bool>[]>(mesh.faceCount());
   for (int f = 0; f < mesh.faceCount(); ++f)
   {
     this->Unshadowed[f].store(-1, std::memory_order_relaxed);
-    this->FacesAroundListed[f].store(false, std::memory_order_relaxed);
   }
-  this->FacesAround.resize(mesh.faceCount());
   this->BallCenter.resize(mesh.faceCount());
   this->BallRadius.resize(mesh.faceCount());
   for (int f = 0; f < mesh.faceCount(); ++f)
@@ -427,30 +424,35 @@ SurfaceProjector::SurfaceProjector(const SurfaceMesh& mesh)
   }
 }
 
-const std::vector<int>& SurfaceProjector::facesAround(int f) const
+SurfaceProjector::FaceRange SurfaceProjector::facesAround(int f) const
 {
-  if (this->FacesAroundListed[f].load(std::memory_order_acquire))
-  {
-    return this->FacesAround[f];
-  }
+  std::call_once(this->FacesAroundListed, [this]() { this->listFacesAround(); });
+  const int* at = this->FacesAround.data();
+  return { at + this->FacesAroundStart[f], at + this->FacesAroundStart[f + 1] };
+}
+
+void SurfaceProjector::listFacesAround() const
+{
   const Eigen::MatrixX3i& F = this->Mesh.faces();
+  const int nf = this->Mesh.faceCount();
+  this->FacesAroundStart.assign(nf + 1, 0);
+  this->FacesAround.clear();
   std::vector<int> around;
-  for (int c = 0; c < 3; ++c)
+  for (int f = 0; f < nf; ++f)
   {
-    const int v = F(f, c);
-    around.insert(around.end(),
-      this->VertexFaces.begin() + this->VertexFaceStart[v],
-      this->VertexFaces.begin() + this->VertexFaceStart[v + 1]);
+    around.clear();
+    for (int c = 0; c < 3; ++c)
+    {
+      const int v = F(f, c);
+      around.insert(around.end(),
+        this->VertexFaces.begin() + this->VertexFaceStart[v],
+        this->VertexFaces.begin() + this->VertexFaceStart[v + 1]);
+    }
+    std::sort(around.begin(), around.end());
+    around.erase(std::unique(around.begin(), around.end()), around.end());
+    this->FacesAround.insert(this->FacesAround.end(), around.begin(), around.end());
+    this->FacesAroundStart[f + 1] = static_cast<int>(this->FacesAround.size());
   }
-  std::sort(around.begin(), around.end());
-  around.erase(std::unique(around.begin(), around.end()), around.end());
-  const std::lock_guard<std::mutex> lock(this->FacesAroundMutex);
-  if (!this->FacesAroundListed[f].load(std::memory_order_relaxed))
-  {
-    this->FacesAround[f] = std::move(around);
-    this->FacesAroundListed[f].store(true, std::memory_order_release);
-  }
-  return this->FacesAround[f];
 }
 
 bool SurfaceProjector::unshadowed(int f) const
@@ -461,7 +463,7 @@ bool SurfaceProjector::unshadowed(int f) const
     const auto& corner = this->Corners[f];
     const double slack =
       1e-9 * std::sqrt((corner[1] - corner[0]).cross(corner[2] - corner[0]).norm());
-    const std::vector<int>& around = this->facesAround(f);
+    const FaceRange around = this->facesAround(f);
     known = std::none_of(around.begin(),
       around.end(),
       [&](int g) { return g != f && reachesOver(corner, this->Corners[g], slack); });

@@ -67,12 +67,21 @@ private:
   /// closestPointNear. Measured when first asked (by any thread: the answer is the same).
   bool unshadowed(int f) const;
   std::unique_ptr<std::atomic<signed char>[]> Unshadowed; ///< per face: 1, 0, or -1 not yet
-  /// The faces sharing a corner with face f, f among them, each once, in increasing order; listed
-  /// when first asked, the list published once (FacesAroundListed) under FacesAroundMutex.
-  const std::vector<int>& facesAround(int f) const;
-  mutable std::vector<std::vector<int>> FacesAround;
-  std::unique_ptr<std::atomic<bool>[]> FacesAroundListed;
-  mutable std::mutex FacesAroundMutex;
+  /// The faces sharing a corner with face f, f among them, each once, in increasing order. Every
+  /// face's are listed at the first call (once, whichever thread makes it), in one array: listing
+  /// each face's when first asked, in a vector of its own under a lock, was a twentieth of a
+  /// 288K-vertex input's run; projectors that only answer closestPoint() never list them.
+  struct FaceRange
+  {
+    const int* First;
+    const int* Last;
+    const int* begin() const { return this->First; }
+    const int* end() const { return this->Last; }
+  };
+  FaceRange facesAround(int f) const;
+  void listFacesAround() const;
+  mutable std::once_flag FacesAroundListed;
+  mutable std::vector<int> FacesAroundStart, FacesAround; ///< CSR
   /// Per face, a ball holding it (its centroid, and its farthest corner's distance from that): no
   /// point of the face is nearer a query than the ball.
   std::vector<Eigen::Vector3d> BallCenter;
