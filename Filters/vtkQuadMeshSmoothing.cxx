@@ -6,9 +6,11 @@
 #include "FoldedQuadCollapse.h"
 #include "PolyDataAdapters.h"
 #include "QuadMeshRefinement.h"
+#include "QuadCorners.h"
 #include "QuadMeshSmoothing.h"
 #include "QuadSurfaceDistance.h"
 #include "SMPParallelFor.h"
+#include "SampleThinning.h"
 #include "SurfaceProjector.h"
 #include "TemplateQuadMesh.h"
 
@@ -252,9 +254,18 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   // Coarse to fine: the input's points take about 1 / k^2 of the work (they are that share of
   // the output's), the split mesh's the rest.
   const double coarseShare = k > 1 ? 0.25 : 1.0;
+  // Before a split, coarse quads with more than ThinnedFrom input vertices each (a dense input)
+  // are held to one vertex per cell half a coarse edge wide (SampleThinning.h); the split ones to
+  // every vertex.
+  constexpr size_t ThinnedFrom = 8;
+  const bool thin = k > 1 && samples.size() > ThinnedFrom * cells.size();
+  const std::vector<Eigen::Vector3d> thinned = thin
+    ? tqm::onePerCell(samples, 0.5 * tqm::meanEdgeLength(points, cells))
+    : std::vector<Eigen::Vector3d>();
   const auto smooth = [&](std::vector<Eigen::Vector3d>& at,
                         const std::vector<std::array<int, 4>>& quadsOf,
                         const std::vector<tqm::PointConstraint>& constraintsOf,
+                        const std::vector<Eigen::Vector3d>& samplesOf,
                         double progressStart,
                         double progressLength,
                         tqm::QuadMeshSmoothingReport& report)
@@ -264,7 +275,7 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
       constraintsOf,
       paths,
       project,
-      samples,
+      samplesOf,
       options,
       report,
       [this, progressStart, progressLength](double progress)
@@ -274,7 +285,13 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
       });
   };
   tqm::QuadMeshSmoothingReport coarseReport, report;
-  st = smooth(points, cells, constraints, 0.0, coarseShare, k > 1 ? coarseReport : report);
+  st = smooth(points,
+    cells,
+    constraints,
+    thin ? thinned : samples,
+    0.0,
+    coarseShare,
+    k > 1 ? coarseReport : report);
   tqm::RefinedQuadMesh refined;
   if (st && k > 1)
   {
@@ -284,6 +301,7 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
     st = st ? smooth(refined.Points,
                 refined.Quads,
                 refined.Constraints,
+                samples,
                 coarseShare,
                 1.0 - coarseShare,
                 report)
@@ -301,7 +319,7 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
       [&](tqm::CollapsedQuadMesh& mesh)
       {
         tqm::QuadMeshSmoothingReport again;
-        return smooth(mesh.Points, mesh.Quads, mesh.Constraints, 1.0, 0.0, again);
+        return smooth(mesh.Points, mesh.Quads, mesh.Constraints, samples, 1.0, 0.0, again);
       },
       MaxCollapsePasses,
       last);

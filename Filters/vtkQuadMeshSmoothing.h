@@ -204,7 +204,11 @@ public:
   /// fold where the untangling cannot open it (that 140K-quad case: 3 inverted quads at k = 4;
   /// rocker-arm Loop-subdivided twice: 9), as darts that CollapseFolds then removes, leaving
   /// slivers (worst scaled Jacobian down to 4e-5): for large meshes finely sampled, where
-  /// vtkTemplateQuadRemesher and tqmesh choose it by default (see tqm::coarseToFineSplit).
+  /// vtkTemplateQuadRemesher and tqmesh choose it by default (see tqm::coarseToFineSplit). The
+  /// coarse mesh of a dense input (more than 8 vertices a coarse quad) is held near the surface's
+  /// vertices one per cell half its mean edge wide (tqm::onePerCell), the split mesh near every
+  /// vertex: the 288K-vertex case's coarse quads had some 30 vertices each to check after every
+  /// move.
   /// Ranges [1, 8] and [0, 1000], defaults 1 (the input's quads, smoothed) and 10.
   vtkSetClampMacro(CoarseToFineSplit, int, 1, 8);
   vtkGetMacro(CoarseToFineSplit, int);

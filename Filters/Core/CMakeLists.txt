@@ -29,6 +29,7 @@ set(sources
   QuadMeshStatistics.cxx
   QuadSurfaceDistance.cxx
   QuadTemplates.cxx
+  SampleThinning.cxx
   ShortestEdgePath.cxx
   SurfaceMesh.cxx
   SurfaceProjector.cxx

@@ -87,6 +87,20 @@ double edgeRatio(const std::vector<Eigen::Vector3d>& points, const std::array<in
   return longest > 0.0 ? shortest / longest : 0.0;
 }
 
+double meanEdgeLength(const std::vector<Eigen::Vector3d>& points,
+  const std::vector<std::array<int, 4>>& quads)
+{
+  double sum = 0.0;
+  for (const auto& q : quads)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      sum += (points[q[(c + 1) % 4]] - points[q[c]]).norm();
+    }
+  }
+  return quads.empty() ? 1.0 : sum / (4.0 * static_cast<double>(quads.size()));
+}
+
 double quadBend(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& quad)
 {
   double least = std::numeric_limits<double>::infinity();

@@ -41,6 +41,10 @@ double ownWorstCorner(const std::vector<Eigen::Vector3d>& points, const std::arr
 /// square corners).
 double edgeRatio(const std::vector<Eigen::Vector3d>& points, const std::array<int, 4>& quad);
 
+/// The mean length of the quads' sides (a side shared by two quads counted twice); 1 with no quads.
+double meanEdgeLength(const std::vector<Eigen::Vector3d>& points,
+  const std::vector<std::array<int, 4>>& quads);
+
 /// How far the quad is bent, in degrees: the angle between the normals of the two triangles a
 /// diagonal splits it into, for the diagonal where that is smaller (four points in space admit
 /// either triangulation; a split with a triangle of no area is skipped). 0 for a planar convex

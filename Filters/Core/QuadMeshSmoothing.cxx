@@ -1603,18 +1603,7 @@ private:
     }
   }
 
-  double meanEdgeLength() const
-  {
-    double sum = 0.0;
-    for (const auto& q : this->Quads)
-    {
-      for (int c = 0; c < 4; ++c)
-      {
-        sum += (this->Points[q[(c + 1) % 4]] - this->Points[q[c]]).norm();
-      }
-    }
-    return this->Quads.empty() ? 1.0 : sum / (4.0 * static_cast<double>(this->Quads.size()));
-  }
+  double meanEdgeLength() const { return tqm::meanEdgeLength(this->Points, this->Quads); }
 
   /// Moves point v toward `target` (Relaxation of the way, else half of that, up to four times)
   /// unless that folds a quad around it, brings one below `floor` (JacobianFloor if none; or

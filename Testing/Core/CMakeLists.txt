@@ -14,6 +14,7 @@ add_executable(TestCore
   TestMeshes.cxx
   TestQuadCorners.cxx
   TestQuadDoublets.cxx
+  TestSampleThinning.cxx
   TestSurfaceMesh.cxx
   TestTemplateQuadMesh.cxx
   TestWideCornerFlips.cxx)

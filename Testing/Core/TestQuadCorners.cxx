@@ -114,3 +114,13 @@ TEST(CornerAngle, GradientMatchesFiniteDifferences)
                 .isZero());
   EXPECT_TRUE(cornerAngleGradient(p, p, p + Eigen::Vector3d::UnitY()).isZero());
 }
+
+TEST(QuadCorners, MeanEdgeLengthCountsEverySideOfEveryQuad)
+{
+  // A 2 x 1 rectangle and a unit square sharing its side x = 2: sides 2, 1, 2, 1 and 1, 1, 1, 1.
+  const std::vector<Eigen::Vector3d> points = {
+    { 0, 0, 0 }, { 2, 0, 0 }, { 2, 1, 0 }, { 0, 1, 0 }, { 3, 0, 0 }, { 3, 1, 0 }
+  };
+  EXPECT_NEAR(meanEdgeLength(points, { { 0, 1, 2, 3 }, { 1, 4, 5, 2 } }), 10.0 / 8.0, 1e-15);
+  EXPECT_EQ(meanEdgeLength(points, {}), 1.0);
+}

@@ -1,0 +1,54 @@
+#include "SampleThinning.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <utility>
+
+namespace tqm
+{
+
+std::vector<Eigen::Vector3d> onePerCell(const std::vector<Eigen::Vector3d>& points, double spacing)
+{
+  if (!(spacing > 0.0) || points.empty())
+  {
+    return points;
+  }
+  Eigen::Vector3d low = points.front();
+  for (const Eigen::Vector3d& p : points)
+  {
+    low = low.cwiseMin(p);
+  }
+  // Cells keyed by 21 bits per axis; a grid finer than that along the box (a spacing far below the
+  // points' spread) shares keys between cells, which only thins less.
+  std::vector<std::pair<std::int64_t, int>> keyed(points.size());
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    const Eigen::Array3d cell = ((points[i] - low) / spacing).array().floor();
+    std::int64_t key = 0;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      key = (key << 21) | (static_cast<std::int64_t>(cell[axis]) & 0x1FFFFF);
+    }
+    keyed[i] = { key, static_cast<int>(i) };
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<int> kept;
+  for (size_t i = 0; i < keyed.size(); ++i)
+  {
+    if (i == 0 || keyed[i].first != keyed[i - 1].first)
+    {
+      kept.push_back(keyed[i].second);
+    }
+  }
+  std::sort(kept.begin(), kept.end());
+  std::vector<Eigen::Vector3d> thinned;
+  thinned.reserve(kept.size());
+  for (int i : kept)
+  {
+    thinned.push_back(points[i]);
+  }
+  return thinned;
+}
+
+} // namespace tqm
