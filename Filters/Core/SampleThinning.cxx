@@ -14,21 +14,24 @@ std::vector<Eigen::Vector3d> onePerCell(const std::vector<Eigen::Vector3d>& poin
   {
     return points;
   }
-  Eigen::Vector3d low = points.front();
+  Eigen::Vector3d low = points.front(), high = low;
   for (const Eigen::Vector3d& p : points)
   {
     low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
   }
-  // Cells keyed by 21 bits per axis; a grid finer than that along the box (a spacing far below the
-  // points' spread) shares keys between cells, which only thins less.
+  // Cells keyed by 21 bits per axis: at most 2^21 - 1 cells along the box's longest side (a finer
+  // spacing is coarsened to that), so that no two cells share a key.
+  constexpr std::int64_t MaxCell = (1 << 21) - 1;
+  const double size = std::max(spacing, (high - low).maxCoeff() / static_cast<double>(MaxCell));
   std::vector<std::pair<std::int64_t, int>> keyed(points.size());
   for (size_t i = 0; i < points.size(); ++i)
   {
-    const Eigen::Array3d cell = ((points[i] - low) / spacing).array().floor();
+    const Eigen::Array3d cell = ((points[i] - low) / size).array().floor();
     std::int64_t key = 0;
     for (int axis = 0; axis < 3; ++axis)
     {
-      key = (key << 21) | (static_cast<std::int64_t>(cell[axis]) & 0x1FFFFF);
+      key = (key << 21) | std::min(MaxCell, static_cast<std::int64_t>(cell[axis]));
     }
     keyed[i] = { key, static_cast<int>(i) };
   }

@@ -15,8 +15,9 @@
 namespace tqm
 {
 
-/// The points that come first (lowest index) in their cell of a grid of cubes `spacing` wide,
-/// in index order; all of them when `spacing` is not positive.
+/// The points that come first (lowest index) in their cell of a grid of cubes `spacing` wide
+/// (at least 1 / (2^21 - 1) of the points' extent), in index order; all of them when `spacing` is
+/// not positive.
 std::vector<Eigen::Vector3d> onePerCell(const std::vector<Eigen::Vector3d>& points, double spacing);
 
 } // namespace tqm

@@ -58,4 +58,8 @@ TEST(SampleThinning, KeepsEveryPointWithoutASpacing)
   }
   EXPECT_EQ(onePerCell(points, 0.5).size(), 2u); // the repeated point once
   EXPECT_TRUE(onePerCell({}, 1.0).empty());
+  // A spacing far below what 21 bits a side can key merges no two distinct points.
+  EXPECT_EQ(onePerCell(points, 1e-300).size(), 2u);
+  const std::vector<Eigen::Vector3d> spread = { { 0, 0, 0 }, { 1e-6, 0, 0 }, { 1, 1, 1 } };
+  EXPECT_EQ(onePerCell(spread, 1e-300), spread);
 }
