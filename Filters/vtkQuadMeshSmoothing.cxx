@@ -5,8 +5,8 @@
 #include "FeatureSet.h"
 #include "FoldedQuadCollapse.h"
 #include "PolyDataAdapters.h"
-#include "QuadMeshRefinement.h"
 #include "QuadCorners.h"
+#include "QuadMeshRefinement.h"
 #include "QuadMeshSmoothing.h"
 #include "QuadSurfaceDistance.h"
 #include "SMPParallelFor.h"
@@ -258,7 +258,7 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   // are held to one vertex per cell half a coarse edge wide (SampleThinning.h); the split ones to
   // every vertex.
   constexpr size_t ThinnedFrom = 8;
-  const bool thin = k > 1 && samples.size() > ThinnedFrom * cells.size();
+  const bool thin = k > 1 && !cells.empty() && samples.size() > ThinnedFrom * cells.size();
   const std::vector<Eigen::Vector3d> thinned = thin
     ? tqm::onePerCell(samples, 0.5 * tqm::meanEdgeLength(points, cells))
     : std::vector<Eigen::Vector3d>();

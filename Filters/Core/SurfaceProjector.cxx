@@ -437,6 +437,17 @@ void SurfaceProjector::listFacesAround() const
   const int nf = this->Mesh.faceCount();
   this->FacesAroundStart.assign(nf + 1, 0);
   this->FacesAround.clear();
+  // Room for the lists before duplicates go (the sum of the corners' valences), so that the array
+  // is not regrown, and copied, as it fills.
+  size_t room = 0;
+  for (int f = 0; f < nf; ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      room += this->VertexFaceStart[F(f, c) + 1] - this->VertexFaceStart[F(f, c)];
+    }
+  }
+  this->FacesAround.reserve(room);
   std::vector<int> around;
   for (int f = 0; f < nf; ++f)
   {

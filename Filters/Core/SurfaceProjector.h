@@ -38,8 +38,8 @@ public:
   /// edges than its height, and no face at the corners of `face` reaches over it (the common case
   /// in smoothing; the walk gives the same then), else in a few dozen (the walk ends as soon as
   /// the face it reaches is such a face, for the same reason). Without a face (-1) it is
-  /// closestPoint(). Several threads may query at once (what it notes of the faces is kept
-  /// atomically).
+  /// closestPoint(). Several threads may query at once (the faces' neighbour lists are made once,
+  /// under std::call_once; what it measures of a face is kept atomically).
   Eigen::Vector3d closestPointNear(const Eigen::Vector3d& p,
     int& face,
     Eigen::Vector3d& normal) const;
@@ -54,7 +54,7 @@ private:
   std::int64_t keyOf(const Eigen::Vector3d& p) const;
 
   const SurfaceMesh& Mesh;
-  Eigen::Vector3d Origin;
+  Eigen::Vector3d Origin = Eigen::Vector3d::Zero();
   double CellSize = 1.0;
   std::vector<std::int64_t> CellKeys; ///< occupied cells, increasing
   std::vector<int> CellStart;         ///< CSR over CellKeys

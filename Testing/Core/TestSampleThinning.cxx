@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <random>
 #include <set>
 
@@ -10,8 +12,10 @@ using namespace tqm;
 
 TEST(SampleThinning, KeepsTheFirstPointOfEveryCellInIndexOrder)
 {
-  // A 6 x 6 x 6 lattice of spacing 1 (shuffled, offset off the grid's walls) thinned by cells 2
-  // wide: 27 cells of 8 points each, and in each the point listed first survives.
+  // A 6 x 6 x 6 lattice of spacing 1 from 0.5 (shuffled) thinned by cells 2 wide: the grid starts
+  // at the smallest point, so its cells are [0.5, 2.5), [2.5, 4.5) and [4.5, 6.5) a side (points on
+  // their lower walls, exactly), which group the points as x / 2 rounded down does here: 27 cells
+  // of 8 points each, and in each the point listed first survives.
   std::vector<Eigen::Vector3d> points;
   for (int x = 0; x < 6; ++x)
   {
