@@ -12,6 +12,7 @@ set(sources
   EditableTriangleMesh.cxx
   FeatureSet.cxx
   FoldedQuadCollapse.cxx
+  GridKey.cxx
   HarmonicCellDecomposition.cxx
   HarmonicSolver.cxx
   IncrementalHarmonicDecomposition.cxx

@@ -1,5 +1,7 @@
 #include "SampleThinning.h"
 
+#include "GridKey.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -20,22 +22,22 @@ std::vector<Eigen::Vector3d> onePerCell(const std::vector<Eigen::Vector3d>& poin
     low = low.cwiseMin(p);
     high = high.cwiseMax(p);
   }
-  // Cells keyed by 21 bits per axis: at most 2^21 - 1 cells along the box's longest side (a finer
-  // spacing is coarsened to that), so that no two cells share a key.
-  constexpr std::int64_t MaxCell = (1 << 21) - 1;
+  // At most 2^21 - 1 cells along the box's longest side (a finer spacing is coarsened to that),
+  // so that no two cells share a key.
+  constexpr int MaxCell = (1 << 21) - 1;
   const double size = std::max(spacing, (high - low).maxCoeff() / static_cast<double>(MaxCell));
   std::vector<std::pair<std::int64_t, int>> keyed(points.size());
   for (size_t i = 0; i < points.size(); ++i)
   {
-    const Eigen::Array3d cell = ((points[i] - low) / size).array().floor();
-    std::int64_t key = 0;
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      key = (key << 21) | std::min(MaxCell, static_cast<std::int64_t>(cell[axis]));
-    }
-    keyed[i] = { key, static_cast<int>(i) };
+    const Eigen::Array3d cell =
+      ((points[i] - low) / size).array().floor().min(static_cast<double>(MaxCell));
+    keyed[i] = {
+      gridKey(static_cast<int>(cell.x()), static_cast<int>(cell.y()), static_cast<int>(cell.z())),
+      static_cast<int>(i)
+    };
   }
-  std::sort(keyed.begin(), keyed.end());
+  // In key order, a cell's points stay in index order: its first is its lowest.
+  sortByKey(keyed);
   std::vector<int> kept;
   for (size_t i = 0; i < keyed.size(); ++i)
   {

@@ -1,5 +1,7 @@
 #include "SurfaceProjector.h"
 
+#include "GridKey.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -263,49 +265,11 @@ bool reachesOver(const std::array<Eigen::Vector3d, 3>& f,
   return true;
 }
 
-/// Sorts (key, face) pairs by key, keeping the faces' order within a key: as std::sort of the
-/// pairs when they come in increasing face order, but by radix (16 bits a pass over the keys'
-/// 63), some 8 times fewer instructions than std::sort at 200K pairs.
-void sortByKey(std::vector<std::pair<std::int64_t, int>>& pairs)
-{
-  constexpr int Bits = 16, Buckets = 1 << Bits;
-  std::vector<std::pair<std::int64_t, int>> other(pairs.size());
-  std::vector<size_t> start(Buckets + 1);
-  for (int shift = 0; shift < 64; shift += Bits)
-  {
-    std::fill(start.begin(), start.end(), 0);
-    for (const auto& p : pairs)
-    {
-      ++start[((p.first >> shift) & (Buckets - 1)) + 1];
-    }
-    if (start[1] == pairs.size())
-    {
-      continue; // every key has this digit 0 (the top one, mostly): nothing moves
-    }
-    for (int b = 0; b < Buckets; ++b)
-    {
-      start[b + 1] += start[b];
-    }
-    for (const auto& p : pairs)
-    {
-      other[start[(p.first >> shift) & (Buckets - 1)]++] = p;
-    }
-    pairs.swap(other);
-  }
-}
 } // namespace
 
-std::int64_t SurfaceProjector::key(int x, int y, int z)
+Eigen::Vector3i SurfaceProjector::cellOf(const Eigen::Vector3d& p) const
 {
-  // 21 bits per axis, offset so that negative indices (points outside the box) are keys too.
-  const auto part = [](int i) { return static_cast<std::int64_t>(i + (1 << 20)) & 0x1FFFFF; };
-  return (part(x) << 42) | (part(y) << 21) | part(z);
-}
-
-std::int64_t SurfaceProjector::keyOf(const Eigen::Vector3d& p) const
-{
-  const Eigen::Vector3i cell = ((p - this->Origin) / this->CellSize).array().floor().cast<int>();
-  return key(cell.x(), cell.y(), cell.z());
+  return ((p - this->Origin) / this->CellSize).array().floor().cast<int>();
 }
 
 std::vector<int> SurfaceProjector::queryOrder(const std::vector<Eigen::Vector3d>& points) const
@@ -313,7 +277,8 @@ std::vector<int> SurfaceProjector::queryOrder(const std::vector<Eigen::Vector3d>
   std::vector<std::pair<std::int64_t, int>> keyed(points.size());
   for (size_t i = 0; i < points.size(); ++i)
   {
-    keyed[i] = { this->keyOf(points[i]), static_cast<int>(i) };
+    const Eigen::Vector3i cell = this->cellOf(points[i]);
+    keyed[i] = { gridKey(cell.x(), cell.y(), cell.z()), static_cast<int>(i) };
   }
   sortByKey(keyed);
   std::vector<int> order(points.size());
@@ -361,15 +326,14 @@ SurfaceProjector::SurfaceProjector(const SurfaceMesh& mesh)
       lo = lo.cwiseMin(V.row(F(f, c)).transpose());
       hi = hi.cwiseMax(V.row(F(f, c)).transpose());
     }
-    const Eigen::Vector3i a = ((lo - this->Origin) / this->CellSize).array().floor().cast<int>();
-    const Eigen::Vector3i b = ((hi - this->Origin) / this->CellSize).array().floor().cast<int>();
+    const Eigen::Vector3i a = this->cellOf(lo), b = this->cellOf(hi);
     for (int z = a.z(); z <= b.z(); ++z)
     {
       for (int y = a.y(); y <= b.y(); ++y)
       {
         for (int x = a.x(); x <= b.x(); ++x)
         {
-          binned.emplace_back(key(x, y, z), f);
+          binned.emplace_back(gridKey(x, y, z), f);
         }
       }
     }
@@ -571,7 +535,7 @@ Eigen::Vector3d SurfaceProjector::closestPoint(const Eigen::Vector3d& p,
       face = f;
     }
   };
-  const Eigen::Vector3i centre = ((p - this->Origin) / this->CellSize).array().floor().cast<int>();
+  const Eigen::Vector3i centre = this->cellOf(p);
   constexpr int maxRing = 8;
   int ring = 0;
   for (; ring <= maxRing; ++ring)
@@ -603,8 +567,8 @@ Eigen::Vector3d SurfaceProjector::closestPoint(const Eigen::Vector3d& p,
             continue;
           }
           const auto it =
-            std::lower_bound(this->CellKeys.begin(), this->CellKeys.end(), key(x, y, z));
-          if (it == this->CellKeys.end() || *it != key(x, y, z))
+            std::lower_bound(this->CellKeys.begin(), this->CellKeys.end(), gridKey(x, y, z));
+          if (it == this->CellKeys.end() || *it != gridKey(x, y, z))
           {
             continue;
           }

@@ -50,8 +50,8 @@ public:
   std::vector<int> queryOrder(const std::vector<Eigen::Vector3d>& points) const;
 
 private:
-  static std::int64_t key(int x, int y, int z);
-  std::int64_t keyOf(const Eigen::Vector3d& p) const;
+  /// The grid cell holding p.
+  Eigen::Vector3i cellOf(const Eigen::Vector3d& p) const;
 
   const SurfaceMesh& Mesh;
   Eigen::Vector3d Origin = Eigen::Vector3d::Zero();
