@@ -401,15 +401,13 @@ void SurfaceProjector::listFacesAround() const
   const int nf = this->Mesh.faceCount();
   this->FacesAroundStart.assign(nf + 1, 0);
   this->FacesAround.clear();
-  // Room for the lists before duplicates go (the sum of the corners' valences), so that the array
-  // is not regrown, and copied, as it fills.
+  // Room for the lists before duplicates go, so that the array is not regrown, and copied, as it
+  // fills: each face lists its corners' faces, and a vertex of valence d is a corner of d faces.
   size_t room = 0;
-  for (int f = 0; f < nf; ++f)
+  for (int v = 0; v < this->Mesh.vertexCount(); ++v)
   {
-    for (int c = 0; c < 3; ++c)
-    {
-      room += this->VertexFaceStart[F(f, c) + 1] - this->VertexFaceStart[F(f, c)];
-    }
+    const size_t valence = this->VertexFaceStart[v + 1] - this->VertexFaceStart[v];
+    room += valence * valence;
   }
   this->FacesAround.reserve(room);
   std::vector<int> around;
