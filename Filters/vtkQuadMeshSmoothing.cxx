@@ -297,6 +297,7 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   {
     st = tqm::refineQuadMesh(points, cells, constraints, paths, project, k, refined);
     options.Iterations = this->SplitIterations;
+    options.CornerSweeps = this->SplitCornerSweeps;
     options.UnfoldSweeps = this->UnfoldSweeps;
     st = st ? smooth(refined.Points,
                 refined.Quads,
@@ -419,6 +420,7 @@ void vtkQuadMeshSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinEdgeRatio: " << this->MinEdgeRatio << "\n";
   os << indent << "CoarseToFineSplit: " << this->CoarseToFineSplit << "\n";
   os << indent << "SplitIterations: " << this->SplitIterations << "\n";
+  os << indent << "SplitCornerSweeps: " << this->SplitCornerSweeps << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "CollapseFolds: " << this->CollapseFolds << "\n";
   os << indent << "SnapTolerance: " << this->SnapTolerance << "\n";

@@ -115,8 +115,8 @@ public:
   /// averaging squares quads through fitted rectangles, which quads between uneven neighbours
   /// cannot reach); a step is kept where it lowers that sum, folds nothing, keeps the surface
   /// covered and brings no quad below a worst scaled Jacobian of 0.3 (or lower, where it is below
-  /// already). All of them run unless one moves nothing. With CoarseToFineSplit, on the coarse and
-  /// on the split mesh. 0: none. Range [0, 1000], default 20.
+  /// already). All of them run unless one moves nothing. With CoarseToFineSplit, on the coarse
+  /// mesh (SplitCornerSweeps on the split one). 0: none. Range [0, 1000], default 20.
   vtkSetClampMacro(CornerSweeps, int, 0, 1000);
   vtkGetMacro(CornerSweeps, int);
   ///@}
@@ -208,12 +208,18 @@ public:
   /// coarse mesh of a dense input (more than 8 vertices a coarse quad) is held near the surface's
   /// vertices one per cell half its mean edge wide (tqm::onePerCell), the split mesh near every
   /// vertex: the 288K-vertex case's coarse quads had some 30 vertices each to check after every
-  /// move.
-  /// Ranges [1, 8] and [0, 1000], defaults 1 (the input's quads, smoothed) and 10.
+  /// move. The split mesh gets SplitIterations averaging sweeps at most and SplitCornerSweeps
+  /// corner sweeps: the coarse sweeps have done the far moves, and each sweep there costs k^2
+  /// times a coarse one (that case, 5 and 10 rather than 10 and 20: stage 4 11.7 -> 7.9 s, 1.85
+  /// -> 2.03 degrees; with 24 sites, 22.6 -> 13.0 s, 2.14 -> 2.27 degrees; 5 averaging sweeps
+  /// squared corners better than 10, whose pull toward even edges the corner sweeps undo).
+  /// Ranges [1, 8], [0, 1000] and [0, 1000], defaults 1 (the input's quads, smoothed), 5 and 10.
   vtkSetClampMacro(CoarseToFineSplit, int, 1, 8);
   vtkGetMacro(CoarseToFineSplit, int);
   vtkSetClampMacro(SplitIterations, int, 0, 1000);
   vtkGetMacro(SplitIterations, int);
+  vtkSetClampMacro(SplitCornerSweeps, int, 0, 1000);
+  vtkGetMacro(SplitCornerSweeps, int);
   ///@}
 
   ///@{
@@ -279,7 +285,8 @@ protected:
   double MinEdgeRatio = 0.1;
   int NumberOfThreads = 0;
   int CoarseToFineSplit = 1;
-  int SplitIterations = 10;
+  int SplitIterations = 5;
+  int SplitCornerSweeps = 10;
   bool CollapseFolds = true;
   double SnapTolerance = 0.01;
 

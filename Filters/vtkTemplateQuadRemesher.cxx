@@ -136,6 +136,7 @@ int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
   smoothing->SetNumberOfIterations(this->NumberOfIterations);
   smoothing->SetCoarseToFineSplit(split);
   smoothing->SetSplitIterations(this->SplitIterations);
+  smoothing->SetSplitCornerSweeps(this->SplitCornerSweeps);
   smoothing->SetNumberOfThreads(this->NumberOfThreads);
   smoothing->SetCollapseFolds(this->CollapseFolds);
   smoothing->SetConvergenceTolerance(this->ConvergenceTolerance);
@@ -184,6 +185,7 @@ void vtkTemplateQuadRemesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
   os << indent << "CoarseToFineSplit: " << this->CoarseToFineSplit << "\n";
   os << indent << "SplitIterations: " << this->SplitIterations << "\n";
+  os << indent << "SplitCornerSweeps: " << this->SplitCornerSweeps << "\n";
   os << indent << "CollapseFolds: " << (this->CollapseFolds ? "On" : "Off") << "\n";
   os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
   os << indent << "RelaxationFactor: " << this->RelaxationFactor << "\n";

@@ -76,15 +76,18 @@ public:
   vtkGetMacro(NumberOfIterations, int);
   /// Coarse to fine (see vtkQuadMeshSmoothing): stage 3 at Resolution / CoarseToFineSplit (which
   /// must divide it), stage 4 splitting every quad into CoarseToFineSplit x CoarseToFineSplit and
-  /// smoothing again, SplitIterations sweeps at most. CoarseToFineSplit 0 (the default) chooses:
+  /// smoothing again, SplitIterations averaging and SplitCornerSweeps corner sweeps at most.
+  /// CoarseToFineSplit 0 (the default) chooses:
   /// 4 from a resolution of 32, 2 from 24, none below or with AdaptiveResolution (an automatic
   /// resolution moves by 2 to fit; see tqm::coarseToFineSplit), and where that split falls short
   /// (vtkQuadMeshSmoothing::SplitFellShort) the full resolution after all, where that is better
-  /// (WholeIsBetter). SplitIterations default 10.
+  /// (WholeIsBetter). SplitIterations default 5, SplitCornerSweeps 10.
   vtkSetClampMacro(CoarseToFineSplit, int, 0, 8);
   vtkGetMacro(CoarseToFineSplit, int);
   vtkSetClampMacro(SplitIterations, int, 0, 1000);
   vtkGetMacro(SplitIterations, int);
+  vtkSetClampMacro(SplitCornerSweeps, int, 0, 1000);
+  vtkGetMacro(SplitCornerSweeps, int);
   vtkSetClampMacro(ConvergenceTolerance, double, 0.0, 1.0);
   vtkGetMacro(ConvergenceTolerance, double);
   vtkSetClampMacro(RelaxationFactor, double, 0.01, 1.0);
@@ -94,7 +97,8 @@ public:
   /// Stage 4's least side ratio of a quad (see vtkQuadMeshSmoothing). Default 0.1.
   vtkSetClampMacro(MinEdgeRatio, double, 0.0, 0.99);
   vtkGetMacro(MinEdgeRatio, double);
-  /// Stage 4's corner sweeps after the averaging (see vtkQuadMeshSmoothing). Default 20.
+  /// Stage 4's corner sweeps after the averaging (see vtkQuadMeshSmoothing; with a coarse-to-fine
+  /// split, before it). Default 20.
   vtkSetClampMacro(CornerSweeps, int, 0, 1000);
   vtkGetMacro(CornerSweeps, int);
   vtkSetClampMacro(MaxSurfaceDistance, double, 0.0, 1.0);
@@ -139,7 +143,8 @@ protected:
   bool RemoveDoublets = true;
   int NumberOfIterations = 60;
   int CoarseToFineSplit = 0;
-  int SplitIterations = 10;
+  int SplitIterations = 5;
+  int SplitCornerSweeps = 10;
   double ConvergenceTolerance = 0.0075;
   double RelaxationFactor = 1.0;
   double RectangleWeight = 0.95;

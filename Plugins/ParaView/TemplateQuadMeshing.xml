@@ -490,7 +490,8 @@
           least sum of (smoothed) absolute differences from 90 degrees of the corners it shapes, kept where that sum
           falls, nothing folds, the surface stays covered and no quad drops below a worst scaled
           Jacobian of 0.3 (or lower, where it is below already). All run unless one moves nothing.
-          0: none. Default 20.
+          With Coarse To Fine Split above 1, on the coarse mesh (Split Corner Sweeps on the split
+          one). 0: none. Default 20.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="FoldRepairSweeps" command="SetFoldRepairSweeps"
@@ -551,10 +552,21 @@
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="SplitIterations" command="SetSplitIterations"
+        number_of_elements="1" default_values="5">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>
+          With Coarse To Fine Split above 1: most averaging sweeps over the split mesh (the coarse
+          sweeps did the far moves). Default 5.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SplitCornerSweeps" command="SetSplitCornerSweeps"
         number_of_elements="1" default_values="10">
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>
-          With Coarse To Fine Split above 1: most sweeps over the split mesh. Default 10.
+          With Coarse To Fine Split above 1: corner sweeps over the split mesh (Corner Sweeps is
+          then the coarse mesh's). Each costs the split's square times a coarse one: 10 rather
+          than 20 made stage 4 of a 140K-quad mesh a third faster for 0.2 degrees from square on
+          average. Default 10.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="CollapseFolds" command="SetCollapseFolds"
@@ -797,10 +809,19 @@
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="SplitIterations" command="SetSplitIterations"
+        number_of_elements="1" default_values="5">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>
+          Stage 4, with Coarse To Fine Split above 1: most averaging sweeps after the split.
+          Default 5.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SplitCornerSweeps" command="SetSplitCornerSweeps"
         number_of_elements="1" default_values="10">
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>
-          Stage 4, with Coarse To Fine Split above 1: most sweeps after the split. Default 10.
+          Stage 4, with Coarse To Fine Split above 1: corner sweeps after the split (see Quad Mesh
+          Smoothing). Default 10.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="CollapseFolds" command="SetCollapseFolds"
@@ -846,7 +867,8 @@
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>
           Stage 4: corner sweeps after the fold repair, every point of valid quads stepping toward
-          square corners directly (see Quad Mesh Smoothing). 0: none. Default 20.
+          square corners directly (see Quad Mesh Smoothing; with a coarse-to-fine split, before
+          it). 0: none. Default 20.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MaxSurfaceDistance" command="SetMaxSurfaceDistance"

@@ -331,6 +331,7 @@ TEST(tqmesh, WritesTheQuadMesh)
          "--flip-angle 45",
          "--coarse-to-fine 1.5",
          "--split-iterations -1",
+         "--split-corner-sweeps 2.5",
          "--harmonic-fields" })
   {
     const CommandResult wrong =
@@ -398,7 +399,7 @@ TEST(tqmesh, SmoothsCoarseToFine)
   const std::string inputs =
     dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json");
   const CommandResult run = runTqmesh(inputs + " --resolution 4 --coarse-to-fine 2 -o " + output +
-    " --stats " + stats + " --split-iterations 5");
+    " --stats " + stats + " --split-iterations 4 --split-corner-sweeps 3");
   ASSERT_EQ(run.ExitCode, 0) << run.Err;
   std::ifstream in(stats);
   Json::Value report;
@@ -410,7 +411,10 @@ TEST(tqmesh, SmoothsCoarseToFine)
   std::string error;
   auto mesh = tqmesh::readMesh(output, error);
   ASSERT_TRUE(mesh) << error;
-  EXPECT_LE(mesh->GetFieldData()->GetArray("SmoothingIterations")->GetComponent(0, 0), 5);
+  vtkFieldData* fd = mesh->GetFieldData();
+  EXPECT_LE(fd->GetArray("SmoothingIterations")->GetComponent(0, 0), 4);
+  EXPECT_LE(fd->GetArray("CornerSweeps")->GetComponent(0, 0), 3);
+  EXPECT_GT(fd->GetArray("CoarseCornerSweeps")->GetComponent(0, 0), 3) << "--corner-sweeps (20)";
   const std::string never = scratchFile("never-split.vtp");
   const CommandResult wrong = runTqmesh(inputs + " --resolution 4 --coarse-to-fine 3 -o " + never);
   EXPECT_NE(wrong.ExitCode, 0);

@@ -686,7 +686,12 @@ TEST(vtkQuadMeshSmoothing, SmoothsCoarseToFine)
   vtkFieldData* fd = split->GetFieldData();
   EXPECT_GT(fd->GetArray("CoarseSmoothingIterations")->GetComponent(0, 0), 0);
   EXPECT_GT(fd->GetArray("SmoothingIterations")->GetComponent(0, 0), 0);
-  EXPECT_LE(fd->GetArray("SmoothingIterations")->GetComponent(0, 0), 10);
+  EXPECT_LE(fd->GetArray("SmoothingIterations")->GetComponent(0, 0), 5) << "SplitIterations";
+  // The corner sweeps: CornerSweeps on the coarse mesh, SplitCornerSweeps on the split one.
+  EXPECT_GT(fd->GetArray("CoarseCornerSweeps")->GetComponent(0, 0), 10);
+  EXPECT_LE(fd->GetArray("CoarseCornerSweeps")->GetComponent(0, 0), 20);
+  EXPECT_GT(fd->GetArray("CornerSweeps")->GetComponent(0, 0), 0);
+  EXPECT_LE(fd->GetArray("CornerSweeps")->GetComponent(0, 0), 10);
   EXPECT_NE(fd->GetArray("PairCount"), nullptr) << "stage 3's counts kept";
   // What the remesher judges an automatic split by: no fold, every surface vertex covered here;
   // either one wrong, and it falls short (unless nothing was split).
@@ -730,7 +735,19 @@ TEST(vtkQuadMeshSmoothing, SmoothsCoarseToFine)
   std::ostringstream os;
   smoothing->Print(os);
   EXPECT_NE(os.str().find("CoarseToFineSplit: 2\n"), std::string::npos);
-  EXPECT_NE(os.str().find("SplitIterations: 10\n"), std::string::npos);
+  EXPECT_NE(os.str().find("SplitIterations: 5\n"), std::string::npos);
+  EXPECT_NE(os.str().find("SplitCornerSweeps: 10\n"), std::string::npos);
+  {
+    auto fewer = smoothingOf(coarse, mesh, features);
+    fewer->SetCoarseToFineSplit(2);
+    fewer->SetSplitCornerSweeps(2);
+    ASSERT_EQ(fewer->GetExecutive()->Update(), 1);
+    vtkFieldData* counts = fewer->GetOutput()->GetFieldData();
+    EXPECT_LE(counts->GetArray("CornerSweeps")->GetComponent(0, 0), 2);
+    EXPECT_EQ(counts->GetArray("CoarseCornerSweeps")->GetComponent(0, 0),
+      fd->GetArray("CoarseCornerSweeps")->GetComponent(0, 0))
+      << "the coarse mesh's sweeps are CornerSweeps'";
+  }
 
   // The remesher lays the templates at Resolution / CoarseToFineSplit, which must divide it.
   vtkNew<vtkTemplateQuadRemesher> remesher;
@@ -890,6 +907,10 @@ TEST(vtkTemplateQuadRemesher, SplitsLargeResolutionsCoarseToFine)
   EXPECT_EQ(fd->GetArray("CoarseToFineSplit")->GetComponent(0, 0), 2);
   EXPECT_EQ(fd->GetArray("Resolution")->GetComponent(0, 0), 24);
   EXPECT_NE(fd->GetArray("CoarseSmoothingIterations"), nullptr);
+  EXPECT_EQ(remesher->GetSplitCornerSweeps(), 10);
+  EXPECT_LE(fd->GetArray("CornerSweeps")->GetComponent(0, 0), remesher->GetSplitCornerSweeps());
+  EXPECT_GT(
+    fd->GetArray("CoarseCornerSweeps")->GetComponent(0, 0), remesher->GetSplitCornerSweeps());
   const QuadStats s = expectValidQuadMesh(split, 0, true, "hexnut split");
   expectCurvesReproduced(split, mesh, features, 24, "hexnut split");
   const vtkSmartPointer<vtkFieldData> measured =

@@ -54,7 +54,7 @@ const char* const usage =
   "              [--stats STATS.json] [--screenshot PNG] [--harmonic-fields]\n"
   "              [--snap-tolerance T] [--max-surface-distance D] [--rectangle-weight W]\n"
   "              [--min-edge-ratio R] [--flip-angle A] [--coarse-to-fine K]\n"
-  "              [--split-iterations N]\n"
+  "              [--split-iterations N] [--split-corner-sweeps N]\n"
   "              [--threads N]\n"
   "\n"
   "  INPUT               triangle mesh: .obj .ply .stl .vtp .vtk .off, or any of them .gz\n"
@@ -75,12 +75,14 @@ const char* const usage =
   "                      (merging the ends of a diagonal, a free one into a held one: one\n"
   "                      point and one quad fewer, three extraordinary points more)\n"
   "  --coarse-to-fine K  lay the templates at 1/K of the resolution, smooth, split every quad\n"
-  "                      into K x K and smooth again (--split-iterations sweeps at most):\n"
+  "                      into K x K and smooth again (--split-iterations and\n"
+  "                      --split-corner-sweeps sweeps at most; --corner-sweeps before it):\n"
   "                      faster and squarer where the surface is finely sampled; thin parts a\n"
   "                      coarse mesh cannot hold are missed. K must divide the resolution, 1-8;\n"
   "                      0: 4 from a resolution of 32, 2 from 24, else 1 (an automatic\n"
   "                      resolution moves by 2 to fit; not with --adaptive-resolution) [0]\n"
-  "  --split-iterations N  most smoothing sweeps after the split, 0-1000 [10]\n"
+  "  --split-iterations N  most smoothing sweeps after the split, 0-1000 [5]\n"
+  "  --split-corner-sweeps N  corner sweeps after the split, 0-1000 [10]\n"
   "  --max-surface-distance D  no smoothing move leaves an input vertex farther than D from\n"
   "                      the quads (relative to the bounding-box diagonal; 0: no limit) [0.01]\n"
   "  --rectangle-weight W  smoothing toward each quad's nearest rectangle (square corners)\n"
@@ -133,7 +135,8 @@ struct Options
   int Resolution = 0; // automatic
   int Iterations = 60;
   int CoarseToFineSplit = 0; // automatic
-  int SplitIterations = 10;
+  int SplitIterations = 5;
+  int SplitCornerSweeps = 10;
   int CornerSweeps = 20;
   int Threads = 0; // all cores
   double Convergence = 0.0075;
@@ -168,7 +171,7 @@ void useThreads(int threads)
 bool parseArguments(int argc, char* argv[], Options& options, std::string& error)
 {
   std::string tolerance, resolution, shortEdges, mu, lambda, iterations, convergence, distance,
-    rectangle, edgeRatio, flip, split, splitIterations, cornerSweeps, threads;
+    rectangle, edgeRatio, flip, split, splitIterations, splitCornerSweeps, cornerSweeps, threads;
   const std::map<std::string, std::string*> valued = { { "-f", &options.Features },
     { "--features", &options.Features },
     { "-o", &options.Output },
@@ -191,6 +194,7 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     { "--flip-angle", &flip },
     { "--coarse-to-fine", &split },
     { "--split-iterations", &splitIterations },
+    { "--split-corner-sweeps", &splitCornerSweeps },
     { "--corner-sweeps", &cornerSweeps },
     { "--threads", &threads } };
   for (int i = 1; i < argc; ++i)
@@ -267,8 +271,8 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     return false;
   }
   double n = options.Resolution, sweeps = options.Iterations, k = options.CoarseToFineSplit,
-         fineSweeps = options.SplitIterations, corners = options.CornerSweeps,
-         threadCount = options.Threads;
+         fineSweeps = options.SplitIterations, fineCorners = options.SplitCornerSweeps,
+         corners = options.CornerSweeps, threadCount = options.Threads;
   if ((!tolerance.empty() && !number(tolerance, "--snap-tolerance", 0, 1, options.SnapTolerance)) ||
     (!resolution.empty() && !number(resolution, "--resolution", 1, 64, n)) ||
     (!shortEdges.empty() && !number(shortEdges, "--short-edges", 0, 1, options.ShortEdgeRatio)) ||
@@ -285,6 +289,8 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     (!split.empty() && !number(split, "--coarse-to-fine", 0, 8, k)) ||
     (!splitIterations.empty() &&
       !number(splitIterations, "--split-iterations", 0, 1000, fineSweeps)) ||
+    (!splitCornerSweeps.empty() &&
+      !number(splitCornerSweeps, "--split-corner-sweeps", 0, 1000, fineCorners)) ||
     (!cornerSweeps.empty() && !number(cornerSweeps, "--corner-sweeps", 0, 1000, corners)) ||
     (!threads.empty() && !number(threads, "--threads", 1, 1024, threadCount)))
   {
@@ -294,6 +300,7 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
          { sweeps, "--iterations" },
          { k, "--coarse-to-fine" },
          { fineSweeps, "--split-iterations" },
+         { fineCorners, "--split-corner-sweeps" },
          { corners, "--corner-sweeps" },
          { threadCount, "--threads" } })
   {
@@ -307,6 +314,7 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
   options.Iterations = static_cast<int>(sweeps);
   options.CoarseToFineSplit = static_cast<int>(k);
   options.SplitIterations = static_cast<int>(fineSweeps);
+  options.SplitCornerSweeps = static_cast<int>(fineCorners);
   options.CornerSweeps = static_cast<int>(corners);
   options.Threads = static_cast<int>(threadCount);
   if (options.Matching != "default" && options.Matching != "weight" &&
@@ -535,6 +543,7 @@ int main(int argc, char* argv[])
     smoothing->SetNumberOfIterations(options.Iterations);
     smoothing->SetCoarseToFineSplit(split);
     smoothing->SetSplitIterations(options.SplitIterations);
+    smoothing->SetSplitCornerSweeps(options.SplitCornerSweeps);
     smoothing->SetConvergenceTolerance(options.Convergence);
     smoothing->SetMaxSurfaceDistance(options.MaxSurfaceDistance);
     smoothing->SetRectangleWeight(options.RectangleWeight);
