@@ -604,6 +604,9 @@ TEST(ProcessHeap, ServesLargeBlocksFromTheHeapAndReusesThem)
   {
     GTEST_SKIP() << "no transparent huge pages on this kernel";
   }
+  // By default half the machine's memory, within [1, 16] GiB.
+  EXPECT_GE(tqmesh::defaultHeapReserve(), std::size_t(1) << 30);
+  EXPECT_LE(tqmesh::defaultHeapReserve(), std::size_t(16) << 30);
   auto* const before = static_cast<char*>(sbrk(0));
   constexpr std::size_t reserve = std::size_t(256) << 20;
   ASSERT_TRUE(tqmesh::configureProcessHeap(reserve));

@@ -14,6 +14,19 @@
 namespace tqmesh
 {
 
+std::size_t defaultHeapReserve()
+{
+  constexpr std::size_t GiB = std::size_t(1) << 30;
+#if defined(__GLIBC__)
+  const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGESIZE);
+  const std::size_t memory =
+    pages > 0 && pageSize > 0 ? static_cast<std::size_t>(pages) * pageSize : 2 * GiB;
+  return std::clamp(memory / 2, GiB, 16 * GiB);
+#else
+  return GiB;
+#endif
+}
+
 bool configureProcessHeap(std::size_t reserve)
 {
 #if defined(__GLIBC__) && defined(MADV_HUGEPAGE)

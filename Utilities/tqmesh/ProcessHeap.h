@@ -23,11 +23,18 @@
 namespace tqmesh
 {
 
+/// The heap grown ahead by default: half the machine's memory, from 1 to 16 GiB (virtual memory
+/// until touched). Only the reserve is marked for huge pages, and growth past it is not: fertility
+/// Loop-subdivided 3 times with its 24 sites peaks at 2.3 GB in stage 2, and a reserve of 1 GiB
+/// left 304K page faults there, one of 4 GiB 58K (stage 2 alone, two runs interleaved: system time
+/// 6.3 and 3.9 -> 4.1 and 2.8 s, in all 28.5 and 23.6 -> 25.2 and 19.5 s).
+std::size_t defaultHeapReserve();
+
 /// Applies the policy above; call once, first thing in main(). False (and nothing changed beyond
 /// what succeeded) where the C library or the kernel does not offer it; the program runs as before.
 /// @param[in] reserve  bytes of heap to grow ahead and mark for huge pages (virtual memory only
-///   until touched); default 1 GiB
-bool configureProcessHeap(std::size_t reserve = std::size_t(1) << 30);
+///   until touched)
+bool configureProcessHeap(std::size_t reserve = defaultHeapReserve());
 
 } // namespace tqmesh
 
