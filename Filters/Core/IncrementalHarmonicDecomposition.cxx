@@ -13,9 +13,7 @@ namespace tqm
 namespace
 {
 /// Makes room for `needed` columns in M (#rows rows), keeping its first `kept`; the room at least
-/// doubles, so that growing rarely copies (doubling what was kept grew it by a round's sites at a
-/// time while few were kept: six copies of two #free x #sites matrices on fertility
-/// Loop-subdivided 3 times with 150 added sites).
+/// doubles, so that growing rarely copies.
 template<typename Matrix>
 void reserveColumns(Matrix& M, Eigen::Index rows, Eigen::Index needed, Eigen::Index kept)
 {
@@ -40,8 +38,8 @@ Status IncrementalHarmonicDecomposition::initialize(const SurfaceMesh& mesh,
   this->Solver = std::make_unique<HarmonicSolver>(options.Backend);
   this->First = features;
   this->Sites.clear();
-  this->SiteFields.resize(0, 0);
-  this->Directions.resize(0, 0);
+  this->SiteFields.clear();
+  this->Directions.clear();
   this->Weights.resize(0, 0);
   this->LabelColumn.clear();
   return harmonicCellDecomposition(mesh, features, options, *this->Solver, &this->Fields, result);
@@ -107,11 +105,10 @@ Status IncrementalHarmonicDecomposition::update(const FeatureSet& features,
       }
       return R;
     };
-    const auto knownFields = this->SiteFields.leftCols(known);
     if (known > 0)
     {
       const std::vector<int> knownSites(sites.begin(), sites.begin() + known);
-      Y.noalias() -= knownFields * rowsAt(Y, knownSites);
+      this->SiteFields.subtractProductFrom(Y, rowsAt(Y, knownSites));
     }
     const Eigen::LDLT<Eigen::MatrixXd> C(rowsAt(Y, added));
     if (C.info() != Eigen::Success || !C.isPositive())
@@ -125,7 +122,7 @@ Status IncrementalHarmonicDecomposition::update(const FeatureSet& features,
         this->values(this->Solver->freeIndex(added[r])).head(this->Fields.cols()).transpose();
     }
     const Eigen::MatrixXd firstAtAdded = C.solve(firstAt);
-    const Eigen::MatrixXd knownAtAdded = C.solve(rowsAt(knownFields, added));
+    const Eigen::MatrixXd knownAtAdded = C.solve(rowsAt(this->SiteFields, added));
     // Every function moves by Y times its column of those, so at most by reach at each vertex.
     Eigen::VectorXd largest = firstAtAdded.cwiseAbs().rowwise().maxCoeff();
     if (known > 0)
@@ -133,14 +130,11 @@ Status IncrementalHarmonicDecomposition::update(const FeatureSet& features,
       largest = largest.cwiseMax(knownAtAdded.cwiseAbs().rowwise().maxCoeff());
     }
     reach = Y.cwiseAbs() * largest;
-    const Eigen::Index nfree = this->Fields.rows();
-    reserveColumns(this->Directions, nfree, m, known);
     reserveColumns(this->Weights, this->Fields.cols(), m, known);
-    this->Directions.middleCols(known, a) = Y;
     this->Weights.middleCols(known, a) = firstAtAdded.transpose();
-    reserveColumns(this->SiteFields, nfree, m, known);
-    this->SiteFields.leftCols(known).noalias() -= Y * knownAtAdded;
-    this->SiteFields.middleCols(known, a) = Y * C.solve(Eigen::MatrixXd::Identity(a, a));
+    this->SiteFields.subtract(Y, knownAtAdded);
+    this->SiteFields.append(Y * C.solve(Eigen::MatrixXd::Identity(a, a)));
+    this->Directions.append(std::move(Y));
     this->Sites = sites;
   }
 
@@ -154,22 +148,24 @@ Status IncrementalHarmonicDecomposition::update(const FeatureSet& features,
     // A vertex keeps its label when, after the corrections, the label's function still leads
     // every other by more than the tie tolerance: the old ones moved by at most reach, the new
     // sites' values are at hand. The others are labelled anew from all their values.
-    const int a = m - known;
+    const int a = m - known, firstColumns = static_cast<int>(this->Fields.cols());
+    const Eigen::MatrixXd& directions = this->Directions.lastBlock();
+    const Eigen::MatrixXd& newSites = this->SiteFields.lastBlock();
     for (int i = 0; i < nfree; ++i)
     {
-      if (this->LabelColumn[i] < 0)
+      const int c = this->LabelColumn[i];
+      if (c < 0)
       {
         this->relabel(i, s0, m);
         continue;
       }
-      const double value = this->value(i, this->LabelColumn[i]);
-      double newSites = -std::numeric_limits<double>::infinity();
-      for (int t = known; t < m; ++t)
-      {
-        newSites = std::max(newSites, this->SiteFields(i, t));
-      }
-      const double lead =
-        std::min(this->Lead[i] + (value - this->LabelValue[i]) - reach[i], value - newSites);
+      // A first feature's function moved by this round's directions only (the earlier ones and
+      // their weights stay); the sites' functions were rewritten.
+      const double value = c >= firstColumns
+        ? this->SiteFields(i, c - firstColumns)
+        : this->LabelValue[i] - directions.row(i).dot(this->Weights.row(c).segment(known, a));
+      const double lead = std::min(this->Lead[i] + (value - this->LabelValue[i]) - reach[i],
+        value - newSites.row(i).maxCoeff());
       // The rounding of the products, bounded by what they sum: far below the tolerance.
       const double slack = 1e-12 + 8.0 * a * std::numeric_limits<double>::epsilon() * reach[i];
       if (lead > HarmonicArgmax::tieTolerance + slack)
@@ -212,12 +208,9 @@ void IncrementalHarmonicDecomposition::labelAll(int firstSites, int siteCount)
   // The first features' functions as they are now, once.
   const Eigen::Index m = static_cast<Eigen::Index>(this->Sites.size());
   Eigen::MatrixXd first = this->Fields;
-  if (m > 0)
-  {
-    first.noalias() -= this->Directions.leftCols(m) * this->Weights.leftCols(m).transpose();
-  }
+  this->Directions.subtractProductFrom(first, this->Weights.leftCols(m).transpose());
   const auto column = [&](int c)
-  { return c < k0 ? first.col(c).data() : this->SiteFields.col(c - k0).data(); };
+  { return c < k0 ? first.col(c).data() : this->SiteFields.column(c - k0); };
   // Reduced in feature order, for the tie rule.
   HarmonicArgmax argmax(static_cast<int>(this->First.VertexFeature.size()), freeVertices);
   for (int f = 0; f < k0 + siteCount; ++f)
@@ -261,9 +254,9 @@ Eigen::VectorXd IncrementalHarmonicDecomposition::values(int i) const
   all.head(k0) = this->Fields.row(i).transpose();
   if (m > 0)
   {
-    all.head(k0).noalias() -=
-      this->Weights.leftCols(m) * this->Directions.row(i).head(m).transpose();
-    all.tail(m) = this->SiteFields.row(i).head(m).transpose();
+    // The row gathered from the blocks first: a product per block cost more than the copy.
+    all.head(k0).noalias() -= this->Weights.leftCols(m) * this->Directions.row(i).transpose();
+    all.tail(m) = this->SiteFields.row(i).transpose();
   }
   return all;
 }

@@ -13,10 +13,11 @@
 // HarmonicArgmax), up to rounding.
 //
 // Memory: every function at the free vertices, and the corrections' directions: #free x
-// (#first features + up to four times #added sites) doubles.
+// (#first features + twice #added sites) doubles.
 #ifndef tqm_IncrementalHarmonicDecomposition_h
 #define tqm_IncrementalHarmonicDecomposition_h
 
+#include "ColumnBlocks.h"
 #include "HarmonicCellDecomposition.h"
 #include "HarmonicSolver.h"
 
@@ -46,17 +47,16 @@ private:
   FeatureSet First;
   std::vector<int> Sites; ///< the added sites the functions are for, in order
   /// The functions of the first features as the first solve gave them (#free by #first
-  /// features), and of the added sites (#free by at least Sites.size(); spare columns unused),
-  /// with the first features and Sites as Dirichlet vertices.
-  Eigen::MatrixXd Fields, SiteFields;
+  /// features), and of the added sites (#free by Sites.size(), a block of columns a round), with
+  /// the first features and Sites as Dirichlet vertices.
+  Eigen::MatrixXd Fields;
+  ColumnBlocks SiteFields;
   /// The first features' functions now: Fields minus Directions times Weights transposed (the
-  /// first Sites.size() columns of each). Directions (#free rows) is column-major, as SiteFields:
-  /// growing it copies only the columns in use and leaves the spare ones untouched (row-major, a
-  /// copy touched every page of the grown matrix: at 288K vertices and 150 added sites, hundreds
-  /// of megabytes faulted in each time); Weights is row-major, one function's coefficients
-  /// contiguous.
+  /// first Sites.size() columns of Weights). Directions (#free rows) gets a block of columns a
+  /// round, as SiteFields; Weights (#first features rows, small) is row-major, one function's
+  /// coefficients contiguous, with spare columns to grow into.
   using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  Eigen::MatrixXd Directions;
+  ColumnBlocks Directions;
   RowMajorMatrix Weights;
   /// Per free vertex, from the last update (empty: none since initialize): its label as a column
   /// (Fields' columns, then SiteFields' after them; -1 where no value is a number), that function's
@@ -66,19 +66,6 @@ private:
   std::vector<int> LabelColumn;
   std::vector<double> LabelValue, Maximum, Lead;
 
-  /// Column c's value at free vertex i (Fields' columns, then SiteFields').
-  double value(int i, int c) const
-  {
-    const int k0 = static_cast<int>(this->Fields.cols());
-    if (c >= k0)
-    {
-      return this->SiteFields(i, c - k0);
-    }
-    const Eigen::Index m = static_cast<Eigen::Index>(this->Sites.size());
-    return m == 0
-      ? this->Fields(i, c)
-      : this->Fields(i, c) - this->Directions.row(i).head(m).dot(this->Weights.row(c).head(m));
-  }
   /// Every column's value at free vertex i.
   Eigen::VectorXd values(int i) const;
   /// The column of feature f, and back. Features are numbered first sites, added sites, then

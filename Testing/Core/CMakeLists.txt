@@ -2,6 +2,7 @@
 add_executable(TestCore
   TestBaseTriangulation.cxx
   TestChebyshevCenter.cxx
+  TestColumnBlocks.cxx
   TestCotangentLaplacian.cxx
   TestCurveJunctions.cxx
   TestEditableTriangleMesh.cxx
