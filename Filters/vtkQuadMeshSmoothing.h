@@ -209,7 +209,8 @@ public:
   /// vertices one per cell half its mean edge wide (tqm::onePerCell), the split mesh near every
   /// vertex: the 288K-vertex case's coarse quads had some 30 vertices each to check after every
   /// move. The split mesh gets SplitIterations averaging sweeps at most and SplitCornerSweeps
-  /// corner sweeps: the coarse sweeps have done the far moves, and each sweep there costs k^2
+  /// corner sweeps (as do the collapse passes after it, see CollapseFolds): the coarse sweeps have
+  /// done the far moves, and each sweep there costs k^2
   /// times a coarse one (that case, 5 and 10 rather than 10 and 20: stage 4 11.7 -> 7.9 s, 1.85
   /// -> 2.03 degrees; with 24 sites, 22.6 -> 13.0 s, 2.14 -> 2.27 degrees; 5 averaging sweeps
   /// squared corners better than 10, whose pull toward even edges the corner sweeps undo).

@@ -1,5 +1,5 @@
-// ColumnBlocks: a dense matrix that grows by blocks of columns, each block stored on its own and
-// never moved.
+// ColumnBlocks: a dense matrix that grows by blocks of columns, each block's entries stored on
+// their own and never copied.
 //
 // IncrementalHarmonicDecomposition adds a round's sites as columns of two #free-row matrices.
 // Grown in one piece (room doubled when full), each growth copied the columns held into a larger
@@ -33,7 +33,8 @@ public:
     this->Rows = 0;
   }
 
-  /// Appends `block`'s columns after the others; its rows must be rows() unless this is empty.
+  /// Appends `block`'s columns after the others; its rows must be rows() unless this is empty
+  /// (not checked: the callers' blocks all have one row per free vertex).
   void append(Eigen::MatrixXd&& block)
   {
     if (this->Blocks.empty())
@@ -51,7 +52,8 @@ public:
     return this->Blocks[b](i, c - this->Offsets[b]);
   }
 
-  /// The block appended last; the matrix must not be empty.
+  /// The block appended last; the matrix must not be empty. The reference lasts until the next
+  /// append().
   const Eigen::MatrixXd& lastBlock() const { return this->Blocks.back(); }
 
   /// Column c's entries, contiguous.

@@ -164,8 +164,13 @@ Status IncrementalHarmonicDecomposition::update(const FeatureSet& features,
       const double value = c >= firstColumns
         ? this->SiteFields(i, c - firstColumns)
         : this->LabelValue[i] - directions.row(i).dot(this->Weights.row(c).segment(known, a));
-      const double lead = std::min(this->Lead[i] + (value - this->LabelValue[i]) - reach[i],
-        value - newSites.row(i).maxCoeff());
+      double newMax = -std::numeric_limits<double>::infinity(); // (a NaN passed over)
+      for (int t = 0; t < a; ++t)
+      {
+        newMax = std::max(newMax, newSites(i, t));
+      }
+      const double lead =
+        std::min(this->Lead[i] + (value - this->LabelValue[i]) - reach[i], value - newMax);
       // The rounding of the products, bounded by what they sum: far below the tolerance.
       const double slack = 1e-12 + 8.0 * a * std::numeric_limits<double>::epsilon() * reach[i];
       if (lead > HarmonicArgmax::tieTolerance + slack)

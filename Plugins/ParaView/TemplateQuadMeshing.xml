@@ -563,10 +563,11 @@
         number_of_elements="1" default_values="10">
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>
-          With Coarse To Fine Split above 1: corner sweeps over the split mesh (Corner Sweeps is
-          then the coarse mesh's). Each costs the split's square times a coarse one: 10 rather
-          than 20 made stage 4 of a 140K-quad mesh a third faster for 0.2 degrees from square on
-          average. Default 10.
+          With Coarse To Fine Split above 1: corner sweeps over the split mesh, and in the
+          collapse passes after it (Corner Sweeps is then the coarse mesh's). Each costs the
+          split's square times a coarse one: with Split Iterations 5, 10 rather than 20 made
+          stage 4 of a 140K-quad mesh a quarter faster for 0.26 degrees from square on average.
+          Default 10.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="CollapseFolds" command="SetCollapseFolds"

@@ -309,6 +309,8 @@ TEST(IncrementalHarmonicDecomposition, AddedSitesGiveTheFreshDecompositionRoundA
   ASSERT_TRUE(
     incremental.initialize(mesh, resolve(mesh, input), HarmonicCellDecompositionOptions(), first)
       .ok());
+  // No site added yet: the first decomposition again (a relabelling without corrections).
+  EXPECT_EQ(expectUpdateIsFresh(incremental, mesh, input, {}, "no sites"), first.Label);
   std::vector<std::vector<Eigen::RowVector3d>> rounds{
     { { -0.6, 0.6, 0.5 }, { 0.6, -0.6, -0.5 } },
     { { -0.5, -0.6, 0.6 }, { 0.2, 0.9, 0.3 }, { -0.7, 0.1, -0.7 } },
@@ -340,6 +342,11 @@ TEST(IncrementalHarmonicDecomposition, AddedSitesGiveTheFreshDecompositionRoundA
     // The added sites have cells of their own.
     EXPECT_NE(expectUpdateIsFresh(incremental, mesh, input, added, "round " + std::to_string(r)),
       first.Label);
+    if (r == 3)
+    {
+      // The same sites again: nothing to correct, the same decomposition.
+      expectUpdateIsFresh(incremental, mesh, input, added, "round 3 again");
+    }
   }
   // Features that are not the first ones plus sites are refused.
   FeatureInput other = input;

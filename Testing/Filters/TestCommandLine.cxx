@@ -18,6 +18,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <climits>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -415,6 +417,11 @@ TEST(tqmesh, SmoothsCoarseToFine)
   EXPECT_LE(fd->GetArray("SmoothingIterations")->GetComponent(0, 0), 4);
   EXPECT_LE(fd->GetArray("CornerSweeps")->GetComponent(0, 0), 3);
   EXPECT_GT(fd->GetArray("CoarseCornerSweeps")->GetComponent(0, 0), 3) << "--corner-sweeps (20)";
+  const CommandResult fractional = runTqmesh(inputs + " --resolution 4 --coarse-to-fine 2 -o " +
+    scratchFile("never-fractional.vtp") + " --split-corner-sweeps 2.5");
+  EXPECT_EQ(fractional.ExitCode, 2);
+  EXPECT_NE(fractional.Err.find("--split-corner-sweeps needs a whole number"), std::string::npos)
+    << fractional.Err;
   const std::string never = scratchFile("never-split.vtp");
   const CommandResult wrong = runTqmesh(inputs + " --resolution 4 --coarse-to-fine 3 -o " + never);
   EXPECT_NE(wrong.ExitCode, 0);
@@ -600,13 +607,15 @@ TEST(ProcessHeap, ServesLargeBlocksFromTheHeapAndReusesThem)
 {
   // ctest runs every test in a process of its own: the policy stays in this one. (Under valgrind,
   // whose malloc ignores mallopt, this fails: the policy is off there.)
+  // By default half the machine's memory, from 1 GiB to the largest top pad malloc takes.
+  const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGESIZE);
+  const std::uint64_t half = static_cast<std::uint64_t>(pages) * pageSize / 2;
+  EXPECT_EQ(
+    tqmesh::defaultHeapReserve(), std::clamp<std::uint64_t>(half, std::uint64_t(1) << 30, INT_MAX));
   if (!std::ifstream("/sys/kernel/mm/transparent_hugepage/enabled"))
   {
     GTEST_SKIP() << "no transparent huge pages on this kernel";
   }
-  // By default half the machine's memory, within [1, 16] GiB.
-  EXPECT_GE(tqmesh::defaultHeapReserve(), std::size_t(1) << 30);
-  EXPECT_LE(tqmesh::defaultHeapReserve(), std::size_t(16) << 30);
   auto* const before = static_cast<char*>(sbrk(0));
   constexpr std::size_t reserve = std::size_t(256) << 20;
   ASSERT_TRUE(tqmesh::configureProcessHeap(reserve));

@@ -927,6 +927,16 @@ TEST(vtkTemplateQuadRemesher, SplitsLargeResolutionsCoarseToFine)
   std::cout << "hexnut at resolution 24: " << split->GetNumberOfCells() << " quads, "
             << s.MeanAngleDeviation << " degrees split from 12, " << w.MeanAngleDeviation
             << " laid at 24\n";
+  // The split mesh's corner sweeps are the remesher's SplitCornerSweeps.
+  remesher->SetCoarseToFineSplit(0);
+  remesher->SetSplitCornerSweeps(2);
+  ASSERT_EQ(remesher->GetExecutive()->Update(), 1);
+  vtkFieldData* fewer = remesher->GetOutput()->GetFieldData();
+  EXPECT_EQ(fewer->GetArray("CoarseToFineSplit")->GetComponent(0, 0), 2);
+  EXPECT_LE(fewer->GetArray("CornerSweeps")->GetComponent(0, 0), 2);
+  std::ostringstream os;
+  remesher->Print(os);
+  EXPECT_NE(os.str().find("SplitCornerSweeps: 2\n"), std::string::npos);
 }
 
 TEST(vtkQuadMeshSmoothing, NeverMergesTwoPoints)

@@ -16,14 +16,16 @@ namespace tqmesh
 
 std::size_t defaultHeapReserve()
 {
-  constexpr std::size_t GiB = std::size_t(1) << 30;
+  constexpr std::uint64_t GiB = std::uint64_t(1) << 30;
+  constexpr std::uint64_t largestPad = INT_MAX; // M_TOP_PAD is an int
 #if defined(__GLIBC__)
   const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGESIZE);
-  const std::size_t memory =
-    pages > 0 && pageSize > 0 ? static_cast<std::size_t>(pages) * pageSize : 2 * GiB;
-  return std::clamp(memory / 2, GiB, 16 * GiB);
+  const std::uint64_t memory = pages > 0 && pageSize > 0
+    ? static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(pageSize)
+    : 2 * GiB;
+  return static_cast<std::size_t>(std::clamp(memory / 2, GiB, largestPad));
 #else
-  return GiB;
+  return static_cast<std::size_t>(GiB);
 #endif
 }
 
@@ -46,8 +48,8 @@ bool configureProcessHeap(std::size_t reserve)
   void* volatile probe = std::malloc(std::size_t(16) << 20); // volatile: not optimized away
   const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0));
   std::free(probe);
-  // Later growth in small steps again: a 1 GiB request each time could fail where memory is
-  // limited (strict overcommit, RLIMIT_DATA), and malloc would fall back to mapping.
+  // Later growth in small steps again: a request of the reserve each time could fail where memory
+  // is limited (strict overcommit, RLIMIT_DATA), and malloc would fall back to mapping.
   mallopt(M_TOP_PAD, 2 << 20);
   constexpr std::uintptr_t hugePage = std::uintptr_t(2) << 20;
   const std::uintptr_t first = (begin + hugePage - 1) & ~(hugePage - 1);

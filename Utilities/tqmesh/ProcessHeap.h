@@ -23,13 +23,13 @@
 namespace tqmesh
 {
 
-/// The heap grown ahead by default: half the machine's memory, from 1 to 16 GiB (virtual memory
-/// until touched). Only the reserve is marked for huge pages, and growth past it is not: fertility
-/// Loop-subdivided 3 times with its 24 sites peaked at 2.3 GB in stage 2, where a reserve of 1 GiB
-/// left 304K page faults and one of 4 GiB 58K. The time it saves is within these machines' noise
-/// (stage 2 alone, two pairs of runs: system time 6.3 and 3.9 -> 4.1 and 2.8 s; the whole
-/// pipeline, two pairs: 48.7 -> 44.9 s, 42.3 -> 44.3 s): zeroing the fresh pages costs more than
-/// faulting them.
+/// The heap grown ahead by default: half the machine's memory, from 1 GiB to the largest top pad
+/// malloc takes (an int: 2 GiB less a byte), virtual memory until touched. Only the reserve is
+/// marked for huge pages, and growth past it is not: fertility Loop-subdivided 3 times with its 24
+/// sites peaked at 2.3 GB in stage 2, where a reserve of 1 GiB left 304K page faults and one of 2
+/// GiB 58K. The time it saves is within these machines' noise (stage 2 alone, two pairs of runs:
+/// system time 6.3 and 3.9 -> 4.1 and 2.8 s; the whole pipeline, two pairs: 48.7 -> 44.9 s, 42.3
+/// -> 44.3 s): zeroing the fresh pages costs more than faulting them.
 std::size_t defaultHeapReserve();
 
 /// Applies the policy above; call once, first thing in main(). False (and nothing changed beyond
