@@ -1,11 +1,13 @@
 """The Python wrapping: a small pipeline through the package templatequadmeshing.
 
 Usage: python3 TestPythonPackage.py DATA_DIR (with the build's site-packages on PYTHONPATH), or the
-same under pvpython. Reads the hex nut and its features, remeshes it, checks the all-quad result.
+same under pvpython. Reads the hex nut and its features, remeshes it, checks the all-quad result;
+checks the ParaView plugin's documented defaults against the classes'.
 """
 import os
 import sys
 import unittest
+import xml.etree.ElementTree as ElementTree
 
 from vtkmodules.vtkCommonDataModel import VTK_QUAD
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
@@ -45,6 +47,29 @@ class PythonPackage(unittest.TestCase):
         features.RequireMeshOff()
         self.assertEqual(features.GetExecutive().Update(), 1)
         self.assertGreater(features.GetOutput().GetNumberOfPoints(), 0)
+
+    def test_plugin_defaults_are_the_classes_defaults(self):
+        # Every single-valued number the plugin's XML gives a default for, on a fresh object of the
+        # proxy's class (its getter): a default changed in C++ must change in the XML (and its
+        # documentation) too. Properties the user never sees are the proxy's own settings.
+        plugin = os.path.join(DATA, os.pardir, "Plugins", "ParaView", "TemplateQuadMeshing.xml")
+        checked = 0
+        for proxy in ElementTree.parse(plugin).getroot().iter("SourceProxy"):
+            make = getattr(tqm, proxy.get("class", ""), None)
+            if make is None:
+                continue
+            instance = make()
+            for prop in proxy:
+                command, default = prop.get("command", ""), prop.get("default_values")
+                if (not prop.tag.endswith("VectorProperty") or prop.tag.startswith("String")
+                        or not command.startswith("Set") or default is None or len(default.split()) != 1
+                        or prop.get("panel_visibility") == "never"):
+                    continue
+                with self.subTest(proxy=proxy.get("name"), property=prop.get("name")):
+                    value = float(getattr(instance, "Get" + command[3:])())
+                    self.assertAlmostEqual(value, float(default), delta=1e-12 * max(1.0, abs(value)))
+                    checked += 1
+        self.assertGreater(checked, 50)
 
 
 if __name__ == "__main__":
