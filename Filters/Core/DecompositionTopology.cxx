@@ -164,6 +164,10 @@ void decompositionTopology(const SurfaceMesh& mesh,
   DisjointSets pieces(static_cast<int>(edges.size()));
   for (int f = 0; f < nf; ++f)
   {
+    if (topology.FaceLabelCount[f] == 1)
+    {
+      continue; // inside a cell: no interface edge
+    }
     for (int c = 0; c < 3; ++c)
     {
       const int e0 = mesh.faceEdge(f, c);
