@@ -22,7 +22,7 @@ namespace tqm
 class ColumnBlocks
 {
 public:
-  Eigen::Index rows() const { return this->Rows; }
+  Eigen::Index rows() const { return this->Blocks.empty() ? 0 : this->Blocks.front().rows(); }
   Eigen::Index cols() const { return static_cast<Eigen::Index>(this->BlockOf.size()); }
 
   void clear()
@@ -30,17 +30,12 @@ public:
     this->Blocks.clear();
     this->Offsets.clear();
     this->BlockOf.clear();
-    this->Rows = 0;
   }
 
   /// Appends `block`'s columns after the others; its rows must be rows() unless this is empty
   /// (not checked: the callers' blocks all have one row per free vertex).
   void append(Eigen::MatrixXd&& block)
   {
-    if (this->Blocks.empty())
-    {
-      this->Rows = block.rows();
-    }
     this->Offsets.push_back(this->cols());
     this->BlockOf.insert(this->BlockOf.end(), block.cols(), static_cast<int>(this->Blocks.size()));
     this->Blocks.push_back(std::move(block));
@@ -105,7 +100,6 @@ private:
   std::vector<Eigen::MatrixXd> Blocks;
   std::vector<Eigen::Index> Offsets; ///< each block's first column
   std::vector<int> BlockOf;          ///< each column's block
-  Eigen::Index Rows = 0;
 };
 
 } // namespace tqm
