@@ -45,6 +45,12 @@ target_include_directories(TemplateQuadMeshingCore PUBLIC
   $<INSTALL_INTERFACE:include/TemplateQuadMeshing/Core>)
 target_link_libraries(TemplateQuadMeshingCore PUBLIC Eigen3::Eigen PRIVATE Boost::headers)
 target_compile_options(TemplateQuadMeshingCore PRIVATE ${TQM_WARNING_FLAGS})
+# Linked into the filters' shared library, whose interface is the VTK classes: hidden, the
+# algorithms call each other directly rather than through the PLT as interposable symbols, and
+# GCC may inline them within a file (the goal case 8.509G -> 8.279G instructions under callgrind;
+# link-time optimization on top of it gained nothing more).
+set_target_properties(TemplateQuadMeshingCore PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 if(CHOLMOD_FOUND)
   target_link_libraries(TemplateQuadMeshingCore PRIVATE CHOLMOD::CHOLMOD)
   target_compile_definitions(TemplateQuadMeshingCore PRIVATE TQM_HAVE_CHOLMOD)
