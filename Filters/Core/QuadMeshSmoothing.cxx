@@ -1348,7 +1348,10 @@ private:
   /// is kept to be summed in the points' order.
   void sweepBlocks(const std::function<double(int v, std::vector<double>& scratch)>& move)
   {
-    constexpr int blocksPerRange = 8;
+    // A block (BlockSize points, a few hundred microseconds of moves) is work enough for a task:
+    // in ranges of 8 the goal's 4.8K quads (37 blocks in 11 colours, 1-6 each) swept on one thread
+    // whatever the threads (stage 4 on 2 threads: 0.67-0.81 s, ranges of one block 0.54-0.69 s).
+    constexpr int blocksPerRange = 1;
     for (const std::vector<int>& blocks : this->BlockColors)
     {
       parallelFor(this->Options.Parallel,
