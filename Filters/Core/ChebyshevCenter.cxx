@@ -15,8 +15,9 @@ bool chebyshevCenter(const std::vector<HalfPlane>& halfPlanes,
 {
   const size_t m = halfPlanes.size();
   depth = -std::numeric_limits<double>::infinity();
-  // Feasibility is judged relative to the constraints' size.
-  double scale = 1.0;
+  // Feasibility is judged relative to the constraints' size (their offsets are lengths: a floor
+  // of 1 would make the test depend on the model's units).
+  double scale = 0.0;
   for (const HalfPlane& h : halfPlanes)
   {
     scale = std::max(scale, std::abs(h.Offset));

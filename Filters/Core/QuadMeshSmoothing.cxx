@@ -121,20 +121,26 @@ bool brokenBy(const std::vector<Eigen::Vector3d>& points,
 }
 
 /// The quality of a quad of this vector area whose own worst corner (ownWorstCorner) is `own`:
-/// that, or below -1 when its normal opposes the surface's normal n.
-double worstCorner(const Eigen::Vector3d& area, double own, const Eigen::Vector3d& n)
+/// that, or below -1 when its normal opposes the surface's normal n, the lower the more of its
+/// area faces away, counted in `areaUnit` (so that the ranking, and the result, do not depend on
+/// the model's units).
+double worstCorner(const Eigen::Vector3d& area,
+  double own,
+  const Eigen::Vector3d& n,
+  double areaUnit)
 {
   const double alignment = area.dot(n);
-  return alignment > 0.0 ? own : -1.0 - std::abs(alignment);
+  return alignment > 0.0 ? own : -1.0 - std::abs(alignment) / areaUnit;
 }
 
 /// The quality of a quad (see above).
 double worstCorner(const std::vector<Eigen::Vector3d>& points,
   const std::array<int, 4>& q,
-  const Eigen::Vector3d& n)
+  const Eigen::Vector3d& n,
+  double areaUnit)
 {
   const Eigen::Vector3d area = quadVectorArea(points, q);
-  return worstCorner(area, ownWorstCorner(points, q, area), n);
+  return worstCorner(area, ownWorstCorner(points, q, area), n, areaUnit);
 }
 /// The move of point v, in its tangent plane (normal n), to where the corners of its quads (those
 /// it is a side of) are as far from folding as they can be: each such corner is a triangle
@@ -508,6 +514,8 @@ public:
   {
     this->findNeighbors();
     this->colorBlocks();
+    const double unit = this->meanEdgeLength();
+    this->AreaUnit = unit > 0.0 ? unit * unit : 1.0;
     this->SweepMove.assign(this->N, Skipped);
     for (int v = 0; v < this->N; ++v)
     {
@@ -764,7 +772,7 @@ private:
   double worstAround(int v, int k) const
   {
     const auto& q = this->Quads[this->Around[v][k]];
-    return worstCorner(this->Points, q, quadNormal(this->PointNormal, q));
+    return worstCorner(this->Points, q, quadNormal(this->PointNormal, q), this->AreaUnit);
   }
 
   /// Makes QuadWorst[q] and QuadMeasured[q] current (they stay so until a point of q moves).
@@ -773,7 +781,8 @@ private:
     if (this->QuadMeasured[q] == Measured::Stale)
     {
       const auto& quad = this->Quads[q];
-      this->record(q, worstCorner(this->Points, quad, quadNormal(this->PointNormal, quad)));
+      this->record(
+        q, worstCorner(this->Points, quad, quadNormal(this->PointNormal, quad), this->AreaUnit));
     }
   }
 
@@ -1110,7 +1119,8 @@ private:
       const auto& quad = this->Quads[q];
       const Eigen::Vector3d area = quadVectorArea(this->Points, quad);
       const double own = ownWorstCorner(this->Points, quad, area);
-      return std::make_pair(own, worstCorner(area, own, quadNormal(this->PointNormal, quad)));
+      return std::make_pair(
+        own, worstCorner(area, own, quadNormal(this->PointNormal, quad), this->AreaUnit));
     };
     std::vector<std::pair<double, double>> floor;
     for (int q : around)
@@ -1232,7 +1242,7 @@ private:
     if (kind >= 0)
     {
       const Eigen::Vector3d along = this->curveDirection(v, length);
-      if (!along.isZero())
+      if (!along.isZero(0.0))
       {
         directions = { along, -along };
       }
@@ -1504,12 +1514,14 @@ private:
     // A little damping, and steps of at most half an edge: where the corners barely change with
     // the point, Gauss-Newton would send it far.
     normal.diagonal().array() += 1e-6 * normal.trace() + 1e-300;
-    if (basis.col(1).isZero())
+    if (basis.col(1).isZero(0.0))
     {
       normal(1, 1) = 1.0; // a curve point: one direction only
     }
     Eigen::Vector3d step = CornerOverRelaxation * basis * normal.ldlt().solve(-rhs);
-    if (!step.allFinite() || step.isZero())
+    // Exactly zero (Eigen's isZero() is |x| <= 1e-12: a length, so one model's steps but not the
+    // same model's in other units).
+    if (!step.allFinite() || step.isZero(0.0))
     {
       return -1.0;
     }
@@ -1534,9 +1546,9 @@ private:
     // pulled heads for the sample alone: the average of its neighbours along the curve draws it
     // back (mech-holes-shark's boundary spike stayed at 1.14 %).
     const Eigen::Vector3d& pull = this->Coverage.pull(v);
-    const bool solved = global && this->Unknown[v] >= 0 && pull.isZero();
+    const bool solved = global && this->Unknown[v] >= 0 && pull.isZero(0.0);
     Eigen::Vector3d target = this->Points[v];
-    if (this->Constraints[v].Kind < 0 || pull.isZero())
+    if (this->Constraints[v].Kind < 0 || pull.isZero(0.0))
     {
       target = solved ? relaxed[v] : this->averagingTarget(v);
     }
@@ -1636,7 +1648,7 @@ private:
       around.end(),
       [&](int q) { return !(this->QuadWorst[q] >= EdgeRatioHeldFrom); });
     const double ratioFloor =
-      this->Coverage.pull(v).isZero() && !poor ? this->Options.MinEdgeRatio : 0.0;
+      this->Coverage.pull(v).isZero(0.0) && !poor ? this->Options.MinEdgeRatio : 0.0;
     const Eigen::Vector3d old = this->Points[v], oldNormal = this->PointNormal[v];
     // Whether quad q keeps its edge ratio; its ratio before the move is needed (v put back for a
     // moment) only when the one after is below the floor, which is rare.
@@ -1716,6 +1728,7 @@ private:
   };
   std::vector<double> QuadWorst;
   std::vector<Measured> QuadMeasured;
+  double AreaUnit = 1.0; ///< the square of the mean edge length at the start (see worstCorner)
   /// The averaging sweeps' blocks of points and the blocks by colour (colorBlocks), and per point
   /// its last move (length, -1 when it stayed; Skipped, from the start, when it may not move: every
   /// other point is in a block, so each sweep writes it).

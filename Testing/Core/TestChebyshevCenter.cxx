@@ -75,3 +75,29 @@ TEST(ChebyshevCenter, NeedsThreeConstraintsMeetingInAPoint)
     center,
     depth));
 }
+
+TEST(ChebyshevCenter, ScalesWithItsConstraints)
+{
+  // The triangle above, and a constraint y <= r (2 - 1e-5), which passes the incircle's centre
+  // 1e-5 of r nearer than its radius: the circle no longer fits, and the answer must be the same,
+  // scaled, when the offsets are lengths in other units (a tolerance of 1e-12 in absolute terms
+  // let the incircle stand once they were nanometres).
+  const double r = (2.0 - std::sqrt(2.0)) / 2.0;
+  const auto solve = [&](double s, Eigen::Vector2d& center, double& depth)
+  {
+    const std::vector<HalfPlane> planes = { { Eigen::Vector2d(1, 0), 0.0 },
+      { Eigen::Vector2d(0, 1), 0.0 },
+      { Eigen::Vector2d(-1, -1) / std::sqrt(2.0), s / std::sqrt(2.0) },
+      { Eigen::Vector2d(0, -1), s * r * (2.0 - 1e-5) } };
+    return chebyshevCenter(planes, center, depth);
+  };
+  Eigen::Vector2d center, small;
+  double depth, smallDepth;
+  ASSERT_TRUE(solve(1.0, center, depth));
+  EXPECT_LT(depth, r * (1.0 - 1e-6)); // the fourth constraint holds it
+  const double s = std::ldexp(1.0, -30);
+  ASSERT_TRUE(solve(s, small, smallDepth));
+  EXPECT_EQ(small.x(), s * center.x());
+  EXPECT_EQ(small.y(), s * center.y());
+  EXPECT_EQ(smallDepth, s * depth);
+}

@@ -31,6 +31,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -767,6 +768,24 @@ TEST(vtkQuadMeshSmoothing, SmoothsCoarseToFine)
     << errors->Messages;
 }
 
+/// A copy of `data` with every point p at f(p) (in double precision).
+vtkSmartPointer<vtkPolyData> withPointsMapped(vtkPolyData* data,
+  const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& f)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
+  {
+    Eigen::Vector3d p;
+    data->GetPoint(i, p.data());
+    points->InsertNextPoint(f(p).data());
+  }
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->DeepCopy(data);
+  copy->SetPoints(points);
+  return copy;
+}
+
 /// The remesher on the bundled hex nut, with its features.
 vtkSmartPointer<vtkTemplateQuadRemesher> hexnutRemesher(vtkSmartPointer<vtkPolyData>& mesh,
   vtkSmartPointer<vtkPolyData>& features)
@@ -890,6 +909,77 @@ TEST(vtkTemplateQuadRemesher, GivesTheSameMeshOnAnyNumberOfThreads)
   std::ostringstream os;
   remesher->Print(os);
   EXPECT_NE(os.str().find("NumberOfThreads: 3\n"), std::string::npos) << os.str();
+}
+
+TEST(vtkTemplateQuadRemesher, GivesTheSameMeshInAnyUnits)
+{
+  // A model in other units (scaled by a power of two, which every product and quotient carries
+  // exactly) gives the same mesh scaled, bit for bit: no threshold of the pipeline is a length.
+  // Three were: the corner sweeps skipped steps shorter than 1e-12 (Eigen's isZero), the coverage
+  // took pulls that short for none, and the untangling ranked quads turned against the surface by
+  // their area in the model's units (mech-holes-shark in micrometres untangled differently).
+  std::vector<
+    std::pair<std::string, std::pair<vtkSmartPointer<vtkPolyData>, vtkSmartPointer<vtkPolyData>>>>
+    cases;
+  vtkSmartPointer<vtkPolyData> mesh = readHexnut();
+  cases.push_back({ "hexnut", { mesh, readHexnutFeatures(mesh) } });
+  if (!sharedFile("meshes/MANIFEST.md").empty())
+  {
+    vtkSmartPointer<vtkPolyData> features;
+    std::string error;
+    ASSERT_TRUE(
+      readSharedCase({ "mech-holes-shark.off", "mech-holes-shark-sharp40" }, mesh, features, error))
+      << error;
+    cases.push_back({ "mech-holes-shark", { mesh, features } });
+  }
+  for (const auto& [name, input] : cases)
+  {
+    std::vector<double> reference;
+    std::vector<vtkIdType> cells;
+    for (const double factor : { 1.0, std::ldexp(1.0, -20), std::ldexp(1.0, 20) })
+    {
+      const auto scale = [&](vtkPolyData* data)
+      { return withPointsMapped(data, [&](const Eigen::Vector3d& p) { return factor * p; }); };
+      vtkNew<vtkTemplateQuadRemesher> remesher;
+      remesher->SetInputData(0, scale(input.first));
+      remesher->SetFeaturesData(scale(input.second));
+      ASSERT_EQ(remesher->GetExecutive()->Update(), 1) << name << " scaled by " << factor;
+      vtkPolyData* q = remesher->GetOutput();
+      std::vector<double> xyz;
+      for (vtkIdType i = 0; i < q->GetNumberOfPoints(); ++i)
+      {
+        const double* x = q->GetPoint(i);
+        for (int c = 0; c < 3; ++c)
+        {
+          xyz.push_back(x[c] / factor);
+        }
+      }
+      std::vector<vtkIdType> connectivity;
+      for (vtkIdType c = 0; c < q->GetNumberOfCells(); ++c)
+      {
+        vtkCell* cell = q->GetCell(c);
+        for (vtkIdType k = 0; k < cell->GetNumberOfPoints(); ++k)
+        {
+          connectivity.push_back(cell->GetPointId(k));
+        }
+      }
+      if (factor == 1.0)
+      {
+        reference = xyz;
+        cells = connectivity;
+        ASSERT_FALSE(reference.empty()) << name;
+        continue;
+      }
+      EXPECT_TRUE(connectivity == cells) << name << " scaled by " << factor;
+      ASSERT_EQ(xyz.size(), reference.size()) << name << " scaled by " << factor;
+      size_t differing = 0;
+      for (size_t i = 0; i < xyz.size(); ++i)
+      {
+        differing += xyz[i] != reference[i];
+      }
+      EXPECT_EQ(differing, 0) << name << " scaled by " << factor;
+    }
+  }
 }
 
 TEST(vtkTemplateQuadRemesher, SplitsLargeResolutionsCoarseToFine)
@@ -1136,19 +1226,7 @@ TEST(vtkTemplateQuadRemesher, LeavesNoFoldWhenTheInputTurnsOrTheResolutionAdapts
     const Eigen::Matrix3d R = (Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()) *
       Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()))
                                 .toRotationMatrix();
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();
-    for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
-    {
-      Eigen::Vector3d p;
-      data->GetPoint(i, p.data());
-      p = R * p;
-      points->InsertNextPoint(p.data());
-    }
-    auto copy = vtkSmartPointer<vtkPolyData>::New();
-    copy->DeepCopy(data);
-    copy->SetPoints(points);
-    return copy;
+    return withPointsMapped(data, [&](const Eigen::Vector3d& p) { return R * p; });
   };
   struct Run
   {
