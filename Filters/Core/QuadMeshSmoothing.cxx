@@ -515,7 +515,7 @@ public:
     this->findNeighbors();
     this->colorBlocks();
     const double unit = this->meanEdgeLength();
-    this->AreaUnit = unit > 0.0 ? unit * unit : 1.0;
+    this->AreaUnit = std::isnormal(unit * unit) ? unit * unit : 1.0;
     this->SweepMove.assign(this->N, Skipped);
     for (int v = 0; v < this->N; ++v)
     {
@@ -1353,9 +1353,9 @@ private:
 
   /// One sweep over the movable points: SweepMove[v] = move(v, scratch), the length point v
   /// moved (-1 when it stayed). Blocks of one colour share no quad, so their moves are
-  /// independent: they run on Parallel, a block's points one after another, in ranges of eight
-  /// blocks (parallel from sixteen: fewer cost more to start than they save); each point's move
-  /// is kept to be summed in the points' order.
+  /// independent: they run on Parallel, a block's points one after another, a task per block
+  /// (a colour of one block runs alone); each point's move is kept to be summed in the points'
+  /// order.
   void sweepBlocks(const std::function<double(int v, std::vector<double>& scratch)>& move)
   {
     // A block (BlockSize points, a few hundred microseconds of moves) is work enough for a task:

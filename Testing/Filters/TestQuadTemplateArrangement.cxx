@@ -768,6 +768,8 @@ TEST(vtkQuadMeshSmoothing, SmoothsCoarseToFine)
     << errors->Messages;
 }
 
+namespace
+{
 /// A copy of `data` with every point p at f(p) (in double precision).
 vtkSmartPointer<vtkPolyData> withPointsMapped(vtkPolyData* data,
   const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& f)
@@ -785,6 +787,22 @@ vtkSmartPointer<vtkPolyData> withPointsMapped(vtkPolyData* data,
   copy->SetPoints(points);
   return copy;
 }
+
+/// Every point's coordinates, one after another, each divided by `factor`.
+std::vector<double> coordinates(vtkPolyData* data, double factor = 1.0)
+{
+  std::vector<double> xyz;
+  for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
+  {
+    const double* x = data->GetPoint(i);
+    for (int c = 0; c < 3; ++c)
+    {
+      xyz.push_back(x[c] / factor);
+    }
+  }
+  return xyz;
+}
+} // namespace
 
 /// The remesher on the bundled hex nut, with its features.
 vtkSmartPointer<vtkTemplateQuadRemesher> hexnutRemesher(vtkSmartPointer<vtkPolyData>& mesh,
@@ -893,14 +911,7 @@ TEST(vtkTemplateQuadRemesher, GivesTheSameMeshOnAnyNumberOfThreads)
   {
     remesher->SetNumberOfThreads(threads);
     ASSERT_EQ(remesher->GetExecutive()->Update(), 1) << threads << " threads";
-    vtkPolyData* q = remesher->GetOutput();
-    std::vector<double> xyz;
-    for (vtkIdType i = 0; i < q->GetNumberOfPoints(); ++i)
-    {
-      const double* x = q->GetPoint(i);
-      xyz.insert(xyz.end(), x, x + 3);
-    }
-    points.push_back(xyz);
+    points.push_back(coordinates(remesher->GetOutput()));
     EXPECT_EQ(backend, backendNow()) << threads << " threads";
   }
   ASSERT_FALSE(points[0].empty());
@@ -914,10 +925,11 @@ TEST(vtkTemplateQuadRemesher, GivesTheSameMeshOnAnyNumberOfThreads)
 TEST(vtkTemplateQuadRemesher, GivesTheSameMeshInAnyUnits)
 {
   // A model in other units (scaled by a power of two, which every product and quotient carries
-  // exactly) gives the same mesh scaled, bit for bit: no threshold of the pipeline is a length.
-  // Three were: the corner sweeps skipped steps shorter than 1e-12 (Eigen's isZero), the coverage
-  // took pulls that short for none, and the untangling ranked quads turned against the surface by
-  // their area in the model's units (mech-holes-shark in micrometres untangled differently).
+  // exactly) gives the same mesh scaled, bit for bit. Stage 4 had lengths for thresholds: the
+  // corner sweeps skipped steps shorter than 1e-12 (Eigen's isZero; the hex nut scaled by 2^-10
+  // and 2^-20 differed), the coverage took pulls that short for none, the Chebyshev centre's
+  // tolerance had an absolute floor (mech-holes-shark by 2^-10), and the untangling ranked quads
+  // turned against the surface by their area in the model's units (mech-holes-shark by 2^-20).
   std::vector<
     std::pair<std::string, std::pair<vtkSmartPointer<vtkPolyData>, vtkSmartPointer<vtkPolyData>>>>
     cases;
@@ -945,15 +957,7 @@ TEST(vtkTemplateQuadRemesher, GivesTheSameMeshInAnyUnits)
       remesher->SetFeaturesData(scale(input.second));
       ASSERT_EQ(remesher->GetExecutive()->Update(), 1) << name << " scaled by " << factor;
       vtkPolyData* q = remesher->GetOutput();
-      std::vector<double> xyz;
-      for (vtkIdType i = 0; i < q->GetNumberOfPoints(); ++i)
-      {
-        const double* x = q->GetPoint(i);
-        for (int c = 0; c < 3; ++c)
-        {
-          xyz.push_back(x[c] / factor);
-        }
-      }
+      const std::vector<double> xyz = coordinates(q, factor);
       std::vector<vtkIdType> connectivity;
       for (vtkIdType c = 0; c < q->GetNumberOfCells(); ++c)
       {
@@ -977,7 +981,7 @@ TEST(vtkTemplateQuadRemesher, GivesTheSameMeshInAnyUnits)
       {
         differing += xyz[i] != reference[i];
       }
-      EXPECT_EQ(differing, 0) << name << " scaled by " << factor;
+      EXPECT_EQ(differing, 0u) << name << " scaled by " << factor;
     }
   }
 }
