@@ -768,11 +768,16 @@ private:
     return (edges * this->neighborAverage(v) + w * sum) / (edges + quads);
   }
 
+  /// The worst corner of quad q, against the surface's normal over it (worstCorner).
+  double surfaceWorst(const std::array<int, 4>& q) const
+  {
+    return worstCorner(this->Points, q, quadNormal(this->PointNormal, q), this->AreaUnit);
+  }
+
   /// The worst corner of v's k-th quad, against the surface's normal over it.
   double worstAround(int v, int k) const
   {
-    const auto& q = this->Quads[this->Around[v][k]];
-    return worstCorner(this->Points, q, quadNormal(this->PointNormal, q), this->AreaUnit);
+    return this->surfaceWorst(this->Quads[this->Around[v][k]]);
   }
 
   /// Makes QuadWorst[q] and QuadMeasured[q] current (they stay so until a point of q moves).
@@ -780,9 +785,7 @@ private:
   {
     if (this->QuadMeasured[q] == Measured::Stale)
     {
-      const auto& quad = this->Quads[q];
-      this->record(
-        q, worstCorner(this->Points, quad, quadNormal(this->PointNormal, quad), this->AreaUnit));
+      this->record(q, this->surfaceWorst(this->Quads[q]));
     }
   }
 

@@ -788,19 +788,17 @@ vtkSmartPointer<vtkPolyData> withPointsMapped(vtkPolyData* data,
   return copy;
 }
 
-/// Every point's coordinates, one after another, each divided by `factor`.
-std::vector<double> coordinates(vtkPolyData* data, double factor = 1.0)
+/// The quad mesh's points, each divided by `factor`, and its quads.
+void quadMeshOf(vtkPolyData* data,
+  std::vector<Eigen::Vector3d>& points,
+  std::vector<std::array<int, 4>>& quads,
+  double factor = 1.0)
 {
-  std::vector<double> xyz;
-  for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
+  ASSERT_TRUE(tqm::quadMeshFromPolyData(data, points, quads).ok());
+  for (Eigen::Vector3d& p : points)
   {
-    const double* x = data->GetPoint(i);
-    for (int c = 0; c < 3; ++c)
-    {
-      xyz.push_back(x[c] / factor);
-    }
+    p /= factor;
   }
-  return xyz;
 }
 } // namespace
 
@@ -906,12 +904,14 @@ TEST(vtkTemplateQuadRemesher, GivesTheSameMeshOnAnyNumberOfThreads)
   const auto backendNow = []() { return std::string(); }; // VTK 9.1: one backend, TBB
 #endif
   const std::string backend = backendNow();
-  std::vector<std::vector<double>> points;
+  std::vector<std::vector<Eigen::Vector3d>> points;
   for (const int threads : { 1, 0, 3 })
   {
     remesher->SetNumberOfThreads(threads);
     ASSERT_EQ(remesher->GetExecutive()->Update(), 1) << threads << " threads";
-    points.push_back(coordinates(remesher->GetOutput()));
+    std::vector<std::array<int, 4>> quads;
+    points.emplace_back();
+    quadMeshOf(remesher->GetOutput(), points.back(), quads);
     EXPECT_EQ(backend, backendNow()) << threads << " threads";
   }
   ASSERT_FALSE(points[0].empty());
@@ -946,8 +946,8 @@ TEST(vtkTemplateQuadRemesher, GivesTheSameMeshInAnyUnits)
   }
   for (const auto& [name, input] : cases)
   {
-    std::vector<double> reference;
-    std::vector<vtkIdType> cells;
+    std::vector<Eigen::Vector3d> reference;
+    std::vector<std::array<int, 4>> referenceQuads;
     for (const double factor : { 1.0, std::ldexp(1.0, -20), std::ldexp(1.0, 20) })
     {
       const auto scale = [&](vtkPolyData* data)
@@ -956,30 +956,22 @@ TEST(vtkTemplateQuadRemesher, GivesTheSameMeshInAnyUnits)
       remesher->SetInputData(0, scale(input.first));
       remesher->SetFeaturesData(scale(input.second));
       ASSERT_EQ(remesher->GetExecutive()->Update(), 1) << name << " scaled by " << factor;
-      vtkPolyData* q = remesher->GetOutput();
-      const std::vector<double> xyz = coordinates(q, factor);
-      std::vector<vtkIdType> connectivity;
-      for (vtkIdType c = 0; c < q->GetNumberOfCells(); ++c)
-      {
-        vtkCell* cell = q->GetCell(c);
-        for (vtkIdType k = 0; k < cell->GetNumberOfPoints(); ++k)
-        {
-          connectivity.push_back(cell->GetPointId(k));
-        }
-      }
+      std::vector<Eigen::Vector3d> points;
+      std::vector<std::array<int, 4>> quads;
+      quadMeshOf(remesher->GetOutput(), points, quads, factor);
       if (factor == 1.0)
       {
-        reference = xyz;
-        cells = connectivity;
+        reference = points;
+        referenceQuads = quads;
         ASSERT_FALSE(reference.empty()) << name;
         continue;
       }
-      EXPECT_TRUE(connectivity == cells) << name << " scaled by " << factor;
-      ASSERT_EQ(xyz.size(), reference.size()) << name << " scaled by " << factor;
+      EXPECT_TRUE(quads == referenceQuads) << name << " scaled by " << factor;
+      ASSERT_EQ(points.size(), reference.size()) << name << " scaled by " << factor;
       size_t differing = 0;
-      for (size_t i = 0; i < xyz.size(); ++i)
+      for (size_t i = 0; i < points.size(); ++i)
       {
-        differing += xyz[i] != reference[i];
+        differing += points[i] != reference[i];
       }
       EXPECT_EQ(differing, 0u) << name << " scaled by " << factor;
     }
