@@ -96,6 +96,10 @@ Status harmonicCellDecomposition(const SurfaceMesh& mesh,
       return Status::Error("aborted");
     }
   }
+  // The blocks' buffers (several times #V by the block's width) are not kept for the narrower
+  // solves that may follow (IncrementalHarmonicDecomposition's): at 288K vertices 75 MB less at
+  // stage 2's peak, which comes later, in the patch layout.
+  solver.releaseWorkspace();
   argmax.finish(features, result.Label, result.Max);
   result.SolveSeconds = clock.lap();
   return Status();

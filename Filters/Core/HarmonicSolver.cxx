@@ -102,6 +102,13 @@ Status HarmonicSolver::precompute(const Eigen::SparseMatrix<double>& L, const Fe
   return Status();
 }
 
+void HarmonicSolver::releaseWorkspace() const
+{
+  this->B.resize(0, 0);
+  this->X.resize(0, 0);
+  this->Solver.releaseWorkspace();
+}
+
 Status HarmonicSolver::solveUnitSources(const std::vector<int>& vertices, Eigen::MatrixXd& X) const
 {
   Eigen::MatrixXd E = Eigen::MatrixXd::Zero(this->freeVertexCount(), vertices.size());

@@ -39,6 +39,9 @@ public:
   /// @param[out] H  #V by count; column k is h_{first+k}
   Status solve(int first, int count, Eigen::MatrixXd& H) const;
 
+  /// Frees what solve() keeps for its next call (#V by the block's width, several times over).
+  void releaseWorkspace() const;
+
   /// Solves L_FF X = E, E the unit columns of the given free vertices: how the free values respond
   /// to a unit source at each of them.
   /// @param[out] X  #free by #vertices

@@ -79,6 +79,7 @@ public:
     cholmod_free_sparse(&this->Pattern, common);
     cholmod_free_sparse(&this->Reach, common);
     this->Inverse.clear();
+    this->Forward.resize(0, 0);
   }
 
 private:
@@ -208,6 +209,13 @@ bool PositiveDefiniteSolver::haveCholmod()
   return true;
 #else
   return false;
+#endif
+}
+
+void PositiveDefiniteSolver::releaseWorkspace() const
+{
+#ifdef TQM_HAVE_CHOLMOD
+  this->Impl->Cholmod.releaseWorkspace();
 #endif
 }
 

@@ -46,6 +46,10 @@ public:
   /// @param[out] X  #A by k (its storage is reused when it already has that size)
   Status solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const;
 
+  /// Frees the buffers solve() keeps for the next call (sized for the widest block it solved):
+  /// once a run of wide blocks is over, narrower solves need not hold that memory.
+  void releaseWorkspace() const;
+
   /// The backend actually used (Automatic is resolved at factor()).
   Backend backend() const;
 

@@ -354,3 +354,38 @@ TEST(IncrementalHarmonicDecomposition, AddedSitesGiveTheFreshDecompositionRoundA
   HarmonicCellDecompositionResult refused;
   EXPECT_FALSE(incremental.update(resolve(mesh, other), added, refused).ok());
 }
+
+TEST(PositiveDefiniteSolver, SolvesTheSameAfterReleasingItsWorkspace)
+{
+  // The buffers a wide block left are freed; the next solves, narrower and then wide again,
+  // allocate afresh and give the same bits (the simplicial factor's sparse forward pass keeps
+  // the most: its permutation's inverse and the pattern's buffers).
+  const Eigen::SparseMatrix<double> A = gridMatrix(20, 0.1, true);
+  const Eigen::Index n = A.rows();
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(n, 8);
+  for (Eigen::Index k = 0; k < B.cols(); ++k)
+  {
+    B(37 * k % n, k) = 1.0 + k;
+  }
+  B.col(7) = Eigen::VectorXd::LinSpaced(n, -1.0, 1.0);
+  for (const auto backend : { PositiveDefiniteSolver::Backend::CholmodSimplicial,
+         PositiveDefiniteSolver::Backend::CholmodSupernodal,
+         PositiveDefiniteSolver::Backend::EigenSimplicial })
+  {
+    PositiveDefiniteSolver solver(backend);
+    ASSERT_TRUE(solver.factor(A).ok()) << toString(backend);
+    Eigen::MatrixXd wide, narrow, again, narrowAfter, wideAfter;
+    ASSERT_TRUE(solver.solve(B, wide).ok());
+    ASSERT_TRUE(solver.solve(B.leftCols(3), narrow).ok());
+    solver.releaseWorkspace();
+    ASSERT_TRUE(solver.solve(B.leftCols(3), narrowAfter).ok());
+    ASSERT_TRUE(solver.solve(B, wideAfter).ok());
+    solver.releaseWorkspace();
+    solver.releaseWorkspace(); // twice is harmless
+    ASSERT_TRUE(solver.solve(B, again).ok());
+    EXPECT_EQ(narrowAfter, narrow) << toString(backend);
+    EXPECT_EQ(wideAfter, wide) << toString(backend);
+    EXPECT_EQ(again, wide) << toString(backend);
+    EXPECT_LT((A * wide - B).cwiseAbs().maxCoeff(), 1e-12 * wide.cwiseAbs().maxCoeff());
+  }
+}
