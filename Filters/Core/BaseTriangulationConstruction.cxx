@@ -442,8 +442,15 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
   IncrementalHarmonicDecomposition incremental;
   FeatureDistance fromFeatures(mesh); // mesh is result.Mesh: used only while result holds it
   // Sites inserted into a valid T only improve it; should they lead nowhere, the last valid T (as
-  // it was before them) is the result.
+  // it was before them) is the result. It is kept without the mesh, which the rounds never change
+  // (a second copy was 50 MB at 288K vertices, held through the next layout: stage 2's peak).
   std::optional<BaseTriangulationResult> lastValid;
+  const auto keepValid = [&]()
+  {
+    SurfaceMesh kept = std::move(result.Mesh); // (`mesh`, the same object, is not read meanwhile)
+    lastValid = result;
+    result.Mesh = std::move(kept);
+  };
   int improvements = 0;
   constexpr int maxImprovements = 6;
   // Once a valid T is kept, a problem of the same cells in this many rounds in a row (a site
@@ -459,13 +466,15 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
     {
       return outcome;
     }
-    const BaseTriangulationResult spent = result;
-    result = *lastValid;
-    result.Rounds = spent.Rounds;
-    result.HarmonicSeconds = spent.HarmonicSeconds;
-    result.TriangulationSeconds = spent.TriangulationSeconds;
-    result.InsertionSeconds = spent.InsertionSeconds;
-    result.LayoutSeconds = spent.LayoutSeconds;
+    BaseTriangulationResult& valid = *lastValid;
+    valid.Mesh = std::move(result.Mesh);
+    valid.Rounds = result.Rounds;
+    valid.HarmonicSeconds = result.HarmonicSeconds;
+    valid.TriangulationSeconds = result.TriangulationSeconds;
+    valid.InsertionSeconds = result.InsertionSeconds;
+    valid.LayoutSeconds = result.LayoutSeconds;
+    result = std::move(valid);
+    lastValid.reset();
     status = Status();
     return Outcome::Valid;
   };
@@ -547,7 +556,7 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
       {
         return Outcome::Valid;
       }
-      lastValid = result;
+      keepValid();
       ++improvements;
       current.Sites.insert(current.Sites.end(), sites.begin(), sites.end());
       result.InsertedSites.insert(result.InsertedSites.end(), sites.begin(), sites.end());

@@ -269,6 +269,10 @@ TEST(BaseTriangulation, StopsInsertingWhereSitesDoNotHelp)
   expectValid(surface, result, "fandisk without the joining curve");
   EXPECT_EQ(result.Refinements, 0);
   EXPECT_LE(result.Rounds, 12);
+  // The last valid T was kept without the mesh (the rounds do not change it): the result has it.
+  EXPECT_EQ(result.Mesh.positions(), surface.positions());
+  EXPECT_EQ(result.Mesh.faces(), surface.faces());
+  EXPECT_EQ(result.Mesh.edgeCount(), surface.edgeCount());
 }
 
 /// The largest patch's area over the median patch's.
