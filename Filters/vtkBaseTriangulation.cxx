@@ -3,7 +3,6 @@
 
 #include "BaseTriangulationConstruction.h"
 #include "DecompositionFieldData.h"
-#include "DecompositionTopology.h"
 #include "PolyDataAdapters.h"
 #include "SMPParallelFor.h"
 #include "SurfaceMesh.h"
@@ -23,6 +22,7 @@
 #include <vtkPolyData.h>
 
 #include <set>
+#include <utility>
 
 vtkStandardNewMacro(vtkBaseTriangulation);
 
@@ -139,7 +139,7 @@ vtkPolyData* vtkBaseTriangulation::GetPatchLayout()
   return vtkPolyData::SafeDownCast(this->GetOutputDataObject(1));
 }
 
-int vtkBaseTriangulation::ExecuteStage(const tqm::SurfaceMesh& mesh,
+int vtkBaseTriangulation::ExecuteStage(tqm::SurfaceMesh mesh,
   const tqm::FeatureInput& features,
   vtkPolyData*,
   vtkPolyData* output)
@@ -163,7 +163,7 @@ int vtkBaseTriangulation::ExecuteStage(const tqm::SurfaceMesh& mesh,
   options.Parallel = tqm::smpParallelFor(this->NumberOfThreads);
   options.Harmonic.Laplacian.ClampNegativeWeights = this->ClampNegativeWeights;
   tqm::BaseTriangulationResult result;
-  const tqm::Status st = tqm::constructBaseTriangulation(mesh,
+  const tqm::Status st = tqm::constructBaseTriangulation(std::move(mesh),
     features,
     options,
     result,
@@ -185,11 +185,10 @@ int vtkBaseTriangulation::ExecuteStage(const tqm::SurfaceMesh& mesh,
   fillPatchOutput(result.Layout, this->GetPatchLayout());
   // The user's own decomposition, before any site was inserted, for reports (tqmesh's) that would
   // otherwise run stage 1 again.
-  if (static_cast<int>(result.First.Label.size()) == mesh.vertexCount())
+  if (!result.First.Label.empty())
   {
-    tqm::DecompositionTopology first;
-    tqm::decompositionTopology(mesh, result.First.Label, result.First.Features.size(), first);
-    tqm::addDecompositionFieldData(output->GetFieldData(), first, result.First.Features, "Initial");
+    tqm::addDecompositionFieldData(
+      output->GetFieldData(), result.First.Topology, result.First.Features, "Initial");
   }
   if (!result.First.DegenerateFaces.empty())
   {

@@ -148,7 +148,7 @@ protected:
   vtkBaseTriangulation();
   ~vtkBaseTriangulation() override = default;
 
-  int ExecuteStage(const tqm::SurfaceMesh& mesh,
+  int ExecuteStage(tqm::SurfaceMesh mesh,
     const tqm::FeatureInput& features,
     vtkPolyData* input,
     vtkPolyData* output) override;

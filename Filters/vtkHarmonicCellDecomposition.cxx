@@ -70,7 +70,7 @@ void attachTopology(vtkPolyData* output,
 
 } // namespace
 
-int vtkHarmonicCellDecomposition::ExecuteStage(const tqm::SurfaceMesh& mesh,
+int vtkHarmonicCellDecomposition::ExecuteStage(tqm::SurfaceMesh mesh,
   const tqm::FeatureInput& featureInput,
   vtkPolyData* input,
   vtkPolyData* output)

@@ -85,7 +85,7 @@ protected:
   vtkHarmonicCellDecomposition() = default;
   ~vtkHarmonicCellDecomposition() override = default;
 
-  int ExecuteStage(const tqm::SurfaceMesh& mesh,
+  int ExecuteStage(tqm::SurfaceMesh mesh,
     const tqm::FeatureInput& features,
     vtkPolyData* input,
     vtkPolyData* output) override;

@@ -6,6 +6,8 @@
 #include <vtkInformationVector.h>
 #include <vtkPolyData.h>
 
+#include <utility>
+
 vtkSurfaceFeaturesAlgorithm::vtkSurfaceFeaturesAlgorithm()
 {
   this->SetNumberOfInputPorts(2);
@@ -41,7 +43,7 @@ int vtkSurfaceFeaturesAlgorithm::RequestData(vtkInformation*,
     vtkErrorMacro(<< st.message());
     return 0;
   }
-  if (!this->ExecuteStage(mesh, features, input, output))
+  if (!this->ExecuteStage(std::move(mesh), features, input, output))
   {
     clearOutputs();
     return 0;

@@ -54,8 +54,10 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  /// The stage itself, on validated inputs; returns 0 (after vtkErrorMacro) on failure.
-  virtual int ExecuteStage(const tqm::SurfaceMesh& mesh,
+  /// The stage itself, on validated inputs; returns 0 (after vtkErrorMacro) on failure. The mesh
+  /// is the stage's own, to keep or let go: stage 2 moves it into its result (at 288K vertices a
+  /// copy was 50 MB), the composite drops it before its stages run.
+  virtual int ExecuteStage(tqm::SurfaceMesh mesh,
     const tqm::FeatureInput& features,
     vtkPolyData* input,
     vtkPolyData* output) = 0;

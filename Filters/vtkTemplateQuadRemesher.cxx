@@ -52,11 +52,15 @@ void forwardProgress(vtkObject*, unsigned long, void* clientData, void* callData
 }
 } // namespace
 
-int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
+int vtkTemplateQuadRemesher::ExecuteStage(tqm::SurfaceMesh mesh,
   const tqm::FeatureInput&,
   vtkPolyData* input,
   vtkPolyData* output)
 {
+  // The stages build their own meshes from the input: this one (checked by the superclass) need
+  // not stay beside them.
+  const int inputVertices = mesh.vertexCount();
+  mesh = tqm::SurfaceMesh();
   vtkPolyData* features = vtkPolyData::SafeDownCast(this->GetInputDataObject(1, 0));
   vtkNew<vtkPolyData> surface;
   surface->ShallowCopy(input);
@@ -104,7 +108,7 @@ int vtkTemplateQuadRemesher::ExecuteStage(const tqm::SurfaceMesh& mesh,
   int resolution = this->Resolution > 0
     ? this->Resolution
     : tqm::automaticTemplateResolution(
-        mesh.vertexCount(), static_cast<int>(base->GetOutput()->GetNumberOfPolys()));
+        inputVertices, static_cast<int>(base->GetOutput()->GetNumberOfPolys()));
   const int split = tqm::coarseToFineSplit(
     this->CoarseToFineSplit, this->AdaptiveResolution, this->Resolution == 0, resolution);
   int coarse = resolution;

@@ -123,7 +123,7 @@ protected:
   vtkTemplateQuadRemesher() = default;
   ~vtkTemplateQuadRemesher() override = default;
 
-  int ExecuteStage(const tqm::SurfaceMesh& mesh,
+  int ExecuteStage(tqm::SurfaceMesh mesh,
     const tqm::FeatureInput& features,
     vtkPolyData* input,
     vtkPolyData* output) override;

@@ -510,6 +510,8 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
       result.First.FactorSeconds = result.Harmonic.FactorSeconds;
       result.First.SolveSeconds = result.Harmonic.SolveSeconds;
       result.First.DegenerateFaces = result.Harmonic.DegenerateFaces;
+      decompositionTopology(
+        mesh, result.First.Label, result.First.Features.size(), result.First.Topology);
     }
     baseVertexLabeling(mesh, result.Features, result.Harmonic.Label, result.Labeling);
     extractBaseTriangulation(
@@ -606,14 +608,14 @@ Outcome insertSitesUntilValid(const SurfaceMesh& mesh,
 }
 } // namespace
 
-Status constructBaseTriangulation(const SurfaceMesh& mesh,
+Status constructBaseTriangulation(SurfaceMesh mesh,
   const FeatureInput& input,
   const BaseTriangulationOptions& options,
   BaseTriangulationResult& result,
   const ProgressCallback& progress)
 {
   result = BaseTriangulationResult();
-  result.Mesh = mesh;
+  result.Mesh = std::move(mesh);
   // The layouts of the rounds and of the flips share their unchanged cells' and patches' maps.
   MeanValueCache cache;
   for (;;)

@@ -24,6 +24,7 @@
 #define tqm_BaseTriangulationConstruction_h
 
 #include "BaseTriangulation.h"
+#include "DecompositionTopology.h"
 #include "HarmonicCellDecomposition.h"
 #include "PatchLayout.h"
 
@@ -59,6 +60,7 @@ struct FirstDecomposition
 {
   FeatureSet Features;
   std::vector<int> Label;
+  DecompositionTopology Topology;   ///< of Label, on the input mesh (the result's may be refined)
   std::vector<int> DegenerateFaces; ///< left out of the Laplacian (zero area)
   double LaplacianSeconds = 0.0, FactorSeconds = 0.0, SolveSeconds = 0.0;
 };
@@ -93,7 +95,7 @@ struct BaseTriangulationResult
 /// @param[in] options  see BaseTriangulationOptions
 /// @param[out] result  T and everything it was read from
 /// @param[in] progress  called after every round; may be empty
-Status constructBaseTriangulation(const SurfaceMesh& mesh,
+Status constructBaseTriangulation(SurfaceMesh mesh,
   const FeatureInput& input,
   const BaseTriangulationOptions& options,
   BaseTriangulationResult& result,
