@@ -5,6 +5,7 @@
 #include "MeshIO.h"
 #include "ProcessHeap.h"
 
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -18,6 +19,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <climits>
 #include <cstdint>
 #include <cstdio>
@@ -95,6 +97,71 @@ std::string list(const std::vector<int>& ids)
     text += (i ? ", " : "") + std::to_string(ids[i]);
   }
   return text + "]";
+}
+
+/// A cube's surface of n x n quads a face, outward, its points shared, as OBJ text (split along one
+/// diagonal into triangles when `triangles`); `corners` gets the ids of its eight corners.
+std::string cubeOBJ(int n, bool triangles, std::vector<int>& corners)
+{
+  std::map<std::array<int, 3>, int> id;
+  std::ostringstream text;
+  const auto point = [&](std::array<int, 3> p)
+  {
+    const auto [at, added] = id.emplace(p, static_cast<int>(id.size()));
+    if (added)
+    {
+      text << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
+    }
+    return at->second + 1;
+  };
+  for (int a = 0; a < 3; ++a)
+  {
+    for (const int side : { 0, n })
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        for (int j = 0; j < n; ++j)
+        {
+          // Corners by the face's axes u = a + 1 and v = a + 2: counterclockwise around +a.
+          std::array<int, 4> quad;
+          const int du[4] = { 0, 1, 1, 0 }, dv[4] = { 0, 0, 1, 1 };
+          for (int c = 0; c < 4; ++c)
+          {
+            std::array<int, 3> p;
+            p[a] = side;
+            p[(a + 1) % 3] = i + du[c];
+            p[(a + 2) % 3] = j + dv[c];
+            quad[c] = point(p);
+          }
+          if (side == 0)
+          {
+            std::swap(quad[1], quad[3]); // facing -a
+          }
+          if (triangles)
+          {
+            text << "f " << quad[0] << " " << quad[1] << " " << quad[2] << "\n";
+            text << "f " << quad[0] << " " << quad[2] << " " << quad[3] << "\n";
+          }
+          else
+          {
+            text << "f " << quad[0] << " " << quad[1] << " " << quad[2] << " " << quad[3] << "\n";
+          }
+        }
+      }
+    }
+  }
+  corners.clear();
+  for (const int x : { 0, n })
+  {
+    for (const int y : { 0, n })
+    {
+      for (const int z : { 0, n })
+      {
+        corners.push_back(id.at({ x, y, z }));
+      }
+    }
+  }
+  return text.str();
 }
 
 /// Runs tqmesh on the bundled model with a feature file and expects a one-line error containing
@@ -183,6 +250,42 @@ TEST(tqmesh, RejectsCoincidentVertices)
   const std::string torn = writeFile(
     "torn.off", "OFF\n6 2 0\n0 0 0\n1 0 0\n0 1 0\n1 0 0\n2 0 0\n1 1 0\n3 0 1 2\n3 3 4 5\n");
   expectFailure("{\"sites\": [0, 4]}", "vertices 1 and 3 are at the same position (1, 0, 0)", torn);
+}
+
+TEST(tqmesh, SplitsPolygonsIntoTriangles)
+{
+  // A mesh of quads (as many OBJ files are) is split into triangles, its points kept, so the
+  // features' vertex ids still hold; the run says so in one line, and gives a closed quad mesh as
+  // the same surface split beforehand does (which gets no such line).
+  constexpr int n = 8;
+  std::vector<int> corners;
+  const std::string quads = writeFile("cube-quads.obj", cubeOBJ(n, false, corners));
+  const std::string triangles = writeFile("cube-triangles.obj", cubeOBJ(n, true, corners));
+  const std::string features = writeFile("cube-corners.json", "{\"sites\": " + list(corners) + "}");
+  for (const bool split : { true, false })
+  {
+    const std::string output = scratchFile(split ? "cube-q.vtp" : "cube-t.vtp");
+    const std::string stats = scratchFile("cube.json");
+    const CommandResult run = runTqmesh((split ? quads : triangles) + " -f " + features + " -o " +
+      output + " --stats " + stats + " --threads 1");
+    ASSERT_EQ(run.ExitCode, 0) << run.Err;
+    const std::string note = "split " + std::to_string(6 * n * n) + " polygons";
+    EXPECT_EQ(run.Err.find(note) != std::string::npos, split) << run.Err;
+    std::ifstream in(stats);
+    Json::Value report;
+    in >> report;
+    EXPECT_EQ(report["input"]["triangles"].asInt(), 2 * 6 * n * n);
+    EXPECT_EQ(report["input"]["eulerCharacteristic"].asInt(), 2);
+    EXPECT_EQ(report["quality"]["scaledJacobianBelow0"].asInt(), 0);
+    EXPECT_EQ(report["quality"]["relativeFeatureAlignmentError"].asDouble(), 0.0);
+    std::string error;
+    const vtkSmartPointer<vtkPolyData> mesh = tqmesh::readMesh(output, error);
+    ASSERT_TRUE(mesh) << error;
+    const Json::Value& q = report["quads"];
+    EXPECT_EQ(mesh->GetNumberOfPolys(), q["quads"].asInt());
+    EXPECT_EQ(mesh->GetPolys()->GetMaxCellSize(), 4);
+    EXPECT_EQ(mesh->GetNumberOfPoints(), q["quads"].asInt() + 2); // closed, genus 0: V - F = 2
+  }
 }
 
 TEST(tqmesh, ReportsUsageAndIOErrors)

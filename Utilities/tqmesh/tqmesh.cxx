@@ -57,7 +57,8 @@ const char* const usage =
   "              [--split-iterations N] [--split-corner-sweeps N]\n"
   "              [--threads N]\n"
   "\n"
-  "  INPUT               triangle mesh: .obj .ply .stl .vtp .vtk .off, or any of them .gz\n"
+  "  INPUT               surface mesh: .obj .ply .stl .vtp .vtk .off, or any of them .gz\n"
+  "                      (polygons of more than three corners are split into triangles)\n"
   "  -f FEATURES         feature file: .json ({\"sites\": [...], \"curves\": [[...], ...]}) or "
   ".vtp\n"
   "  -o OUTPUT           result, format by extension: .vtp (all arrays) .vtk .obj .ply .stl .off\n"
@@ -426,6 +427,11 @@ int main(int argc, char* argv[])
   if (!mesh)
   {
     return fail(error);
+  }
+  if (const vtkIdType split = tqmesh::triangulatePolygons(mesh); split > 0)
+  {
+    std::cerr << "tqmesh: split " << split
+              << " polygons of more than three corners (or strips) of the input into triangles\n";
   }
   vtkSmartPointer<vtkPolyData> features = tqmesh::readFeatures(options.Features, mesh, error);
   if (!features)
