@@ -6,6 +6,7 @@
 #include <vtkDataArray.h>
 #include <vtkCellArray.h>
 #include <vtkFeatureEdges.h>
+#include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
@@ -18,6 +19,7 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <initializer_list>
@@ -92,6 +94,35 @@ vtkSmartPointer<vtkActor> coloredActor(vtkPolyData* data)
   return actor;
 }
 
+/// The zoom that brings every point of the actors' data within `fill` of the view's half-width and
+/// half-height, from the camera as it is: in perspective a zoom scales the projected positions
+/// about the view's centre. ResetCamera fits the bounding sphere, loose for flat models; zoomed a
+/// fixed 1.15 past it, the corners of boxy ones were cut off.
+double zoomToFit(vtkRenderer* renderer,
+  std::initializer_list<vtkActor*> actors,
+  double aspect,
+  double fill)
+{
+  vtkMatrix4x4* projection =
+    renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(aspect, -1.0, 1.0);
+  double extent = 0.0;
+  for (vtkActor* actor : actors)
+  {
+    vtkPolyData* data = vtkPolyData::SafeDownCast(actor->GetMapper()->GetInputAsDataSet());
+    for (vtkIdType i = 0; data && i < data->GetNumberOfPoints(); ++i)
+    {
+      double point[4] = { 0.0, 0.0, 0.0, 1.0 }, seen[4];
+      data->GetPoint(i, point);
+      projection->MultiplyPoint(point, seen);
+      if (seen[3] > 0.0)
+      {
+        extent = std::max({ extent, std::abs(seen[0] / seen[3]), std::abs(seen[1] / seen[3]) });
+      }
+    }
+  }
+  return extent > 0.0 ? fill / extent : 1.0;
+}
+
 /// An offscreen window on a white background, seen from a fixed direction, rendered once.
 vtkSmartPointer<vtkRenderWindow> windowShowing(std::initializer_list<vtkActor*> actors,
   int width,
@@ -107,7 +138,8 @@ vtkSmartPointer<vtkRenderWindow> windowShowing(std::initializer_list<vtkActor*> 
   renderer->GetActiveCamera()->Azimuth(30.0);
   renderer->GetActiveCamera()->Elevation(25.0);
   renderer->ResetCamera();
-  renderer->GetActiveCamera()->Zoom(1.15);
+  renderer->GetActiveCamera()->Zoom(
+    zoomToFit(renderer, actors, static_cast<double>(width) / height, 0.9));
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
   window->SetOffScreenRendering(1);
   window->SetSize(width, height);
