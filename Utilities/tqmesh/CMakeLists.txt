@@ -3,9 +3,9 @@
 add_library(tqmeshCommon STATIC MeshIO.cxx ProcessHeap.cxx Rendering.cxx Statistics.cxx)
 target_include_directories(tqmeshCommon PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tqmeshCommon PUBLIC
-  TemplateQuadMeshing::Filters VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOGeometry VTK::IOLegacy
-  VTK::IOPLY VTK::IOXML VTK::IOImage VTK::jsoncpp VTK::zlib VTK::RenderingCore VTK::RenderingOpenGL2
-  VTK::InteractionStyle)
+  TemplateQuadMeshing::Filters VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOGeometry
+  VTK::IOLegacy VTK::IOPLY VTK::IOXML VTK::IOImage VTK::jsoncpp VTK::zlib VTK::RenderingCore
+  VTK::RenderingOpenGL2 VTK::InteractionStyle)
 target_link_libraries(tqmeshCommon PRIVATE TemplateQuadMeshingCore) # EdgeKey
 target_compile_options(tqmeshCommon PRIVATE ${TQM_WARNING_FLAGS})
 vtk_module_autoinit(TARGETS tqmeshCommon MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
