@@ -4,12 +4,16 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkGenericCell.h>
+#include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkPolygon.h>
 #include <vtkSmartPointer.h>
 #include <vtkStaticCellLocator.h>
 
@@ -19,6 +23,97 @@
 
 namespace tqm
 {
+
+Status triangulatedSurface(vtkPolyData* input,
+  vtkSmartPointer<vtkPolyData>& surface,
+  vtkIdType& split)
+{
+  surface = input;
+  split = 0;
+  if (!input || input->GetNumberOfVerts() + input->GetNumberOfLines() > 0)
+  {
+    return Status();
+  }
+  vtkCellArray* polys = input->GetPolys();
+  auto polygon = vtk::TakeSmartPointer(polys->NewIterator());
+  for (polygon->GoToFirstCell(); !polygon->IsDoneWithTraversal(); polygon->GoToNextCell())
+  {
+    vtkIdType corners;
+    const vtkIdType* ids;
+    polygon->GetCurrentCell(corners, ids);
+    if (corners < 3)
+    {
+      return Status();
+    }
+    split += corners > 3;
+  }
+  split += input->GetNumberOfStrips();
+  if (split == 0)
+  {
+    return Status();
+  }
+  vtkPoints* points = input->GetPoints();
+  vtkCellData* cellData = input->GetCellData();
+  auto triangulated = vtkSmartPointer<vtkPolyData>::New();
+  triangulated->SetPoints(points);
+  triangulated->GetPointData()->PassData(input->GetPointData());
+  triangulated->GetFieldData()->PassData(input->GetFieldData());
+  triangulated->GetCellData()->CopyAllocate(cellData);
+  vtkNew<vtkCellArray> triangles;
+  // Triangle a, b, c of cell `cell` (polygons first, then strips, as vtkPolyData numbers them).
+  const auto add = [&](vtkIdType cell, vtkIdType a, vtkIdType b, vtkIdType c)
+  {
+    const vtkIdType corner[3] = { a, b, c };
+    triangulated->GetCellData()->CopyData(cellData, cell, triangles->InsertNextCell(3, corner));
+  };
+  vtkNew<vtkPolygon> shape;
+  vtkNew<vtkIdList> pieces;
+  vtkIdType cell = 0;
+  for (polygon->GoToFirstCell(); !polygon->IsDoneWithTraversal(); polygon->GoToNextCell(), ++cell)
+  {
+    vtkIdType corners;
+    const vtkIdType* ids;
+    polygon->GetCurrentCell(corners, ids);
+    if (corners == 3)
+    {
+      add(cell, ids[0], ids[1], ids[2]);
+      continue;
+    }
+    shape->Initialize(static_cast<int>(corners), ids, points);
+    if (!shape->Triangulate(pieces) || pieces->GetNumberOfIds() != 3 * (corners - 2))
+    {
+      std::ostringstream msg;
+      msg << "cell " << cell << " of the input mesh, a polygon with " << corners
+          << " points, cannot be split into triangles (it crosses itself or is degenerate)";
+      return Status::Error(msg.str());
+    }
+    // Triangulate() numbers the polygon's corners 0..corners-1.
+    for (vtkIdType k = 0; k < pieces->GetNumberOfIds(); k += 3)
+    {
+      add(cell, ids[pieces->GetId(k)], ids[pieces->GetId(k + 1)], ids[pieces->GetId(k + 2)]);
+    }
+  }
+  auto strip = vtk::TakeSmartPointer(input->GetStrips()->NewIterator());
+  for (strip->GoToFirstCell(); !strip->IsDoneWithTraversal(); strip->GoToNextCell(), ++cell)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    strip->GetCurrentCell(n, ids);
+    for (vtkIdType k = 0; k + 2 < n; ++k)
+    {
+      // Every other triangle of a strip turns the other way round; a repeated point is a turn of
+      // the strip, no triangle of the surface.
+      const vtkIdType a = ids[k + (k % 2)], b = ids[k + 1 - (k % 2)], c = ids[k + 2];
+      if (a != b && b != c && a != c)
+      {
+        add(cell, a, b, c);
+      }
+    }
+  }
+  triangulated->SetPolys(triangles);
+  surface = triangulated;
+  return Status();
+}
 
 Status surfaceMeshFromPolyData(vtkPolyData* input, SurfaceMesh& mesh)
 {
@@ -33,7 +128,7 @@ Status surfaceMeshFromPolyData(vtkPolyData* input, SurfaceMesh& mesh)
     std::ostringstream msg;
     msg << "the input mesh has " << input->GetNumberOfVerts() << " vertex, "
         << input->GetNumberOfLines() << " line and " << input->GetNumberOfStrips()
-        << " triangle-strip cells; only triangles are accepted (use vtkTriangleFilter)";
+        << " triangle-strip cells; a surface is polygons only";
     return Status::Error(msg.str());
   }
   const vtkIdType nv = input->GetNumberOfPoints();
@@ -57,7 +152,7 @@ Status surfaceMeshFromPolyData(vtkPolyData* input, SurfaceMesh& mesh)
     {
       std::ostringstream msg;
       msg << "cell " << f << " of the input mesh is a polygon with " << n
-          << " points; only triangles are accepted (use vtkTriangleFilter)";
+          << " points, not a triangle";
       return Status::Error(msg.str());
     }
     F.row(f) << static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]);

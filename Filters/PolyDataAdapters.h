@@ -20,8 +20,22 @@ class vtkPolyData;
 namespace tqm
 {
 
-/// Builds a SurfaceMesh from a triangle-only polydata, point ids kept. Fails on any vertex, line,
-/// strip or non-triangle polygon cell, naming the first, and on every SurfaceMesh::build() failure.
+/// The surface as triangles: `input` itself when it has no strip and no polygon of more than three
+/// corners, else a copy with those split (each polygon by vtkPolygon::Triangulate, each strip into
+/// its triangles less the repeated-point ones strips turn with). The points, their ids and every
+/// point, cell and field array stay (a triangle takes its cell's values), so features given by
+/// vertex id still hold; triangles are numbered in the order of their cells. Vertex and line cells,
+/// and polygons of fewer than three corners, leave `input` as it is for surfaceMeshFromPolyData to
+/// reject. Fails naming the first polygon that cannot be split (it crosses itself, say).
+/// @param[out] surface  the triangles (`input` itself when nothing was split)
+/// @param[out] split  how many polygons and strips were split
+Status triangulatedSurface(vtkPolyData* input,
+  vtkSmartPointer<vtkPolyData>& surface,
+  vtkIdType& split);
+
+/// Builds a SurfaceMesh from a triangle-only polydata (see triangulatedSurface), point ids kept.
+/// Fails on any vertex, line, strip or non-triangle polygon cell, naming the first, and on every
+/// SurfaceMesh::build() failure.
 Status surfaceMeshFromPolyData(vtkPolyData* input, SurfaceMesh& mesh);
 
 /// Reads features from a polydata: every point of a vertex cell is a site, every line or polyline

@@ -9,7 +9,9 @@
  * set, so the reduced Laplacian is factored once (CHOLMOD) and the right-hand sides are solved in
  * blocks.
  *
- * Input 0: a triangle mesh (vtkPolyData with triangles only; every point used; edge-manifold).
+ * Input 0: a surface mesh (vtkPolyData of triangles; polygons and triangle strips are split into
+ * triangles first, by tqm::triangulatedSurface, and the output is those triangles; every point
+ * used; edge-manifold).
  * Input 1: the features as vtkPolyData: each point of a vertex cell is a site, each line or
  * polyline cell a curve. A point with a non-negative "MeshVertexId" point-data value names that
  * mesh vertex; other points are snapped to the nearest corner of the closest triangle and must lie
@@ -33,7 +35,7 @@
  * (one sentence per problem). Timings are not part of the output (so that the same input gives
  * the same output); the Get...Seconds() accessors report those of the last run.
  *
- * On bad input (non-triangle cells, non-manifold edges, unreferenced points, invalid features) the
+ * On bad input (vertex or line cells, polygons that cannot be split, non-manifold edges, unreferenced points, invalid features) the
  * filter reports an error naming the element and produces an empty output.
  *
  * @warning Memory is O(#V * BlockSize) unless ComputeHarmonicFields is on (then O(#V * n)).

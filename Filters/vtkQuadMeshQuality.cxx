@@ -73,20 +73,24 @@ int vtkQuadMeshQuality::RequestData(vtkInformation*,
     return 0;
   }
 
-  // The surface and the curves' paths, when given.
+  // The surface (polygons and strips split into triangles) and the curves' paths, when given.
+  vtkSmartPointer<vtkPolyData> triangles;
   tqm::SurfaceMesh mesh;
   std::vector<std::vector<Eigen::Vector3d>> curves;
   std::vector<int> pointCurve(points.size(), -1);
-  const bool measuredAgainstSurface = surface && surface->GetNumberOfPolys() > 0;
+  const bool measuredAgainstSurface =
+    surface && surface->GetNumberOfPolys() + surface->GetNumberOfStrips() > 0;
   if (measuredAgainstSurface)
   {
-    tqm::Status st = tqm::surfaceMeshFromPolyData(surface, mesh);
+    vtkIdType split;
+    tqm::Status st = tqm::triangulatedSurface(surface, triangles, split);
+    st = st ? tqm::surfaceMeshFromPolyData(triangles, mesh) : st;
     tqm::FeatureInput input;
     tqm::FeatureSet features;
     vtkDataArray* curve = quads->GetPointData()->GetArray("FeatureCurve");
     if (st && featureData && curve)
     {
-      st = tqm::featureInputFromPolyData(featureData, surface, mesh, 0.01, input);
+      st = tqm::featureInputFromPolyData(featureData, triangles, mesh, 0.01, input);
       st = st ? tqm::buildFeatureSet(mesh, input, features) : st;
       curves = st ? features.paths(mesh.positions()) : curves;
       for (size_t v = 0; st && v < points.size(); ++v)

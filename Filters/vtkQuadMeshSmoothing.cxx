@@ -149,15 +149,17 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   vtkInformationVector* outputVector)
 {
   vtkPolyData* quads = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* surface = vtkPolyData::GetData(inputVector[1]);
   vtkPolyData* featureData = vtkPolyData::GetData(inputVector[2]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   output->Initialize();
+  vtkSmartPointer<vtkPolyData> surface; // polygons and strips split into triangles
+  vtkIdType split;
   tqm::SurfaceMesh mesh;
   tqm::FeatureInput input;
   tqm::FeatureSet features;
-  tqm::Status st =
-    tqm::meshAndFeaturesFromPolyData(surface, featureData, this->SnapTolerance, mesh, input);
+  tqm::Status st = tqm::triangulatedSurface(vtkPolyData::GetData(inputVector[1]), surface, split);
+  st = st ? tqm::meshAndFeaturesFromPolyData(surface, featureData, this->SnapTolerance, mesh, input)
+          : st;
   st = st ? tqm::buildFeatureSet(mesh, input, features) : st;
   vtkDataArray* curve = quads ? quads->GetPointData()->GetArray("FeatureCurve") : nullptr;
   vtkDataArray* base = quads ? quads->GetPointData()->GetArray("BaseVertex") : nullptr;

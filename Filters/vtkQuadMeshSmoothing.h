@@ -4,8 +4,8 @@
  * feature points on their curves.
  *
  * Input 0: the quad mesh (vtkQuadTemplateArrangement's output, with point data "FeatureCurve" and
- * "BaseVertex"). Input 1: the input triangle surface. Input 2: the features (as for
- * vtkHarmonicCellDecomposition).
+ * "BaseVertex"). Input 1: the input surface (polygons and strips split into triangles). Input 2:
+ * the features (as for vtkHarmonicCellDecomposition).
  *
  * Every iteration moves each point RelaxationFactor of the way to its target and back onto the
  * surface (the closest point). A free point's target lies between the average of its neighbours

@@ -5,6 +5,7 @@
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
 
 #include <utility>
 
@@ -34,16 +35,21 @@ int vtkSurfaceFeaturesAlgorithm::RequestData(vtkInformation*,
     }
   };
   clearOutputs();
+  // Polygons and strips split first: the stages, and their outputs, are the triangles'.
+  vtkSmartPointer<vtkPolyData> surface;
+  vtkIdType split;
   tqm::SurfaceMesh mesh;
   tqm::FeatureInput features;
-  if (tqm::Status st =
-        tqm::meshAndFeaturesFromPolyData(input, featureData, this->SnapTolerance, mesh, features);
-      !st)
+  tqm::Status st = tqm::triangulatedSurface(input, surface, split);
+  st = st
+    ? tqm::meshAndFeaturesFromPolyData(surface, featureData, this->SnapTolerance, mesh, features)
+    : st;
+  if (!st)
   {
     vtkErrorMacro(<< st.message());
     return 0;
   }
-  if (!this->ExecuteStage(std::move(mesh), features, input, output))
+  if (!this->ExecuteStage(std::move(mesh), features, surface, output))
   {
     clearOutputs();
     return 0;

@@ -2,9 +2,11 @@
  * @class vtkSurfaceFeaturesAlgorithm
  * @brief Base of the meshing stages: a triangle surface on port 0, its features on port 1.
  *
- * RequestData checks and converts both inputs (tqm::SurfaceMesh, tqm::FeatureInput; see
- * vtkHarmonicCellDecomposition for the feature conventions), reports bad input with vtkErrorMacro
- * and an empty output, and otherwise hands them to the subclass's ExecuteStage().
+ * RequestData splits the surface's polygons and strips into triangles (tqm::triangulatedSurface;
+ * the subclass gets the triangles as its input polydata), checks and converts both inputs
+ * (tqm::SurfaceMesh, tqm::FeatureInput; see vtkHarmonicCellDecomposition for the feature
+ * conventions), reports bad input with vtkErrorMacro and an empty output, and otherwise hands them
+ * to the subclass's ExecuteStage().
  */
 #ifndef vtkSurfaceFeaturesAlgorithm_h
 #define vtkSurfaceFeaturesAlgorithm_h

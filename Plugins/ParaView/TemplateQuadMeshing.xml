@@ -92,8 +92,8 @@
           <DataType value="vtkPolyData"/>
         </DataTypeDomain>
         <Documentation>
-          The triangle surface: triangles only, edge-manifold, consistently oriented, every point
-          used.
+          The surface: triangles, or polygons and triangle strips, which are split into triangles
+          first (the outputs are on those); edge-manifold, consistently oriented, every point used.
         </Documentation>
       </InputProperty>
       <InputProperty name="Features" port_index="1" command="SetInputConnection">
@@ -422,7 +422,7 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
         </DataTypeDomain>
-        <Documentation>The input triangle surface, which the points stay on.</Documentation>
+        <Documentation>The input surface, which the points stay on (polygons and strips split into triangles).</Documentation>
       </InputProperty>
       <InputProperty name="Features" port_index="2" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

@@ -6,6 +6,7 @@
 #include "ProcessHeap.h"
 
 #include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -99,66 +100,30 @@ std::string list(const std::vector<int>& ids)
   return text + "]";
 }
 
-/// A cube's surface of n x n quads a face, outward, its points shared, as OBJ text (split along one
-/// diagonal into triangles when `triangles`); `corners` gets the ids of its eight corners.
+/// quadCube() as OBJ text (split along one diagonal into triangles when `triangles`).
 std::string cubeOBJ(int n, bool triangles, std::vector<int>& corners)
 {
-  std::map<std::array<int, 3>, int> id;
+  const vtkSmartPointer<vtkPolyData> cube = quadCube(n, corners);
   std::ostringstream text;
-  const auto point = [&](std::array<int, 3> p)
+  for (vtkIdType v = 0; v < cube->GetNumberOfPoints(); ++v)
   {
-    const auto [at, added] = id.emplace(p, static_cast<int>(id.size()));
-    if (added)
-    {
-      text << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
-    }
-    return at->second + 1;
-  };
-  for (int a = 0; a < 3; ++a)
-  {
-    for (const int side : { 0, n })
-    {
-      for (int i = 0; i < n; ++i)
-      {
-        for (int j = 0; j < n; ++j)
-        {
-          // Corners by the face's axes u = a + 1 and v = a + 2: counterclockwise around +a.
-          std::array<int, 4> quad;
-          const int du[4] = { 0, 1, 1, 0 }, dv[4] = { 0, 0, 1, 1 };
-          for (int c = 0; c < 4; ++c)
-          {
-            std::array<int, 3> p;
-            p[a] = side;
-            p[(a + 1) % 3] = i + du[c];
-            p[(a + 2) % 3] = j + dv[c];
-            quad[c] = point(p);
-          }
-          if (side == 0)
-          {
-            std::swap(quad[1], quad[3]); // facing -a
-          }
-          if (triangles)
-          {
-            text << "f " << quad[0] << " " << quad[1] << " " << quad[2] << "\n";
-            text << "f " << quad[0] << " " << quad[2] << " " << quad[3] << "\n";
-          }
-          else
-          {
-            text << "f " << quad[0] << " " << quad[1] << " " << quad[2] << " " << quad[3] << "\n";
-          }
-        }
-      }
-    }
+    const double* p = cube->GetPoint(v);
+    text << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
   }
-  corners.clear();
-  for (const int x : { 0, n })
+  auto quad = vtk::TakeSmartPointer(cube->GetPolys()->NewIterator());
+  for (quad->GoToFirstCell(); !quad->IsDoneWithTraversal(); quad->GoToNextCell())
   {
-    for (const int y : { 0, n })
+    vtkIdType size;
+    const vtkIdType* q;
+    quad->GetCurrentCell(size, q);
+    if (triangles)
     {
-      for (const int z : { 0, n })
-      {
-        corners.push_back(id.at({ x, y, z }));
-      }
+      text << "f " << q[0] + 1 << " " << q[1] + 1 << " " << q[2] + 1 << "\n";
+      text << "f " << q[0] + 1 << " " << q[2] + 1 << " " << q[3] + 1 << "\n";
+    }
+    else
+    {
+      text << "f " << q[0] + 1 << " " << q[1] + 1 << " " << q[2] + 1 << " " << q[3] + 1 << "\n";
     }
   }
   return text.str();

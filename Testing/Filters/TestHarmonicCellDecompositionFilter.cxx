@@ -5,6 +5,7 @@
 #include "vtkHarmonicCellDecomposition.h"
 
 #include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkExecutive.h>
@@ -15,10 +16,16 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
+#include <vtkStripper.h>
+#include <vtkTriangleFilter.h>
 #include <vtkXMLPolyDataWriter.h>
+
+#include <Eigen/Geometry>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <set>
 
 using namespace tqm::test;
@@ -173,25 +180,121 @@ TEST(vtkHarmonicCellDecomposition, RejectsPointsFarFromTheSurface)
   EXPECT_NE(errors->Messages.find("from the mesh, more than the tolerance"), std::string::npos);
 }
 
-TEST(vtkHarmonicCellDecomposition, RejectsNonTriangleCells)
+TEST(vtkHarmonicCellDecomposition, SplitsPolygonsAndStripsIntoTriangles)
 {
-  vtkNew<vtkPolyData> quad;
-  vtkNew<vtkPoints> pts;
-  for (double x : { 0.0, 1.0 })
-    for (double y : { 0.0, 1.0 })
-      pts->InsertNextPoint(x, y, 0.0);
+  // Quads are split as vtkTriangleFilter splits them (vtkPolygon's triangulation): the output is
+  // the cube split so beforehand, cell for cell and label for label, and stays outward.
+  std::vector<int> corners;
+  const vtkSmartPointer<vtkPolyData> cube = quadCube(4, corners);
+  std::vector<std::array<double, 3>> sites;
+  for (int c : corners)
+  {
+    const double* p = cube->GetPoint(c);
+    sites.push_back({ p[0], p[1], p[2] });
+  }
+  vtkNew<vtkTriangleFilter> split;
+  split->SetInputData(cube);
+  split->Update();
+  vtkNew<vtkHarmonicCellDecomposition> fromQuads, fromTriangles;
+  ASSERT_EQ(run(fromQuads, cube, sitesAt(sites)), 1);
+  ASSERT_EQ(run(fromTriangles, split->GetOutput(), sitesAt(sites)), 1);
+  const auto expectSameLabels = [](vtkPolyData* a, vtkPolyData* b)
+  {
+    ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints());
+    vtkDataArray* la = a->GetPointData()->GetArray("FeatureLabel");
+    vtkDataArray* lb = b->GetPointData()->GetArray("FeatureLabel");
+    ASSERT_TRUE(la && lb);
+    for (vtkIdType v = 0; v < a->GetNumberOfPoints(); ++v)
+    {
+      ASSERT_EQ(la->GetComponent(v, 0), lb->GetComponent(v, 0)) << "point " << v;
+    }
+  };
+  vtkPolyData* out = fromQuads->GetOutput();
+  ASSERT_EQ(out->GetNumberOfPolys(), 2 * cube->GetNumberOfPolys());
+  expectSameLabels(out, fromTriangles->GetOutput());
+  auto triangle = vtk::TakeSmartPointer(out->GetPolys()->NewIterator());
+  vtkIdType t = 0;
+  for (triangle->GoToFirstCell(); !triangle->IsDoneWithTraversal(); triangle->GoToNextCell(), ++t)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    triangle->GetCurrentCell(n, ids);
+    ASSERT_EQ(n, 3);
+    Eigen::Vector3d p[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      out->GetPoint(ids[k], p[k].data());
+    }
+    const Eigen::Vector3d outward = (p[0] + p[1] + p[2]) / 3.0 - Eigen::Vector3d::Constant(2.0);
+    EXPECT_GT((p[1] - p[0]).cross(p[2] - p[0]).dot(outward), 0.0) << "triangle " << t;
+  }
+
+  // Strips (with turns, which repeat a point) give the bundled model's own triangles, each turned
+  // the same way round, in another order: the same labels.
+  const vtkSmartPointer<vtkPolyData> hexnut = readHexnut();
+  vtkNew<vtkStripper> stripper;
+  stripper->SetInputData(hexnut);
+  stripper->Update();
+  vtkPolyData* strips = stripper->GetOutput();
+  ASSERT_GT(strips->GetNumberOfStrips(), 0);
+  ASSERT_LT(strips->GetNumberOfStrips(), hexnut->GetNumberOfPolys() / 4);
+  vtkNew<vtkHarmonicCellDecomposition> fromStrips, fromHexnut;
+  ASSERT_EQ(run(fromStrips, strips, readHexnutFeatures(hexnut)), 1);
+  ASSERT_EQ(run(fromHexnut, hexnut, readHexnutFeatures(hexnut)), 1);
+  const auto orientedTriangles = [](vtkPolyData* mesh)
+  {
+    std::vector<std::array<vtkIdType, 3>> triangles;
+    auto cell = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+    for (cell->GoToFirstCell(); !cell->IsDoneWithTraversal(); cell->GoToNextCell())
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      cell->GetCurrentCell(n, ids);
+      const int first = static_cast<int>(std::min_element(ids, ids + n) - ids);
+      triangles.push_back({ ids[first], ids[(first + 1) % n], ids[(first + 2) % n] });
+    }
+    std::sort(triangles.begin(), triangles.end());
+    return triangles;
+  };
+  EXPECT_EQ(orientedTriangles(fromStrips->GetOutput()), orientedTriangles(hexnut));
+  expectSameLabels(fromStrips->GetOutput(), fromHexnut->GetOutput());
+}
+
+TEST(vtkHarmonicCellDecomposition, RejectsCellsThatAreNoSurface)
+{
+  // A quad that crosses itself cannot be split; a line cell is no part of a surface.
+  std::vector<int> corners;
+  vtkSmartPointer<vtkPolyData> cube = quadCube(2, corners);
   vtkNew<vtkCellArray> polys;
-  const vtkIdType ids[4] = { 0, 1, 3, 2 };
-  polys->InsertNextCell(4, ids);
-  quad->SetPoints(pts);
-  quad->SetPolys(polys);
+  auto quad = vtk::TakeSmartPointer(cube->GetPolys()->NewIterator());
+  for (quad->GoToFirstCell(); !quad->IsDoneWithTraversal(); quad->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    quad->GetCurrentCell(n, ids);
+    const vtkIdType crossed[4] = { ids[0], ids[2], ids[1], ids[3] };
+    polys->InsertNextCell(4, quad->GetCurrentCellId() == 5 ? crossed : ids);
+  }
+  cube->SetPolys(polys);
   vtkNew<vtkHarmonicCellDecomposition> filter;
   vtkNew<ErrorCatcher> errors;
   errors->watch(filter);
-  EXPECT_EQ(run(filter, quad, sitesAt({ { 0, 0, 0 } })), 0);
+  EXPECT_EQ(run(filter, cube, sitesAt({ { 0, 0, 0 } })), 0);
   EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
-  EXPECT_NE(
-    errors->Messages.find("cell 0 of the input mesh is a polygon with 4 points"), std::string::npos)
+  EXPECT_NE(errors->Messages.find("cell 5 of the input mesh, a polygon with 4 points, cannot be "
+                                  "split into triangles"),
+    std::string::npos)
+    << errors->Messages;
+
+  const vtkSmartPointer<vtkPolyData> hexnut = readHexnut();
+  vtkNew<vtkCellArray> lines;
+  const vtkIdType line[2] = { 0, 1 };
+  lines->InsertNextCell(2, line);
+  hexnut->SetLines(lines);
+  errors->Messages.clear();
+  EXPECT_EQ(run(filter, hexnut, readHexnutFeatures(hexnut)), 0);
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_NE(errors->Messages.find("0 vertex, 1 line and 0 triangle-strip cells"), std::string::npos)
     << errors->Messages;
 }
 

@@ -22,6 +22,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkStripper.h>
 #include <vtkSMPTools.h>
 #include <vtkSmartPointer.h>
 
@@ -641,6 +642,45 @@ TEST(vtkQuadMeshSmoothing, SmoothsWithoutFoldingAndKeepsTheCurves)
   {
     EXPECT_NE(os.str().find(name), std::string::npos) << name;
   }
+}
+
+TEST(vtkQuadMeshSmoothing, TakesTheSurfaceAsStrips)
+{
+  // The surface as triangle strips is the same surface: stage 4 splits it and smooths as well on
+  // it, and the statistics measure the same quads the same against it.
+  auto mesh = readHexnut();
+  auto features = readHexnutFeatures(mesh);
+  auto quads = templateQuadMesh(mesh, features, 4);
+  vtkNew<vtkStripper> stripper;
+  stripper->SetInputData(mesh);
+  stripper->Update();
+  vtkPolyData* strips = stripper->GetOutput();
+  ASSERT_EQ(strips->GetNumberOfPolys(), 0);
+  auto fromTriangles = smoothingOf(quads, mesh, features);
+  auto fromStrips = smoothingOf(quads, strips, features);
+  ASSERT_EQ(fromTriangles->GetExecutive()->Update(), 1);
+  ASSERT_EQ(fromStrips->GetExecutive()->Update(), 1);
+  // Not the same bits: the triangles come in another order, which moves projections that land
+  // on an edge to the other side, and smoothing takes it from there.
+  vtkPolyData* smoothed = fromStrips->GetOutput();
+  const QuadStats stripsStats = expectValidQuadMesh(smoothed, 0, true, "hexnut from strips");
+  const QuadStats trianglesStats =
+    expectValidQuadMesh(fromTriangles->GetOutput(), 0, true, "hexnut from triangles");
+  EXPECT_NEAR(stripsStats.MeanAngleDeviation, trianglesStats.MeanAngleDeviation, 0.5);
+  expectCurvesReproduced(smoothed, mesh, features, 4, "hexnut from strips, stage 4");
+  vtkSmartPointer<vtkFieldData> onStrips = qualityFieldData(smoothed, strips, features, "strips");
+  vtkSmartPointer<vtkFieldData> onTriangles =
+    qualityFieldData(smoothed, mesh, features, "triangles");
+  ASSERT_TRUE(onStrips && onTriangles);
+  for (const char* name : { "RelativeHausdorffDistance", "RelativeFeatureAlignmentError" })
+  {
+    ASSERT_NE(onStrips->GetArray(name), nullptr) << name;
+    EXPECT_NEAR(onStrips->GetArray(name)->GetComponent(0, 0),
+      onTriangles->GetArray(name)->GetComponent(0, 0),
+      1e-12)
+      << name;
+  }
+  EXPECT_GT(onStrips->GetArray("RelativeHausdorffDistance")->GetComponent(0, 0), 0.0);
 }
 
 TEST(vtkQuadMeshSmoothing, SmoothsCoarseToFine)

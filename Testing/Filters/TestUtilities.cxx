@@ -7,13 +7,18 @@
 #include "vtkFeatureJSONReader.h"
 #include "vtkQuadTemplateArrangement.h"
 
+#include <vtkCellArray.h>
 #include <vtkExecutive.h>
 #include <vtkNew.h>
 #include <vtkObject.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include <gtest/gtest.h>
+
+#include <array>
+#include <map>
 
 #include <sys/stat.h>
 
@@ -115,6 +120,65 @@ vtkSmartPointer<vtkPolyData> readHexnutFeatures(vtkPolyData* mesh)
   reader->SetMeshData(mesh);
   reader->Update();
   return reader->GetOutput();
+}
+
+vtkSmartPointer<vtkPolyData> quadCube(int n, std::vector<int>& corners)
+{
+  std::map<std::array<int, 3>, vtkIdType> id;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> quads;
+  const auto point = [&](std::array<int, 3> p)
+  {
+    const auto [at, added] = id.emplace(p, points->GetNumberOfPoints());
+    if (added)
+    {
+      points->InsertNextPoint(p[0], p[1], p[2]);
+    }
+    return at->second;
+  };
+  for (int a = 0; a < 3; ++a)
+  {
+    for (const int side : { 0, n })
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        for (int j = 0; j < n; ++j)
+        {
+          // Corners by the face's axes u = a + 1 and v = a + 2: counterclockwise around +a.
+          std::array<vtkIdType, 4> quad;
+          const int du[4] = { 0, 1, 1, 0 }, dv[4] = { 0, 0, 1, 1 };
+          for (int c = 0; c < 4; ++c)
+          {
+            std::array<int, 3> p;
+            p[a] = side;
+            p[(a + 1) % 3] = i + du[c];
+            p[(a + 2) % 3] = j + dv[c];
+            quad[c] = point(p);
+          }
+          if (side == 0)
+          {
+            std::swap(quad[1], quad[3]); // facing -a
+          }
+          quads->InsertNextCell(4, quad.data());
+        }
+      }
+    }
+  }
+  corners.clear();
+  for (const int x : { 0, n })
+  {
+    for (const int y : { 0, n })
+    {
+      for (const int z : { 0, n })
+      {
+        corners.push_back(static_cast<int>(id.at({ x, y, z })));
+      }
+    }
+  }
+  auto cube = vtkSmartPointer<vtkPolyData>::New();
+  cube->SetPoints(points);
+  cube->SetPolys(quads);
+  return cube;
 }
 
 void ErrorCatcher::Execute(vtkObject*, unsigned long, void* data)

@@ -59,6 +59,10 @@ vtkSmartPointer<vtkPolyData> templateQuadMesh(vtkPolyData* mesh,
   bool convexPairsOnly = true,
   bool adaptiveResolution = false);
 
+/// A cube's surface of n x n quads a face, outward, its points shared and at integer positions in
+/// [0, n]^3; `corners` gets the ids of its eight corners.
+vtkSmartPointer<vtkPolyData> quadCube(int n, std::vector<int>& corners);
+
 /// Records the error messages an object raises (instead of printing them).
 class ErrorCatcher : public vtkCommand
 {

@@ -19,7 +19,6 @@
 #include <vtkPolyDataWriter.h>
 #include <vtkSTLReader.h>
 #include <vtkSTLWriter.h>
-#include <vtkTriangleFilter.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 #include <vtk_zlib.h>
@@ -315,30 +314,6 @@ vtkSmartPointer<vtkPolyData> readMesh(const std::string& path, std::string& erro
     return nullptr;
   }
   return output;
-}
-
-vtkIdType triangulatePolygons(vtkSmartPointer<vtkPolyData>& mesh)
-{
-  vtkIdType split = mesh->GetNumberOfStrips();
-  auto polygon = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
-  for (polygon->GoToFirstCell(); !polygon->IsDoneWithTraversal(); polygon->GoToNextCell())
-  {
-    vtkIdType corners;
-    const vtkIdType* ids;
-    polygon->GetCurrentCell(corners, ids);
-    split += corners > 3;
-  }
-  if (split == 0)
-  {
-    return 0;
-  }
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputData(mesh);
-  triangles->PassVertsOn();
-  triangles->PassLinesOn();
-  triangles->Update();
-  mesh = triangles->GetOutput();
-  return split;
 }
 
 vtkSmartPointer<vtkPolyData> readFeatures(const std::string& path,

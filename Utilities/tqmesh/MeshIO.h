@@ -25,12 +25,6 @@ std::string extensionOf(const std::string& path);
 /// line.
 vtkSmartPointer<vtkPolyData> readMesh(const std::string& path, std::string& error);
 
-/// Splits the mesh's polygons of more than three corners, and its triangle strips, into triangles
-/// (vtkTriangleFilter; the points and their ids stay, so features given by vertex id still hold).
-/// Vertex and line cells are left for the stages to reject. Returns how many cells were split; the
-/// mesh is replaced only then.
-vtkIdType triangulatePolygons(vtkSmartPointer<vtkPolyData>& mesh);
-
 /// Reads a feature file: .json (vertex ids resolved against `mesh`) or any mesh format readMesh()
 /// takes.
 vtkSmartPointer<vtkPolyData> readFeatures(const std::string& path,

@@ -9,6 +9,7 @@
 // behind.
 #include "CoarseToFineFallback.h"
 #include "MeshIO.h"
+#include "PolyDataAdapters.h"
 #include "ProcessHeap.h"
 #include "QuadTemplates.h"
 #include "Rendering.h"
@@ -428,9 +429,14 @@ int main(int argc, char* argv[])
   {
     return fail(error);
   }
-  if (const vtkIdType split = tqmesh::triangulatePolygons(mesh); split > 0)
+  vtkIdType splitCells;
+  if (const tqm::Status st = tqm::triangulatedSurface(mesh, mesh, splitCells); !st)
   {
-    std::cerr << "tqmesh: split " << split
+    return fail(options.Input + ": " + st.message());
+  }
+  if (splitCells > 0)
+  {
+    std::cerr << "tqmesh: split " << splitCells
               << " polygons of more than three corners (or strips) of the input into triangles\n";
   }
   vtkSmartPointer<vtkPolyData> features = tqmesh::readFeatures(options.Features, mesh, error);
