@@ -107,6 +107,14 @@ class Plugin(unittest.TestCase):
         self.assert_all_quads_closed_genus_one(result)
         self.assertIn("Resolution", arrays(result))
 
+    def test_composite_filter_on_triangle_strips(self):
+        # ParaView's Triangle Strips filter turns the surface into strips: the filters split them
+        # again, so no Triangulate filter is needed in between.
+        strips = simple.TriangleStrips(Input=self.mesh)
+        self.assertEqual(fetch(strips).GetNumberOfPolys(), 0)
+        result = fetch(TemplateQuadRemesher(Input=strips, Features=self.features))  # noqa: F821
+        self.assert_all_quads_closed_genus_one(result)
+
     def test_bad_input_gives_an_empty_output(self):
         # A polyline is not a triangle surface: the filter reports it and outputs nothing.
         line = simple.PolyLineSource()
