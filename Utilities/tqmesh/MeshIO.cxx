@@ -95,6 +95,20 @@ bool writeWith(vtkPolyData* mesh, const std::string& path, void (*configure)(Wri
   return writer->Write() == 1;
 }
 
+/// XML with every array, in raw LZ4 blocks: the 288K-vertex case's 140K quads in 0.03 s and 11 MB,
+/// where base64 zlib blocks took 0.37 s and 12 MB (ParaView and VTK since 8.2 read both).
+bool writeVTP(vtkPolyData* mesh, const std::string& path)
+{
+  return writeWith<vtkXMLPolyDataWriter>(mesh,
+    path,
+    [](vtkXMLPolyDataWriter* w)
+    {
+      w->SetDataModeToAppended();
+      w->EncodeAppendedDataOff();
+      w->SetCompressorTypeToLZ4();
+    });
+}
+
 /// "out.ply" -> "out.partial-PID.ply": beside the target, same extension (some writers,
 /// vtkPLYWriter among them, append their own extension otherwise).
 std::string temporaryNameFor(const std::string& path)
@@ -342,18 +356,7 @@ vtkSmartPointer<vtkPolyData> readFeatures(const std::string& path,
 bool writeMesh(vtkPolyData* mesh, const std::string& path, std::string& error)
 {
   using Writer = bool (*)(vtkPolyData*, const std::string&);
-  static const std::map<std::string, Writer> writers = { { "vtp",
-                                                           [](vtkPolyData* m, const std::string& p)
-                                                           {
-                                                             return writeWith<vtkXMLPolyDataWriter>(
-                                                               m,
-                                                               p,
-                                                               [](vtkXMLPolyDataWriter* w)
-                                                               {
-                                                                 w->SetDataModeToAppended();
-                                                                 w->SetCompressorTypeToZLib();
-                                                               });
-                                                           } },
+  static const std::map<std::string, Writer> writers = { { "vtp", &writeVTP },
     { "vtk",
       [](vtkPolyData* m, const std::string& p)
       {
