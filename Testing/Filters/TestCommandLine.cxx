@@ -2,7 +2,9 @@
 // stderr, exit code 1 and no output file.
 #include "TestUtilities.h"
 
+#include "LinearSubdivision.h"
 #include "MeshIO.h"
+#include "PolyDataAdapters.h"
 #include "ProcessHeap.h"
 
 #include <vtkCellArray.h>
@@ -26,6 +28,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iomanip>
 #include <map>
 #include <sstream>
 #include <sys/stat.h>
@@ -251,6 +254,55 @@ TEST(tqmesh, SplitsPolygonsIntoTriangles)
     EXPECT_EQ(mesh->GetPolys()->GetMaxCellSize(), 4);
     EXPECT_EQ(mesh->GetNumberOfPoints(), q["quads"].asInt() + 2); // closed, genus 0: V - F = 2
   }
+}
+
+TEST(tqmesh, GivesTheSameLargeMeshOnAnyNumberOfThreads)
+{
+  // Above 50K unknowns stage 1 factors with supernodal CHOLMOD (on BLAS), and from a resolution of
+  // 24 stage 4 splits coarse to fine: the bunny split twice into four (53K vertices; its sites'
+  // ids stay) goes both ways, and one thread or two must write the same file.
+  const std::string bunny = sharedFile("meshes/bunny.obj");
+  const std::string features = sharedFile("features/bunny-sites16.json");
+  if (bunny.empty() || features.empty())
+  {
+    GTEST_SKIP() << "../shared/data is not here";
+  }
+  std::string error;
+  const vtkSmartPointer<vtkPolyData> input = tqmesh::readMesh(bunny, error);
+  ASSERT_TRUE(input) << error;
+  tqm::SurfaceMesh mesh, once, twice;
+  ASSERT_TRUE(tqm::surfaceMeshFromPolyData(input, mesh).ok());
+  ASSERT_TRUE(tqm::linearSubdivision(mesh, once).ok());
+  ASSERT_TRUE(tqm::linearSubdivision(once, twice).ok());
+  ASSERT_GT(twice.vertexCount(), 50000);
+  std::ostringstream off;
+  off << std::setprecision(17) << "OFF\n"
+      << twice.vertexCount() << " " << twice.faceCount() << " 0\n";
+  for (int v = 0; v < twice.vertexCount(); ++v)
+  {
+    off << twice.positions()(v, 0) << " " << twice.positions()(v, 1) << " "
+        << twice.positions()(v, 2) << "\n";
+  }
+  for (int f = 0; f < twice.faceCount(); ++f)
+  {
+    off << "3 " << twice.faces()(f, 0) << " " << twice.faces()(f, 1) << " " << twice.faces()(f, 2)
+        << "\n";
+  }
+  const std::string arguments =
+    writeFile("bunny-split-twice.off", off.str()) + " -f " + features + " --stats ";
+  const CommandResult one = runTqmesh(
+    arguments + scratchFile("large-1.json") + " -o " + scratchFile("large-1.vtp") + " --threads 1");
+  ASSERT_EQ(one.ExitCode, 0) << one.Err;
+  const CommandResult two = runTqmesh(
+    arguments + scratchFile("large-2.json") + " -o " + scratchFile("large-2.vtp") + " --threads 2");
+  ASSERT_EQ(two.ExitCode, 0) << two.Err;
+  std::ifstream in(scratchFile("large-1.json"));
+  Json::Value report;
+  in >> report;
+  EXPECT_GT(report["quads"]["coarseToFineSplit"].asInt(), 1) << "split coarse to fine";
+  const std::string serial = slurp(scratchFile("large-1.vtp"));
+  EXPECT_GT(serial.size(), 100000u);
+  EXPECT_TRUE(serial == slurp(scratchFile("large-2.vtp")));
 }
 
 TEST(tqmesh, ReportsUsageAndIOErrors)
