@@ -164,7 +164,7 @@ public:
   /// without it the corner sweeps squeezed rows of quads together (fandisk: 546 of 3500 quads
   /// thinner than 1:100, 1010 than 1:10; with it 6 and 354, 6.16 -> 8.54 degrees from square on
   /// average). See tqm::QuadMeshSmoothingOptions::MinEdgeRatio. Range [0, 0.99], default 0.1 (0:
-  /// no limit).
+  /// only the 1:1000 that no move passes but one opening a fold).
   vtkSetClampMacro(MinEdgeRatio, double, 0.0, 0.99);
   vtkGetMacro(MinEdgeRatio, double);
   ///@}

@@ -111,13 +111,29 @@ bool hasCollapsedSide(const std::vector<Eigen::Vector3d>& points, const std::arr
   return !(shortest > 1e-9 * perimeter);
 }
 
-/// Whether a move broke the quad: it inverted a quad that was not inverted, or collapsed a side.
-/// Stage 4 never does either.
+/// No move brings a quad's shortest side below this share of its longest, or, where it is below
+/// already, shorter, but to open a fold. The moves exempt from MinEdgeRatio (the points of poor
+/// quads, those pulled to cover the surface) and the untangling, fold repair and unfolding, which
+/// look at corners alone, squeezed quads to 1:260000 before (fertility Loop-subdivided three times
+/// at resolution 16; 1:7300 on fandisk): a thin rectangle has square corners.
+constexpr double SqueezeLimit = 1e-3;
+
+/// A quad as it was before a move: valid (not inverted) or not, and the edge ratio (edgeRatio) a
+/// move may not bring it below (0: any).
+struct QuadBefore
+{
+  bool Valid;
+  double Ratio;
+};
+
+/// Whether a move broke the quad: it inverted a quad that was not inverted, collapsed a side, or
+/// squeezed it below `before.Ratio`. Stage 4 never does any of them.
 bool brokenBy(const std::vector<Eigen::Vector3d>& points,
   const std::array<int, 4>& q,
-  bool wasValid)
+  const QuadBefore& before)
 {
-  return (wasValid && !(ownWorstCorner(points, q) > 0.0)) || hasCollapsedSide(points, q);
+  return (before.Valid && !(ownWorstCorner(points, q) > 0.0)) || hasCollapsedSide(points, q) ||
+    edgeRatio(points, q) < before.Ratio;
 }
 
 /// The quality of a quad of this vector area whose own worst corner (ownWorstCorner) is `own`:
@@ -880,15 +896,24 @@ private:
     return this->advance(phase, 1.0);
   }
 
-  /// Per quad around point v: whether it is valid (not inverted) now.
-  std::vector<char> validQuadsAround(int v) const
+  /// Per quad around point v: whether it is valid (not inverted) now, and the edge ratio a move of
+  /// v must keep it at (SqueezeLimit, or its own if lower), unless `squeeze` or a quad around v is
+  /// inverted: opening a fold comes first.
+  std::vector<QuadBefore> quadsAround(int v, bool squeeze = false) const
   {
-    std::vector<char> valid;
+    std::vector<QuadBefore> before;
     for (int q : this->Around[v])
     {
-      valid.push_back(ownWorstCorner(this->Points, this->Quads[q]) > 0.0);
+      const auto& quad = this->Quads[q];
+      before.push_back({ ownWorstCorner(this->Points, quad) > 0.0,
+        std::min(SqueezeLimit, edgeRatio(this->Points, quad)) });
+      squeeze = squeeze || !before.back().Valid;
     }
-    return valid;
+    for (QuadBefore& quad : before)
+    {
+      quad.Ratio = squeeze ? 0.0 : quad.Ratio;
+    }
+    return before;
   }
 
   /// The mean length of point v's edges.
@@ -993,6 +1018,11 @@ private:
     }
     std::sort(regionQuads.begin(), regionQuads.end());
     regionQuads.erase(std::unique(regionQuads.begin(), regionQuads.end()), regionQuads.end());
+    // A region with a fold may squeeze its quads past SqueezeLimit to open it; one of slivers only
+    // may not.
+    const bool squeeze = std::any_of(regionQuads.begin(),
+      regionQuads.end(),
+      [&](int q) { return !(ownWorstCorner(this->Points, this->Quads[q]) > 0.0); });
     // The climb can trade a fold's depth for its neighbours' shapes and back: the best sweep is
     // the one with the fewest inverted quads, then, for folds, the deepest worst corner, for
     // slivers the least they lack of JacobianFloor summed (a fold the climb cannot open is the
@@ -1039,7 +1069,7 @@ private:
       {
         if (this->Constraints[v].Kind == PointConstraint::Free && !this->Neighbors[v].empty())
         {
-          moved = this->climbFromFold(v) || moved;
+          moved = this->climbFromFold(v, squeeze) || moved;
         }
       }
       const auto now = measureRegion();
@@ -1111,7 +1141,7 @@ private:
   bool unfoldPoint(int v)
   {
     const std::vector<int>& around = this->Around[v];
-    const std::vector<char> wasValid = this->validQuadsAround(v);
+    const std::vector<QuadBefore> was = this->quadsAround(v);
     // Per quad around: its worst corner against its own normal and against the surface (turned
     // against it: below -1), each to stay at UnfoldFloor or, where it is below already, where it is
     // (against the surface alone, a quad already turned could be flattened: mech-holes-shark at
@@ -1138,7 +1168,7 @@ private:
       {
         const auto& quad = this->Quads[around[k]];
         const auto [own, surface] = worstOf(around[k]);
-        if (brokenBy(this->Points, quad, wasValid[k]) || own < floor[k].first ||
+        if (brokenBy(this->Points, quad, was[k]) || own < floor[k].first ||
           surface < floor[k].second)
         {
           return -std::numeric_limits<double>::infinity();
@@ -1162,18 +1192,19 @@ private:
   }
 
   /// One step of repairFolds for free point v: the best of short moves for the sum of its quads'
-  /// worst corners, each counted up to 0.3. True when v moved.
-  bool climbFromFold(int v)
+  /// worst corners, each counted up to 0.3, squeezing quads past SqueezeLimit only when `squeeze`.
+  /// True when v moved.
+  bool climbFromFold(int v, bool squeeze)
   {
     constexpr double enough = 0.3; // 0.5 left one more of the Loop-subdivided rocker-arm's folds
-    const std::vector<char> wasValid = this->validQuadsAround(v);
+    const std::vector<QuadBefore> was = this->quadsAround(v, squeeze);
     const auto score = [&]()
     {
       double sum = 0.0;
       for (size_t k = 0; k < this->Around[v].size(); ++k)
       {
         const auto& quad = this->Quads[this->Around[v][k]];
-        if (brokenBy(this->Points, quad, wasValid[k]))
+        if (brokenBy(this->Points, quad, was[k]))
         {
           return -std::numeric_limits<double>::infinity();
         }
@@ -1187,7 +1218,7 @@ private:
       return false; // every quad of v is good enough
     }
     const bool keepCovered =
-      std::all_of(wasValid.begin(), wasValid.end(), [](char c) { return c; });
+      std::all_of(was.begin(), was.end(), [](const QuadBefore& q) { return q.Valid; });
     // Sixteen directions in the tangent plane, finer steps than the untangling's: the folds left
     // are among slivers.
     return this->takeBestShortMove(v,
@@ -1216,15 +1247,15 @@ private:
   /// Untangles point v; short moves only when its worst quad is below `shortMovesBelow`.
   void untanglePoint(int v, double shortMovesBelow)
   {
-    // The worst quad around v; a place that inverts a quad that was not, or collapses a side, is
-    // never better.
-    const std::vector<char> wasValid = this->validQuadsAround(v);
+    // The worst quad around v; a place that inverts a quad that was not, collapses a side or
+    // squeezes a quad past SqueezeLimit (brokenBy) is never better.
+    const std::vector<QuadBefore> was = this->quadsAround(v);
     const auto quality = [&]()
     {
       double worst = 1.0;
       for (size_t k = 0; k < this->Around[v].size(); ++k)
       {
-        if (brokenBy(this->Points, this->Quads[this->Around[v][k]], wasValid[k]))
+        if (brokenBy(this->Points, this->Quads[this->Around[v][k]], was[k]))
         {
           return -std::numeric_limits<double>::infinity();
         }
@@ -1643,15 +1674,19 @@ private:
       this->measure(around[k]);
     }
     after.resize(m);
-    // The edge ratio a quad must keep: MinEdgeRatio, or its own before the move if lower. None for
-    // a point pulled toward an uncovered sample (covering the surface comes first: fandisk turned
-    // by 10 degrees was left 1.19 % of the diagonal from it) or of a poor quad (see
-    // EdgeRatioHeldFrom).
-    const bool poor = std::any_of(around.begin(),
-      around.end(),
-      [&](int q) { return !(this->QuadWorst[q] >= EdgeRatioHeldFrom); });
+    // The edge ratio a quad must keep: MinEdgeRatio (SqueezeLimit at least), or its own before the
+    // move if lower. Only SqueezeLimit for a point pulled toward an uncovered sample (covering the
+    // surface comes first: fandisk turned by 10 degrees was left 1.19 % of the diagonal from it)
+    // or of a poor quad (see EdgeRatioHeldFrom); none for a point of a quad nearly folded (opening
+    // it comes first: held to SqueezeLimit, fandisk turned by 25 degrees kept an inverted quad).
+    const auto below = [&](double limit)
+    {
+      return std::any_of(
+        around.begin(), around.end(), [&](int q) { return !(this->QuadWorst[q] >= limit); });
+    };
+    const bool held = this->Coverage.pull(v).isZero(0.0) && !below(EdgeRatioHeldFrom);
     const double ratioFloor =
-      this->Coverage.pull(v).isZero(0.0) && !poor ? this->Options.MinEdgeRatio : 0.0;
+      below(NearlyFolded) ? 0.0 : std::max(SqueezeLimit, held ? this->Options.MinEdgeRatio : 0.0);
     const Eigen::Vector3d old = this->Points[v], oldNormal = this->PointNormal[v];
     // Whether quad q keeps its edge ratio; its ratio before the move is needed (v put back for a
     // moment) only when the one after is below the floor, which is rare.
@@ -1686,7 +1721,9 @@ private:
         accepted = after[k] > 0.0
           ? (after[k] >= lowest || after[k] >= this->QuadWorst[q])
           : (after[k] >= this->QuadWorst[q] &&
-              !brokenBy(this->Points, this->Quads[q], this->QuadMeasured[q] == Measured::Valid));
+              !brokenBy(this->Points,
+                this->Quads[q],
+                { this->QuadMeasured[q] == Measured::Valid, 0.0 })); // ratio: keepsRatio
         accepted = accepted && keepsRatio(q);
       }
       if (accepted && (!better || better()) && this->Coverage.kept(this->Points, v, old))

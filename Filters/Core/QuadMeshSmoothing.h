@@ -170,7 +170,11 @@ struct QuadMeshSmoothingOptions
   /// 5.79 -> 6.02: what their strips had bought) and by 0.1 at most on the others. 0.05 left
   /// fandisk 1025 and armadillo 1150 quads below 1:10 (6.86 and 3.72 degrees), 0.2 and 0.3 held
   /// the averaging back (fandisk 14.2, 17.3), the corner sweeps alone held at 0.1 kept the
-  /// averaging's strips (fandisk 75 below 1:100). 0: no limit.
+  /// averaging's strips (fandisk 75 below 1:100). The points of poor quads (below a scaled
+  /// Jacobian of 0.1) and those pulled toward uncovered samples are held only to 1:1000, which no
+  /// move of stage 4 passes but one opening a fold (the untangling, the fold repair and the
+  /// unfolding included; before, fandisk had a quad at 1:7300, fertility Loop-subdivided three
+  /// times at resolution 16 one at 1:260000). 0: only that 1:1000.
   double MinEdgeRatio = 0.1;
   /// A move may not leave a surface sample farther than this (absolute length) from the quads
   /// around the moved point, nor farther than it was if it already is; 0 lets the mesh go

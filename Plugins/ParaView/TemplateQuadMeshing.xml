@@ -602,7 +602,9 @@
           No averaging move or corner step may bring a quad's shortest side below this fraction
           of its longest, unless the quad is below it already (then it may not get thinner):
           corner angles cannot see a quad squeezed into a strip, and without it the corner sweeps
-          squeeze rows of quads together. Default 0.1; 0 turns it off.
+          squeeze rows of quads together. The points of poor quads, and those pulled to cover the
+          surface, are held only to 1:1000, which no move passes (but one opening a fold).
+          Default 0.1; 0 leaves only the 1:1000.
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="ConvergenceTolerance" command="SetConvergenceTolerance"
@@ -860,7 +862,8 @@
         <DoubleRangeDomain name="range" min="0" max="0.99"/>
         <Documentation>
           Stage 4: the least ratio of a quad's shortest side to its longest that a move may
-          bring it to (see Quad Mesh Smoothing). Default 0.1; 0 turns it off.
+          bring it to (see Quad Mesh Smoothing). Default 0.1; 0 leaves only the 1:1000 no move
+          passes.
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="CornerSweeps" command="SetCornerSweeps"

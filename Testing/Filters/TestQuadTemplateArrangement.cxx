@@ -1179,10 +1179,12 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
   // The acceptance, case by case, at the automatic resolution: all-quad, manifold, closed
   // where the input is, the input's Euler characteristic, every curve reproduced, no inverted quad
   // (fandisk's concave corners between curves among them), and the surface within 1 % of the
-  // diagonal of the quads (mech-holes-shark's boundary spike among them). No strips: at most 1.2 %
-  // of the quads longer than 100 times their width and 11 % than 10 times (fandisk 13 and 340 of
-  // 3500, mech-holes-shark 28 and 144 of 2681, most of them in one fan of long quads on its flat
-  // side at x = 0.5, whose count moves by a few with any change upstream; before stage 4's
+  // diagonal of the quads (mech-holes-shark's boundary spike among them). No strips: none longer
+  // than 1000 times its width (stage 4's SqueezeLimit; stage 3 makes none beyond 1:110 here, and
+  // before the limit fandisk had one at 1:7300, rocker-arm-sharp40 one at 1:1250), at most 1.3 %
+  // longer than 100 times and 11 % than 10 times (fandisk 16 and 327 of 3500, mech-holes-shark 33
+  // and 144 of 2681, most of them in one fan of long quads on its flat side at x = 0.5, whose
+  // count moves by a few with any change upstream: 21-33 since 2026-12-15; before stage 4's
   // MinEdgeRatio 546 and 1010, 279 and 494, every case some beyond 100, and they bought the CAD
   // models' low corner deviations: fandisk 6.16 degrees, mech-holes-shark 7.38). The mean
   // corner deviation stays within half a degree of today's (2026-12-15, the README's table; before
@@ -1213,7 +1215,8 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
       vtkDataArray* edgeRatio = fd->GetArray("EdgeRatioAbove10");
       ASSERT_NE(edgeRatio, nullptr) << name;
       EXPECT_LE(edgeRatio->GetComponent(0, 0), 0.11 * quads) << name;
-      EXPECT_LE(quadsLongerThan(q, 100.0), 0.012 * quads) << name;
+      EXPECT_LE(quadsLongerThan(q, 100.0), 0.013 * quads) << name;
+      EXPECT_EQ(quadsLongerThan(q, 1000.0), 0) << name;
       // Quads folded over a ridge (bent more than 90 degrees whichever diagonal splits them; the
       // scaled Jacobian passes them) are few: 0-3 on each case (rocker-arm-sharp 3 of 6418, across
       // thin walls; 17 before stage 4's unfolding sweeps).
