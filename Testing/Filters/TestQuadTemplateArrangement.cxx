@@ -1187,7 +1187,7 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
   // count moves by a few with any change upstream: 21-33 since 2026-12-15; before stage 4's
   // MinEdgeRatio 546 and 1010, 279 and 494, every case some beyond 100, and they bought the CAD
   // models' low corner deviations: fandisk 6.16 degrees, mech-holes-shark 7.38). The mean
-  // corner deviation stays within half a degree of today's (2026-12-15, the README's table; before
+  // corner deviation stays within half a degree of today's (2026-12-16, the README's table; before
   // stage 4's rectangle pull it was 9.0-14.6 degrees on the organic models and rocker-arm, 21.5
   // and 26.3 on mech-holes-shark and fandisk, and the nine 3.9-9.7 before its corner sweeps).
   const bool shared = forEachSharedCase(
@@ -1225,10 +1225,10 @@ TEST(vtkTemplateQuadRemesher, EverySharedCaseAtTheDefaultDensity)
         { "bunny-sites16", 4.46 },
         { "camelhead-sites12", 3.09 },
         { "eight-sites16", 3.01 },
-        { "fandisk-sharp40", 7.80 },
+        { "fandisk-sharp40", 7.72 },
         { "fertility-sites24", 5.90 },
-        { "mech-holes-shark-sharp40", 7.97 },
-        { "rocker-arm-sharp40", 5.76 },
+        { "mech-holes-shark-sharp40", 7.96 },
+        { "rocker-arm-sharp40", 5.75 },
         { "rocker-arm-sites24", 3.41 } };
       ASSERT_TRUE(today.count(name)) << name << ": a new case needs its deviation here";
       EXPECT_LT(s.MeanAngleDeviation, today.at(name) + 0.5) << name;
