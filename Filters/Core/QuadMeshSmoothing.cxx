@@ -133,7 +133,7 @@ bool brokenBy(const std::vector<Eigen::Vector3d>& points,
   const QuadBefore& before)
 {
   return (before.Valid && !(ownWorstCorner(points, q) > 0.0)) || hasCollapsedSide(points, q) ||
-    edgeRatio(points, q) < before.Ratio;
+    (before.Ratio > 0.0 && edgeRatio(points, q) < before.Ratio);
 }
 
 /// The quality of a quad of this vector area whose own worst corner (ownWorstCorner) is `own`:
@@ -1018,11 +1018,6 @@ private:
     }
     std::sort(regionQuads.begin(), regionQuads.end());
     regionQuads.erase(std::unique(regionQuads.begin(), regionQuads.end()), regionQuads.end());
-    // A region with a fold may squeeze its quads past SqueezeLimit to open it; one of slivers only
-    // may not.
-    const bool squeeze = std::any_of(regionQuads.begin(),
-      regionQuads.end(),
-      [&](int q) { return !(ownWorstCorner(this->Points, this->Quads[q]) > 0.0); });
     // The climb can trade a fold's depth for its neighbours' shapes and back: the best sweep is
     // the one with the fewest inverted quads, then, for folds, the deepest worst corner, for
     // slivers the least they lack of JacobianFloor summed (a fold the climb cannot open is the
@@ -1059,6 +1054,9 @@ private:
     std::vector<int> bestFaces;
     save(bestPoints, bestNormals, bestFaces);
     auto best = measureRegion();
+    // A region with a fold (an inverted quad, as measureRegion counts them) may squeeze its quads
+    // past SqueezeLimit to open it; one of slivers only may not.
+    const bool squeeze = std::get<0>(best) < 0;
     bool moved = true;
     for (int sweep = 0, sinceBest = 0;
          sweep < this->Options.FoldRepairSweeps && moved && sinceBest < 10 && !region.empty();
