@@ -28,7 +28,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <iomanip>
 #include <map>
 #include <sstream>
 #include <sys/stat.h>
@@ -275,21 +274,18 @@ TEST(tqmesh, GivesTheSameLargeMeshOnAnyNumberOfThreads)
   ASSERT_TRUE(tqm::linearSubdivision(mesh, once).ok());
   ASSERT_TRUE(tqm::linearSubdivision(once, twice).ok());
   ASSERT_GT(twice.vertexCount(), 50000);
-  std::ostringstream off;
-  off << std::setprecision(17) << "OFF\n"
-      << twice.vertexCount() << " " << twice.faceCount() << " 0\n";
-  for (int v = 0; v < twice.vertexCount(); ++v)
-  {
-    off << twice.positions()(v, 0) << " " << twice.positions()(v, 1) << " "
-        << twice.positions()(v, 2) << "\n";
-  }
+  vtkNew<vtkPolyData> split;
+  split->SetPoints(tqm::pointsOf(twice.vertexPositions()));
+  vtkNew<vtkCellArray> triangles;
   for (int f = 0; f < twice.faceCount(); ++f)
   {
-    off << "3 " << twice.faces()(f, 0) << " " << twice.faces()(f, 1) << " " << twice.faces()(f, 2)
-        << "\n";
+    const vtkIdType corner[3] = { twice.faces()(f, 0), twice.faces()(f, 1), twice.faces()(f, 2) };
+    triangles->InsertNextCell(3, corner);
   }
-  const std::string arguments =
-    writeFile("bunny-split-twice.off", off.str()) + " -f " + features + " --stats ";
+  split->SetPolys(triangles);
+  const std::string off = scratchFile("bunny-split-twice.off");
+  ASSERT_TRUE(tqmesh::writeMesh(split, off, error)) << error;
+  const std::string arguments = off + " -f " + features + " --stats ";
   const CommandResult one = runTqmesh(
     arguments + scratchFile("large-1.json") + " -o " + scratchFile("large-1.vtp") + " --threads 1");
   ASSERT_EQ(one.ExitCode, 0) << one.Err;
