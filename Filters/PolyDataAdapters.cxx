@@ -160,6 +160,7 @@ Status surfaceMeshFromPolyData(vtkPolyData* input, SurfaceMesh& mesh)
   SurfaceMesh built;
   Status st = SurfaceMesh::build(V, F, built); // checks the coordinates are finite first
   st = st ? SurfaceMesh::checkDistinctPositions(V) : st;
+  st = st ? built.checkManifoldVertices() : st;
   if (st)
   {
     mesh = std::move(built);

@@ -53,6 +53,64 @@ Status SurfaceMesh::checkDistinctPositions(const Eigen::MatrixX3d& V)
   return Status();
 }
 
+Status SurfaceMesh::checkManifoldVertices() const
+{
+  // Per vertex, its triangles joined across its edges (each edge has at most two): one fan when
+  // that joins them all. A union-find over the triangles of one vertex at a time.
+  std::vector<int> faces, parent;
+  for (int v = 0; v < this->vertexCount(); ++v)
+  {
+    faces.clear();
+    for (int k = 0; k < this->neighborsEnd(v) - this->neighborsBegin(v); ++k)
+    {
+      for (int f : this->EdgeFaceList[this->neighborEdge(v, k)])
+      {
+        if (f >= 0)
+        {
+          faces.push_back(f);
+        }
+      }
+    }
+    std::sort(faces.begin(), faces.end());
+    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+    parent.resize(faces.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    const auto root = [&](int i)
+    {
+      while (parent[i] != i)
+      {
+        i = parent[i] = parent[parent[i]];
+      }
+      return i;
+    };
+    const auto position = [&](int f)
+    { return static_cast<int>(std::lower_bound(faces.begin(), faces.end(), f) - faces.begin()); };
+    int fans = static_cast<int>(faces.size());
+    for (int k = 0; k < this->neighborsEnd(v) - this->neighborsBegin(v); ++k)
+    {
+      const std::array<int, 2>& pair = this->EdgeFaceList[this->neighborEdge(v, k)];
+      if (pair[1] >= 0)
+      {
+        const int a = root(position(pair[0])), b = root(position(pair[1]));
+        if (a != b)
+        {
+          parent[a] = b;
+          --fans;
+        }
+      }
+    }
+    if (fans > 1)
+    {
+      std::ostringstream msg;
+      msg << "vertex " << v << " is not manifold: its " << faces.size() << " triangles form "
+          << fans << " fans that meet only there (sheets of surface touching at a point); give "
+          << "each fan a vertex of its own";
+      return Status::Error(msg.str());
+    }
+  }
+  return Status();
+}
+
 Status SurfaceMesh::build(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, SurfaceMesh& mesh)
 {
   const int nv = static_cast<int>(V.rows());

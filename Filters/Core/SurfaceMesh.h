@@ -11,8 +11,8 @@
 //  - every edge has one or two faces (edge-manifold);
 //  - every vertex is used by a face (no unreferenced vertices).
 // Consistent orientation is measured, not required (orientedConsistently()). Input surfaces are
-// also checked with checkDistinctPositions() (meshes made inside, such as a triangulated quad mesh,
-// may have coincident points).
+// also checked with checkDistinctPositions() and checkManifoldVertices() (meshes made inside, such
+// as a triangulated quad mesh, may have coincident points).
 #ifndef tqm_SurfaceMesh_h
 #define tqm_SurfaceMesh_h
 
@@ -39,6 +39,11 @@ public:
   /// unstitched seam, holes' rims that touch), whose two sides the cells and patches would treat
   /// as far apart. V must be finite (build() checks that).
   static Status checkDistinctPositions(const Eigen::MatrixX3d& V);
+
+  /// Fails, naming it, when a vertex's triangles form more than one fan (sheets of surface that
+  /// touch at a point: a bow tie), where every stage takes a vertex's neighbourhood for a disk or
+  /// half-disk. Meshes made inside may have such points; input surfaces are checked.
+  Status checkManifoldVertices() const;
 
   int vertexCount() const { return static_cast<int>(this->Positions.rows()); }
   int faceCount() const { return static_cast<int>(this->Faces.rows()); }

@@ -53,6 +53,37 @@ TEST(SurfaceMesh, RejectsNonManifoldEdges)
   EXPECT_NE(st.message().find("non-manifold edge (0, 3)"), std::string::npos) << st.message();
 }
 
+TEST(SurfaceMesh, FindsVerticesWhereSheetsTouch)
+{
+  // Two grids, the second's corner moved onto the first's corner vertex 0: one vertex, two fans.
+  const test::MeshData one = test::grid(2);
+  test::MeshData two;
+  two.V.resize(2 * one.V.rows() - 1, 3);
+  two.V.topRows(one.V.rows()) = one.V;
+  two.V.bottomRows(one.V.rows() - 1) = -one.V.bottomRows(one.V.rows() - 1); // the mirror image
+  two.V.bottomRows(one.V.rows() - 1).col(2).array() += 1.0; // and above, apart but at vertex 0
+  two.F.resize(2 * one.F.rows(), 3);
+  two.F.topRows(one.F.rows()) = one.F;
+  for (Eigen::Index f = 0; f < one.F.rows(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int v = one.F(f, c);
+      two.F(one.F.rows() + f, c) = v == 0 ? 0 : v + static_cast<int>(one.V.rows()) - 1;
+    }
+  }
+  SurfaceMesh mesh;
+  ASSERT_TRUE(SurfaceMesh::build(two.V, two.F, mesh).ok()); // every edge has one or two faces
+  const Status st = mesh.checkManifoldVertices();
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(
+    st.message().find("vertex 0 is not manifold: its 4 triangles form 2 fans"), std::string::npos)
+    << st.message();
+  // A closed surface, and an open one whose boundary vertices have half-disks, pass.
+  EXPECT_TRUE(test::buildMesh(test::icosphere(2)).checkManifoldVertices().ok());
+  EXPECT_TRUE(test::buildMesh(test::grid(3)).checkManifoldVertices().ok());
+}
+
 TEST(SurfaceMesh, RejectsDegenerateFacesAndUnreferencedVertices)
 {
   test::MeshData data = test::grid(1);

@@ -197,6 +197,14 @@ TEST(tqmesh, RejectsNonManifoldMeshes)
     "fin.off", "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n");
   expectFailure(
     "{\"sites\": [0, 1, 2, 3]}", "non-manifold edge (0, 1) is shared by 3 triangles", fin);
+  // Two tetrahedra touching at vertex 0: every edge has two triangles, but vertex 0 has two fans
+  // (before this was checked, stage 2 ran its 40 rounds and failed on a fan of T).
+  const std::string bowTie = writeFile("bowtie.off",
+    "OFF\n7 8 0\n0 0 0\n1 0 0\n0 1 0\n0.3 0.3 1\n-1 0 0\n0 -1 0\n-0.3 -0.3 -1\n"
+    "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 2 0 3\n3 0 5 4\n3 0 4 6\n3 4 5 6\n3 5 0 6\n");
+  expectFailure("{\"sites\": [1, 2, 3, 4, 5, 6]}",
+    "vertex 0 is not manifold: its 6 triangles form 2 fans",
+    bowTie);
 }
 
 TEST(tqmesh, RejectsTheKnownBadSharedMeshes)
