@@ -151,7 +151,9 @@ int vtkBaseTriangulation::ExecuteStage(tqm::SurfaceMesh mesh,
   this->Flips = 0;
   if (!mesh.orientedConsistently())
   {
-    vtkErrorMacro(<< "the input mesh is not consistently oriented (use vtkPolyDataNormals)");
+    vtkErrorMacro(<< "the input mesh is not consistently oriented: "
+                  << mesh.describeMisorientation()
+                  << " (vtkPolyDataNormals orients a surface that has two sides)");
     return 0;
   }
   tqm::BaseTriangulationOptions options;

@@ -77,7 +77,8 @@ int vtkHarmonicCellDecomposition::ExecuteStage(tqm::SurfaceMesh mesh,
 {
   if (!mesh.orientedConsistently())
   {
-    vtkWarningMacro(<< "the input mesh is not consistently oriented; later stages need it to be");
+    vtkWarningMacro(<< "the input mesh is not consistently oriented ("
+                    << mesh.describeMisorientation() << "); later stages need it to be");
   }
   tqm::FeatureSet features;
   tqm::Status st = tqm::buildFeatureSet(mesh, featureInput, features);

@@ -53,6 +53,20 @@ Status SurfaceMesh::checkDistinctPositions(const Eigen::MatrixX3d& V)
   return Status();
 }
 
+std::string SurfaceMesh::describeMisorientation() const
+{
+  if (this->MisorientedEdge < 0)
+  {
+    return std::string();
+  }
+  const auto& ends = this->Edges[this->MisorientedEdge];
+  const auto& faces = this->EdgeFaceList[this->MisorientedEdge];
+  std::ostringstream msg;
+  msg << "triangles " << faces[0] << " and " << faces[1] << " run through their edge (" << ends[0]
+      << ", " << ends[1] << ") the same way";
+  return msg.str();
+}
+
 Status SurfaceMesh::checkManifoldVertices() const
 {
   // Per vertex, its triangles joined across its edges (each edge has at most two): one fan when
@@ -215,9 +229,9 @@ Status SurfaceMesh::build(const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F, 
       // Consistent orientation: the two faces traverse the edge in opposite directions.
       const auto& s0 = sides[i];
       const auto& s1 = sides[i + 1];
-      if (F(s0.Face, s0.Corner) == F(s1.Face, s1.Corner))
+      if (F(s0.Face, s0.Corner) == F(s1.Face, s1.Corner) && result.MisorientedEdge < 0)
       {
-        result.Oriented = false;
+        result.MisorientedEdge = e;
       }
     }
     i = j;

@@ -21,6 +21,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <string>
 #include <vector>
 
 namespace tqm
@@ -85,7 +86,12 @@ public:
   int componentCount() const { return this->ComponentCount; }
 
   /// True when every interior edge is traversed in opposite directions by its two faces.
-  bool orientedConsistently() const { return this->Oriented; }
+  bool orientedConsistently() const { return this->MisorientedEdge < 0; }
+  /// The first edge whose two faces traverse it in the same direction, or -1.
+  int misorientedEdge() const { return this->MisorientedEdge; }
+  /// A sentence naming the first such edge and its faces ("triangles 3 and 8 run through their
+  /// edge (4, 9) the same way"); empty when the mesh is oriented consistently.
+  std::string describeMisorientation() const;
 
   /// V - E + F.
   int eulerCharacteristic() const
@@ -111,7 +117,7 @@ private:
   std::vector<std::vector<int>> Loops;
   std::vector<int> Components;
   int ComponentCount = 0;
-  bool Oriented = true;
+  int MisorientedEdge = -1;
 };
 
 } // namespace tqm

@@ -37,7 +37,16 @@ TEST(SurfaceMesh, DetectsInconsistentOrientation)
 {
   test::MeshData data = test::grid(2);
   data.F.row(0) = Eigen::RowVector3i(data.F(0, 0), data.F(0, 2), data.F(0, 1));
-  EXPECT_FALSE(test::buildMesh(data).orientedConsistently());
+  const SurfaceMesh mesh = test::buildMesh(data);
+  EXPECT_FALSE(mesh.orientedConsistently());
+  // The message names the turned triangle, a neighbour and their edge.
+  ASSERT_GE(mesh.misorientedEdge(), 0);
+  const auto& ends = mesh.edgeVertices(mesh.misorientedEdge());
+  EXPECT_EQ(mesh.describeMisorientation(),
+    "triangles 0 and " + std::to_string(mesh.edgeFaces(mesh.misorientedEdge())[1]) +
+      " run through their edge (" + std::to_string(ends[0]) + ", " + std::to_string(ends[1]) +
+      ") the same way");
+  EXPECT_TRUE(test::buildMesh(test::grid(2)).describeMisorientation().empty());
 }
 
 TEST(SurfaceMesh, RejectsNonManifoldEdges)

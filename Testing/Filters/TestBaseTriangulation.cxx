@@ -618,6 +618,6 @@ TEST(vtkBaseTriangulation, NeedsAConsistentlyOrientedSurface)
   vtkNew<ErrorCatcher> errors;
   errors->watch(filter);
   EXPECT_EQ(filter->GetExecutive()->Update(), 0);
-  EXPECT_NE(errors->Messages.find("not consistently oriented"), std::string::npos)
+  EXPECT_NE(errors->Messages.find("not consistently oriented: triangles 0 and "), std::string::npos)
     << errors->Messages;
 }
