@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -217,6 +218,37 @@ TEST(tqmesh, RejectsTheKnownBadSharedMeshes)
   const std::string sites = "{\"sites\": [0, 1000, 2000]}";
   expectFailure(sites, "non-manifold edge", sharedFile("meshes/crank.off"));
   expectFailure(sites, "are at the same position", sharedFile("meshes/elephant-with-holes.off"));
+}
+
+TEST(tqmesh, ChecksItsOutputsBeforeTheWork)
+{
+  // A bad output name fails at once, before the input is read (no stage's line on stdout), with
+  // the reason, and leaves nothing behind: no output, no probe.
+  const std::string run =
+    dataFile("Models/hexnut.vtp") + " -f " + dataFile("Models/hexnut-features.json") + " -o ";
+  const std::string good = scratchFile("checked.vtp");
+  const std::string missing = scratchFile("no-such-folder") + "/q.vtp";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+    { missing, "cannot write " + missing + " (No such file or directory)" },
+    { scratchFile("q.xyz"),
+      "unknown output format '.xyz' (use .vtp, .vtk, .obj, .ply, .stl or .off)" },
+    { good + " --patches " + scratchFile("p.txt"), "p.txt: unknown output format '.txt'" },
+    { good + " --stats " + missing, "cannot write " + missing },
+  };
+  for (const auto& [arguments, fragment] : cases)
+  {
+    std::remove(good.c_str());
+    const CommandResult result = runTqmesh(run + arguments);
+    EXPECT_EQ(result.ExitCode, 1) << arguments;
+    EXPECT_NE(result.Err.find(fragment), std::string::npos) << result.Err;
+    EXPECT_EQ(result.Out.find("features:"), std::string::npos) << result.Out;
+    EXPECT_FALSE(exists(good));
+  }
+  for (const auto& entry : std::filesystem::directory_iterator(scratchFile("")))
+  {
+    EXPECT_EQ(entry.path().filename().string().find(".partial-"), std::string::npos)
+      << entry.path();
+  }
 }
 
 TEST(tqmesh, RejectsCoincidentVertices)

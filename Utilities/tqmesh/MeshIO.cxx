@@ -25,7 +25,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <map>
@@ -385,14 +387,47 @@ bool writeMesh(vtkPolyData* mesh, const std::string& path, std::string& error)
   }
   if (writer == writers.end())
   {
-    error =
-      path + ": unknown output format '." + ext + "' (use .vtp, .vtk, .obj, .ply, .stl or .off)";
-    return false;
+    return checkOutputPath(path, meshExtensions(), error); // says which formats there are
   }
   if (!writer->second(mesh, path) || !fileExists(path))
   {
     std::remove(path.c_str());
     error = "cannot write " + path;
+    return false;
+  }
+  return true;
+}
+
+const std::vector<std::string>& meshExtensions()
+{
+  static const std::vector<std::string> extensions = { "vtp", "vtk", "obj", "ply", "stl", "off" };
+  return extensions;
+}
+
+bool checkOutputPath(const std::string& path,
+  const std::vector<std::string>& extensions,
+  std::string& error)
+{
+  const std::string ext = extensionOf(path);
+  if (!extensions.empty() &&
+    std::find(extensions.begin(), extensions.end(), ext) == extensions.end())
+  {
+    std::string list;
+    for (size_t k = 0; k < extensions.size(); ++k)
+    {
+      list += (k == 0 ? "." : (k + 1 == extensions.size() ? " or ." : ", .")) + extensions[k];
+    }
+    error = path + ": unknown output format '." + ext + "' (use " + list + ")";
+    return false;
+  }
+  const std::string probe = temporaryNameFor(path);
+  std::ofstream out(probe);
+  const bool writable = static_cast<bool>(out);
+  out.close();
+  std::remove(probe.c_str());
+  if (!writable)
+  {
+    error = "cannot write " + path + " (" + std::strerror(errno) + ")";
     return false;
   }
   return true;

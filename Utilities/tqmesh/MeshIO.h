@@ -38,6 +38,16 @@ bool writeMesh(vtkPolyData* mesh, const std::string& path, std::string& error);
 /// Writes a text file.
 bool writeText(const std::string& text, const std::string& path, std::string& error);
 
+/// Whether `path` can be written, checked before the work that fills it: its extension is one of
+/// `extensions` (lower-case, no dot; empty: any), and a file can be made beside it (made and
+/// removed at once, under the temporary name StagedOutputs would use).
+bool checkOutputPath(const std::string& path,
+  const std::vector<std::string>& extensions,
+  std::string& error);
+
+/// The extensions writeMesh knows.
+const std::vector<std::string>& meshExtensions();
+
 /// Output files written under temporary names beside their targets ("out.partial-PID.vtp") and
 /// renamed into place together by commit(); whatever is not committed is removed when the object
 /// goes away, so a run that fails half-way leaves no output behind.

@@ -417,6 +417,16 @@ int main(int argc, char* argv[])
   {
     return fail("--screenshot needs an X display; run under xvfb-run -a");
   }
+  // The outputs' formats and folders are checked before the work, not after it.
+  if (!tqmesh::checkOutputPath(options.Output, tqmesh::meshExtensions(), error) ||
+    (!options.Patches.empty() &&
+      !tqmesh::checkOutputPath(options.Patches, tqmesh::meshExtensions(), error)) ||
+    (!options.Screenshot.empty() &&
+      !tqmesh::checkOutputPath(options.Screenshot, { "png" }, error)) ||
+    (!options.Stats.empty() && !tqmesh::checkOutputPath(options.Stats, {}, error)))
+  {
+    return fail(error);
+  }
   useThreads(options.Threads);
   // Errors reach the user as one line: VTK's logger must not print them as well.
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
@@ -605,12 +615,12 @@ int main(int argc, char* argv[])
   tqmesh::StagedOutputs outputs;
   if (!tqmesh::writeMesh(result, outputs.stage(options.Output), error))
   {
-    return fail("cannot write " + options.Output);
+    return fail(error);
   }
   if (!options.Patches.empty() &&
     !tqmesh::writeMesh(base->GetPatchLayout(), outputs.stage(options.Patches), error))
   {
-    return fail("cannot write " + options.Patches);
+    return fail(error);
   }
   stats.addStageTime("write", clock.lap());
   if (!options.Screenshot.empty())
@@ -621,14 +631,14 @@ int main(int argc, char* argv[])
                                  : tqmesh::renderCellDecomposition(result, 1000, 750));
     if (!tqmesh::writePNG(window, outputs.stage(options.Screenshot), error))
     {
-      return fail("cannot write " + options.Screenshot);
+      return fail(error);
     }
     stats.addStageTime("screenshot", clock.lap());
   }
   if (!options.Stats.empty() &&
     !tqmesh::writeText(stats.toJSON(), outputs.stage(options.Stats), error))
   {
-    return fail("cannot write " + options.Stats);
+    return fail(error);
   }
   if (!outputs.commit(error))
   {
