@@ -24,31 +24,57 @@
 namespace tqm
 {
 
+namespace
+{
+/// The corners of a polygon with each one that repeats the one before (cyclically) taken out.
+void distinctCorners(vtkIdType n, const vtkIdType* ids, std::vector<vtkIdType>& corners)
+{
+  corners.clear();
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    if (ids[k] != ids[(k + n - 1) % n])
+    {
+      corners.push_back(ids[k]);
+    }
+  }
+  if (corners.empty() && n > 0)
+  {
+    corners.push_back(ids[0]); // every corner the same point
+  }
+}
+} // namespace
+
 Status triangulatedSurface(vtkPolyData* input,
   vtkSmartPointer<vtkPolyData>& surface,
-  vtkIdType& split)
+  TriangulatedCells& cells)
 {
   surface = input;
-  split = 0;
+  cells = TriangulatedCells();
   if (!input || input->GetNumberOfVerts() + input->GetNumberOfLines() > 0)
   {
     return Status();
   }
   vtkCellArray* polys = input->GetPolys();
   auto polygon = vtk::TakeSmartPointer(polys->NewIterator());
+  std::vector<vtkIdType> corners;
   for (polygon->GoToFirstCell(); !polygon->IsDoneWithTraversal(); polygon->GoToNextCell())
   {
-    vtkIdType corners;
+    vtkIdType n;
     const vtkIdType* ids;
-    polygon->GetCurrentCell(corners, ids);
-    if (corners < 3)
+    polygon->GetCurrentCell(n, ids);
+    if (n < 3)
     {
       return Status();
     }
-    split += corners > 3;
+    distinctCorners(n, ids, corners);
+    const auto distinct = static_cast<vtkIdType>(corners.size());
+    cells.Dropped += distinct < 3;
+    cells.Split += distinct > 3;
+    // (a, b, b, c) is changed too: it becomes (a, b, c).
+    cells.Split += distinct == 3 && n > 3;
   }
-  split += input->GetNumberOfStrips();
-  if (split == 0)
+  cells.Split += input->GetNumberOfStrips();
+  if (cells.Split + cells.Dropped == 0)
   {
     return Status();
   }
@@ -71,26 +97,35 @@ Status triangulatedSurface(vtkPolyData* input,
   vtkIdType cell = 0;
   for (polygon->GoToFirstCell(); !polygon->IsDoneWithTraversal(); polygon->GoToNextCell(), ++cell)
   {
-    vtkIdType corners;
+    vtkIdType n;
     const vtkIdType* ids;
-    polygon->GetCurrentCell(corners, ids);
-    if (corners == 3)
+    polygon->GetCurrentCell(n, ids);
+    distinctCorners(n, ids, corners);
+    const auto distinct = static_cast<vtkIdType>(corners.size());
+    if (distinct < 3)
     {
-      add(cell, ids[0], ids[1], ids[2]);
       continue;
     }
-    shape->Initialize(static_cast<int>(corners), ids, points);
-    if (!shape->Triangulate(pieces) || pieces->GetNumberOfIds() != 3 * (corners - 2))
+    if (distinct == 3)
+    {
+      add(cell, corners[0], corners[1], corners[2]);
+      continue;
+    }
+    shape->Initialize(static_cast<int>(distinct), corners.data(), points);
+    if (!shape->Triangulate(pieces) || pieces->GetNumberOfIds() != 3 * (distinct - 2))
     {
       std::ostringstream msg;
-      msg << "cell " << cell << " of the input mesh, a polygon with " << corners
+      msg << "cell " << cell << " of the input mesh, a polygon with " << n
           << " points, cannot be split into triangles (it crosses itself or is degenerate)";
       return Status::Error(msg.str());
     }
-    // Triangulate() numbers the polygon's corners 0..corners-1.
+    // Triangulate() numbers the polygon's corners 0..distinct-1.
     for (vtkIdType k = 0; k < pieces->GetNumberOfIds(); k += 3)
     {
-      add(cell, ids[pieces->GetId(k)], ids[pieces->GetId(k + 1)], ids[pieces->GetId(k + 2)]);
+      add(cell,
+        corners[pieces->GetId(k)],
+        corners[pieces->GetId(k + 1)],
+        corners[pieces->GetId(k + 2)]);
     }
   }
   auto strip = vtk::TakeSmartPointer(input->GetStrips()->NewIterator());

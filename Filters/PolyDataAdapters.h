@@ -20,18 +20,28 @@ class vtkPolyData;
 namespace tqm
 {
 
-/// The surface as triangles: `input` itself when it has no strip and no polygon of more than three
-/// corners, else a copy with those split (each polygon by vtkPolygon::Triangulate, each strip into
-/// its triangles less the repeated-point ones strips turn with). The points, their ids and every
-/// point, cell and field array stay (a triangle takes its cell's values), so features given by
-/// vertex id still hold; triangles are numbered in the order of their cells. Vertex and line cells,
-/// and polygons of fewer than three corners, leave `input` as it is for surfaceMeshFromPolyData to
-/// reject. Fails naming the first polygon that cannot be split (it crosses itself, say).
-/// @param[out] surface  the triangles (`input` itself when nothing was split)
-/// @param[out] split  how many polygons and strips were split
+/// What triangulatedSurface did to the input's cells.
+struct TriangulatedCells
+{
+  vtkIdType Split = 0;   ///< polygons of more than three corners, and strips, split into triangles
+  vtkIdType Dropped = 0; ///< polygons left out: fewer than three distinct corners, so no area
+};
+
+/// The surface as triangles: `input` itself when it has no strip, no polygon of more than three
+/// corners and none using a point twice in a row, else a copy with those split (each polygon by
+/// vtkPolygon::Triangulate, each strip into its triangles less the repeated-point ones strips turn
+/// with) and, of each polygon, the corners that repeat the one before taken out: (a, b, b, c) is
+/// the triangle (a, b, c), and (a, a, b), a triangle of a welded sliver, has no area and is left
+/// out. The points, their ids and every point, cell and field array stay (a triangle takes its
+/// cell's values), so features given by vertex id still hold; triangles are numbered in the order
+/// of their cells. Vertex and line cells, and polygons of fewer than three corners, leave `input`
+/// as it is for surfaceMeshFromPolyData to reject. Fails naming the first polygon that cannot be
+/// split (it crosses itself, say).
+/// @param[out] surface  the triangles (`input` itself when nothing changed)
+/// @param[out] cells  how many cells were split and left out
 Status triangulatedSurface(vtkPolyData* input,
   vtkSmartPointer<vtkPolyData>& surface,
-  vtkIdType& split);
+  TriangulatedCells& cells);
 
 /// Builds a SurfaceMesh from a triangle-only polydata (see triangulatedSurface), point ids kept.
 /// Fails on any vertex, line, strip or non-triangle polygon cell, naming the first, and on every

@@ -82,8 +82,8 @@ int vtkQuadMeshQuality::RequestData(vtkInformation*,
     surface && surface->GetNumberOfPolys() + surface->GetNumberOfStrips() > 0;
   if (measuredAgainstSurface)
   {
-    vtkIdType split;
-    tqm::Status st = tqm::triangulatedSurface(surface, triangles, split);
+    tqm::TriangulatedCells cells;
+    tqm::Status st = tqm::triangulatedSurface(surface, triangles, cells);
     st = st ? tqm::surfaceMeshFromPolyData(triangles, mesh) : st;
     tqm::FeatureInput input;
     tqm::FeatureSet features;

@@ -153,11 +153,12 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   output->Initialize();
   vtkSmartPointer<vtkPolyData> surface; // polygons and strips split into triangles
-  vtkIdType split;
+  tqm::TriangulatedCells surfaceCells;
   tqm::SurfaceMesh mesh;
   tqm::FeatureInput input;
   tqm::FeatureSet features;
-  tqm::Status st = tqm::triangulatedSurface(vtkPolyData::GetData(inputVector[1]), surface, split);
+  tqm::Status st =
+    tqm::triangulatedSurface(vtkPolyData::GetData(inputVector[1]), surface, surfaceCells);
   st = st ? tqm::meshAndFeaturesFromPolyData(surface, featureData, this->SnapTolerance, mesh, input)
           : st;
   st = st ? tqm::buildFeatureSet(mesh, input, features) : st;

@@ -37,10 +37,10 @@ int vtkSurfaceFeaturesAlgorithm::RequestData(vtkInformation*,
   clearOutputs();
   // Polygons and strips split first: the stages, and their outputs, are the triangles'.
   vtkSmartPointer<vtkPolyData> surface;
-  vtkIdType split;
+  tqm::TriangulatedCells cells;
   tqm::SurfaceMesh mesh;
   tqm::FeatureInput features;
-  tqm::Status st = tqm::triangulatedSurface(input, surface, split);
+  tqm::Status st = tqm::triangulatedSurface(input, surface, cells);
   st = st
     ? tqm::meshAndFeaturesFromPolyData(surface, featureData, this->SnapTolerance, mesh, features)
     : st;
@@ -48,6 +48,11 @@ int vtkSurfaceFeaturesAlgorithm::RequestData(vtkInformation*,
   {
     vtkErrorMacro(<< st.message());
     return 0;
+  }
+  if (cells.Dropped > 0)
+  {
+    vtkWarningMacro(<< "left out " << cells.Dropped
+                    << " polygons of the input with fewer than three distinct corners (no area)");
   }
   if (!this->ExecuteStage(std::move(mesh), features, surface, output))
   {

@@ -259,6 +259,37 @@ TEST(tqmesh, RejectsCoincidentVertices)
   expectFailure("{\"sites\": [0, 4]}", "vertices 1 and 3 are at the same position (1, 0, 0)", torn);
 }
 
+TEST(tqmesh, LeavesOutPolygonsWithoutArea)
+{
+  // A triangle written with a corner twice in a row, (a, b, b, c), is the triangle (a, b, c); one
+  // using a point twice, (a, a, b), has no area (what welding a sliver's points leaves) and is left
+  // out, with a line saying so: the same surface as without them.
+  constexpr int n = 4;
+  std::vector<int> corners;
+  std::string text = cubeOBJ(n, true, corners);
+  const size_t first = text.find("\nf ") + 1, end = text.find('\n', first);
+  std::istringstream face(text.substr(first + 2, end - first - 2));
+  std::string a, b, c;
+  face >> a >> b >> c;
+  text.replace(first, end - first, "f " + a + " " + b + " " + b + " " + c);
+  text += "f " + a + " " + a + " " + b + "\n";
+  const std::string mesh = writeFile("cube-repeats.obj", text);
+  const std::string stats = scratchFile("cube.json");
+  const CommandResult run =
+    runTqmesh(mesh + " -f " + writeFile("cube-corners.json", "{\"sites\": " + list(corners) + "}") +
+      " -o " + scratchFile("cube.vtp") + " --stage harmonic --stats " + stats);
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  EXPECT_NE(run.Err.find("split 1 polygons"), std::string::npos) << run.Err;
+  EXPECT_NE(run.Err.find("left out 1 polygons of the input with fewer than three distinct corners"),
+    std::string::npos)
+    << run.Err;
+  std::ifstream in(stats);
+  Json::Value report;
+  in >> report;
+  EXPECT_EQ(report["input"]["triangles"].asInt(), 2 * 6 * n * n);
+  EXPECT_EQ(report["input"]["eulerCharacteristic"].asInt(), 2);
+}
+
 TEST(tqmesh, SplitsPolygonsIntoTriangles)
 {
   // A mesh of quads (as many OBJ files are) is split into triangles, its points kept, so the

@@ -440,15 +440,20 @@ int main(int argc, char* argv[])
   {
     return fail(error);
   }
-  vtkIdType splitCells;
-  if (const tqm::Status st = tqm::triangulatedSurface(mesh, mesh, splitCells); !st)
+  tqm::TriangulatedCells cells;
+  if (const tqm::Status st = tqm::triangulatedSurface(mesh, mesh, cells); !st)
   {
     return fail(options.Input + ": " + st.message());
   }
-  if (splitCells > 0)
+  if (cells.Split > 0)
   {
-    std::cerr << "tqmesh: split " << splitCells
+    std::cerr << "tqmesh: split " << cells.Split
               << " polygons of more than three corners (or strips) of the input into triangles\n";
+  }
+  if (cells.Dropped > 0)
+  {
+    std::cerr << "tqmesh: left out " << cells.Dropped
+              << " polygons of the input with fewer than three distinct corners (no area)\n";
   }
   vtkSmartPointer<vtkPolyData> features = tqmesh::readFeatures(options.Features, mesh, error);
   if (!features)
