@@ -11,7 +11,8 @@
  *
  * Input 0: a surface mesh (vtkPolyData of triangles; polygons and triangle strips are split into
  * triangles first, by tqm::triangulatedSurface, and the output is those triangles; every point
- * used; edge-manifold).
+ * used; manifold: every edge in one or two triangles, every point's triangles one fan, no two
+ * points at one position; a polygon with no area, its corners repeated, is left out).
  * Input 1: the features as vtkPolyData: each point of a vertex cell is a site, each line or
  * polyline cell a curve. A point with a non-negative "MeshVertexId" point-data value names that
  * mesh vertex; other points are snapped to the nearest corner of the closest triangle and must lie

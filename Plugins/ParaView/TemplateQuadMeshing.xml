@@ -93,7 +93,10 @@
         </DataTypeDomain>
         <Documentation>
           The surface: triangles, or polygons and triangle strips, which are split into triangles
-          first (the outputs are on those); edge-manifold, consistently oriented, every point used.
+          first (the outputs are on those; a polygon left with no area by corners repeated in a row
+          is left out, with a warning); a manifold (every edge in one or two triangles, every
+          point's triangles one fan, no two points at one position), consistently oriented, every
+          point used.
         </Documentation>
       </InputProperty>
       <InputProperty name="Features" port_index="1" command="SetInputConnection">
