@@ -69,56 +69,59 @@ std::string SurfaceMesh::describeMisorientation() const
 
 Status SurfaceMesh::checkManifoldVertices() const
 {
-  // Per vertex, its triangles joined across its edges (each edge has at most two): one fan when
-  // that joins them all. A union-find over the triangles of one vertex at a time.
-  std::vector<int> faces, parent;
+  // A vertex's triangles, walked around it from one triangle to the next across its edges (each
+  // edge has at most two), form one fan when the walk meets them all: the triangles at v are half
+  // the edge-triangle incidences of its edges, each triangle having two edges at v.
+  const auto otherEdgeAt = [this](int v, int f, int e)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int g = this->FaceEdgeList[f][c];
+      if (g != e && (this->Edges[g][0] == v || this->Edges[g][1] == v))
+      {
+        return g;
+      }
+    }
+    return -1;
+  };
   for (int v = 0; v < this->vertexCount(); ++v)
   {
-    faces.clear();
-    for (int k = 0; k < this->neighborsEnd(v) - this->neighborsBegin(v); ++k)
+    const int degree = static_cast<int>(this->neighborsEnd(v) - this->neighborsBegin(v));
+    int incidences = 0;
+    for (int k = 0; k < degree; ++k)
     {
-      for (int f : this->EdgeFaceList[this->neighborEdge(v, k)])
+      incidences += this->EdgeFaceList[this->neighborEdge(v, k)][1] >= 0 ? 2 : 1;
+    }
+    const int start = this->neighborEdge(v, 0);
+    int walked = 0;
+    // Both ways from the first edge: the second way only when the first met a boundary edge.
+    for (int side = 0; side < 2; ++side)
+    {
+      int e = start, f = this->EdgeFaceList[start][side];
+      bool closed = false;
+      while (f >= 0)
       {
-        if (f >= 0)
+        ++walked;
+        e = otherEdgeAt(v, f, e);
+        const auto& pair = this->EdgeFaceList[e];
+        f = pair[0] == f ? pair[1] : pair[0];
+        if (e == start)
         {
-          faces.push_back(f);
+          closed = true; // back at the first edge: the fan closes
+          break;
         }
       }
-    }
-    std::sort(faces.begin(), faces.end());
-    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
-    parent.resize(faces.size());
-    std::iota(parent.begin(), parent.end(), 0);
-    const auto root = [&](int i)
-    {
-      while (parent[i] != i)
+      if (closed)
       {
-        i = parent[i] = parent[parent[i]];
-      }
-      return i;
-    };
-    const auto position = [&](int f)
-    { return static_cast<int>(std::lower_bound(faces.begin(), faces.end(), f) - faces.begin()); };
-    int fans = static_cast<int>(faces.size());
-    for (int k = 0; k < this->neighborsEnd(v) - this->neighborsBegin(v); ++k)
-    {
-      const std::array<int, 2>& pair = this->EdgeFaceList[this->neighborEdge(v, k)];
-      if (pair[1] >= 0)
-      {
-        const int a = root(position(pair[0])), b = root(position(pair[1]));
-        if (a != b)
-        {
-          parent[a] = b;
-          --fans;
-        }
+        break;
       }
     }
-    if (fans > 1)
+    if (2 * walked < incidences)
     {
       std::ostringstream msg;
-      msg << "vertex " << v << " is not manifold: its " << faces.size() << " triangles form "
-          << fans << " fans that meet only there (sheets of surface touching at a point); give "
-          << "each fan a vertex of its own";
+      msg << "vertex " << v << " is not manifold: its " << incidences / 2
+          << " triangles form more than one fan, meeting only there (sheets of surface touching at "
+             "a point); give each fan a vertex of its own";
       return Status::Error(msg.str());
     }
   }

@@ -85,8 +85,8 @@ TEST(SurfaceMesh, FindsVerticesWhereSheetsTouch)
   ASSERT_TRUE(SurfaceMesh::build(two.V, two.F, mesh).ok()); // every edge has one or two faces
   const Status st = mesh.checkManifoldVertices();
   ASSERT_FALSE(st.ok());
-  EXPECT_NE(
-    st.message().find("vertex 0 is not manifold: its 4 triangles form 2 fans"), std::string::npos)
+  EXPECT_NE(st.message().find("vertex 0 is not manifold: its 4 triangles form more than one fan"),
+    std::string::npos)
     << st.message();
   // A closed surface, and an open one whose boundary vertices have half-disks, pass.
   EXPECT_TRUE(test::buildMesh(test::icosphere(2)).checkManifoldVertices().ok());

@@ -204,7 +204,7 @@ TEST(tqmesh, RejectsNonManifoldMeshes)
     "OFF\n7 8 0\n0 0 0\n1 0 0\n0 1 0\n0.3 0.3 1\n-1 0 0\n0 -1 0\n-0.3 -0.3 -1\n"
     "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 2 0 3\n3 0 5 4\n3 0 4 6\n3 4 5 6\n3 5 0 6\n");
   expectFailure("{\"sites\": [1, 2, 3, 4, 5, 6]}",
-    "vertex 0 is not manifold: its 6 triangles form 2 fans",
+    "vertex 0 is not manifold: its 6 triangles form more than one fan",
     bowTie);
 }
 
