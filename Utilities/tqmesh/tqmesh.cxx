@@ -616,16 +616,17 @@ int main(int argc, char* argv[])
     stats.addStageTime("quality", clock.lap());
   }
 
-  // Everything is written under temporary names first and renamed at the end: all or nothing.
+  // Everything is written under temporary names first and renamed at the end: all or nothing (a
+  // failure names the user's file, not the temporary one).
   tqmesh::StagedOutputs outputs;
   if (!tqmesh::writeMesh(result, outputs.stage(options.Output), error))
   {
-    return fail(error);
+    return fail("cannot write " + options.Output);
   }
   if (!options.Patches.empty() &&
     !tqmesh::writeMesh(base->GetPatchLayout(), outputs.stage(options.Patches), error))
   {
-    return fail(error);
+    return fail("cannot write " + options.Patches);
   }
   stats.addStageTime("write", clock.lap());
   if (!options.Screenshot.empty())
@@ -636,14 +637,14 @@ int main(int argc, char* argv[])
                                  : tqmesh::renderCellDecomposition(result, 1000, 750));
     if (!tqmesh::writePNG(window, outputs.stage(options.Screenshot), error))
     {
-      return fail(error);
+      return fail("cannot write " + options.Screenshot);
     }
     stats.addStageTime("screenshot", clock.lap());
   }
   if (!options.Stats.empty() &&
     !tqmesh::writeText(stats.toJSON(), outputs.stage(options.Stats), error))
   {
-    return fail(error);
+    return fail("cannot write " + options.Stats);
   }
   if (!outputs.commit(error))
   {
