@@ -64,6 +64,7 @@ Status triangulatedSurface(vtkPolyData* input,
     polygon->GetCurrentCell(n, ids);
     if (n < 3)
     {
+      cells = TriangulatedCells(); // nothing changed: surfaceMeshFromPolyData names this cell
       return Status();
     }
     distinctCorners(n, ids, corners);
