@@ -44,6 +44,13 @@ void distinctCorners(vtkIdType n, const vtkIdType* ids, std::vector<vtkIdType>& 
 }
 } // namespace
 
+std::string TriangulatedCells::droppedNote() const
+{
+  return this->Dropped > 0 ? "left out " + std::to_string(this->Dropped) +
+      " polygons of the input with fewer than three distinct corners (no area)"
+                           : std::string();
+}
+
 Status triangulatedSurface(vtkPolyData* input,
   vtkSmartPointer<vtkPolyData>& surface,
   TriangulatedCells& cells)

@@ -11,6 +11,7 @@
 #include <vtkSmartPointer.h>
 
 #include <array>
+#include <string>
 #include <vector>
 
 class vtkCellArray;
@@ -25,6 +26,9 @@ struct TriangulatedCells
 {
   vtkIdType Split = 0;   ///< polygons of more than three corners, and strips, split into triangles
   vtkIdType Dropped = 0; ///< polygons left out: fewer than three distinct corners, so no area
+
+  /// The line saying what was left out (for a warning or the tool's output); empty when nothing.
+  std::string droppedNote() const;
 };
 
 /// The surface as triangles: `input` itself when it has no strip, no polygon of more than three

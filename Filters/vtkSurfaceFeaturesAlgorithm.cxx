@@ -51,8 +51,7 @@ int vtkSurfaceFeaturesAlgorithm::RequestData(vtkInformation*,
   }
   if (cells.Dropped > 0)
   {
-    vtkWarningMacro(<< "left out " << cells.Dropped
-                    << " polygons of the input with fewer than three distinct corners (no area)");
+    vtkWarningMacro(<< cells.droppedNote());
   }
   if (!this->ExecuteStage(std::move(mesh), features, surface, output))
   {

@@ -111,6 +111,27 @@ bool writeVTP(vtkPolyData* mesh, const std::string& path)
     });
 }
 
+/// Whether `path`'s extension is one of `extensions` (lower-case, no dot; empty: any); else `error`
+/// says which there are.
+bool knownFormat(const std::string& path,
+  const std::vector<std::string>& extensions,
+  std::string& error)
+{
+  const std::string ext = extensionOf(path);
+  if (extensions.empty() ||
+    std::find(extensions.begin(), extensions.end(), ext) != extensions.end())
+  {
+    return true;
+  }
+  std::string list;
+  for (size_t k = 0; k < extensions.size(); ++k)
+  {
+    list += (k == 0 ? "." : (k + 1 == extensions.size() ? " or ." : ", .")) + extensions[k];
+  }
+  error = path + ": unknown output format '." + ext + "' (use " + list + ")";
+  return false;
+}
+
 /// "out.ply" -> "out.partial-PID.ply": beside the target, same extension (some writers,
 /// vtkPLYWriter among them, append their own extension otherwise).
 std::string temporaryNameFor(const std::string& path)
@@ -387,7 +408,8 @@ bool writeMesh(vtkPolyData* mesh, const std::string& path, std::string& error)
   }
   if (writer == writers.end())
   {
-    return checkOutputPath(path, meshExtensions(), error); // says which formats there are
+    knownFormat(path, meshExtensions(), error);
+    return false;
   }
   if (!writer->second(mesh, path) || !fileExists(path))
   {
@@ -408,16 +430,8 @@ bool checkOutputPath(const std::string& path,
   const std::vector<std::string>& extensions,
   std::string& error)
 {
-  const std::string ext = extensionOf(path);
-  if (!extensions.empty() &&
-    std::find(extensions.begin(), extensions.end(), ext) == extensions.end())
+  if (!knownFormat(path, extensions, error))
   {
-    std::string list;
-    for (size_t k = 0; k < extensions.size(); ++k)
-    {
-      list += (k == 0 ? "." : (k + 1 == extensions.size() ? " or ." : ", .")) + extensions[k];
-    }
-    error = path + ": unknown output format '." + ext + "' (use " + list + ")";
     return false;
   }
   const std::string probe = temporaryNameFor(path);

@@ -452,8 +452,7 @@ int main(int argc, char* argv[])
   }
   if (cells.Dropped > 0)
   {
-    std::cerr << "tqmesh: left out " << cells.Dropped
-              << " polygons of the input with fewer than three distinct corners (no area)\n";
+    std::cerr << "tqmesh: " << cells.droppedNote() << "\n";
   }
   vtkSmartPointer<vtkPolyData> features = tqmesh::readFeatures(options.Features, mesh, error);
   if (!features)
