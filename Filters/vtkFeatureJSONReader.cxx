@@ -135,8 +135,18 @@ int vtkFeatureJSONReader::RequestData(vtkInformation*,
   }
   if (!parsed)
   {
-    std::string firstLine = parseErrors.substr(0, parseErrors.find('\n'));
-    vtkErrorMacro(<< this->FileName << ": not valid JSON: " << firstLine);
+    // jsoncpp says "* Line 1, Column 20\n  Syntax error: ...\n": the place and its reason.
+    std::istringstream lines(parseErrors);
+    std::string line, reason;
+    for (int k = 0; k < 2 && std::getline(lines, line); ++k)
+    {
+      const size_t start = line.find_first_not_of("* ");
+      if (start != std::string::npos)
+      {
+        reason += (reason.empty() ? "" : ": ") + line.substr(start);
+      }
+    }
+    vtkErrorMacro(<< this->FileName << ": not valid JSON: " << reason);
     return 0;
   }
   if (!root.isObject())

@@ -234,7 +234,11 @@ TEST(tqmesh, ChecksItsOutputsBeforeTheWork)
       "unknown output format '.xyz' (use .vtp, .vtk, .obj, .ply, .stl or .off)" },
     { good + " --patches " + scratchFile("p.txt"), "p.txt: unknown output format '.txt'" },
     { good + " --stats " + missing, "cannot write " + missing },
+    { scratchFile("folder.vtp"),
+      "cannot write " + scratchFile("folder.vtp") + " (it is a folder)" },
+    { scratchFile("q"), "no extension to choose the output format by (use .vtp," },
   };
+  std::filesystem::create_directories(scratchFile("folder.vtp"));
   for (const auto& [arguments, fragment] : cases)
   {
     std::remove(good.c_str());
@@ -248,6 +252,70 @@ TEST(tqmesh, ChecksItsOutputsBeforeTheWork)
   {
     EXPECT_EQ(entry.path().filename().string().find(".partial-"), std::string::npos)
       << entry.path();
+  }
+}
+
+TEST(tqmesh, NamesNoFileTwice)
+{
+  // Two outputs of one name would share a temporary file; an output over the input would replace
+  // what the run read. Both are command-line errors (exit code 2), found before any work.
+  const std::string input = scratchFile("named-twice.vtp");
+  std::filesystem::copy_file(
+    dataFile("Models/hexnut.vtp"), input, std::filesystem::copy_options::overwrite_existing);
+  const std::string before = slurp(input);
+  const std::string run = input + " -f " + dataFile("Models/hexnut-features.json");
+  const std::string out = scratchFile("twice.vtp");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+    { " -o " + out + " --patches " + scratchFile(".") + "/twice.vtp",
+      "named by both -o and --patches" },
+    { " -o " + input, "named by both the input and -o" },
+    { " -o " + out + " --stats " + dataFile("Models/hexnut-features.json"),
+      "named by both -f and --stats" },
+  };
+  for (const auto& [arguments, fragment] : cases)
+  {
+    std::remove(out.c_str());
+    const CommandResult result = runTqmesh(run + arguments);
+    EXPECT_EQ(result.ExitCode, 2) << arguments;
+    EXPECT_NE(result.Err.find(fragment), std::string::npos) << result.Err;
+    EXPECT_FALSE(exists(out));
+  }
+  EXPECT_EQ(slurp(input), before);
+}
+
+TEST(MeshIO, StagedOutputsReplaceAllOrNone)
+{
+  // A rename that fails half-way (here: the second staged file went missing) puts back the files
+  // the first ones replaced and leaves neither new file.
+  const std::string first = scratchFile("staged-first.json"),
+                    second = scratchFile("staged-second.json");
+  std::string error;
+  ASSERT_TRUE(tqmesh::writeText("old first", first, error)) << error;
+  std::remove(second.c_str());
+  {
+    tqmesh::StagedOutputs outputs;
+    ASSERT_TRUE(tqmesh::writeText("new first", outputs.stage(first), error)) << error;
+    const std::string lost = outputs.stage(second);
+    ASSERT_TRUE(tqmesh::writeText("new second", lost, error)) << error;
+    std::remove(lost.c_str());
+    EXPECT_FALSE(outputs.commit(error));
+    EXPECT_NE(error.find("cannot write " + second), std::string::npos) << error;
+  }
+  EXPECT_EQ(slurp(first), "old first");
+  EXPECT_FALSE(exists(second));
+  {
+    tqmesh::StagedOutputs outputs;
+    ASSERT_TRUE(tqmesh::writeText("new first", outputs.stage(first), error)) << error;
+    ASSERT_TRUE(tqmesh::writeText("new second", outputs.stage(second), error)) << error;
+    EXPECT_TRUE(outputs.commit(error)) << error;
+  }
+  EXPECT_EQ(slurp(first), "new first");
+  EXPECT_EQ(slurp(second), "new second");
+  for (const auto& entry : std::filesystem::directory_iterator(scratchFile("")))
+  {
+    const std::string name = entry.path().filename().string();
+    EXPECT_EQ(name.find(".previous-"), std::string::npos) << name;
+    EXPECT_EQ(name.find(".partial-"), std::string::npos) << name;
   }
 }
 

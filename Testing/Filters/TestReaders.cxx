@@ -87,6 +87,10 @@ TEST(vtkFeatureJSONReader, ReadsIdsAndPositions)
 
 TEST(vtkFeatureJSONReader, NamesTheOffendingEntry)
 {
+  // Where and why, as jsoncpp says it.
+  EXPECT_NE(
+    featureError("{\"sites\": [1, 2,}").find("not valid JSON: Line 1, Column 17: Syntax error"),
+    std::string::npos);
   EXPECT_NE(featureError("{\"sites\": [1, 2").find("not valid JSON"), std::string::npos);
   EXPECT_NE(featureError(R"({"site": [1]})").find("unknown key \"site\""), std::string::npos);
   EXPECT_NE(featureError(R"({"sites": 3})").find("must be arrays"), std::string::npos);

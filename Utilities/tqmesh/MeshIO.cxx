@@ -47,6 +47,12 @@ bool fileExists(const std::string& path)
   return ::stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode);
 }
 
+bool isFolder(const std::string& path)
+{
+  struct stat info;
+  return ::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode);
+}
+
 bool writeOFF(vtkPolyData* mesh, const std::string& path)
 {
   std::ofstream out(path);
@@ -128,7 +134,10 @@ bool knownFormat(const std::string& path,
   {
     list += (k == 0 ? "." : (k + 1 == extensions.size() ? " or ." : ", .")) + extensions[k];
   }
-  error = path + ": unknown output format '." + ext + "' (use " + list + ")";
+  error = path +
+    (ext.empty() ? ": no extension to choose the output format by"
+                 : ": unknown output format '." + ext + "'") +
+    " (use " + list + ")";
   return false;
 }
 
@@ -434,6 +443,11 @@ bool checkOutputPath(const std::string& path,
   {
     return false;
   }
+  if (isFolder(path))
+  {
+    error = "cannot write " + path + " (it is a folder)";
+    return false;
+  }
   const std::string probe = temporaryNameFor(path);
   std::ofstream out(probe);
   const bool writable = static_cast<bool>(out);
@@ -478,16 +492,62 @@ std::string StagedOutputs::stage(const std::string& target)
 
 bool StagedOutputs::commit(std::string& error)
 {
-  for (const auto& [temporary, target] : this->Files)
+  for (const auto& file : this->Files)
   {
-    if (std::rename(temporary.c_str(), target.c_str()) != 0)
+    if (isFolder(file.second))
     {
-      error = "cannot write " + target;
+      error = "cannot write " + file.second + " (it is a folder)";
       return false;
     }
   }
-  this->Files.clear();
-  return true;
+  // All or nothing: a file already at a target is moved aside first, and should a later rename
+  // fail, the new files go and the old ones come back.
+  std::vector<std::pair<std::string, std::string>> movedAside; // (target, aside)
+  std::vector<std::string> placed;
+  for (const auto& [temporary, target] : this->Files)
+  {
+    const std::string aside = target + ".previous-" + std::to_string(::getpid());
+    const bool existed = fileExists(target);
+    if (existed && std::rename(target.c_str(), aside.c_str()) != 0)
+    {
+      error = "cannot write " + target + " (" + std::strerror(errno) + ")";
+      break;
+    }
+    if (existed)
+    {
+      movedAside.emplace_back(target, aside);
+    }
+    if (std::rename(temporary.c_str(), target.c_str()) != 0)
+    {
+      error = "cannot write " + target + " (" + std::strerror(errno) + ")";
+      break;
+    }
+    placed.push_back(target);
+  }
+  const bool complete = placed.size() == this->Files.size();
+  if (!complete)
+  {
+    for (const std::string& target : placed)
+    {
+      std::remove(target.c_str());
+    }
+  }
+  for (const auto& [target, aside] : movedAside)
+  {
+    if (complete)
+    {
+      std::remove(aside.c_str());
+    }
+    else
+    {
+      std::rename(aside.c_str(), target.c_str());
+    }
+  }
+  if (complete)
+  {
+    this->Files.clear();
+  }
+  return complete;
 }
 
 } // namespace tqmesh

@@ -49,8 +49,8 @@ bool checkOutputPath(const std::string& path,
 const std::vector<std::string>& meshExtensions();
 
 /// Output files written under temporary names beside their targets ("out.partial-PID.vtp") and
-/// renamed into place together by commit(); whatever is not committed is removed when the object
-/// goes away, so a run that fails half-way leaves no output behind.
+/// renamed into place together by commit(), all or none; whatever is not committed is removed when
+/// the object goes away, so a run that fails half-way leaves no output behind and replaces no file.
 class StagedOutputs
 {
 public:
@@ -61,7 +61,8 @@ public:
 
   /// The temporary name to write `target` to (same extension, so writers pick the same format).
   std::string stage(const std::string& target);
-  /// Renames every staged file into place.
+  /// Renames every staged file into place; fails without a change when a target is a folder, and
+  /// should a rename fail, puts back the files the earlier ones replaced (moved aside meanwhile).
   bool commit(std::string& error);
 
 private:

@@ -1,12 +1,12 @@
 // tqmesh: the command-line front end of TemplateQuadMeshing.
 //
-//   tqmesh INPUT -f FEATURES -o OUTPUT [--stage harmonic|base] [--stats STATS.json] [--screenshot
-//   PNG]
+//   tqmesh INPUT -f FEATURES -o OUTPUT [--stage harmonic|base|quads|smooth] [--stats STATS.json]
+//   [--screenshot PNG] [options: see the usage text below]
 //
 // Reads the mesh and the features, runs the stages up to --stage, writes the result by extension,
 // and optionally a JSON report and an offscreen picture. Errors are one line on stderr and exit
-// code 1; output files are written under temporary names and renamed, so a failure leaves none
-// behind.
+// code 1 (2 for a wrong command line); output files are written under temporary names and renamed
+// together at the end, so a failure leaves none behind and replaces no file.
 #include "CoarseToFineFallback.h"
 #include "MeshIO.h"
 #include "PolyDataAdapters.h"
@@ -36,6 +36,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -60,8 +61,9 @@ const char* const usage =
   "\n"
   "  INPUT               surface mesh: .obj .ply .stl .vtp .vtk .off, or any of them .gz\n"
   "                      (polygons of more than three corners are split into triangles)\n"
-  "  -f FEATURES         feature file: .json ({\"sites\": [...], \"curves\": [[...], ...]}) or "
-  ".vtp\n"
+  "  -f FEATURES         feature file: .json ({\"sites\": [...], \"curves\": [[...], ...]}), or\n"
+  "                      a polydata whose vertex cells are sites and polylines curves (.vtp or\n"
+  "                      any INPUT format)\n"
   "  -o OUTPUT           result, format by extension: .vtp (all arrays) .vtk .obj .ply .stl .off\n"
   "  --stage NAME        last stage to run: harmonic (the cell decomposition), base (the\n"
   "                      base triangulation T; .obj .ply .stl .off get its triangles) or quads\n"
@@ -169,6 +171,41 @@ void useThreads(int threads)
   }
 #endif
   vtkSMPTools::Initialize(threads);
+}
+
+/// No output is named twice (both would get one temporary file) or over an input (it would replace
+/// what the run read). The input and the features may be one file.
+bool distinctFiles(const Options& options, std::string& error)
+{
+  const std::pair<const char*, const std::string*> files[] = { { "the input", &options.Input },
+    { "-f", &options.Features },
+    { "-o", &options.Output },
+    { "--patches", &options.Patches },
+    { "--screenshot", &options.Screenshot },
+    { "--stats", &options.Stats } };
+  constexpr size_t inputs = 2;
+  std::map<std::filesystem::path, const char*> named;
+  for (size_t k = 0; k < std::size(files); ++k)
+  {
+    const auto& [option, name] = files[k];
+    if (name->empty())
+    {
+      continue;
+    }
+    std::error_code ignored; // a path that cannot be resolved is compared as written
+    std::filesystem::path path = std::filesystem::weakly_canonical(*name, ignored);
+    if (path.empty())
+    {
+      path = std::filesystem::path(*name).lexically_normal();
+    }
+    const auto [at, added] = named.emplace(path, option);
+    if (!added && k >= inputs)
+    {
+      error = *name + " is named by both " + at->second + " and " + option;
+      return false;
+    }
+  }
+  return true;
 }
 
 bool parseArguments(int argc, char* argv[], Options& options, std::string& error)
@@ -336,7 +373,16 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     error = "--harmonic-fields needs --stage harmonic (later stages output other meshes)";
     return false;
   }
-  return true;
+  // A given resolution the split does not divide fails now rather than after stage 2.
+  int coarse = 0;
+  if (const tqm::Status st =
+        tqm::coarseTemplateResolution(options.Resolution, options.CoarseToFineSplit, coarse);
+      options.Stage == "smooth" && options.Resolution > 0 && options.CoarseToFineSplit > 0 && !st)
+  {
+    error = st.message();
+    return false;
+  }
+  return distinctFiles(options, error);
 }
 
 /// Prints VTK's warnings as one line each. Errors are caught where they arise
