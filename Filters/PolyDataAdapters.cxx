@@ -392,6 +392,19 @@ Status meshAndFeaturesFromPolyData(vtkPolyData* surface,
   return Status();
 }
 
+Status checkValueCount(vtkDataArray* array,
+  vtkIdType count,
+  const std::string& what,
+  const char* elements)
+{
+  if (array->GetNumberOfTuples() == count)
+  {
+    return Status();
+  }
+  return Status::Error(what + " has " + std::to_string(array->GetNumberOfTuples()) +
+    " values for " + std::to_string(count) + " " + elements);
+}
+
 Status quadMeshFromPolyData(vtkPolyData* polyData,
   std::vector<Eigen::Vector3d>& points,
   std::vector<std::array<int, 4>>& quads)

@@ -87,6 +87,14 @@ Status meshAndFeaturesFromPolyData(vtkPolyData* surface,
   SurfaceMesh& mesh,
   FeatureInput& input);
 
+/// Fails unless `array` (named in the message as `what`, e.g. "input 0's point data FeatureCurve")
+/// has a value for each of `count` elements (`elements`: "points", "cells"): arrays a user built
+/// by hand are read by element id.
+Status checkValueCount(vtkDataArray* array,
+  vtkIdType count,
+  const std::string& what,
+  const char* elements);
+
 /// The points and quads of a quad mesh; fails naming the first cell that is not a quad.
 Status quadMeshFromPolyData(vtkPolyData* polyData,
   std::vector<Eigen::Vector3d>& points,

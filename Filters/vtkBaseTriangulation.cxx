@@ -192,12 +192,7 @@ int vtkBaseTriangulation::ExecuteStage(tqm::SurfaceMesh mesh,
     tqm::addDecompositionFieldData(
       output->GetFieldData(), result.First.Topology, result.First.Features, "Initial");
   }
-  if (!result.First.DegenerateFaces.empty())
-  {
-    vtkWarningMacro(<< result.First.DegenerateFaces.size()
-                    << " zero-area triangles (first: triangle " << result.First.DegenerateFaces[0]
-                    << ") were left out of the Laplacian");
-  }
+  this->WarnOfDegenerateFaces(result.First.DegenerateFaces);
   this->InitialLaplacianSeconds = result.First.LaplacianSeconds;
   this->InitialFactorizationSeconds = result.First.FactorSeconds;
   this->InitialSolveSeconds = result.First.SolveSeconds;
@@ -219,4 +214,11 @@ void vtkBaseTriangulation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FlipAngle: " << this->FlipAngle << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "Flips: " << this->Flips << "\n";
+  os << indent << "InitialLaplacianSeconds: " << this->InitialLaplacianSeconds << "\n";
+  os << indent << "InitialFactorizationSeconds: " << this->InitialFactorizationSeconds << "\n";
+  os << indent << "InitialSolveSeconds: " << this->InitialSolveSeconds << "\n";
+  os << indent << "HarmonicSeconds: " << this->HarmonicSeconds << "\n";
+  os << indent << "TriangulationSeconds: " << this->TriangulationSeconds << "\n";
+  os << indent << "InsertionSeconds: " << this->InsertionSeconds << "\n";
+  os << indent << "LayoutSeconds: " << this->LayoutSeconds << "\n";
 }

@@ -114,6 +114,7 @@ int vtkFeatureJSONReader::RequestData(vtkInformation*,
   vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  output->Initialize(); // filled only at the end: a failure leaves it empty
   vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0]);
   std::ifstream file(this->FileName);
   if (!file)

@@ -75,6 +75,9 @@ int vtkHarmonicCellDecomposition::ExecuteStage(tqm::SurfaceMesh mesh,
   vtkPolyData* input,
   vtkPolyData* output)
 {
+  this->LaplacianSeconds = 0.0; // a failed run reports none
+  this->FactorizationSeconds = 0.0;
+  this->SolveSeconds = 0.0;
   if (!mesh.orientedConsistently())
   {
     vtkWarningMacro(<< "the input mesh is not consistently oriented ("
@@ -109,11 +112,7 @@ int vtkHarmonicCellDecomposition::ExecuteStage(tqm::SurfaceMesh mesh,
     vtkErrorMacro(<< "harmonic decomposition failed: " << st.message());
     return 0;
   }
-  if (!result.DegenerateFaces.empty())
-  {
-    vtkWarningMacro(<< result.DegenerateFaces.size() << " zero-area triangles (first: triangle "
-                    << result.DegenerateFaces[0] << ") were left out of the Laplacian");
-  }
+  this->WarnOfDegenerateFaces(result.DegenerateFaces);
 
   // Analyse the decomposition and attach everything.
   tqm::DecompositionTopology topology;
@@ -132,4 +131,7 @@ void vtkHarmonicCellDecomposition::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ComputeHarmonicFields: " << (this->ComputeHarmonicFields ? "On" : "Off") << "\n";
   os << indent << "BlockSize: " << this->BlockSize << "\n";
+  os << indent << "LaplacianSeconds: " << this->LaplacianSeconds << "\n";
+  os << indent << "FactorizationSeconds: " << this->FactorizationSeconds << "\n";
+  os << indent << "SolveSeconds: " << this->SolveSeconds << "\n";
 }

@@ -15,6 +15,7 @@ int vtkMeshTextReader::RequestData(vtkInformation*,
   vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  output->Initialize(); // a failure leaves an empty output, never the last file's mesh
   std::ifstream file(this->FileName);
   if (!file)
   {
@@ -23,7 +24,7 @@ int vtkMeshTextReader::RequestData(vtkInformation*,
   }
   if (!this->ReadMesh(file, output))
   {
-    output->Initialize();
+    output->Initialize(); // what ReadMesh had set before it failed
     return 0;
   }
   return 1;

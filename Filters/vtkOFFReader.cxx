@@ -79,12 +79,10 @@ bool vtkOFFReader::ReadMesh(std::istream& file, vtkPolyData* output)
     vtkErrorMacro(<< this->FileName << ": not an OFF file (no OFF header)");
     return false;
   }
-  // Variants: C (colour, 4 values), N (normal, 3 values), ST (texture, 2 values) add values per
-  // vertex.
+  // Variants (C colour, N normal, ST texture) add values after a vertex's coordinates: 3 or 4 for a
+  // colour, so the rest of such a vertex's line is dropped rather than counted.
   const std::string prefix = header.substr(0, header.size() - 3);
-  const int extra = (prefix.find("ST") != std::string::npos ? 2 : 0) +
-    (prefix.find('C') != std::string::npos ? 4 : 0) +
-    (prefix.find('N') != std::string::npos ? 3 : 0);
+  const bool extras = prefix.find_first_of("CNS") != std::string::npos;
   long long nv = 0, nf = 0, ne = 0;
   if (!tokens.next(nv) || !tokens.next(nf) || !tokens.next(ne) || nv < 0 || nf < 0)
   {
@@ -103,10 +101,9 @@ bool vtkOFFReader::ReadMesh(std::istream& file, vtkPolyData* output)
                     << ": bad coordinates of vertex " << i);
       return false;
     }
-    for (int k = 0; k < extra; ++k)
+    if (extras)
     {
-      double ignored;
-      tokens.next(ignored);
+      tokens.skipLine();
     }
     points->InsertNextPoint(p); // not preallocated: the header's counts are not trusted
   }
@@ -115,7 +112,7 @@ bool vtkOFFReader::ReadMesh(std::istream& file, vtkPolyData* output)
   for (long long f = 0; f < nf; ++f)
   {
     long long n = 0;
-    if (!tokens.next(n) || n < 3)
+    if (!tokens.next(n) || n < 3 || n > nv) // (more corners than vertices would repeat some)
     {
       vtkErrorMacro(<< this->FileName << ", line " << tokens.lineNumber()
                     << ": bad corner count of face " << f);

@@ -2,8 +2,9 @@
  * @class vtkOFFReader
  * @brief Reads Object File Format (.off) polygon meshes into vtkPolyData.
  *
- * Accepts the ASCII "OFF" header (optionally "COFF"/"NOFF" variants, whose extra per-vertex values
- * are skipped), '#' comments, and faces with any number of corners (written as polygons). Vertex
+ * Accepts the ASCII "OFF" header (optionally "COFF"/"NOFF"/"STOFF" variants, whose extra values
+ * after each vertex's coordinates, up to the end of its line, are skipped: colours of 3 or 4
+ * values alike), '#' comments, and faces of three or more corners (written as polygons). Vertex
  * colours and face colours are ignored. A malformed file gives an error naming the line and an
  * empty output.
  */

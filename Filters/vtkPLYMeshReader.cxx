@@ -215,7 +215,12 @@ bool vtkPLYMeshReader::ReadMesh(std::istream& file, vtkPolyData* output)
       }
       elements.push_back(e);
     }
-    else if (word == "property" && !elements.empty())
+    else if (word == "property" && elements.empty())
+    {
+      vtkErrorMacro(<< this->FileName << ": property line before any element: '" << line << "'");
+      return false;
+    }
+    else if (word == "property")
     {
       Property p;
       bool good = next();
@@ -348,10 +353,13 @@ bool vtkPLYMeshReader::ReadMesh(std::istream& file, vtkPolyData* output)
             return false;
           }
         }
-        if (corners.size() >= 3)
+        if (corners.size() < 3) // as the OFF reader: a face has three corners or more
         {
-          polys->InsertNextCell(static_cast<vtkIdType>(corners.size()), corners.data());
+          vtkErrorMacro(<< this->FileName << ": face " << i << " has " << corners.size()
+                        << " corners (a face needs three or more)");
+          return false;
         }
+        polys->InsertNextCell(static_cast<vtkIdType>(corners.size()), corners.data());
       }
     }
   }

@@ -36,7 +36,10 @@ vtkSmartPointer<vtkDataArray> quadMeasure(vtkPolyData* quads,
   quality->Update();
   vtkSmartPointer<vtkDataArray> values =
     vtkDataArray::SafeDownCast(quality->GetOutput()->GetCellData()->GetArray("Quality"));
-  values->SetName(name);
+  if (values)
+  {
+    values->SetName(name);
+  }
   return values;
 }
 } // namespace
@@ -80,17 +83,25 @@ int vtkQuadMeshQuality::RequestData(vtkInformation*,
   std::vector<int> pointCurve(points.size(), -1);
   const bool measuredAgainstSurface =
     surface && surface->GetNumberOfPolys() + surface->GetNumberOfStrips() > 0;
+  bool measuredAgainstFeatures = false;
   if (measuredAgainstSurface)
   {
-    tqm::TriangulatedCells cells;
-    tqm::Status st = tqm::triangulatedSurface(surface, triangles, cells);
+    tqm::TriangulatedCells surfaceCells;
+    tqm::Status st = tqm::triangulatedSurface(surface, triangles, surfaceCells);
     st = st ? tqm::surfaceMeshFromPolyData(triangles, mesh) : st;
     tqm::FeatureInput input;
     tqm::FeatureSet features;
     vtkDataArray* curve = quads->GetPointData()->GetArray("FeatureCurve");
-    if (st && featureData && curve)
+    measuredAgainstFeatures = featureData && curve;
+    if (st && measuredAgainstFeatures)
     {
-      st = tqm::featureInputFromPolyData(featureData, triangles, mesh, 0.01, input);
+      st = tqm::checkValueCount(curve,
+        static_cast<vtkIdType>(points.size()),
+        "input 0's point data FeatureCurve",
+        "points");
+      st = st
+        ? tqm::featureInputFromPolyData(featureData, triangles, mesh, this->SnapTolerance, input)
+        : st;
       st = st ? tqm::buildFeatureSet(mesh, input, features) : st;
       curves = st ? features.paths(mesh.positions()) : curves;
       for (size_t v = 0; st && v < points.size(); ++v)
@@ -116,7 +127,6 @@ int vtkQuadMeshQuality::RequestData(vtkInformation*,
     tqm::quadMeshStatistics(points, cells, none, pointCurve, curves, s);
   }
 
-  output->ShallowCopy(quads);
   vtkSmartPointer<vtkDataArray> jacobian =
     quadMeasure(quads, &vtkMeshQuality::SetQuadQualityMeasureToScaledJacobian, "ScaledJacobian");
   vtkSmartPointer<vtkDataArray> minAngle =
@@ -125,6 +135,12 @@ int vtkQuadMeshQuality::RequestData(vtkInformation*,
     quadMeasure(quads, &vtkMeshQuality::SetQuadQualityMeasureToMaxAngle, "MaxAngle");
   vtkSmartPointer<vtkDataArray> edgeRatio =
     quadMeasure(quads, &vtkMeshQuality::SetQuadQualityMeasureToEdgeRatio, "EdgeRatio");
+  if (!jacobian || !minAngle || !maxAngle || !edgeRatio)
+  {
+    vtkErrorMacro(<< "vtkMeshQuality gave no quad measures");
+    return 0;
+  }
+  output->ShallowCopy(quads);
   output->GetCellData()->AddArray(jacobian);
   output->GetCellData()->AddArray(minAngle);
   output->GetCellData()->AddArray(maxAngle);
@@ -178,8 +194,11 @@ int vtkQuadMeshQuality::RequestData(vtkInformation*,
   {
     const double diagonal = mesh.boundingBoxDiagonal();
     fd->AddArray(tqm::doubleValue("RelativeHausdorffDistance", s.HausdorffDistance / diagonal));
-    fd->AddArray(
-      tqm::doubleValue("RelativeFeatureAlignmentError", s.FeatureAlignmentError / diagonal));
+    if (measuredAgainstFeatures) // (without them a 0 would read as perfect alignment)
+    {
+      fd->AddArray(
+        tqm::doubleValue("RelativeFeatureAlignmentError", s.FeatureAlignmentError / diagonal));
+    }
   }
   return 1;
 }
@@ -187,4 +206,5 @@ int vtkQuadMeshQuality::RequestData(vtkInformation*,
 void vtkQuadMeshQuality::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "SnapTolerance: " << this->SnapTolerance << "\n";
 }

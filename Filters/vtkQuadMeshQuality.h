@@ -18,8 +18,8 @@
  * "P95CornerDeviation", "MaxCornerDeviation" (degrees from 90), "ExtraordinaryVertexCount"
  * (interior valence other than 4), "IrregularBoundaryVertexCount" (boundary valence other than 3),
  * "ValenceHistogram" (tuples of valence and count), and with the surface
- * "RelativeHausdorffDistance" and "RelativeFeatureAlignmentError" (fractions of the surface's
- * bounding-box diagonal).
+ * "RelativeHausdorffDistance", and with the features too "RelativeFeatureAlignmentError"
+ * (fractions of the surface's bounding-box diagonal).
  */
 #ifndef vtkQuadMeshQuality_h
 #define vtkQuadMeshQuality_h
@@ -37,12 +37,24 @@ public:
   void SetSurfaceData(vtkDataObject* surface) { this->SetInputData(1, surface); }
   void SetFeaturesData(vtkDataObject* features) { this->SetInputData(2, features); }
 
+  ///@{
+  /**
+   * How far a feature point given by coordinates may lie from the surface, as a fraction of the
+   * mesh's bounding-box diagonal: the stages' SnapTolerance, so that the features snap to the same
+   * vertices here. Range [0, 1] (values outside are clamped), default 0.01.
+   */
+  vtkSetClampMacro(SnapTolerance, double, 0.0, 1.0);
+  vtkGetMacro(SnapTolerance, double);
+  ///@}
+
 protected:
   vtkQuadMeshQuality();
   ~vtkQuadMeshQuality() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double SnapTolerance = 0.01;
 
 private:
   vtkQuadMeshQuality(const vtkQuadMeshQuality&) = delete;

@@ -169,6 +169,12 @@ int vtkQuadMeshSmoothing::RequestData(vtkInformation*,
     st = tqm::Status::Error(
       "input 0 must be a quad mesh with point data FeatureCurve and BaseVertex (stage 3's output)");
   }
+  st = st ? tqm::checkValueCount(
+              curve, quads->GetNumberOfPoints(), "input 0's point data FeatureCurve", "points")
+          : st;
+  st = st ? tqm::checkValueCount(
+              base, quads->GetNumberOfPoints(), "input 0's point data BaseVertex", "points")
+          : st;
   if (!st)
   {
     vtkErrorMacro(<< st.message());
@@ -425,6 +431,6 @@ void vtkQuadMeshSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SplitIterations: " << this->SplitIterations << "\n";
   os << indent << "SplitCornerSweeps: " << this->SplitCornerSweeps << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
-  os << indent << "CollapseFolds: " << this->CollapseFolds << "\n";
+  os << indent << "CollapseFolds: " << (this->CollapseFolds ? "On" : "Off") << "\n";
   os << indent << "SnapTolerance: " << this->SnapTolerance << "\n";
 }

@@ -111,7 +111,8 @@ public:
 
   ///@{
   /// Corner sweeps, after the fold repair (and before the unfolding): every point of valid quads
-  /// steps toward the least squared differences from 90 degrees of the corners it shapes (the
+  /// steps toward the least sum, over the corners it shapes, of their differences from 90 degrees
+  /// smoothed near zero (sqrt(r^2 + 0.1^2), r in radians: about |r|; see tqm::smoothQuadMesh; the
   /// averaging squares quads through fitted rectangles, which quads between uneven neighbours
   /// cannot reach); a step is kept where it lowers that sum, folds nothing, keeps the surface
   /// covered and brings no quad below a worst scaled Jacobian of 0.3 (or lower, where it is below

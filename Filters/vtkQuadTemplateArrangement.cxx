@@ -41,6 +41,19 @@ tqm::Status domainFromPolyData(vtkPolyData* T, vtkPolyData* patches, tqm::BaseDo
     return tqm::Status::Error("input 0 needs cell data CurveId, input 1 point data BaseCoordinates "
                               "(3 components) and cell data BaseTriangle");
   }
+  tqm::Status st =
+    tqm::checkValueCount(curve, T->GetNumberOfCells(), "input 0's cell data CurveId", "cells");
+  st = st
+    ? tqm::checkValueCount(
+        coordinates, patches->GetNumberOfPoints(), "input 1's point data BaseCoordinates", "points")
+    : st;
+  st = st ? tqm::checkValueCount(
+              triangle, patches->GetNumberOfCells(), "input 1's cell data BaseTriangle", "cells")
+          : st;
+  if (!st)
+  {
+    return st;
+  }
   for (vtkIdType p = 0; p < T->GetNumberOfPoints(); ++p)
   {
     domain.Vertices.emplace_back(T->GetPoint(p));
@@ -190,7 +203,6 @@ int vtkQuadTemplateArrangement::RequestData(vtkInformation*,
   if (!st)
   {
     vtkErrorMacro(<< st.message());
-    output->Initialize();
     return 0;
   }
   const tqm::DoubletReport doublets = this->RemoveDoublets

@@ -62,6 +62,15 @@ int vtkSurfaceFeaturesAlgorithm::RequestData(vtkInformation*,
   return 1;
 }
 
+void vtkSurfaceFeaturesAlgorithm::WarnOfDegenerateFaces(const std::vector<int>& faces)
+{
+  if (!faces.empty())
+  {
+    vtkWarningMacro(<< faces.size() << " zero-area triangles (first: triangle " << faces[0]
+                    << ") were left out of the Laplacian");
+  }
+}
+
 void vtkSurfaceFeaturesAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

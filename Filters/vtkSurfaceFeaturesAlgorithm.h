@@ -14,6 +14,8 @@
 #include "TemplateQuadMeshingFiltersModule.h"
 #include <vtkPolyDataAlgorithm.h>
 
+#include <vector>
+
 namespace tqm
 {
 class SurfaceMesh;
@@ -63,6 +65,9 @@ protected:
     const tqm::FeatureInput& features,
     vtkPolyData* input,
     vtkPolyData* output) = 0;
+
+  /// The warning for triangles of no area the Laplacian left out (tqm's DegenerateFaces), if any.
+  void WarnOfDegenerateFaces(const std::vector<int>& faces);
 
   double SnapTolerance = 0.01;
   bool ClampNegativeWeights = true;

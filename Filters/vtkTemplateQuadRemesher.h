@@ -28,7 +28,8 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Stage 2 (see vtkBaseTriangulation). Defaults on, 40, 2, 4, 150.
+  /// Stage 2 (see vtkBaseTriangulation). Defaults: AutoInsertSites on, MaxRounds 40,
+  /// MaxRefinements 2, MaxPatchAreaRatio 4, FlipAngle 150.
   vtkSetMacro(AutoInsertSites, bool);
   vtkGetMacro(AutoInsertSites, bool);
   vtkBooleanMacro(AutoInsertSites, bool);
@@ -71,7 +72,9 @@ public:
   ///@}
 
   ///@{
-  /// Stage 4 (see vtkQuadMeshSmoothing). Defaults 60, 0.0075, 1, 0.95, 0.01.
+  /// Stage 4 (see vtkQuadMeshSmoothing, which gives the ranges). Defaults: NumberOfIterations 60,
+  /// ConvergenceTolerance 0.0075, RelaxationFactor 1, RectangleWeight 0.95, MaxSurfaceDistance
+  /// 0.01, and as said below.
   vtkSetClampMacro(NumberOfIterations, int, 0, 1000);
   vtkGetMacro(NumberOfIterations, int);
   /// Coarse to fine (see vtkQuadMeshSmoothing): stage 3 at Resolution / CoarseToFineSplit (which

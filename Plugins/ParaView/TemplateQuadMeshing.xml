@@ -21,7 +21,9 @@
       <IntVectorProperty name="RequireMesh" command="SetRequireMesh" number_of_elements="1"
         default_values="0" panel_visibility="never">
         <BooleanDomain name="bool"/>
-        <Documentation>Off: vertex ids need no mesh (their points stay at the origin).</Documentation>
+        <Documentation>Off here, so that the reader opens a file on its own (the class's default is
+          on): vertex ids need no mesh (their points stay at the origin until a filter snaps
+          them).</Documentation>
       </IntVectorProperty>
       <Hints>
         <ReaderFactory extensions="json" file_description="Quad Meshing Feature Files"/>
@@ -110,8 +112,9 @@
         <Documentation>
           The features, any polydata: every point of a vertex cell is a site, every line or polyline
           a curve (for example a Point Source, a Poly Line Source, a Spline Source, or a feature
-          file). A point with a non-negative MeshVertexId value is that mesh vertex; other points
-          snap to the nearest vertex within Snap Tolerance.
+          file). A point with a non-negative MeshVertexId value is that mesh vertex; any other
+          point snaps to the nearest corner of the surface's closest triangle, and must lie within
+          Snap Tolerance of the surface.
         </Documentation>
       </InputProperty>
       <DoubleVectorProperty name="SnapTolerance" command="SetSnapTolerance"
@@ -283,7 +286,7 @@
         lengths (rectangular grids). Cell data: BaseTriangle,
         TemplateType (0 regular, 1 singular), TemplatePatch. Point data: FeatureCurve (-2 on a
         boundary segment, -1 elsewhere), BaseVertex. Field data: PairCount, SingularCount,
-        ExtraordinaryVertexCount.
+        MergedDoubletCount, RotatedDoubletCount, ExtraordinaryVertexCount.
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -367,9 +370,10 @@
           Give every edge of the base triangulation quad edges by its length (Resolution times
           the square root of its length over the mean; equal on the opposite sides of paired
           quads, even around unpaired triangles) instead of Resolution on every edge (the
-          paper's). Squarer quads on average where the base triangles are uneven, and fewer
-          strips (fandisk 8.26 -> 7.90 degrees from square), but poorer worst quads (fandisk's
-          scaled Jacobian 0.059 -> 0.0006). Default off.
+          paper's). Squarer quads where the base triangles are uneven (mech-holes-shark after
+          smoothing: mean corner deviation 14.3 -> 11.2 degrees), but on fandisk some quads the
+          smoothing cannot untangle, on the hex nut less square ones (6.1 -> 7.2), and on smooth
+          models no gain. Default off.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="ShortEdgeRatio" command="SetShortEdgeRatio"
@@ -568,9 +572,9 @@
         <Documentation>
           With Coarse To Fine Split above 1: corner sweeps over the split mesh, and in the
           collapse passes after it (Corner Sweeps is then the coarse mesh's). Each costs the
-          split's square times a coarse one: with Split Iterations 5, 10 rather than 20 made
-          stage 4 of a 140K-quad mesh a quarter faster for 0.26 degrees from square on average.
-          Default 10.
+          split's square times a coarse one: on the 288K-vertex benchmark case, Split Iterations
+          and Split Corner Sweeps 5 and 10 rather than 10 and 20 took stage 4 from 11.7 to 7.9 s,
+          and the mean corner deviation from 1.85 to 2.03 degrees. Default 10.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="CollapseFolds" command="SetCollapseFolds"
@@ -693,6 +697,15 @@
           <Optional/>
         </Hints>
       </InputProperty>
+      <DoubleVectorProperty name="SnapTolerance" command="SetSnapTolerance"
+        number_of_elements="1" default_values="0.01" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          How far a feature point given by its position may lie from the surface, as a fraction of
+          the surface's bounding-box diagonal: the meshing filters' Snap Tolerance, so that the
+          features snap to the same vertices here. Default 0.01.
+        </Documentation>
+      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="Quad Meshing"/>
         <RepresentationType view="RenderView" type="Surface With Edges"/>
@@ -811,7 +824,7 @@
           of 32, 2 from 24, off below and with Adaptive Resolution (an automatic resolution moves
           by 2 to fit); should the split leave a fold or a surface vertex farther than Max Surface
           Distance from the quads, the templates are laid at the full resolution, and kept where
-          they fold fewer quads (or as many, covering the surface).
+          they fold fewer quads, or as many where the split left the surface uncovered.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="SplitIterations" command="SetSplitIterations"

@@ -402,6 +402,92 @@ TEST(vtkQuadTemplateArrangement, NeedsBothOutputsOfStageTwo)
   EXPECT_NE(errors->Messages.find("both inputs are needed"), std::string::npos) << errors->Messages;
 }
 
+namespace
+{
+/// A copy of `data` whose `attributes` array `name` lost its last value, as a hand-built input
+/// might have it.
+vtkSmartPointer<vtkPolyData> withShortArray(vtkPolyData* data, bool pointData, const char* name)
+{
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->DeepCopy(data);
+  vtkDataSetAttributes* attributes = pointData
+    ? static_cast<vtkDataSetAttributes*>(copy->GetPointData())
+    : static_cast<vtkDataSetAttributes*>(copy->GetCellData());
+  vtkDataArray* array = attributes->GetArray(name);
+  array->SetNumberOfTuples(array->GetNumberOfTuples() - 1);
+  return copy;
+}
+
+/// Runs `filter`, expecting it to fail with `fragment` in its message and an empty output.
+void expectFailureNaming(vtkPolyDataAlgorithm* filter, const std::string& fragment)
+{
+  vtkNew<ErrorCatcher> errors;
+  errors->watch(filter);
+  EXPECT_EQ(filter->GetExecutive()->Update(), 0) << fragment;
+  EXPECT_NE(errors->Messages.find(fragment), std::string::npos) << errors->Messages;
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0) << fragment;
+}
+} // namespace
+
+TEST(vtkQuadTemplateArrangement, StagesNameArraysOfTheWrongLength)
+{
+  // Arrays are read by element id: one a value short is refused by name, not read past its end.
+  auto mesh = readHexnut();
+  auto features = readHexnutFeatures(mesh);
+  vtkNew<vtkBaseTriangulation> base;
+  base->SetInputData(0, mesh);
+  base->SetFeaturesData(features);
+  ASSERT_EQ(base->GetExecutive()->Update(), 1);
+  const vtkIdType edgesAndTriangles = base->GetOutput()->GetNumberOfCells();
+  const vtkIdType layoutPoints = base->GetPatchLayout()->GetNumberOfPoints();
+  const vtkIdType layoutTriangles = base->GetPatchLayout()->GetNumberOfCells();
+  const auto arrangementOf = [&](vtkPolyData* T, vtkPolyData* layout)
+  {
+    auto quads = vtkSmartPointer<vtkQuadTemplateArrangement>::New();
+    quads->SetInputData(0, T);
+    quads->SetPatchLayoutData(layout);
+    return quads;
+  };
+  const std::string cells = std::to_string(edgesAndTriangles - 1) + " values for " +
+    std::to_string(edgesAndTriangles) + " cells";
+  expectFailureNaming(
+    arrangementOf(withShortArray(base->GetOutput(), false, "CurveId"), base->GetPatchLayout()),
+    "input 0's cell data CurveId has " + cells);
+  expectFailureNaming(arrangementOf(base->GetOutput(),
+                        withShortArray(base->GetPatchLayout(), true, "BaseCoordinates")),
+    "input 1's point data BaseCoordinates has " + std::to_string(layoutPoints - 1) +
+      " values for " + std::to_string(layoutPoints) + " points");
+  expectFailureNaming(
+    arrangementOf(base->GetOutput(), withShortArray(base->GetPatchLayout(), false, "BaseTriangle")),
+    "input 1's cell data BaseTriangle has " + std::to_string(layoutTriangles - 1) + " values for " +
+      std::to_string(layoutTriangles) + " cells");
+
+  auto quads = templateQuadMesh(mesh, features, 4);
+  const std::string points = std::to_string(quads->GetNumberOfPoints() - 1) + " values for " +
+    std::to_string(quads->GetNumberOfPoints()) + " points";
+  for (const char* name : { "FeatureCurve", "BaseVertex" })
+  {
+    vtkNew<vtkQuadMeshSmoothing> smoothing;
+    smoothing->SetInputData(0, withShortArray(quads, true, name));
+    smoothing->SetSurfaceData(mesh);
+    smoothing->SetFeaturesData(features);
+    expectFailureNaming(smoothing, std::string("input 0's point data ") + name + " has " + points);
+  }
+  vtkNew<vtkQuadMeshQuality> quality;
+  quality->SetInputData(0, withShortArray(quads, true, "FeatureCurve"));
+  quality->SetSurfaceData(mesh);
+  quality->SetFeaturesData(features);
+  expectFailureNaming(quality, "input 0's point data FeatureCurve has " + points);
+
+  // Without the features there is no alignment error to report (a 0 would read as a perfect one).
+  vtkSmartPointer<vtkFieldData> withFeatures = qualityFieldData(quads, mesh, features, "hexnut");
+  vtkSmartPointer<vtkFieldData> without = qualityFieldData(quads, mesh, nullptr, "hexnut");
+  ASSERT_TRUE(withFeatures && without);
+  EXPECT_NE(withFeatures->GetArray("RelativeFeatureAlignmentError"), nullptr);
+  EXPECT_EQ(without->GetArray("RelativeFeatureAlignmentError"), nullptr);
+  EXPECT_NE(without->GetArray("RelativeHausdorffDistance"), nullptr);
+}
+
 TEST(vtkQuadTemplateArrangement, SharedMeshes)
 {
   const bool shared = forEachSharedCase(

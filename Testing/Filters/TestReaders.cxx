@@ -134,6 +134,27 @@ TEST(vtkOFFReader, ReadsPolygonsAndSkipsCommentsAndColours)
   EXPECT_EQ(p[1], 1.0);
 }
 
+TEST(vtkOFFReader, ReadsColoursOfThreeValues)
+{
+  // RGB without alpha: the colour's 3 values are not taken for the next vertex's coordinates.
+  const std::string path = writeFile("rgb.off",
+    "COFF\n4 2 0\n0 0 0 1 0 0\n1 0 0 1 0 0\n1 1 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n3 0 2 3\n");
+  vtkNew<vtkOFFReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkPolyData* out = reader->GetOutput();
+  ASSERT_EQ(out->GetNumberOfPoints(), 4);
+  ASSERT_EQ(out->GetNumberOfPolys(), 2);
+  for (vtkIdType i = 0; i < 4; ++i)
+  {
+    double p[3];
+    out->GetPoint(i, p);
+    EXPECT_EQ(p[0], i == 1 || i == 2 ? 1.0 : 0.0) << i;
+    EXPECT_EQ(p[1], i >= 2 ? 1.0 : 0.0) << i;
+    EXPECT_EQ(p[2], 0.0) << i;
+  }
+}
+
 TEST(vtkOFFReader, ReportsMalformedFiles)
 {
   vtkNew<vtkOFFReader> reader;
@@ -142,6 +163,12 @@ TEST(vtkOFFReader, ReportsMalformedFiles)
   reader->SetFileName(writeFile("bad.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n").c_str());
   EXPECT_EQ(reader->GetExecutive()->Update(), 0);
   EXPECT_NE(errors->Messages.find("line 6: face 0 has a bad vertex index"), std::string::npos)
+    << errors->Messages;
+  // A corner count beyond the vertex count is refused before anything is allocated for it.
+  reader->SetFileName(
+    writeFile("corners.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4000000000000 0 1 2\n").c_str());
+  EXPECT_EQ(reader->GetExecutive()->Update(), 0);
+  EXPECT_NE(errors->Messages.find("line 6: bad corner count of face 0"), std::string::npos)
     << errors->Messages;
   reader->SetFileName(writeFile("notoff.off", "PLY\n").c_str());
   EXPECT_EQ(reader->GetExecutive()->Update(), 0);
@@ -323,6 +350,18 @@ TEST(vtkPLYMeshReader, ReportsBadIndicesAndShortBodies)
   reader->SetFileName(writeFile("short.ply", header + "3 0 1\n").c_str());
   EXPECT_EQ(reader->GetExecutive()->Update(), 0);
   EXPECT_NE(errors->Messages.find("face 0 ends early"), std::string::npos) << errors->Messages;
+  // No face of fewer than three corners is passed over in silence, nor a property of no element.
+  reader->SetFileName(writeFile("edge.ply", header + "2 0 1\n").c_str());
+  EXPECT_EQ(reader->GetExecutive()->Update(), 0);
+  EXPECT_NE(
+    errors->Messages.find("face 0 has 2 corners (a face needs three or more)"), std::string::npos)
+    << errors->Messages;
+  reader->SetFileName(
+    writeFile("orphan.ply", "ply\nformat ascii 1.0\nproperty float x\nend_header\n").c_str());
+  EXPECT_EQ(reader->GetExecutive()->Update(), 0);
+  EXPECT_NE(errors->Messages.find("property line before any element: 'property float x'"),
+    std::string::npos)
+    << errors->Messages;
 }
 
 TEST(vtkPLYMeshReader, ReadsBinaryOfEitherByteOrder)

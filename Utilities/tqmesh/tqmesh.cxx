@@ -651,6 +651,7 @@ int main(int argc, char* argv[])
     measure->SetInputData(0, smoothed);
     measure->SetSurfaceData(mesh);
     measure->SetFeaturesData(features);
+    measure->SetSnapTolerance(options.SnapTolerance);
     if (!tqmesh::runAlgorithm(measure, error))
     {
       return fail(error);
