@@ -118,40 +118,29 @@ TEST(vtkFeatureJSONReader, NeedsTheMeshForVertexIds)
 
 TEST(vtkOFFReader, ReadsPolygonsAndSkipsCommentsAndColours)
 {
-  const std::string path = writeFile("square.off",
+  // Colours of 4 values (RGBA) and of 3 (RGB, whose values must not be taken for the next
+  // vertex's coordinates), per vertex and per face.
+  const std::string rgba =
     "COFF # coloured\n4 2 0\n0 0 0 255 0 0 255\n1 0 0 255 0 0 255\n1 1 0 0 0 0 255\n0 1 0 0 0 0 "
-    "255\n"
-    "3 0 1 2\n# a comment line\n3 0 2 3 200 200 200\n");
-  vtkNew<vtkOFFReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkPolyData* out = reader->GetOutput();
-  ASSERT_EQ(out->GetNumberOfPoints(), 4);
-  ASSERT_EQ(out->GetNumberOfPolys(), 2);
-  double p[3];
-  out->GetPoint(2, p);
-  EXPECT_EQ(p[0], 1.0);
-  EXPECT_EQ(p[1], 1.0);
-}
-
-TEST(vtkOFFReader, ReadsColoursOfThreeValues)
-{
-  // RGB without alpha: the colour's 3 values are not taken for the next vertex's coordinates.
-  const std::string path = writeFile("rgb.off",
-    "COFF\n4 2 0\n0 0 0 1 0 0\n1 0 0 1 0 0\n1 1 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n3 0 2 3\n");
-  vtkNew<vtkOFFReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkPolyData* out = reader->GetOutput();
-  ASSERT_EQ(out->GetNumberOfPoints(), 4);
-  ASSERT_EQ(out->GetNumberOfPolys(), 2);
-  for (vtkIdType i = 0; i < 4; ++i)
+    "255\n3 0 1 2\n# a comment line\n3 0 2 3 200 200 200\n";
+  const std::string rgb =
+    "COFF\n4 2 0\n0 0 0 1 0 0\n1 0 0 1 0 0\n1 1 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n3 0 2 3\n";
+  for (const auto& [name, text] : { std::pair{ "rgba.off", rgba }, std::pair{ "rgb.off", rgb } })
   {
-    double p[3];
-    out->GetPoint(i, p);
-    EXPECT_EQ(p[0], i == 1 || i == 2 ? 1.0 : 0.0) << i;
-    EXPECT_EQ(p[1], i >= 2 ? 1.0 : 0.0) << i;
-    EXPECT_EQ(p[2], 0.0) << i;
+    vtkNew<vtkOFFReader> reader;
+    reader->SetFileName(writeFile(name, text).c_str());
+    reader->Update();
+    vtkPolyData* out = reader->GetOutput();
+    ASSERT_EQ(out->GetNumberOfPoints(), 4) << name;
+    ASSERT_EQ(out->GetNumberOfPolys(), 2) << name;
+    for (vtkIdType i = 0; i < 4; ++i)
+    {
+      double p[3];
+      out->GetPoint(i, p);
+      EXPECT_EQ(p[0], i == 1 || i == 2 ? 1.0 : 0.0) << name << " " << i;
+      EXPECT_EQ(p[1], i >= 2 ? 1.0 : 0.0) << name << " " << i;
+      EXPECT_EQ(p[2], 0.0) << name << " " << i;
+    }
   }
 }
 
