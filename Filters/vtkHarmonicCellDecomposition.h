@@ -18,8 +18,9 @@
  * mesh vertex; other points are snapped to the nearest corner of the closest triangle and must lie
  * within SnapTolerance of the surface.
  * Consecutive curve points that are not adjacent are joined by the shortest edge path, closed
- * curves are cut into 3 segments, and boundary loops become curve segments. Features are numbered:
- * sites, then curve segments, then boundary segments.
+ * curves are cut into 3 segments, curves are cut where they cross each other or pass through a
+ * site (which then goes), and boundary loops become curve segments (see tqm::buildFeatureSet).
+ * Features are numbered: sites, then curve segments, then boundary segments.
  *
  * Output: the input mesh (points in input order) with
  *  - point data "FeatureLabel" (int, the cell of the vertex, 0..n-1), "HarmonicMax" (double, in [0,

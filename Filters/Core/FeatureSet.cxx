@@ -257,6 +257,22 @@ std::string FeatureSet::describe(int feature) const
 
 namespace
 {
+/// Numbers the segments of each source (site, curve, boundary loop) again, in order, after cuts.
+void numberSegments(std::vector<Feature>& features)
+{
+  std::map<std::pair<FeatureKind, int>, int> count;
+  for (const Feature& f : features)
+  {
+    ++count[{ f.Kind, f.Source }];
+  }
+  std::map<std::pair<FeatureKind, int>, int> next;
+  for (Feature& f : features)
+  {
+    f.Segment = next[{ f.Kind, f.Source }]++;
+    f.SegmentCount = count[{ f.Kind, f.Source }];
+  }
+}
+
 /// The steps of buildFeatureSet(), sharing the mesh, the output and the boundary bookkeeping.
 class FeatureSetBuilder
 {
@@ -346,9 +362,97 @@ public:
     return Status();
   }
 
-  /// Boundary loops, after the user curves: their edges and vertices decide where loops are cut.
-  /// Fails where a loop touches itself (a non-manifold boundary vertex) and where a site that cuts
-  /// a loop lies inside a user curve running along it.
+  /// Curves that cross or touch away from their ends are cut there, and so is a curve through a
+  /// site, which then goes (the cut makes its vertex a base vertex all the same): on a triangle
+  /// mesh, edge paths cross only at common vertices, so afterwards curves and sites meet at curve
+  /// ends only. Fails where two curve segments run along a common edge (T would have that edge
+  /// twice).
+  Status cutAtCrossings()
+  {
+    FeatureSet& fs = this->Features;
+    std::vector<int> passing(this->Mesh.vertexCount(), 0); // curve segments through each vertex
+    std::vector<int> edgeCurve(this->Mesh.edgeCount(), -1);
+    for (int i = 0; i < fs.size(); ++i)
+    {
+      const Feature& f = fs.Features[i];
+      for (size_t k = 0; f.Kind == FeatureKind::Curve && k < f.Vertices.size(); ++k)
+      {
+        ++passing[f.Vertices[k]];
+        const int e = k > 0 ? this->Mesh.findEdge(f.Vertices[k - 1], f.Vertices[k]) : -1;
+        if (e >= 0 && edgeCurve[e] >= 0)
+        {
+          std::ostringstream msg;
+          msg << fs.describe(edgeCurve[e]) << " and " << fs.describe(i)
+              << " both run along the edge from vertex " << f.Vertices[k - 1] << " to vertex "
+              << f.Vertices[k];
+          return Status::Error(msg.str());
+        }
+        if (e >= 0)
+        {
+          edgeCurve[e] = i;
+        }
+      }
+    }
+    std::vector<char> site(this->Mesh.vertexCount(), 0);
+    for (const Feature& f : fs.Features)
+    {
+      if (f.Kind == FeatureKind::Site)
+      {
+        site[f.Vertices.front()] = 1;
+      }
+    }
+    for (const auto& cut : this->BoundarySites)
+    {
+      site[cut.first] = 1;
+    }
+    std::vector<Feature> result;
+    std::set<int> cutCurves;
+    for (const Feature& f : fs.Features)
+    {
+      if (f.Kind == FeatureKind::Site && passing[f.Vertices.front()] > 0)
+      {
+        this->Features.Notes.push_back("site " + std::to_string(f.Source) + " (vertex " +
+          std::to_string(f.Vertices.front()) +
+          ") lies on a curve: the curve has an end there instead");
+        continue;
+      }
+      if (f.Kind != FeatureKind::Curve)
+      {
+        result.push_back(f);
+        continue;
+      }
+      Feature piece = f;
+      piece.Vertices.assign(1, f.Vertices.front());
+      for (size_t k = 1; k < f.Vertices.size(); ++k)
+      {
+        const int v = f.Vertices[k];
+        piece.Vertices.push_back(v);
+        if (k + 1 < f.Vertices.size() && (passing[v] > 1 || site[v]))
+        {
+          result.push_back(piece);
+          piece.Vertices.assign(1, v);
+          cutCurves.insert(f.Source);
+        }
+      }
+      result.push_back(std::move(piece));
+    }
+    numberSegments(result);
+    fs.Features.swap(result);
+    for (int c : cutCurves)
+    {
+      const int pieces = static_cast<int>(std::count_if(fs.Features.begin(),
+        fs.Features.end(),
+        [&](const Feature& f) { return f.Kind == FeatureKind::Curve && f.Source == c; }));
+      this->Features.Notes.push_back("curve " + std::to_string(c) +
+        " crosses or touches other curves or sites away from its ends: cut there into " +
+        std::to_string(pieces) + " segments");
+    }
+    return Status();
+  }
+
+  /// Boundary loops, after the user curves (cut at the sites on loops, see cutAtCrossings): their
+  /// edges and vertices decide where loops are cut. Fails where a loop touches itself (a
+  /// non-manifold boundary vertex).
   Status addBoundaries()
   {
     const auto& loops = this->Mesh.boundaryLoops();
@@ -363,20 +467,6 @@ public:
         msg << "boundary loop " << l << " passes twice through vertex " << *repeat
             << " (two holes touch there: a non-manifold vertex)";
         return Status::Error(msg.str());
-      }
-    }
-    for (const Feature& f : this->Features.Features)
-    {
-      for (size_t i = 1; f.Kind == FeatureKind::Curve && i + 1 < f.Vertices.size(); ++i)
-      {
-        const auto cut = this->BoundarySites.find(f.Vertices[i]);
-        if (cut != this->BoundarySites.end())
-        {
-          std::ostringstream msg;
-          msg << "site " << cut->second << " (vertex " << cut->first << ") lies on curve "
-              << f.Source;
-          return Status::Error(msg.str());
-        }
       }
     }
     std::vector<char> curveEdge(this->Mesh.edgeCount(), 0);
@@ -469,22 +559,12 @@ public:
         result.push_back(f);
       }
     }
-    // Number the segments of each source again.
-    std::map<std::pair<FeatureKind, int>, int> count;
-    for (const Feature& f : result)
-    {
-      ++count[{ f.Kind, f.Source }];
-    }
-    std::map<std::pair<FeatureKind, int>, int> next;
-    for (Feature& f : result)
-    {
-      f.Segment = next[{ f.Kind, f.Source }]++;
-      f.SegmentCount = count[{ f.Kind, f.Source }];
-    }
+    numberSegments(result);
     this->Features.Features.swap(result);
   }
 
-  /// Fills VertexFeature; fails on a site on a curve and on curves meeting other than at endpoints.
+  /// Fills VertexFeature, checking what cutAtCrossings made so: no site on a curve, curves meeting
+  /// at endpoints only (boundary segments are cut at every vertex a curve touches).
   Status assignVertices()
   {
     FeatureSet& fs = this->Features;
@@ -573,6 +653,7 @@ Status buildFeatureSet(const SurfaceMesh& mesh, const FeatureInput& input, Featu
   FeatureSetBuilder builder(mesh, features);
   Status st = builder.addSites(input.Sites);
   st = st ? builder.addCurves(input.Curves) : st;
+  st = st ? builder.cutAtCrossings() : st;
   st = st ? builder.addBoundaries() : st;
   if (st)
   {

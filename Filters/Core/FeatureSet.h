@@ -10,15 +10,17 @@
 //    curves meet it and skipping the boundary edges that user curves already follow;
 //  - a site on a boundary loop cuts the loop there instead of becoming a cell of its own, and a
 //    curve that touches a boundary loop away from its ends is cut there;
+//  - curves that cross or touch away from their ends are cut there (edge paths cross only at
+//    common vertices), and so is a curve through a site, which then goes (the curve's end at its
+//    vertex is a base vertex all the same);
 //  - a segment joining the same two ends as an earlier one (which would make a double edge of the
 //    base triangulation) is cut at its middle.
 // Features are numbered sites first (in input order), then user curve segments, then boundary
 // segments.
 //
 // Validation, each failure naming the feature: vertex id out of range, two sites on one vertex, a
-// curve with fewer than two distinct points or no edge path, a self-intersecting curve, a site on a
-// curve, two curves sharing a vertex that is not an endpoint of both, a mesh component without
-// features, fewer than 4 features.
+// curve with fewer than two distinct points or no edge path, a self-intersecting curve, two curves
+// along a common edge, a mesh component without features, fewer than 4 features.
 #ifndef tqm_FeatureSet_h
 #define tqm_FeatureSet_h
 

@@ -91,25 +91,79 @@ TEST_F(FeatureSetTest, RejectsTwoSitesOnOneVertex)
   this->expectError(input, "sites 1 and 4 are both at vertex");
 }
 
-TEST_F(FeatureSetTest, RejectsASiteOnACurve)
+TEST_F(FeatureSetTest, CutsACurveAtASiteOnIt)
 {
+  // The curve gets an end at the site, which goes: that vertex is a base vertex all the same.
   FeatureInput input = this->fourSites();
   input.Curves = { { near(0, -0.3, 1), near(0, 0.3, 1) } };
   ASSERT_TRUE(this->build(input).ok());
-  input.Sites.push_back(this->Features.Features[4].Vertices[1]);
-  this->expectError(input, "site 4 (vertex");
-  this->expectError(input, "lies on curve 0");
+  const std::vector<int> path = this->Features.Features[4].Vertices;
+  ASSERT_GE(path.size(), 3u);
+  const int middle = path[path.size() / 2];
+  input.Sites.push_back(middle);
+  ASSERT_TRUE(this->build(input).ok());
+  ASSERT_EQ(this->Features.siteCount(), 4);
+  ASSERT_EQ(this->Features.size(), 6);
+  const Feature& first = this->Features.Features[4];
+  const Feature& second = this->Features.Features[5];
+  EXPECT_EQ(first.Vertices.front(), path.front());
+  EXPECT_EQ(first.Vertices.back(), middle);
+  EXPECT_EQ(second.Vertices.front(), middle);
+  EXPECT_EQ(second.Vertices.back(), path.back());
+  EXPECT_EQ(first.Vertices.size() + second.Vertices.size(), path.size() + 1);
+  EXPECT_EQ(this->Features.describe(5), "curve 0 (segment 2 of 2)");
+  const std::string notes = [&]()
+  {
+    std::string all;
+    for (const std::string& note : this->Features.Notes)
+    {
+      all += note + "\n";
+    }
+    return all;
+  }();
+  EXPECT_NE(
+    notes.find("site 4 (vertex " + std::to_string(middle) + ") lies on a curve"), std::string::npos)
+    << notes;
+  EXPECT_NE(notes.find("curve 0 crosses or touches other curves or sites away from its ends: cut "
+                       "there into 2 segments"),
+    std::string::npos)
+    << notes;
+  // A site at a curve's end goes too, the curve unchanged.
+  input.Sites.back() = path.back();
+  ASSERT_TRUE(this->build(input).ok());
+  EXPECT_EQ(this->Features.siteCount(), 4);
+  EXPECT_EQ(this->Features.Features[4].Vertices, path);
 }
 
-TEST_F(FeatureSetTest, RejectsCurvesSharingAnInnerVertex)
+TEST_F(FeatureSetTest, CutsCrossingCurvesWhereTheyCross)
 {
+  // Edge paths cross only at a common vertex; both curves are cut there into two, and meet at
+  // their ends only.
   FeatureInput input = this->fourSites();
   input.Curves = { { near(-0.4, 0, 1), near(0.4, 0, 1) }, { near(0, -0.4, 1), near(0, 0.4, 1) } };
-  const Status st = this->build(input);
-  ASSERT_FALSE(st.ok());
-  EXPECT_NE(st.message().find("curve 0 and curve 1 share vertex"), std::string::npos)
-    << st.message();
-  EXPECT_NE(st.message().find("not an endpoint of both"), std::string::npos) << st.message();
+  ASSERT_TRUE(this->build(input).ok());
+  ASSERT_EQ(this->Features.curveCount(), 4);
+  const int crossing = this->Features.Features[4].Vertices.back();
+  for (int i = 4; i < 8; ++i)
+  {
+    const Feature& f = this->Features.Features[i];
+    EXPECT_EQ(f.SegmentCount, 2) << i;
+    EXPECT_TRUE(f.Vertices.front() == crossing || f.Vertices.back() == crossing) << i;
+    for (size_t k = 1; k + 1 < f.Vertices.size(); ++k)
+    {
+      EXPECT_EQ(this->Features.VertexFeature[f.Vertices[k]], i) << i;
+    }
+  }
+  EXPECT_EQ(this->Features.Features[4].Source, 0);
+  EXPECT_EQ(this->Features.Features[6].Source, 1);
+}
+
+TEST_F(FeatureSetTest, RejectsCurvesAlongACommonEdge)
+{
+  FeatureInput input = this->fourSites();
+  const int a = near(-0.4, 0, 1), b = near(0.4, 0, 1);
+  input.Curves = { { a, b }, { b, near(0, 0, 1), near(0, 0.4, 1) } };
+  this->expectError(input, "curve 0 and curve 1 both run along the edge from vertex");
 }
 
 TEST_F(FeatureSetTest, AcceptsCurvesSharingAnEndpoint)
@@ -228,14 +282,21 @@ TEST(FeatureSetBoundary, ACurveAlongTheBoundaryStillLeavesThreeSegmentsOnTheLoop
   EXPECT_GE(boundarySegments, 2);
 }
 
-TEST(FeatureSetBoundary, RejectsASiteInsideACurveAlongTheBoundary)
+TEST(FeatureSetBoundary, CutsACurveAlongTheBoundaryAtASiteOnIt)
 {
+  // Site 2 at vertex 0 cuts the boundary loop there, and the curve 4-0-1 along the boundary too.
   const SurfaceMesh mesh = test::buildMesh(test::grid(3));
   FeatureSet features;
-  const Status st = buildFeatureSet(mesh, FeatureInput{ { 5, 10, 0 }, { { 4, 0, 1 } } }, features);
-  ASSERT_FALSE(st.ok());
-  EXPECT_NE(st.message().find("site 2 (vertex 0) lies on curve 0"), std::string::npos)
-    << st.message();
+  ASSERT_TRUE(buildFeatureSet(mesh, FeatureInput{ { 5, 10, 0 }, { { 4, 0, 1 } } }, features).ok());
+  std::vector<std::vector<int>> curves;
+  for (const Feature& f : features.Features)
+  {
+    if (f.Kind == FeatureKind::Curve)
+    {
+      curves.push_back(f.Vertices);
+    }
+  }
+  EXPECT_EQ(curves, (std::vector<std::vector<int>>{ { 4, 0 }, { 0, 1 } }));
 }
 
 TEST(FeatureSetBoundary, RejectsHolesTouchingAtAVertex)

@@ -179,11 +179,8 @@ TEST(tqmesh, RejectsEveryKindOfBadFeatureFile)
   expectFailure("{\"sites\": [" + three + ", 99999]}", "sites[3]: vertex id 99999 is out of range");
   expectFailure("{\"sites\": [" + three + ", [0, 0, 5]]}", "site 3: point (0, 0, 5) is");
   expectFailure(
-    "{\"sites\": [" + three + ", " + std::to_string(c[3]) + "], \"curves\": [" + list(c) + "]}",
-    "lies on curve 0");
-  expectFailure(
     "{\"sites\": [" + three + "], \"curves\": [" + list(c) + ", " + list({ c[2], c[6] }) + "]}",
-    "curve 0 and curve 1 share vertex");
+    "curve 0 and curve 1 both run along the edge from vertex");
   expectFailure("{\"sites\": [" + three + "], \"curves\": [" + list({ c[0], c[6], c[3] }) + "]}",
     "curve 0 intersects itself");
   expectFailure("{\"sites\": [10, 10, 800, 1600]}", "sites 0 and 1 are both at vertex 10");
@@ -684,6 +681,52 @@ TEST(tqmesh, SmoothsCoarseToFine)
   EXPECT_NE(wrong.Err.find("not a multiple of the coarse-to-fine split 3"), std::string::npos)
     << wrong.Err;
   EXPECT_FALSE(std::ifstream(never).good());
+}
+
+TEST(tqmesh, CutsCurvesWhereTheyCross)
+{
+  // The hex nut's features and two curves crossing on its top face: both are cut where they
+  // cross, and the quad mesh follows all four pieces, meeting at the crossing.
+  std::ifstream in(dataFile("Models/hexnut-features.json"));
+  Json::Value features;
+  in >> features;
+  const auto point = [](double x, double y)
+  {
+    Json::Value p(Json::arrayValue);
+    for (double c : { x, y, 0.3 })
+    {
+      p.append(c);
+    }
+    return p;
+  };
+  for (const auto& [from, to] : { std::pair{ point(0.55, -0.2), point(0.55, 0.2) },
+         std::pair{ point(0.5, 0.0), point(0.75, 0.0) } })
+  {
+    Json::Value curve(Json::arrayValue);
+    curve.append(from);
+    curve.append(to);
+    features["curves"].append(curve);
+  }
+  const std::string output = scratchFile("crossing.vtp"), stats = scratchFile("crossing.json");
+  const CommandResult run = runTqmesh(dataFile("Models/hexnut.vtp") + " -f " +
+    writeFile("crossing-features.json", Json::writeString(Json::StreamWriterBuilder(), features)) +
+    " -o " + output + " --stats " + stats);
+  ASSERT_EQ(run.ExitCode, 0) << run.Err;
+  std::ifstream statsIn(stats);
+  Json::Value report;
+  statsIn >> report;
+  const std::string notes = Json::writeString(Json::StreamWriterBuilder(), report["features"]);
+  for (const char* curve : { "curve 20", "curve 21" })
+  {
+    EXPECT_NE(notes.find(std::string(curve) +
+                " crosses or touches other curves or sites away from its ends: cut there into 2"),
+      std::string::npos)
+      << notes;
+  }
+  EXPECT_EQ(report["features"]["count"].asInt(), 31); // 27, and the two curves as four segments
+  EXPECT_EQ(report["quality"]["scaledJacobianBelow0"].asInt(), 0);
+  EXPECT_LT(report["quality"]["relativeFeatureAlignmentError"].asDouble(), 1e-6);
+  EXPECT_LT(report["quality"]["relativeHausdorffDistance"].asDouble(), 0.01);
 }
 
 TEST(tqmesh, RunsTheWholePipelineByDefault)
