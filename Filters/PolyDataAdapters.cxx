@@ -231,6 +231,11 @@ public:
 
   Status vertexOf(vtkIdType point, const std::string& name, int& vertex)
   {
+    if (point < 0 || point >= this->Features->GetNumberOfPoints())
+    {
+      return Status::Error(name + ": the cell refers to point " + std::to_string(point) +
+        ", but the features have " + std::to_string(this->Features->GetNumberOfPoints()));
+    }
     if (this->Ids)
     {
       const double id = this->Ids->GetComponent(point, 0);
@@ -313,6 +318,15 @@ Status featureInputFromPolyData(vtkPolyData* features,
   if (!features)
   {
     return Status::Error("no feature input");
+  }
+  if (vtkDataArray* ids = features->GetPointData()->GetArray("MeshVertexId"))
+  {
+    if (Status st = checkValueCount(
+          ids, features->GetNumberOfPoints(), "the features' point data MeshVertexId", "points");
+        !st)
+    {
+      return st;
+    }
   }
   FeatureSnapper snapper(features, surface, mesh, tolerance);
   vtkIdType n;

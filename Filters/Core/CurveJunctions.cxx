@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <queue>
 #include <set>
 #include <sstream>
@@ -14,12 +15,25 @@ namespace tqm
 
 namespace
 {
-/// Where the curves run: per vertex, the open curve whose inside it is (-1 if none) and its
-/// position there, and whether it is on any curve at all.
+/// Where the curves run: per vertex, the first open curve whose inside it is (-1 if none) and its
+/// position there, the others whose inside it is too (where curves cross, which buildFeatureSet
+/// cuts later), and whether it is on any curve at all.
 struct CurveMap
 {
   std::vector<int> InsideOf, At;
+  std::map<int, std::vector<int>> AlsoInsideOf; ///< crossings only: few
   std::vector<char> OnCurve;
+
+  bool inside(int v, int c) const
+  {
+    if (this->InsideOf[v] == c)
+    {
+      return true;
+    }
+    const auto also = this->AlsoInsideOf.find(v);
+    return also != this->AlsoInsideOf.end() &&
+      std::find(also->second.begin(), also->second.end(), c) != also->second.end();
+  }
 
   CurveMap(int vertexCount, const std::vector<std::vector<int>>& paths)
     : InsideOf(vertexCount, -1)
@@ -33,7 +47,11 @@ struct CurveMap
       for (size_t k = 0; k < p.size(); ++k)
       {
         this->OnCurve[p[k]] = 1;
-        if (!closed && k > 0 && k + 1 < p.size())
+        if (!closed && k > 0 && k + 1 < p.size() && this->InsideOf[p[k]] >= 0)
+        {
+          this->AlsoInsideOf[p[k]].push_back(static_cast<int>(c));
+        }
+        else if (!closed && k > 0 && k + 1 < p.size())
         {
           this->InsideOf[p[k]] = static_cast<int>(c);
           this->At[p[k]] = static_cast<int>(k);
@@ -98,7 +116,7 @@ Join nearestJoin(const SurfaceMesh& mesh,
   const Eigen::MatrixX3d& V = mesh.positions();
   // Curve c passes through e where e ends it or lies inside it.
   const auto through = [&](int c)
-  { return paths[c].front() == e || paths[c].back() == e || curves.InsideOf[e] == c; };
+  { return paths[c].front() == e || paths[c].back() == e || curves.inside(e, c); };
   std::vector<double>& distance = space.Distance;
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;

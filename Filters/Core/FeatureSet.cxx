@@ -370,7 +370,8 @@ public:
   Status cutAtCrossings()
   {
     FeatureSet& fs = this->Features;
-    std::vector<int> passing(this->Mesh.vertexCount(), 0); // curve segments through each vertex
+    std::vector<int> passing(this->Mesh.vertexCount(), 0);  // curve segments through each vertex
+    std::vector<int> curveAt(this->Mesh.vertexCount(), -1); // the first one's curve
     std::vector<int> edgeCurve(this->Mesh.edgeCount(), -1);
     for (int i = 0; i < fs.size(); ++i)
     {
@@ -378,6 +379,7 @@ public:
       for (size_t k = 0; f.Kind == FeatureKind::Curve && k < f.Vertices.size(); ++k)
       {
         ++passing[f.Vertices[k]];
+        curveAt[f.Vertices[k]] = curveAt[f.Vertices[k]] < 0 ? f.Source : curveAt[f.Vertices[k]];
         const int e = k > 0 ? this->Mesh.findEdge(f.Vertices[k - 1], f.Vertices[k]) : -1;
         if (e >= 0 && edgeCurve[e] >= 0)
         {
@@ -406,14 +408,15 @@ public:
       site[cut.first] = 1;
     }
     std::vector<Feature> result;
-    std::set<int> cutCurves;
+    std::map<int, int> cuts; // curve -> cuts made
     for (const Feature& f : fs.Features)
     {
-      if (f.Kind == FeatureKind::Site && passing[f.Vertices.front()] > 0)
+      const int v = f.Vertices.front();
+      if (f.Kind == FeatureKind::Site && passing[v] > 0)
       {
         this->Features.Notes.push_back("site " + std::to_string(f.Source) + " (vertex " +
-          std::to_string(f.Vertices.front()) +
-          ") lies on a curve: the curve has an end there instead");
+          std::to_string(v) + ") lies on curve " + std::to_string(curveAt[v]) +
+          ": the curve has an end there instead");
         continue;
       }
       if (f.Kind != FeatureKind::Curve)
@@ -431,21 +434,18 @@ public:
         {
           result.push_back(piece);
           piece.Vertices.assign(1, v);
-          cutCurves.insert(f.Source);
+          ++cuts[f.Source];
         }
       }
       result.push_back(std::move(piece));
     }
     numberSegments(result);
     fs.Features.swap(result);
-    for (int c : cutCurves)
+    for (const auto& [c, count] : cuts)
     {
-      const int pieces = static_cast<int>(std::count_if(fs.Features.begin(),
-        fs.Features.end(),
-        [&](const Feature& f) { return f.Kind == FeatureKind::Curve && f.Source == c; }));
       this->Features.Notes.push_back("curve " + std::to_string(c) +
-        " crosses or touches other curves or sites away from its ends: cut there into " +
-        std::to_string(pieces) + " segments");
+        " crosses or touches other curves or sites away from its ends: cut there, at " +
+        std::to_string(count) + (count == 1 ? " vertex" : " vertices"));
     }
     return Status();
   }

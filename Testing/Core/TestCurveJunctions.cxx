@@ -98,6 +98,30 @@ TEST_F(CurveJunctions, NeverRunsThroughASite)
   EXPECT_EQ(this->Input.Curves, before);
 }
 
+TEST_F(CurveJunctions, LeavesAnEndAtACrossingAsItIs)
+{
+  // A curve ending where two others cross meets both already: no join (none along either's edge,
+  // which buildFeatureSet would refuse), and the feature set cuts both there, the crossing an end
+  // of five segments.
+  this->Input.Curves = {
+    straight(2, 10, 18, 10), straight(14, 4, 14, 16), straight(18, 14, 14, 10)
+  };
+  const std::vector<std::vector<int>> before = this->Input.Curves;
+  std::vector<std::string> notes;
+  joinCurveEnds(this->Mesh, this->Input, notes);
+  EXPECT_TRUE(notes.empty()) << notes.front();
+  EXPECT_EQ(this->Input.Curves, before);
+  FeatureSet features;
+  const Status st = buildFeatureSet(this->Mesh, this->Input, features);
+  ASSERT_TRUE(st.ok()) << st.message();
+  int ends = 0;
+  for (const Feature& f : features.Features)
+  {
+    ends += f.Vertices.front() == at(14, 10) || f.Vertices.back() == at(14, 10);
+  }
+  EXPECT_EQ(ends, 5);
+}
+
 TEST_F(CurveJunctions, LeavesBadCurvesForTheFeatureSetToReport)
 {
   this->Input.Curves.push_back({ at(3, 3), 21 * 21 + 5 });

@@ -121,11 +121,12 @@ TEST_F(FeatureSetTest, CutsACurveAtASiteOnIt)
     }
     return all;
   }();
-  EXPECT_NE(
-    notes.find("site 4 (vertex " + std::to_string(middle) + ") lies on a curve"), std::string::npos)
+  EXPECT_NE(notes.find("site 4 (vertex " + std::to_string(middle) +
+              ") lies on curve 0: the curve has an end there instead"),
+    std::string::npos)
     << notes;
   EXPECT_NE(notes.find("curve 0 crosses or touches other curves or sites away from its ends: cut "
-                       "there into 2 segments"),
+                       "there, at 1 vertex"),
     std::string::npos)
     << notes;
   // A site at a curve's end goes too, the curve unchanged.

@@ -262,9 +262,11 @@ TEST(tqmesh, NamesNoFileTwice)
   const std::string before = slurp(input);
   const std::string run = input + " -f " + dataFile("Models/hexnut-features.json");
   const std::string out = scratchFile("twice.vtp");
+  const std::string relative = std::filesystem::relative(out).string(); // to the tests' folder
   const std::vector<std::pair<std::string, std::string>> cases = {
     { " -o " + out + " --patches " + scratchFile(".") + "/twice.vtp",
       "named by both -o and --patches" },
+    { " -o " + relative + " --patches ./" + relative, "named by both -o and --patches" },
     { " -o " + input, "named by both the input and -o" },
     { " -o " + out + " --stats " + dataFile("Models/hexnut-features.json"),
       "named by both -f and --stats" },
@@ -718,8 +720,9 @@ TEST(tqmesh, CutsCurvesWhereTheyCross)
   const std::string notes = Json::writeString(Json::StreamWriterBuilder(), report["features"]);
   for (const char* curve : { "curve 20", "curve 21" })
   {
-    EXPECT_NE(notes.find(std::string(curve) +
-                " crosses or touches other curves or sites away from its ends: cut there into 2"),
+    EXPECT_NE(
+      notes.find(std::string(curve) +
+        " crosses or touches other curves or sites away from its ends: cut there, at 1 vertex"),
       std::string::npos)
       << notes;
   }

@@ -13,6 +13,7 @@
 
 #include <vtkCallbackCommand.h>
 #include <vtkCell.h>
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkExecutive.h>
@@ -461,6 +462,25 @@ TEST(vtkQuadTemplateArrangement, StagesNameArraysOfTheWrongLength)
     arrangementOf(base->GetOutput(), withShortArray(base->GetPatchLayout(), false, "BaseTriangle")),
     "input 1's cell data BaseTriangle has " + std::to_string(layoutTriangles - 1) + " values for " +
       std::to_string(layoutTriangles) + " cells");
+
+  // The features' own ids, and a cell of theirs naming a point they do not have.
+  const vtkIdType featurePoints = features->GetNumberOfPoints();
+  vtkNew<vtkBaseTriangulation> shortIds;
+  shortIds->SetInputData(0, mesh);
+  shortIds->SetFeaturesData(withShortArray(features, true, "MeshVertexId"));
+  expectFailureNaming(shortIds,
+    "the features' point data MeshVertexId has " + std::to_string(featurePoints - 1) +
+      " values for " + std::to_string(featurePoints) + " points");
+  auto beyond = vtkSmartPointer<vtkPolyData>::New();
+  beyond->DeepCopy(features);
+  const vtkIdType missing = featurePoints + 5;
+  beyond->GetVerts()->InsertNextCell(1, &missing);
+  vtkNew<vtkBaseTriangulation> pastTheEnd;
+  pastTheEnd->SetInputData(0, mesh);
+  pastTheEnd->SetFeaturesData(beyond);
+  expectFailureNaming(pastTheEnd,
+    "the cell refers to point " + std::to_string(missing) + ", but the features have " +
+      std::to_string(featurePoints));
 
   auto quads = templateQuadMesh(mesh, features, 4);
   const std::string points = std::to_string(quads->GetNumberOfPoints() - 1) + " values for " +

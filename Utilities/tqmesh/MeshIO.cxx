@@ -500,22 +500,33 @@ bool StagedOutputs::commit(std::string& error)
       return false;
     }
   }
-  // All or nothing: a file already at a target is moved aside first, and should a later rename
-  // fail, the new files go and the old ones come back.
-  std::vector<std::pair<std::string, std::string>> movedAside; // (target, aside)
+  // All or nothing: what is at a target is kept under a second name (a hard link, so the rename
+  // that follows still replaces it in one step), and should a later rename fail, the new files go
+  // and the old ones come back.
+  const auto present = [](const std::string& path)
+  {
+    struct stat info;
+    return ::lstat(path.c_str(), &info) == 0;
+  };
+  std::vector<std::pair<std::string, std::string>> keptAside; // (target, aside)
   std::vector<std::string> placed;
   for (const auto& [temporary, target] : this->Files)
   {
-    const std::string aside = target + ".previous-" + std::to_string(::getpid());
-    const bool existed = fileExists(target);
-    if (existed && std::rename(target.c_str(), aside.c_str()) != 0)
+    if (present(target))
     {
-      error = "cannot write " + target + " (" + std::strerror(errno) + ")";
-      break;
-    }
-    if (existed)
-    {
-      movedAside.emplace_back(target, aside);
+      std::string aside = target + ".previous-" + std::to_string(::getpid());
+      for (int k = 1; present(aside); ++k)
+      {
+        aside = target + ".previous-" + std::to_string(::getpid()) + "-" + std::to_string(k);
+      }
+      // Where hard links are not to be had, the old file is moved aside instead.
+      if (::link(target.c_str(), aside.c_str()) != 0 &&
+        std::rename(target.c_str(), aside.c_str()) != 0)
+      {
+        error = "cannot write " + target + " (" + std::strerror(errno) + ")";
+        break;
+      }
+      keptAside.emplace_back(target, aside);
     }
     if (std::rename(temporary.c_str(), target.c_str()) != 0)
     {
@@ -525,22 +536,27 @@ bool StagedOutputs::commit(std::string& error)
     placed.push_back(target);
   }
   const bool complete = placed.size() == this->Files.size();
-  if (!complete)
+  for (const std::string& target : placed)
   {
-    for (const std::string& target : placed)
+    const bool replaced = std::any_of(keptAside.begin(),
+      keptAside.end(),
+      [&](const std::pair<std::string, std::string>& kept) { return kept.first == target; });
+    if (!complete && !replaced)
     {
-      std::remove(target.c_str());
+      std::remove(target.c_str()); // new: nothing to put back
     }
   }
-  for (const auto& [target, aside] : movedAside)
+  for (const auto& [target, aside] : keptAside)
   {
-    if (complete)
+    // Back in place (the same file, if its rename never came: then the link just goes).
+    if (!complete && std::rename(aside.c_str(), target.c_str()) != 0)
+    {
+      error += "; the previous " + target + " is kept as " + aside;
+      continue;
+    }
+    if (present(aside))
     {
       std::remove(aside.c_str());
-    }
-    else
-    {
-      std::rename(aside.c_str(), target.c_str());
     }
   }
   if (complete)

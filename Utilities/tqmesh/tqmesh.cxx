@@ -192,8 +192,12 @@ bool distinctFiles(const Options& options, std::string& error)
     {
       continue;
     }
-    std::error_code ignored; // a path that cannot be resolved is compared as written
-    std::filesystem::path path = std::filesystem::weakly_canonical(*name, ignored);
+    // Made absolute first: weakly_canonical leaves a relative path relative when its first part
+    // does not exist, so "q.vtp" and "./q.vtp" would differ. One that cannot be resolved is
+    // compared as written.
+    std::error_code ignored;
+    std::filesystem::path path =
+      std::filesystem::weakly_canonical(std::filesystem::absolute(*name, ignored), ignored);
     if (path.empty())
     {
       path = std::filesystem::path(*name).lexically_normal();
