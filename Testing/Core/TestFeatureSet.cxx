@@ -3,6 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
+#include <map>
+#include <set>
+
 using namespace tqm;
 
 namespace
@@ -281,6 +286,102 @@ TEST(FeatureSetBoundary, ACurveAlongTheBoundaryStillLeavesThreeSegmentsOnTheLoop
     boundarySegments += f.Kind == FeatureKind::Boundary;
   }
   EXPECT_GE(boundarySegments, 2);
+}
+
+namespace
+{
+/// Vertex (i, j) of test::grid(20), and its vertices along a row or column, or a diagonal.
+int gridVertex(int i, int j)
+{
+  return i + 21 * j;
+}
+std::vector<int> gridLine(int i0, int j0, int i1, int j1)
+{
+  std::vector<int> path;
+  const int steps = std::max(std::abs(i1 - i0), std::abs(j1 - j0));
+  for (int k = 0; k <= steps; ++k)
+  {
+    path.push_back(gridVertex(i0 + (i1 - i0) * k / steps, j0 + (j1 - j0) * k / steps));
+  }
+  return path;
+}
+
+/// Features meet at segment ends only, and no two segments join the same two ends.
+void expectMeetingAtEndsOnly(const FeatureSet& features)
+{
+  std::map<int, std::pair<int, int>> inside, ends; // vertex -> (count, feature)
+  std::set<std::pair<int, int>> joined;
+  for (int i = 0; i < features.size(); ++i)
+  {
+    const std::vector<int>& path = features.Features[i].Vertices;
+    for (size_t k = 0; k < path.size(); ++k)
+    {
+      auto& entry =
+        (k == 0 || k + 1 == path.size()) && path.size() > 1 ? ends[path[k]] : inside[path[k]];
+      ++entry.first;
+      entry.second = i;
+    }
+    if (path.size() > 1)
+    {
+      EXPECT_TRUE(joined.insert(std::minmax(path.front(), path.back())).second)
+        << features.describe(i) << " joins the same ends as another segment";
+    }
+  }
+  for (const auto& [v, entry] : inside)
+  {
+    EXPECT_EQ(entry.first, 1) << "vertex " << v << " is inside more than one feature";
+    EXPECT_EQ(ends.count(v), 0u) << "vertex " << v << " is inside "
+                                 << features.describe(entry.second) << " and ends another";
+  }
+}
+
+/// The curve segments of curve `source`, in order.
+std::vector<std::vector<int>> segmentsOf(const FeatureSet& features, int source)
+{
+  std::vector<std::vector<int>> segments;
+  for (const Feature& f : features.Features)
+  {
+    if (f.Kind == FeatureKind::Curve && f.Source == source)
+    {
+      segments.push_back(f.Vertices);
+    }
+  }
+  return segments;
+}
+} // namespace
+
+TEST(FeatureSetCrossings, CutsAtJunctionsCrossingsOfClosedCurvesAndDoubleCrossings)
+{
+  const SurfaceMesh mesh = test::buildMesh(test::grid(20));
+  FeatureSet features;
+  // A curve ending inside another (a T-junction): the other is cut there, the first left whole.
+  ASSERT_TRUE(buildFeatureSet(
+    mesh, FeatureInput{ {}, { gridLine(2, 10, 18, 10), gridLine(6, 4, 6, 10) } }, features)
+                .ok());
+  EXPECT_EQ(segmentsOf(features, 0),
+    (std::vector<std::vector<int>>{ gridLine(2, 10, 6, 10), gridLine(6, 10, 18, 10) }));
+  EXPECT_EQ(segmentsOf(features, 1), (std::vector<std::vector<int>>{ gridLine(6, 4, 6, 10) }));
+  expectMeetingAtEndsOnly(features);
+  // A row through a closed loop: the loop's 3 segments cut again where the row crosses it, the row
+  // cut into 3.
+  const std::vector<int> loop = {
+    gridVertex(4, 4), gridVertex(16, 4), gridVertex(16, 16), gridVertex(4, 16), gridVertex(4, 4)
+  };
+  ASSERT_TRUE(
+    buildFeatureSet(mesh, FeatureInput{ {}, { loop, gridLine(2, 10, 18, 10) } }, features).ok());
+  EXPECT_EQ(segmentsOf(features, 0).size(), 5u);
+  EXPECT_EQ(segmentsOf(features, 1).size(), 3u);
+  expectMeetingAtEndsOnly(features);
+  // A curve crossing another twice: the two pieces between the crossings join the same two ends,
+  // and the later is cut at its middle (no double edge of T).
+  const std::vector<int> arch = {
+    gridVertex(5, 5), gridVertex(5, 12), gridVertex(12, 12), gridVertex(12, 5)
+  };
+  ASSERT_TRUE(
+    buildFeatureSet(mesh, FeatureInput{ {}, { gridLine(2, 8, 18, 8), arch } }, features).ok());
+  EXPECT_EQ(segmentsOf(features, 0).size(), 3u);
+  EXPECT_EQ(segmentsOf(features, 1).size(), 4u);
+  expectMeetingAtEndsOnly(features);
 }
 
 TEST(FeatureSetBoundary, CutsACurveAlongTheBoundaryAtASiteOnIt)
