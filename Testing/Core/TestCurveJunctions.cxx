@@ -18,13 +18,7 @@ int at(int i, int j)
 /// The grid's vertices from (i0, j0) to (i1, j1) along a row or a column.
 std::vector<int> straight(int i0, int j0, int i1, int j1)
 {
-  std::vector<int> path;
-  const int steps = std::max(std::abs(i1 - i0), std::abs(j1 - j0));
-  for (int k = 0; k <= steps; ++k)
-  {
-    path.push_back(at(i0 + (i1 - i0) * k / steps, j0 + (j1 - j0) * k / steps));
-  }
-  return path;
+  return test::gridLine(20, i0, j0, i1, j1);
 }
 
 class CurveJunctions : public ::testing::Test

@@ -290,20 +290,14 @@ TEST(FeatureSetBoundary, ACurveAlongTheBoundaryStillLeavesThreeSegmentsOnTheLoop
 
 namespace
 {
-/// Vertex (i, j) of test::grid(20), and its vertices along a row or column, or a diagonal.
+/// Vertex (i, j) of test::grid(20), and its vertices along a row, a column or a diagonal.
 int gridVertex(int i, int j)
 {
   return i + 21 * j;
 }
 std::vector<int> gridLine(int i0, int j0, int i1, int j1)
 {
-  std::vector<int> path;
-  const int steps = std::max(std::abs(i1 - i0), std::abs(j1 - j0));
-  for (int k = 0; k <= steps; ++k)
-  {
-    path.push_back(gridVertex(i0 + (i1 - i0) * k / steps, j0 + (j1 - j0) * k / steps));
-  }
-  return path;
+  return test::gridLine(20, i0, j0, i1, j1);
 }
 
 /// Features meet at segment ends only, and no two segments join the same two ends.

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <thread>
 
@@ -55,6 +57,17 @@ MeshData grid(int n)
     }
   }
   return m;
+}
+
+std::vector<int> gridLine(int n, int i0, int j0, int i1, int j1)
+{
+  std::vector<int> path;
+  const int steps = std::max(std::abs(i1 - i0), std::abs(j1 - j0));
+  for (int k = 0; k <= steps; ++k)
+  {
+    path.push_back(i0 + (i1 - i0) * k / steps + (n + 1) * (j0 + (j1 - j0) * k / steps));
+  }
+  return path;
 }
 
 namespace

@@ -25,6 +25,10 @@ struct MeshData
 /// counter-clockwise seen from +z. Vertex (i, j) is i + (n + 1) * j at (i, j, 0).
 MeshData grid(int n);
 
+/// The vertices of grid(n) from (i0, j0) to (i1, j1) along a row, a column or a diagonal (edges
+/// all).
+std::vector<int> gridLine(int n, int i0, int j0, int i1, int j1);
+
 /// The icosahedron subdivided `levels` times (20 * 4^levels triangles), projected onto the unit
 /// sphere, outward oriented. It is not symmetric under the octahedral group, so sites near the six
 /// axis points (use nearestVertex()) give no exact ties.
