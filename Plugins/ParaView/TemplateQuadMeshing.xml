@@ -114,7 +114,8 @@
           a curve (for example a Point Source, a Poly Line Source, a Spline Source, or a feature
           file). A point with a non-negative MeshVertexId value is that mesh vertex; any other
           point snaps to the nearest corner of the surface's closest triangle, and must lie within
-          Snap Tolerance of the surface.
+          Snap Tolerance of the surface. Curves that cross are cut where they cross, and a site on
+          a curve cuts it there (the field data FeatureNotes say so).
         </Documentation>
       </InputProperty>
       <DoubleVectorProperty name="SnapTolerance" command="SetSnapTolerance"
