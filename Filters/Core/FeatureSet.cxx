@@ -3,6 +3,7 @@
 #include "ShortestEdgePath.h"
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -49,6 +50,26 @@ std::vector<std::vector<int>> cutByLength(const SurfaceMesh& mesh,
   return result;
 }
 
+/// A path cut at every inner position k where cutsAt(k): the pieces, each from one cut (or end) to
+/// the next.
+std::vector<std::vector<int>> cutPath(const std::vector<int>& path,
+  const std::function<bool(size_t)>& cutsAt)
+{
+  std::vector<std::vector<int>> pieces;
+  std::vector<int> piece{ path.front() };
+  for (size_t k = 1; k < path.size(); ++k)
+  {
+    piece.push_back(path[k]);
+    if (k + 1 < path.size() && cutsAt(k))
+    {
+      pieces.push_back(piece);
+      piece.assign(1, path[k]);
+    }
+  }
+  pieces.push_back(std::move(piece));
+  return pieces;
+}
+
 /// Cuts curve segments where they touch a boundary loop at an inner vertex (the boundary is a curve
 /// too, and curves may only meet at endpoints). Stretches that run along boundary edges are not
 /// cut.
@@ -60,19 +81,16 @@ std::vector<std::vector<int>> cutAtBoundaryContacts(const SurfaceMesh& mesh,
   std::vector<std::vector<int>> result;
   for (const std::vector<int>& segment : segments)
   {
-    std::vector<int> piece{ segment.front() };
-    for (size_t i = 1; i < segment.size(); ++i)
+    for (std::vector<int>& piece :
+      cutPath(segment,
+        [&](size_t i)
+        {
+          return loopOf[segment[i]] >= 0 &&
+            !(boundaryEdge(segment[i - 1], segment[i]) && boundaryEdge(segment[i], segment[i + 1]));
+        }))
     {
-      piece.push_back(segment[i]);
-      const bool inner = i + 1 < segment.size();
-      if (inner && loopOf[segment[i]] >= 0 &&
-        !(boundaryEdge(segment[i - 1], segment[i]) && boundaryEdge(segment[i], segment[i + 1])))
-      {
-        result.push_back(piece);
-        piece.assign(1, segment[i]);
-      }
+      result.push_back(std::move(piece));
     }
-    result.push_back(std::move(piece));
   }
   return result;
 }
@@ -424,20 +442,17 @@ public:
         result.push_back(f);
         continue;
       }
-      Feature piece = f;
-      piece.Vertices.assign(1, f.Vertices.front());
-      for (size_t k = 1; k < f.Vertices.size(); ++k)
+      std::vector<std::vector<int>> pieces = cutPath(
+        f.Vertices, [&](size_t k) { return passing[f.Vertices[k]] > 1 || site[f.Vertices[k]]; });
+      if (pieces.size() > 1)
       {
-        const int v = f.Vertices[k];
-        piece.Vertices.push_back(v);
-        if (k + 1 < f.Vertices.size() && (passing[v] > 1 || site[v]))
-        {
-          result.push_back(piece);
-          piece.Vertices.assign(1, v);
-          ++cuts[f.Source];
-        }
+        cuts[f.Source] += static_cast<int>(pieces.size()) - 1;
       }
-      result.push_back(std::move(piece));
+      for (std::vector<int>& path : pieces)
+      {
+        result.push_back(f);
+        result.back().Vertices = std::move(path);
+      }
     }
     numberSegments(result);
     fs.Features.swap(result);
