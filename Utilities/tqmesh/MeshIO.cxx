@@ -508,55 +508,56 @@ bool StagedOutputs::commit(std::string& error)
     struct stat info;
     return ::lstat(path.c_str(), &info) == 0;
   };
-  std::vector<std::pair<std::string, std::string>> keptAside; // (target, aside)
-  std::vector<std::string> placed;
-  for (const auto& [temporary, target] : this->Files)
+  // Placed in order, so the files placed before a failure are the first `placed`.
+  std::vector<std::string> aside(this->Files.size()); // per file: where its target's old one is
+  size_t placed = 0;
+  for (; placed < this->Files.size(); ++placed)
   {
+    const auto& [temporary, target] = this->Files[placed];
     if (present(target))
     {
-      std::string aside = target + ".previous-" + std::to_string(::getpid());
-      for (int k = 1; present(aside); ++k)
+      std::string& kept = aside[placed];
+      kept = target + ".previous-" + std::to_string(::getpid());
+      for (int k = 1; present(kept); ++k)
       {
-        aside = target + ".previous-" + std::to_string(::getpid()) + "-" + std::to_string(k);
+        kept = target + ".previous-" + std::to_string(::getpid()) + "-" + std::to_string(k);
       }
       // Where hard links are not to be had, the old file is moved aside instead.
-      if (::link(target.c_str(), aside.c_str()) != 0 &&
-        std::rename(target.c_str(), aside.c_str()) != 0)
+      if (::link(target.c_str(), kept.c_str()) != 0 &&
+        std::rename(target.c_str(), kept.c_str()) != 0)
       {
         error = "cannot write " + target + " (" + std::strerror(errno) + ")";
+        kept.clear();
         break;
       }
-      keptAside.emplace_back(target, aside);
     }
     if (std::rename(temporary.c_str(), target.c_str()) != 0)
     {
       error = "cannot write " + target + " (" + std::strerror(errno) + ")";
       break;
     }
-    placed.push_back(target);
   }
-  const bool complete = placed.size() == this->Files.size();
-  for (const std::string& target : placed)
+  const bool complete = placed == this->Files.size();
+  for (size_t k = 0; k < this->Files.size(); ++k)
   {
-    const bool replaced = std::any_of(keptAside.begin(),
-      keptAside.end(),
-      [&](const std::pair<std::string, std::string>& kept) { return kept.first == target; });
-    if (!complete && !replaced)
+    const std::string& target = this->Files[k].second;
+    if (aside[k].empty())
     {
-      std::remove(target.c_str()); // new: nothing to put back
-    }
-  }
-  for (const auto& [target, aside] : keptAside)
-  {
-    // Back in place (the same file, if its rename never came: then the link just goes).
-    if (!complete && std::rename(aside.c_str(), target.c_str()) != 0)
-    {
-      error += "; the previous " + target + " is kept as " + aside;
+      if (!complete && k < placed)
+      {
+        std::remove(target.c_str()); // new: nothing to put back
+      }
       continue;
     }
-    if (present(aside))
+    // Back in place (the same file, if its rename never came: then the link just goes).
+    if (!complete && std::rename(aside[k].c_str(), target.c_str()) != 0)
     {
-      std::remove(aside.c_str());
+      error += "; the previous " + target + " is kept as " + aside[k];
+      continue;
+    }
+    if (present(aside[k]))
+    {
+      std::remove(aside[k].c_str());
     }
   }
   if (complete)

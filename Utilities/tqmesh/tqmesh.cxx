@@ -378,13 +378,16 @@ bool parseArguments(int argc, char* argv[], Options& options, std::string& error
     return false;
   }
   // A given resolution the split does not divide fails now rather than after stage 2.
-  int coarse = 0;
-  if (const tqm::Status st =
-        tqm::coarseTemplateResolution(options.Resolution, options.CoarseToFineSplit, coarse);
-      options.Stage == "smooth" && options.Resolution > 0 && options.CoarseToFineSplit > 0 && !st)
+  if (options.Stage == "smooth" && options.Resolution > 0 && options.CoarseToFineSplit > 0)
   {
-    error = st.message();
-    return false;
+    int coarse = 0;
+    const tqm::Status st =
+      tqm::coarseTemplateResolution(options.Resolution, options.CoarseToFineSplit, coarse);
+    if (!st)
+    {
+      error = st.message();
+      return false;
+    }
   }
   return distinctFiles(options, error);
 }
